@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "hybridcat/core/result.h"
+
+namespace hybridcat::knowledge {
+
+/// A supervisor's reward for one action on one object (paper: Reward Processing).
+enum class Reward : std::uint8_t { Positive, Negative, Neutral };
+
+/// What a category has experienced with one action: nothing yet, or the kept reward.
+enum class Experience : std::uint8_t { None, Positive, Negative, Neutral };
+
+std::string_view toString(Reward reward);
+std::string_view toString(Experience experience);
+
+/// Accepts "+", "positive", "pos", "good", "yes"; "-", "negative", "neg", "bad", "no";
+/// "0", "neutral", "none". Case-insensitive. Anything else is an error naming the word.
+Result<Reward> parseReward(std::string_view word);
+Result<Experience> parseExperience(std::string_view word);
+
+inline Experience toExperience(Reward reward) {
+  switch (reward) {
+    case Reward::Positive:
+      return Experience::Positive;
+    case Reward::Negative:
+      return Experience::Negative;
+    case Reward::Neutral:
+      return Experience::Neutral;
+  }
+  return Experience::None;
+}
+
+/// True for a positive against a negative experience, in either order.
+inline bool contradicts(Experience a, Experience b) {
+  return (a == Experience::Positive && b == Experience::Negative) ||
+         (a == Experience::Negative && b == Experience::Positive);
+}
+
+}  // namespace hybridcat::knowledge

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hybridcat/core/error.h"
+#include "hybridcat/core/result.h"
+
+namespace hybridcat::knowledge {
+
+/// Which category an object goes to when it fits more than one. The paper is silent
+/// (docs/algorithm.md, "Several fitting categories").
+enum class FitTieRule {
+  MostSpecific,  ///< The category whose containing interval vectors are narrowest.
+  MostObjects,   ///< The category holding the most objects.
+  Newest,        ///< The most recently created category (e.g. the one split off last).
+};
+
+/// How two categories that both failed with the same action count in sigma_e
+/// (docs/algorithm.md, "Experience similarity").
+enum class SharedNegative {
+  Agreement,   ///< +1, like any shared reward.
+  NoEvidence,  ///< Ignored: two failures say nothing about what the categories share.
+};
+
+/// Whether a category positive on one action and another positive on a different action
+/// (and untried on the first) count as disagreeing in sigma_e.
+enum class DistinctPositives {
+  Ignore,        ///< Only actions both categories have tried count.
+  Disagreement,  ///< Each such action counts -1.
+};
+
+/// What a merge does with an action one category found positive and the other negative.
+enum class MergeConflict {
+  KeepLarger,  ///< Merge anyway; the category with more objects keeps its experience.
+  Refuse,      ///< Such a pair is never merged, whatever its similarity.
+};
+
+std::string_view toString(FitTieRule value);
+std::string_view toString(SharedNegative value);
+std::string_view toString(DistinctPositives value);
+std::string_view toString(MergeConflict value);
+
+/// Everything that shapes a learner's behaviour: the paper's four parameters and the readings
+/// of the points the paper leaves open. Field defaults are hybridcat's defaults; see
+/// reference() for the paper read literally.
+struct LearnerOptions {
+  /// rho_ra: probability of ignoring the selection rules and acting at random, in [0, 1].
+  double rho_ra = 0.0;
+  /// delta_aw: how much one weight adaption moves, >= 0. Weights start at 1 and sum to the
+  /// number of attributes (features plus experience).
+  double delta_aw = 0.05;
+  /// theta_mc: two categories merge while their normalised similarity (equation 1 divided by
+  /// the sum of the weights, so in [-1, 1]) is at least this; in [-1, 1].
+  double theta_mc = 0.3;
+  /// theta_mf: two interval vectors of one feature merge during a category merge when their
+  /// distance Delta is at most this; in [0, 2] for percentage vectors.
+  double theta_mf = 0.3;
+
+  FitTieRule fit_tie = FitTieRule::Newest;
+  SharedNegative shared_negative = SharedNegative::NoEvidence;
+  DistinctPositives distinct_positives = DistinctPositives::Disagreement;
+  MergeConflict merge_conflict = MergeConflict::Refuse;
+
+  /// The paper read as literally as its text allows: the configuration that reproduces it.
+  static LearnerOptions reference();
+  /// hybridcat's defaults (the field initialisers above).
+  static LearnerOptions defaults();
+  /// "reference" or "default"; an error lists the known names.
+  static Result<LearnerOptions> preset(std::string_view name);
+  static std::vector<std::string> presetNames();
+
+  /// nullopt when every field is in range; otherwise an error naming the field and its value.
+  std::optional<Error> validate() const;
+
+  bool operator==(const LearnerOptions&) const = default;
+};
+
+/// A tunable option, described so that generic tools (the CLI's --set, the sweep) need no
+/// per-option code.
+struct ParameterInfo {
+  std::string name;               ///< e.g. "theta_mc"
+  std::string description;
+  bool numeric = true;            ///< false for a choice between named readings
+  double min = 0.0, max = 0.0;    ///< valid range of a numeric parameter
+  std::vector<std::string> choices;  ///< names of a choice parameter
+};
+
+/// All options of LearnerOptions, in a stable order.
+const std::vector<ParameterInfo>& learnerParameters();
+
+/// Sets the option `name` from text ("0.3", "refuse"); validates the value and leaves
+/// `options` unchanged on error.
+Status setParameter(LearnerOptions& options, std::string_view name, std::string_view value);
+
+/// The option's current value as text.
+Result<std::string> getParameter(const LearnerOptions& options, std::string_view name);
+
+}  // namespace hybridcat::knowledge

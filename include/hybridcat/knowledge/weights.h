@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace hybridcat::knowledge {
+
+/// The attribute weights of equation 1: one per feature, then the experience weight
+/// (paper: Dynamic Weight Adaption). They start at 1, never fall below 0, and always sum to
+/// the number of attributes.
+class Weights {
+ public:
+  explicit Weights(std::size_t feature_count) : values_(feature_count + 1, 1.0) {}
+
+  std::size_t size() const { return values_.size(); }
+  std::size_t experienceIndex() const { return values_.size() - 1; }
+  double operator[](std::size_t attribute) const { return values_[attribute]; }
+  std::span<const double> values() const { return values_; }
+  /// The constant sum of the weights.
+  double total() const { return static_cast<double>(values_.size()); }
+
+  /// Lowers `attribute` by delta (or by what is left of it, so it stays >= 0) and spreads the
+  /// same amount equally over the other attributes. Returns the amount moved.
+  double decrease(std::size_t attribute, double delta);
+
+  /// Replaces all values; they must be >= 0 and sum to total() (used when loading a store).
+  bool assign(std::span<const double> values);
+
+  bool operator==(const Weights&) const = default;
+
+ private:
+  std::vector<double> values_;
+};
+
+}  // namespace hybridcat::knowledge

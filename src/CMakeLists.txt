@@ -1,0 +1,42 @@
+add_library(hybridcat
+  core/error.cpp
+  core/rng.cpp
+  knowledge/action_set.cpp
+  knowledge/category.cpp
+  knowledge/decision.cpp
+  knowledge/experience.cpp
+  knowledge/interval.cpp
+  knowledge/learner.cpp
+  knowledge/learner_options.cpp
+  knowledge/learner_reward.cpp
+  knowledge/name_rules.cpp
+  knowledge/schema.cpp
+  knowledge/similarity.cpp
+  knowledge/weights.cpp
+)
+add_library(hybridcat::hybridcat ALIAS hybridcat)
+target_compile_features(hybridcat PUBLIC cxx_std_20)
+target_sources(hybridcat PUBLIC
+  FILE_SET HEADERS
+  BASE_DIRS ${PROJECT_SOURCE_DIR}/include
+  FILES
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/hybridcat.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/core/error.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/core/result.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/core/rng.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/action_set.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/category.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/decision.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/experience.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/interval.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/learner.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/learner_options.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/schema.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/similarity.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/weights.h
+)
+target_include_directories(hybridcat PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(hybridcat PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME hybridcat)
+hybridcat_set_warnings(hybridcat)

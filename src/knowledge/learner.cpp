@@ -1,0 +1,373 @@
+#include "hybridcat/knowledge/learner.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "hybridcat/knowledge/similarity.h"
+#include "learner_impl.h"
+
+namespace hybridcat::knowledge {
+
+Learner::Impl::Impl(Schema schema_in,
+                    ActionSet actions_in,
+                    LearnerOptions options_in,
+                    std::uint64_t seed)
+    : schema(std::move(schema_in)),
+      actions(std::move(actions_in)),
+      options(options_in),
+      rng(seed),
+      weights(schema.featureCount()),
+      cache(schema.featureCount() + 1),
+      pending_vectors(schema.featureCount(), 0),
+      pending_values(schema.valueCount(), 0.0) {
+  slot_of_id.push_back(kNoSlot);  // id 0 is kNoCategory
+  events.reserve(64);
+}
+
+std::size_t Learner::Impl::slotOf(CategoryId id) const {
+  if (id >= slot_of_id.size() || slot_of_id[id] == kNoSlot) {
+    throw std::out_of_range("no category with id " + std::to_string(id));
+  }
+  return slot_of_id[id];
+}
+
+double Learner::Impl::combined(std::size_t s, std::size_t t) const {
+  if (s == t) return 1.0;
+  const auto values = cache.at(s, t);
+  double sum = 0.0;
+  for (std::size_t a = 0; a < values.size(); ++a) sum += weights[a] * values[a];
+  return sum / weights.total();
+}
+
+void Learner::Impl::emit(const Event& event) {
+  events.push_back(event);
+  if (listener) listener(event);
+}
+
+void Learner::Impl::markDirty(std::size_t slot) {
+  if (!is_dirty[slot]) {
+    is_dirty[slot] = 1;
+    dirty.push_back(slot);
+  }
+}
+
+std::size_t Learner::Impl::findFittingSlot(std::span<const double> values) const {
+  std::size_t best = kNoSlot;
+  double best_width = 0.0;
+  for (std::size_t s = 0; s < slots.size(); ++s) {
+    if (!alive[s]) continue;
+    const Category& category = slots[s];
+    double width = 0.0;
+    bool fit = true;
+    for (std::size_t f = 0; f < schema.featureCount() && fit; ++f) {
+      const auto v = findContainingVector(category.features[f],
+                                          values.subspan(schema.offset(f), schema.width(f)));
+      if (v) {
+        width += category.features[f][*v].width();
+      } else {
+        fit = false;
+      }
+    }
+    if (!fit) continue;
+    bool better = best == kNoSlot;
+    if (!better) {
+      const Category& incumbent = slots[best];
+      switch (options.fit_tie) {
+        case FitTieRule::MostSpecific:
+          better = width < best_width || (width == best_width && category.id < incumbent.id);
+          break;
+        case FitTieRule::MostObjects:
+          better = category.objects > incumbent.objects ||
+                   (category.objects == incumbent.objects && category.id < incumbent.id);
+          break;
+        case FitTieRule::Newest:
+          better = category.id > incumbent.id;
+          break;
+      }
+    }
+    if (better) {
+      best = s;
+      best_width = width;
+    }
+  }
+  return best;
+}
+
+void Learner::Impl::countObject(std::size_t slot, std::span<const double> values) {
+  Category& category = slots[slot];
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    const auto v = findContainingVector(category.features[f],
+                                        values.subspan(schema.offset(f), schema.width(f)));
+    ++category.features[f][*v].count;
+    pending_vectors[f] = *v;
+  }
+  ++category.objects;
+  recomputeRow(slot);
+  markDirty(slot);
+}
+
+std::size_t Learner::Impl::createCategory(std::span<const double> values) {
+  const CategoryId id = next_id++;
+  std::size_t slot = 0;
+  if (!free_slots.empty()) {
+    slot = free_slots.back();
+    free_slots.pop_back();
+  } else {
+    slot = slots.size();
+    slots.emplace_back();
+    alive.push_back(0);
+    is_dirty.push_back(0);
+    cache.reserve(slots.size());
+  }
+  slots[slot] = Category::fromObject(id, schema, actions.size(), values);
+  alive[slot] = 1;
+  slot_of_id.push_back(slot);
+  std::fill(pending_vectors.begin(), pending_vectors.end(), 0);
+  recomputeRow(slot);
+  markDirty(slot);
+  return slot;
+}
+
+void Learner::Impl::removeSlot(std::size_t slot) {
+  slot_of_id[slots[slot].id] = kNoSlot;
+  alive[slot] = 0;
+  free_slots.push_back(slot);
+}
+
+void Learner::Impl::recomputeRow(std::size_t slot) {
+  const Category& a = slots[slot];
+  for (std::size_t t = 0; t < slots.size(); ++t) {
+    if (!alive[t] || t == slot) continue;
+    const Category& b = slots[t];
+    auto forward = cache.at(slot, t);
+    for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+      forward[f] = featureSimilarity(a.features[f], a.objects, b.features[f], b.objects);
+    }
+    forward[schema.featureCount()] = experienceSimilarity(
+        a.experiences, b.experiences, options.shared_negative, options.distinct_positives);
+    std::copy(forward.begin(), forward.end(), cache.at(t, slot).begin());
+  }
+}
+
+std::pair<std::size_t, double> Learner::Impl::mostSimilar(std::size_t slot) const {
+  std::size_t best = kNoSlot;
+  double best_similarity = 0.0;
+  for (std::size_t t = 0; t < slots.size(); ++t) {
+    if (!alive[t] || t == slot) continue;
+    const double similarity = combined(slot, t);
+    if (best == kNoSlot || similarity > best_similarity ||
+        (similarity == best_similarity && slots[t].id < slots[best].id)) {
+      best = t;
+      best_similarity = similarity;
+    }
+  }
+  return {best, best_similarity};
+}
+
+ActionId Learner::Impl::randomAction(std::size_t slot, bool avoid_negative, bool& found) {
+  const auto& experiences = slots[slot].experiences;
+  std::uint64_t candidates = 0;
+  for (Experience e : experiences) candidates += (!avoid_negative || e != Experience::Negative);
+  found = candidates > 0;
+  if (!found) return 0;
+  std::uint64_t pick = rng.uniformIndex(candidates);
+  for (ActionId a = 0; a < experiences.size(); ++a) {
+    if (avoid_negative && experiences[a] == Experience::Negative) continue;
+    if (pick-- == 0) return a;
+  }
+  return 0;
+}
+
+void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
+  const Category& category = slots[slot];
+  const auto [similar_slot, similar_value] = mostSimilar(slot);
+  decision.most_similar = similar_slot == kNoSlot ? kNoCategory : slots[similar_slot].id;
+  decision.most_similar_similarity = similar_value;
+
+  bool found = false;
+  if (rng.bernoulli(options.rho_ra)) {
+    decision.action = randomAction(slot, false, found);
+    decision.rule = SelectionRule::Exploration;
+    return;
+  }
+  // Rule 1: the category's own positive experience.
+  if (auto action = category.firstPositiveAction()) {
+    decision.action = *action;
+    decision.rule = SelectionRule::OwnExperience;
+    return;
+  }
+  // Rule 2: borrow from positively similar categories, most similar first; never an action
+  // that failed with this category or with the most similar one.
+  ranking.clear();
+  for (std::size_t t = 0; t < slots.size(); ++t) {
+    if (!alive[t] || t == slot) continue;
+    const double similarity = combined(slot, t);
+    if (similarity > 0.0) ranking.emplace_back(similarity, t);
+  }
+  std::sort(ranking.begin(), ranking.end(), [this](const auto& x, const auto& y) {
+    if (x.first != y.first) return x.first > y.first;
+    return slots[x.second].id < slots[y.second].id;
+  });
+  if (!ranking.empty()) {
+    const Category& top = slots[ranking.front().second];
+    for (const auto& [similarity, t] : ranking) {
+      const Category& other = slots[t];
+      for (ActionId a = 0; a < actions.size(); ++a) {
+        if (other.experiences[a] != Experience::Positive) continue;
+        if (category.experiences[a] == Experience::Negative) continue;
+        if (top.experiences[a] == Experience::Negative) continue;
+        decision.action = a;
+        decision.rule = SelectionRule::Analogy;
+        decision.analogy = other.id;
+        decision.analogy_similarity = similarity;
+        return;
+      }
+    }
+  }
+  // Rule 3: a random action that has not failed with this category.
+  decision.action = randomAction(slot, true, found);
+  decision.rule = SelectionRule::Untried;
+  if (!found) {
+    decision.action = randomAction(slot, false, found);
+    decision.rule = SelectionRule::AllNegative;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+Learner::Learner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Learner::Learner(const Learner& other) : impl_(std::make_unique<Impl>(*other.impl_)) {
+  impl_->listener = nullptr;  // a copy is a new learner; it does not report to the original's
+}
+Learner& Learner::operator=(const Learner& other) {
+  if (this != &other) {
+    auto listener = std::move(impl_->listener);
+    impl_ = std::make_unique<Impl>(*other.impl_);
+    impl_->listener = std::move(listener);
+  }
+  return *this;
+}
+Learner::Learner(Learner&&) noexcept = default;
+Learner& Learner::operator=(Learner&&) noexcept = default;
+Learner::~Learner() = default;
+
+Result<Learner> Learner::create(Schema schema,
+                                ActionSet actions,
+                                LearnerOptions options,
+                                std::uint64_t seed) {
+  if (auto error = options.validate()) return *error;
+  if (schema.featureCount() == 0) {
+    return Error{ErrorCode::InvalidArgument, "learner: the schema has no features"};
+  }
+  if (actions.size() == 0) return Error{ErrorCode::InvalidArgument, "learner: no actions"};
+  return Learner(std::make_unique<Impl>(std::move(schema), std::move(actions), options, seed));
+}
+
+Result<Decision> Learner::perceive(std::span<const double> object) {
+  Impl& m = *impl_;
+  if (auto status = m.schema.validateObject(object); !status) return status.error();
+  m.events.clear();
+  m.has_pending = false;
+  ++m.step;
+  std::copy(object.begin(), object.end(), m.pending_values.begin());
+
+  Decision decision;
+  decision.step = m.step;
+  std::size_t slot = m.findFittingSlot(object);
+  if (slot != kNoSlot) {
+    m.countObject(slot, object);
+    m.emit({Event::Kind::Assigned, m.step, m.slots[slot].id});
+  } else {
+    slot = m.createCategory(object);
+    decision.new_category = true;
+    m.emit({Event::Kind::Created, m.step, m.slots[slot].id});
+  }
+  decision.category = m.slots[slot].id;
+  m.selectAction(slot, decision);
+  m.pending = decision;
+  m.has_pending = true;
+  return decision;
+}
+
+Result<RewardSummary> Learner::reward(const Decision& decision, Reward reward) {
+  Impl& m = *impl_;
+  if (!m.has_pending) {
+    return Error{ErrorCode::InvalidInput, "reward: no decision is waiting for a reward"};
+  }
+  if (decision.step != m.pending.step || decision.category != m.pending.category) {
+    return Error{ErrorCode::InvalidInput,
+                 "reward: the decision of step " + std::to_string(decision.step) +
+                     " is stale; only step " + std::to_string(m.pending.step) +
+                     " can be rewarded"};
+  }
+  if (decision.action >= m.actions.size()) {
+    return Error{ErrorCode::InvalidInput, "reward: action index " +
+                                              std::to_string(decision.action) + " is unknown (" +
+                                              std::to_string(m.actions.size()) + " actions)"};
+  }
+  if (reward != Reward::Positive && reward != Reward::Negative && reward != Reward::Neutral) {
+    return Error{ErrorCode::InvalidInput, "reward: not a reward value"};
+  }
+  m.events.clear();
+  m.has_pending = false;
+  return m.applyReward(decision, reward);
+}
+
+std::span<const Event> Learner::lastEvents() const { return impl_->events; }
+
+void Learner::setEventListener(std::function<void(const Event&)> listener) {
+  impl_->listener = std::move(listener);
+}
+
+const Schema& Learner::schema() const { return impl_->schema; }
+const ActionSet& Learner::actions() const { return impl_->actions; }
+const LearnerOptions& Learner::options() const { return impl_->options; }
+std::uint64_t Learner::step() const { return impl_->step; }
+const Decision* Learner::pendingDecision() const {
+  return impl_->has_pending ? &impl_->pending : nullptr;
+}
+
+std::size_t Learner::categoryCount() const {
+  return static_cast<std::size_t>(std::count(impl_->alive.begin(), impl_->alive.end(), 1));
+}
+
+std::vector<CategoryId> Learner::categoryIds() const {
+  std::vector<CategoryId> ids;
+  for (std::size_t s = 0; s < impl_->slots.size(); ++s) {
+    if (impl_->alive[s]) ids.push_back(impl_->slots[s].id);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+const Category* Learner::findCategory(CategoryId id) const {
+  if (id >= impl_->slot_of_id.size() || impl_->slot_of_id[id] == kNoSlot) return nullptr;
+  return &impl_->slots[impl_->slot_of_id[id]];
+}
+
+std::span<const double> Learner::weights() const { return impl_->weights.values(); }
+
+double Learner::similarity(CategoryId a, CategoryId b) const {
+  return impl_->combined(impl_->slotOf(a), impl_->slotOf(b));
+}
+
+std::vector<double> Learner::attributeSimilarities(CategoryId a, CategoryId b) const {
+  const std::size_t s = impl_->slotOf(a);
+  const std::size_t t = impl_->slotOf(b);
+  if (s == t) return std::vector<double>(impl_->attributeCount(), 1.0);
+  const auto values = impl_->cache.at(s, t);
+  return {values.begin(), values.end()};
+}
+
+std::vector<double> Learner::similarityMatrix() const {
+  const auto ids = categoryIds();
+  std::vector<double> matrix;
+  matrix.reserve(ids.size() * ids.size());
+  for (CategoryId a : ids) {
+    for (CategoryId b : ids) matrix.push_back(similarity(a, b));
+  }
+  return matrix;
+}
+
+}  // namespace hybridcat::knowledge

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "hybridcat/core/rng.h"
+#include "hybridcat/knowledge/learner.h"
+#include "hybridcat/knowledge/weights.h"
+#include "similarity_cache.h"
+
+namespace hybridcat::knowledge {
+
+inline constexpr std::size_t kNoSlot = std::numeric_limits<std::size_t>::max();
+
+/// The learner's state. Categories live in slots (reused after a merge or removal); ids map to
+/// slots through slot_of_id.
+struct Learner::Impl {
+  Impl(Schema schema_in, ActionSet actions_in, LearnerOptions options_in, std::uint64_t seed);
+
+  // --- configuration ---
+  Schema schema;
+  ActionSet actions;
+  LearnerOptions options;
+
+  // --- knowledge ---
+  Rng rng;
+  Weights weights;
+  std::uint64_t step = 0;
+  CategoryId next_id = 1;
+  std::vector<Category> slots;
+  std::vector<char> alive;
+  std::vector<std::size_t> free_slots;
+  std::vector<std::size_t> slot_of_id;  // indexed by id; kNoSlot once gone
+  detail::SimilarityCache cache;
+
+  // --- what the next merge check must look at ---
+  std::vector<std::size_t> dirty;
+  std::vector<char> is_dirty;
+  bool weights_changed = false;
+
+  // --- the decision awaiting its reward ---
+  bool has_pending = false;
+  Decision pending;
+  std::vector<std::size_t> pending_vectors;  // per feature: vector the object was counted in
+  std::vector<double> pending_values;
+
+  // --- reporting and scratch space ---
+  std::vector<Event> events;
+  std::function<void(const Event&)> listener;
+  std::vector<std::pair<double, std::size_t>> ranking;
+
+  // learner.cpp: perception and action selection
+  std::size_t slotOf(CategoryId id) const;
+  std::size_t attributeCount() const { return weights.size(); }
+  double combined(std::size_t s, std::size_t t) const;
+  void emit(const Event& event);
+  void markDirty(std::size_t slot);
+  std::size_t findFittingSlot(std::span<const double> values) const;
+  void countObject(std::size_t slot, std::span<const double> values);
+  std::size_t createCategory(std::span<const double> values);
+  void removeSlot(std::size_t slot);
+  void recomputeRow(std::size_t slot);
+  std::pair<std::size_t, double> mostSimilar(std::size_t slot) const;
+  void selectAction(std::size_t slot, Decision& decision);
+  ActionId randomAction(std::size_t slot, bool avoid_negative, bool& found);
+
+  // learner_reward.cpp: rewards, splits, merges and weights
+  RewardSummary applyReward(const Decision& decision, Reward reward);
+  std::size_t splitObjectOff(std::size_t slot, ActionId action, Reward reward);
+  void adaptWeights(std::size_t attribute, WeightCause cause, std::size_t s, std::size_t t,
+                    RewardSummary& summary);
+  std::size_t mostResponsibleAttribute(std::size_t s, std::size_t t) const;
+  std::size_t mostDifferentAttribute(std::size_t s, std::size_t t) const;
+  bool mergeable(std::size_t s, std::size_t t) const;
+  std::pair<std::size_t, std::size_t> mergeCandidate() const;
+  void mergeInto(std::size_t keep, std::size_t absorb);
+  void mergeFeatureVectors(std::vector<IntervalVector>& vectors) const;
+  void runMergeLoop(RewardSummary& summary);
+};
+
+}  // namespace hybridcat::knowledge

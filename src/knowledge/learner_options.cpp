@@ -1,0 +1,218 @@
+#include "hybridcat/knowledge/learner_options.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <functional>
+
+namespace hybridcat::knowledge {
+namespace {
+
+template <typename Enum, std::size_t N>
+struct EnumNames {
+  std::array<std::pair<Enum, std::string_view>, N> entries;
+
+  std::string_view name(Enum value) const {
+    for (const auto& [v, n] : entries) {
+      if (v == value) return n;
+    }
+    return "?";
+  }
+  std::optional<Enum> parse(std::string_view text) const {
+    for (const auto& [v, n] : entries) {
+      if (n == text) return v;
+    }
+    return std::nullopt;
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& entry : entries) out.emplace_back(entry.second);
+    return out;
+  }
+};
+
+constexpr EnumNames<FitTieRule, 3> kFitTieNames{{{{FitTieRule::MostSpecific, "most-specific"},
+                                                  {FitTieRule::MostObjects, "most-objects"},
+                                                  {FitTieRule::Newest, "newest"}}}};
+constexpr EnumNames<SharedNegative, 2> kSharedNegativeNames{
+    {{{SharedNegative::Agreement, "agreement"}, {SharedNegative::NoEvidence, "no-evidence"}}}};
+constexpr EnumNames<DistinctPositives, 2> kDistinctPositivesNames{
+    {{{DistinctPositives::Ignore, "ignore"},
+      {DistinctPositives::Disagreement, "disagreement"}}}};
+constexpr EnumNames<MergeConflict, 2> kMergeConflictNames{
+    {{{MergeConflict::KeepLarger, "keep-larger"}, {MergeConflict::Refuse, "refuse"}}}};
+
+// Shortest text that reads back as the same double.
+std::string formatNumber(double value) {
+  char buffer[32];
+  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
+}
+
+std::optional<double> parseNumber(std::string_view text) {
+  double value = 0.0;
+  const auto* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
+
+// One entry per option: how to describe, read and write it.
+struct Accessor {
+  ParameterInfo info;
+  std::function<std::string(const LearnerOptions&)> get;
+  std::function<double(const LearnerOptions&)> number;  // numeric options only
+  std::function<bool(LearnerOptions&, std::string_view)> set;  // false: not a valid value
+};
+
+Accessor numeric(std::string name,
+                 std::string description,
+                 double min,
+                 double max,
+                 double LearnerOptions::*field) {
+  Accessor accessor;
+  accessor.info = {std::move(name), std::move(description), true, min, max, {}};
+  accessor.get = [field](const LearnerOptions& o) { return formatNumber(o.*field); };
+  accessor.number = [field](const LearnerOptions& o) { return o.*field; };
+  accessor.set = [field](LearnerOptions& o, std::string_view text) {
+    auto value = parseNumber(text);
+    if (!value) return false;
+    o.*field = *value;
+    return true;
+  };
+  return accessor;
+}
+
+template <typename Enum, std::size_t N>
+Accessor choice(std::string name,
+                std::string description,
+                const EnumNames<Enum, N>& names,
+                Enum LearnerOptions::*field) {
+  Accessor accessor;
+  accessor.info = {std::move(name), std::move(description), false, 0.0, 0.0, names.names()};
+  accessor.get = [field, &names](const LearnerOptions& o) {
+    return std::string(names.name(o.*field));
+  };
+  accessor.set = [field, &names](LearnerOptions& o, std::string_view text) {
+    auto value = names.parse(text);
+    if (!value) return false;
+    o.*field = *value;
+    return true;
+  };
+  return accessor;
+}
+
+const std::vector<Accessor>& accessors() {
+  static const std::vector<Accessor> table = {
+      numeric("rho_ra", "probability of a random action instead of the selection rules", 0.0,
+              1.0, &LearnerOptions::rho_ra),
+      numeric("delta_aw", "amount one weight adaption moves between attributes", 0.0, 3.0,
+              &LearnerOptions::delta_aw),
+      numeric("theta_mc", "normalised similarity at which two categories merge", -1.0, 1.0,
+              &LearnerOptions::theta_mc),
+      numeric("theta_mf", "interval distance at or below which feature vectors merge", 0.0,
+              2.0, &LearnerOptions::theta_mf),
+      choice("fit_tie", "which category gets an object that fits several", kFitTieNames,
+             &LearnerOptions::fit_tie),
+      choice("shared_negative", "how a failure both categories share counts in sigma_e",
+             kSharedNegativeNames, &LearnerOptions::shared_negative),
+      choice("distinct_positives", "whether positives on different actions count as -1",
+             kDistinctPositivesNames, &LearnerOptions::distinct_positives),
+      choice("merge_conflict", "merging categories with a positive/negative conflict",
+             kMergeConflictNames, &LearnerOptions::merge_conflict),
+  };
+  return table;
+}
+
+const Accessor* findAccessor(std::string_view name) {
+  for (const Accessor& accessor : accessors()) {
+    if (accessor.info.name == name) return &accessor;
+  }
+  return nullptr;
+}
+
+Error unknownParameter(std::string_view name) {
+  std::string known;
+  for (const Accessor& accessor : accessors()) {
+    known += (known.empty() ? "" : ", ") + accessor.info.name;
+  }
+  return Error{ErrorCode::InvalidArgument,
+               "unknown parameter '" + std::string(name) + "' (known: " + known + ")"};
+}
+
+}  // namespace
+
+std::string_view toString(FitTieRule value) { return kFitTieNames.name(value); }
+std::string_view toString(SharedNegative value) { return kSharedNegativeNames.name(value); }
+std::string_view toString(DistinctPositives value) { return kDistinctPositivesNames.name(value); }
+std::string_view toString(MergeConflict value) { return kMergeConflictNames.name(value); }
+
+LearnerOptions LearnerOptions::reference() {
+  LearnerOptions options;
+  options.fit_tie = FitTieRule::MostSpecific;
+  options.shared_negative = SharedNegative::Agreement;
+  options.distinct_positives = DistinctPositives::Ignore;
+  options.merge_conflict = MergeConflict::KeepLarger;
+  return options;
+}
+
+LearnerOptions LearnerOptions::defaults() { return LearnerOptions{}; }
+
+std::vector<std::string> LearnerOptions::presetNames() { return {"default", "reference"}; }
+
+Result<LearnerOptions> LearnerOptions::preset(std::string_view name) {
+  if (name == "default") return defaults();
+  if (name == "reference") return reference();
+  return Error{ErrorCode::InvalidArgument,
+               "unknown configuration '" + std::string(name) + "' (known: default, reference)"};
+}
+
+std::optional<Error> LearnerOptions::validate() const {
+  for (const Accessor& accessor : accessors()) {
+    if (!accessor.info.numeric) continue;
+    const double value = accessor.number(*this);
+    if (!(value >= accessor.info.min && value <= accessor.info.max)) {
+      return Error{ErrorCode::InvalidArgument,
+                   accessor.info.name + " = " + accessor.get(*this) + " is outside [" +
+                       formatNumber(accessor.info.min) + ", " + formatNumber(accessor.info.max) +
+                       "]"};
+    }
+  }
+  return std::nullopt;
+}
+
+const std::vector<ParameterInfo>& learnerParameters() {
+  static const std::vector<ParameterInfo> infos = [] {
+    std::vector<ParameterInfo> out;
+    for (const Accessor& accessor : accessors()) out.push_back(accessor.info);
+    return out;
+  }();
+  return infos;
+}
+
+Status setParameter(LearnerOptions& options, std::string_view name, std::string_view value) {
+  const Accessor* accessor = findAccessor(name);
+  if (!accessor) return unknownParameter(name);
+  LearnerOptions candidate = options;
+  if (!accessor->set(candidate, value)) {
+    std::string expected = "a number";
+    if (!accessor->info.numeric) {
+      expected.clear();
+      for (const auto& c : accessor->info.choices) expected += (expected.empty() ? "" : ", ") + c;
+      expected = "one of " + expected;
+    }
+    return Error{ErrorCode::InvalidArgument, std::string(name) + ": '" + std::string(value) +
+                                                 "' is not " + expected};
+  }
+  if (auto error = candidate.validate()) return *error;
+  options = candidate;
+  return Ok{};
+}
+
+Result<std::string> getParameter(const LearnerOptions& options, std::string_view name) {
+  const Accessor* accessor = findAccessor(name);
+  if (!accessor) return unknownParameter(name);
+  return accessor->get(options);
+}
+
+}  // namespace hybridcat::knowledge

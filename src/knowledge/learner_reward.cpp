@@ -1,0 +1,228 @@
+// Reward processing (paper: Reward Processing and Knowledge Generalization, Dynamic Weight
+// Adaption): experiences, splits, weight adaption and the merge loop.
+
+#include <algorithm>
+#include <limits>
+
+#include "learner_impl.h"
+
+namespace hybridcat::knowledge {
+
+RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward) {
+  RewardSummary summary;
+  std::size_t slot = slotOf(decision.category);
+  const ActionId action = decision.action;
+  const Experience stored = slots[slot].experiences[action];
+  const Experience received = toExperience(reward);
+
+  if (stored == Experience::None) {
+    // Weight adaption, case 3: a first experience that contradicts the most similar category's.
+    const auto [similar, similarity] = mostSimilar(slot);
+    (void)similarity;
+    if (similar != kNoSlot && contradicts(slots[similar].experiences[action], received)) {
+      adaptWeights(mostResponsibleAttribute(slot, similar), WeightCause::Contradiction, slot,
+                   similar, summary);
+    }
+    slots[slot].experiences[action] = received;
+    summary.experience_changed = true;
+  } else if (contradicts(stored, received)) {
+    slot = splitObjectOff(slot, action, reward);
+    summary.split = true;
+    const std::size_t from = slot_of_id[decision.category];  // kNoSlot if the split emptied it
+    if (from != kNoSlot) {
+      // Weight adaption, case 2: the pair looked alike but is not.
+      adaptWeights(mostResponsibleAttribute(from, slot), WeightCause::Split, from, slot, summary);
+    }
+  } else if (stored == Experience::Neutral && received != Experience::Neutral) {
+    slots[slot].experiences[action] = received;  // one neutral: keep the other
+    summary.experience_changed = true;
+  }
+  // Same reward, or a neutral one against a kept reward: nothing to learn.
+
+  if (summary.experience_changed) {
+    recomputeRow(slot);
+    markDirty(slot);
+  }
+  const CategoryId object_id = slots[slot].id;
+  runMergeLoop(summary);
+  // Follow the object through the merges to report where it ended up.
+  CategoryId where = object_id;
+  for (const Event& event : events) {
+    if (event.kind == Event::Kind::Merged && event.other == where) where = event.category;
+  }
+  summary.object_category = where;
+  return summary;
+}
+
+std::size_t Learner::Impl::splitObjectOff(std::size_t slot, ActionId action, Reward reward) {
+  const CategoryId from_id = slots[slot].id;
+  {
+    Category& category = slots[slot];
+    for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+      auto& vectors = category.features[f];
+      const std::size_t v = pending_vectors[f];
+      if (--vectors[v].count == 0) vectors.erase(vectors.begin() + static_cast<std::ptrdiff_t>(v));
+    }
+    --category.objects;
+  }
+  const bool emptied = slots[slot].objects == 0;
+  if (!emptied) {
+    recomputeRow(slot);
+    markDirty(slot);
+  }
+  const std::size_t created = createCategory(pending_values);
+  slots[created].experiences[action] = toExperience(reward);
+  recomputeRow(created);
+  emit({Event::Kind::Split, step, slots[created].id, from_id});
+  if (emptied) {
+    removeSlot(slot);
+    emit({Event::Kind::Removed, step, from_id});
+  }
+  return created;
+}
+
+void Learner::Impl::adaptWeights(std::size_t attribute,
+                                 WeightCause cause,
+                                 std::size_t s,
+                                 std::size_t t,
+                                 RewardSummary& summary) {
+  const double moved = weights.decrease(attribute, options.delta_aw);
+  if (moved <= 0.0) return;
+  weights_changed = true;
+  ++summary.weight_adaptions;
+  Event event{Event::Kind::WeightsAdapted, step, slots[s].id, slots[t].id};
+  event.cause = cause;
+  event.attribute = attribute;
+  event.amount = moved;
+  emit(event);
+}
+
+std::size_t Learner::Impl::mostResponsibleAttribute(std::size_t s, std::size_t t) const {
+  // The attribute contributing most to the (weighted) similarity; the first on a tie.
+  const auto values = cache.at(s, t);
+  std::size_t best = 0;
+  for (std::size_t a = 1; a < values.size(); ++a) {
+    if (weights[a] * values[a] > weights[best] * values[best]) best = a;
+  }
+  return best;
+}
+
+std::size_t Learner::Impl::mostDifferentAttribute(std::size_t s, std::size_t t) const {
+  // The attribute in which the two categories differ most: the lowest unweighted similarity.
+  const auto values = cache.at(s, t);
+  return static_cast<std::size_t>(std::min_element(values.begin(), values.end()) -
+                                  values.begin());
+}
+
+bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
+  if (options.merge_conflict == MergeConflict::KeepLarger) return true;
+  const auto& a = slots[s].experiences;
+  const auto& b = slots[t].experiences;
+  for (std::size_t action = 0; action < a.size(); ++action) {
+    if (contradicts(a[action], b[action])) return false;
+  }
+  return true;
+}
+
+std::pair<std::size_t, std::size_t> Learner::Impl::mergeCandidate() const {
+  // Without a weight change only pairs touching a changed category can have crossed theta_mc,
+  // because every other pair was below it after the previous check.
+  std::pair<std::size_t, std::size_t> best{kNoSlot, kNoSlot};
+  double best_similarity = -std::numeric_limits<double>::infinity();
+  auto consider = [&](std::size_t s, std::size_t t) {
+    const double similarity = combined(s, t);
+    if (similarity < options.theta_mc) return;
+    CategoryId lo = std::min(slots[s].id, slots[t].id);
+    CategoryId hi = std::max(slots[s].id, slots[t].id);
+    bool better = best.first == kNoSlot || similarity > best_similarity;
+    if (!better && similarity == best_similarity) {
+      const CategoryId best_lo = std::min(slots[best.first].id, slots[best.second].id);
+      const CategoryId best_hi = std::max(slots[best.first].id, slots[best.second].id);
+      better = lo < best_lo || (lo == best_lo && hi < best_hi);
+    }
+    if (better && mergeable(s, t)) {
+      best = slots[s].id < slots[t].id ? std::pair{s, t} : std::pair{t, s};
+      best_similarity = similarity;
+    }
+  };
+  if (weights_changed) {
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+      if (!alive[s]) continue;
+      for (std::size_t t = s + 1; t < slots.size(); ++t) {
+        if (alive[t]) consider(s, t);
+      }
+    }
+  } else {
+    for (std::size_t s : dirty) {
+      if (!alive[s]) continue;
+      for (std::size_t t = 0; t < slots.size(); ++t) {
+        if (alive[t] && t != s) consider(s, t);
+      }
+    }
+  }
+  return best;
+}
+
+void Learner::Impl::mergeFeatureVectors(std::vector<IntervalVector>& vectors) const {
+  // Closest pair first, while one is within theta_mf.
+  while (vectors.size() > 1) {
+    std::size_t best_p = 0, best_q = 0;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t p = 0; p < vectors.size(); ++p) {
+      for (std::size_t q = p + 1; q < vectors.size(); ++q) {
+        const double distance = intervalDistance(vectors[p].bounds, vectors[q].bounds);
+        if (distance < best_distance) {
+          best_distance = distance;
+          best_p = p;
+          best_q = q;
+        }
+      }
+    }
+    if (best_distance > options.theta_mf) break;
+    vectors[best_p].absorb(vectors[best_q]);
+    vectors.erase(vectors.begin() + static_cast<std::ptrdiff_t>(best_q));
+  }
+}
+
+void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
+  Category& kept = slots[keep];
+  const Category& gone = slots[absorb];
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    kept.features[f].insert(kept.features[f].end(), gone.features[f].begin(),
+                            gone.features[f].end());
+    mergeFeatureVectors(kept.features[f]);
+  }
+  const bool gone_is_larger = gone.objects > kept.objects;
+  for (std::size_t a = 0; a < kept.experiences.size(); ++a) {
+    Experience& mine = kept.experiences[a];
+    const Experience theirs = gone.experiences[a];
+    if (mine == Experience::None || (mine == Experience::Neutral && theirs != Experience::None)) {
+      mine = theirs;
+    } else if (contradicts(mine, theirs) && gone_is_larger) {
+      mine = theirs;
+    }
+  }
+  kept.objects += gone.objects;
+  const CategoryId gone_id = gone.id;
+  removeSlot(absorb);
+  recomputeRow(keep);
+  markDirty(keep);
+  emit({Event::Kind::Merged, step, kept.id, gone_id});
+}
+
+void Learner::Impl::runMergeLoop(RewardSummary& summary) {
+  while (true) {
+    const auto [keep, absorb] = mergeCandidate();
+    if (keep == kNoSlot) break;
+    // Weight adaption, case 1: lower the attribute in which the pair differs most.
+    adaptWeights(mostDifferentAttribute(keep, absorb), WeightCause::Merge, keep, absorb,
+                 summary);
+    mergeInto(keep, absorb);
+    ++summary.merges;
+  }
+  for (std::size_t s : dirty) is_dirty[s] = 0;
+  dirty.clear();
+  weights_changed = false;
+}
+
+}  // namespace hybridcat::knowledge

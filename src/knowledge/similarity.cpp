@@ -1,0 +1,74 @@
+#include "hybridcat/knowledge/similarity.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace hybridcat::knowledge {
+namespace {
+
+// One direction of equation 2: every vector of `from` is matched with its best partner in `to`.
+double directedSimilarity(const std::vector<IntervalVector>& from,
+                          double objects_from,
+                          const std::vector<IntervalVector>& to,
+                          double objects_to) {
+  double sum = 0.0;
+  for (const IntervalVector& cj : from) {
+    const double pj = static_cast<double>(cj.count) / objects_from;
+    double best = -std::numeric_limits<double>::infinity();
+    for (const IntervalVector& ck : to) {
+      const double pk = static_cast<double>(ck.count) / objects_to;
+      best = std::max(best, (1.0 - intervalDistance(cj.bounds, ck.bounds)) * pj * pk);
+    }
+    sum += best;
+  }
+  return sum;
+}
+
+}  // namespace
+
+double featureSimilarity(const std::vector<IntervalVector>& a,
+                         std::int64_t objects_a,
+                         const std::vector<IntervalVector>& b,
+                         std::int64_t objects_b) {
+  if (a.empty() || b.empty()) return 0.0;
+  const auto na = static_cast<double>(objects_a);
+  const auto nb = static_cast<double>(objects_b);
+  if (a.size() < b.size()) return directedSimilarity(a, na, b, nb);
+  if (b.size() < a.size()) return directedSimilarity(b, nb, a, na);
+  return 0.5 * (directedSimilarity(a, na, b, nb) + directedSimilarity(b, nb, a, na));
+}
+
+double experienceSimilarity(std::span<const Experience> a,
+                            std::span<const Experience> b,
+                            SharedNegative shared_negative,
+                            DistinctPositives distinct_positives) {
+  const bool a_has_positive = std::find(a.begin(), a.end(), Experience::Positive) != a.end();
+  const bool b_has_positive = std::find(b.begin(), b.end(), Experience::Positive) != b.end();
+  double sum = 0.0;
+  int evidence = 0;
+  for (std::size_t action = 0; action < a.size(); ++action) {
+    const Experience ea = a[action];
+    const Experience eb = b[action];
+    if (ea == Experience::None || eb == Experience::None) {
+      const bool positive_vs_untried = (ea == Experience::Positive && b_has_positive) ||
+                                       (eb == Experience::Positive && a_has_positive);
+      if (distinct_positives == DistinctPositives::Disagreement && positive_vs_untried) {
+        sum -= 1.0;
+        ++evidence;
+      }
+      continue;
+    }
+    if (ea == Experience::Neutral || eb == Experience::Neutral) {
+      ++evidence;  // tried by both, but a neutral reward says neither yes nor no
+    } else if (ea != eb) {
+      sum -= 1.0;
+      ++evidence;
+    } else if (ea == Experience::Positive || shared_negative == SharedNegative::Agreement) {
+      sum += 1.0;
+      ++evidence;
+    }
+  }
+  return evidence == 0 ? 0.0 : sum / evidence;
+}
+
+}  // namespace hybridcat::knowledge

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# hybridcat_add_test_suite(<name> <sources...>): one GoogleTest binary per module, each case
+# discovered by CTest.
+function(hybridcat_add_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hybridcat::hybridcat GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  hybridcat_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hybridcat_add_test_suite(core_tests
+  core/result_test.cpp
+  core/rng_test.cpp)
+
+hybridcat_add_test_suite(knowledge_tests
+  knowledge/category_test.cpp
+  knowledge/interval_test.cpp
+  knowledge/learner_allocation_test.cpp
+  knowledge/learner_examples_test.cpp
+  knowledge/learner_input_test.cpp
+  knowledge/learner_options_test.cpp
+  knowledge/learner_property_test.cpp
+  knowledge/schema_test.cpp
+  knowledge/similarity_test.cpp
+  knowledge/weights_test.cpp)

@@ -1,0 +1,80 @@
+#include "hybridcat/knowledge/learner_options.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace hybridcat::knowledge {
+namespace {
+
+TEST(LearnerOptions, PresetsAreValidAndDiffer) {
+  EXPECT_FALSE(LearnerOptions::defaults().validate());
+  EXPECT_FALSE(LearnerOptions::reference().validate());
+  EXPECT_NE(LearnerOptions::defaults(), LearnerOptions::reference());
+  EXPECT_EQ(LearnerOptions::preset("reference").value(), LearnerOptions::reference());
+  EXPECT_FALSE(LearnerOptions::preset("fancy").ok());
+}
+
+TEST(LearnerOptions, ReferenceIsTheLiteralReading) {
+  const auto reference = LearnerOptions::reference();
+  EXPECT_EQ(reference.shared_negative, SharedNegative::Agreement);
+  EXPECT_EQ(reference.distinct_positives, DistinctPositives::Ignore);
+  EXPECT_EQ(reference.merge_conflict, MergeConflict::KeepLarger);
+  EXPECT_EQ(reference.rho_ra, 0.0);
+  EXPECT_EQ(reference.theta_mf, 0.3);
+}
+
+TEST(LearnerOptions, ValidateNamesTheField) {
+  LearnerOptions options;
+  options.theta_mc = 1.5;
+  auto error = options.validate();
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->message.find("theta_mc"), std::string::npos);
+
+  options = {};
+  options.delta_aw = -0.1;
+  error = options.validate();
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->message.find("delta_aw"), std::string::npos);
+
+  options = {};
+  options.rho_ra = NAN;
+  EXPECT_TRUE(options.validate());
+}
+
+TEST(Parameters, SetAndGetByName) {
+  LearnerOptions options;
+  ASSERT_TRUE(setParameter(options, "theta_mc", "0.45").ok());
+  EXPECT_DOUBLE_EQ(options.theta_mc, 0.45);
+  ASSERT_TRUE(setParameter(options, "merge_conflict", "keep-larger").ok());
+  EXPECT_EQ(options.merge_conflict, MergeConflict::KeepLarger);
+  EXPECT_EQ(getParameter(options, "merge_conflict").value(), "keep-larger");
+  EXPECT_EQ(getParameter(options, "theta_mc").value(), "0.45");
+}
+
+TEST(Parameters, BadValuesLeaveOptionsUnchanged) {
+  LearnerOptions options;
+  const LearnerOptions before = options;
+  EXPECT_FALSE(setParameter(options, "theta_mc", "2").ok());
+  EXPECT_FALSE(setParameter(options, "theta_mc", "abc").ok());
+  EXPECT_FALSE(setParameter(options, "fit_tie", "biggest").ok());
+  auto unknown = setParameter(options, "theta_xx", "0.1");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("theta_xx"), std::string::npos);
+  EXPECT_EQ(options, before);
+}
+
+TEST(Parameters, RegistryListsEveryOption) {
+  const auto& parameters = learnerParameters();
+  ASSERT_EQ(parameters.size(), 8u);
+  EXPECT_EQ(parameters[0].name, "rho_ra");
+  for (const auto& p : parameters) {
+    EXPECT_TRUE(getParameter(LearnerOptions{}, p.name).ok()) << p.name;
+    if (!p.numeric) {
+      EXPECT_GE(p.choices.size(), 2u) << p.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hybridcat::knowledge

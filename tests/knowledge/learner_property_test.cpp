@@ -1,0 +1,207 @@
+// Invariants over many random object and reward streams, every step checked.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "hybridcat/core/rng.h"
+#include "hybridcat/knowledge/learner.h"
+#include "hybridcat/knowledge/similarity.h"
+#include "learner_state.h"
+
+namespace hybridcat::knowledge {
+namespace {
+
+using testing::snapshot;
+
+// Draws sorting-scenario objects: one of six types, exact or with uncertainty.
+std::vector<double> drawObject(Rng& rng, int type, bool uncertain) {
+  static const int kColor[6] = {0, 1, 3, 0, 1, 2};  // red, green, brown apple; r, g, y block
+  std::vector<double> values(6, 0.0);
+  values[static_cast<std::size_t>(kColor[type])] = 1.0;
+  values[type < 3 ? 4u : 5u] = 1.0;
+  if (uncertain) {
+    for (std::size_t f = 0; f < 2; ++f) {
+      const std::size_t begin = f == 0 ? 0 : 4, end = f == 0 ? 4 : 6;
+      double sum = 0.0;
+      for (std::size_t i = begin; i < end; ++i) {
+        values[i] = values[i] * 0.7 + 0.3 * rng.uniform01();
+        sum += values[i];
+      }
+      for (std::size_t i = begin; i < end; ++i) values[i] /= sum;
+    }
+  }
+  return values;
+}
+
+struct StreamSetup {
+  LearnerOptions options;
+  bool uncertain;
+  bool consistent_rewards;  // rewards from the scenario's rule, or entirely random
+  std::uint64_t seed;
+};
+
+LearnerOptions randomOptions(Rng& rng) {
+  LearnerOptions options = rng.bernoulli(0.5) ? LearnerOptions::reference()
+                                              : LearnerOptions::defaults();
+  options.theta_mc = -0.2 + 1.2 * rng.uniform01();
+  options.delta_aw = 0.3 * rng.uniform01();
+  options.theta_mf = 0.6 * rng.uniform01();
+  options.rho_ra = rng.bernoulli(0.3) ? 0.2 : 0.0;
+  options.fit_tie = static_cast<FitTieRule>(rng.uniformIndex(3));
+  return options;
+}
+
+void checkInvariants(const Learner& learner, std::uint64_t objects_counted) {
+  const auto weights = learner.weights();
+  double weight_sum = 0.0;
+  for (double w : weights) {
+    ASSERT_GE(w, 0.0);
+    weight_sum += w;
+  }
+  ASSERT_NEAR(weight_sum, static_cast<double>(weights.size()), 1e-9);
+
+  const auto ids = learner.categoryIds();
+  std::int64_t total = 0;
+  for (CategoryId id : ids) {
+    const Category& c = *learner.findCategory(id);
+    ASSERT_GT(c.objects, 0);
+    total += c.objects;
+    for (std::size_t f = 0; f < c.features.size(); ++f) {
+      std::int64_t counted = 0;
+      double probability = 0.0;
+      for (std::size_t v = 0; v < c.features[f].size(); ++v) {
+        const IntervalVector& vector = c.features[f][v];
+        ASSERT_GT(vector.count, 0);
+        counted += vector.count;
+        probability += c.probability(f, v);
+        for (const Interval& interval : vector.bounds) ASSERT_LE(interval.lower, interval.upper);
+      }
+      ASSERT_EQ(counted, c.objects);
+      ASSERT_NEAR(probability, 1.0, 1e-12);
+    }
+  }
+  ASSERT_EQ(total, static_cast<std::int64_t>(objects_counted));
+
+  for (CategoryId a : ids) {
+    for (CategoryId b : ids) {
+      if (a == b) continue;
+      const double s = learner.similarity(a, b);
+      ASSERT_DOUBLE_EQ(s, learner.similarity(b, a));
+      ASSERT_GE(s, -1.0 - 1e-12);
+      ASSERT_LE(s, 1.0 + 1e-12);
+      // The cached per-attribute similarities equal a fresh computation.
+      const Category& ca = *learner.findCategory(a);
+      const Category& cb = *learner.findCategory(b);
+      const auto cached = learner.attributeSimilarities(a, b);
+      for (std::size_t f = 0; f < ca.features.size(); ++f) {
+        ASSERT_DOUBLE_EQ(cached[f],
+                         featureSimilarity(ca.features[f], ca.objects, cb.features[f], cb.objects));
+      }
+      ASSERT_DOUBLE_EQ(cached.back(),
+                       experienceSimilarity(ca.experiences, cb.experiences,
+                                            learner.options().shared_negative,
+                                            learner.options().distinct_positives));
+    }
+  }
+}
+
+// After a reward, the merge loop has run: no pair it may merge reaches theta_mc.
+void checkNoMergeLeft(const Learner& learner) {
+  const auto ids = learner.categoryIds();
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    for (std::size_t j = i + 1; j < ids.size(); ++j) {
+      if (learner.similarity(ids[i], ids[j]) < learner.options().theta_mc) continue;
+      ASSERT_EQ(learner.options().merge_conflict, MergeConflict::Refuse);
+      const auto& a = learner.findCategory(ids[i])->experiences;
+      const auto& b = learner.findCategory(ids[j])->experiences;
+      bool conflict = false;
+      for (std::size_t k = 0; k < a.size(); ++k) conflict |= contradicts(a[k], b[k]);
+      ASSERT_TRUE(conflict) << "categories " << ids[i] << " and " << ids[j] << " should merge";
+    }
+  }
+}
+
+// Runs one stream; with `check`, asserts the invariants after every perceive and reward.
+void runStream(const StreamSetup& setup, int steps, bool check, std::vector<Decision>& decisions) {
+  static const ActionId kCorrect[6] = {1, 1, 2, 0, 0, 0};
+  Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                    setup.options, setup.seed)
+                        .value();
+  Rng stream(Rng::derive(setup.seed, 1));
+  for (int step = 0; step < steps; ++step) {
+    const int type = static_cast<int>(stream.uniformIndex(6));
+    const auto object = drawObject(stream, type, setup.uncertain);
+    const Decision decision = learner.perceive(object).value();
+    decisions.push_back(decision);
+    if (check) {
+      ASSERT_TRUE(fits(*learner.findCategory(decision.category), learner.schema(), object));
+    }
+    Reward reward = Reward::Neutral;
+    if (setup.consistent_rewards) {
+      reward = decision.action == kCorrect[type] ? Reward::Positive : Reward::Negative;
+    } else {
+      reward = static_cast<Reward>(stream.uniformIndex(3));
+    }
+    const RewardSummary summary = learner.reward(decision, reward).value();
+    if (check) {
+      const Category* home = learner.findCategory(summary.object_category);
+      ASSERT_NE(home, nullptr);
+      ASSERT_TRUE(fits(*home, learner.schema(), object));
+      checkInvariants(learner, learner.step());
+      checkNoMergeLeft(learner);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+  }
+}
+
+std::vector<Decision> decisionsOf(const StreamSetup& setup, int steps) {
+  std::vector<Decision> decisions;
+  runStream(setup, steps, false, decisions);
+  return decisions;
+}
+
+TEST(LearnerProperties, InvariantsHoldOnRandomStreams) {
+  Rng rng(2024);
+  for (int run = 0; run < 60; ++run) {
+    StreamSetup setup{randomOptions(rng), rng.bernoulli(0.5), rng.bernoulli(0.6),
+                      rng.uniformIndex(1u << 30)};
+    SCOPED_TRACE("run " + std::to_string(run) + " seed " + std::to_string(setup.seed));
+    std::vector<Decision> decisions;
+    runStream(setup, 120, true, decisions);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST(LearnerProperties, SameSeedSameRun) {
+  Rng rng(77);
+  for (int run = 0; run < 10; ++run) {
+    StreamSetup setup{randomOptions(rng), true, true, rng.uniformIndex(1u << 30)};
+    EXPECT_EQ(decisionsOf(setup, 150), decisionsOf(setup, 150));
+  }
+}
+
+TEST(LearnerProperties, CopyIsIndependentAndBehavesIdentically) {
+  Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                    LearnerOptions::defaults(), 5)
+                        .value();
+  Rng stream(5);
+  for (int i = 0; i < 40; ++i) {
+    const auto object = drawObject(stream, static_cast<int>(stream.uniformIndex(6)), true);
+    const Decision d = learner.perceive(object).value();
+    ASSERT_TRUE(learner.reward(d, Reward::Negative).ok());
+  }
+  Learner copy = learner;
+  EXPECT_EQ(snapshot(copy), snapshot(learner));
+  const auto object = drawObject(stream, 2, true);
+  const Decision a = learner.perceive(object).value();
+  const Decision b = copy.perceive(object).value();
+  EXPECT_EQ(a, b);
+  ASSERT_TRUE(learner.reward(a, Reward::Positive).ok());
+  EXPECT_NE(snapshot(copy), snapshot(learner));
+}
+
+}  // namespace
+}  // namespace hybridcat::knowledge

@@ -1,0 +1,49 @@
+#include "hybridcat/knowledge/weights.h"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <vector>
+
+namespace hybridcat::knowledge {
+namespace {
+
+double sum(const Weights& w) { return std::accumulate(w.values().begin(), w.values().end(), 0.0); }
+
+TEST(Weights, StartAtOneWithExperienceLast) {
+  const Weights weights(2);
+  ASSERT_EQ(weights.size(), 3u);
+  EXPECT_EQ(weights.experienceIndex(), 2u);
+  for (double w : weights.values()) EXPECT_EQ(w, 1.0);
+  EXPECT_EQ(weights.total(), 3.0);
+}
+
+TEST(Weights, DecreaseSpreadsEquallyOverTheOthers) {
+  Weights weights(2);
+  EXPECT_DOUBLE_EQ(weights.decrease(0, 0.1), 0.1);
+  EXPECT_DOUBLE_EQ(weights[0], 0.9);
+  EXPECT_DOUBLE_EQ(weights[1], 1.05);
+  EXPECT_DOUBLE_EQ(weights[2], 1.05);
+  EXPECT_NEAR(sum(weights), 3.0, 1e-12);
+}
+
+TEST(Weights, NeverBelowZero) {
+  Weights weights(2);
+  EXPECT_DOUBLE_EQ(weights.decrease(1, 0.7), 0.7);
+  EXPECT_DOUBLE_EQ(weights.decrease(1, 0.7), 0.3);
+  EXPECT_EQ(weights[1], 0.0);
+  EXPECT_EQ(weights.decrease(1, 0.7), 0.0);
+  EXPECT_NEAR(sum(weights), 3.0, 1e-12);
+}
+
+TEST(Weights, AssignChecksTheInvariant) {
+  Weights weights(1);
+  EXPECT_TRUE(weights.assign(std::vector<double>{0.5, 1.5}));
+  EXPECT_FALSE(weights.assign(std::vector<double>{-0.5, 2.5}));
+  EXPECT_FALSE(weights.assign(std::vector<double>{1.0, 1.5}));
+  EXPECT_FALSE(weights.assign(std::vector<double>{2.0}));
+  EXPECT_DOUBLE_EQ(weights[0], 0.5);
+}
+
+}  // namespace
+}  // namespace hybridcat::knowledge
