@@ -1,6 +1,14 @@
 add_library(hybridcat
   core/error.cpp
   core/rng.cpp
+  eval/episode.cpp
+  eval/membership.cpp
+  eval/run_record.cpp
+  eval/sort_experiment.cpp
+  eval/sorting_scenario.cpp
+  eval/statistics.cpp
+  eval/sweep.cpp
+  io/stream_csv.cpp
   knowledge/action_set.cpp
   knowledge/category.cpp
   knowledge/decision.cpp
@@ -24,6 +32,15 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/core/error.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/core/result.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/core/rng.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/episode.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/membership.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/object_stream.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/run_record.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sort_experiment.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sorting_scenario.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/statistics.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sweep.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/io/stream_csv.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/action_set.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/category.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/decision.h
@@ -39,4 +56,6 @@ target_include_directories(hybridcat PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(hybridcat PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME hybridcat)
+find_package(Threads REQUIRED)
+target_link_libraries(hybridcat PUBLIC Threads::Threads)
 hybridcat_set_warnings(hybridcat)

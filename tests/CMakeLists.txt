@@ -26,3 +26,21 @@ hybridcat_add_test_suite(knowledge_tests
   knowledge/schema_test.cpp
   knowledge/similarity_test.cpp
   knowledge/weights_test.cpp)
+
+hybridcat_add_test_suite(eval_tests
+  eval/episode_test.cpp
+  eval/membership_test.cpp
+  eval/run_record_test.cpp
+  eval/sorting_scenario_test.cpp
+  eval/statistics_test.cpp)
+
+hybridcat_add_test_suite(io_tests
+  io/stream_csv_test.cpp)
+
+if(HYBRIDCAT_BUILD_TOOLS)
+  find_package(nlohmann_json CONFIG REQUIRED)
+  hybridcat_add_test_suite(cli_tests tools/cli_test.cpp)
+  target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(cli_tests PRIVATE HYBRIDCAT_CLI="$<TARGET_FILE:hybridcat_cli>")
+  add_dependencies(cli_tests hybridcat_cli)
+endif()

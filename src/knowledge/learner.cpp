@@ -96,6 +96,10 @@ std::size_t Learner::Impl::findFittingSlot(std::span<const double> values) const
 
 void Learner::Impl::countObject(std::size_t slot, std::span<const double> values) {
   Category& category = slots[slot];
+  // With one interval vector per feature every P(c) stays 1, so no similarity changes and the
+  // row need not be recomputed.
+  bool probabilities_change = false;
+  for (const auto& vectors : category.features) probabilities_change |= vectors.size() > 1;
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
     const auto v = findContainingVector(category.features[f],
                                         values.subspan(schema.offset(f), schema.width(f)));
@@ -103,8 +107,10 @@ void Learner::Impl::countObject(std::size_t slot, std::span<const double> values
     pending_vectors[f] = *v;
   }
   ++category.objects;
-  recomputeRow(slot);
-  markDirty(slot);
+  if (probabilities_change) {
+    recomputeRow(slot);
+    markDirty(slot);
+  }
 }
 
 std::size_t Learner::Impl::createCategory(std::span<const double> values) {

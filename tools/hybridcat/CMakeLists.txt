@@ -1,1 +1,20 @@
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
 
+add_executable(hybridcat_cli
+  main.cpp
+  cli_support.cpp
+  cmd_params.cpp
+  cmd_sort.cpp
+  cmd_stream.cpp
+  cmd_sweep.cpp
+  json_output.cpp
+  learner_flags.cpp
+  scenario_flags.cpp
+  sweep_plot.cpp
+  text_table.cpp)
+set_target_properties(hybridcat_cli PROPERTIES OUTPUT_NAME hybridcat)
+target_link_libraries(hybridcat_cli PRIVATE hybridcat::hybridcat CLI11::CLI11
+                                            nlohmann_json::nlohmann_json)
+hybridcat_set_warnings(hybridcat_cli)
+install(TARGETS hybridcat_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hybridcat/knowledge/action_set.h"
+#include "hybridcat/knowledge/schema.h"
+
+namespace hybridcat::eval {
+
+/// One object of a stream: its feature values, optionally its type, and the one action that
+/// a supervisor rewards positively (every other action is rewarded negatively).
+struct StreamItem {
+  std::vector<double> values;
+  std::string type;  ///< e.g. "red-apple"; empty when the stream names no types
+  knowledge::ActionId correct_action = 0;
+
+  bool operator==(const StreamItem&) const = default;
+};
+
+/// A sequence of objects presented to a learner, with the schema and actions it uses. The
+/// desired categories of a stream are its objects grouped by correct action: for the sorting
+/// scenario exactly the paper's {red, green apples}, {brown apples}, {blocks}.
+struct ObjectStream {
+  knowledge::Schema schema;
+  knowledge::ActionSet actions;
+  std::vector<StreamItem> items;
+
+  bool operator==(const ObjectStream&) const = default;
+};
+
+}  // namespace hybridcat::eval

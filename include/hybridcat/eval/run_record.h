@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hybridcat/knowledge/category.h"
+#include "hybridcat/knowledge/decision.h"
+
+namespace hybridcat::eval {
+
+/// One learning step of a run.
+struct StepRecord {
+  std::uint64_t step = 0;
+  std::string type;
+  knowledge::Decision decision;
+  knowledge::ActionId correct_action = 0;
+  bool wrong = false;     ///< the action was not the correct one (rewarded negatively)
+  bool desired = false;   ///< after the step, the objects so far form the desired partition
+  std::size_t categories = 0;  ///< categories after the step
+};
+
+/// A category at the end of a run, with what it holds.
+struct FinalCategory {
+  knowledge::CategoryId id = knowledge::kNoCategory;
+  std::int64_t objects = 0;
+  /// Member count per object type, types in order of first appearance in the stream.
+  std::vector<std::pair<std::string, std::int64_t>> members;
+  std::vector<knowledge::Experience> experiences;
+};
+
+/// The measures of one run (issue-level definitions in docs/results.md).
+struct RunMeasures {
+  /// First step from which, to the end of the run, the objects presented so far are
+  /// partitioned by category exactly as by desired class, and not before lower_bound (the
+  /// desired categories exist only once every class has been shown); nullopt when the run
+  /// does not end in the desired partition.
+  std::optional<std::uint64_t> steps_to_desired;
+  /// First step by which an object of every desired class (of the stream) has been presented.
+  std::uint64_t lower_bound = 0;
+  bool reached = false;
+  std::uint64_t wrong_actions = 0;
+  /// Step of the last wrong action, 0 when there was none.
+  std::uint64_t last_wrong_step = 0;
+  std::uint64_t steps = 0;
+};
+
+/// A whole run: its steps, measures and the final knowledge.
+struct RunRecord {
+  std::uint64_t seed = 0;
+  std::vector<StepRecord> steps;
+  RunMeasures measures;
+  std::vector<FinalCategory> categories;
+  std::vector<double> weights;
+};
+
+/// Computes the measures from per-step records (desired flags, wrong flags) and the desired
+/// class of each step's object.
+RunMeasures computeMeasures(const std::vector<StepRecord>& steps,
+                            const std::vector<std::size_t>& desired_class_of_step);
+
+}  // namespace hybridcat::eval

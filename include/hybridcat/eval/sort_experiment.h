@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "hybridcat/core/result.h"
+#include "hybridcat/eval/object_stream.h"
+#include "hybridcat/eval/run_record.h"
+#include "hybridcat/eval/sorting_scenario.h"
+#include "hybridcat/eval/statistics.h"
+#include "hybridcat/knowledge/learner_options.h"
+
+namespace hybridcat::eval {
+
+/// Called from worker threads as runs finish: (finished, total). Must be thread-safe.
+using ProgressCallback = std::function<void(std::size_t, std::size_t)>;
+
+/// The measures of several runs, summarised (paper: Evaluation of the proposed framework).
+struct SortSummary {
+  std::size_t runs = 0;
+  Percentiles wrong_actions;
+  /// Runs that never reached the desired categories count as infinite.
+  Percentiles steps_to_desired;
+  Percentiles lower_bound;
+  Percentiles last_wrong_step;
+  Percentiles final_categories;
+  double reached_fraction = 0.0;
+};
+
+SortSummary summarise(const std::vector<RunRecord>& runs);
+
+/// One fixed multiset of objects shown in several random orders.
+struct SortExperimentOptions {
+  SortingScenarioOptions scenario;
+  /// Random orders of the multiset, >= 1.
+  std::size_t permutations = 50;
+  /// Seeds the multiset (uncertain features), every order and every learner.
+  std::uint64_t seed = 1;
+  knowledge::LearnerOptions learner;
+  /// Worker threads; 0 uses every core. Results do not depend on it.
+  std::size_t threads = 0;
+  /// Keep every run's step records (for --json runs and plots); off saves memory in sweeps.
+  bool keep_steps = true;
+};
+
+struct SortExperimentResult {
+  std::vector<RunRecord> runs;  ///< in permutation order
+  SortSummary summary;
+};
+
+/// Builds the multiset of `options.scenario` and runs the permutations.
+Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& options,
+                                               const ProgressCallback& progress = {});
+
+/// Runs `permutations` random orders of an existing multiset (e.g. one made by perception).
+/// Run i shows the order drawn from Rng::derive(seed, 2 i) to a learner seeded with
+/// Rng::derive(seed, 2 i + 1).
+Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
+                                             const SortExperimentOptions& options,
+                                             const ProgressCallback& progress = {});
+
+}  // namespace hybridcat::eval

@@ -1,0 +1,41 @@
+#include "hybridcat/eval/run_record.h"
+
+#include <algorithm>
+#include <set>
+
+namespace hybridcat::eval {
+
+RunMeasures computeMeasures(const std::vector<StepRecord>& steps,
+                            const std::vector<std::size_t>& desired_class_of_step) {
+  RunMeasures measures;
+  measures.steps = steps.size();
+  const std::set<std::size_t> all_classes(desired_class_of_step.begin(),
+                                          desired_class_of_step.end());
+  std::set<std::size_t> seen;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (seen.insert(desired_class_of_step[i]).second && seen.size() == all_classes.size()) {
+      measures.lower_bound = steps[i].step;
+    }
+    if (steps[i].wrong) {
+      ++measures.wrong_actions;
+      measures.last_wrong_step = steps[i].step;
+    }
+  }
+  // The desired state must hold from some step to the end of the run.
+  std::optional<std::uint64_t> from;
+  for (const StepRecord& step : steps) {
+    if (!step.desired) {
+      from.reset();
+    } else if (!from) {
+      from = step.step;
+    }
+  }
+  // The desired categories exist only once every class has been presented, so a partition
+  // that was right from the start counts from the lower bound.
+  if (from) from = std::max(*from, measures.lower_bound);
+  measures.steps_to_desired = from;
+  measures.reached = from.has_value();
+  return measures;
+}
+
+}  // namespace hybridcat::eval

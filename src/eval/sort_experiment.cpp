@@ -1,0 +1,74 @@
+#include "hybridcat/eval/sort_experiment.h"
+
+#include <atomic>
+#include <limits>
+#include <optional>
+
+#include "hybridcat/eval/episode.h"
+#include "parallel_for.h"
+
+namespace hybridcat::eval {
+
+SortSummary summarise(const std::vector<RunRecord>& runs) {
+  std::vector<double> wrong, to_desired, lower, last_wrong, categories;
+  std::size_t reached = 0;
+  for (const RunRecord& run : runs) {
+    const RunMeasures& m = run.measures;
+    wrong.push_back(static_cast<double>(m.wrong_actions));
+    to_desired.push_back(m.steps_to_desired ? static_cast<double>(*m.steps_to_desired)
+                                            : std::numeric_limits<double>::infinity());
+    lower.push_back(static_cast<double>(m.lower_bound));
+    last_wrong.push_back(static_cast<double>(m.last_wrong_step));
+    categories.push_back(static_cast<double>(run.categories.size()));
+    reached += m.reached;
+  }
+  SortSummary summary;
+  summary.runs = runs.size();
+  summary.wrong_actions = percentiles(wrong);
+  summary.steps_to_desired = percentiles(to_desired);
+  summary.lower_bound = percentiles(lower);
+  summary.last_wrong_step = percentiles(last_wrong);
+  summary.final_categories = percentiles(categories);
+  summary.reached_fraction =
+      runs.empty() ? 0.0 : static_cast<double>(reached) / static_cast<double>(runs.size());
+  return summary;
+}
+
+Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
+                                             const SortExperimentOptions& options,
+                                             const ProgressCallback& progress) {
+  if (options.permutations == 0) {
+    return Error{ErrorCode::InvalidArgument, "permutations must be at least 1"};
+  }
+  if (auto error = options.learner.validate()) return *error;
+  std::vector<std::optional<Result<RunRecord>>> results(options.permutations);
+  std::atomic<std::size_t> done{0};
+  detail::parallelFor(options.permutations, options.threads, [&](std::size_t i) {
+    Rng order(Rng::derive(options.seed, 2 * i));
+    auto run = runStream(shuffled(multiset, order), options.learner,
+                         Rng::derive(options.seed, 2 * i + 1));
+    if (run && !options.keep_steps) {
+      run->steps.clear();
+      run->steps.shrink_to_fit();
+    }
+    results[i] = std::move(run);
+    if (progress) progress(++done, options.permutations);
+  });
+  SortExperimentResult result;
+  for (auto& run : results) {
+    if (!run->ok()) return run->error();
+    result.runs.push_back(std::move(**run));
+  }
+  result.summary = summarise(result.runs);
+  return result;
+}
+
+Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& options,
+                                               const ProgressCallback& progress) {
+  Rng multiset_rng(Rng::derive(options.seed, std::numeric_limits<std::uint64_t>::max() / 2));
+  auto multiset = makeSortingMultiset(options.scenario, multiset_rng);
+  if (!multiset) return multiset.error();
+  return runPermutations(*multiset, options, progress);
+}
+
+}  // namespace hybridcat::eval

@@ -1,0 +1,78 @@
+#include "hybridcat/io/stream_csv.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "hybridcat/eval/sorting_scenario.h"
+
+namespace hybridcat::io {
+namespace {
+
+Result<eval::ObjectStream> parse(const std::string& text) {
+  std::istringstream in(text);
+  return readStreamCsv(in, "test.csv");
+}
+
+void expectError(const std::string& text, const std::string& fragment) {
+  auto stream = parse(text);
+  ASSERT_FALSE(stream.ok()) << text;
+  EXPECT_EQ(stream.error().code, ErrorCode::ParseError);
+  EXPECT_NE(stream.error().message.find(fragment), std::string::npos) << stream.error().message;
+}
+
+TEST(StreamCsv, RoundTripsExactly) {
+  Rng rng(3);
+  eval::SortingScenarioOptions options;
+  options.variant = eval::SortingVariant::Uncertain;
+  options.objects = 40;
+  const auto stream = eval::makeSortingMultiset(options, rng).value();
+  std::ostringstream out;
+  writeStreamCsv(out, stream);
+  auto back = parse(out.str());
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, stream);
+}
+
+TEST(StreamCsv, SchemaComesFromTheHeader) {
+  auto stream = parse(
+      "correct_action,size_small,weight_light,size_big,weight_heavy\n"
+      "keep,0.9,0.2,0.1,0.8\n"
+      "drop,0.1,1,0.9,0\n");
+  ASSERT_TRUE(stream.ok()) << stream.error().message;
+  EXPECT_EQ(stream->schema.describe(), "size(small,big) weight(light,heavy)");
+  EXPECT_EQ(stream->actions.names(), (std::vector<std::string>{"keep", "drop"}));
+  ASSERT_EQ(stream->items.size(), 2u);
+  EXPECT_EQ(stream->items[0].values, (std::vector<double>{0.9, 0.1, 0.2, 0.8}));
+  EXPECT_EQ(stream->items[1].correct_action, 1u);
+  EXPECT_TRUE(stream->items[0].type.empty());
+}
+
+TEST(StreamCsv, DeclaredActionsKeepUnusedOnes) {
+  auto stream = parse("# actions: a,b,c\nx_p,x_q,correct_action\n1,0,b\n");
+  ASSERT_TRUE(stream.ok());
+  EXPECT_EQ(stream->actions.size(), 3u);
+  EXPECT_EQ(stream->items[0].correct_action, 1u);
+}
+
+TEST(StreamCsv, ErrorsNameLineAndColumn) {
+  expectError("x_p,x_q\n1,0\n", "missing column correct_action");
+  expectError("x_p,x_q,correct_action\n1,zero,a\n", "test.csv:2: column 2 (x_q): 'zero'");
+  expectError("x_p,x_q,correct_action\n1,0,a\n0.5,nan,a\n", "test.csv:3: column 2 (x_q) is NaN");
+  expectError("x_p,x_q,correct_action\n1,1.5,a\n", "outside [0, 1]");
+  expectError("x_p,x_q,correct_action\n1,0\n", "test.csv:2: has 2 fields");
+  expectError("# actions: a,b\nx_p,x_q,correct_action\n1,0,c\n", "unknown action 'c'");
+  expectError("x_p,x_p,correct_action\n", "appears twice");
+  expectError("xp,correct_action\n", "neither type, correct_action");
+  expectError("", "no header row");
+  expectError("x_p,correct_action\n1,\n", "column 2 (correct_action)");
+}
+
+TEST(StreamCsv, MissingFileIsAnIoError) {
+  auto stream = readStreamCsvFile("/nonexistent/stream.csv");
+  ASSERT_FALSE(stream.ok());
+  EXPECT_EQ(stream.error().code, ErrorCode::IoError);
+}
+
+}  // namespace
+}  // namespace hybridcat::io

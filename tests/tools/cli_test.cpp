@@ -1,0 +1,112 @@
+// Drives the built hybridcat binary as a user would.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct Output {
+  int exit_code = -1;
+  std::string out;
+};
+
+Output run(const std::string& arguments) {
+  const std::string command = std::string(HYBRIDCAT_CLI) + " " + arguments + " 2>/dev/null";
+  Output result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("hybridcat_cli_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(Cli, SortJsonHasTheSummary) {
+  const Output result = run("sort --variant uncertain --permutations 5 --json --quiet");
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  for (const char* key : {"wrong_actions", "steps_to_desired", "lower_bound"}) {
+    ASSERT_TRUE(json["summary"].contains(key)) << key;
+    EXPECT_TRUE(json["summary"][key].contains("median"));
+    EXPECT_TRUE(json["summary"][key].contains("p10"));
+    EXPECT_TRUE(json["summary"][key].contains("p90"));
+  }
+  EXPECT_TRUE(json["summary"].contains("reached_fraction"));
+  ASSERT_EQ(json["runs"].size(), 5u);
+  EXPECT_TRUE(json["runs"][0].contains("wrong_actions"));
+  EXPECT_TRUE(json["runs"][0].contains("categories"));
+}
+
+TEST(Cli, StreamFileReproducesTheFirstSortRun) {
+  const auto dir = scratch("stream");
+  const auto file = (dir / "objects.csv").string();
+  ASSERT_EQ(run("stream --variant uncertain --seed 7 -o " + file).exit_code, 0);
+  const Output from_file = run("sort --stream " + file + " --seed 7 --json");
+  const Output generated = run("sort --variant uncertain --seed 7 --permutations 3 --json --quiet");
+  ASSERT_EQ(from_file.exit_code, 0);
+  ASSERT_EQ(generated.exit_code, 0);
+  const auto a = nlohmann::json::parse(from_file.out)["runs"][0];
+  const auto b = nlohmann::json::parse(generated.out)["runs"][0];
+  EXPECT_EQ(a, b);
+}
+
+TEST(Cli, MalformedStreamNamesLineAndColumn) {
+  const auto dir = scratch("malformed");
+  const auto file = (dir / "bad.csv").string();
+  std::ofstream(file) << "color_red,color_green,correct_action\n1,0,toy-box\n0,x,toy-box\n";
+  const std::string command =
+      std::string(HYBRIDCAT_CLI) + " sort --stream " + file + " 2>&1 >/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::array<char, 4096> buffer{};
+  std::string err(buffer.data(), fread(buffer.data(), 1, buffer.size(), pipe));
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  EXPECT_NE(err.find("bad.csv:3: column 2 (color_green)"), std::string::npos) << err;
+}
+
+TEST(Cli, BadParameterIsAUsageError) {
+  EXPECT_EQ(run("sort --set theta_mc=7").exit_code, 2);
+  EXPECT_EQ(run("sort --set nonsense=1").exit_code, 2);
+  EXPECT_EQ(run("sort --config fancy").exit_code, 2);
+}
+
+TEST(Cli, SweepWritesTableAndFigures) {
+  const auto dir = scratch("sweep");
+  const Output result = run("sweep --out " + dir.string() +
+                            " --theta-mc 0.2:0.4:0.1 --delta-aw 0:0.1:0.05 --permutations 3 --quiet");
+  ASSERT_EQ(result.exit_code, 0);
+  std::ifstream csv(dir / "sweep.csv");
+  std::string line;
+  int rows = -1;  // header
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 2 * 3 * 3);  // variants x theta_mc x delta_aw
+  EXPECT_GT(std::filesystem::file_size(dir / "sweep.png"), 1000u);
+  EXPECT_GT(std::filesystem::file_size(dir / "sweep.svg"), 1000u);
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"sort", "stream", "sweep", "params"}) {
+    const Output result = run(std::string(sub) + " --help");
+    EXPECT_EQ(result.exit_code, 0) << sub;
+    EXPECT_NE(result.out.find("--"), std::string::npos) << sub;
+  }
+}
+
+}  // namespace

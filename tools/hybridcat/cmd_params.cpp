@@ -1,0 +1,60 @@
+// hybridcat params: the learner's tunable options, their ranges and the presets' values.
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/knowledge/learner_options.h"
+#include "json_output.h"
+#include "text_table.h"
+
+namespace hybridcat::cli {
+
+void addParamsCommand(CLI::App& app, Runner& runner) {
+  auto json = std::make_shared<bool>(false);
+  auto* command = app.add_subcommand(
+      "params", "List the learner's options with their ranges and the presets' values");
+  command->add_flag("--json", *json, "print JSON instead of a table");
+  command->callback([json, &runner] {
+    runner = [json] {
+      using namespace knowledge;
+      const auto defaults = LearnerOptions::defaults();
+      const auto reference = LearnerOptions::reference();
+      if (*json) {
+        nlohmann::json out = nlohmann::json::array();
+        for (const auto& p : learnerParameters()) {
+          nlohmann::json entry{{"name", p.name}, {"description", p.description}};
+          if (p.numeric) {
+            entry["min"] = p.min;
+            entry["max"] = p.max;
+          } else {
+            entry["choices"] = p.choices;
+          }
+          entry["default"] = getParameter(defaults, p.name).value();
+          entry["reference"] = getParameter(reference, p.name).value();
+          out.push_back(entry);
+        }
+        std::cout << out.dump(2) << '\n';
+        return kExitOk;
+      }
+      TextTable table({"name", "default", "reference", "range", "meaning"});
+      for (const auto& p : learnerParameters()) {
+        std::string range;
+        if (p.numeric) {
+          range = "[" + formatNumber(p.min, 2) + ", " + formatNumber(p.max, 2) + "]";
+        } else {
+          for (const auto& c : p.choices) range += (range.empty() ? "" : "|") + c;
+        }
+        table.addRow({p.name, getParameter(defaults, p.name).value(),
+                      getParameter(reference, p.name).value(), range, p.description});
+      }
+      table.print(std::cout);
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace hybridcat::cli

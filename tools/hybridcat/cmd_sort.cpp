@@ -1,0 +1,254 @@
+// hybridcat sort: the paper's example scenario (sections "Example scenario" and "Evaluation of
+// the proposed framework"), or a stream of objects from a CSV file.
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/eval/episode.h"
+#include "hybridcat/eval/sort_experiment.h"
+#include "hybridcat/io/stream_csv.h"
+#include "json_output.h"
+#include "learner_flags.h"
+#include "scenario_flags.h"
+#include "text_table.h"
+
+namespace hybridcat::cli {
+namespace {
+
+struct SortOptions {
+  std::string variant = "exact";
+  ScenarioFlags scenario;
+  LearnerFlags learner;
+  std::size_t permutations = 50;
+  std::size_t threads = 0;
+  std::string stream;
+  bool json = false;
+  bool csv = false;
+  bool runs = false;
+  bool trace = false;
+  bool quiet = false;
+  CLI::Option* permutations_option = nullptr;
+};
+
+std::string experienceText(const eval::FinalCategory& category,
+                           const knowledge::ActionSet& actions) {
+  std::string text;
+  for (std::size_t a = 0; a < category.experiences.size(); ++a) {
+    const auto e = category.experiences[a];
+    if (e == knowledge::Experience::None) continue;
+    if (!text.empty()) text += ", ";
+    text += actions.name(a) + (e == knowledge::Experience::Positive   ? " +"
+                               : e == knowledge::Experience::Negative ? " -"
+                                                                      : " 0");
+  }
+  return text;
+}
+
+void printSummary(const eval::SortSummary& s, std::ostream& out) {
+  TextTable table({"measure", "median", "p10", "p90"});
+  auto row = [&](const char* name, const eval::Percentiles& p) {
+    table.addRow({name, formatNumber(p.median), formatNumber(p.p10), formatNumber(p.p90)});
+  };
+  row("wrong actions", s.wrong_actions);
+  row("steps to desired categories", s.steps_to_desired);
+  row("lower bound", s.lower_bound);
+  row("step of last wrong action", s.last_wrong_step);
+  row("final categories", s.final_categories);
+  table.print(out);
+  out << "desired categories reached in " << formatNumber(100.0 * s.reached_fraction) << "% of "
+      << s.runs << " run" << (s.runs == 1 ? "" : "s") << '\n';
+}
+
+void printFinalKnowledge(const eval::RunRecord& run,
+                         const eval::ObjectStream& stream,
+                         std::ostream& out) {
+  TextTable table({"category", "objects", "members", "experiences"});
+  for (const auto& category : run.categories) {
+    std::string members;
+    for (const auto& [type, count] : category.members) {
+      members += (members.empty() ? "" : ", ") + (type.empty() ? "?" : type) + " " +
+                 std::to_string(count);
+    }
+    table.addRow({std::to_string(category.id), std::to_string(category.objects), members,
+                  experienceText(category, stream.actions)});
+  }
+  table.print(out);
+  out << "weights:";
+  const auto names = attributeNames(stream.schema);
+  for (std::size_t i = 0; i < run.weights.size(); ++i) {
+    out << ' ' << names[i] << ' ' << formatNumber(run.weights[i], 3);
+  }
+  out << '\n';
+}
+
+void printRuns(const std::vector<eval::RunRecord>& runs, std::ostream& out) {
+  TextTable table({"run", "wrong", "steps to desired", "lower bound", "last wrong", "categories"});
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& m = runs[i].measures;
+    table.addRow({std::to_string(i + 1), std::to_string(m.wrong_actions),
+                  m.steps_to_desired ? std::to_string(*m.steps_to_desired) : "never",
+                  std::to_string(m.lower_bound), std::to_string(m.last_wrong_step),
+                  std::to_string(runs[i].categories.size())});
+  }
+  table.print(out);
+}
+
+void printTrace(const eval::RunRecord& run, const knowledge::ActionSet& actions, std::ostream& out) {
+  TextTable table({"step", "object", "category", "rule", "action", "reward", "similar",
+                   "categories", "desired"});
+  for (const auto& step : run.steps) {
+    const auto& d = step.decision;
+    std::string similar;
+    if (d.analogy != knowledge::kNoCategory) {
+      similar = std::to_string(d.analogy) + " (" + formatNumber(d.analogy_similarity, 3) + ")";
+    }
+    table.addRow({std::to_string(step.step), step.type,
+                  std::to_string(d.category) + (d.new_category ? " new" : ""),
+                  std::string(knowledge::toString(d.rule)), actions.name(d.action),
+                  step.wrong ? "-" : "+", similar, std::to_string(step.categories),
+                  step.desired ? "yes" : ""});
+  }
+  table.print(out);
+}
+
+void printCsv(const std::vector<eval::RunRecord>& runs, std::ostream& out) {
+  out << "run,seed,steps,wrong_actions,steps_to_desired,lower_bound,reached,last_wrong_step,"
+         "final_categories\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& m = runs[i].measures;
+    out << i + 1 << ',' << runs[i].seed << ',' << m.steps << ',' << m.wrong_actions << ','
+        << (m.steps_to_desired ? std::to_string(*m.steps_to_desired) : "") << ','
+        << m.lower_bound << ',' << (m.reached ? 1 : 0) << ',' << m.last_wrong_step << ','
+        << runs[i].categories.size() << '\n';
+  }
+}
+
+int runSort(const SortOptions& o) {
+  auto learner = o.learner.resolve();
+  if (!learner) return reportError(learner.error());
+  auto variant = eval::parseSortingVariant(o.variant);
+  if (!variant) return reportError(variant.error());
+
+  eval::SortExperimentOptions experiment;
+  experiment.permutations = o.permutations;
+  experiment.seed = o.scenario.seed;
+  experiment.learner = *learner;
+  experiment.threads = o.threads;
+
+  eval::ObjectStream multiset;
+  std::string description;
+  Result<eval::SortExperimentResult> result = Error{ErrorCode::InvalidArgument, ""};
+  Progress progress("sort", !o.quiet && o.permutations >= 20);
+  if (!o.stream.empty()) {
+    auto stream = io::readStreamCsvFile(o.stream);
+    if (!stream) return reportError(stream.error());
+    if (stream->items.empty()) {
+      return reportError({ErrorCode::InvalidInput, o.stream + ": the stream holds no objects"});
+    }
+    multiset = *stream;
+    description = o.stream + ", " + std::to_string(multiset.items.size()) + " objects";
+    if (o.permutations_option->count() == 0) {
+      // One run in the file's order, with the learner seed of the first permutation of
+      // `hybridcat sort`, so a file written by `hybridcat stream` reproduces that run.
+      auto run = eval::runStream(multiset, *learner, Rng::derive(o.scenario.seed, 1));
+      if (!run) return reportError(run.error());
+      eval::SortExperimentResult single;
+      single.runs.push_back(std::move(*run));
+      single.summary = eval::summarise(single.runs);
+      result = std::move(single);
+    } else {
+      description += " in " + std::to_string(o.permutations) + " random orders";
+      result = eval::runPermutations(multiset, experiment,
+                                     [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+    }
+  } else {
+    auto scenario = o.scenario.resolve(*variant);
+    if (!scenario) return reportError(scenario.error());
+    experiment.scenario = *scenario;
+    Rng multiset_rng(Rng::derive(o.scenario.seed, std::numeric_limits<std::uint64_t>::max() / 2));
+    auto made = eval::makeSortingMultiset(*scenario, multiset_rng);
+    if (!made) return reportError(made.error());
+    multiset = *made;
+    const auto counts = eval::typeCounts(*scenario);
+    description = "variant " + o.variant + ", " + std::to_string(scenario->objects) + " objects (";
+    for (std::size_t i = 0; i < eval::kSortingTypeCount; ++i) {
+      description += (i ? ", " : "") + std::to_string(counts[i]) + " " +
+                     std::string(eval::toString(static_cast<eval::SortingType>(i)));
+    }
+    description += ") in " + std::to_string(o.permutations) + " random orders";
+    result = eval::runSortExperiment(experiment,
+                                     [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+  }
+  if (!result) return reportError(result.error());
+
+  if (o.json) {
+    nlohmann::json out;
+    out["input"] = description;
+    out["seed"] = o.scenario.seed;
+    out["learner"] = toJson(*learner);
+    out["summary"] = toJson(result->summary);
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& run : result->runs) {
+      runs.push_back(toJson(run, multiset.schema, multiset.actions, o.trace));
+    }
+    out["runs"] = runs;
+    std::cout << out.dump(2) << '\n';
+    return kExitOk;
+  }
+  if (o.csv) {
+    printCsv(result->runs, std::cout);
+    return kExitOk;
+  }
+  std::cout << "hybridcat sort: " << description << ", seed " << o.scenario.seed << '\n'
+            << "learner: " << o.learner.config << " (" << describeOptions(*learner) << ")\n\n";
+  printSummary(result->summary, std::cout);
+  if (o.runs) {
+    std::cout << '\n';
+    printRuns(result->runs, std::cout);
+  }
+  if (o.trace) {
+    std::cout << "\nsteps of run 1:\n";
+    printTrace(result->runs.front(), multiset.actions, std::cout);
+  }
+  std::cout << "\nfinal knowledge of run 1:\n";
+  printFinalKnowledge(result->runs.front(), multiset, std::cout);
+  return kExitOk;
+}
+
+}  // namespace
+
+void addSortCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<SortOptions>();
+  auto* command = app.add_subcommand(
+      "sort",
+      "Run the paper's sorting scenario (apples and blocks into fruit basket, toy box, rubbish "
+      "bin) from an empty learner, or a stream of objects from a CSV file, and report how fast "
+      "the desired categories form");
+  command->add_option("--variant", o->variant, "features: exact, uncertain or images")
+      ->capture_default_str();
+  addScenarioFlags(*command, o->scenario);
+  o->permutations_option =
+      command->add_option("--permutations", o->permutations, "random orders of the objects")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+  command->add_option("--threads", o->threads, "worker threads, 0 for every core")
+      ->capture_default_str();
+  command->add_option("--stream", o->stream,
+                      "run on the objects of this CSV file (see docs/file_formats.md) instead; "
+                      "one run in file order unless --permutations is given")
+      ->check(CLI::ExistingFile);
+  addLearnerFlags(*command, o->learner);
+  auto* json = command->add_flag("--json", o->json, "print the summary and every run as JSON");
+  command->add_flag("--csv", o->csv, "print one CSV row per run")->excludes(json);
+  command->add_flag("--runs", o->runs, "also print a table of every run");
+  command->add_flag("--trace", o->trace,
+                    "also print every step of the first run (with --json: of every run)");
+  command->add_flag("--quiet", o->quiet, "no progress on stderr");
+  command->callback([o, &runner] { runner = [o] { return runSort(*o); }; });
+}
+
+}  // namespace hybridcat::cli

@@ -1,0 +1,70 @@
+// hybridcat stream: writes the objects of a sorting scenario as CSV, in the order one
+// permutation of `hybridcat sort` presents them.
+
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/eval/sorting_scenario.h"
+#include "hybridcat/io/stream_csv.h"
+#include "scenario_flags.h"
+
+namespace hybridcat::cli {
+namespace {
+
+struct StreamOptions {
+  std::string variant = "exact";
+  ScenarioFlags scenario;
+  std::size_t permutation = 1;
+  std::string output;
+};
+
+int runStreamCommand(const StreamOptions& o) {
+  auto variant = eval::parseSortingVariant(o.variant);
+  if (!variant) return reportError(variant.error());
+  auto scenario = o.scenario.resolve(*variant);
+  if (!scenario) return reportError(scenario.error());
+  Rng multiset_rng(Rng::derive(o.scenario.seed, std::numeric_limits<std::uint64_t>::max() / 2));
+  auto multiset = eval::makeSortingMultiset(*scenario, multiset_rng);
+  if (!multiset) return reportError(multiset.error());
+  eval::ObjectStream stream = *multiset;
+  if (o.permutation > 0) {
+    Rng order(Rng::derive(o.scenario.seed, 2 * (o.permutation - 1)));
+    stream = eval::shuffled(*multiset, order);
+  }
+  if (o.output.empty() || o.output == "-") {
+    io::writeStreamCsv(std::cout, stream);
+    return kExitOk;
+  }
+  std::ofstream out(o.output);
+  if (out) io::writeStreamCsv(out, stream);
+  if (!out) return reportError({ErrorCode::IoError, o.output + ": cannot write"});
+  return kExitOk;
+}
+
+}  // namespace
+
+void addStreamCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<StreamOptions>();
+  auto* command = app.add_subcommand(
+      "stream",
+      "Write a sorting scenario's objects as CSV (header, one object per row; see "
+      "docs/file_formats.md) for 'hybridcat sort --stream' or another learner");
+  command->add_option("--variant", o->variant, "features: exact or uncertain")
+      ->capture_default_str();
+  addScenarioFlags(*command, o->scenario);
+  command
+      ->add_option("--permutation", o->permutation,
+                   "write the order of this run of 'hybridcat sort' (1 = the first); 0 writes "
+                   "the multiset sorted by type")
+      ->capture_default_str();
+  command->add_option("-o,--output", o->output, "output file; standard output by default");
+  command->callback([o, &runner] { runner = [o] { return runStreamCommand(*o); }; });
+}
+
+}  // namespace hybridcat::cli

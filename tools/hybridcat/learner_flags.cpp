@@ -1,0 +1,43 @@
+#include "learner_flags.h"
+
+#include <CLI/CLI.hpp>
+
+namespace hybridcat::cli {
+
+Result<knowledge::LearnerOptions> LearnerFlags::resolve() const {
+  auto options = knowledge::LearnerOptions::preset(config);
+  if (!options) return options.error();
+  for (const std::string& assignment : overrides) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos) {
+      return Error{ErrorCode::InvalidArgument,
+                   "--set '" + assignment + "': expected name=value (see hybridcat params)"};
+    }
+    auto status = knowledge::setParameter(*options, assignment.substr(0, equals),
+                                          assignment.substr(equals + 1));
+    if (!status) return status.error();
+  }
+  return options;
+}
+
+void addLearnerFlags(CLI::App& command, LearnerFlags& flags) {
+  command
+      .add_option("--config", flags.config,
+                  "learner configuration: 'default' (hybridcat's) or 'reference' (the paper "
+                  "read literally)")
+      ->capture_default_str();
+  command.add_option("--set", flags.overrides,
+                     "override one learner option, name=value (repeatable; list them with "
+                     "'hybridcat params')");
+}
+
+std::string describeOptions(const knowledge::LearnerOptions& options) {
+  std::string text;
+  for (const auto& parameter : knowledge::learnerParameters()) {
+    if (!text.empty()) text += ' ';
+    text += parameter.name + "=" + knowledge::getParameter(options, parameter.name).value();
+  }
+  return text;
+}
+
+}  // namespace hybridcat::cli
