@@ -1,1 +1,3 @@
-
+add_executable(01_learn_sorting 01_learn_sorting.cpp)
+target_link_libraries(01_learn_sorting PRIVATE hybridcat::hybridcat)
+hybridcat_set_warnings(01_learn_sorting)

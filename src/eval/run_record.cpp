@@ -5,6 +5,38 @@
 
 namespace hybridcat::eval {
 
+std::string_view toString(WrongCause cause) {
+  switch (cause) {
+    case WrongCause::FirstGuess:
+      return "first-guess";
+    case WrongCause::Retry:
+      return "retry";
+    case WrongCause::Analogy:
+      return "analogy";
+    case WrongCause::OwnExperience:
+      return "own-experience";
+    case WrongCause::Exploration:
+      return "exploration";
+  }
+  return "?";
+}
+
+WrongCause wrongCause(const knowledge::Decision& decision) {
+  using knowledge::SelectionRule;
+  switch (decision.rule) {
+    case SelectionRule::OwnExperience:
+      return WrongCause::OwnExperience;
+    case SelectionRule::Analogy:
+      return WrongCause::Analogy;
+    case SelectionRule::Exploration:
+      return WrongCause::Exploration;
+    case SelectionRule::Untried:
+    case SelectionRule::AllNegative:
+      break;
+  }
+  return decision.new_category ? WrongCause::FirstGuess : WrongCause::Retry;
+}
+
 RunMeasures computeMeasures(const std::vector<StepRecord>& steps,
                             const std::vector<std::size_t>& desired_class_of_step) {
   RunMeasures measures;
@@ -19,6 +51,7 @@ RunMeasures computeMeasures(const std::vector<StepRecord>& steps,
     if (steps[i].wrong) {
       ++measures.wrong_actions;
       measures.last_wrong_step = steps[i].step;
+      ++measures.wrong_by_cause[static_cast<std::size_t>(wrongCause(steps[i].decision))];
     }
   }
   // The desired state must hold from some step to the end of the run.

@@ -29,6 +29,14 @@ SortSummary summarise(const std::vector<RunRecord>& runs) {
   summary.lower_bound = percentiles(lower);
   summary.last_wrong_step = percentiles(last_wrong);
   summary.final_categories = percentiles(categories);
+  for (const RunRecord& run : runs) {
+    for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
+      summary.mean_wrong_by_cause[c] += static_cast<double>(run.measures.wrong_by_cause[c]);
+    }
+  }
+  for (double& mean : summary.mean_wrong_by_cause) {
+    mean = runs.empty() ? 0.0 : mean / static_cast<double>(runs.size());
+  }
   summary.reached_fraction =
       runs.empty() ? 0.0 : static_cast<double>(reached) / static_cast<double>(runs.size());
   return summary;
@@ -45,8 +53,8 @@ Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
   std::atomic<std::size_t> done{0};
   detail::parallelFor(options.permutations, options.threads, [&](std::size_t i) {
     Rng order(Rng::derive(options.seed, 2 * i));
-    auto run = runStream(shuffled(multiset, order), options.learner,
-                         Rng::derive(options.seed, 2 * i + 1));
+    auto run =
+        runStream(shuffled(multiset, order), options.learner, Rng::derive(options.seed, 2 * i + 1));
     if (run && !options.keep_steps) {
       run->steps.clear();
       run->steps.shrink_to_fit();

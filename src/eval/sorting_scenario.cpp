@@ -19,7 +19,7 @@ std::size_t index(SortingType type) { return static_cast<std::size_t>(type); }
 
 // One uncertain feature: the true characteristic at `truth` among `width`, written at `out`.
 void uncertainFeature(std::size_t truth, std::size_t width, Rng& rng, double* out) {
-  constexpr int kQuanta = 20;  // 1 / 0.05
+  constexpr int kQuanta = 20;                                          // 1 / 0.05
   const int true_quanta = 12 + static_cast<int>(rng.uniformIndex(8));  // 0.60 .. 0.95
   std::vector<int> quanta(width, 0);
   quanta[truth] = true_quanta;
@@ -74,8 +74,8 @@ Result<SortingVariant> parseSortingVariant(std::string_view name) {
   for (auto variant : {SortingVariant::Exact, SortingVariant::Uncertain, SortingVariant::Images}) {
     if (toString(variant) == name) return variant;
   }
-  return Error{ErrorCode::InvalidArgument, "unknown variant '" + std::string(name) +
-                                               "' (known: exact, uncertain, images)"};
+  return Error{ErrorCode::InvalidArgument,
+               "unknown variant '" + std::string(name) + "' (known: exact, uncertain, images)"};
 }
 
 std::vector<double> exactFeatures(SortingType type) {
@@ -130,9 +130,8 @@ Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, 
     return Error{ErrorCode::Unsupported,
                  "the images variant needs the perception pipeline, which this build lacks"};
   }
-  ObjectStream stream{knowledge::Schema::sortingScenario(),
-                      knowledge::ActionSet::sortingScenario(),
-                      {}};
+  ObjectStream stream{
+      knowledge::Schema::sortingScenario(), knowledge::ActionSet::sortingScenario(), {}};
   const auto counts = typeCounts(options);
   for (std::size_t i = 0; i < kSortingTypeCount; ++i) {
     const auto type = static_cast<SortingType>(i);

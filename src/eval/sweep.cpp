@@ -88,8 +88,9 @@ Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
     if (error) return *error;
   }
   for (std::size_t c = 0; c < cells.size(); ++c) {
-    std::vector<RunRecord> cell_runs(std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>(c * per_cell)),
-                                     std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * per_cell)));
+    std::vector<RunRecord> cell_runs(
+        std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>(c * per_cell)),
+        std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * per_cell)));
     cells[c].summary = summarise(cell_runs);
   }
   return cells;

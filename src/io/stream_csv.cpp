@@ -99,9 +99,9 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
     }
     const std::size_t underscore = name.find('_');
     if (underscore == std::string::npos || underscore == 0 || underscore + 1 == name.size()) {
-      return parseError(source, header_line,
-                        column(c, name) +
-                            " is neither type, correct_action nor <feature>_<characteristic>");
+      return parseError(
+          source, header_line,
+          column(c, name) + " is neither type, correct_action nor <feature>_<characteristic>");
     }
     const std::string feature = name.substr(0, underscore);
     const std::string characteristic = name.substr(underscore + 1);
@@ -148,7 +148,7 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
   } else {
     for (const auto& row : rows) {
       if (std::find(action_names.begin(), action_names.end(), row[*action_column]) ==
-              action_names.end()) {
+          action_names.end()) {
         action_names.push_back(row[*action_column]);
       }
     }

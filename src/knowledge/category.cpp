@@ -19,8 +19,7 @@ Category Category::fromObject(CategoryId id,
 }
 
 double Category::probability(std::size_t feature, std::size_t vector) const {
-  return static_cast<double>(features.at(feature).at(vector).count) /
-         static_cast<double>(objects);
+  return static_cast<double>(features.at(feature).at(vector).count) / static_cast<double>(objects);
 }
 
 std::optional<ActionId> Category::firstPositiveAction() const {

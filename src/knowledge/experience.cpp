@@ -43,9 +43,9 @@ Result<Reward> parseReward(std::string_view word) {
     return Reward::Negative;
   }
   if (w == "0" || w == "neutral" || w == "none") return Reward::Neutral;
-  return Error{ErrorCode::InvalidInput,
-               "unknown reward '" + std::string(word) + "' (use +, - or 0, or positive, "
-                                                         "negative, neutral)"};
+  return Error{ErrorCode::InvalidInput, "unknown reward '" + std::string(word) +
+                                            "' (use +, - or 0, or positive, "
+                                            "negative, neutral)"};
 }
 
 Result<Experience> parseExperience(std::string_view word) {

@@ -185,6 +185,28 @@ ActionId Learner::Impl::randomAction(std::size_t slot, bool avoid_negative, bool
   return 0;
 }
 
+ActionId Learner::Impl::unclaimedAction(std::size_t slot, bool& found) {
+  const auto& experiences = slots[slot].experiences;
+  auto claimed = [&](ActionId a) {
+    for (std::size_t t = 0; t < slots.size(); ++t) {
+      if (alive[t] && t != slot && slots[t].experiences[a] == Experience::Positive) return true;
+    }
+    return false;
+  };
+  std::uint64_t candidates = 0;
+  for (ActionId a = 0; a < experiences.size(); ++a) {
+    candidates += experiences[a] != Experience::Negative && !claimed(a);
+  }
+  found = candidates > 0;
+  if (!found) return 0;
+  std::uint64_t pick = rng.uniformIndex(candidates);
+  for (ActionId a = 0; a < experiences.size(); ++a) {
+    if (experiences[a] == Experience::Negative || claimed(a)) continue;
+    if (pick-- == 0) return a;
+  }
+  return 0;
+}
+
 void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
   const Category& category = slots[slot];
   const auto [similar_slot, similar_value] = mostSimilar(slot);
@@ -209,7 +231,9 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
   for (std::size_t t = 0; t < slots.size(); ++t) {
     if (!alive[t] || t == slot) continue;
     const double similarity = combined(slot, t);
-    if (similarity > 0.0) ranking.emplace_back(similarity, t);
+    const bool lends =
+        options.analogy_from == AnalogyFrom::Positive ? similarity > 0.0 : similarity >= 0.0;
+    if (lends) ranking.emplace_back(similarity, t);
   }
   std::sort(ranking.begin(), ranking.end(), [this](const auto& x, const auto& y) {
     if (x.first != y.first) return x.first > y.first;
@@ -232,6 +256,13 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
     }
   }
   // Rule 3: a random action that has not failed with this category.
+  if (options.untried_choice == UntriedChoice::UnclaimedFirst) {
+    decision.action = unclaimedAction(slot, found);
+    if (found) {
+      decision.rule = SelectionRule::Untried;
+      return;
+    }
+  }
   decision.action = randomAction(slot, true, found);
   decision.rule = SelectionRule::Untried;
   if (!found) {
@@ -304,8 +335,7 @@ Result<RewardSummary> Learner::reward(const Decision& decision, Reward reward) {
   if (decision.step != m.pending.step || decision.category != m.pending.category) {
     return Error{ErrorCode::InvalidInput,
                  "reward: the decision of step " + std::to_string(decision.step) +
-                     " is stale; only step " + std::to_string(m.pending.step) +
-                     " can be rewarded"};
+                     " is stale; only step " + std::to_string(m.pending.step) + " can be rewarded"};
   }
   if (decision.action >= m.actions.size()) {
     return Error{ErrorCode::InvalidInput, "reward: action index " +

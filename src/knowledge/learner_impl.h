@@ -68,11 +68,15 @@ struct Learner::Impl {
   std::pair<std::size_t, double> mostSimilar(std::size_t slot) const;
   void selectAction(std::size_t slot, Decision& decision);
   ActionId randomAction(std::size_t slot, bool avoid_negative, bool& found);
+  ActionId unclaimedAction(std::size_t slot, bool& found);
 
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, Reward reward);
   std::size_t splitObjectOff(std::size_t slot, ActionId action, Reward reward);
-  void adaptWeights(std::size_t attribute, WeightCause cause, std::size_t s, std::size_t t,
+  void adaptWeights(std::size_t attribute,
+                    WeightCause cause,
+                    std::size_t s,
+                    std::size_t t,
                     RewardSummary& summary);
   std::size_t mostResponsibleAttribute(std::size_t s, std::size_t t) const;
   std::size_t mostDifferentAttribute(std::size_t s, std::size_t t) const;

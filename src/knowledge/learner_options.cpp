@@ -37,8 +37,13 @@ constexpr EnumNames<FitTieRule, 3> kFitTieNames{{{{FitTieRule::MostSpecific, "mo
 constexpr EnumNames<SharedNegative, 2> kSharedNegativeNames{
     {{{SharedNegative::Agreement, "agreement"}, {SharedNegative::NoEvidence, "no-evidence"}}}};
 constexpr EnumNames<DistinctPositives, 2> kDistinctPositivesNames{
-    {{{DistinctPositives::Ignore, "ignore"},
-      {DistinctPositives::Disagreement, "disagreement"}}}};
+    {{{DistinctPositives::Ignore, "ignore"}, {DistinctPositives::Disagreement, "disagreement"}}}};
+constexpr EnumNames<UntriedChoice, 2> kUntriedChoiceNames{
+    {{{UntriedChoice::Uniform, "uniform"}, {UntriedChoice::UnclaimedFirst, "unclaimed-first"}}}};
+constexpr EnumNames<MergeAdaption, 2> kMergeAdaptionNames{
+    {{{MergeAdaption::Always, "always"}, {MergeAdaption::Differing, "differing"}}}};
+constexpr EnumNames<AnalogyFrom, 2> kAnalogyFromNames{
+    {{{AnalogyFrom::Positive, "positive"}, {AnalogyFrom::NonNegative, "non-negative"}}}};
 constexpr EnumNames<MergeConflict, 2> kMergeConflictNames{
     {{{MergeConflict::KeepLarger, "keep-larger"}, {MergeConflict::Refuse, "refuse"}}}};
 
@@ -61,7 +66,7 @@ std::optional<double> parseNumber(std::string_view text) {
 struct Accessor {
   ParameterInfo info;
   std::function<std::string(const LearnerOptions&)> get;
-  std::function<double(const LearnerOptions&)> number;  // numeric options only
+  std::function<double(const LearnerOptions&)> number;         // numeric options only
   std::function<bool(LearnerOptions&, std::string_view)> set;  // false: not a valid value
 };
 
@@ -104,14 +109,14 @@ Accessor choice(std::string name,
 
 const std::vector<Accessor>& accessors() {
   static const std::vector<Accessor> table = {
-      numeric("rho_ra", "probability of a random action instead of the selection rules", 0.0,
-              1.0, &LearnerOptions::rho_ra),
+      numeric("rho_ra", "probability of a random action instead of the selection rules", 0.0, 1.0,
+              &LearnerOptions::rho_ra),
       numeric("delta_aw", "amount one weight adaption moves between attributes", 0.0, 3.0,
               &LearnerOptions::delta_aw),
       numeric("theta_mc", "normalised similarity at which two categories merge", -1.0, 1.0,
               &LearnerOptions::theta_mc),
-      numeric("theta_mf", "interval distance at or below which feature vectors merge", 0.0,
-              2.0, &LearnerOptions::theta_mf),
+      numeric("theta_mf", "interval distance at or below which feature vectors merge", 0.0, 2.0,
+              &LearnerOptions::theta_mf),
       choice("fit_tie", "which category gets an object that fits several", kFitTieNames,
              &LearnerOptions::fit_tie),
       choice("shared_negative", "how a failure both categories share counts in sigma_e",
@@ -120,6 +125,12 @@ const std::vector<Accessor>& accessors() {
              kDistinctPositivesNames, &LearnerOptions::distinct_positives),
       choice("merge_conflict", "merging categories with a positive/negative conflict",
              kMergeConflictNames, &LearnerOptions::merge_conflict),
+      choice("untried_choice", "how rule 3 picks among actions that have not failed",
+             kUntriedChoiceNames, &LearnerOptions::untried_choice),
+      choice("merge_adaption", "which merges adapt the weights", kMergeAdaptionNames,
+             &LearnerOptions::merge_adaption),
+      choice("analogy_from", "which similarity lets a category lend its action (rule 2)",
+             kAnalogyFromNames, &LearnerOptions::analogy_from),
   };
   return table;
 }
@@ -146,6 +157,9 @@ std::string_view toString(FitTieRule value) { return kFitTieNames.name(value); }
 std::string_view toString(SharedNegative value) { return kSharedNegativeNames.name(value); }
 std::string_view toString(DistinctPositives value) { return kDistinctPositivesNames.name(value); }
 std::string_view toString(MergeConflict value) { return kMergeConflictNames.name(value); }
+std::string_view toString(UntriedChoice value) { return kUntriedChoiceNames.name(value); }
+std::string_view toString(MergeAdaption value) { return kMergeAdaptionNames.name(value); }
+std::string_view toString(AnalogyFrom value) { return kAnalogyFromNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
   LearnerOptions options;
@@ -153,6 +167,9 @@ LearnerOptions LearnerOptions::reference() {
   options.shared_negative = SharedNegative::Agreement;
   options.distinct_positives = DistinctPositives::Ignore;
   options.merge_conflict = MergeConflict::KeepLarger;
+  options.untried_choice = UntriedChoice::Uniform;
+  options.merge_adaption = MergeAdaption::Always;
+  options.analogy_from = AnalogyFrom::Positive;
   return options;
 }
 
@@ -172,10 +189,10 @@ std::optional<Error> LearnerOptions::validate() const {
     if (!accessor.info.numeric) continue;
     const double value = accessor.number(*this);
     if (!(value >= accessor.info.min && value <= accessor.info.max)) {
-      return Error{ErrorCode::InvalidArgument,
-                   accessor.info.name + " = " + accessor.get(*this) + " is outside [" +
-                       formatNumber(accessor.info.min) + ", " + formatNumber(accessor.info.max) +
-                       "]"};
+      return Error{ErrorCode::InvalidArgument, accessor.info.name + " = " + accessor.get(*this) +
+                                                   " is outside [" +
+                                                   formatNumber(accessor.info.min) + ", " +
+                                                   formatNumber(accessor.info.max) + "]"};
     }
   }
   return std::nullopt;
@@ -201,8 +218,8 @@ Status setParameter(LearnerOptions& options, std::string_view name, std::string_
       for (const auto& c : accessor->info.choices) expected += (expected.empty() ? "" : ", ") + c;
       expected = "one of " + expected;
     }
-    return Error{ErrorCode::InvalidArgument, std::string(name) + ": '" + std::string(value) +
-                                                 "' is not " + expected};
+    return Error{ErrorCode::InvalidArgument,
+                 std::string(name) + ": '" + std::string(value) + "' is not " + expected};
   }
   if (auto error = candidate.validate()) return *error;
   options = candidate;

@@ -110,8 +110,7 @@ std::size_t Learner::Impl::mostResponsibleAttribute(std::size_t s, std::size_t t
 std::size_t Learner::Impl::mostDifferentAttribute(std::size_t s, std::size_t t) const {
   // The attribute in which the two categories differ most: the lowest unweighted similarity.
   const auto values = cache.at(s, t);
-  return static_cast<std::size_t>(std::min_element(values.begin(), values.end()) -
-                                  values.begin());
+  return static_cast<std::size_t>(std::min_element(values.begin(), values.end()) - values.begin());
 }
 
 bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
@@ -215,8 +214,12 @@ void Learner::Impl::runMergeLoop(RewardSummary& summary) {
     const auto [keep, absorb] = mergeCandidate();
     if (keep == kNoSlot) break;
     // Weight adaption, case 1: lower the attribute in which the pair differs most.
-    adaptWeights(mostDifferentAttribute(keep, absorb), WeightCause::Merge, keep, absorb,
-                 summary);
+    // With MergeAdaption::Differing only when the pair really differs in it.
+    const std::size_t attribute = mostDifferentAttribute(keep, absorb);
+    if (options.merge_adaption == MergeAdaption::Always ||
+        cache.at(keep, absorb)[attribute] <= 0.0) {
+      adaptWeights(attribute, WeightCause::Merge, keep, absorb, summary);
+    }
     mergeInto(keep, absorb);
     ++summary.merges;
   }

@@ -9,9 +9,8 @@ namespace hybridcat::eval {
 namespace {
 
 ObjectStream scripted(const std::vector<SortingType>& types) {
-  ObjectStream stream{knowledge::Schema::sortingScenario(),
-                      knowledge::ActionSet::sortingScenario(),
-                      {}};
+  ObjectStream stream{
+      knowledge::Schema::sortingScenario(), knowledge::ActionSet::sortingScenario(), {}};
   for (SortingType type : types) {
     stream.items.push_back({exactFeatures(type), std::string(toString(type)), correctAction(type)});
   }
@@ -59,8 +58,8 @@ TEST(RunStream, DesiredCategoriesCannotFormAboveOneThird) {
 }
 
 TEST(RunStream, FinalCategoriesListMemberTypes) {
-  const auto stream = scripted({SortingType::RedApple, SortingType::RedApple,
-                                SortingType::YellowBlock});
+  const auto stream =
+      scripted({SortingType::RedApple, SortingType::RedApple, SortingType::YellowBlock});
   const RunRecord run = runStream(stream, knowledge::LearnerOptions::defaults(), 1).value();
   std::int64_t total = 0;
   for (const auto& category : run.categories) {

@@ -8,7 +8,9 @@ namespace {
 using knowledge::Event;
 using Kind = knowledge::Event::Kind;
 
-Event event(Kind kind, std::uint64_t step, knowledge::CategoryId category,
+Event event(Kind kind,
+            std::uint64_t step,
+            knowledge::CategoryId category,
             knowledge::CategoryId other = 0) {
   return Event{kind, step, category, other};
 }

@@ -117,11 +117,17 @@ TEST_P(PaperExamples, GreenAppleGetsFruitBasketByAnalogy) {
             learner.similarity(green_apple.category, red_apple.category));
 }
 
-// At the initial weights the analogy does not exist: a green apple scores exactly 0 against
-// red apples (-1 + 1 + 0), which is not positive, so the choice is a random untried action.
-TEST_P(PaperExamples, NoAnalogyAtInitialWeights) {
-  Learner learner = makeLearner(0.05);
-  teach(learner, kRedApple, kFruitBasket, Reward::Positive);
+// At the initial weights the paper's analogy does not exist: a green apple scores exactly 0
+// against red apples (-1 + 1 + 0), which is not positive, so the choice is a random untried
+// action. (hybridcat's default analogy_from=non-negative lends at 0: see
+// learner_improvements_test.cpp.)
+TEST(PaperReading, NoAnalogyAtInitialWeights) {
+  Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                    LearnerOptions::reference(), 7)
+                        .value();
+  Decision red = learner.perceive(kRedApple).value();
+  red.action = kFruitBasket;
+  ASSERT_TRUE(learner.reward(red, Reward::Positive).ok());
   const Decision green_apple = learner.perceive(kGreenApple).value();
   EXPECT_EQ(green_apple.rule, SelectionRule::Untried);
   EXPECT_DOUBLE_EQ(green_apple.most_similar_similarity, 0.0);

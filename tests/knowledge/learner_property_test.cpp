@@ -44,8 +44,8 @@ struct StreamSetup {
 };
 
 LearnerOptions randomOptions(Rng& rng) {
-  LearnerOptions options = rng.bernoulli(0.5) ? LearnerOptions::reference()
-                                              : LearnerOptions::defaults();
+  LearnerOptions options =
+      rng.bernoulli(0.5) ? LearnerOptions::reference() : LearnerOptions::defaults();
   options.theta_mc = -0.2 + 1.2 * rng.uniform01();
   options.delta_aw = 0.3 * rng.uniform01();
   options.theta_mf = 0.6 * rng.uniform01();
@@ -100,10 +100,9 @@ void checkInvariants(const Learner& learner, std::uint64_t objects_counted) {
         ASSERT_DOUBLE_EQ(cached[f],
                          featureSimilarity(ca.features[f], ca.objects, cb.features[f], cb.objects));
       }
-      ASSERT_DOUBLE_EQ(cached.back(),
-                       experienceSimilarity(ca.experiences, cb.experiences,
-                                            learner.options().shared_negative,
-                                            learner.options().distinct_positives));
+      ASSERT_DOUBLE_EQ(cached.back(), experienceSimilarity(ca.experiences, cb.experiences,
+                                                           learner.options().shared_negative,
+                                                           learner.options().distinct_positives));
     }
   }
 }

@@ -30,8 +30,8 @@ TEST(FeatureSimilarity, SumsOverTheSmallerSetWithProbabilities) {
   // C_j = {green} (P 1); C_k = {red, green, yellow} (P 1/3 each): the best partner of green is
   // green with (1 - 0) * 1 * 1/3.
   const std::vector<IntervalVector> green{point({0, 1, 0, 0}, 1)};
-  const std::vector<IntervalVector> blocks{
-      point({1, 0, 0, 0}, 1), point({0, 1, 0, 0}, 1), point({0, 0, 1, 0}, 1)};
+  const std::vector<IntervalVector> blocks{point({1, 0, 0, 0}, 1), point({0, 1, 0, 0}, 1),
+                                           point({0, 0, 1, 0}, 1)};
   EXPECT_DOUBLE_EQ(featureSimilarity(green, 1, blocks, 3), 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(featureSimilarity(blocks, 3, green, 1), 1.0 / 3.0);
 }
@@ -45,18 +45,18 @@ TEST(FeatureSimilarity, EqualSizedSetsAreSymmetric) {
 TEST(ExperienceSimilarity, SharedPositiveAgreesAndConflictDisagrees) {
   const std::vector<E> a{E::Positive, E::Negative, E::None};
   const std::vector<E> b{E::Positive, E::Positive, E::None};
-  EXPECT_DOUBLE_EQ(
-      experienceSimilarity(a, b, SharedNegative::Agreement, DistinctPositives::Ignore), 0.0);
+  EXPECT_DOUBLE_EQ(experienceSimilarity(a, b, SharedNegative::Agreement, DistinctPositives::Ignore),
+                   0.0);
   const std::vector<E> c{E::Positive, E::None, E::None};
-  EXPECT_DOUBLE_EQ(
-      experienceSimilarity(a, c, SharedNegative::Agreement, DistinctPositives::Ignore), 1.0);
+  EXPECT_DOUBLE_EQ(experienceSimilarity(a, c, SharedNegative::Agreement, DistinctPositives::Ignore),
+                   1.0);
 }
 
 TEST(ExperienceSimilarity, SharedNegativeReadings) {
   const std::vector<E> a{E::None, E::None, E::Negative};
   const std::vector<E> b{E::None, E::None, E::Negative};
-  EXPECT_DOUBLE_EQ(
-      experienceSimilarity(a, b, SharedNegative::Agreement, DistinctPositives::Ignore), 1.0);
+  EXPECT_DOUBLE_EQ(experienceSimilarity(a, b, SharedNegative::Agreement, DistinctPositives::Ignore),
+                   1.0);
   EXPECT_DOUBLE_EQ(
       experienceSimilarity(a, b, SharedNegative::NoEvidence, DistinctPositives::Ignore), 0.0);
 }
@@ -80,8 +80,8 @@ TEST(ExperienceSimilarity, DistinctPositivesReadings) {
 TEST(ExperienceSimilarity, NeutralCountsAsZeroEvidence) {
   const std::vector<E> a{E::Positive, E::Neutral};
   const std::vector<E> b{E::Positive, E::Negative};
-  EXPECT_DOUBLE_EQ(
-      experienceSimilarity(a, b, SharedNegative::Agreement, DistinctPositives::Ignore), 0.5);
+  EXPECT_DOUBLE_EQ(experienceSimilarity(a, b, SharedNegative::Agreement, DistinctPositives::Ignore),
+                   0.5);
 }
 
 }  // namespace

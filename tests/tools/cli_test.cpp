@@ -24,7 +24,8 @@ Output run(const std::string& arguments) {
   if (!pipe) return result;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.out.append(buffer.data(), n);
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
@@ -89,8 +90,9 @@ TEST(Cli, BadParameterIsAUsageError) {
 
 TEST(Cli, SweepWritesTableAndFigures) {
   const auto dir = scratch("sweep");
-  const Output result = run("sweep --out " + dir.string() +
-                            " --theta-mc 0.2:0.4:0.1 --delta-aw 0:0.1:0.05 --permutations 3 --quiet");
+  const Output result =
+      run("sweep --out " + dir.string() +
+          " --theta-mc 0.2:0.4:0.1 --delta-aw 0:0.1:0.05 --permutations 3 --quiet");
   ASSERT_EQ(result.exit_code, 0);
   std::ifstream csv(dir / "sweep.csv");
   std::string line;

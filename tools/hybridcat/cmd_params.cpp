@@ -1,7 +1,6 @@
 // hybridcat params: the learner's tunable options, their ranges and the presets' values.
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <memory>
 

@@ -2,7 +2,6 @@
 // the proposed framework"), or a stream of objects from a CSV file.
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <memory>
 
@@ -59,6 +58,12 @@ void printSummary(const eval::SortSummary& s, std::ostream& out) {
   row("step of last wrong action", s.last_wrong_step);
   row("final categories", s.final_categories);
   table.print(out);
+  out << "wrong actions by cause (mean per run):";
+  for (std::size_t c = 0; c < eval::kWrongCauseCount; ++c) {
+    out << (c ? ", " : " ") << eval::toString(static_cast<eval::WrongCause>(c)) << ' '
+        << formatNumber(s.mean_wrong_by_cause[c], 2);
+  }
+  out << '\n';
   out << "desired categories reached in " << formatNumber(100.0 * s.reached_fraction) << "% of "
       << s.runs << " run" << (s.runs == 1 ? "" : "s") << '\n';
 }
@@ -70,8 +75,8 @@ void printFinalKnowledge(const eval::RunRecord& run,
   for (const auto& category : run.categories) {
     std::string members;
     for (const auto& [type, count] : category.members) {
-      members += (members.empty() ? "" : ", ") + (type.empty() ? "?" : type) + " " +
-                 std::to_string(count);
+      members +=
+          (members.empty() ? "" : ", ") + (type.empty() ? "?" : type) + " " + std::to_string(count);
     }
     table.addRow({std::to_string(category.id), std::to_string(category.objects), members,
                   experienceText(category, stream.actions)});
@@ -97,7 +102,9 @@ void printRuns(const std::vector<eval::RunRecord>& runs, std::ostream& out) {
   table.print(out);
 }
 
-void printTrace(const eval::RunRecord& run, const knowledge::ActionSet& actions, std::ostream& out) {
+void printTrace(const eval::RunRecord& run,
+                const knowledge::ActionSet& actions,
+                std::ostream& out) {
   TextTable table({"step", "object", "category", "rule", "action", "reward", "similar",
                    "categories", "desired"});
   for (const auto& step : run.steps) {
@@ -121,8 +128,8 @@ void printCsv(const std::vector<eval::RunRecord>& runs, std::ostream& out) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& m = runs[i].measures;
     out << i + 1 << ',' << runs[i].seed << ',' << m.steps << ',' << m.wrong_actions << ','
-        << (m.steps_to_desired ? std::to_string(*m.steps_to_desired) : "") << ','
-        << m.lower_bound << ',' << (m.reached ? 1 : 0) << ',' << m.last_wrong_step << ','
+        << (m.steps_to_desired ? std::to_string(*m.steps_to_desired) : "") << ',' << m.lower_bound
+        << ',' << (m.reached ? 1 : 0) << ',' << m.last_wrong_step << ','
         << runs[i].categories.size() << '\n';
   }
 }
@@ -237,9 +244,10 @@ void addSortCommand(CLI::App& app, Runner& runner) {
           ->check(CLI::PositiveNumber);
   command->add_option("--threads", o->threads, "worker threads, 0 for every core")
       ->capture_default_str();
-  command->add_option("--stream", o->stream,
-                      "run on the objects of this CSV file (see docs/file_formats.md) instead; "
-                      "one run in file order unless --permutations is given")
+  command
+      ->add_option("--stream", o->stream,
+                   "run on the objects of this CSV file (see docs/file_formats.md) instead; "
+                   "one run in file order unless --permutations is given")
       ->check(CLI::ExistingFile);
   addLearnerFlags(*command, o->learner);
   auto* json = command->add_flag("--json", o->json, "print the summary and every run as JSON");

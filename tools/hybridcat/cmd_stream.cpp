@@ -2,7 +2,6 @@
 // permutation of `hybridcat sort` presents them.
 
 #include <CLI/CLI.hpp>
-
 #include <fstream>
 #include <iostream>
 #include <limits>

@@ -2,10 +2,10 @@
 // framework", figure "System performance for different parameter combinations").
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <tuple>
 
 #include "cli_support.h"
 #include "commands.h"
@@ -24,7 +24,7 @@ struct SweepCommandOptions {
   std::string variants = "exact,uncertain";
   ScenarioFlags scenario;
   LearnerFlags learner;
-  std::size_t permutations = 10;
+  std::size_t permutations = 20;
   std::size_t threads = 0;
   std::string out;
   bool quiet = false;
@@ -77,7 +77,8 @@ int runSweepCommand(const SweepCommandOptions& o) {
   options.base.keep_steps = false;
 
   Progress progress("sweep runs", !o.quiet);
-  auto cells = eval::runSweep(options, [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+  auto cells =
+      eval::runSweep(options, [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   if (!cells) return reportError(cells.error());
   if (auto status = writeSweepOutputs(o.out, options, *cells); !status) {
     return reportError(status.error());
@@ -87,27 +88,28 @@ int runSweepCommand(const SweepCommandOptions& o) {
   const std::size_t per_variant = options.theta_mc.size() * options.delta_aw.size();
   std::cout << "hybridcat sweep: " << options.theta_mc.size() << " theta_mc x "
             << options.delta_aw.size() << " delta_aw, " << o.permutations
-            << " orders per cell, learner " << o.learner.config << " ("
-            << describeOptions(*learner) << ")\n\n";
-  TextTable table({"variant", "cells reaching in every order", "best theta_mc", "best delta_aw",
-                   "median steps", "median wrong"});
+            << " orders per cell, learner " << o.learner.config << " (" << describeOptions(*learner)
+            << ")\n\n";
+  TextTable table({"variant", "cells reaching in 90% of orders", "best theta_mc", "best delta_aw",
+                   "reached", "median steps", "median wrong"});
   for (std::size_t v = 0; v < options.variants.size(); ++v) {
     std::size_t reaching = 0;
     const eval::SweepCell* best = nullptr;
     for (std::size_t i = 0; i < per_variant; ++i) {
       const auto& cell = (*cells)[v * per_variant + i];
-      if (cell.summary.reached_fraction < 1.0) continue;
-      ++reaching;
-      if (!best || cell.summary.steps_to_desired.median < best->summary.steps_to_desired.median ||
-          (cell.summary.steps_to_desired.median == best->summary.steps_to_desired.median &&
-           cell.summary.wrong_actions.median < best->summary.wrong_actions.median)) {
-        best = &cell;
-      }
+      reaching += cell.summary.reached_fraction >= kGoodReachedFraction;
+      // Best: most often reached, then fewest wrong actions, then fastest.
+      auto key = [](const eval::SweepCell& c) {
+        return std::tuple(-c.summary.reached_fraction, c.summary.wrong_actions.median,
+                          c.summary.steps_to_desired.median);
+      };
+      if (!best || key(cell) < key(*best)) best = &cell;
     }
     table.addRow({std::string(eval::toString(options.variants[v])),
                   std::to_string(reaching) + " of " + std::to_string(per_variant),
                   best ? formatNumber(best->theta_mc, 3) : "-",
                   best ? formatNumber(best->delta_aw, 3) : "-",
+                  best ? formatNumber(100.0 * best->summary.reached_fraction) + "%" : "-",
                   best ? formatNumber(best->summary.steps_to_desired.median) : "-",
                   best ? formatNumber(best->summary.wrong_actions.median) : "-"});
   }
@@ -131,8 +133,7 @@ void addSweepCommand(CLI::App& app, Runner& runner) {
       ->capture_default_str();
   command->add_option("--delta-aw", o->delta_aw, "grid first:last:step (or one value)")
       ->capture_default_str();
-  command->add_option("--variants", o->variants, "comma-separated variants")
-      ->capture_default_str();
+  command->add_option("--variants", o->variants, "comma-separated variants")->capture_default_str();
   command->add_option("--permutations", o->permutations, "random orders per cell")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -25,7 +25,13 @@ nlohmann::json toJson(const eval::Percentiles& p) {
 }
 
 nlohmann::json toJson(const eval::SortSummary& s) {
+  nlohmann::json causes = nlohmann::json::object();
+  for (std::size_t c = 0; c < eval::kWrongCauseCount; ++c) {
+    causes[std::string(eval::toString(static_cast<eval::WrongCause>(c)))] =
+        s.mean_wrong_by_cause[c];
+  }
   return {{"runs", s.runs},
+          {"mean_wrong_actions_by_cause", causes},
           {"wrong_actions", toJson(s.wrong_actions)},
           {"steps_to_desired", toJson(s.steps_to_desired)},
           {"lower_bound", toJson(s.lower_bound)},
@@ -61,6 +67,11 @@ nlohmann::json toJson(const eval::RunRecord& run,
   out["lower_bound"] = m.lower_bound;
   out["reached"] = m.reached;
   out["last_wrong_step"] = m.last_wrong_step;
+  nlohmann::json causes = nlohmann::json::object();
+  for (std::size_t c = 0; c < eval::kWrongCauseCount; ++c) {
+    causes[std::string(eval::toString(static_cast<eval::WrongCause>(c)))] = m.wrong_by_cause[c];
+  }
+  out["wrong_actions_by_cause"] = causes;
   nlohmann::json categories = nlohmann::json::array();
   for (const auto& category : run.categories) {
     nlohmann::json members = nlohmann::json::object();

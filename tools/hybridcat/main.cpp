@@ -1,7 +1,6 @@
 // hybridcat: learn object categories and actions online from a supervisor's rewards.
 
 #include <CLI/CLI.hpp>
-
 #include <exception>
 #include <iostream>
 

@@ -1,7 +1,6 @@
 #include "scenario_flags.h"
 
 #include <CLI/CLI.hpp>
-
 #include <sstream>
 
 namespace hybridcat::cli {
@@ -22,15 +21,15 @@ Result<eval::SortingScenarioOptions> ScenarioFlags::resolve(eval::SortingVariant
       options.frequencies[i] = std::stod(field, &used);
       if (used != field.size()) throw std::invalid_argument(field);
     } catch (const std::exception&) {
-      return Error{ErrorCode::InvalidArgument,
-                   "--frequencies: '" + field + "' is not a number"};
+      return Error{ErrorCode::InvalidArgument, "--frequencies: '" + field + "' is not a number"};
     }
     ++i;
   }
   if (i != eval::kSortingTypeCount) {
     return Error{ErrorCode::InvalidArgument,
                  "--frequencies: expected six values (red-apple, green-apple, brown-apple, "
-                 "red-block, green-block, yellow-block), got " + std::to_string(i)};
+                 "red-block, green-block, yellow-block), got " +
+                     std::to_string(i)};
   }
   if (auto error = options.validate()) return *error;
   return options;

@@ -29,7 +29,7 @@ std::vector<bool> goodInEveryVariant(const std::vector<eval::SweepCell>& cells,
   const std::size_t per_variant = cells.size() / variants;
   std::vector<bool> good(per_variant, true);
   for (std::size_t c = 0; c < cells.size(); ++c) {
-    if (cells[c].summary.reached_fraction < 1.0) good[c % per_variant] = false;
+    if (cells[c].summary.reached_fraction < kGoodReachedFraction) good[c % per_variant] = false;
   }
   return good;
 }
@@ -64,14 +64,15 @@ Status writeSweepOutputs(const std::string& directory,
   const std::size_t nt = options.theta_mc.size();
   const std::size_t nd = options.delta_aw.size();
   for (std::size_t v = 0; v < options.variants.size(); ++v) {
-    std::ofstream dots(dir / ("sweep_" + std::string(eval::toString(options.variants[v])) +
-                              ".dat"));
-    dots << "# theta_mc delta_aw reached_all steps_to_desired_median reached_fraction\n";
+    std::ofstream dots(dir /
+                       ("sweep_" + std::string(eval::toString(options.variants[v])) + ".dat"));
+    dots << "# theta_mc delta_aw median_reached steps_to_desired_median reached_fraction\n";
     for (std::size_t i = 0; i < nt * nd; ++i) {
       const auto& cell = cells[v * nt * nd + i];
-      const bool all = cell.summary.reached_fraction >= 1.0;
-      dots << cell.theta_mc << ' ' << cell.delta_aw << ' ' << (all ? 1 : 0) << ' '
-           << (all ? number(cell.summary.steps_to_desired.median) : std::string("NaN")) << ' '
+      // The median run reached the desired categories exactly when the median is finite.
+      const bool reached = std::isfinite(cell.summary.steps_to_desired.median);
+      dots << cell.theta_mc << ' ' << cell.delta_aw << ' ' << (reached ? 1 : 0) << ' '
+           << (reached ? number(cell.summary.steps_to_desired.median) : std::string("NaN")) << ' '
            << cell.summary.reached_fraction << '\n';
     }
   }
@@ -104,18 +105,19 @@ Status writeSweepOutputs(const std::string& directory,
   std::ofstream script(dir / "sweep.gp");
   script << "# Renders the parameter-sensitivity figure; run from this directory.\n"
          << "set xlabel 'theta_{mc}'\nset ylabel 'delta_{aw}'\n"
-         << "set xrange [" << options.theta_mc.front() - dt << ':'
-         << options.theta_mc.back() + dt << "]\n"
-         << "set yrange [" << options.delta_aw.front() - dd << ':'
-         << options.delta_aw.back() + dd << "]\n"
+         << "set xrange [" << options.theta_mc.front() - dt << ':' << options.theta_mc.back() + dt
+         << "]\n"
+         << "set yrange [" << options.delta_aw.front() - dd << ':' << options.delta_aw.back() + dd
+         << "]\n"
          << "set cblabel 'objects until the desired categories (median)'\n"
          << "set palette defined (0 '#1a9850', 0.5 '#fee08b', 1 '#d73027')\n"
          << "set key off\nset grid\n";
   auto render = [&](const std::string& terminal, const std::string& file) {
     script << "set terminal " << terminal << "\nset output '" << file << "'\n"
-           << "set multiplot layout 1," << panels << " title 'hybridcat sweep: "
-           << options.base.permutations << " orders per cell; crosses: not reached in every "
-           << "order; outline: good in every variant'\n";
+           << "set multiplot layout 1," << panels
+           << " title 'hybridcat sweep: " << options.base.permutations
+           << " orders per cell; cross: the median run does not reach the desired "
+           << "categories; outline: reached in 90% of orders in every variant'\n";
     for (std::size_t v = 0; v < panels; ++v) {
       const std::string name(eval::toString(options.variants[v]));
       script << "set title '" << name << " features'\n"
@@ -136,8 +138,10 @@ Status writeSweepOutputs(const std::string& directory,
   const std::string command =
       "cd " + quoteForShell(dir.string()) + " && gnuplot sweep.gp 2> sweep_gnuplot.log";
   if (std::system(command.c_str()) != 0) {
-    return Error{ErrorCode::IoError, "gnuplot failed to draw the figure (is gnuplot installed? "
-                                     "see " + (dir / "sweep_gnuplot.log").string() + ")"};
+    return Error{ErrorCode::IoError,
+                 "gnuplot failed to draw the figure (is gnuplot installed? "
+                 "see " +
+                     (dir / "sweep_gnuplot.log").string() + ")"};
   }
   return Ok{};
 }

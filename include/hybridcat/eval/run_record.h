@@ -1,8 +1,10 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hybridcat/knowledge/category.h"
@@ -10,14 +12,27 @@
 
 namespace hybridcat::eval {
 
+/// Where a wrong action came from, read off the rule that chose it.
+enum class WrongCause : std::uint8_t {
+  FirstGuess,     ///< a new category with no usable analogy: a random untried action
+  Retry,          ///< a known category whose earlier actions failed: another random one
+  Analogy,        ///< borrowed from a similar category that turned out to differ
+  OwnExperience,  ///< the category's own positive action: it holds objects of another class
+                  ///< (a wrong merge, or an object that fitted the wrong category)
+  Exploration,    ///< a random action drawn with probability rho_ra
+};
+inline constexpr std::size_t kWrongCauseCount = 5;
+std::string_view toString(WrongCause cause);
+WrongCause wrongCause(const knowledge::Decision& decision);
+
 /// One learning step of a run.
 struct StepRecord {
   std::uint64_t step = 0;
   std::string type;
   knowledge::Decision decision;
   knowledge::ActionId correct_action = 0;
-  bool wrong = false;     ///< the action was not the correct one (rewarded negatively)
-  bool desired = false;   ///< after the step, the objects so far form the desired partition
+  bool wrong = false;          ///< the action was not the correct one (rewarded negatively)
+  bool desired = false;        ///< after the step, the objects so far form the desired partition
   std::size_t categories = 0;  ///< categories after the step
 };
 
@@ -43,6 +58,8 @@ struct RunMeasures {
   std::uint64_t wrong_actions = 0;
   /// Step of the last wrong action, 0 when there was none.
   std::uint64_t last_wrong_step = 0;
+  /// Wrong actions by cause (index: WrongCause).
+  std::array<std::uint64_t, kWrongCauseCount> wrong_by_cause{};
   std::uint64_t steps = 0;
 };
 

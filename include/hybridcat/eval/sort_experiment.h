@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -27,6 +28,8 @@ struct SortSummary {
   Percentiles last_wrong_step;
   Percentiles final_categories;
   double reached_fraction = 0.0;
+  /// Mean wrong actions per run by cause (index: WrongCause).
+  std::array<double, kWrongCauseCount> mean_wrong_by_cause{};
 };
 
 SortSummary summarise(const std::vector<RunRecord>& runs);

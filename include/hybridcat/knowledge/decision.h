@@ -23,9 +23,9 @@ std::string_view toString(SelectionRule rule);
 
 /// What the learner decided for a perceived object, and why.
 struct Decision {
-  std::uint64_t step = 0;            ///< 1 for the first object perceived, and so on.
-  CategoryId category = kNoCategory; ///< The category the object was counted in.
-  bool new_category = false;         ///< True when the object fitted nothing and founded it.
+  std::uint64_t step = 0;             ///< 1 for the first object perceived, and so on.
+  CategoryId category = kNoCategory;  ///< The category the object was counted in.
+  bool new_category = false;          ///< True when the object fitted nothing and founded it.
   /// The chosen action. A caller that performed another action (a demonstration, say) may
   /// set this to that action before calling Learner::reward.
   ActionId action = 0;

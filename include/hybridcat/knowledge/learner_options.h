@@ -38,7 +38,32 @@ enum class MergeConflict {
   Refuse,      ///< Such a pair is never merged, whatever its similarity.
 };
 
+/// How rule 3 picks among the actions that have not failed with the category.
+enum class UntriedChoice {
+  Uniform,         ///< uniformly, as the paper says
+  UnclaimedFirst,  ///< uniformly among those no other category has a positive experience
+                   ///< with, if any: an object unlike every known category (no analogy) is
+                   ///< more likely to need an action no known category needs
+};
+
+/// Which categories rule 2 may borrow an action from.
+enum class AnalogyFrom {
+  Positive,     ///< normalised similarity > 0, as the paper says
+  NonNegative,  ///< >= 0: at the initial weights an object that shares all but one feature
+                ///< with a category scores exactly 0 (e.g. a green block against red blocks)
+};
+
+/// When a merge adapts the weights (paper: Dynamic Weight Adaption, case 1).
+enum class MergeAdaption {
+  Always,     ///< every merge lowers the attribute in which the pair differs most
+  Differing,  ///< only when the pair really differs in it (its similarity is <= 0); two
+              ///< near-identical objects merging say nothing about which attribute matters
+};
+
 std::string_view toString(FitTieRule value);
+std::string_view toString(MergeAdaption value);
+std::string_view toString(AnalogyFrom value);
+std::string_view toString(UntriedChoice value);
 std::string_view toString(SharedNegative value);
 std::string_view toString(DistinctPositives value);
 std::string_view toString(MergeConflict value);
@@ -63,6 +88,9 @@ struct LearnerOptions {
   SharedNegative shared_negative = SharedNegative::NoEvidence;
   DistinctPositives distinct_positives = DistinctPositives::Disagreement;
   MergeConflict merge_conflict = MergeConflict::Refuse;
+  UntriedChoice untried_choice = UntriedChoice::UnclaimedFirst;
+  MergeAdaption merge_adaption = MergeAdaption::Differing;
+  AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();
@@ -81,10 +109,10 @@ struct LearnerOptions {
 /// A tunable option, described so that generic tools (the CLI's --set, the sweep) need no
 /// per-option code.
 struct ParameterInfo {
-  std::string name;               ///< e.g. "theta_mc"
+  std::string name;  ///< e.g. "theta_mc"
   std::string description;
-  bool numeric = true;            ///< false for a choice between named readings
-  double min = 0.0, max = 0.0;    ///< valid range of a numeric parameter
+  bool numeric = true;               ///< false for a choice between named readings
+  double min = 0.0, max = 0.0;       ///< valid range of a numeric parameter
   std::vector<std::string> choices;  ///< names of a choice parameter
 };
 

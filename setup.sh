@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian 12 packages), builds hybridcat and runs either its main job
+# or its whole test suite. Run as root on a fresh machine, or as a user with the packages.
+#
+#   ./setup.sh main    build, then run the sorting scenario (the paper's main evaluation)
+#   ./setup.sh test    build, then run every test: release, ASan+UBSan, installed-package
+#                      consumer, and the source format check
+set -euo pipefail
+
+mode="${1:-main}"
+case "$mode" in
+  main | test) ;;
+  *)
+    echo "usage: $0 main|test" >&2
+    exit 2
+    ;;
+esac
+cd "$(dirname "$0")"
+jobs="$(nproc)"
+
+packages=(cmake g++ make libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+          gnuplot-nox)
+if [[ "$mode" == test ]]; then packages+=(clang-format); fi
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  if [[ "$(id -u)" != 0 ]]; then
+    echo "setup: run as root, or install these packages first" >&2
+    exit 1
+  fi
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build() {  # build <dir> <cmake args...>
+  local dir="$1"
+  shift
+  cmake -S . -B "$dir" -DHYBRIDCAT_WERROR=ON "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs"
+}
+
+build build -DCMAKE_BUILD_TYPE=Release
+
+if [[ "$mode" == main ]]; then
+  ./build/tools/hybridcat/hybridcat sort --variant exact
+  exit 0
+fi
+
+echo "== tests (release)" >&2
+ctest --test-dir build --output-on-failure -j "$jobs"
+
+echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)" >&2
+build build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDCAT_SANITIZE=ON \
+  -DHYBRIDCAT_BUILD_BENCHMARKS=OFF -DHYBRIDCAT_BUILD_EXAMPLES=OFF
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build-sanitize --output-on-failure -j "$jobs"
+
+echo "== installed package consumer" >&2
+rm -rf build/install build/consumer
+cmake --install build --prefix build/install >/dev/null
+cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/install" >/dev/null
+cmake --build build/consumer -j "$jobs"
+./build/consumer/consumer
+
+echo "== benchmarks build and run once" >&2
+./build/bench/learner_benchmark --benchmark_min_time=0.01 >/dev/null
+
+echo "== source format" >&2
+git ls-files '*.h' '*.cpp' | xargs clang-format --dry-run --Werror
+echo "setup: all tests passed" >&2

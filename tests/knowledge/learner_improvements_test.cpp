@@ -1,0 +1,103 @@
+// The options by which hybridcat's default goes beyond the paper's text (docs/algorithm.md,
+// D20-D22), each against the literal reading.
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "hybridcat/knowledge/learner.h"
+#include "sorting_objects.h"
+
+namespace hybridcat::knowledge {
+namespace {
+
+using namespace testing;
+
+Learner make(LearnerOptions options, std::uint64_t seed) {
+  return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, seed)
+      .value();
+}
+
+void teach(Learner& learner, const SortingObject& object, ActionId action) {
+  Decision d = learner.perceive(object).value();
+  d.action = action;
+  ASSERT_TRUE(learner.reward(d, Reward::Positive).ok());
+}
+
+TEST(AnalogyFrom, NonNegativeLendsAtZeroSimilarity) {
+  LearnerOptions options = LearnerOptions::reference();
+  options.analogy_from = AnalogyFrom::NonNegative;
+  Learner learner = make(options, 3);
+  teach(learner, kRedBlock, kToyBox);
+  const Decision green_block = learner.perceive(kGreenBlock).value();
+  EXPECT_DOUBLE_EQ(green_block.most_similar_similarity, 0.0);
+  EXPECT_EQ(green_block.rule, SelectionRule::Analogy);
+  EXPECT_EQ(green_block.action, kToyBox);
+}
+
+TEST(AnalogyFrom, NonNegativeStillRefusesDissimilar) {
+  LearnerOptions options = LearnerOptions::reference();
+  options.analogy_from = AnalogyFrom::NonNegative;
+  Learner learner = make(options, 3);
+  teach(learner, kRedApple, kFruitBasket);
+  // A yellow block differs in color and shape: -2/3.
+  const Decision yellow_block = learner.perceive(kYellowBlock).value();
+  EXPECT_NE(yellow_block.rule, SelectionRule::Analogy);
+}
+
+// An object unlike every category (no analogy) is sent to an action no category claims.
+TEST(UntriedChoice, UnclaimedFirstAvoidsOtherCategoriesPositives) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    LearnerOptions options = LearnerOptions::reference();
+    options.untried_choice = UntriedChoice::UnclaimedFirst;
+    Learner learner = make(options, seed);
+    teach(learner, kRedApple, kFruitBasket);
+    const Decision block = learner.perceive(kYellowBlock).value();
+    EXPECT_EQ(block.rule, SelectionRule::Untried);
+    EXPECT_NE(block.action, kFruitBasket) << "seed " << seed;
+  }
+}
+
+TEST(UntriedChoice, UniformSometimesPicksAClaimedAction) {
+  int claimed = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    Learner learner = make(LearnerOptions::reference(), seed);
+    teach(learner, kRedApple, kFruitBasket);
+    claimed += learner.perceive(kYellowBlock)->action == kFruitBasket;
+  }
+  EXPECT_GT(claimed, 0);
+}
+
+// Two near-identical red apples merge: under `differing` that says nothing about which
+// attribute matters and leaves the weights alone; `always` lowers one.
+TEST(MergeAdaption, NearIdenticalMergeKeepsWeightsUnderDiffering) {
+  const std::vector<double> apple_a{0.9, 0.0, 0.0, 0.1, 0.95, 0.05};
+  const std::vector<double> apple_b{0.85, 0.0, 0.05, 0.1, 0.9, 0.1};
+  for (MergeAdaption adaption : {MergeAdaption::Always, MergeAdaption::Differing}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.merge_adaption = adaption;
+    Learner learner = make(options, 5);
+    Decision a = learner.perceive(apple_a).value();
+    a.action = kFruitBasket;
+    ASSERT_TRUE(learner.reward(a, Reward::Positive).ok());
+    Decision b = learner.perceive(apple_b).value();
+    ASSERT_TRUE(b.new_category);
+    b.action = kFruitBasket;
+    const RewardSummary summary = learner.reward(b, Reward::Positive).value();
+    ASSERT_EQ(summary.merges, 1u);
+    const bool unchanged =
+        learner.weights()[0] == 1.0 && learner.weights()[1] == 1.0 && learner.weights()[2] == 1.0;
+    EXPECT_EQ(unchanged, adaption == MergeAdaption::Differing);
+  }
+}
+
+TEST(MergeAdaption, DifferingStillAdaptsWhenColorsDiffer) {
+  Learner learner = make(LearnerOptions::defaults(), 5);
+  teach(learner, kRedApple, kFruitBasket);
+  teach(learner, kGreenApple, kFruitBasket);
+  EXPECT_EQ(learner.categoryCount(), 1u);
+  EXPECT_LT(learner.weights()[0], 1.0);
+}
+
+}  // namespace
+}  // namespace hybridcat::knowledge
