@@ -69,6 +69,7 @@ cmake --build build/consumer -j "$jobs"
 
 echo "== benchmarks build and run once" >&2
 ./build/bench/learner_benchmark --benchmark_min_time=0.01 >/dev/null
+./build/bench/sort_benchmark --benchmark_min_time=0.01 >/dev/null
 
 echo "== source format" >&2
 git ls-files '*.h' '*.cpp' | xargs clang-format --dry-run --Werror

@@ -8,3 +8,4 @@ function(hybridcat_add_benchmark name)
 endfunction()
 
 hybridcat_add_benchmark(learner_benchmark knowledge/learner_benchmark.cpp)
+hybridcat_add_benchmark(sort_benchmark eval/sort_benchmark.cpp)
