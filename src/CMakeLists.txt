@@ -8,6 +8,11 @@ add_library(hybridcat
   eval/sorting_scenario.cpp
   eval/statistics.cpp
   eval/sweep.cpp
+  eval/wcst_agents.cpp
+  eval/wcst_cards.cpp
+  eval/wcst_protocol.cpp
+  eval/wcst_scoring.cpp
+  eval/wcst_test.cpp
   io/stream_csv.cpp
   knowledge/action_set.cpp
   knowledge/category.cpp
@@ -40,6 +45,11 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sorting_scenario.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/statistics.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sweep.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_agents.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_cards.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_protocol.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_scoring.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_test.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/io/stream_csv.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/action_set.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/category.h

@@ -28,8 +28,8 @@ class LearnerAgent : public Agent {
   }
   Status feedback(const Card&, std::size_t pile, bool correct) override {
     decision_.action = pile;
-    auto summary = learner_.reward(decision_, correct ? knowledge::Reward::Positive
-                                                      : knowledge::Reward::Negative);
+    auto summary = learner_.reward(
+        decision_, correct ? knowledge::Reward::Positive : knowledge::Reward::Negative);
     if (!summary) return summary.error();
     return Ok{};
   }

@@ -5,8 +5,7 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kColors{"red", "green", "yellow", "blue"};
 constexpr std::array<std::string_view, 4> kForms{"triangle", "star", "cross", "circle"};
-constexpr std::array<std::string_view, 4> kFormsPlural{"triangles", "stars", "crosses",
-                                                       "circles"};
+constexpr std::array<std::string_view, 4> kFormsPlural{"triangles", "stars", "crosses", "circles"};
 constexpr std::array<std::string_view, 4> kNumbers{"one", "two", "three", "four"};
 
 }  // namespace
@@ -43,10 +42,9 @@ std::vector<Dimension> matchingDimensions(const Card& card, std::size_t pile) {
 }
 
 knowledge::Schema cardSchema() {
-  return knowledge::Schema::create(
-             {{"color", {kColors.begin(), kColors.end()}},
-              {"form", {kForms.begin(), kForms.end()}},
-              {"number", {kNumbers.begin(), kNumbers.end()}}})
+  return knowledge::Schema::create({{"color", {kColors.begin(), kColors.end()}},
+                                    {"form", {kForms.begin(), kForms.end()}},
+                                    {"number", {kNumbers.begin(), kNumbers.end()}}})
       .value();
 }
 

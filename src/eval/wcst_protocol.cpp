@@ -48,7 +48,8 @@ bool Examiner::running() const {
 
 const Card& Examiner::nextCard() {
   if (position_ == deck_.size()) {
-    for (std::size_t i = deck_.size(); i > 1; --i) std::swap(deck_[i - 1], deck_[rng_.uniformIndex(i)]);
+    for (std::size_t i = deck_.size(); i > 1; --i)
+      std::swap(deck_[i - 1], deck_[rng_.uniformIndex(i)]);
     position_ = 0;
     ++passes_dealt_;
   }

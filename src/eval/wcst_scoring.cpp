@@ -21,7 +21,7 @@ Score scoreTest(const std::vector<Trial>& trials,
                 std::size_t set_length) {
   Score score;
   score.cards = trials.size();
-  score.perseverative.assign(trials.size(), false);
+  score.perseverative.assign(trials.size(), 0);
 
   // Categories, errors, failures to maintain set: replay the run counter.
   std::size_t in_a_row = 0;
@@ -43,14 +43,15 @@ Score scoreTest(const std::vector<Trial>& trials,
   std::vector<std::optional<Dimension>> principle(trials.size());
   std::vector<std::vector<Dimension>> matched(trials.size());
   std::optional<Dimension> pp;
-  std::optional<Dimension> streak_dimension;  // three unambiguous errors to a new principle
+  // Three unambiguous errors in a row to one new principle switch to it; -1: no streak.
+  int streak_dimension = -1;
   std::vector<std::size_t> streak;
   for (std::size_t t = 0; t < trials.size(); ++t) {
     const Trial& trial = trials[t];
     if (t > 0 && trial.category != trials[t - 1].category) {
       pp = trials[t - 1].rule;  // the principle of the category just completed
       streak.clear();
-      streak_dimension.reset();
+      streak_dimension = -1;
     }
     matched[t] = matchingDimensions(trial.card, trial.pile);
     const bool unambiguous_error = !trial.correct && unambiguous(matched[t]);
@@ -60,28 +61,29 @@ Score scoreTest(const std::vector<Trial>& trials,
       continue;  // and is not itself perseverative
     }
     if (unambiguous_error && pp && matched[t].front() != *pp) {
-      if (streak_dimension != matched[t].front()) {
-        streak_dimension = matched[t].front();
+      const int dimension = static_cast<int>(matched[t].front());
+      if (streak_dimension != dimension) {
+        streak_dimension = dimension;
         streak.clear();
       }
       streak.push_back(t);
       if (streak.size() == 3) {
-        pp = streak_dimension;
+        pp = static_cast<Dimension>(streak_dimension);
         principle[streak[1]] = pp;
         principle[streak[2]] = pp;
-        score.perseverative[streak[1]] = true;
-        score.perseverative[streak[2]] = true;
+        score.perseverative[streak[1]] = 1;
+        score.perseverative[streak[2]] = 1;
         streak.clear();
-        streak_dimension.reset();
+        streak_dimension = -1;
         continue;
       }
     } else {
       streak.clear();
-      streak_dimension.reset();
+      streak_dimension = -1;
     }
     principle[t] = pp;
     if (pp && unambiguous(matched[t]) && matched[t].front() == *pp) {
-      score.perseverative[t] = true;
+      score.perseverative[t] = 1;
     }
   }
 
@@ -93,14 +95,14 @@ Score scoreTest(const std::vector<Trial>& trials,
          s += direction) {
       const auto i = static_cast<std::size_t>(s);
       if (trials[i].category != trials[t].category || principle[i] != principle[t]) return false;
-      if (unambiguous(matched[i])) return static_cast<bool>(score.perseverative[i]);
+      if (unambiguous(matched[i])) return score.perseverative[i] != 0;
     }
     return false;
   };
   for (std::size_t t = 0; t < trials.size(); ++t) {
     if (!principle[t] || matched[t].size() < 2 || !matches(matched[t], *principle[t])) continue;
     if (neighbour_perseverative(t, -1) && neighbour_perseverative(t, +1)) {
-      score.perseverative[t] = true;
+      score.perseverative[t] = 1;
     }
   }
 

@@ -72,6 +72,7 @@ struct Learner::Impl {
 
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, Reward reward);
+  bool holdsOnlyPending(std::size_t slot) const;
   std::size_t splitObjectOff(std::size_t slot, ActionId action, Reward reward);
   void adaptWeights(std::size_t attribute,
                     WeightCause cause,

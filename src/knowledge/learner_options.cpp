@@ -44,6 +44,9 @@ constexpr EnumNames<MergeAdaption, 2> kMergeAdaptionNames{
     {{{MergeAdaption::Always, "always"}, {MergeAdaption::Differing, "differing"}}}};
 constexpr EnumNames<AnalogyFrom, 2> kAnalogyFromNames{
     {{{AnalogyFrom::Positive, "positive"}, {AnalogyFrom::NonNegative, "non-negative"}}}};
+constexpr EnumNames<Contradiction, 2> kContradictionNames{
+    {{{Contradiction::Split, "split"},
+      {Contradiction::OverwriteIdentical, "overwrite-identical"}}}};
 constexpr EnumNames<MergeConflict, 2> kMergeConflictNames{
     {{{MergeConflict::KeepLarger, "keep-larger"}, {MergeConflict::Refuse, "refuse"}}}};
 
@@ -129,6 +132,8 @@ const std::vector<Accessor>& accessors() {
              kUntriedChoiceNames, &LearnerOptions::untried_choice),
       choice("merge_adaption", "which merges adapt the weights", kMergeAdaptionNames,
              &LearnerOptions::merge_adaption),
+      choice("contradiction", "what a reward contradicting the kept one does", kContradictionNames,
+             &LearnerOptions::contradiction),
       choice("analogy_from", "which similarity lets a category lend its action (rule 2)",
              kAnalogyFromNames, &LearnerOptions::analogy_from),
   };
@@ -160,6 +165,7 @@ std::string_view toString(MergeConflict value) { return kMergeConflictNames.name
 std::string_view toString(UntriedChoice value) { return kUntriedChoiceNames.name(value); }
 std::string_view toString(MergeAdaption value) { return kMergeAdaptionNames.name(value); }
 std::string_view toString(AnalogyFrom value) { return kAnalogyFromNames.name(value); }
+std::string_view toString(Contradiction value) { return kContradictionNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
   LearnerOptions options;
@@ -170,6 +176,7 @@ LearnerOptions LearnerOptions::reference() {
   options.untried_choice = UntriedChoice::Uniform;
   options.merge_adaption = MergeAdaption::Always;
   options.analogy_from = AnalogyFrom::Positive;
+  options.contradiction = Contradiction::Split;
   return options;
 }
 

@@ -25,6 +25,13 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     }
     slots[slot].experiences[action] = received;
     summary.experience_changed = true;
+  } else if (contradicts(stored, received) &&
+             options.contradiction == Contradiction::OverwriteIdentical && holdsOnlyPending(slot)) {
+    // The world changed, so everything else known about this object is stale as well.
+    auto& experiences = slots[slot].experiences;
+    std::fill(experiences.begin(), experiences.end(), Experience::None);
+    experiences[action] = received;
+    summary.experience_changed = true;
   } else if (contradicts(stored, received)) {
     slot = splitObjectOff(slot, action, reward);
     summary.split = true;
@@ -52,6 +59,19 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   }
   summary.object_category = where;
   return summary;
+}
+
+bool Learner::Impl::holdsOnlyPending(std::size_t slot) const {
+  const Category& category = slots[slot];
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    if (category.features[f].size() != 1) return false;
+    const auto& bounds = category.features[f].front().bounds;
+    for (std::size_t c = 0; c < bounds.size(); ++c) {
+      const double v = pending_values[schema.offset(f) + c];
+      if (bounds[c].lower != v || bounds[c].upper != v) return false;
+    }
+  }
+  return true;
 }
 
 std::size_t Learner::Impl::splitObjectOff(std::size_t slot, ActionId action, Reward reward) {

@@ -19,6 +19,9 @@ class PaperExamples : public ::testing::TestWithParam<const char*> {
     LearnerOptions options = LearnerOptions::preset(GetParam()).value();
     options.theta_mc = 0.3;
     options.delta_aw = delta_aw;
+    // The paper's reward processing splits on every contradiction; the default's exception
+    // for categories of one repeated object is tested in learner_improvements_test.cpp.
+    options.contradiction = Contradiction::Split;
     return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 7)
         .value();
   }
@@ -169,6 +172,7 @@ TEST_P(PaperExamples, ContradictingRewardSplitsTheObjectOff) {
 TEST(SplitReadings, RefusedConflictMergeKeepsTheSplitOff) {
   LearnerOptions options = LearnerOptions::defaults();
   ASSERT_EQ(options.merge_conflict, MergeConflict::Refuse);
+  options.contradiction = Contradiction::Split;
   Learner learner =
       Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 7).value();
   Decision first = learner.perceive(kRedApple).value();

@@ -99,5 +99,40 @@ TEST(MergeAdaption, DifferingStillAdaptsWhenColorsDiffer) {
   EXPECT_LT(learner.weights()[0], 1.0);
 }
 
+// A category of one repeated object whose reward flips: the world changed, so the new reward
+// replaces the whole experience instead of splitting the object off.
+TEST(Contradiction, OverwriteIdenticalResetsACategoryOfOneObject) {
+  Learner learner = make(LearnerOptions::defaults(), 2);
+  Decision first = learner.perceive(kRedApple).value();
+  first.action = kToyBox;
+  ASSERT_TRUE(learner.reward(first, Reward::Negative).ok());
+  Decision second = learner.perceive(kRedApple).value();
+  second.action = kFruitBasket;
+  ASSERT_TRUE(learner.reward(second, Reward::Positive).ok());
+  Decision third = learner.perceive(kRedApple).value();
+  third.action = kFruitBasket;
+  const RewardSummary summary = learner.reward(third, Reward::Negative).value();
+  EXPECT_FALSE(summary.split);
+  EXPECT_TRUE(summary.experience_changed);
+  ASSERT_EQ(learner.categoryCount(), 1u);
+  const Category& category = *learner.findCategory(first.category);
+  EXPECT_EQ(category.objects, 3);
+  EXPECT_EQ(category.experiences[kFruitBasket], Experience::Negative);
+  EXPECT_EQ(category.experiences[kToyBox], Experience::None);  // stale, forgotten
+}
+
+// A category holding other objects too still splits the contradicted object off.
+TEST(Contradiction, OverwriteIdenticalStillSplitsMixedCategories) {
+  Learner learner = make(LearnerOptions::defaults(), 2);
+  teach(learner, kRedApple, kFruitBasket);
+  teach(learner, kGreenApple, kFruitBasket);  // merges with the red apples
+  ASSERT_EQ(learner.categoryCount(), 1u);
+  Decision red = learner.perceive(kRedApple).value();
+  ASSERT_EQ(red.action, kFruitBasket);
+  const RewardSummary summary = learner.reward(red, Reward::Negative).value();
+  EXPECT_TRUE(summary.split);
+  EXPECT_EQ(learner.categoryCount(), 2u);
+}
+
 }  // namespace
 }  // namespace hybridcat::knowledge

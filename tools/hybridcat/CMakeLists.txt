@@ -8,11 +8,14 @@ add_executable(hybridcat_cli
   cmd_sort.cpp
   cmd_stream.cpp
   cmd_sweep.cpp
+  cmd_wcst.cpp
+  gnuplot.cpp
   json_output.cpp
   learner_flags.cpp
   scenario_flags.cpp
   sweep_plot.cpp
-  text_table.cpp)
+  text_table.cpp
+  wcst_plot.cpp)
 set_target_properties(hybridcat_cli PROPERTIES OUTPUT_NAME hybridcat)
 target_link_libraries(hybridcat_cli PRIVATE hybridcat::hybridcat CLI11::CLI11
                                             nlohmann_json::nlohmann_json)

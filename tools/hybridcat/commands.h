@@ -16,5 +16,6 @@ void addParamsCommand(CLI::App& app, Runner& runner);
 void addSortCommand(CLI::App& app, Runner& runner);
 void addStreamCommand(CLI::App& app, Runner& runner);
 void addSweepCommand(CLI::App& app, Runner& runner);
+void addWcstCommand(CLI::App& app, Runner& runner);
 
 }  // namespace hybridcat::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   hybridcat::cli::addSortCommand(app, runner);
   hybridcat::cli::addStreamCommand(app, runner);
   hybridcat::cli::addSweepCommand(app, runner);
+  hybridcat::cli::addWcstCommand(app, runner);
   hybridcat::cli::addParamsCommand(app, runner);
 
   try {

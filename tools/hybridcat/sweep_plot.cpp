@@ -1,10 +1,11 @@
 #include "sweep_plot.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "gnuplot.h"
 
 namespace hybridcat::cli {
 namespace {
@@ -14,12 +15,6 @@ std::string number(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-std::string quoteForShell(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
 }
 
 }  // namespace
@@ -135,14 +130,7 @@ Status writeSweepOutputs(const std::string& directory,
   script.close();
   if (!script) return Error{ErrorCode::IoError, (dir / "sweep.gp").string() + ": cannot write"};
 
-  const std::string command =
-      "cd " + quoteForShell(dir.string()) + " && gnuplot sweep.gp 2> sweep_gnuplot.log";
-  if (std::system(command.c_str()) != 0) {
-    return Error{ErrorCode::IoError,
-                 "gnuplot failed to draw the figure (is gnuplot installed? "
-                 "see " +
-                     (dir / "sweep_gnuplot.log").string() + ")"};
-  }
+  if (auto status = runGnuplot(dir.string(), "sweep.gp"); !status) return status;
   return Ok{};
 }
 

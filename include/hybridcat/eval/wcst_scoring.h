@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -14,7 +15,7 @@ struct Trial {
   std::size_t pile = 0;
   Dimension rule = Dimension::Color;  ///< the rule in force for this card
   bool correct = false;
-  std::size_t category = 0;           ///< categories completed before this card
+  std::size_t category = 0;  ///< categories completed before this card
 };
 
 /// The standard measures of one test (docs/wcst.md). Perseveration follows the Heaton rules;
@@ -33,8 +34,8 @@ struct Score {
   std::size_t simple_perseverative_responses = 0;
   std::size_t simple_perseverative_errors = 0;
   bool completed = false;
-  /// Per trial: scored perseverative by the Heaton rules.
-  std::vector<bool> perseverative;
+  /// Per trial: 1 when scored perseverative by the Heaton rules.
+  std::vector<std::uint8_t> perseverative;
 };
 
 /// Scores a test. `run_length` is the protocol's correct sorts in a row per category,

@@ -37,9 +37,9 @@ Result<TestRecord> runTest(const TestOptions& options, std::uint64_t seed);
 
 struct WcstSummary {
   std::size_t tests = 0;
-  Percentiles cards, errors, perseverative_responses, perseverative_errors,
-      nonperseverative_errors, simple_perseverative_errors, categories_completed,
-      trials_to_first_category, failures_to_maintain_set, final_categories;
+  Percentiles cards, errors, perseverative_responses, perseverative_errors, nonperseverative_errors,
+      simple_perseverative_errors, categories_completed, trials_to_first_category,
+      failures_to_maintain_set, final_categories;
   double completed_fraction = 0.0;
 };
 WcstSummary summarise(const std::vector<TestRecord>& tests);

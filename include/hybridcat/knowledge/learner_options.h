@@ -46,6 +46,15 @@ enum class UntriedChoice {
                    ///< more likely to need an action no known category needs
 };
 
+/// What a positive reward against a kept negative (or the reverse) does.
+enum class Contradiction {
+  Split,               ///< split the object off into a new category, as the paper says
+  OverwriteIdentical,  ///< when the category holds nothing but this very object (every
+                       ///< feature one point vector equal to it), the object cannot "not fit":
+                       ///< the world changed, so the new reward replaces the kept one; split
+                       ///< otherwise
+};
+
 /// Which categories rule 2 may borrow an action from.
 enum class AnalogyFrom {
   Positive,     ///< normalised similarity > 0, as the paper says
@@ -63,6 +72,7 @@ enum class MergeAdaption {
 std::string_view toString(FitTieRule value);
 std::string_view toString(MergeAdaption value);
 std::string_view toString(AnalogyFrom value);
+std::string_view toString(Contradiction value);
 std::string_view toString(UntriedChoice value);
 std::string_view toString(SharedNegative value);
 std::string_view toString(DistinctPositives value);
@@ -91,6 +101,7 @@ struct LearnerOptions {
   UntriedChoice untried_choice = UntriedChoice::UnclaimedFirst;
   MergeAdaption merge_adaption = MergeAdaption::Differing;
   AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
+  Contradiction contradiction = Contradiction::OverwriteIdentical;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();

@@ -1,0 +1,237 @@
+// hybridcat wcst: the Wisconsin Card Sorting Test (paper: section "Wisconsin Card Sorting
+// Test"), scored like the clinical test, for the learner and reference agents.
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/eval/wcst_test.h"
+#include "json_output.h"
+#include "learner_flags.h"
+#include "text_table.h"
+#include "wcst_plot.h"
+
+namespace hybridcat::cli {
+namespace {
+
+using namespace eval::wcst;
+
+struct WcstOptions {
+  std::string protocol = "paper";
+  std::string agent = "learner";
+  LearnerFlags learner;
+  std::size_t seeds = 100;
+  std::uint64_t first_seed = 1;
+  std::size_t cap = 0;
+  std::size_t threads = 0;
+  std::string plot;
+  bool json = false;
+  bool csv = false;
+  bool trace = false;
+  bool quiet = false;
+};
+
+struct Measure {
+  const char* name;
+  eval::Percentiles WcstSummary::*field;
+};
+constexpr Measure kMeasures[] = {
+    {"cards", &WcstSummary::cards},
+    {"categories_completed", &WcstSummary::categories_completed},
+    {"errors", &WcstSummary::errors},
+    {"perseverative_responses", &WcstSummary::perseverative_responses},
+    {"perseverative_errors", &WcstSummary::perseverative_errors},
+    {"nonperseverative_errors", &WcstSummary::nonperseverative_errors},
+    {"simple_perseverative_errors", &WcstSummary::simple_perseverative_errors},
+    {"trials_to_first_category", &WcstSummary::trials_to_first_category},
+    {"failures_to_maintain_set", &WcstSummary::failures_to_maintain_set},
+    {"final_categories", &WcstSummary::final_categories},
+};
+
+nlohmann::json testJson(const TestRecord& test) {
+  const Score& s = test.score;
+  return {{"seed", test.seed},
+          {"cards", s.cards},
+          {"completed", s.completed},
+          {"categories_completed", s.categories_completed},
+          {"errors", s.errors},
+          {"perseverative_responses", s.perseverative_responses},
+          {"perseverative_errors", s.perseverative_errors},
+          {"nonperseverative_errors", s.nonperseverative_errors},
+          {"simple_perseverative_errors", s.simple_perseverative_errors},
+          {"trials_to_first_category", s.trials_to_first_category
+                                           ? nlohmann::json(*s.trials_to_first_category)
+                                           : nlohmann::json(nullptr)},
+          {"failures_to_maintain_set", s.failures_to_maintain_set},
+          {"final_categories", test.final_categories}};
+}
+
+void printTrace(const TestRecord& test, std::ostream& out) {
+  TextTable table({"card", "shown", "rule", "pile", "correct", "perseverative", "weights"});
+  for (std::size_t t = 0; t < test.trials.size(); ++t) {
+    const Trial& trial = test.trials[t];
+    std::string weights;
+    if (t < test.weights.size()) {
+      for (double w : test.weights[t]) {
+        if (!weights.empty()) weights += ' ';
+        weights += formatNumber(w, 2);
+      }
+    }
+    table.addRow({std::to_string(t + 1), describe(trial.card), std::string(toString(trial.rule)),
+                  std::to_string(trial.pile + 1), trial.correct ? "yes" : "no",
+                  test.score.perseverative[t] ? "yes" : "", weights});
+  }
+  table.print(out);
+}
+
+int runWcst(const WcstOptions& o) {
+  TestOptions options;
+  auto protocol = Protocol::byName(o.protocol);
+  if (!protocol) return reportError(protocol.error());
+  options.protocol = *protocol;
+  if (o.cap > 0) options.protocol.card_cap = o.cap;
+  auto agent = parseAgentKind(o.agent);
+  if (!agent) return reportError(agent.error());
+  options.agent = *agent;
+  // One-hot cards differ in at least one feature, so with the default configuration only
+  // identical cards may merge (docs/wcst.md); an explicit --set theta_mc wins.
+  LearnerFlags flags = o.learner;
+  const bool theta_given =
+      std::any_of(flags.overrides.begin(), flags.overrides.end(),
+                  [](const std::string& s) { return s.rfind("theta_mc=", 0) == 0; });
+  if (flags.config == "default" && !theta_given)
+    flags.overrides.insert(flags.overrides.begin(), "theta_mc=1");
+  auto learner = flags.resolve();
+  if (!learner) return reportError(learner.error());
+  options.learner = *learner;
+  options.keep_trials = false;
+
+  Progress progress("wcst", !o.quiet && o.seeds >= 20);
+  auto tests = runTests(options, o.first_seed, o.seeds, o.threads,
+                        [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+  if (!tests) return reportError(tests.error());
+  const WcstSummary summary = summarise(*tests);
+
+  // The first test again with its trials, for the trace and the plots.
+  std::optional<TestRecord> first;
+  if (o.trace || !o.plot.empty()) {
+    TestOptions detailed = options;
+    detailed.keep_trials = true;
+    auto record = runTest(detailed, o.first_seed);
+    if (!record) return reportError(record.error());
+    first = std::move(*record);
+  }
+  if (!o.plot.empty()) {
+    if (options.agent != AgentKind::Learner) {
+      return reportError({ErrorCode::InvalidArgument,
+                          "--plot draws the learner's weights; "
+                          "use it with --agent learner"});
+    }
+    if (auto status = writeWcstPlots(o.plot, *first); !status) return reportError(status.error());
+  }
+
+  if (o.json) {
+    nlohmann::json out;
+    out["protocol"] = o.protocol;
+    out["agent"] = o.agent;
+    out["card_cap"] = options.protocol.card_cap;
+    if (options.agent == AgentKind::Learner) out["learner"] = toJson(*learner);
+    nlohmann::json s = nlohmann::json::object();
+    s["tests"] = summary.tests;
+    for (const Measure& m : kMeasures) s[m.name] = toJson(summary.*(m.field));
+    s["completed_fraction"] = summary.completed_fraction;
+    out["summary"] = s;
+    nlohmann::json runs = nlohmann::json::array();
+    for (const TestRecord& test : *tests) runs.push_back(testJson(test));
+    out["tests"] = runs;
+    std::cout << out.dump(2) << '\n';
+    return kExitOk;
+  }
+  if (o.csv) {
+    const nlohmann::json header = testJson(tests->front());
+    std::cout << "seed";
+    for (const auto& item : header.items()) {
+      if (item.key() != "seed") std::cout << ',' << item.key();
+    }
+    std::cout << '\n';
+    for (const TestRecord& test : *tests) {
+      const nlohmann::json row = testJson(test);
+      std::cout << test.seed;
+      for (const auto& item : row.items()) {
+        if (item.key() == "seed") continue;
+        const auto& value = item.value();
+        std::cout << ',';
+        if (value.is_boolean()) {
+          std::cout << (value.get<bool>() ? 1 : 0);
+        } else if (!value.is_null()) {
+          std::cout << value.dump();
+        }
+      }
+      std::cout << '\n';
+    }
+    return kExitOk;
+  }
+  std::cout << "hybridcat wcst: protocol " << o.protocol << " (" << options.protocol.run_length
+            << " in a row per category, " << options.protocol.categories << " categories, at most "
+            << options.protocol.maxCards() << " cards), agent " << o.agent << ", " << o.seeds
+            << " tests from seed " << o.first_seed << '\n';
+  if (options.agent == AgentKind::Learner) {
+    std::cout << "learner: " << o.learner.config << " (" << describeOptions(*learner) << ")\n";
+  }
+  std::cout << '\n';
+  TextTable table({"measure", "median", "p10", "p90"});
+  for (const Measure& m : kMeasures) {
+    if (options.agent != AgentKind::Learner && std::string(m.name) == "final_categories") continue;
+    const auto& p = summary.*(m.field);
+    std::string name = m.name;
+    std::replace(name.begin(), name.end(), '_', ' ');
+    table.addRow({name, formatNumber(p.median), formatNumber(p.p10), formatNumber(p.p90)});
+  }
+  table.print(std::cout);
+  std::cout << "completed " << formatNumber(100.0 * summary.completed_fraction) << "% of "
+            << summary.tests << " tests within the cap\n";
+  if (o.trace) {
+    std::cout << "\ntrials of the test with seed " << o.first_seed << ":\n";
+    printTrace(*first, std::cout);
+  }
+  if (!o.plot.empty()) {
+    std::cout << "\nwrote " << o.plot << "/wcst_weights.png, wcst_weights.svg, wcst_errors.png, "
+              << "wcst_errors.svg\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void addWcstCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<WcstOptions>();
+  auto* command = app.add_subcommand(
+      "wcst",
+      "Run the Wisconsin Card Sorting Test: the paper's protocol (Berg's 60 cards, five in a "
+      "row, nine categories) or the 128-card clinical one, scored with the standard measures");
+  command->add_option("--protocol", o->protocol, "paper or standard")->capture_default_str();
+  command->add_option("--agent", o->agent, "learner, random or ideal")->capture_default_str();
+  command->add_option("--seeds", o->seeds, "number of tests")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--first-seed", o->first_seed, "seed of the first test")
+      ->capture_default_str();
+  command->add_option("--cap", o->cap,
+                      "cards after which a test ends unfinished (default: 1000 for paper, 128 "
+                      "for standard)");
+  command->add_option("--threads", o->threads, "worker threads, 0 for every core")
+      ->capture_default_str();
+  addLearnerFlags(*command, o->learner);
+  command->add_option("--plot", o->plot,
+                      "draw the first test's weights and errors per category into this folder");
+  auto* json = command->add_flag("--json", o->json, "print the summary and every test as JSON");
+  command->add_flag("--csv", o->csv, "print one CSV row per test")->excludes(json);
+  command->add_flag("--trace", o->trace, "also print every trial of the first test");
+  command->add_flag("--quiet", o->quiet, "no progress on stderr");
+  command->callback([o, &runner] { runner = [o] { return runWcst(*o); }; });
+}
+
+}  // namespace hybridcat::cli
