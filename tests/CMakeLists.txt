@@ -33,7 +33,8 @@ hybridcat_add_test_suite(eval_tests
   eval/membership_test.cpp
   eval/run_record_test.cpp
   eval/sorting_scenario_test.cpp
-  eval/statistics_test.cpp)
+  eval/statistics_test.cpp
+  eval/wcst_test.cpp)
 
 hybridcat_add_test_suite(io_tests
   io/stream_csv_test.cpp)

@@ -1,5 +1,6 @@
 #include "hybridcat/eval/wcst_test.h"
 
+#include <algorithm>
 #include <atomic>
 #include <optional>
 
@@ -27,7 +28,17 @@ Result<TestRecord> runTest(const TestOptions& options, std::uint64_t seed) {
       return status.error();
     }
     trials.push_back(trial);
-    if (options.keep_trials) record.weights.push_back((*agent)->weights());
+    const std::vector<double> weights = (*agent)->weights();
+    if (examiner.categoriesCompleted() > trial.category && weights.size() > kDimensionCount) {
+      // This card completed the category: which feature weighs most just before the change?
+      ++record.rule_changes;
+      const auto highest = std::max_element(weights.begin(), weights.begin() + kDimensionCount);
+      const auto rule = static_cast<std::size_t>(trial.rule);
+      record.rule_weight_highest +=
+          *highest == weights[rule] &&
+          std::count(weights.begin(), weights.begin() + kDimensionCount, *highest) == 1;
+    }
+    if (options.keep_trials) record.weights.push_back(weights);
   }
   record.score = scoreTest(trials, options.protocol.run_length, options.protocol.categories);
   record.final_categories = (*agent)->categories();
@@ -68,6 +79,13 @@ WcstSummary summarise(const std::vector<TestRecord>& tests) {
   summary.final_categories = collect([](const TestRecord& t) { return t.final_categories; });
   std::size_t completed = 0;
   for (const TestRecord& test : tests) completed += test.score.completed;
+  std::size_t changes = 0, highest = 0;
+  for (const TestRecord& test : tests) {
+    changes += test.rule_changes;
+    highest += test.rule_weight_highest;
+  }
+  summary.rule_weight_highest_fraction =
+      changes == 0 ? 0.0 : static_cast<double>(highest) / static_cast<double>(changes);
   summary.completed_fraction =
       tests.empty() ? 0.0 : static_cast<double>(completed) / static_cast<double>(tests.size());
   return summary;

@@ -103,8 +103,32 @@ TEST(Cli, SweepWritesTableAndFigures) {
   EXPECT_GT(std::filesystem::file_size(dir / "sweep.svg"), 1000u);
 }
 
+TEST(Cli, WcstJsonHasTheSummary) {
+  const Output result = run("wcst --seeds 6 --json --quiet");
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  for (const char* key : {"cards", "errors", "perseverative_errors", "categories_completed"}) {
+    ASSERT_TRUE(json["summary"].contains(key)) << key;
+    EXPECT_TRUE(json["summary"][key].contains("median"));
+    EXPECT_TRUE(json["summary"][key].contains("p10"));
+    EXPECT_TRUE(json["summary"][key].contains("p90"));
+  }
+  EXPECT_EQ(json["summary"]["completed_fraction"], 1.0);
+  EXPECT_EQ(json["tests"].size(), 6u);
+  EXPECT_EQ(json["learner"]["theta_mc"], 1.0);
+}
+
+TEST(Cli, WcstPlotsOneTest) {
+  const auto dir = scratch("wcst");
+  ASSERT_EQ(run("wcst --seeds 2 --quiet --plot " + dir.string()).exit_code, 0);
+  for (const char* file : {"wcst_weights.png", "wcst_weights.svg", "wcst_errors.png"}) {
+    EXPECT_GT(std::filesystem::file_size(dir / file), 1000u) << file;
+  }
+  EXPECT_EQ(run("wcst --agent sorcerer").exit_code, 2);
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"sort", "stream", "sweep", "params"}) {
+  for (const char* sub : {"sort", "stream", "sweep", "params", "wcst"}) {
     const Output result = run(std::string(sub) + " --help");
     EXPECT_EQ(result.exit_code, 0) << sub;
     EXPECT_NE(result.out.find("--"), std::string::npos) << sub;

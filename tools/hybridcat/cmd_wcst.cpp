@@ -143,6 +143,9 @@ int runWcst(const WcstOptions& o) {
     s["tests"] = summary.tests;
     for (const Measure& m : kMeasures) s[m.name] = toJson(summary.*(m.field));
     s["completed_fraction"] = summary.completed_fraction;
+    if (options.agent == AgentKind::Learner) {
+      s["rule_weight_highest_fraction"] = summary.rule_weight_highest_fraction;
+    }
     out["summary"] = s;
     nlohmann::json runs = nlohmann::json::array();
     for (const TestRecord& test : *tests) runs.push_back(testJson(test));
@@ -193,6 +196,11 @@ int runWcst(const WcstOptions& o) {
   table.print(std::cout);
   std::cout << "completed " << formatNumber(100.0 * summary.completed_fraction) << "% of "
             << summary.tests << " tests within the cap\n";
+  if (options.agent == AgentKind::Learner) {
+    std::cout << "the completed rule's feature had the highest feature weight at "
+              << formatNumber(100.0 * summary.rule_weight_highest_fraction)
+              << "% of rule changes (chance: 33%)\n";
+  }
   if (o.trace) {
     std::cout << "\ntrials of the test with seed " << o.first_seed << ":\n";
     printTrace(*first, std::cout);

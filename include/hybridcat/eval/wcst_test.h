@@ -29,6 +29,10 @@ struct TestRecord {
   /// Weights after each card (learner only): color, form, number, experience.
   std::vector<std::vector<double>> weights;
   std::size_t final_categories = 0;
+  /// Rule changes, and how many found the completed category's feature with the highest of
+  /// the three feature weights (learner only; the paper's observation, chance is 1/3).
+  std::size_t rule_changes = 0;
+  std::size_t rule_weight_highest = 0;
 };
 
 /// Deals the deck from Rng::derive(seed, 0) and seeds the agent with Rng::derive(seed, 1), so
@@ -41,6 +45,9 @@ struct WcstSummary {
       simple_perseverative_errors, categories_completed, trials_to_first_category,
       failures_to_maintain_set, final_categories;
   double completed_fraction = 0.0;
+  /// Over all rule changes of all tests: the fraction where the completed rule's feature had
+  /// the highest feature weight (learner only).
+  double rule_weight_highest_fraction = 0.0;
 };
 WcstSummary summarise(const std::vector<TestRecord>& tests);
 
