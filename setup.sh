@@ -19,7 +19,7 @@ cd "$(dirname "$0")"
 jobs="$(nproc)"
 
 packages=(cmake g++ make libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-          gnuplot-nox)
+          libsqlite3-dev gnuplot-nox graphviz)
 if [[ "$mode" == test ]]; then packages+=(clang-format); fi
 missing=()
 for package in "${packages[@]}"; do

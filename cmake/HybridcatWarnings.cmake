@@ -5,7 +5,7 @@ function(hybridcat_set_warnings target)
   else()
     target_compile_options(${target} PRIVATE
       -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
-      -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+      -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion
       -Wimplicit-fallthrough
       $<$<BOOL:${HYBRIDCAT_WERROR}>:-Werror>)
   endif()

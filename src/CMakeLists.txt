@@ -13,6 +13,8 @@ add_library(hybridcat
   eval/wcst_protocol.cpp
   eval/wcst_scoring.cpp
   eval/wcst_test.cpp
+  io/knowledge_json.cpp
+  io/knowledge_store.cpp
   io/stream_csv.cpp
   knowledge/action_set.cpp
   knowledge/category.cpp
@@ -22,6 +24,7 @@ add_library(hybridcat
   knowledge/learner.cpp
   knowledge/learner_options.cpp
   knowledge/learner_reward.cpp
+  knowledge/learner_state.cpp
   knowledge/name_rules.cpp
   knowledge/schema.cpp
   knowledge/similarity.cpp
@@ -50,6 +53,8 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_protocol.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_scoring.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_test.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/io/knowledge_json.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/io/knowledge_store.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/io/stream_csv.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/action_set.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/category.h
@@ -58,6 +63,7 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/interval.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/learner.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/learner_options.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/learner_state.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/schema.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/similarity.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/weights.h
@@ -67,5 +73,8 @@ target_include_directories(hybridcat PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(hybridcat PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME hybridcat)
 find_package(Threads REQUIRED)
-target_link_libraries(hybridcat PUBLIC Threads::Threads)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
+target_link_libraries(hybridcat PUBLIC Threads::Threads nlohmann_json::nlohmann_json
+                               PRIVATE SQLite::SQLite3)
 hybridcat_set_warnings(hybridcat)

@@ -24,6 +24,7 @@ hybridcat_add_test_suite(knowledge_tests
   knowledge/learner_input_test.cpp
   knowledge/learner_options_test.cpp
   knowledge/learner_property_test.cpp
+  knowledge/learner_state_test.cpp
   knowledge/schema_test.cpp
   knowledge/similarity_test.cpp
   knowledge/weights_test.cpp)
@@ -37,6 +38,7 @@ hybridcat_add_test_suite(eval_tests
   eval/wcst_test.cpp)
 
 hybridcat_add_test_suite(io_tests
+  io/knowledge_store_test.cpp
   io/stream_csv_test.cpp)
 
 if(HYBRIDCAT_BUILD_TOOLS)

@@ -12,6 +12,7 @@
 #include "hybridcat/knowledge/interval.h"
 #include "hybridcat/knowledge/learner.h"
 #include "hybridcat/knowledge/learner_options.h"
+#include "hybridcat/knowledge/learner_state.h"
 #include "hybridcat/knowledge/schema.h"
 #include "hybridcat/knowledge/similarity.h"
 #include "hybridcat/knowledge/weights.h"

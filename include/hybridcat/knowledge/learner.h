@@ -13,6 +13,7 @@
 #include "hybridcat/knowledge/decision.h"
 #include "hybridcat/knowledge/experience.h"
 #include "hybridcat/knowledge/learner_options.h"
+#include "hybridcat/knowledge/learner_state.h"
 #include "hybridcat/knowledge/schema.h"
 
 namespace hybridcat::knowledge {
@@ -47,6 +48,14 @@ class Learner {
                                 ActionSet actions,
                                 LearnerOptions options,
                                 std::uint64_t seed);
+
+  /// Restores a learner from a state (a store, an export file). The state is checked
+  /// completely (options, weights, every category against the schema and actions, ids, counts),
+  /// and a damaged one is refused with an error naming what is wrong.
+  static Result<Learner> fromState(LearnerState state);
+
+  /// The learner's knowledge between steps. A decision awaiting its reward is not part of it.
+  LearnerState state() const;
 
   Learner(const Learner& other);
   Learner& operator=(const Learner& other);

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hybridcat/core/result.h"
+#include "hybridcat/knowledge/decision.h"
+#include "hybridcat/knowledge/learner.h"
+#include "hybridcat/knowledge/learner_state.h"
+
+namespace hybridcat::io {
+
+/// One logged learning step.
+struct Episode {
+  std::int64_t id = 0;  ///< 1, 2, ... in order
+  std::string time;     ///< UTC, ISO 8601
+  std::string source;   ///< where the object came from (file, "stdin", "stream:3")
+  std::vector<double> features;
+  knowledge::Decision decision;       ///< what the learner chose, and why
+  knowledge::ActionId performed = 0;  ///< the action rewarded (the chosen one unless overridden)
+  knowledge::Reward reward = knowledge::Reward::Neutral;
+  std::vector<knowledge::Event> events;               ///< of the reward
+  std::optional<knowledge::ActionId> correct_action;  ///< when the input named it
+};
+
+/// A learner's knowledge in an SQLite file (docs/file_formats.md): its initial state, its
+/// current state and the log of every episode. Each learning step is one transaction with
+/// synchronous commits, so a crash or kill at any moment leaves the state before the step or
+/// after it, and an episode acknowledged after recordStep() returned is never lost.
+///
+/// open() checks the file before touching it: a file that is not a hybridcat store, is damaged
+/// or truncated, or comes from a newer version is refused with a message and left unchanged.
+class KnowledgeStore {
+ public:
+  inline static constexpr int kVersion = 1;
+
+  /// Creates a new store holding `initial` (a fresh learner's state); refuses an existing file.
+  static Result<KnowledgeStore> create(const std::string& path,
+                                       const knowledge::LearnerState& initial);
+  static Result<KnowledgeStore> open(const std::string& path);
+
+  KnowledgeStore(KnowledgeStore&&) noexcept;
+  KnowledgeStore& operator=(KnowledgeStore&&) noexcept;
+  ~KnowledgeStore();
+
+  const std::string& path() const;
+  /// The learner as it was when the store was created.
+  const knowledge::LearnerState& initialState() const;
+  /// The learner after the last recorded step.
+  Result<knowledge::Learner> learner() const;
+  knowledge::LearnerState currentState() const;
+
+  /// Stores the learner's new state and the episode in one transaction; fills episode.id.
+  Status recordStep(const knowledge::Learner& after, Episode& episode);
+
+  /// Takes back the last episode: rebuilds the learner from the initial state by replaying the
+  /// others (the learner is deterministic), stores it and returns it.
+  Result<knowledge::Learner> undoLast();
+
+  /// Replaces the current state (an import), keeping the log; one transaction.
+  Status replaceState(const knowledge::LearnerState& state);
+
+  Result<std::vector<Episode>> episodes() const;
+  std::int64_t episodeCount() const;
+
+ private:
+  struct Impl;
+  explicit KnowledgeStore(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Feeds logged episodes into a learner as they happened: perceive the features, perform the
+/// logged action, give the logged reward. Returns the decisions the learner made itself.
+Result<std::vector<knowledge::Decision>> replayEpisodes(knowledge::Learner& learner,
+                                                        const std::vector<Episode>& episodes);
+
+}  // namespace hybridcat::io

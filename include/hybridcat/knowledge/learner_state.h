@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hybridcat/knowledge/action_set.h"
+#include "hybridcat/knowledge/category.h"
+#include "hybridcat/knowledge/learner_options.h"
+#include "hybridcat/knowledge/schema.h"
+
+namespace hybridcat::knowledge {
+
+/// Everything a learner knows between two learning steps, as plain values: what a store or an
+/// export file holds. Learner::fromState() of a learner's state() continues exactly as the
+/// learner would have (same decisions for the same inputs); similarities are recomputed from
+/// the categories, not stored.
+struct LearnerState {
+  Schema schema;
+  ActionSet actions;
+  LearnerOptions options;
+  std::vector<double> weights;       ///< one per feature, then experience
+  std::uint64_t step = 0;            ///< objects perceived so far
+  CategoryId next_id = 1;            ///< the id the next new category gets
+  std::string rng;                   ///< the random engine's state, as std::mt19937_64 writes it
+  std::vector<Category> categories;  ///< oldest first
+
+  bool operator==(const LearnerState&) const = default;
+};
+
+}  // namespace hybridcat::knowledge

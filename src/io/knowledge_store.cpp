@@ -1,0 +1,332 @@
+#include "hybridcat/io/knowledge_store.h"
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <ctime>
+
+#include "hybridcat/io/knowledge_json.h"
+#include "sqlite_database.h"
+
+namespace hybridcat::io {
+namespace {
+
+using detail::execute;
+using detail::Statement;
+using nlohmann::json;
+using namespace knowledge;
+
+constexpr const char* kStoreFormat = "hybridcat-store";
+
+constexpr const char* kSchemaSql = R"sql(
+CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE knowledge (id INTEGER PRIMARY KEY CHECK (id = 1), step INTEGER NOT NULL,
+                        state TEXT NOT NULL);
+CREATE TABLE episodes (id INTEGER PRIMARY KEY, time TEXT NOT NULL, source TEXT NOT NULL,
+                       features TEXT NOT NULL, decision TEXT NOT NULL, performed TEXT NOT NULL,
+                       reward TEXT NOT NULL, events TEXT NOT NULL, correct_action TEXT);
+)sql";
+
+bool fileExists(const std::string& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+std::string utcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+Error storeError(const std::string& path, const std::string& what) {
+  return Error{ErrorCode::IoError, path + ": " + what};
+}
+
+}  // namespace
+
+struct KnowledgeStore::Impl {
+  std::string path;
+  sqlite3* db = nullptr;
+  LearnerState initial;
+  LearnerState current;
+
+  ~Impl() {
+    if (db) sqlite3_close(db);
+  }
+
+  Status configure() {
+    // WAL with synchronous=FULL: a commit is durable when it returns, and readers never see a
+    // half-written step.
+    if (auto s = execute(db, "PRAGMA journal_mode=WAL;", path); !s) return s;
+    if (auto s = execute(db, "PRAGMA synchronous=FULL;", path); !s) return s;
+    sqlite3_busy_timeout(db, 5000);
+    return Ok{};
+  }
+
+  Status writeState(const LearnerState& state) {
+    Statement update(db, "INSERT OR REPLACE INTO knowledge (id, step, state) VALUES (1, ?, ?)");
+    update.bind(1, static_cast<std::int64_t>(state.step));
+    update.bind(2, knowledgeToJson(state).dump());
+    if (update.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(db));
+    return Ok{};
+  }
+};
+
+KnowledgeStore::KnowledgeStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+KnowledgeStore::KnowledgeStore(KnowledgeStore&&) noexcept = default;
+KnowledgeStore& KnowledgeStore::operator=(KnowledgeStore&&) noexcept = default;
+KnowledgeStore::~KnowledgeStore() = default;
+
+Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
+                                              const LearnerState& initial) {
+  if (fileExists(path)) return storeError(path, "already exists; open it instead");
+  auto check = Learner::fromState(initial);
+  if (!check) return check.error();
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  impl->initial = initial;
+  impl->current = initial;
+  if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
+                      nullptr) != SQLITE_OK) {
+    return storeError(path, std::string("cannot create: ") + sqlite3_errmsg(impl->db));
+  }
+  if (auto s = impl->configure(); !s) return s.error();
+  if (auto s = execute(impl->db, "BEGIN IMMEDIATE;", path); !s) return s.error();
+  if (auto s = execute(impl->db, kSchemaSql, path); !s) return s.error();
+  {
+    for (const auto& [key, value] : {std::pair<std::string, std::string>{"format", kStoreFormat},
+                                     {"version", std::to_string(kVersion)},
+                                     {"created", utcNow()},
+                                     {"initial_state", knowledgeToJson(initial).dump()}}) {
+      Statement insert(impl->db, "INSERT INTO meta (key, value) VALUES (?, ?)");
+      insert.bind(1, key);
+      insert.bind(2, value);
+      if (insert.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(impl->db));
+    }
+  }
+  if (auto s = impl->writeState(initial); !s) return s.error();
+  if (auto s = execute(impl->db, "COMMIT;", path); !s) return s.error();
+  return KnowledgeStore(std::move(impl));
+}
+
+Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
+  if (!fileExists(path)) return storeError(path, "no such file");
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  // Everything is checked through a read-only connection first, so a refused file is never
+  // written to.
+  if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    return storeError(path, std::string("cannot open: ") + sqlite3_errmsg(impl->db));
+  }
+  auto refuse = [&](const std::string& why) {
+    return Error{ErrorCode::InvalidInput, path + ": " + why + "; the file was left unchanged"};
+  };
+  {
+    Statement check(impl->db, "PRAGMA quick_check");
+    if (!check.prepared() || check.step() != SQLITE_ROW || check.text(0) != "ok") {
+      return refuse("not a hybridcat store or damaged (" + std::string(sqlite3_errmsg(impl->db)) +
+                    ")");
+    }
+  }
+  std::string format, version, initial_text;
+  {
+    Statement meta(impl->db, "SELECT key, value FROM meta");
+    if (!meta.prepared()) return refuse("not a hybridcat store (no meta table)");
+    int rc = 0;
+    while ((rc = meta.step()) == SQLITE_ROW) {
+      const std::string key = meta.text(0);
+      if (key == "format") format = meta.text(1);
+      if (key == "version") version = meta.text(1);
+      if (key == "initial_state") initial_text = meta.text(1);
+    }
+    if (rc != SQLITE_DONE) return refuse(std::string("damaged: ") + sqlite3_errmsg(impl->db));
+  }
+  if (format != kStoreFormat) return refuse("not a hybridcat store (format '" + format + "')");
+  int file_version = 0;
+  try {
+    file_version = std::stoi(version);
+  } catch (const std::exception&) {
+    return refuse("damaged: version '" + version + "'");
+  }
+  if (file_version > kVersion) {
+    return Error{ErrorCode::Unsupported, path + ": store version " + version +
+                                             " is newer than this hybridcat reads (" +
+                                             std::to_string(kVersion) +
+                                             "); upgrade hybridcat. The file was left unchanged"};
+  }
+  auto initial = parseKnowledge(initial_text, path + " (initial state)");
+  if (!initial) return refuse(initial.error().message);
+  std::string state_text;
+  std::int64_t state_step = -1;
+  {
+    Statement state(impl->db, "SELECT step, state FROM knowledge WHERE id = 1");
+    if (!state.prepared() || state.step() != SQLITE_ROW) return refuse("damaged: no knowledge");
+    state_step = state.integer(0);
+    state_text = state.text(1);
+  }
+  auto current = parseKnowledge(state_text, path);
+  if (!current) return refuse(current.error().message);
+  if (auto learner = Learner::fromState(*current); !learner) {
+    return refuse(learner.error().message);
+  }
+  if (static_cast<std::int64_t>(current->step) != state_step) {
+    return refuse("damaged: the step counters disagree");
+  }
+  impl->initial = std::move(*initial);
+  impl->current = std::move(*current);
+  sqlite3_close(impl->db);
+  impl->db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+    return storeError(path, std::string("cannot open for writing: ") + sqlite3_errmsg(impl->db));
+  }
+  if (auto s = impl->configure(); !s) return s.error();
+  return KnowledgeStore(std::move(impl));
+}
+
+const std::string& KnowledgeStore::path() const { return impl_->path; }
+const LearnerState& KnowledgeStore::initialState() const { return impl_->initial; }
+LearnerState KnowledgeStore::currentState() const { return impl_->current; }
+Result<Learner> KnowledgeStore::learner() const { return Learner::fromState(impl_->current); }
+
+Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
+  Impl& m = *impl_;
+  LearnerState state = after.state();
+  if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s;
+  auto rollback = [&](const std::string& what) {
+    detail::rollback(m.db);
+    return storeError(m.path, what);
+  };
+  if (auto s = m.writeState(state); !s) return rollback(s.error().message);
+  if (episode.time.empty()) episode.time = utcNow();
+  Statement insert(m.db,
+                   "INSERT INTO episodes (time, source, features, decision, performed, reward, "
+                   "events, correct_action) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  insert.bind(1, episode.time);
+  insert.bind(2, episode.source);
+  insert.bind(3, json(episode.features).dump());
+  insert.bind(4, decisionToJson(episode.decision, state.actions).dump());
+  insert.bind(5, state.actions.name(episode.performed));
+  insert.bind(6, std::string(toString(episode.reward)));
+  insert.bind(7, eventsToJson(episode.events).dump());
+  if (episode.correct_action) {
+    insert.bind(8, state.actions.name(*episode.correct_action));
+  } else {
+    insert.bindNull(8);
+  }
+  if (insert.step() != SQLITE_DONE) return rollback(sqlite3_errmsg(m.db));
+  episode.id = sqlite3_last_insert_rowid(m.db);
+  if (auto s = execute(m.db, "COMMIT;", m.path); !s) return rollback(s.error().message);
+  m.current = std::move(state);
+  return Ok{};
+}
+
+Result<std::vector<Episode>> KnowledgeStore::episodes() const {
+  const Impl& m = *impl_;
+  Statement select(m.db,
+                   "SELECT id, time, source, features, decision, performed, reward, events, "
+                   "correct_action FROM episodes ORDER BY id");
+  std::vector<Episode> out;
+  const ActionSet& actions = m.initial.actions;
+  int rc = 0;
+  while ((rc = select.step()) == SQLITE_ROW) {
+    Episode e;
+    e.id = select.integer(0);
+    e.time = select.text(1);
+    e.source = select.text(2);
+    const std::string where = m.path + ": episode " + std::to_string(e.id);
+    try {
+      e.features = json::parse(select.text(3)).get<std::vector<double>>();
+      auto decision = decisionFromJson(json::parse(select.text(4)), actions);
+      if (!decision) return Error{ErrorCode::InvalidInput, where + ": " + decision.error().message};
+      e.decision = *decision;
+      auto events = eventsFromJson(json::parse(select.text(7)));
+      if (!events) return Error{ErrorCode::InvalidInput, where + ": " + events.error().message};
+      e.events = *events;
+    } catch (const json::exception& ex) {
+      return Error{ErrorCode::InvalidInput, where + ": " + ex.what()};
+    }
+    auto performed = actions.lookup(select.text(5));
+    if (!performed) return Error{ErrorCode::InvalidInput, where + ": " + performed.error().message};
+    e.performed = *performed;
+    auto reward = parseReward(select.text(6));
+    if (!reward) return Error{ErrorCode::InvalidInput, where + ": " + reward.error().message};
+    e.reward = *reward;
+    if (!select.isNull(8)) {
+      auto correct = actions.lookup(select.text(8));
+      if (!correct) return Error{ErrorCode::InvalidInput, where + ": " + correct.error().message};
+      e.correct_action = *correct;
+    }
+    out.push_back(std::move(e));
+  }
+  if (rc != SQLITE_DONE) return storeError(m.path, sqlite3_errmsg(m.db));
+  return out;
+}
+
+std::int64_t KnowledgeStore::episodeCount() const {
+  Statement count(impl_->db, "SELECT COUNT(*) FROM episodes");
+  return count.step() == SQLITE_ROW ? count.integer(0) : 0;
+}
+
+Result<Learner> KnowledgeStore::undoLast() {
+  Impl& m = *impl_;
+  auto all = episodes();
+  if (!all) return all.error();
+  if (all->empty()) return Error{ErrorCode::InvalidInput, m.path + ": nothing to undo"};
+  auto learner = Learner::fromState(m.initial);
+  if (!learner) return learner.error();
+  const std::vector<Episode> kept(all->begin(), all->end() - 1);
+  if (auto replay = replayEpisodes(*learner, kept); !replay) return replay.error();
+  const LearnerState state = learner->state();
+  if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s.error();
+  Statement remove(m.db, "DELETE FROM episodes WHERE id = ?");
+  remove.bind(1, all->back().id);
+  if (remove.step() != SQLITE_DONE || !m.writeState(state)) {
+    detail::rollback(m.db);
+    return storeError(m.path, sqlite3_errmsg(m.db));
+  }
+  if (auto s = execute(m.db, "COMMIT;", m.path); !s) return s.error();
+  m.current = state;
+  return learner;
+}
+
+Status KnowledgeStore::replaceState(const LearnerState& state) {
+  Impl& m = *impl_;
+  if (auto learner = Learner::fromState(state); !learner) return learner.error();
+  if (state.schema != m.initial.schema || state.actions != m.initial.actions) {
+    return Error{ErrorCode::InvalidInput,
+                 m.path + ": the imported knowledge has other features or actions than the store"};
+  }
+  if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s;
+  if (auto s = m.writeState(state); !s) {
+    detail::rollback(m.db);
+    return s;
+  }
+  if (auto s = execute(m.db, "COMMIT;", m.path); !s) return s;
+  m.current = state;
+  return Ok{};
+}
+
+Result<std::vector<Decision>> replayEpisodes(Learner& learner,
+                                             const std::vector<Episode>& episodes) {
+  std::vector<Decision> decisions;
+  for (const Episode& episode : episodes) {
+    auto decision = learner.perceive(episode.features);
+    if (!decision) {
+      return Error{decision.error().code,
+                   "episode " + std::to_string(episode.id) + ": " + decision.error().message};
+    }
+    decisions.push_back(*decision);
+    Decision performed = *decision;
+    performed.action = episode.performed;
+    if (auto summary = learner.reward(performed, episode.reward); !summary) {
+      return Error{summary.error().code,
+                   "episode " + std::to_string(episode.id) + ": " + summary.error().message};
+    }
+  }
+  return decisions;
+}
+
+}  // namespace hybridcat::io

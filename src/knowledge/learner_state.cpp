@@ -1,0 +1,94 @@
+// Learner::state() and Learner::fromState(): the learner's knowledge as plain values.
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "learner_impl.h"
+
+namespace hybridcat::knowledge {
+namespace {
+
+Error damaged(const std::string& what) {
+  return Error{ErrorCode::InvalidInput, "knowledge state: " + what};
+}
+
+// Checks one category against the schema and actions; empty when it is sound.
+std::string categoryProblem(const Category& c, const Schema& schema, std::size_t actions) {
+  if (c.objects <= 0) return "holds no objects";
+  if (c.features.size() != schema.featureCount()) return "has the wrong number of features";
+  if (c.experiences.size() != actions) return "has the wrong number of experiences";
+  for (std::size_t f = 0; f < c.features.size(); ++f) {
+    if (c.features[f].empty()) return "has no vector for feature " + schema.feature(f).name;
+    std::int64_t counted = 0;
+    for (const IntervalVector& v : c.features[f]) {
+      if (v.bounds.size() != schema.width(f)) return "has a vector of the wrong length";
+      if (v.count <= 0) return "has a vector with no objects";
+      counted += v.count;
+      for (const Interval& i : v.bounds) {
+        if (!(i.lower >= 0.0 && i.upper <= 1.0 && i.lower <= i.upper)) {
+          return "has an interval outside [0, 1] or reversed";
+        }
+      }
+    }
+    if (counted != c.objects) return "counts do not add up to its objects";
+  }
+  return {};
+}
+
+}  // namespace
+
+LearnerState Learner::state() const {
+  const Impl& m = *impl_;
+  LearnerState s{m.schema, m.actions, m.options, {}, m.step, m.next_id, {}, {}};
+  s.weights.assign(m.weights.values().begin(), m.weights.values().end());
+  std::ostringstream rng;
+  rng << m.rng.engine();
+  s.rng = rng.str();
+  for (CategoryId id : categoryIds()) s.categories.push_back(*findCategory(id));
+  return s;
+}
+
+Result<Learner> Learner::fromState(LearnerState state) {
+  if (auto error = state.options.validate()) return *error;
+  auto created = create(state.schema, state.actions, state.options, 0);
+  if (!created) return created.error();
+  Learner learner = std::move(*created);
+  Impl& m = *learner.impl_;
+  if (!m.weights.assign(state.weights)) {
+    return damaged("the weights must be " + std::to_string(m.weights.size()) +
+                   " values >= 0 summing to " + std::to_string(m.weights.size()));
+  }
+  std::istringstream rng(state.rng);
+  rng >> m.rng.engine();
+  if (!rng) return damaged("the random engine state is unreadable");
+  CategoryId previous = kNoCategory;
+  for (const Category& category : state.categories) {
+    if (category.id <= previous || category.id >= state.next_id) {
+      return damaged("category ids must increase and stay below next_id");
+    }
+    previous = category.id;
+    if (auto problem = categoryProblem(category, m.schema, m.actions.size()); !problem.empty()) {
+      return damaged("category " + std::to_string(category.id) + " " + problem);
+    }
+  }
+  std::int64_t objects = 0;
+  for (const Category& category : state.categories) objects += category.objects;
+  if (static_cast<std::uint64_t>(objects) > state.step) {
+    return damaged("the categories hold more objects than were perceived");
+  }
+  m.step = state.step;
+  m.next_id = state.next_id;
+  m.slot_of_id.assign(state.next_id, kNoSlot);
+  m.cache.reserve(state.categories.size());
+  for (Category& category : state.categories) {
+    m.slot_of_id[category.id] = m.slots.size();
+    m.slots.push_back(std::move(category));
+    m.alive.push_back(1);
+    m.is_dirty.push_back(0);
+  }
+  for (std::size_t s = 0; s < m.slots.size(); ++s) m.recomputeRow(s);
+  return learner;
+}
+
+}  // namespace hybridcat::knowledge

@@ -1,0 +1,94 @@
+// A learner restored from its state continues exactly as the original would have.
+
+#include "learner_state.h"
+
+#include <gtest/gtest.h>
+
+#include "hybridcat/core/rng.h"
+#include "hybridcat/knowledge/learner.h"
+
+namespace hybridcat::knowledge {
+namespace {
+
+using testing::snapshot;
+
+std::vector<double> randomObject(Rng& rng) {
+  std::vector<double> v(6);
+  for (std::size_t f = 0; f < 2; ++f) {
+    const std::size_t begin = f == 0 ? 0 : 4, end = f == 0 ? 4 : 6;
+    double sum = 0;
+    for (std::size_t i = begin; i < end; ++i) sum += v[i] = std::round(rng.uniform01() * 4) + 0.1;
+    for (std::size_t i = begin; i < end; ++i) v[i] /= sum;
+  }
+  return v;
+}
+
+void feed(Learner& learner, Rng& rng, int steps, std::vector<Decision>* decisions = nullptr) {
+  for (int i = 0; i < steps; ++i) {
+    const auto object = randomObject(rng);
+    const Decision d = learner.perceive(object).value();
+    if (decisions) decisions->push_back(d);
+    const Reward r = object[0] > 0.3 ? (d.action == 1 ? Reward::Positive : Reward::Negative)
+                                     : (d.action == 0 ? Reward::Positive : Reward::Negative);
+    ASSERT_TRUE(learner.reward(d, r).ok());
+  }
+}
+
+TEST(LearnerState, RestoredLearnerContinuesIdentically) {
+  for (const char* preset : {"default", "reference"}) {
+    LearnerOptions options = LearnerOptions::preset(preset).value();
+    options.rho_ra = 0.1;  // the random engine's state matters too
+    Learner learner =
+        Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 8)
+            .value();
+    Rng inputs(3);
+    feed(learner, inputs, 300);
+    Learner restored = Learner::fromState(learner.state()).value();
+    EXPECT_EQ(snapshot(restored), snapshot(learner));
+    EXPECT_EQ(restored.state(), learner.state());
+
+    Rng a = inputs, b = inputs;
+    std::vector<Decision> next_original, next_restored;
+    feed(learner, a, 200, &next_original);
+    feed(restored, b, 200, &next_restored);
+    EXPECT_EQ(next_original, next_restored) << preset;
+    EXPECT_EQ(snapshot(restored), snapshot(learner)) << preset;
+  }
+}
+
+TEST(LearnerState, DamagedStatesAreRefused) {
+  Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                    LearnerOptions::defaults(), 1)
+                        .value();
+  Rng inputs(4);
+  feed(learner, inputs, 50);
+  const LearnerState good = learner.state();
+  ASSERT_GE(good.categories.size(), 1u);
+
+  LearnerState s = good;
+  s.weights[0] += 0.5;
+  EXPECT_FALSE(Learner::fromState(s).ok());
+  s = good;
+  s.categories[0].objects += 1;
+  auto refused = Learner::fromState(s);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("counts"), std::string::npos);
+  s = good;
+  s.categories[0].features[0][0].bounds[0].upper = 1.5;
+  EXPECT_FALSE(Learner::fromState(s).ok());
+  s = good;
+  s.categories[0].experiences.pop_back();
+  EXPECT_FALSE(Learner::fromState(s).ok());
+  s = good;
+  s.rng = "not an engine";
+  EXPECT_FALSE(Learner::fromState(s).ok());
+  s = good;
+  s.next_id = 1;
+  EXPECT_FALSE(Learner::fromState(s).ok());
+  s = good;
+  s.options.theta_mc = 4;
+  EXPECT_FALSE(Learner::fromState(s).ok());
+}
+
+}  // namespace
+}  // namespace hybridcat::knowledge
