@@ -127,8 +127,50 @@ TEST(Cli, WcstPlotsOneTest) {
   EXPECT_EQ(run("wcst --agent sorcerer").exit_code, 2);
 }
 
+TEST(Cli, KnowledgeStoreShowExportImportGraph) {
+  const auto dir = scratch("kb");
+  const std::string kb = (dir / "kb.db").string();
+  const std::string csv = (dir / "objects.csv").string();
+  ASSERT_EQ(run("stream --seed 2 -o " + csv).exit_code, 0);
+  ASSERT_EQ(run("session --quiet --kb " + kb + " --stream " + csv).exit_code, 0);
+
+  const Output show = run("kb --kb " + kb + " show --json");
+  ASSERT_EQ(show.exit_code, 0);
+  const auto json = nlohmann::json::parse(show.out);
+  EXPECT_EQ(json["episodes"], 100);
+  EXPECT_EQ(json["categories"].size(), 3u);  // the finished scenario's desired categories
+  EXPECT_TRUE(json["weights"].contains("color"));
+
+  // export -> import into a new store -> export gives the same text.
+  const std::string exported = (dir / "export.json").string();
+  ASSERT_EQ(run("kb --kb " + kb + " export --json -o " + exported).exit_code, 0);
+  const std::string copy = (dir / "copy.db").string();
+  ASSERT_EQ(run("kb --kb " + copy + " import " + exported).exit_code, 0);
+  const Output again = run("kb --kb " + copy + " export --json");
+  std::ifstream in(exported);
+  const std::string original((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+  EXPECT_EQ(again.out, original);
+
+  ASSERT_EQ(run("kb --kb " + kb + " graph -o " + (dir / "graph.svg").string()).exit_code, 0);
+  std::ifstream svg(dir / "graph.svg");
+  const std::string picture((std::istreambuf_iterator<char>(svg)),
+                            std::istreambuf_iterator<char>());
+  for (const char* node : {">s1<", "experience", "color", "shape"}) {
+    EXPECT_NE(picture.find(node), std::string::npos) << node;
+  }
+  ASSERT_EQ(run("kb --kb " + kb + " graph -o " + (dir / "graph.png").string()).exit_code, 0);
+  EXPECT_GT(std::filesystem::file_size(dir / "graph.png"), 1000u);
+
+  const Output history = run("kb --kb " + kb + " history --json");
+  EXPECT_EQ(nlohmann::json::parse(history.out).size(), 100u);
+  const Output replay = run("replay " + kb + " --set theta_mc=0.5");
+  EXPECT_EQ(replay.exit_code, 0);
+  EXPECT_NE(replay.out.find("replayed 100 episodes"), std::string::npos);
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"sort", "stream", "sweep", "params", "wcst"}) {
+  for (const char* sub : {"sort", "stream", "sweep", "params", "wcst", "session", "kb", "replay"}) {
     const Output result = run(std::string(sub) + " --help");
     EXPECT_EQ(result.exit_code, 0) << sub;
     EXPECT_NE(result.out.find("--"), std::string::npos) << sub;

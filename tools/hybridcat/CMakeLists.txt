@@ -4,15 +4,20 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(hybridcat_cli
   main.cpp
   cli_support.cpp
+  cmd_kb.cpp
   cmd_params.cpp
+  cmd_replay.cpp
+  cmd_session.cpp
   cmd_sort.cpp
   cmd_stream.cpp
   cmd_sweep.cpp
   cmd_wcst.cpp
   gnuplot.cpp
   json_output.cpp
+  knowledge_dot.cpp
   learner_flags.cpp
   scenario_flags.cpp
+  store_flags.cpp
   sweep_plot.cpp
   text_table.cpp
   wcst_plot.cpp)

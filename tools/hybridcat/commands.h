@@ -17,5 +17,8 @@ void addSortCommand(CLI::App& app, Runner& runner);
 void addStreamCommand(CLI::App& app, Runner& runner);
 void addSweepCommand(CLI::App& app, Runner& runner);
 void addWcstCommand(CLI::App& app, Runner& runner);
+void addSessionCommand(CLI::App& app, Runner& runner);
+void addKbCommand(CLI::App& app, Runner& runner);
+void addReplayCommand(CLI::App& app, Runner& runner);
 
 }  // namespace hybridcat::cli

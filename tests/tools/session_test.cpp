@@ -1,0 +1,154 @@
+// The supervisor session as a process: scripted input gives the same knowledge as the library
+// fed the same inputs, and killing it at any moment leaves a consistent store that holds every
+// acknowledged episode.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "hybridcat/core/rng.h"
+#include "hybridcat/eval/sorting_scenario.h"
+#include "hybridcat/io/knowledge_store.h"
+#include "hybridcat/io/stream_csv.h"
+#include "hybridcat/knowledge/learner.h"
+
+namespace {
+
+using namespace hybridcat;
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hybridcat_session_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int runShell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Session, ScriptGivesTheSameKnowledgeAsTheLibrary) {
+  const auto dir = scratch("script");
+  // Objects and rewards alternate on stdin; rewards are words, symbols and action names.
+  Rng rng(12);
+  std::ofstream script(dir / "script.txt");
+  std::vector<std::vector<double>> objects;
+  std::vector<std::string> rewards;
+  const char* words[] = {"+", "-", "0", "good", "bad", "fruit-basket", "toy-box"};
+  for (int i = 0; i < 60; ++i) {
+    const auto type = static_cast<eval::SortingType>(rng.uniformIndex(6));
+    objects.push_back(eval::uncertainFeatures(type, rng));
+    rewards.emplace_back(words[rng.uniformIndex(7)]);
+    for (double v : objects.back()) script << v << ' ';
+    script << '\n' << rewards.back() << '\n';
+    if (i == 30) script << "show\n";
+  }
+  script.close();
+  const std::string kb = (dir / "kb.db").string();
+  ASSERT_EQ(runShell(std::string(HYBRIDCAT_CLI) + " session --kb " + kb + " --seed 5 --quiet < " +
+                     (dir / "script.txt").string() + " > " + (dir / "out.txt").string()),
+            0);
+
+  auto learner = knowledge::Learner::create(knowledge::Schema::sortingScenario(),
+                                            knowledge::ActionSet::sortingScenario(),
+                                            knowledge::LearnerOptions::defaults(), 5)
+                     .value();
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const auto decision = learner.perceive(objects[i]).value();
+    knowledge::Reward reward;
+    if (auto parsed = knowledge::parseReward(rewards[i])) {
+      reward = *parsed;
+    } else {
+      const auto action = learner.actions().find(rewards[i]).value();
+      reward =
+          decision.action == action ? knowledge::Reward::Positive : knowledge::Reward::Negative;
+    }
+    ASSERT_TRUE(learner.reward(decision, reward).ok());
+  }
+  auto store = io::KnowledgeStore::open(kb);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(store->episodeCount(), 60);
+  EXPECT_EQ(store->currentState(), learner.state());
+}
+
+TEST(Session, BadInputIsRefusedAndStoresNothing) {
+  const auto dir = scratch("bad");
+  const std::string kb = (dir / "kb.db").string();
+  const std::string cli = std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb;
+  EXPECT_EQ(runShell("printf '1 0 0 0 1 0\\n+\\n' | " + cli + " > /dev/null"), 0);
+  EXPECT_EQ(runShell("printf '1 0 0 0 1\\n+\\n' | " + cli + " > /dev/null 2>&1"), 3);
+  EXPECT_EQ(runShell("printf '1 0 nan 0 1 0\\n+\\n' | " + cli + " > /dev/null 2>&1"), 3);
+  EXPECT_EQ(runShell("printf '1 0 0 0 1 0\\nmaybe\\n' | " + cli + " > /dev/null 2>&1"), 3);
+  EXPECT_EQ(runShell("printf '1 0 0 0 1 0\\n' | " + cli + " > /dev/null 2>&1"), 3);
+  EXPECT_EQ(io::KnowledgeStore::open(kb)->episodeCount(), 1);
+  // A damaged store is refused, not overwritten.
+  const std::string bad = (dir / "damaged.db").string();
+  std::ofstream(bad) << "this is not a database at all, but somebody's notes";
+  EXPECT_EQ(runShell("printf '1 0 0 0 1 0\\n+\\n' | " + std::string(HYBRIDCAT_CLI) +
+                     " session --quiet --kb " + bad + " > /dev/null 2>&1"),
+            3);
+  std::ifstream in(bad);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "this is not a database at all, but somebody's notes");
+}
+
+// Kills a session streaming many objects at random moments; each time the store must open,
+// be consistent (its step counter equals its episodes, its state is what replaying the log
+// gives) and hold at least every episode the session acknowledged on stdout.
+TEST(Session, CrashSafetyUnderKill9) {
+  const auto dir = scratch("crash");
+  Rng rng(99);
+  eval::SortingScenarioOptions scenario;
+  scenario.objects = 3000;
+  scenario.variant = eval::SortingVariant::Uncertain;
+  Rng objects_rng(1);
+  const auto stream = eval::makeSortingMultiset(scenario, objects_rng).value();
+  const auto csv = (dir / "objects.csv").string();
+  {
+    std::ofstream out(csv);
+    io::writeStreamCsv(out, eval::shuffled(stream, rng));
+  }
+  for (int run = 0; run < 12; ++run) {
+    const auto kb = (dir / ("kb" + std::to_string(run) + ".db")).string();
+    const auto out = (dir / ("out" + std::to_string(run) + ".txt")).string();
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      FILE* f = std::freopen(out.c_str(), "w", stdout);
+      (void)f;
+      execl(HYBRIDCAT_CLI, HYBRIDCAT_CLI, "session", "--quiet", "--kb", kb.c_str(), "--stream",
+            csv.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20 + rng.uniformIndex(400)));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!fs::exists(kb)) continue;  // killed before the store was created
+    auto store = io::KnowledgeStore::open(kb);
+    ASSERT_TRUE(store.ok()) << "run " << run << ": " << store.error().message;
+    const auto episodes = store->episodes().value();
+    EXPECT_EQ(static_cast<std::int64_t>(store->currentState().step), store->episodeCount());
+    auto replayed = knowledge::Learner::fromState(store->initialState()).value();
+    ASSERT_TRUE(io::replayEpisodes(replayed, episodes).ok());
+    EXPECT_EQ(replayed.state(), store->currentState()) << "run " << run;
+    std::ifstream printed(out);
+    std::string line;
+    std::int64_t acknowledged = 0;
+    while (std::getline(printed, line)) acknowledged += line.rfind("stored episode", 0) == 0;
+    EXPECT_GE(store->episodeCount(), acknowledged) << "run " << run;
+  }
+}
+
+}  // namespace

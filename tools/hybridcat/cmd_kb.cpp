@@ -1,0 +1,257 @@
+// hybridcat kb: look into a knowledge store, export and import it, draw its graph.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/io/knowledge_json.h"
+#include "hybridcat/io/knowledge_store.h"
+#include "json_output.h"
+#include "knowledge_dot.h"
+#include "text_table.h"
+
+namespace hybridcat::cli {
+namespace {
+
+using namespace knowledge;
+
+struct KbOptions {
+  std::string kb;
+  bool json = false;
+  std::string output;
+  std::string input;
+  double min_similarity = 0.0;
+};
+
+std::string experienceText(const Category& c, const ActionSet& actions) {
+  std::string text;
+  for (ActionId a = 0; a < c.experiences.size(); ++a) {
+    if (c.experiences[a] == Experience::None) continue;
+    text += (text.empty() ? "" : ", ") + actions.name(a) + " " +
+            std::string(toString(c.experiences[a]));
+  }
+  return text;
+}
+
+std::string vectorsText(const std::vector<IntervalVector>& vectors, std::int64_t objects) {
+  std::string text;
+  for (const IntervalVector& v : vectors) {
+    if (!text.empty()) text += " | ";
+    text += '[';
+    for (std::size_t k = 0; k < v.bounds.size(); ++k) {
+      if (k > 0) text += ' ';
+      text += formatNumber(v.bounds[k].lower, 2);
+      if (v.bounds[k].upper != v.bounds[k].lower) {
+        text += '-';
+        text += formatNumber(v.bounds[k].upper, 2);
+      }
+    }
+    text += "] ";
+    text += std::to_string(v.count);
+    text += '/';
+    text += std::to_string(objects);
+  }
+  return text;
+}
+
+int show(const KbOptions& o) {
+  auto store = io::KnowledgeStore::open(o.kb);
+  if (!store) return reportError(store.error());
+  auto learner = store->learner();
+  if (!learner) return reportError(learner.error());
+  const auto ids = learner->categoryIds();
+  const auto names = attributeNames(learner->schema());
+  if (o.json) {
+    nlohmann::json out = io::knowledgeToJson(learner->state());
+    out["episodes"] = store->episodeCount();
+    nlohmann::json weights = nlohmann::json::object();
+    for (std::size_t i = 0; i < names.size(); ++i) weights[names[i]] = learner->weights()[i];
+    out["weights"] = weights;
+    nlohmann::json similarities = nlohmann::json::array();
+    const auto matrix = learner->similarityMatrix();
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      similarities.push_back(
+          std::vector<double>(matrix.begin() + static_cast<long>(i * ids.size()),
+                              matrix.begin() + static_cast<long>((i + 1) * ids.size())));
+    }
+    out["category_ids"] = ids;
+    out["similarities"] = similarities;
+    std::cout << out.dump(2) << '\n';
+    return kExitOk;
+  }
+  std::cout << o.kb << ": " << store->episodeCount() << " episodes, " << ids.size()
+            << " categories, " << learner->schema().describe() << "\nweights:";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::cout << ' ' << names[i] << ' ' << formatNumber(learner->weights()[i], 3);
+  }
+  std::cout << "\n\n";
+  std::vector<std::string> header{"category", "objects"};
+  for (const auto& f : learner->schema().features()) header.push_back(f.name);
+  header.emplace_back("experiences");
+  TextTable categories(header);
+  for (CategoryId id : ids) {
+    const Category& c = *learner->findCategory(id);
+    std::vector<std::string> row{std::to_string(id), std::to_string(c.objects)};
+    for (const auto& vectors : c.features) row.push_back(vectorsText(vectors, c.objects));
+    row.push_back(experienceText(c, learner->actions()));
+    categories.addRow(row);
+  }
+  categories.print(std::cout);
+  if (ids.size() > 1) {
+    std::cout << "\nsimilarities (normalised equation 1):\n";
+    std::vector<std::string> sim_header{""};
+    for (CategoryId id : ids) sim_header.push_back(std::to_string(id));
+    TextTable similarities(sim_header);
+    for (CategoryId a : ids) {
+      std::vector<std::string> row{std::to_string(a)};
+      for (CategoryId b : ids)
+        row.push_back(a == b ? "-" : formatNumber(learner->similarity(a, b), 2));
+      similarities.addRow(row);
+    }
+    similarities.print(std::cout);
+  }
+  return kExitOk;
+}
+
+int exportKnowledge(const KbOptions& o) {
+  auto store = io::KnowledgeStore::open(o.kb);
+  if (!store) return reportError(store.error());
+  const std::string text = io::knowledgeToJson(store->currentState()).dump(2) + "\n";
+  if (o.output.empty() || o.output == "-") {
+    std::cout << text;
+    return kExitOk;
+  }
+  std::ofstream out(o.output);
+  out << text;
+  if (!out) return reportError({ErrorCode::IoError, o.output + ": cannot write"});
+  return kExitOk;
+}
+
+int importKnowledge(const KbOptions& o) {
+  std::ifstream in(o.input);
+  if (!in) return reportError({ErrorCode::IoError, o.input + ": cannot open"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto state = io::parseKnowledge(text.str(), o.input);
+  if (!state) return reportError(state.error());
+  if (auto learner = Learner::fromState(*state); !learner) {
+    return reportError({learner.error().code, o.input + ": " + learner.error().message});
+  }
+  if (access(o.kb.c_str(), F_OK) == 0) {
+    auto store = io::KnowledgeStore::open(o.kb);
+    if (!store) return reportError(store.error());
+    if (auto status = store->replaceState(*state); !status) return reportError(status.error());
+    std::cout << "replaced the knowledge of " << o.kb << " by " << o.input << '\n';
+  } else {
+    auto store = io::KnowledgeStore::create(o.kb, *state);
+    if (!store) return reportError(store.error());
+    std::cout << "created " << o.kb << " from " << o.input << '\n';
+  }
+  return kExitOk;
+}
+
+int history(const KbOptions& o) {
+  auto store = io::KnowledgeStore::open(o.kb);
+  if (!store) return reportError(store.error());
+  auto episodes = store->episodes();
+  if (!episodes) return reportError(episodes.error());
+  const ActionSet& actions = store->initialState().actions;
+  if (o.json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& e : *episodes) {
+      out.push_back({{"id", e.id},
+                     {"time", e.time},
+                     {"source", e.source},
+                     {"features", e.features},
+                     {"decision", io::decisionToJson(e.decision, actions)},
+                     {"performed", actions.name(e.performed)},
+                     {"reward", std::string(toString(e.reward))},
+                     {"events", io::eventsToJson(e.events)}});
+    }
+    std::cout << out.dump(2) << '\n';
+    return kExitOk;
+  }
+  TextTable table({"episode", "time", "source", "category", "rule", "action", "reward", "events"});
+  for (const auto& e : *episodes) {
+    std::string events;
+    for (const Event& ev : e.events) {
+      if (ev.kind == Event::Kind::Assigned || ev.kind == Event::Kind::Created) continue;
+      events += (events.empty() ? "" : ", ") + std::string(toString(ev.kind));
+    }
+    table.addRow({std::to_string(e.id), e.time, e.source, std::to_string(e.decision.category),
+                  std::string(toString(e.decision.rule)), actions.name(e.performed),
+                  std::string(toString(e.reward)), events});
+  }
+  table.print(std::cout);
+  return kExitOk;
+}
+
+int graph(const KbOptions& o) {
+  auto store = io::KnowledgeStore::open(o.kb);
+  if (!store) return reportError(store.error());
+  auto learner = store->learner();
+  if (!learner) return reportError(learner.error());
+  const std::filesystem::path out(o.output);
+  const std::string extension = out.extension().string();
+  if (extension != ".svg" && extension != ".png" && extension != ".dot") {
+    return reportError({ErrorCode::InvalidArgument, "-o must end in .svg, .png or .dot"});
+  }
+  const std::string dot_path = extension == ".dot" ? o.output : o.output + ".dot";
+  {
+    std::ofstream dot(dot_path);
+    dot << knowledgeDot(*learner, o.min_similarity);
+    if (!dot) return reportError({ErrorCode::IoError, dot_path + ": cannot write"});
+  }
+  if (extension == ".dot") return kExitOk;
+  const std::string command =
+      "dot -T" + extension.substr(1) + " -o '" + o.output + "' '" + dot_path + "' 2>&1";
+  const int rc = std::system(command.c_str());
+  std::filesystem::remove(dot_path);
+  if (rc != 0) {
+    return reportError({ErrorCode::IoError,
+                        "Graphviz 'dot' failed to draw " + o.output + " (is graphviz installed?)"});
+  }
+  std::cout << "wrote " << o.output << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
+void addKbCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<KbOptions>();
+  auto* kb =
+      app.add_subcommand("kb", "Look into a knowledge store: show, export, import, history, graph");
+  kb->add_option("--kb", o->kb, "the knowledge store (SQLite)")->required();
+  kb->require_subcommand(1);
+  auto* show_cmd = kb->add_subcommand("show", "categories, experiences, weights, similarities");
+  show_cmd->add_flag("--json", o->json, "print JSON (with categories, weights, episodes)");
+  show_cmd->callback([o, &runner] { runner = [o] { return show(*o); }; });
+  auto* export_cmd = kb->add_subcommand("export", "the knowledge as JSON (docs/file_formats.md)");
+  export_cmd->add_flag("--json", o->json, "JSON (the only export format)");
+  export_cmd->add_option("-o,--output", o->output, "output file; standard output by default");
+  export_cmd->callback([o, &runner] { runner = [o] { return exportKnowledge(*o); }; });
+  auto* import_cmd = kb->add_subcommand(
+      "import", "load exported knowledge: a new store, or the current state of an existing one");
+  import_cmd->add_option("file", o->input, "a JSON export")->required()->check(CLI::ExistingFile);
+  import_cmd->callback([o, &runner] { runner = [o] { return importKnowledge(*o); }; });
+  auto* history_cmd = kb->add_subcommand("history", "the episode log");
+  history_cmd->add_flag("--json", o->json, "print JSON");
+  history_cmd->callback([o, &runner] { runner = [o] { return history(*o); }; });
+  auto* graph_cmd = kb->add_subcommand("graph", "draw the knowledge graph with Graphviz");
+  graph_cmd->add_option("-o,--output", o->output, "OUT.svg, OUT.png or OUT.dot")->required();
+  graph_cmd
+      ->add_option("--min-similarity", o->min_similarity,
+                   "draw similarity edges at or above this normalised similarity")
+      ->capture_default_str();
+  graph_cmd->callback([o, &runner] { runner = [o] { return graph(*o); }; });
+}
+
+}  // namespace hybridcat::cli

@@ -1,0 +1,105 @@
+// hybridcat replay: re-runs a store's episodes into a fresh learner, optionally with other
+// options, and reports where its own decisions differ ("what if theta_mc had been 0.5?").
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/io/knowledge_store.h"
+#include "learner_flags.h"
+#include "text_table.h"
+
+namespace hybridcat::cli {
+namespace {
+
+using namespace knowledge;
+
+struct ReplayOptions {
+  std::string kb;
+  std::vector<std::string> overrides;
+  std::string config;
+  bool json = false;
+};
+
+int runReplay(const ReplayOptions& o) {
+  auto store = io::KnowledgeStore::open(o.kb);
+  if (!store) return reportError(store.error());
+  auto episodes = store->episodes();
+  if (!episodes) return reportError(episodes.error());
+  LearnerState initial = store->initialState();
+  if (!o.config.empty()) {
+    auto preset = LearnerOptions::preset(o.config);
+    if (!preset) return reportError(preset.error());
+    initial.options = *preset;
+  }
+  for (const std::string& assignment : o.overrides) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos) {
+      return reportError(
+          {ErrorCode::InvalidArgument, "--set '" + assignment + "': expected name=value"});
+    }
+    if (auto status = setParameter(initial.options, assignment.substr(0, equals),
+                                   assignment.substr(equals + 1));
+        !status) {
+      return reportError(status.error());
+    }
+  }
+  auto learner = Learner::fromState(initial);
+  if (!learner) return reportError(learner.error());
+  auto decisions = io::replayEpisodes(*learner, *episodes);
+  if (!decisions) return reportError(decisions.error());
+
+  std::size_t differ = 0, would_be_wrong = 0, would_be_right = 0;
+  TextTable table({"episode", "logged action", "replayed action", "replayed rule", "correct"});
+  for (std::size_t i = 0; i < episodes->size(); ++i) {
+    const io::Episode& e = (*episodes)[i];
+    const Decision& d = (*decisions)[i];
+    if (d.action == e.decision.action) continue;
+    ++differ;
+    std::string correct = "?";
+    if (e.correct_action) {
+      correct = learner->actions().name(*e.correct_action);
+      would_be_right += d.action == *e.correct_action;
+      would_be_wrong += d.action != *e.correct_action;
+    }
+    table.addRow({std::to_string(e.id), learner->actions().name(e.decision.action),
+                  learner->actions().name(d.action), std::string(toString(d.rule)), correct});
+  }
+  std::cout << "replayed " << episodes->size() << " episodes of " << o.kb << " with "
+            << describeOptions(initial.options) << "\n(each episode performs the logged action "
+            << "and gets the logged reward, so the knowledge follows the log)\n";
+  std::cout << differ << " decisions differ from the log";
+  if (would_be_right + would_be_wrong > 0) {
+    std::cout << "; of those with a known correct action, the replayed choice would have been "
+              << "right " << would_be_right << " times and wrong " << would_be_wrong << " times";
+  }
+  std::cout << "\n";
+  if (differ > 0) {
+    std::cout << '\n';
+    table.print(std::cout);
+  }
+  std::cout << "\nfinal categories: " << learner->categoryCount()
+            << " (logged run: " << store->currentState().categories.size() << ")\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addReplayCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<ReplayOptions>();
+  auto* command = app.add_subcommand(
+      "replay",
+      "Re-run a store's logged episodes into a fresh learner, optionally with other options, and "
+      "report where its decisions differ");
+  command->add_option("kb", o->kb, "the knowledge store (SQLite)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--config", o->config,
+                      "start from this configuration instead of the store's");
+  command->add_option("--set", o->overrides, "override one option, name=value (repeatable)");
+  command->callback([o, &runner] { runner = [o] { return runReplay(*o); }; });
+}
+
+}  // namespace hybridcat::cli

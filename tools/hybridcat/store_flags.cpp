@@ -1,0 +1,20 @@
+#include "store_flags.h"
+
+#include "hybridcat/eval/wcst_cards.h"
+
+namespace hybridcat::cli {
+
+Result<std::pair<knowledge::Schema, knowledge::ActionSet>> taskSchema(const std::string& name) {
+  if (name == "sorting") {
+    return std::pair{knowledge::Schema::sortingScenario(), knowledge::ActionSet::sortingScenario()};
+  }
+  if (name == "wcst") return std::pair{eval::wcst::cardSchema(), eval::wcst::pileActions()};
+  return Error{ErrorCode::InvalidArgument,
+               "unknown task '" + name + "' (known: sorting, wcst; or give --stream)"};
+}
+
+Result<io::KnowledgeStore> openStore(const std::string& path) {
+  return io::KnowledgeStore::open(path);
+}
+
+}  // namespace hybridcat::cli
