@@ -42,6 +42,14 @@ SortSummary summarise(const std::vector<RunRecord>& runs) {
   return summary;
 }
 
+Rng multisetRng(std::uint64_t seed) {
+  return Rng(Rng::derive(seed, std::numeric_limits<std::uint64_t>::max() / 2));
+}
+Rng orderRng(std::uint64_t seed, std::size_t run) { return Rng(Rng::derive(seed, 2 * run)); }
+std::uint64_t learnerSeed(std::uint64_t seed, std::size_t run) {
+  return Rng::derive(seed, 2 * run + 1);
+}
+
 Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
                                              const SortExperimentOptions& options,
                                              const ProgressCallback& progress) {
@@ -52,9 +60,8 @@ Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
   std::vector<std::optional<Result<RunRecord>>> results(options.permutations);
   std::atomic<std::size_t> done{0};
   detail::parallelFor(options.permutations, options.threads, [&](std::size_t i) {
-    Rng order(Rng::derive(options.seed, 2 * i));
-    auto run =
-        runStream(shuffled(multiset, order), options.learner, Rng::derive(options.seed, 2 * i + 1));
+    Rng order = orderRng(options.seed, i);
+    auto run = runStream(shuffled(multiset, order), options.learner, learnerSeed(options.seed, i));
     if (run && !options.keep_steps) {
       run->steps.clear();
       run->steps.shrink_to_fit();
@@ -73,7 +80,7 @@ Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
 
 Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& options,
                                                const ProgressCallback& progress) {
-  Rng multiset_rng(Rng::derive(options.seed, std::numeric_limits<std::uint64_t>::max() / 2));
+  Rng multiset_rng = multisetRng(options.seed);
   auto multiset = makeSortingMultiset(options.scenario, multiset_rng);
   if (!multiset) return multiset.error();
   return runPermutations(*multiset, options, progress);

@@ -49,7 +49,7 @@ Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
   for (SortingVariant variant : options.variants) {
     SortingScenarioOptions scenario = options.base.scenario;
     scenario.variant = variant;
-    Rng rng(Rng::derive(options.base.seed, std::numeric_limits<std::uint64_t>::max() / 2));
+    Rng rng = multisetRng(options.base.seed);
     auto multiset = makeSortingMultiset(scenario, rng);
     if (!multiset) return multiset.error();
     multisets.push_back(std::move(*multiset));
@@ -73,9 +73,9 @@ Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
     knowledge::LearnerOptions learner = options.base.learner;
     learner.theta_mc = cells[c].theta_mc;
     learner.delta_aw = cells[c].delta_aw;
-    Rng order(Rng::derive(options.base.seed, 2 * i));
+    Rng order = orderRng(options.base.seed, i);
     auto run = runStream(shuffled(multisets[c / cells_per_variant], order), learner,
-                         Rng::derive(options.base.seed, 2 * i + 1));
+                         learnerSeed(options.base.seed, i));
     if (run) {
       run->steps.clear();
       runs[job] = std::move(*run);

@@ -1,6 +1,7 @@
 #include "hybridcat/io/knowledge_store.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <ctime>
@@ -85,31 +86,40 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
   if (fileExists(path)) return storeError(path, "already exists; open it instead");
   auto check = Learner::fromState(initial);
   if (!check) return check.error();
-  auto impl = std::make_unique<Impl>();
-  impl->path = path;
-  impl->initial = initial;
-  impl->current = initial;
-  if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
-                      nullptr) != SQLITE_OK) {
-    return storeError(path, std::string("cannot create: ") + sqlite3_errmsg(impl->db));
-  }
-  if (auto s = impl->configure(); !s) return s.error();
-  if (auto s = execute(impl->db, "BEGIN IMMEDIATE;", path); !s) return s.error();
-  if (auto s = execute(impl->db, kSchemaSql, path); !s) return s.error();
+  // The store is built under a temporary name and linked into place only when complete, so a
+  // crash while creating leaves either no store or a whole one.
+  const std::string building = path + ".creating";
+  for (const char* suffix : {"", "-wal", "-shm"}) ::unlink((building + suffix).c_str());
   {
+    Impl impl;
+    impl.path = building;
+    if (sqlite3_open_v2(building.c_str(), &impl.db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
+                        nullptr) != SQLITE_OK) {
+      return storeError(path, std::string("cannot create: ") + sqlite3_errmsg(impl.db));
+    }
+    if (auto s = impl.configure(); !s) return s.error();
+    if (auto s = execute(impl.db, "BEGIN IMMEDIATE;", path); !s) return s.error();
+    if (auto s = execute(impl.db, kSchemaSql, path); !s) return s.error();
     for (const auto& [key, value] : {std::pair<std::string, std::string>{"format", kStoreFormat},
                                      {"version", std::to_string(kVersion)},
                                      {"created", utcNow()},
                                      {"initial_state", knowledgeToJson(initial).dump()}}) {
-      Statement insert(impl->db, "INSERT INTO meta (key, value) VALUES (?, ?)");
+      Statement insert(impl.db, "INSERT INTO meta (key, value) VALUES (?, ?)");
       insert.bind(1, key);
       insert.bind(2, value);
-      if (insert.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(impl->db));
+      if (insert.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(impl.db));
     }
+    if (auto s = impl.writeState(initial); !s) return s.error();
+    if (auto s = execute(impl.db, "COMMIT;", path); !s) return s.error();
+    // Closing the last connection checkpoints the log into the file and removes it.
   }
-  if (auto s = impl->writeState(initial); !s) return s.error();
-  if (auto s = execute(impl->db, "COMMIT;", path); !s) return s.error();
-  return KnowledgeStore(std::move(impl));
+  // link() refuses to replace a file that appeared meanwhile.
+  if (::link(building.c_str(), path.c_str()) != 0) {
+    ::unlink(building.c_str());
+    return storeError(path, "cannot create (it may have appeared meanwhile)");
+  }
+  ::unlink(building.c_str());
+  return open(path);
 }
 
 Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {

@@ -17,6 +17,7 @@ add_executable(hybridcat_cli
   knowledge_dot.cpp
   learner_flags.cpp
   scenario_flags.cpp
+  shell.cpp
   store_flags.cpp
   sweep_plot.cpp
   text_table.cpp

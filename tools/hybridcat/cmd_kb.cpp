@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,6 +15,7 @@
 #include "hybridcat/io/knowledge_store.h"
 #include "json_output.h"
 #include "knowledge_dot.h"
+#include "shell.h"
 #include "text_table.h"
 
 namespace hybridcat::cli {
@@ -211,14 +211,10 @@ int graph(const KbOptions& o) {
     if (!dot) return reportError({ErrorCode::IoError, dot_path + ": cannot write"});
   }
   if (extension == ".dot") return kExitOk;
-  const std::string command =
-      "dot -T" + extension.substr(1) + " -o '" + o.output + "' '" + dot_path + "' 2>&1";
-  const int rc = std::system(command.c_str());
+  const Status drawn = runTool("", "dot", {"-T" + extension.substr(1), "-o", o.output, dot_path},
+                               "", "Graphviz 'dot' drawing " + o.output);
   std::filesystem::remove(dot_path);
-  if (rc != 0) {
-    return reportError({ErrorCode::IoError,
-                        "Graphviz 'dot' failed to draw " + o.output + " (is graphviz installed?)"});
-  }
+  if (!drawn) return reportError(drawn.error());
   std::cout << "wrote " << o.output << '\n';
   return kExitOk;
 }

@@ -34,17 +34,8 @@ int runReplay(const ReplayOptions& o) {
     if (!preset) return reportError(preset.error());
     initial.options = *preset;
   }
-  for (const std::string& assignment : o.overrides) {
-    const auto equals = assignment.find('=');
-    if (equals == std::string::npos) {
-      return reportError(
-          {ErrorCode::InvalidArgument, "--set '" + assignment + "': expected name=value"});
-    }
-    if (auto status = setParameter(initial.options, assignment.substr(0, equals),
-                                   assignment.substr(equals + 1));
-        !status) {
-      return reportError(status.error());
-    }
+  if (auto status = applyOverrides(initial.options, o.overrides); !status) {
+    return reportError(status.error());
   }
   auto learner = Learner::fromState(initial);
   if (!learner) return reportError(learner.error());

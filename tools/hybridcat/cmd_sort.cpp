@@ -161,7 +161,7 @@ int runSort(const SortOptions& o) {
     if (o.permutations_option->count() == 0) {
       // One run in the file's order, with the learner seed of the first permutation of
       // `hybridcat sort`, so a file written by `hybridcat stream` reproduces that run.
-      auto run = eval::runStream(multiset, *learner, Rng::derive(o.scenario.seed, 1));
+      auto run = eval::runStream(multiset, *learner, eval::learnerSeed(o.scenario.seed, 0));
       if (!run) return reportError(run.error());
       eval::SortExperimentResult single;
       single.runs.push_back(std::move(*run));
@@ -176,7 +176,7 @@ int runSort(const SortOptions& o) {
     auto scenario = o.scenario.resolve(*variant);
     if (!scenario) return reportError(scenario.error());
     experiment.scenario = *scenario;
-    Rng multiset_rng(Rng::derive(o.scenario.seed, std::numeric_limits<std::uint64_t>::max() / 2));
+    Rng multiset_rng = eval::multisetRng(o.scenario.seed);
     auto made = eval::makeSortingMultiset(*scenario, multiset_rng);
     if (!made) return reportError(made.error());
     multiset = *made;
@@ -187,8 +187,8 @@ int runSort(const SortOptions& o) {
                      std::string(eval::toString(static_cast<eval::SortingType>(i)));
     }
     description += ") in " + std::to_string(o.permutations) + " random orders";
-    result = eval::runSortExperiment(experiment,
-                                     [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+    result = eval::runPermutations(multiset, experiment,
+                                   [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   }
   if (!result) return reportError(result.error());
 

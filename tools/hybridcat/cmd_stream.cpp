@@ -9,7 +9,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
-#include "hybridcat/eval/sorting_scenario.h"
+#include "hybridcat/eval/sort_experiment.h"
 #include "hybridcat/io/stream_csv.h"
 #include "scenario_flags.h"
 
@@ -28,12 +28,12 @@ int runStreamCommand(const StreamOptions& o) {
   if (!variant) return reportError(variant.error());
   auto scenario = o.scenario.resolve(*variant);
   if (!scenario) return reportError(scenario.error());
-  Rng multiset_rng(Rng::derive(o.scenario.seed, std::numeric_limits<std::uint64_t>::max() / 2));
+  Rng multiset_rng = eval::multisetRng(o.scenario.seed);
   auto multiset = eval::makeSortingMultiset(*scenario, multiset_rng);
   if (!multiset) return reportError(multiset.error());
   eval::ObjectStream stream = *multiset;
   if (o.permutation > 0) {
-    Rng order(Rng::derive(o.scenario.seed, 2 * (o.permutation - 1)));
+    Rng order = eval::orderRng(o.scenario.seed, o.permutation - 1);
     stream = eval::shuffled(*multiset, order);
   }
   if (o.output.empty() || o.output == "-") {

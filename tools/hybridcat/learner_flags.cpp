@@ -4,19 +4,27 @@
 
 namespace hybridcat::cli {
 
-Result<knowledge::LearnerOptions> LearnerFlags::resolve() const {
-  auto options = knowledge::LearnerOptions::preset(config);
-  if (!options) return options.error();
+Status applyOverrides(knowledge::LearnerOptions& options,
+                      const std::vector<std::string>& overrides) {
+  knowledge::LearnerOptions changed = options;
   for (const std::string& assignment : overrides) {
     const auto equals = assignment.find('=');
     if (equals == std::string::npos) {
       return Error{ErrorCode::InvalidArgument,
                    "--set '" + assignment + "': expected name=value (see hybridcat params)"};
     }
-    auto status = knowledge::setParameter(*options, assignment.substr(0, equals),
+    auto status = knowledge::setParameter(changed, assignment.substr(0, equals),
                                           assignment.substr(equals + 1));
     if (!status) return status.error();
   }
+  options = changed;
+  return Ok{};
+}
+
+Result<knowledge::LearnerOptions> LearnerFlags::resolve() const {
+  auto options = knowledge::LearnerOptions::preset(config);
+  if (!options) return options.error();
+  if (auto status = applyOverrides(*options, overrides); !status) return status.error();
   return options;
 }
 

@@ -53,6 +53,13 @@ struct SortExperimentResult {
   SortSummary summary;
 };
 
+/// The random streams of an experiment with seed `seed`: the multiset's uncertain features, the
+/// order of run `run` (0-based) and the seed of that run's learner. `hybridcat stream` and
+/// `hybridcat sort --stream` use the same, so a written stream reproduces a run exactly.
+Rng multisetRng(std::uint64_t seed);
+Rng orderRng(std::uint64_t seed, std::size_t run);
+std::uint64_t learnerSeed(std::uint64_t seed, std::size_t run);
+
 /// Builds the multiset of `options.scenario` and runs the permutations.
 Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& options,
                                                const ProgressCallback& progress = {});
