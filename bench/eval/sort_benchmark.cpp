@@ -14,8 +14,8 @@ using namespace hybridcat;
 
 void BM_SortRun(benchmark::State& state) {
   eval::SortingScenarioOptions scenario;
-  scenario.variant = state.range(0) == 0 ? eval::SortingVariant::Exact
-                                         : eval::SortingVariant::Uncertain;
+  scenario.variant =
+      state.range(0) == 0 ? eval::SortingVariant::Exact : eval::SortingVariant::Uncertain;
   const auto options = state.range(1) == 0 ? knowledge::LearnerOptions::defaults()
                                            : knowledge::LearnerOptions::reference();
   Rng rng(1);
