@@ -52,6 +52,8 @@ struct KnowledgeStore::Impl {
   std::string path;
   sqlite3* db = nullptr;
   LearnerState initial;
+  LearnerState base;  // == initial until an import
+  std::int64_t base_episode = 0;
   LearnerState current;
 
   ~Impl() {
@@ -141,7 +143,7 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
                     ")");
     }
   }
-  std::string format, version, initial_text;
+  std::string format, version, initial_text, base_text, base_episode = "0";
   {
     Statement meta(impl->db, "SELECT key, value FROM meta");
     if (!meta.prepared()) return refuse("not a hybridcat store (no meta table)");
@@ -151,6 +153,8 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
       if (key == "format") format = meta.text(1);
       if (key == "version") version = meta.text(1);
       if (key == "initial_state") initial_text = meta.text(1);
+      if (key == "base_state") base_text = meta.text(1);
+      if (key == "base_episode") base_episode = meta.text(1);
     }
     if (rc != SQLITE_DONE) return refuse(std::string("damaged: ") + sqlite3_errmsg(impl->db));
   }
@@ -169,6 +173,13 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
   }
   auto initial = parseKnowledge(initial_text, path + " (initial state)");
   if (!initial) return refuse(initial.error().message);
+  auto base = base_text.empty() ? initial : parseKnowledge(base_text, path + " (imported state)");
+  if (!base) return refuse(base.error().message);
+  try {
+    impl->base_episode = std::stoll(base_episode);
+  } catch (const std::exception&) {
+    return refuse("damaged: base episode '" + base_episode + "'");
+  }
   std::string state_text;
   std::int64_t state_step = -1;
   {
@@ -186,6 +197,7 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
     return refuse("damaged: the step counters disagree");
   }
   impl->initial = std::move(*initial);
+  impl->base = std::move(*base);
   impl->current = std::move(*current);
   sqlite3_close(impl->db);
   impl->db = nullptr;
@@ -198,6 +210,8 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
 
 const std::string& KnowledgeStore::path() const { return impl_->path; }
 const LearnerState& KnowledgeStore::initialState() const { return impl_->initial; }
+const LearnerState& KnowledgeStore::baseState() const { return impl_->base; }
+std::int64_t KnowledgeStore::baseEpisode() const { return impl_->base_episode; }
 LearnerState KnowledgeStore::currentState() const { return impl_->current; }
 Result<Learner> KnowledgeStore::learner() const { return Learner::fromState(impl_->current); }
 
@@ -284,10 +298,18 @@ Result<Learner> KnowledgeStore::undoLast() {
   Impl& m = *impl_;
   auto all = episodes();
   if (!all) return all.error();
-  if (all->empty()) return Error{ErrorCode::InvalidInput, m.path + ": nothing to undo"};
-  auto learner = Learner::fromState(m.initial);
+  std::vector<Episode> kept;
+  for (const Episode& e : *all) {
+    if (e.id > m.base_episode) kept.push_back(e);
+  }
+  if (kept.empty()) {
+    return Error{
+        ErrorCode::InvalidInput,
+        m.path + (m.base_episode > 0 ? ": nothing to undo since the import" : ": nothing to undo")};
+  }
+  kept.pop_back();
+  auto learner = Learner::fromState(m.base);
   if (!learner) return learner.error();
-  const std::vector<Episode> kept(all->begin(), all->end() - 1);
   if (auto replay = replayEpisodes(*learner, kept); !replay) return replay.error();
   const LearnerState state = learner->state();
   if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s.error();
@@ -309,13 +331,30 @@ Status KnowledgeStore::replaceState(const LearnerState& state) {
     return Error{ErrorCode::InvalidInput,
                  m.path + ": the imported knowledge has other features or actions than the store"};
   }
+  const std::int64_t base_episode = episodeCount() == 0 ? 0 : [&] {
+    Statement last(m.db, "SELECT MAX(id) FROM episodes");
+    return last.step() == SQLITE_ROW ? last.integer(0) : std::int64_t{0};
+  }();
   if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s;
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"base_state", knowledgeToJson(state).dump()},
+        {"base_episode", std::to_string(base_episode)}}) {
+    Statement upsert(m.db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
+    upsert.bind(1, key);
+    upsert.bind(2, value);
+    if (upsert.step() != SQLITE_DONE) {
+      detail::rollback(m.db);
+      return storeError(m.path, sqlite3_errmsg(m.db));
+    }
+  }
   if (auto s = m.writeState(state); !s) {
     detail::rollback(m.db);
     return s;
   }
   if (auto s = execute(m.db, "COMMIT;", m.path); !s) return s;
   m.current = state;
+  m.base = state;
+  m.base_episode = base_episode;
   return Ok{};
 }
 

@@ -135,6 +135,35 @@ TEST(KnowledgeStore, UndoRestoresThePreviousState) {
   EXPECT_EQ(KnowledgeStore::open(path)->currentState(), before_last);
 }
 
+TEST(KnowledgeStore, UndoAndReplayStartFromAnImport) {
+  const auto dir = scratch("import");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  auto store = KnowledgeStore::create(path, learner.state()).value();
+  Rng rng(6);
+  learnAndStore(learner, store, rng, 10);
+  // Import other knowledge, learn two more steps from it, undo one.
+  Learner other = freshLearner();
+  Rng other_rng(60);
+  for (int i = 0; i < 25; ++i) {
+    const Decision d = other.perceive(object(other_rng)).value();
+    ASSERT_TRUE(other.reward(d, Reward::Negative).ok());
+  }
+  ASSERT_TRUE(store.replaceState(other.state()).ok());
+  EXPECT_EQ(store.baseEpisode(), 10);
+  learnAndStore(other, store, rng, 1);
+  const LearnerState after_first = store.currentState();
+  learnAndStore(other, store, rng, 1);
+  auto reopened = KnowledgeStore::open(path).value();
+  EXPECT_EQ(reopened.baseState(), store.baseState());
+  EXPECT_EQ(reopened.undoLast()->state(), after_first);
+  EXPECT_TRUE(reopened.undoLast().ok());
+  auto refused = reopened.undoLast();
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("since the import"), std::string::npos);
+  EXPECT_EQ(reopened.currentState(), reopened.baseState());  // back at the imported knowledge
+}
+
 TEST(KnowledgeStore, RefusesToOverwriteAnExistingFile) {
   const auto dir = scratch("exists");
   const std::string path = (dir / "kb.db").string();

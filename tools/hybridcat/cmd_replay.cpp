@@ -2,6 +2,7 @@
 // options, and reports where its own decisions differ ("what if theta_mc had been 0.5?").
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -28,7 +29,12 @@ int runReplay(const ReplayOptions& o) {
   if (!store) return reportError(store.error());
   auto episodes = store->episodes();
   if (!episodes) return reportError(episodes.error());
-  LearnerState initial = store->initialState();
+  // Episodes up to an import were learnt by other knowledge; replay what followed it.
+  LearnerState initial = store->baseState();
+  const std::int64_t base = store->baseEpisode();
+  episodes->erase(std::remove_if(episodes->begin(), episodes->end(),
+                                 [base](const io::Episode& e) { return e.id <= base; }),
+                  episodes->end());
   if (!o.config.empty()) {
     auto preset = LearnerOptions::preset(o.config);
     if (!preset) return reportError(preset.error());

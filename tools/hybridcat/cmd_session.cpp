@@ -171,7 +171,6 @@ class Session {
         std::cerr << "hybridcat: " << error.message << '\n';
       }
     }
-    const Learner before = learner_;
     auto summary = learner_.reward(*decision, reward);
     if (!summary) return reportError(summary.error());
     io::Episode episode;
@@ -183,7 +182,8 @@ class Session {
     episode.events.assign(learner_.lastEvents().begin(), learner_.lastEvents().end());
     episode.correct_action = correct;
     if (auto status = store_.recordStep(learner_, episode); !status) {
-      learner_ = before;  // the step did not happen
+      // The step did not happen: go back to what the store holds.
+      if (auto stored = store_.learner()) learner_ = std::move(*stored);
       return reportError(status.error());
     }
     // Printed only now: a line on stdout is an acknowledged, stored episode.

@@ -49,6 +49,10 @@ class KnowledgeStore {
   const std::string& path() const;
   /// The learner as it was when the store was created.
   const knowledge::LearnerState& initialState() const;
+  /// Where the log's later episodes start from: the initial state, or the last imported one.
+  const knowledge::LearnerState& baseState() const;
+  /// Episodes with an id above this one were learnt from baseState() (0: all of them).
+  std::int64_t baseEpisode() const;
   /// The learner after the last recorded step.
   Result<knowledge::Learner> learner() const;
   knowledge::LearnerState currentState() const;
@@ -56,11 +60,13 @@ class KnowledgeStore {
   /// Stores the learner's new state and the episode in one transaction; fills episode.id.
   Status recordStep(const knowledge::Learner& after, Episode& episode);
 
-  /// Takes back the last episode: rebuilds the learner from the initial state by replaying the
-  /// others (the learner is deterministic), stores it and returns it.
+  /// Takes back the last episode: rebuilds the learner from baseState() by replaying the
+  /// episodes after baseEpisode() but the last (the learner is deterministic), stores it and
+  /// returns it. Episodes before an import cannot be undone.
   Result<knowledge::Learner> undoLast();
 
-  /// Replaces the current state (an import), keeping the log; one transaction.
+  /// Replaces the current state (an import), keeping the log, and makes it the base that undo
+  /// and replay start from; one transaction.
   Status replaceState(const knowledge::LearnerState& state);
 
   Result<std::vector<Episode>> episodes() const;
