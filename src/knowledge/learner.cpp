@@ -173,16 +173,8 @@ std::pair<std::size_t, double> Learner::Impl::mostSimilar(std::size_t slot) cons
 
 ActionId Learner::Impl::randomAction(std::size_t slot, bool avoid_negative, bool& found) {
   const auto& experiences = slots[slot].experiences;
-  std::uint64_t candidates = 0;
-  for (Experience e : experiences) candidates += (!avoid_negative || e != Experience::Negative);
-  found = candidates > 0;
-  if (!found) return 0;
-  std::uint64_t pick = rng.uniformIndex(candidates);
-  for (ActionId a = 0; a < experiences.size(); ++a) {
-    if (avoid_negative && experiences[a] == Experience::Negative) continue;
-    if (pick-- == 0) return a;
-  }
-  return 0;
+  return uniformAction(
+      [&](ActionId a) { return !avoid_negative || experiences[a] != Experience::Negative; }, found);
 }
 
 ActionId Learner::Impl::unclaimedAction(std::size_t slot, bool& found) {
@@ -193,18 +185,8 @@ ActionId Learner::Impl::unclaimedAction(std::size_t slot, bool& found) {
     }
     return false;
   };
-  std::uint64_t candidates = 0;
-  for (ActionId a = 0; a < experiences.size(); ++a) {
-    candidates += experiences[a] != Experience::Negative && !claimed(a);
-  }
-  found = candidates > 0;
-  if (!found) return 0;
-  std::uint64_t pick = rng.uniformIndex(candidates);
-  for (ActionId a = 0; a < experiences.size(); ++a) {
-    if (experiences[a] == Experience::Negative || claimed(a)) continue;
-    if (pick-- == 0) return a;
-  }
-  return 0;
+  return uniformAction(
+      [&](ActionId a) { return experiences[a] != Experience::Negative && !claimed(a); }, found);
 }
 
 void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {

@@ -69,6 +69,20 @@ struct Learner::Impl {
   void selectAction(std::size_t slot, Decision& decision);
   ActionId randomAction(std::size_t slot, bool avoid_negative, bool& found);
   ActionId unclaimedAction(std::size_t slot, bool& found);
+  /// A uniformly drawn action among those `eligible` accepts; `found` is false when none is.
+  template <typename Eligible>
+  ActionId uniformAction(Eligible eligible, bool& found) {
+    std::uint64_t candidates = 0;
+    for (ActionId a = 0; a < actions.size(); ++a)
+      if (eligible(a)) ++candidates;
+    found = candidates > 0;
+    if (!found) return 0;
+    std::uint64_t pick = rng.uniformIndex(candidates);
+    for (ActionId a = 0; a < actions.size(); ++a) {
+      if (eligible(a) && pick-- == 0) return a;
+    }
+    return 0;
+  }
 
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, Reward reward);

@@ -51,15 +51,18 @@ TEST(LearnerAllocation, SteadyStateStepAllocatesNothing) {
   }
   g_allocations = 0;
   g_counting = true;
+  int steady_steps = 0;
   for (int round = 0; round < 20; ++round) {
     for (std::size_t i = 0; i < objects.size(); ++i) {
       auto d = learner.perceive(objects[i]);
       if (!d.ok() || d->rule != SelectionRule::OwnExperience) break;
       auto r = learner.reward(*d, Reward::Positive);
       if (!r.ok()) break;
+      ++steady_steps;
     }
   }
   g_counting = false;
+  EXPECT_EQ(steady_steps, 120);  // every counted step was a steady-state one
   EXPECT_EQ(g_allocations.load(), 0);
 }
 

@@ -18,8 +18,8 @@ add_executable(hybridcat_cli
   learner_flags.cpp
   scenario_flags.cpp
   shell.cpp
-  store_flags.cpp
   sweep_plot.cpp
+  task_schema.cpp
   text_table.cpp
   wcst_plot.cpp)
 set_target_properties(hybridcat_cli PROPERTIES OUTPUT_NAME hybridcat)

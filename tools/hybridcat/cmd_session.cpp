@@ -20,7 +20,7 @@
 #include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/io/stream_csv.h"
 #include "learner_flags.h"
-#include "store_flags.h"
+#include "task_schema.h"
 
 namespace hybridcat::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "store_flags.h"
+#include "task_schema.h"
 
 #include "hybridcat/eval/wcst_cards.h"
 
@@ -11,10 +11,6 @@ Result<std::pair<knowledge::Schema, knowledge::ActionSet>> taskSchema(const std:
   if (name == "wcst") return std::pair{eval::wcst::cardSchema(), eval::wcst::pileActions()};
   return Error{ErrorCode::InvalidArgument,
                "unknown task '" + name + "' (known: sorting, wcst; or give --stream)"};
-}
-
-Result<io::KnowledgeStore> openStore(const std::string& path) {
-  return io::KnowledgeStore::open(path);
 }
 
 }  // namespace hybridcat::cli
