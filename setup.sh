@@ -19,7 +19,7 @@ cd "$(dirname "$0")"
 jobs="$(nproc)"
 
 packages=(cmake g++ make libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-          libsqlite3-dev gnuplot-nox graphviz)
+          libsqlite3-dev libopencv-dev gnuplot-nox graphviz)
 if [[ "$mode" == test ]]; then packages+=(clang-format); fi
 missing=()
 for package in "${packages[@]}"; do
@@ -70,6 +70,7 @@ cmake --build build/consumer -j "$jobs"
 echo "== benchmarks build and run once" >&2
 ./build/bench/learner_benchmark --benchmark_min_time=0.01 >/dev/null
 ./build/bench/sort_benchmark --benchmark_min_time=0.01 >/dev/null
+./build/bench/perception_benchmark --benchmark_min_time=0.01 >/dev/null
 
 echo "== source format" >&2
 git ls-files '*.h' '*.cpp' | xargs clang-format --dry-run --Werror

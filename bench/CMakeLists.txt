@@ -9,3 +9,4 @@ endfunction()
 
 hybridcat_add_benchmark(learner_benchmark knowledge/learner_benchmark.cpp)
 hybridcat_add_benchmark(sort_benchmark eval/sort_benchmark.cpp)
+hybridcat_add_benchmark(perception_benchmark vision/perception_benchmark.cpp)

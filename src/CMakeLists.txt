@@ -1,8 +1,11 @@
 add_library(hybridcat
   core/error.cpp
   core/rng.cpp
+  eval/confusion_matrix.cpp
   eval/episode.cpp
   eval/membership.cpp
+  eval/perception_eval.cpp
+  eval/perception_training.cpp
   eval/run_record.cpp
   eval/sort_experiment.cpp
   eval/sorting_scenario.cpp
@@ -29,6 +32,18 @@ add_library(hybridcat
   knowledge/schema.cpp
   knowledge/similarity.cpp
   knowledge/weights.cpp
+  learning/mlp_classifier.cpp
+  learning/scaler.cpp
+  render/color_classes.cpp
+  render/dataset.cpp
+  render/scene.cpp
+  vision/background_model.cpp
+  vision/debug_figures.cpp
+  vision/feature_extractor.cpp
+  vision/image_input.cpp
+  vision/perception.cpp
+  vision/segmentation.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shipped_models.cpp
 )
 add_library(hybridcat::hybridcat ALIAS hybridcat)
 target_compile_features(hybridcat PUBLIC cxx_std_20)
@@ -40,9 +55,12 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/core/error.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/core/result.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/core/rng.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/confusion_matrix.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/episode.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/membership.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/object_stream.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/perception_eval.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/perception_training.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/run_record.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sort_experiment.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sorting_scenario.h
@@ -67,6 +85,16 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/schema.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/similarity.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/knowledge/weights.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/learning/mlp_classifier.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/learning/scaler.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/render/color_classes.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/render/dataset.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/render/scene.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/vision/debug_figures.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/vision/feature_extractor.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/vision/image_input.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/vision/perception.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/vision/segmentation.h
 )
 target_include_directories(hybridcat PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
@@ -75,6 +103,24 @@ set_target_properties(hybridcat PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAM
 find_package(Threads REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml videoio)
 target_link_libraries(hybridcat PUBLIC Threads::Threads nlohmann_json::nlohmann_json
+                                       opencv_core opencv_imgproc opencv_imgcodecs opencv_ml
+                                       opencv_videoio
                                PRIVATE SQLite::SQLite3)
+
+# The shipped MLP models (models/*.yml, written by `hybridcat train`) are compiled into the
+# library, so perception works without locating data files at run time.
+set(_hybridcat_models color_mlp shape_mlp)
+foreach(_model IN LISTS _hybridcat_models)
+  set(_path ${PROJECT_SOURCE_DIR}/models/${_model}.yml)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_path})
+  if(EXISTS ${_path})
+    file(READ ${_path} HYBRIDCAT_MODEL_${_model})
+  else()
+    set(HYBRIDCAT_MODEL_${_model} "")
+  endif()
+endforeach()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/shipped_models.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/shipped_models.cpp @ONLY)
 hybridcat_set_warnings(hybridcat)

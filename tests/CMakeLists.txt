@@ -32,10 +32,19 @@ hybridcat_add_test_suite(knowledge_tests
 hybridcat_add_test_suite(eval_tests
   eval/episode_test.cpp
   eval/membership_test.cpp
+  eval/perception_eval_test.cpp
   eval/run_record_test.cpp
   eval/sorting_scenario_test.cpp
   eval/statistics_test.cpp
   eval/wcst_test.cpp)
+
+hybridcat_add_test_suite(vision_tests
+  learning/mlp_classifier_test.cpp
+  render/scene_test.cpp
+  vision/feature_extractor_test.cpp
+  vision/image_input_test.cpp
+  vision/perception_test.cpp
+  vision/segmentation_test.cpp)
 
 hybridcat_add_test_suite(io_tests
   io/knowledge_store_test.cpp
@@ -43,8 +52,20 @@ hybridcat_add_test_suite(io_tests
 
 if(HYBRIDCAT_BUILD_TOOLS)
   find_package(nlohmann_json CONFIG REQUIRED)
-  hybridcat_add_test_suite(cli_tests tools/cli_test.cpp tools/session_test.cpp)
+  hybridcat_add_test_suite(cli_tests tools/cli_test.cpp tools/perception_cli_test.cpp
+                           tools/session_test.cpp)
   target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_tests PRIVATE HYBRIDCAT_CLI="$<TARGET_FILE:hybridcat_cli>")
   add_dependencies(cli_tests hybridcat_cli)
 endif()
+
+# `hybridcat train` with its defaults must rewrite the shipped models byte for byte. Too slow to
+# be worth running under the sanitizers, which check the same code in the other tests.
+if(HYBRIDCAT_BUILD_TOOLS AND NOT HYBRIDCAT_SANITIZE)
+  add_test(NAME shipped_models_are_reproducible
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:hybridcat_cli>
+                   -DMODELS=${PROJECT_SOURCE_DIR}/models
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/retrained_models
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_shipped_models.cmake)
+endif()
+

@@ -14,6 +14,8 @@ std::string_view toString(ErrorCode code) {
       return "io-error";
     case ErrorCode::Unsupported:
       return "unsupported";
+    case ErrorCode::NoObject:
+      return "no-object";
   }
   return "unknown";
 }

@@ -6,6 +6,13 @@ add_executable(hybridcat_cli
   cli_support.cpp
   cmd_kb.cpp
   cmd_params.cpp
+  cmd_render.cpp
+  cmd_train.cpp
+  cmd_classify.cpp
+  cmd_perception_eval.cpp
+  perception_flags.cpp
+  percept_output.cpp
+  camera_source.cpp
   cmd_replay.cpp
   cmd_session.cpp
   cmd_sort.cpp

@@ -21,6 +21,8 @@ int reportError(const Error& error) {
       return kExitIo;
     case ErrorCode::Unsupported:
       return kExitUnsupported;
+    case ErrorCode::NoObject:
+      return kExitBadInput;
   }
   return kExitFailure;
 }

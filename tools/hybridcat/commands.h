@@ -20,5 +20,9 @@ void addWcstCommand(CLI::App& app, Runner& runner);
 void addSessionCommand(CLI::App& app, Runner& runner);
 void addKbCommand(CLI::App& app, Runner& runner);
 void addReplayCommand(CLI::App& app, Runner& runner);
+void addRenderCommand(CLI::App& app, Runner& runner);
+void addTrainCommand(CLI::App& app, Runner& runner);
+void addClassifyCommand(CLI::App& app, Runner& runner);
+void addPerceptionEvalCommand(CLI::App& app, Runner& runner);
 
 }  // namespace hybridcat::cli

@@ -4,11 +4,22 @@
 #include <exception>
 #include <iostream>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/version.h"
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // Image work allocates and frees frame-sized buffers all the time. Above glibc's mmap
+  // threshold each one is a fresh mapping whose page faults cost more than the pixels'
+  // arithmetic (rendering a 640x480 scene: 52 ms instead of 12), so keep them on the heap.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
   CLI::App app{
       "hybridcat " + std::string(hybridcat::kVersion) +
       ": online object categories and actions from rewards (Steinert, Hoefinghoff, Pauli)"};
@@ -24,6 +35,10 @@ int main(int argc, char** argv) {
   hybridcat::cli::addKbCommand(app, runner);
   hybridcat::cli::addReplayCommand(app, runner);
   hybridcat::cli::addParamsCommand(app, runner);
+  hybridcat::cli::addRenderCommand(app, runner);
+  hybridcat::cli::addTrainCommand(app, runner);
+  hybridcat::cli::addClassifyCommand(app, runner);
+  hybridcat::cli::addPerceptionEvalCommand(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -12,6 +12,7 @@ enum class ErrorCode {
   ParseError,       ///< A file or stream could not be parsed; the message names line and column.
   IoError,          ///< A file could not be opened, read or written.
   Unsupported,      ///< A file comes from a newer format version or names an unknown format.
+  NoObject,         ///< An image was read but holds nothing object-like to perceive.
 };
 
 /// Stable lower-case name of an error code, e.g. "invalid-argument".

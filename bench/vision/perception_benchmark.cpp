@@ -1,0 +1,65 @@
+// Frames per second of perception on a 640x480 frame, from the decoded image to both
+// percentage vectors, in each segmentation mode; and the cost of rendering one such frame.
+// OpenCV's own worker threads are switched off so the numbers are for one core.
+
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core.hpp>
+
+#include "hybridcat/render/dataset.h"
+#include "hybridcat/vision/perception.h"
+
+namespace {
+
+using hybridcat::render::SceneOptions;
+
+std::vector<cv::Mat> frames() {
+  std::vector<cv::Mat> images;
+  for (std::size_t i = 0; i < 16; ++i) {
+    const auto spec =
+        hybridcat::render::datasetScene(hybridcat::render::kHeldOutSeed, i, SceneOptions{});
+    images.push_back(hybridcat::render::renderScene(spec).image);
+  }
+  return images;
+}
+
+void perceive(benchmark::State& state, hybridcat::vision::SegmentationMode mode) {
+  cv::setNumThreads(0);
+  hybridcat::vision::PerceptionOptions options;
+  options.segmentation.mode = mode;
+  auto perception = hybridcat::vision::Perception::withShippedModels(options);
+  if (!perception) {
+    state.SkipWithError(perception.error().message.c_str());
+    return;
+  }
+  const std::vector<cv::Mat> images = frames();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto percept = perception->perceive(images[i++ % images.size()]);
+    benchmark::DoNotOptimize(percept);
+  }
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_PerceiveAccurate(benchmark::State& state) {
+  perceive(state, hybridcat::vision::SegmentationMode::Accurate);
+}
+void BM_PerceiveFast(benchmark::State& state) {
+  perceive(state, hybridcat::vision::SegmentationMode::Fast);
+}
+
+void BM_Render640x480(benchmark::State& state) {
+  cv::setNumThreads(0);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto spec = hybridcat::render::datasetScene(1, i++, SceneOptions{});
+    benchmark::DoNotOptimize(hybridcat::render::renderScene(spec));
+  }
+}
+
+BENCHMARK(BM_PerceiveAccurate)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PerceiveFast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Render640x480)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hybridcat/core/result.h"
+#include "hybridcat/eval/confusion_matrix.h"
+#include "hybridcat/render/scene.h"
+#include "hybridcat/vision/perception.h"
+
+namespace hybridcat::eval {
+
+/// One image with what it shows: the true color and shape class names and, for renders, the
+/// true object mask (empty for photographs).
+struct LabeledImage {
+  std::string name;
+  cv::Mat image;
+  std::string color;
+  std::string shape;
+  cv::Mat true_mask;
+  /// Set when the image could not be read; the labels still count it as unanswered.
+  std::optional<Error> unreadable;
+};
+
+/// Image `index` of a labeled set.
+using LabeledImageSource = std::function<LabeledImage(std::size_t index)>;
+
+/// The labeled renders of render::datasetScene(seed, index, options, with_other).
+LabeledImageSource renderedImages(std::uint64_t seed,
+                                  const render::SceneOptions& options,
+                                  bool with_other = false);
+
+/// One row of a labels file: an image path (relative paths are taken from the labels file's
+/// directory) and its true color and shape.
+struct LabelRow {
+  std::string file;
+  std::string color;
+  std::string shape;
+  std::string mask;  ///< optional column "mask": the true mask's image file
+};
+
+/// Reads a CSV labels file whose header names at least `file`, `color` and `shape`; other
+/// columns are ignored. Errors name the line.
+Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path);
+
+/// The images of a labels file, loaded one at a time.
+LabeledImageSource labeledFiles(std::vector<LabelRow> rows);
+
+/// What perception got right on a labeled set.
+struct PerceptionEvaluation {
+  ConfusionMatrix color;
+  ConfusionMatrix shape;
+  std::size_t images = 0;
+  /// Images perception could not answer (unreadable, no object), with the reason.
+  std::vector<Error> failures;
+  /// Intersection over union of found and true mask, for images that have a true mask.
+  std::vector<double> mask_iou;
+  /// Images where other object-like regions competed with the chosen one.
+  std::size_t competing = 0;
+};
+
+using EvaluationProgress = std::function<void(std::size_t, std::size_t)>;
+
+/// Perceives `count` images of `source` on `threads` threads (0: every core) and tallies the
+/// answers (argmax of each feature's percentages) against the labels.
+PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
+                                        std::size_t count,
+                                        const LabeledImageSource& source,
+                                        std::size_t threads = 0,
+                                        const EvaluationProgress& progress = {});
+
+/// Intersection over union of two CV_8U masks of equal size (1 for two empty masks).
+double maskIou(const cv::Mat& a, const cv::Mat& b);
+
+}  // namespace hybridcat::eval

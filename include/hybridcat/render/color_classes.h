@@ -1,0 +1,45 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "hybridcat/core/rng.h"
+
+namespace hybridcat::render {
+
+/// The paper's four object colors, plus Other for objects the classifier does not know.
+enum class ColorClass { Red, Green, Yellow, Brown, Other };
+inline constexpr int kKnownColorCount = 4;
+
+/// "red", "green", "yellow", "brown", "other".
+std::string_view toString(ColorClass color);
+std::optional<ColorClass> parseColorClass(std::string_view name);
+
+/// What a color class means, as ranges of the object's surface color in HSV before lighting:
+/// hue in degrees (a range may wrap through 0), saturation and value in [0, 1]. Each class is
+/// a union of a typical range and its hard cases; the ranges of different classes are apart
+/// by at least 7 degrees of hue, so every rendered object has one true color.
+struct HsvRange {
+  double hue_from;
+  double hue_to;  ///< may be below hue_from: the range wraps through 0 (red)
+  double sat_from;
+  double sat_to;
+  double val_from;
+  double val_to;
+  std::string_view name;  ///< e.g. "typical", "orange-red", "dull red", "pale green"
+  double weight;          ///< relative frequency among the class's ranges
+};
+
+/// The ranges of one class (typical first, then hard cases).
+std::span<const HsvRange> colorRanges(ColorClass color);
+
+/// A surface color drawn from the class's ranges: which range by weight, then uniformly
+/// inside it. Returns BGR in [0, 1] and names the range in `range_name` when given.
+cv::Vec3f sampleSurfaceColor(ColorClass color, Rng& rng, std::string_view* range_name = nullptr);
+
+/// HSV (hue in degrees, s and v in [0, 1]) to BGR in [0, 1].
+cv::Vec3f hsvToBgr(double hue, double sat, double val);
+
+}  // namespace hybridcat::render

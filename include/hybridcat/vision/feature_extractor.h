@@ -1,0 +1,48 @@
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "hybridcat/core/result.h"
+#include "hybridcat/vision/segmentation.h"
+
+namespace hybridcat::vision {
+
+/// One feature's subsymbolic front end (paper: "Feature extraction": one component per
+/// feature, independent of the others, so they can run in parallel and other sensors or
+/// features can be added). It turns a segmented object into the input vector of that
+/// feature's classifier. Implementations are stateless and safe to call from several threads.
+class FeatureExtractor {
+ public:
+  virtual ~FeatureExtractor() = default;
+  /// The feature's name, as in the knowledge schema ("color", "shape").
+  virtual std::string_view name() const = 0;
+  /// Length of the vector extract() returns.
+  virtual int inputCount() const = 0;
+  /// The classifier inputs for the object of `segmentation`.
+  virtual Result<std::vector<float>> extract(const Segmentation& segmentation) const = 0;
+};
+
+/// The paper's color inputs: the a and b channels of L*a*b, in OpenCV's 8-bit scaling
+/// (a + 128 and b + 128, so neutral grey is 128 and every value lies in [0, 255]), averaged
+/// over the object's pixels in each quarter of the upright bounding box. Order: a and b of
+/// the top-left, top-right, bottom-left, bottom-right quarter. A quarter without object
+/// pixels takes the whole object's average.
+class ColorQuarterExtractor final : public FeatureExtractor {
+ public:
+  std::string_view name() const override { return "color"; }
+  int inputCount() const override { return 8; }
+  Result<std::vector<float>> extract(const Segmentation& segmentation) const override;
+};
+
+/// The paper's shape inputs: the object's contour area over the area of its minimum-area
+/// rotated rectangle, and over the area of its minimal enclosing circle. Both are in (0, 1]:
+/// a disc gives pi/4 and 1, an axis-aligned square 1 and 2/pi.
+class ShapeRatioExtractor final : public FeatureExtractor {
+ public:
+  std::string_view name() const override { return "shape"; }
+  int inputCount() const override { return 2; }
+  Result<std::vector<float>> extract(const Segmentation& segmentation) const override;
+};
+
+}  // namespace hybridcat::vision

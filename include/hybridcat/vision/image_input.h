@@ -1,0 +1,25 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <string_view>
+
+#include "hybridcat/core/result.h"
+
+namespace hybridcat::vision {
+
+/// Limits on images perception accepts.
+inline constexpr int kMinImageSide = 16;               ///< pixels
+inline constexpr double kMaxImagePixels = 40'000'000;  ///< 40 megapixels
+
+/// Checks that `image` is something perception can work on and returns it as 8-bit BGR:
+/// 3-channel 8-bit images pass unchanged, 4-channel 8-bit ones lose their alpha channel.
+/// Empty, tiny (< 16 px a side), huge (> 40 Mpx), grayscale and 16-bit or float images are
+/// refused with an error naming `name` and what is wrong.
+Result<cv::Mat> checkedColorImage(const cv::Mat& image, std::string_view name);
+
+/// Reads an image file (any format OpenCV decodes) and checks it as above. A missing file is an
+/// IoError, an undecodable one a ParseError.
+Result<cv::Mat> loadColorImage(const std::string& path);
+
+}  // namespace hybridcat::vision

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "hybridcat/core/result.h"
+#include "hybridcat/knowledge/schema.h"
+#include "hybridcat/learning/mlp_classifier.h"
+#include "hybridcat/vision/feature_extractor.h"
+#include "hybridcat/vision/segmentation.h"
+
+namespace hybridcat::vision {
+
+struct PerceptionOptions {
+  SegmentationOptions segmentation;
+  /// Run the feature channels concurrently for one frame (paper: the extractors "can be
+  /// multithreaded"). Off by default: at these sizes a thread costs more than it saves.
+  bool parallel = false;
+
+  std::optional<Error> validate() const { return segmentation.validate(); }
+};
+
+/// What perception saw in one image.
+struct Percept {
+  Segmentation segmentation;
+  /// Per feature channel, in channel order: the classifier inputs and the class percentages
+  /// (labels of that channel's classifier, each in [0, 1], summing to 1).
+  std::vector<std::vector<float>> inputs;
+  std::vector<std::vector<double>> percentages;
+
+  /// All percentages concatenated: one object for the learner, in schema() order.
+  std::vector<double> featureValues() const;
+};
+
+/// One feature: its extractor and the classifier that turns the extractor's inputs into class
+/// percentages. The extractor's name, the classifier's feature and its input count must agree.
+struct FeatureChannel {
+  std::shared_ptr<const FeatureExtractor> extractor;
+  learning::MlpClassifier classifier;
+};
+
+/// The subsymbolic half (paper: "Feature extraction"): segmentation, then per feature an
+/// extractor and an MLP, giving one percentage vector per feature. Immutable after creation
+/// and safe to use from several threads.
+class Perception {
+ public:
+  static Result<Perception> create(std::vector<FeatureChannel> channels,
+                                   const PerceptionOptions& options = {});
+  /// The paper's two channels, color (ColorQuarterExtractor) and shape (ShapeRatioExtractor),
+  /// with the given classifiers.
+  static Result<Perception> paper(learning::MlpClassifier color,
+                                  learning::MlpClassifier shape,
+                                  const PerceptionOptions& options = {});
+  /// The paper's channels with the models shipped in the library (models/ in the source).
+  static Result<Perception> withShippedModels(const PerceptionOptions& options = {});
+
+  /// Perceives the one object of an 8-bit BGR `image`; `name` labels error messages.
+  Result<Percept> perceive(const cv::Mat& image, std::string_view name = "image") const;
+
+  /// The learner schema this perception produces: one feature per channel, its classifier's
+  /// labels as characteristics. For the paper's channels: Schema::sortingScenario().
+  const knowledge::Schema& schema() const { return schema_; }
+  const std::vector<FeatureChannel>& channels() const { return channels_; }
+  const PerceptionOptions& options() const { return options_; }
+
+ private:
+  Perception(std::vector<FeatureChannel> channels,
+             knowledge::Schema schema,
+             PerceptionOptions options)
+      : channels_(std::move(channels)), schema_(std::move(schema)), options_(options) {}
+
+  std::vector<FeatureChannel> channels_;
+  knowledge::Schema schema_;
+  PerceptionOptions options_;
+};
+
+/// The YAML of the shipped models, compiled into the library.
+std::string_view shippedColorModel();
+std::string_view shippedShapeModel();
+
+}  // namespace hybridcat::vision

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "hybridcat/core/result.h"
+
+namespace hybridcat::vision {
+
+/// Accurate refines the background-model mask with GrabCut; Fast stops at the background model
+/// and works on a smaller image (docs/perception.md has the measured trade-off).
+enum class SegmentationMode { Accurate, Fast };
+std::string_view toString(SegmentationMode mode);
+Result<SegmentationMode> parseSegmentationMode(std::string_view name);
+
+/// How the object is separated from the table it lies on (paper: "Feature extraction": "a
+/// preprocess identifies the contour of the object").
+struct SegmentationOptions {
+  SegmentationMode mode = SegmentationMode::Accurate;
+  /// The image is reduced (area averaging) so its longer side is at most this many pixels
+  /// before anything else; 0 picks 320 (Accurate) or 160 (Fast). Features are ratios and
+  /// averages, so they hardly depend on it, and the cost falls with its square.
+  int working_size = 0;
+  /// Width of the image border that models the background, as a fraction of the shorter side.
+  double border_fraction = 0.05;
+  /// A pixel is object-like when its color distance to the background model exceeds this many
+  /// robust standard deviations of the border's own variation (texture, noise).
+  double threshold = 4.5;
+  /// Weight of darkening against the background in the color distance (chroma weighs 1,
+  /// brightening 0.5). In [0, 1]; low values lose dark objects on tables of a similar hue.
+  double darkening_weight = 0.5;
+  /// A pixel darker than the background by one factor in all of B, G and R, within this
+  /// relative tolerance, is a cast shadow and never object. In [0, 1); 0 turns the test off.
+  double shadow_tolerance = 0.08;
+  /// Candidate regions smaller than this fraction of the image are ignored.
+  double min_area_fraction = 0.004;
+  /// Another candidate at least this large relative to the chosen one is reported as competing.
+  double competing_fraction = 0.3;
+  /// GrabCut iterations in Accurate mode, >= 1.
+  int grabcut_iterations = 2;
+
+  std::optional<Error> validate() const;
+};
+
+/// The object found in an image. Everything is in the coordinates of `image`, the reduced
+/// working image; multiply by 1 / scale for the original image's pixels.
+struct Segmentation {
+  cv::Mat image;                   ///< the working image, 8-bit BGR
+  double scale = 1.0;              ///< working size / original size, <= 1
+  cv::Mat mask;                    ///< CV_8U, 255 on the object, holes filled
+  std::vector<cv::Point> contour;  ///< outer contour of the mask
+  cv::Rect box;                    ///< upright bounding box of the contour
+  /// Object-like regions that competed with the chosen one (0: the choice was clear).
+  int competing = 0;
+  /// Whether GrabCut refined the mask (Accurate mode, and its result passed the sanity check).
+  bool refined = false;
+};
+
+/// Finds the one object in `image` (8-bit BGR, see checkedColorImage()). The background is
+/// modelled from the image border: a smooth quadratic surface per L*a*b channel, which absorbs
+/// vignetting and light gradients, with the border's own spread as the noise scale; pixels far
+/// from it form candidate regions; the largest wins. Returns ErrorCode::NoObject, naming
+/// `name`, when no candidate is large enough or the only candidates are the background itself.
+Result<Segmentation> segmentObject(const cv::Mat& image,
+                                   const SegmentationOptions& options,
+                                   std::string_view name = "image");
+
+/// Points of the working image mapped back to the original image.
+std::vector<cv::Point> toOriginal(const std::vector<cv::Point>& points, double scale);
+
+}  // namespace hybridcat::vision

@@ -1,0 +1,259 @@
+#include "hybridcat/vision/segmentation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "background_model.h"
+
+namespace hybridcat::vision {
+namespace {
+
+int workingSize(const SegmentationOptions& options) {
+  if (options.working_size > 0) return options.working_size;
+  return options.mode == SegmentationMode::Fast ? 160 : 320;
+}
+
+// The region of `mask` with all its holes filled: everything not reachable from the image
+// border through background pixels. Highlights inside an object often match the background.
+cv::Mat filledRegion(const cv::Mat& mask) {
+  cv::Mat padded;
+  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(128));
+  cv::Mat outside = padded(cv::Rect(1, 1, mask.cols, mask.rows)) == 128;
+  return ~outside;
+}
+
+// Pixels on the image's outermost rows and columns that belong to `component`.
+double borderShare(const cv::Mat& labels, int component) {
+  long on = 0;
+  const long total = 2L * (labels.rows + labels.cols);
+  for (int x = 0; x < labels.cols; ++x) {
+    on += labels.at<int>(0, x) == component;
+    on += labels.at<int>(labels.rows - 1, x) == component;
+  }
+  for (int y = 0; y < labels.rows; ++y) {
+    on += labels.at<int>(y, 0) == component;
+    on += labels.at<int>(y, labels.cols - 1) == component;
+  }
+  return static_cast<double>(on) / static_cast<double>(total);
+}
+
+struct Candidates {
+  cv::Mat mask;       // the chosen region, holes filled
+  int competing = 0;  // other regions at least competing_fraction as large
+};
+
+// The largest object-like region of `foreground`, or an empty mask.
+Candidates largestRegion(const cv::Mat& foreground, const SegmentationOptions& options) {
+  cv::Mat labels;
+  cv::Mat stats;
+  cv::Mat centroids;
+  const int count = cv::connectedComponentsWithStats(foreground, labels, stats, centroids, 8);
+  const double min_area = options.min_area_fraction * foreground.rows * foreground.cols;
+  int best = -1;
+  int best_area = 0;
+  std::vector<int> areas;
+  for (int c = 1; c < count; ++c) {
+    const int area = stats.at<int>(c, cv::CC_STAT_AREA);
+    if (area < min_area) continue;
+    // A region running along most of the border is the background model failing (a table
+    // edge, a second surface), not an object lying on it.
+    if (borderShare(labels, c) > 0.35) continue;
+    areas.push_back(area);
+    if (area > best_area) {
+      best_area = area;
+      best = c;
+    }
+  }
+  Candidates result;
+  if (best < 0) return result;
+  // Every other region at least competing_fraction as large as the chosen one competes.
+  for (int area : areas) {
+    if (area >= options.competing_fraction * best_area) ++result.competing;
+  }
+  --result.competing;  // the chosen region itself
+  result.mask = filledRegion(labels == best);
+  return result;
+}
+
+// GrabCut on a padded box around the first mask: definite object where the mask survives an
+// erosion, probable object and probable background near its edge, definite background beyond.
+// Its cost grows with the box, so a box longer than kGrabCutSide is reduced first and the
+// answer enlarged back; the edge it finds is smooth at that scale.
+constexpr int kGrabCutSide = 96;
+
+cv::Mat grabCutRefined(const cv::Mat& image, const cv::Mat& mask, int iterations) {
+  const cv::Rect box = cv::boundingRect(mask);
+  const int pad = std::max(4, static_cast<int>(0.15 * std::max(box.width, box.height)));
+  const cv::Rect roi =
+      cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
+      cv::Rect(0, 0, image.cols, image.rows);
+  const double reduce =
+      std::min(1.0, static_cast<double>(kGrabCutSide) / std::max(roi.width, roi.height));
+  cv::Mat sub_image;
+  cv::Mat sub_mask;
+  if (reduce < 1.0) {
+    cv::resize(image(roi), sub_image, cv::Size(), reduce, reduce, cv::INTER_AREA);
+    cv::resize(mask(roi), sub_mask, sub_image.size(), 0, 0, cv::INTER_AREA);
+    sub_mask = sub_mask > 127;
+  } else {
+    sub_image = image(roi).clone();
+    sub_mask = mask(roi).clone();
+  }
+  const cv::Rect small_box = cv::boundingRect(sub_mask);
+  const int edge =
+      std::max(2, static_cast<int>(0.06 * std::min(small_box.width, small_box.height)));
+  const cv::Mat kernel =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * edge + 1, 2 * edge + 1));
+  cv::Mat inner;
+  cv::Mat outer;
+  cv::erode(sub_mask, inner, kernel);
+  cv::dilate(sub_mask, outer, kernel);
+  if (cv::countNonZero(inner) == 0) return {};
+  cv::Mat labels(sub_mask.size(), CV_8U, cv::Scalar(cv::GC_BGD));
+  labels.setTo(cv::GC_PR_BGD, outer);
+  labels.setTo(cv::GC_PR_FGD, sub_mask);
+  labels.setTo(cv::GC_FGD, inner);
+  cv::Mat background_model;
+  cv::Mat foreground_model;
+  // GrabCut seeds its colour models with k-means on the thread's cv::theRNG(), whose state
+  // depends on whatever ran before on that thread. A fixed state makes the same image give
+  // the same mask every time, on any thread.
+  cv::theRNG().state = 0x9E3779B97F4A7C15ULL;
+  cv::grabCut(sub_image, labels, cv::Rect(), background_model, foreground_model, iterations,
+              cv::GC_INIT_WITH_MASK);
+  cv::Mat object = (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
+  if (reduce < 1.0) {
+    cv::resize(object, object, roi.size(), 0, 0, cv::INTER_LINEAR);
+    object = object > 127;
+  }
+  cv::Mat refined = cv::Mat::zeros(mask.size(), CV_8U);
+  object.copyTo(refined(roi));
+  return refined;
+}
+
+}  // namespace
+
+std::string_view toString(SegmentationMode mode) {
+  return mode == SegmentationMode::Fast ? "fast" : "accurate";
+}
+
+Result<SegmentationMode> parseSegmentationMode(std::string_view name) {
+  if (name == "accurate") return SegmentationMode::Accurate;
+  if (name == "fast") return SegmentationMode::Fast;
+  std::string message = "unknown segmentation mode '";
+  message += name;
+  message += "' (known: accurate, fast)";
+  return Error{ErrorCode::InvalidArgument, message};
+}
+
+std::optional<Error> SegmentationOptions::validate() const {
+  if (working_size != 0 && working_size < 32) {
+    return Error{ErrorCode::InvalidArgument, "working_size must be 0 (automatic) or >= 32"};
+  }
+  if (!(border_fraction > 0 && border_fraction <= 0.25)) {
+    return Error{ErrorCode::InvalidArgument, "border_fraction must be in (0, 0.25]"};
+  }
+  if (!(threshold > 0 && std::isfinite(threshold))) {
+    return Error{ErrorCode::InvalidArgument, "threshold must be positive"};
+  }
+  if (!(shadow_tolerance >= 0 && shadow_tolerance < 1)) {
+    return Error{ErrorCode::InvalidArgument, "shadow_tolerance must be in [0, 1)"};
+  }
+  if (!(darkening_weight >= 0 && darkening_weight <= 1)) {
+    return Error{ErrorCode::InvalidArgument, "darkening_weight must be in [0, 1]"};
+  }
+  if (!(min_area_fraction > 0 && min_area_fraction < 0.5)) {
+    return Error{ErrorCode::InvalidArgument, "min_area_fraction must be in (0, 0.5)"};
+  }
+  if (!(competing_fraction > 0 && competing_fraction <= 1)) {
+    return Error{ErrorCode::InvalidArgument, "competing_fraction must be in (0, 1]"};
+  }
+  if (grabcut_iterations < 1) {
+    return Error{ErrorCode::InvalidArgument, "grabcut_iterations must be >= 1"};
+  }
+  return std::nullopt;
+}
+
+Result<Segmentation> segmentObject(const cv::Mat& image,
+                                   const SegmentationOptions& options,
+                                   std::string_view name) {
+  if (auto error = options.validate()) return *error;
+  std::string where(name);
+  where += ": ";
+  if (image.empty() || image.type() != CV_8UC3) {
+    return Error{ErrorCode::InvalidInput, where + "segmentation needs an 8-bit BGR image"};
+  }
+  Segmentation result;
+  const int longer = std::max(image.cols, image.rows);
+  const int target = workingSize(options);
+  if (longer > target) {
+    result.scale = static_cast<double>(target) / longer;
+    cv::resize(image, result.image, cv::Size(), result.scale, result.scale, cv::INTER_AREA);
+  } else {
+    result.image = image;
+  }
+  cv::Mat lab8;
+  cv::cvtColor(result.image, lab8, cv::COLOR_BGR2Lab);
+  cv::Mat lab;
+  lab8.convertTo(lab, CV_32F);
+  cv::Mat bgr;
+  result.image.convertTo(bgr, CV_32F);
+  const cv::Mat distance = detail::backgroundDistance(
+      lab, bgr, {options.border_fraction, options.darkening_weight, options.shadow_tolerance});
+  cv::Mat foreground = distance > options.threshold;
+  const cv::Mat small = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3));
+  const cv::Mat medium = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+  cv::morphologyEx(foreground, foreground, cv::MORPH_OPEN, small);
+  cv::morphologyEx(foreground, foreground, cv::MORPH_CLOSE, medium);
+
+  Candidates found = largestRegion(foreground, options);
+  if (found.mask.empty()) {
+    return Error{ErrorCode::NoObject,
+                 where + "no object found: nothing stands out from the background"};
+  }
+  result.mask = found.mask;
+  result.competing = found.competing;
+
+  if (options.mode == SegmentationMode::Accurate) {
+    cv::Mat refined = grabCutRefined(result.image, result.mask, options.grabcut_iterations);
+    if (!refined.empty()) {
+      Candidates kept = largestRegion(refined, options);
+      // GrabCut occasionally swallows a shadow or loses a pale object; a refinement that
+      // changes the area by more than 40 percent is distrusted.
+      if (!kept.mask.empty()) {
+        const double before = cv::countNonZero(result.mask);
+        const double after = cv::countNonZero(kept.mask);
+        if (after > 0.6 * before && after < 1.4 * before) {
+          result.mask = kept.mask;
+          result.refined = true;
+        }
+      }
+    }
+  }
+
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(result.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) {
+    return Error{ErrorCode::NoObject, where + "no object found: the object region has no contour"};
+  }
+  auto largest = std::max_element(
+      contours.begin(), contours.end(),
+      [](const auto& a, const auto& b) { return cv::contourArea(a) < cv::contourArea(b); });
+  result.contour = std::move(*largest);
+  result.box = cv::boundingRect(result.contour);
+  return result;
+}
+
+std::vector<cv::Point> toOriginal(const std::vector<cv::Point>& points, double scale) {
+  std::vector<cv::Point> out;
+  out.reserve(points.size());
+  for (const cv::Point& p : points) {
+    out.emplace_back(cvRound((p.x + 0.5) / scale - 0.5), cvRound((p.y + 0.5) / scale - 0.5));
+  }
+  return out;
+}
+
+}  // namespace hybridcat::vision

@@ -1,0 +1,125 @@
+// Drives the perception commands of the built hybridcat binary: render, classify,
+// perception-eval.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct Output {
+  int exit_code = -1;
+  std::string out;
+};
+
+Output run(const std::string& arguments) {
+  const std::string command = std::string(HYBRIDCAT_CLI) + " " + arguments + " 2>/dev/null";
+  Output result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("hybridcat_perception_cli_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(PerceptionCli, ClassifyJsonHasOneEntryPerImageAndErrorsForBadOnes) {
+  const auto dir = scratch("classify");
+  ASSERT_EQ(run("render -q -n 4 --width 320 --height 240 -o " + dir.string()).exit_code, 0);
+  std::ofstream(dir / "corrupt.png") << "not an image";
+  const std::string images = (dir / "scene_00000.png").string() + " " +
+                             (dir / "corrupt.png").string() + " " +
+                             (dir / "scene_00003.png").string();
+  const Output result = run("classify --json " + images + " --debug " + (dir / "debug").string());
+  EXPECT_NE(result.exit_code, 0);  // one image could not be read
+  const auto json = nlohmann::json::parse(result.out);
+  ASSERT_EQ(json.size(), 3u);
+  // Scene 0 is a red apple and scene 3 a red box (render cycles kinds, then colors).
+  EXPECT_EQ(json[0]["file"], (dir / "scene_00000.png").string());
+  EXPECT_GT(json[0]["color"]["red"].get<double>(), 0.5);
+  EXPECT_GT(json[0]["shape"]["circular"].get<double>(), 0.5);
+  EXPECT_EQ(json[0]["inputs"]["color"].size(), 8u);
+  EXPECT_EQ(json[0]["inputs"]["shape"].size(), 2u);
+  EXPECT_TRUE(json[1].contains("error"));
+  EXPECT_FALSE(json[1].contains("color"));
+  EXPECT_GT(json[2]["shape"]["rectangular"].get<double>(), 0.5);
+  for (const char* figure : {"_silhouette.png", "_quarters.png", "_shape.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "debug" / (std::string("scene_00000") + figure)));
+  }
+}
+
+TEST(PerceptionCli, ClassifyAnImageWithoutAnObjectFails) {
+  const auto dir = scratch("blank");
+  // A uniform grey PPM: readable, but nothing on the table.
+  std::ofstream ppm(dir / "blank.ppm", std::ios::binary);
+  ppm << "P6\n64 48\n255\n" << std::string(64 * 48 * 3, '\x80');
+  ppm.close();
+  const Output result = run("classify --json " + (dir / "blank.ppm").string());
+  EXPECT_EQ(result.exit_code, 3);
+  const auto json = nlohmann::json::parse(result.out);
+  ASSERT_EQ(json.size(), 1u);
+  EXPECT_NE(json[0]["error"].get<std::string>().find("no object"), std::string::npos);
+}
+
+TEST(PerceptionCli, PerceptionEvalOnALabelsFileReportsThePapersTables) {
+  const auto dir = scratch("eval");
+  ASSERT_EQ(run("render -q -n 16 --other --width 320 --height 240 -o " + dir.string()).exit_code,
+            0);
+  const Output result = run("perception-eval -q --json --labels " + (dir / "labels.csv").string());
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  for (const char* feature : {"color", "shape"}) {
+    ASSERT_TRUE(json[feature].contains("accuracy")) << feature;
+  }
+  for (const char* color : {"red", "green", "yellow", "brown"}) {
+    ASSERT_TRUE(json["color"].contains(color)) << color;
+    for (const char* key : {"recall", "precision", "support"}) {
+      EXPECT_TRUE(json["color"][color].contains(key)) << color << " " << key;
+    }
+  }
+  // 16 renders with --other: 4 kinds x (4 known colors of the first 16 scenes).
+  EXPECT_EQ(json["color"]["red"]["support"].get<int>() +
+                json["color"]["green"]["support"].get<int>() +
+                json["color"]["yellow"]["support"].get<int>() +
+                json["color"]["brown"]["support"].get<int>(),
+            16);
+  EXPECT_EQ(json["shape"]["circular"]["support"], 8);
+}
+
+TEST(PerceptionCli, PerceptionEvalKeepsUnknownColorsOnTheirOwnRow) {
+  const auto dir = scratch("other");
+  ASSERT_EQ(run("render -q -n 20 --other --width 320 --height 240 -o " + dir.string()).exit_code,
+            0);
+  const Output result = run("perception-eval -q --json --labels " + (dir / "labels.csv").string());
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  ASSERT_TRUE(json["color"]["unknown"].contains("other"));
+  int others = 0;
+  for (const auto& n : json["color"]["unknown"]["other"]) others += n.get<int>();
+  EXPECT_EQ(others, 4);
+}
+
+TEST(PerceptionCli, PerceptionEvalRefusesALabelsFileWithoutTheColumns) {
+  const auto dir = scratch("badlabels");
+  std::ofstream(dir / "labels.csv") << "name,colour\na.png,red\n";
+  const Output result = run("perception-eval -q --labels " + (dir / "labels.csv").string());
+  EXPECT_NE(result.exit_code, 0);
+}
+
+}  // namespace

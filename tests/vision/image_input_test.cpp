@@ -1,0 +1,91 @@
+#include "hybridcat/vision/image_input.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+namespace hybridcat::vision {
+namespace {
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "hybridcat_image_input_test";
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+void expectRefused(const cv::Mat& image, const std::string& words) {
+  auto checked = checkedColorImage(image, "frame.png");
+  ASSERT_FALSE(checked.ok());
+  EXPECT_EQ(checked.error().code, ErrorCode::InvalidInput);
+  EXPECT_NE(checked.error().message.find("frame.png"), std::string::npos);
+  EXPECT_NE(checked.error().message.find(words), std::string::npos) << checked.error().message;
+}
+
+TEST(CheckedColorImage, RefusesWhatPerceptionCannotUse) {
+  expectRefused(cv::Mat(), "empty");
+  expectRefused(cv::Mat(1, 1, CV_8UC3, cv::Scalar(1, 2, 3)), "1x1");
+  expectRefused(cv::Mat(100, 100, CV_8UC1, cv::Scalar(9)), "grayscale");
+  expectRefused(cv::Mat(100, 100, CV_16UC3, cv::Scalar(9, 9, 9)), "16-bit");
+  expectRefused(cv::Mat(100, 100, CV_32FC3, cv::Scalar(0.5, 0.5, 0.5)), "32-bit");
+  // 48 megapixels: allocated, never touched, so the test stays cheap.
+  expectRefused(cv::Mat(6000, 8000, CV_8UC3), "40 megapixels");
+}
+
+TEST(CheckedColorImage, AcceptsBgrAndDropsAlpha) {
+  const cv::Mat bgr(32, 32, CV_8UC3, cv::Scalar(1, 2, 3));
+  auto same = checkedColorImage(bgr, "x");
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same->data, bgr.data);  // passed through, not copied
+  auto four = checkedColorImage(cv::Mat(32, 32, CV_8UC4, cv::Scalar(1, 2, 3, 4)), "x");
+  ASSERT_TRUE(four.ok());
+  EXPECT_EQ(four->type(), CV_8UC3);
+  EXPECT_EQ(four->at<cv::Vec3b>(0, 0), cv::Vec3b(1, 2, 3));
+}
+
+TEST(LoadColorImage, NamesMissingEmptyCorruptAndTruncatedFiles) {
+  auto missing = loadColorImage(scratch("does_not_exist.png").string());
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().code, ErrorCode::IoError);
+
+  const auto empty = scratch("empty.png");
+  std::ofstream(empty).close();
+  auto from_empty = loadColorImage(empty.string());
+  ASSERT_FALSE(from_empty.ok());
+  EXPECT_EQ(from_empty.error().code, ErrorCode::ParseError);
+  EXPECT_NE(from_empty.error().message.find("empty.png"), std::string::npos);
+
+  const auto corrupt = scratch("corrupt.jpg");
+  std::ofstream(corrupt) << "this is not a JPEG file at all";
+  auto from_corrupt = loadColorImage(corrupt.string());
+  ASSERT_FALSE(from_corrupt.ok());
+  EXPECT_EQ(from_corrupt.error().code, ErrorCode::ParseError);
+
+  std::vector<uchar> png;
+  cv::imencode(".png", cv::Mat(64, 64, CV_8UC3, cv::Scalar(10, 20, 30)), png);
+  const auto truncated = scratch("truncated.png");
+  std::ofstream(truncated, std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()),
+             static_cast<std::streamsize>(png.size() / 2));
+  auto from_truncated = loadColorImage(truncated.string());
+  ASSERT_FALSE(from_truncated.ok());
+  EXPECT_EQ(from_truncated.error().code, ErrorCode::ParseError);
+}
+
+TEST(LoadColorImage, RefusesGrayscaleAndSixteenBitFiles) {
+  const auto gray = scratch("gray.png");
+  cv::imwrite(gray.string(), cv::Mat(64, 64, CV_8UC1, cv::Scalar(100)));
+  auto from_gray = loadColorImage(gray.string());
+  ASSERT_FALSE(from_gray.ok());
+  EXPECT_NE(from_gray.error().message.find("grayscale"), std::string::npos);
+
+  const auto deep = scratch("deep.png");
+  cv::imwrite(deep.string(), cv::Mat(64, 64, CV_16UC3, cv::Scalar(1000, 2000, 3000)));
+  auto from_deep = loadColorImage(deep.string());
+  ASSERT_FALSE(from_deep.ok());
+  EXPECT_NE(from_deep.error().message.find("16-bit"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hybridcat::vision

@@ -1,0 +1,91 @@
+#include "hybridcat/vision/perception.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "hybridcat/render/dataset.h"
+
+namespace hybridcat::vision {
+namespace {
+
+std::size_t argmax(const std::vector<double>& values) {
+  return static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+}
+
+cv::Mat renderOf(render::ObjectKind kind, render::ColorClass color, std::uint64_t seed) {
+  render::SceneOptions options;
+  options.hard_case_rate = 0;
+  Rng rng(seed);
+  return render::renderScene(render::randomScene(kind, color, options, rng)).image;
+}
+
+TEST(Perception, ShippedModelsGiveTheSortingScenarioSchema) {
+  auto perception = Perception::withShippedModels();
+  ASSERT_TRUE(perception.ok()) << perception.error().message;
+  EXPECT_EQ(perception->schema(), knowledge::Schema::sortingScenario());
+  EXPECT_EQ(perception->channels()[0].classifier.hiddenNodes(), 10);
+  EXPECT_EQ(perception->channels()[1].classifier.hiddenNodes(), 2);
+}
+
+TEST(Perception, RecognisesTypicalRenders) {
+  auto perception = Perception::withShippedModels();
+  ASSERT_TRUE(perception.ok());
+  struct Case {
+    render::ObjectKind kind;
+    render::ColorClass color;
+    std::size_t shape;
+  };
+  const Case cases[] = {{render::ObjectKind::Apple, render::ColorClass::Red, 0},
+                        {render::ObjectKind::Ball, render::ColorClass::Green, 0},
+                        {render::ObjectKind::Box, render::ColorClass::Yellow, 1},
+                        {render::ObjectKind::Block, render::ColorClass::Brown, 1}};
+  for (const Case& c : cases) {
+    auto percept = perception->perceive(renderOf(c.kind, c.color, 11));
+    ASSERT_TRUE(percept.ok()) << percept.error().message;
+    EXPECT_EQ(argmax(percept->percentages[0]), static_cast<std::size_t>(c.color));
+    EXPECT_EQ(argmax(percept->percentages[1]), c.shape);
+    const std::vector<double> values = percept->featureValues();
+    ASSERT_EQ(values.size(), 6u);
+    EXPECT_TRUE(perception->schema().validateObject(values).ok());
+  }
+}
+
+TEST(Perception, ParallelChannelsGiveTheSameAnswer) {
+  PerceptionOptions parallel;
+  parallel.parallel = true;
+  auto one = Perception::withShippedModels();
+  auto two = Perception::withShippedModels(parallel);
+  ASSERT_TRUE(one.ok() && two.ok());
+  const cv::Mat image = renderOf(render::ObjectKind::Apple, render::ColorClass::Brown, 5);
+  auto a = one->perceive(image);
+  auto b = two->perceive(image);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->inputs, b->inputs);
+  EXPECT_EQ(a->percentages, b->percentages);
+}
+
+TEST(Perception, SameImageSameAnswerOnAnyHistory) {
+  auto perception = Perception::withShippedModels();
+  ASSERT_TRUE(perception.ok());
+  const cv::Mat image = renderOf(render::ObjectKind::Ball, render::ColorClass::Red, 8);
+  auto first = perception->perceive(image);
+  (void)perception->perceive(renderOf(render::ObjectKind::Box, render::ColorClass::Green, 9));
+  auto again = perception->perceive(image);
+  ASSERT_TRUE(first.ok() && again.ok());
+  EXPECT_EQ(first->percentages, again->percentages);
+}
+
+TEST(Perception, BadImagesGiveErrorsNamingThem) {
+  auto perception = Perception::withShippedModels();
+  ASSERT_TRUE(perception.ok());
+  auto empty = perception->perceive(cv::Mat(), "camera 0");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_NE(empty.error().message.find("camera 0"), std::string::npos);
+  auto blank = perception->perceive(cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 90, 90)), "blank");
+  ASSERT_FALSE(blank.ok());
+  EXPECT_EQ(blank.error().code, ErrorCode::NoObject);
+}
+
+}  // namespace
+}  // namespace hybridcat::vision

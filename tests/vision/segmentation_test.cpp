@@ -1,0 +1,120 @@
+#include "hybridcat/vision/segmentation.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "hybridcat/eval/perception_eval.h"
+
+namespace hybridcat::vision {
+namespace {
+
+// A table with a light gradient and vignetting, and a soft shadow, as a camera sees it.
+cv::Mat table(cv::Size size, cv::Scalar color) {
+  cv::Mat image(size, CV_8UC3);
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      const double dx = (x - size.width / 2.0) / size.width;
+      const double dy = (y - size.height / 2.0) / size.height;
+      const double light = (0.85 + 0.25 * dx) * (1.0 - 0.6 * (dx * dx + dy * dy));
+      for (int c = 0; c < 3; ++c) {
+        image.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(color[c] * light);
+      }
+    }
+  }
+  return image;
+}
+
+SegmentationOptions mode(SegmentationMode m) {
+  SegmentationOptions options;
+  options.mode = m;
+  return options;
+}
+
+class SegmentationModes : public ::testing::TestWithParam<SegmentationMode> {};
+
+TEST_P(SegmentationModes, FindsADiscOnAShadedTable) {
+  cv::Mat image = table({640, 480}, cv::Scalar(170, 190, 200));
+  cv::Mat truth = cv::Mat::zeros(image.size(), CV_8U);
+  cv::circle(truth, {300, 260}, 90, cv::Scalar(255), cv::FILLED, cv::LINE_8);
+  // Its cast shadow: the table darkened by 40 percent beside it.
+  cv::Mat shadow = cv::Mat::zeros(image.size(), CV_8U);
+  cv::circle(shadow, {330, 280}, 90, cv::Scalar(255), cv::FILLED);
+  cv::Mat darker;
+  image.convertTo(darker, -1, 0.6);
+  darker.copyTo(image, shadow);
+  image.setTo(cv::Scalar(30, 40, 190), truth);
+  auto found = segmentObject(image, mode(GetParam()));
+  ASSERT_TRUE(found.ok()) << found.error().message;
+  cv::Mat expected;
+  cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
+  EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93);
+  EXPECT_EQ(found->competing, 0);
+}
+
+TEST_P(SegmentationModes, FindsAPaleBlockOnWhitePaper) {
+  cv::Mat image = table({640, 480}, cv::Scalar(235, 240, 245));
+  cv::Mat truth = cv::Mat::zeros(image.size(), CV_8U);
+  const cv::RotatedRect block({320, 240}, {180, 120}, 30);
+  cv::Point2f corners[4];
+  block.points(corners);
+  std::vector<cv::Point> polygon(corners, corners + 4);
+  cv::fillConvexPoly(truth, polygon, cv::Scalar(255));
+  image.setTo(cv::Scalar(170, 225, 180), truth);  // pale green
+  auto found = segmentObject(image, mode(GetParam()));
+  ASSERT_TRUE(found.ok()) << found.error().message;
+  cv::Mat expected;
+  cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
+  EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93);
+}
+
+TEST_P(SegmentationModes, EmptyTableIsNoObject) {
+  const cv::Mat image = table({640, 480}, cv::Scalar(120, 140, 150));
+  auto found = segmentObject(image, mode(GetParam()), "empty.png");
+  ASSERT_FALSE(found.ok());
+  EXPECT_EQ(found.error().code, ErrorCode::NoObject);
+  EXPECT_NE(found.error().message.find("empty.png"), std::string::npos);
+}
+
+TEST_P(SegmentationModes, PureNoiseIsNoObject) {
+  cv::Mat image(480, 640, CV_8UC3);
+  cv::RNG rng(3);
+  rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+  auto found = segmentObject(image, mode(GetParam()));
+  ASSERT_FALSE(found.ok());
+  EXPECT_EQ(found.error().code, ErrorCode::NoObject);
+}
+
+TEST_P(SegmentationModes, ReportsCompetingObjects) {
+  cv::Mat image = table({640, 480}, cv::Scalar(200, 200, 200));
+  cv::circle(image, {180, 240}, 70, cv::Scalar(30, 30, 200), cv::FILLED);
+  cv::circle(image, {460, 240}, 60, cv::Scalar(30, 200, 30), cv::FILLED);
+  auto found = segmentObject(image, mode(GetParam()));
+  ASSERT_TRUE(found.ok());
+  EXPECT_EQ(found->competing, 1);
+  // The larger one wins.
+  EXPECT_LT(found->box.x + found->box.width / 2, found->image.cols / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes,
+                         SegmentationModes,
+                         ::testing::Values(SegmentationMode::Accurate, SegmentationMode::Fast),
+                         [](const auto& param_info) {
+                           return std::string(toString(param_info.param));
+                         });
+
+TEST(SegmentationOptions, RejectsOutOfRangeValues) {
+  SegmentationOptions options;
+  options.threshold = -1;
+  EXPECT_TRUE(options.validate().has_value());
+  options = {};
+  options.working_size = 8;
+  EXPECT_TRUE(options.validate().has_value());
+  options = {};
+  options.shadow_tolerance = 1.5;
+  EXPECT_TRUE(options.validate().has_value());
+  EXPECT_FALSE(SegmentationOptions{}.validate().has_value());
+}
+
+}  // namespace
+}  // namespace hybridcat::vision

@@ -1,0 +1,98 @@
+// hybridcat classify: perceives images (files or camera frames) and prints each object's color
+// and shape percentages with the feature vectors they came from.
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "camera_source.h"
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/vision/debug_figures.h"
+#include "hybridcat/vision/image_input.h"
+#include "percept_output.h"
+#include "perception_flags.h"
+
+namespace hybridcat::cli {
+namespace {
+
+struct ClassifyOptions {
+  std::vector<std::string> images;
+  PerceptionFlags perception;
+  bool json = false;
+  std::string debug;
+  int camera = -1;
+};
+
+int runClassifyCommand(const ClassifyOptions& o) {
+  auto perception = o.perception.resolve();
+  if (!perception) return reportError(perception.error());
+  if (o.images.empty() && o.camera < 0) {
+    return reportError({ErrorCode::InvalidArgument, "name at least one image, or --camera N"});
+  }
+  nlohmann::json results = nlohmann::json::array();
+  int exit_code = kExitOk;
+  auto classify = [&](const std::string& name, const Result<cv::Mat>& image) {
+    Result<vision::Percept> percept =
+        image ? perception->perceive(*image, name) : Result<vision::Percept>(image.error());
+    if (!percept) {
+      exit_code = reportError(percept.error());
+      results.push_back({{"file", name}, {"error", percept.error().message}});
+      return;
+    }
+    if (!o.json) printPercept(std::cout, name, *percept, perception->schema());
+    nlohmann::json entry = perceptJson(*percept, perception->schema());
+    entry["file"] = name;
+    if (!o.debug.empty()) {
+      const std::string stem = std::filesystem::path(name).stem().string();
+      auto written = vision::writeDebugFigures(
+          o.debug, stem, vision::drawDebugFigures(*image, percept->segmentation));
+      if (!written) {
+        exit_code = reportError(written.error());
+      } else {
+        entry["debug"] = *written;
+      }
+    }
+    results.push_back(std::move(entry));
+  };
+  for (const std::string& file : o.images) classify(file, vision::loadColorImage(file));
+  if (o.camera >= 0) {
+    auto camera = CameraSource::open(o.camera);
+    if (!camera) return reportError(camera.error());
+    std::cerr << "camera " << o.camera
+              << ": press Enter to classify a frame, q and Enter to stop\n";
+    std::string line;
+    int frame = 0;
+    while (std::getline(std::cin, line) && line != "q") {
+      auto image = camera->grab();
+      classify("camera" + std::to_string(o.camera) + "_frame" + std::to_string(++frame), image);
+    }
+  }
+  if (o.json) std::cout << results.dump(2) << "\n";
+  return exit_code;
+}
+
+}  // namespace
+
+void addClassifyCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<ClassifyOptions>();
+  auto* command = app.add_subcommand(
+      "classify",
+      "Perceive the one object in each image: color and shape percentages and the feature "
+      "vectors behind them");
+  command->add_option("images", o->images, "image files (PNG, JPEG, ...)");
+  addPerceptionFlags(*command, o->perception);
+  command->add_flag("--json", o->json,
+                    "print a JSON array, one entry per image (file, color, shape, inputs, or "
+                    "error)");
+  command->add_option("--debug", o->debug,
+                      "write the paper's figures per image into this directory: silhouette, "
+                      "quartered bounding box, rotated rectangle and enclosing circle");
+  command->add_option("--camera", o->camera,
+                      "also classify frames of camera N (OpenCV index), one per Enter key");
+  command->callback([o, &runner] { runner = [o] { return runClassifyCommand(*o); }; });
+}
+
+}  // namespace hybridcat::cli

@@ -1,0 +1,182 @@
+// hybridcat perception-eval: the paper's classification tables, P(Y=c|X=c) and P(X=c|Y=c), with
+// counts and confusion matrices, on held-out renders or on labeled photographs.
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/eval/perception_eval.h"
+#include "hybridcat/eval/statistics.h"
+#include "hybridcat/render/dataset.h"
+#include "perception_flags.h"
+#include "text_table.h"
+
+namespace hybridcat::cli {
+namespace {
+
+struct PerceptionEvalOptions {
+  std::string labels;
+  std::size_t count = 800;
+  std::uint64_t seed = render::kHeldOutSeed;
+  bool other = false;
+  PerceptionFlags perception;
+  std::size_t threads = 0;
+  bool json = false;
+  bool quiet = false;
+};
+
+// The paper's tables (section "Feature extraction"), for side-by-side reading.
+const std::map<std::string, std::pair<double, double>> kPaperTable{
+    {"red", {0.82, 1.0}},   {"green", {0.86, 0.93}},   {"yellow", {0.96, 1.0}},
+    {"brown", {1.0, 0.77}}, {"circular", {1.0, 0.97}}, {"rectangular", {0.97, 1.0}}};
+
+std::string ratio(std::size_t part, std::size_t whole) {
+  if (whole == 0) return "-";
+  return formatNumber(static_cast<double>(part) / static_cast<double>(whole), 3) + " (" +
+         std::to_string(part) + "/" + std::to_string(whole) + ")";
+}
+
+void printTable(std::ostream& out, const std::string& feature, const eval::ConfusionMatrix& m) {
+  TextTable table({feature, "P(Y=c|X=c)", "P(X=c|Y=c)", "paper P(Y|X)", "paper P(X|Y)"});
+  for (std::size_t c = 0; c < m.classes().size(); ++c) {
+    const std::string& name = m.classes()[c];
+    const auto paper = kPaperTable.find(name);
+    table.addRow({name, ratio(m.counts()[c][c], m.support(c)),
+                  ratio(m.counts()[c][c], m.answered(c)),
+                  paper == kPaperTable.end() ? "-" : formatNumber(paper->second.first, 2),
+                  paper == kPaperTable.end() ? "-" : formatNumber(paper->second.second, 2)});
+  }
+  table.print(out);
+  out << "accuracy " << formatNumber(m.accuracy(), 4) << " over " << m.total() << " objects\n\n";
+
+  std::vector<std::string> header{"true \\ answer"};
+  for (const std::string& name : m.classes()) header.push_back(name);
+  header.push_back("none");
+  TextTable confusion(header);
+  auto add = [&](const std::string& name, const std::vector<std::size_t>& row) {
+    std::vector<std::string> cells{name};
+    for (std::size_t n : row) cells.push_back(std::to_string(n));
+    confusion.addRow(std::move(cells));
+  };
+  for (std::size_t c = 0; c < m.classes().size(); ++c) add(m.classes()[c], m.counts()[c]);
+  for (const auto& [name, row] : m.unknown()) add(name + " (unknown)", row);
+  confusion.print(out);
+  out << "\n";
+}
+
+nlohmann::json tableJson(const eval::ConfusionMatrix& m) {
+  auto number = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
+  nlohmann::json out;
+  out["accuracy"] = number(m.accuracy());
+  nlohmann::json confusion = nlohmann::json::object();
+  for (std::size_t c = 0; c < m.classes().size(); ++c) {
+    const std::string& name = m.classes()[c];
+    out[name] = {{"recall", number(m.recall(c))},
+                 {"precision", number(m.precision(c))},
+                 {"support", m.support(c)}};
+    confusion[name] = m.counts()[c];
+  }
+  out["confusion"] = confusion;
+  out["confusion_columns"] = m.classes();
+  out["confusion_columns"].push_back("none");
+  nlohmann::json unknown = nlohmann::json::object();
+  for (const auto& [name, row] : m.unknown()) unknown[name] = row;
+  out["unknown"] = unknown;
+  return out;
+}
+
+int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
+  auto perception = o.perception.resolve();
+  if (!perception) return reportError(perception.error());
+  eval::LabeledImageSource source;
+  std::size_t count = o.count;
+  std::string description;
+  if (!o.labels.empty()) {
+    auto rows = eval::readLabelsCsv(o.labels);
+    if (!rows) return reportError(rows.error());
+    count = rows->size();
+    description = std::to_string(count) + " labeled images of " + o.labels;
+    source = eval::labeledFiles(std::move(*rows));
+  } else {
+    source = eval::renderedImages(o.seed, render::SceneOptions{}, o.other);
+    description = std::to_string(count) + " held-out renders (seed " + std::to_string(o.seed) + ")";
+  }
+  Progress progress("perceive", !o.quiet);
+  const eval::PerceptionEvaluation result =
+      eval::evaluatePerception(*perception, count, source, o.threads, std::ref(progress));
+  std::vector<double> iou = result.mask_iou;
+  // Share of images whose overlap reaches `bound`.
+  const auto share_at_least = [&](double bound) {
+    const auto n = std::count_if(iou.begin(), iou.end(), [bound](double v) { return v >= bound; });
+    return static_cast<double>(n) / static_cast<double>(iou.size());
+  };
+  if (o.json) {
+    nlohmann::json out;
+    out["images"] = result.images;
+    out["mode"] = o.perception.mode;
+    out["source"] = o.labels.empty() ? "renders" : o.labels;
+    out["color"] = tableJson(result.color);
+    out["shape"] = tableJson(result.shape);
+    out["failed"] = result.failures.size();
+    out["competing"] = result.competing;
+    nlohmann::json failures = nlohmann::json::array();
+    for (const Error& e : result.failures) failures.push_back(e.message);
+    out["failures"] = failures;
+    if (!iou.empty()) {
+      out["mask_iou"] = {{"median", eval::quantile(iou, 0.5)},
+                         {"p10", eval::quantile(iou, 0.1)},
+                         {"at_least_0.9", share_at_least(0.9)}};
+    }
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::cout << "perception (" << o.perception.mode << " segmentation) on " << description << ": "
+            << result.failures.size() << " without an answer";
+  if (result.competing > 0) std::cout << ", " << result.competing << " with competing regions";
+  std::cout << "\n";
+  if (!iou.empty()) {
+    std::cout << "segmentation overlap with the true mask (IoU): median "
+              << formatNumber(eval::quantile(iou, 0.5), 3) << ", 10th percentile "
+              << formatNumber(eval::quantile(iou, 0.1), 3) << ", "
+              << formatNumber(100.0 * share_at_least(0.9), 1) << "% at least 0.9\n";
+  }
+  std::cout << "\n";
+  printTable(std::cout, "color", result.color);
+  printTable(std::cout, "shape", result.shape);
+  for (std::size_t i = 0; i < std::min<std::size_t>(result.failures.size(), 10); ++i) {
+    std::cout << "no answer: " << result.failures[i].message << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<PerceptionEvalOptions>();
+  auto* command = app.add_subcommand(
+      "perception-eval",
+      "The paper's classification tables (P(Y=c|X=c), P(X=c|Y=c)) and confusion matrices, on "
+      "held-out renders or on a labels file of photographs");
+  command->add_option("--labels", o->labels,
+                      "CSV with header file,color,shape (other columns ignored; paths relative "
+                      "to the file); colors outside the four classes get their own row");
+  command->add_option("--count,-n", o->count, "held-out renders to evaluate (without --labels)")
+      ->capture_default_str();
+  command->add_option("--seed", o->seed, "seed of the held-out renders")->capture_default_str();
+  command->add_flag("--other", o->other, "include renders of unknown colors (without --labels)");
+  addPerceptionFlags(*command, o->perception);
+  command->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
+  command->add_flag("--json", o->json,
+                    "print JSON: color and shape, each with accuracy and per "
+                    "class recall, precision and support");
+  command->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
+  command->callback([o, &runner] { runner = [o] { return runPerceptionEvalCommand(*o); }; });
+}
+
+}  // namespace hybridcat::cli

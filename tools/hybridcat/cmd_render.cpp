@@ -1,0 +1,95 @@
+// hybridcat render: writes labeled procedural images of the sorting scenario's objects, the
+// training and test material of perception.
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/render/dataset.h"
+
+namespace hybridcat::cli {
+namespace {
+
+struct RenderOptions {
+  std::string output;
+  std::size_t count = 32;
+  std::uint64_t seed = render::kHeldOutSeed;
+  int width = 640;
+  int height = 480;
+  double hard_rate = 0.3;
+  bool other = false;
+  bool masks = false;
+  bool quiet = false;
+};
+
+int runRenderCommand(const RenderOptions& o) {
+  render::SceneOptions scene;
+  scene.width = o.width;
+  scene.height = o.height;
+  scene.hard_case_rate = o.hard_rate;
+  if (auto error = scene.validate()) return reportError(*error);
+  std::error_code ec;
+  std::filesystem::create_directories(o.output, ec);
+  if (ec) return reportError({ErrorCode::IoError, o.output + ": cannot create: " + ec.message()});
+  const std::filesystem::path directory(o.output);
+  std::ofstream labels(directory / "labels.csv");
+  labels << "file,color,shape,object,color_range,background,elongated" << (o.masks ? ",mask" : "")
+         << "\n";
+  Progress progress("render", !o.quiet);
+  for (std::size_t i = 0; i < o.count; ++i) {
+    const render::SceneSpec spec = render::datasetScene(o.seed, i, scene, o.other);
+    const render::RenderedScene rendered = render::renderScene(spec);
+    std::ostringstream stem;
+    stem << "scene_" << std::setw(5) << std::setfill('0') << i;
+    const std::string file = stem.str() + ".png";
+    if (!cv::imwrite((directory / file).string(), rendered.image)) {
+      return reportError({ErrorCode::IoError, (directory / file).string() + ": cannot write"});
+    }
+    labels << file << ',' << render::toString(spec.color) << ',' << render::shapeClassOf(spec.kind)
+           << ',' << render::toString(spec.kind) << ',' << spec.color_range << ','
+           << render::toString(spec.background) << ',' << (spec.elongated ? 1 : 0);
+    if (o.masks) {
+      const std::string mask = stem.str() + "_mask.png";
+      cv::imwrite((directory / mask).string(), rendered.mask);
+      labels << ',' << mask;
+    }
+    labels << '\n';
+    progress(i + 1, o.count);
+  }
+  if (!labels.flush()) {
+    return reportError(
+        {ErrorCode::IoError, (directory / "labels.csv").string() + ": cannot write"});
+  }
+  std::cout << "wrote " << o.count << " images and labels.csv to " << o.output << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<RenderOptions>();
+  auto* command = app.add_subcommand(
+      "render",
+      "Write labeled procedural images (apples, balls, blocks, boxes in red, green, yellow, "
+      "brown) under varied light, pose and background, with labels.csv for perception-eval");
+  command->add_option("--out,-o", o->output, "directory to write")->required();
+  command->add_option("--count,-n", o->count, "number of images")->capture_default_str();
+  command->add_option("--seed", o->seed, "seed of the scenes")->capture_default_str();
+  command->add_option("--width", o->width, "image width in pixels")->capture_default_str();
+  command->add_option("--height", o->height, "image height in pixels")->capture_default_str();
+  command->add_option("--hard-rate", o->hard_rate, "fraction of hard cases (hard colors, ovals)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_flag("--other", o->other, "also render objects of unknown colors (label 'other')");
+  command->add_flag("--masks", o->masks, "also write the true object masks (column 'mask')");
+  command->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
+  command->callback([o, &runner] { runner = [o] { return runRenderCommand(*o); }; });
+}
+
+}  // namespace hybridcat::cli

@@ -1,0 +1,84 @@
+// hybridcat train: renders the training scenes and trains the paper's two MLPs. With the
+// default options it rewrites the shipped models in models/ bit for bit.
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/eval/perception_training.h"
+#include "perception_flags.h"
+#include "text_table.h"
+
+namespace hybridcat::cli {
+namespace {
+
+struct TrainOptions {
+  std::string output = "models";
+  eval::PerceptionTrainingOptions training;
+  bool quiet = false;
+};
+
+int runTrainCommand(const TrainOptions& o) {
+  std::error_code ec;
+  std::filesystem::create_directories(o.output, ec);
+  if (ec) return reportError({ErrorCode::IoError, o.output + ": cannot create: " + ec.message()});
+  Progress progress("render and extract", !o.quiet);
+  auto trained = eval::trainPerceptionModels(o.training, std::ref(progress));
+  if (!trained) return reportError(trained.error());
+  const std::filesystem::path directory(o.output);
+  if (auto saved = trained->color.save((directory / kColorModelFile).string()); !saved) {
+    return reportError(saved.error());
+  }
+  if (auto saved = trained->shape.save((directory / kShapeModelFile).string()); !saved) {
+    return reportError(saved.error());
+  }
+  TextTable table({"model", "hidden nodes", "samples", "training accuracy", "file"});
+  table.addRow({"color", std::to_string(trained->color.hiddenNodes()),
+                std::to_string(trained->samples), formatNumber(trained->color_training_accuracy, 4),
+                (directory / kColorModelFile).string()});
+  table.addRow({"shape", std::to_string(trained->shape.hiddenNodes()),
+                std::to_string(trained->samples), formatNumber(trained->shape_training_accuracy, 4),
+                (directory / kShapeModelFile).string()});
+  table.print(std::cout);
+  if (trained->skipped > 0) {
+    std::cout << trained->skipped << " segmentations found no object and were left out\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void addTrainCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<TrainOptions>();
+  auto* command = app.add_subcommand(
+      "train",
+      "Render labeled scenes and train the color (8-10-4) and shape (2-2-2) MLPs with RPROP; "
+      "the defaults reproduce the shipped models in models/ bit for bit");
+  command->add_option("--out,-o", o->output, "directory for color_mlp.yml and shape_mlp.yml")
+      ->capture_default_str();
+  command->add_option("--seed", o->training.seed, "seed of the training scenes")
+      ->capture_default_str();
+  command->add_option("--scenes", o->training.scenes, "training scenes to render")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}));
+  command
+      ->add_option("--iterations", o->training.color.max_iterations,
+                   "RPROP epochs at most, for both networks")
+      ->capture_default_str()
+      ->each([o](const std::string&) {
+        o->training.shape.max_iterations = o->training.color.max_iterations;
+      });
+  command
+      ->add_option("--threads", o->training.threads,
+                   "threads for rendering and features (0: all cores); results do not "
+                   "depend on it")
+      ->capture_default_str();
+  addSegmentationTuning(*command, o->training.segmentation);
+  command->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
+  command->callback([o, &runner] { runner = [o] { return runTrainCommand(*o); }; });
+}
+
+}  // namespace hybridcat::cli

@@ -1,0 +1,64 @@
+#include "percept_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <numeric>
+#include <ostream>
+#include <sstream>
+
+namespace hybridcat::cli {
+
+nlohmann::json perceptJson(const vision::Percept& percept, const knowledge::Schema& schema) {
+  nlohmann::json entry;
+  nlohmann::json inputs;
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    const knowledge::Feature& feature = schema.feature(f);
+    nlohmann::json classes = nlohmann::json::object();
+    for (std::size_t c = 0; c < feature.characteristics.size(); ++c) {
+      // Rounded to 4 decimals: percentages, not the network's full float precision.
+      classes[feature.characteristics[c]] = std::round(percept.percentages[f][c] * 1e4) / 1e4;
+    }
+    entry[feature.name] = classes;
+    inputs[feature.name] = percept.inputs[f];
+  }
+  entry["inputs"] = inputs;
+  const vision::Segmentation& s = percept.segmentation;
+  const double k = 1.0 / s.scale;
+  entry["box"] = {std::lround(s.box.x * k), std::lround(s.box.y * k), std::lround(s.box.width * k),
+                  std::lround(s.box.height * k)};
+  entry["competing"] = s.competing;
+  return entry;
+}
+
+void printPercept(std::ostream& out,
+                  const std::string& name,
+                  const vision::Percept& percept,
+                  const knowledge::Schema& schema) {
+  out << name;
+  if (percept.segmentation.competing > 0) {
+    out << "  (warning: " << percept.segmentation.competing
+        << " other object-like region(s) competed; the largest was taken)";
+  }
+  out << "\n";
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    const knowledge::Feature& feature = schema.feature(f);
+    std::vector<std::size_t> order(feature.characteristics.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return percept.percentages[f][a] > percept.percentages[f][b];
+    });
+    std::ostringstream classes;
+    for (std::size_t c : order) {
+      classes << "  " << feature.characteristics[c] << " " << std::fixed << std::setprecision(1)
+              << 100.0 * percept.percentages[f][c] << "%";
+    }
+    std::ostringstream inputs;
+    for (float v : percept.inputs[f]) inputs << " " << std::fixed << std::setprecision(3) << v;
+    out << "  " << std::left << std::setw(6) << feature.name << classes.str() << "\n"
+        << "  " << std::setw(6) << ""
+        << "  inputs:" << inputs.str() << "\n";
+  }
+}
+
+}  // namespace hybridcat::cli

@@ -1,0 +1,54 @@
+#include "perception_flags.h"
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+
+namespace hybridcat::cli {
+
+Result<vision::Perception> PerceptionFlags::resolve() const {
+  vision::PerceptionOptions options;
+  options.segmentation = tuning;
+  auto segmentation_mode = vision::parseSegmentationMode(mode);
+  if (!segmentation_mode) {
+    return Error{ErrorCode::InvalidArgument, "--mode: " + segmentation_mode.error().message};
+  }
+  options.segmentation.mode = *segmentation_mode;
+  options.parallel = parallel;
+  if (models.empty()) return vision::Perception::withShippedModels(options);
+  const std::filesystem::path directory(models);
+  auto color = learning::MlpClassifier::load((directory / kColorModelFile).string());
+  if (!color) return color.error();
+  auto shape = learning::MlpClassifier::load((directory / kShapeModelFile).string());
+  if (!shape) return shape.error();
+  return vision::Perception::paper(std::move(*color), std::move(*shape), options);
+}
+
+void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags) {
+  command
+      .add_option("--mode", flags.mode,
+                  "segmentation: accurate (background model + GrabCut) or fast (background "
+                  "model only, smaller working image)")
+      ->capture_default_str();
+  command.add_option("--models", flags.models,
+                     "directory with color_mlp.yml and shape_mlp.yml (default: the shipped "
+                     "models)");
+  command.add_flag("--parallel", flags.parallel,
+                   "run the color and shape extractors on two threads per image");
+  addSegmentationTuning(command, flags.tuning);
+}
+
+void addSegmentationTuning(CLI::App& command, vision::SegmentationOptions& options) {
+  command
+      .add_option("--threshold", options.threshold,
+                  "segmentation: distance from the background model, in robust standard "
+                  "deviations of the image border, above which a pixel is object-like")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      .add_option("--darkening-weight", options.darkening_weight,
+                  "segmentation: weight of darkening in the distance (low ignores shadows)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+}
+
+}  // namespace hybridcat::cli
