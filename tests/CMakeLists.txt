@@ -53,7 +53,7 @@ hybridcat_add_test_suite(io_tests
 if(HYBRIDCAT_BUILD_TOOLS)
   find_package(nlohmann_json CONFIG REQUIRED)
   hybridcat_add_test_suite(cli_tests tools/cli_test.cpp tools/perception_cli_test.cpp
-                           tools/session_test.cpp)
+                           tools/session_images_test.cpp tools/session_test.cpp)
   target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_tests PRIVATE HYBRIDCAT_CLI="$<TARGET_FILE:hybridcat_cli>")
   add_dependencies(cli_tests hybridcat_cli)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "hybridcat/eval/image_objects.h"
+
 namespace hybridcat::eval {
 namespace {
 
@@ -126,10 +128,7 @@ std::array<std::size_t, kSortingTypeCount> typeCounts(const SortingScenarioOptio
 
 Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
   if (auto error = options.validate()) return *error;
-  if (options.variant == SortingVariant::Images) {
-    return Error{ErrorCode::Unsupported,
-                 "the images variant needs the perception pipeline, which this build lacks"};
-  }
+  if (options.variant == SortingVariant::Images) return makeImageMultiset(options, rng);
   ObjectStream stream{
       knowledge::Schema::sortingScenario(), knowledge::ActionSet::sortingScenario(), {}};
   const auto counts = typeCounts(options);

@@ -76,13 +76,36 @@ TEST(SortingScenario, ShuffleIsAPermutation) {
   EXPECT_EQ(a, b);
 }
 
-TEST(SortingScenario, ImagesVariantNeedsPerception) {
+TEST(SortingScenario, ImagesVariantPerceivesRenderedObjects) {
   Rng rng(1);
   SortingScenarioOptions options;
   options.variant = SortingVariant::Images;
+  options.objects = 12;
   auto multiset = makeSortingMultiset(options, rng);
-  ASSERT_FALSE(multiset.ok());
-  EXPECT_EQ(multiset.error().code, ErrorCode::Unsupported);
+  ASSERT_TRUE(multiset.ok()) << multiset.error().message;
+  ASSERT_EQ(multiset->items.size(), 12u);
+  std::size_t right = 0;
+  for (const StreamItem& item : multiset->items) {
+    ASSERT_TRUE(multiset->schema.validateObject(item.values).ok());
+    const auto type = parseSortingType(item.type).value();
+    const std::vector<double> exact = exactFeatures(type);
+    // The perceived color and shape agree with the type's exact one-hot features.
+    const auto top = [&](std::size_t from, std::size_t count) {
+      return std::max_element(item.values.begin() + static_cast<std::ptrdiff_t>(from),
+                              item.values.begin() + static_cast<std::ptrdiff_t>(from + count)) -
+             item.values.begin();
+    };
+    const auto exact_top = [&](std::size_t from, std::size_t count) {
+      return std::max_element(exact.begin() + static_cast<std::ptrdiff_t>(from),
+                              exact.begin() + static_cast<std::ptrdiff_t>(from + count)) -
+             exact.begin();
+    };
+    right += top(0, 4) == exact_top(0, 4) && top(4, 2) == exact_top(4, 2);
+  }
+  EXPECT_GE(right, 11u);
+  // The same seed renders and perceives the same objects.
+  Rng again(1);
+  EXPECT_EQ(*makeSortingMultiset(options, again), *multiset);
 }
 
 }  // namespace

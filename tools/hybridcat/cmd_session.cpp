@@ -1,25 +1,34 @@
-// hybridcat session: the supervisor loop. Objects come in (typed or piped feature vectors, or a
-// CSV stream), the learner decides and explains, a person (or a file) rewards, and every step is
-// stored before it is acknowledged.
+// hybridcat session: the supervisor loop. Objects come in (image files, a watched folder, a
+// camera, typed or piped feature vectors, or a CSV stream), the learner decides and explains, a
+// person (or a file) rewards, and every step is stored before it is acknowledged.
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
+#include "camera_source.h"
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/eval/object_stream.h"
 #include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/io/stream_csv.h"
+#include "hybridcat/vision/image_input.h"
 #include "learner_flags.h"
+#include "perception_flags.h"
 #include "task_schema.h"
 
 namespace hybridcat::cli {
@@ -35,6 +44,54 @@ struct SessionOptions {
   LearnerFlags learner;
   std::uint64_t seed = 1;
   bool quiet = false;
+  std::vector<std::string> images;
+  std::string watch;
+  double poll_seconds = 0.5;
+  int camera = -1;
+  std::size_t max_objects = 0;
+  PerceptionFlags perception;
+};
+
+bool isImageFile(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const std::set<std::string> known{".png", ".jpg", ".jpeg", ".bmp", ".ppm",
+                                           ".pgm", ".tif", ".tiff", ".webp"};
+  return known.count(extension) > 0;
+}
+
+// Perception is built only when an image arrives, so vector-only sessions never load models.
+class ImagePerceiver {
+ public:
+  ImagePerceiver(const PerceptionFlags& flags, const Schema& store_schema)
+      : flags_(flags), store_schema_(store_schema) {}
+
+  Result<std::vector<double>> features(const std::string& name, const Result<cv::Mat>& image) {
+    if (!image) return image.error();
+    if (!perception_) {
+      auto made = flags_.resolve();
+      if (!made) return made.error();
+      if (made->schema() != store_schema_) {
+        return Error{ErrorCode::InvalidInput,
+                     name + ": perception gives " + made->schema().describe() +
+                         ", but the store holds " + store_schema_.describe()};
+      }
+      perception_ = std::make_unique<vision::Perception>(std::move(*made));
+    }
+    auto percept = perception_->perceive(*image, name);
+    if (!percept) return percept.error();
+    if (percept->segmentation.competing > 0) {
+      std::cerr << "hybridcat: " << name << ": " << percept->segmentation.competing
+                << " other object-like region(s) in view; the largest was taken\n";
+    }
+    return percept->featureValues();
+  }
+
+ private:
+  PerceptionFlags flags_;
+  Schema store_schema_;
+  std::unique_ptr<vision::Perception> perception_;
 };
 
 // Reads values separated by white space or commas; an error names what is wrong.
@@ -291,18 +348,100 @@ int runSession(const SessionOptions& o) {
     }
     return std::nullopt;
   };
+  ImagePerceiver perceiver(o.perception, session.schema());
+  std::size_t objects = 0;
+  const auto done = [&] { return o.max_objects > 0 && objects >= o.max_objects; };
+  // One image object. A picture perception cannot use is reported; without a person at the
+  // terminal it ends the session, as a malformed vector does. The store is untouched either way.
+  const auto image_step = [&](const std::string& name, const Result<cv::Mat>& image) -> int {
+    auto values = perceiver.features(name, image);
+    if (!values) {
+      const int rc = reportError(values.error());
+      return interactive ? kExitOk : rc;
+    }
+    ++objects;
+    const int rc = session.step(*values, name, next_reward, std::nullopt);
+    return interactive ? kExitOk : rc;
+  };
+
+  for (const std::string& file : o.images) {
+    if (done()) return kExitOk;
+    if (int rc = image_step(file, vision::loadColorImage(file)); rc != kExitOk) return rc;
+  }
+
+  if (!o.watch.empty()) {
+    // Files already in the folder are old pictures; only new ones are objects. A file is taken
+    // once its size has stayed the same for one poll, so a copy in progress is not read.
+    std::set<std::string> taken;
+    std::map<std::string, std::uintmax_t> pending;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(o.watch, ec)) {
+      taken.insert(entry.path().string());
+    }
+    if (ec) return reportError({ErrorCode::IoError, o.watch + ": cannot watch: " + ec.message()});
+    if (!o.quiet) std::cerr << "watching " << o.watch << " for new images\n";
+    while (!done()) {
+      std::vector<std::string> ready;
+      for (const auto& entry : std::filesystem::directory_iterator(o.watch, ec)) {
+        const std::string path = entry.path().string();
+        if (taken.count(path) || !entry.is_regular_file(ec) || !isImageFile(entry.path())) continue;
+        const std::uintmax_t size = entry.file_size(ec);
+        auto it = pending.find(path);
+        if (it != pending.end() && it->second == size && size > 0) {
+          ready.push_back(path);
+        } else {
+          pending[path] = size;
+        }
+      }
+      std::sort(ready.begin(), ready.end());
+      for (const std::string& path : ready) {
+        taken.insert(path);
+        pending.erase(path);
+        if (int rc = image_step(path, vision::loadColorImage(path)); rc != kExitOk) return rc;
+        if (done()) return kExitOk;
+      }
+      std::this_thread::sleep_for(std::chrono::duration<double>(o.poll_seconds));
+    }
+    return kExitOk;
+  }
+
+  std::optional<CameraSource> camera;
+  if (o.camera >= 0) {
+    auto opened = CameraSource::open(o.camera);
+    if (!opened) return reportError(opened.error());
+    camera = std::move(*opened);
+  }
+  std::size_t frames = 0;
   std::string line;
   std::size_t line_number = 0;
-  while (true) {
-    if (interactive) std::cerr << "object? " << std::flush;
+  while (!done()) {
+    if (interactive) {
+      std::cerr << (camera ? "object (Enter: take a camera frame)? " : "object? ") << std::flush;
+    }
     if (!std::getline(std::cin, line)) break;
     ++line_number;
     std::istringstream words(line);
     std::string first;
-    if (!(words >> first) || first[0] == '#') continue;
+    if (!(words >> first)) {
+      if (!camera) continue;
+      const std::string name =
+          "camera" + std::to_string(o.camera) + " frame " + std::to_string(++frames);
+      if (int rc = image_step(name, camera->grab()); rc != kExitOk) return rc;
+      continue;
+    }
+    if (first[0] == '#') continue;
     if (first == "quit" || first == "exit") break;
     if (first == "undo" || first == "show" || first == "help") {
       if (int rc = session.command(first); rc != kExitOk) return rc;
+      continue;
+    }
+    // A line naming an image file is a picture of the object.
+    std::string path = line;
+    path.erase(0, path.find_first_not_of(" \t"));
+    path.erase(path.find_last_not_of(" \t\r") + 1);
+    std::error_code ec;
+    if (isImageFile(path) || std::filesystem::is_regular_file(path, ec)) {
+      if (int rc = image_step(path, vision::loadColorImage(path)); rc != kExitOk) return rc;
       continue;
     }
     auto values = parseValues(line, session.schema());
@@ -314,6 +453,7 @@ int runSession(const SessionOptions& o) {
       continue;
     }
     const std::string source = "stdin:" + std::to_string(line_number);
+    ++objects;
     if (int rc = session.step(*values, source, next_reward, std::nullopt); rc != kExitOk) {
       if (!interactive) return rc;
     }
@@ -346,12 +486,26 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
                    "defines its own)")
       ->capture_default_str();
   command->add_option("--seed", o->seed, "seed of a new store's learner")->capture_default_str();
+  command->add_option("images", o->images,
+                      "image files, perceived and shown one after another (rewards from stdin "
+                      "or --rewards)");
+  command->add_option("--watch", o->watch, "take every new image that appears in this folder")
+      ->check(CLI::ExistingDirectory);
+  command->add_option("--poll", o->poll_seconds, "seconds between looks into the --watch folder")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 60.0));
+  command->add_option("--camera", o->camera,
+                      "take a frame of camera N (OpenCV index) whenever Enter is pressed");
+  command->add_option("--max-objects", o->max_objects, "stop after this many objects (0: no limit)")
+      ->capture_default_str();
+  addPerceptionFlags(*command, o->perception);
   addLearnerFlags(*command, o->learner);
   command->add_flag("--quiet", o->quiet, "print only the stored episodes");
   command->footer(
-      "Input, one line per object: the feature values (white space or commas), then the reward "
-      "on the next line (+, -, 0, positive, negative, neutral, good, bad, or the name of the "
-      "right action). Commands: undo (take back the last step), show, help, quit.");
+      "Input, one line per object: the path of an image of it, or its feature values (white "
+      "space or commas); then the reward on the next line (+, -, 0, positive, negative, neutral, "
+      "good, bad, or the name of the right action). With --camera an empty line takes a frame. "
+      "Commands: undo (take back the last step), show, help, quit.");
   command->callback([o, &runner] { runner = [o] { return runSession(*o); }; });
 }
 

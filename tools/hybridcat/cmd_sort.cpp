@@ -8,6 +8,7 @@
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/eval/episode.h"
+#include "hybridcat/eval/image_objects.h"
 #include "hybridcat/eval/sort_experiment.h"
 #include "hybridcat/io/stream_csv.h"
 #include "json_output.h"
@@ -187,6 +188,10 @@ int runSort(const SortOptions& o) {
                      std::string(eval::toString(static_cast<eval::SortingType>(i)));
     }
     description += ") in " + std::to_string(o.permutations) + " random orders";
+    if (*variant == eval::SortingVariant::Images) {
+      description += "; perception misread the color or shape of " +
+                     std::to_string(eval::misperceivedCount(multiset)) + " of them";
+    }
     result = eval::runPermutations(multiset, experiment,
                                    [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   }

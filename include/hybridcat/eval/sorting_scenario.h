@@ -29,7 +29,7 @@ knowledge::ActionId correctAction(SortingType type);
 enum class SortingVariant {
   Exact,      ///< One-hot, 100 percent correct: red apple = [1,0,0,0], [1,0].
   Uncertain,  ///< Correctly classified but uncertain; see uncertainFeatures().
-  Images,     ///< Rendered images run through perception (needs the vision module).
+  Images,     ///< Rendered images run through perception with the shipped models.
 };
 std::string_view toString(SortingVariant variant);
 Result<SortingVariant> parseSortingVariant(std::string_view name);
@@ -59,9 +59,9 @@ struct SortingScenarioOptions {
 /// How many objects of each type the multiset holds.
 std::array<std::size_t, kSortingTypeCount> typeCounts(const SortingScenarioOptions& options);
 
-/// The fixed multiset of a scenario, types in order (red apples first). Uncertain features are
-/// drawn from `rng` once, so every permutation presents the same feature vectors. The Images
-/// variant is not produced here (see the vision module).
+/// The fixed multiset of a scenario, types in order (red apples first). Uncertain features and
+/// the Images variant's scenes (see makeImageMultiset()) are drawn from `rng` once, so every
+/// permutation presents the same feature vectors.
 Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng);
 
 /// The same items in a uniformly random order (Fisher-Yates with Rng).

@@ -1,0 +1,121 @@
+// The supervisor session with pictures as objects: image files on the command line or typed at
+// the prompt, and a watched folder. Each picture goes through the shipped perception.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <thread>
+
+#include "hybridcat/io/knowledge_store.h"
+#include "hybridcat/render/dataset.h"
+#include "hybridcat/vision/perception.h"
+
+namespace {
+
+using namespace hybridcat;
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hybridcat_session_images_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int runShell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Scene i of the held-out set, written as a PNG (kinds cycle apple, ball, block, box).
+fs::path writeScene(const fs::path& dir, std::size_t i) {
+  render::SceneOptions options;
+  options.width = 320;
+  options.height = 240;
+  const auto scene = render::renderScene(render::datasetScene(render::kHeldOutSeed, i, options));
+  const fs::path path = dir / ("object_" + std::to_string(i) + ".png");
+  cv::imwrite(path.string(), scene.image);
+  return path;
+}
+
+TEST(SessionImages, FilesAreStoredWithThePerceivedFeatures) {
+  const auto dir = scratch("files");
+  const fs::path apple = writeScene(dir, 0);
+  const fs::path box = writeScene(dir, 3);
+  std::ofstream(dir / "rewards.txt") << "fruit-basket\ntoy-box\n";
+  const std::string kb = (dir / "kb.db").string();
+  ASSERT_EQ(runShell(std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb + " --rewards " +
+                     (dir / "rewards.txt").string() + " " + apple.string() + " " + box.string() +
+                     " < /dev/null > " + (dir / "out.txt").string() + " 2>&1"),
+            0);
+  auto store = io::KnowledgeStore::open(kb);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  auto episodes = store->episodes();
+  ASSERT_TRUE(episodes.ok());
+  ASSERT_EQ(episodes->size(), 2u);
+  EXPECT_EQ((*episodes)[0].source, apple.string());
+  // The stored features are what perception sees in the file.
+  auto perception = vision::Perception::withShippedModels();
+  ASSERT_TRUE(perception.ok());
+  auto seen = perception->perceive(cv::imread(apple.string()));
+  ASSERT_TRUE(seen.ok());
+  EXPECT_EQ((*episodes)[0].features, seen->featureValues());
+  EXPECT_EQ((*episodes)[1].correct_action, store->learner()->actions().find("toy-box"));
+}
+
+TEST(SessionImages, APictureWithoutAnObjectIsRefusedAndStoresNothing) {
+  const auto dir = scratch("blank");
+  cv::imwrite((dir / "blank.png").string(), cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 90, 90)));
+  const fs::path apple = writeScene(dir, 0);
+  const std::string kb = (dir / "kb.db").string();
+  // One stored episode first, then a blank picture typed at the prompt.
+  std::ofstream(dir / "input.txt") << apple.string() << "\n+\n"
+                                   << (dir / "blank.png").string() << "\n+\n";
+  const int rc =
+      runShell(std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb + " < " +
+               (dir / "input.txt").string() + " > /dev/null 2> " + (dir / "err.txt").string());
+  EXPECT_EQ(rc, 3);
+  std::ifstream err(dir / "err.txt");
+  const std::string message((std::istreambuf_iterator<char>(err)), {});
+  EXPECT_NE(message.find("blank.png"), std::string::npos) << message;
+  EXPECT_NE(message.find("no object"), std::string::npos) << message;
+  auto store = io::KnowledgeStore::open(kb);
+  ASSERT_TRUE(store.ok());
+  EXPECT_EQ(store->episodeCount(), 1);
+}
+
+TEST(SessionImages, WatchedFolderTakesNewPicturesOnly) {
+  const auto dir = scratch("watch");
+  const fs::path folder = dir / "inbox";
+  fs::create_directories(folder);
+  writeScene(folder, 1);  // already there: not an object
+  std::ofstream(dir / "rewards.txt") << "+\n-\n";
+  const std::string kb = (dir / "kb.db").string();
+  const std::string command = std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb +
+                              " --watch " + folder.string() + " --poll 0.05 --max-objects 2" +
+                              " --rewards " + (dir / "rewards.txt").string() + " > " +
+                              (dir / "out.txt").string() + " 2>&1";
+  std::thread session([&] { EXPECT_EQ(runShell(command), 0); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // Written elsewhere and renamed in, as cameras and copy tools do.
+  const fs::path first = writeScene(dir, 4);
+  fs::rename(first, folder / "a.png");
+  const fs::path second = writeScene(dir, 7);
+  fs::rename(second, folder / "b.png");
+  session.join();
+  auto store = io::KnowledgeStore::open(kb);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  auto episodes = store->episodes();
+  ASSERT_TRUE(episodes.ok());
+  ASSERT_EQ(episodes->size(), 2u);
+  EXPECT_EQ((*episodes)[0].source, (folder / "a.png").string());
+  EXPECT_EQ((*episodes)[1].source, (folder / "b.png").string());
+}
+
+}  // namespace
