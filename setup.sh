@@ -52,13 +52,13 @@ if [[ "$mode" == main ]]; then
 fi
 
 echo "== tests (release)" >&2
-ctest --test-dir build --output-on-failure -j "$jobs"
+ctest --test-dir build --output-on-failure --timeout 600 -j "$jobs"
 
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)" >&2
 build build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDCAT_SANITIZE=ON \
   -DHYBRIDCAT_BUILD_BENCHMARKS=OFF -DHYBRIDCAT_BUILD_EXAMPLES=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-sanitize --output-on-failure -j "$jobs"
+  ctest --test-dir build-sanitize --output-on-failure --timeout 900 -j "$jobs"
 
 echo "== installed package consumer" >&2
 rm -rf build/install build/consumer

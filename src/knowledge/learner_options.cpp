@@ -47,6 +47,8 @@ constexpr EnumNames<AnalogyFrom, 2> kAnalogyFromNames{
 constexpr EnumNames<Contradiction, 2> kContradictionNames{
     {{{Contradiction::Split, "split"},
       {Contradiction::OverwriteIdentical, "overwrite-identical"}}}};
+constexpr EnumNames<WorldChange, 2> kWorldChangeNames{
+    {{{WorldChange::KeepOthers, "keep-others"}, {WorldChange::ForgetAll, "forget-all"}}}};
 constexpr EnumNames<MergeConflict, 2> kMergeConflictNames{
     {{{MergeConflict::KeepLarger, "keep-larger"}, {MergeConflict::Refuse, "refuse"}}}};
 
@@ -134,6 +136,8 @@ const std::vector<Accessor>& accessors() {
              &LearnerOptions::merge_adaption),
       choice("contradiction", "what a reward contradicting the kept one does", kContradictionNames,
              &LearnerOptions::contradiction),
+      choice("world_change", "what the other categories do when the world changed",
+             kWorldChangeNames, &LearnerOptions::world_change),
       choice("analogy_from", "which similarity lets a category lend its action (rule 2)",
              kAnalogyFromNames, &LearnerOptions::analogy_from),
   };
@@ -166,6 +170,7 @@ std::string_view toString(UntriedChoice value) { return kUntriedChoiceNames.name
 std::string_view toString(MergeAdaption value) { return kMergeAdaptionNames.name(value); }
 std::string_view toString(AnalogyFrom value) { return kAnalogyFromNames.name(value); }
 std::string_view toString(Contradiction value) { return kContradictionNames.name(value); }
+std::string_view toString(WorldChange value) { return kWorldChangeNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
   LearnerOptions options;
@@ -177,6 +182,7 @@ LearnerOptions LearnerOptions::reference() {
   options.merge_adaption = MergeAdaption::Always;
   options.analogy_from = AnalogyFrom::Positive;
   options.contradiction = Contradiction::Split;
+  options.world_change = WorldChange::KeepOthers;
   return options;
 }
 

@@ -27,7 +27,21 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     summary.experience_changed = true;
   } else if (contradicts(stored, received) &&
              options.contradiction == Contradiction::OverwriteIdentical && holdsOnlyPending(slot)) {
-    // The world changed, so everything else known about this object is stale as well.
+    // The world changed, so everything else known about this object is stale as well, and
+    // with world_change = forget-all so is what every other category learned.
+    if (options.world_change == WorldChange::ForgetAll) {
+      for (std::size_t t = 0; t < slots.size(); ++t) {
+        if (!alive[t] || t == slot) continue;
+        auto& other = slots[t].experiences;
+        if (std::all_of(other.begin(), other.end(),
+                        [](Experience e) { return e == Experience::None; })) {
+          continue;
+        }
+        std::fill(other.begin(), other.end(), Experience::None);
+        recomputeRow(t);
+        markDirty(t);
+      }
+    }
     auto& experiences = slots[slot].experiences;
     std::fill(experiences.begin(), experiences.end(), Experience::None);
     experiences[action] = received;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "background_model.h"
+#include "lab_tables.h"
 
 namespace hybridcat::vision {
 namespace {
@@ -195,6 +196,7 @@ Result<Segmentation> segmentObject(const cv::Mat& image,
   } else {
     result.image = image;
   }
+  detail::ensureLabTables();
   cv::Mat lab8;
   cv::cvtColor(result.image, lab8, cv::COLOR_BGR2Lab);
   cv::Mat lab;

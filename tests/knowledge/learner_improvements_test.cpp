@@ -134,5 +134,32 @@ TEST(Contradiction, OverwriteIdenticalStillSplitsMixedCategories) {
   EXPECT_EQ(learner.categoryCount(), 2u);
 }
 
+// The supervisor flips the reward for exactly what it rewarded before: with forget-all every
+// other category's experience is stale too and is forgotten; keep-others leaves them alone.
+TEST(WorldChange, ForgetAllClearsEveryCategorysExperience) {
+  for (WorldChange mode : {WorldChange::ForgetAll, WorldChange::KeepOthers}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.theta_mc = 1.0;  // keep the two objects in categories of their own
+    options.world_change = mode;
+    Learner learner = make(options, 2);
+    teach(learner, kRedApple, kFruitBasket);
+    teach(learner, kYellowBlock, kToyBox);
+    ASSERT_EQ(learner.categoryCount(), 2u);
+    Decision red = learner.perceive(kRedApple).value();
+    ASSERT_EQ(red.action, kFruitBasket);
+    const RewardSummary summary = learner.reward(red, Reward::Negative).value();
+    EXPECT_FALSE(summary.split);
+    Decision block = learner.perceive(kYellowBlock).value();
+    const Category& category = *learner.findCategory(block.category);
+    if (mode == WorldChange::ForgetAll) {
+      EXPECT_EQ(category.experiences[kToyBox], Experience::None);
+      EXPECT_NE(block.rule, SelectionRule::OwnExperience);
+    } else {
+      EXPECT_EQ(category.experiences[kToyBox], Experience::Positive);
+      EXPECT_EQ(block.rule, SelectionRule::OwnExperience);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hybridcat::knowledge

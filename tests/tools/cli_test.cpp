@@ -98,7 +98,7 @@ TEST(Cli, SweepWritesTableAndFigures) {
   std::string line;
   int rows = -1;  // header
   while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 2 * 3 * 3);  // variants x theta_mc x delta_aw
+  EXPECT_EQ(rows, 3 * 3 * 3);  // variants (exact, uncertain, images) x theta_mc x delta_aw
   EXPECT_GT(std::filesystem::file_size(dir / "sweep.png"), 1000u);
   EXPECT_GT(std::filesystem::file_size(dir / "sweep.svg"), 1000u);
 }

@@ -97,12 +97,19 @@ TEST(SessionImages, WatchedFolderTakesNewPicturesOnly) {
   writeScene(folder, 1);  // already there: not an object
   std::ofstream(dir / "rewards.txt") << "+\n-\n";
   const std::string kb = (dir / "kb.db").string();
-  const std::string command = std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb +
+  // `timeout` keeps a broken watcher from hanging the suite.
+  const std::string command = "timeout 60 " + std::string(HYBRIDCAT_CLI) + " session --kb " + kb +
                               " --watch " + folder.string() + " --poll 0.05 --max-objects 2" +
                               " --rewards " + (dir / "rewards.txt").string() + " > " +
                               (dir / "out.txt").string() + " 2>&1";
   std::thread session([&] { EXPECT_EQ(runShell(command), 0); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // The session says when it has listed the folder's old files; only then are new ones new.
+  for (int waited = 0; waited < 600; ++waited) {
+    std::ifstream out(dir / "out.txt");
+    const std::string text((std::istreambuf_iterator<char>(out)), {});
+    if (text.find("watching") != std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   // Written elsewhere and renamed in, as cameras and copy tools do.
   const fs::path first = writeScene(dir, 4);
   fs::rename(first, folder / "a.png");

@@ -326,6 +326,7 @@ int runSession(const SessionOptions& o) {
 
   if (stream) {
     for (std::size_t i = 0; i < stream->items.size(); ++i) {
+      if (o.max_objects > 0 && i >= o.max_objects) break;
       const auto& item = stream->items[i];
       const std::string source =
           o.stream + ":" + std::to_string(i + 1) + (item.type.empty() ? "" : " " + item.type);

@@ -55,6 +55,16 @@ enum class Contradiction {
                        ///< otherwise
 };
 
+/// What the other categories make of a world change: a contradiction on a category that holds
+/// nothing but the very object (Contradiction::OverwriteIdentical), i.e. the supervisor now
+/// wants another action for exactly what was rewarded before.
+enum class WorldChange {
+  KeepOthers,  ///< only that category's experiences are replaced
+  ForgetAll,   ///< every category forgets its experiences: they were learned under the old
+               ///< rule, and acting on them is how perseveration arises; what the categories
+               ///< learn anew is shared through analogy
+};
+
 /// Which categories rule 2 may borrow an action from.
 enum class AnalogyFrom {
   Positive,     ///< normalised similarity > 0, as the paper says
@@ -73,6 +83,7 @@ std::string_view toString(FitTieRule value);
 std::string_view toString(MergeAdaption value);
 std::string_view toString(AnalogyFrom value);
 std::string_view toString(Contradiction value);
+std::string_view toString(WorldChange value);
 std::string_view toString(UntriedChoice value);
 std::string_view toString(SharedNegative value);
 std::string_view toString(DistinctPositives value);
@@ -102,6 +113,7 @@ struct LearnerOptions {
   MergeAdaption merge_adaption = MergeAdaption::Differing;
   AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
   Contradiction contradiction = Contradiction::OverwriteIdentical;
+  WorldChange world_change = WorldChange::ForgetAll;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();
