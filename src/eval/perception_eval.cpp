@@ -7,7 +7,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
-#include <sstream>
 
 #include "hybridcat/render/dataset.h"
 #include "hybridcat/vision/image_input.h"

@@ -1,7 +1,6 @@
 #include "hybridcat/vision/image_input.h"
 
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
