@@ -60,19 +60,14 @@ Result<ObjectStream> makeImageMultiset(const SortingScenarioOptions& options,
   if (!perception) return perception.error();
   ObjectStream stream{perception->schema(), knowledge::ActionSet::sortingScenario(), {}};
   // Each object gets its own scene stream, drawn in order, so threads cannot change a pixel.
+  const std::vector<SortingType> types = multisetTypes(options);
   std::vector<std::uint64_t> seeds;
-  std::vector<SortingType> types;
-  const auto counts = typeCounts(options);
-  for (std::size_t i = 0; i < kSortingTypeCount; ++i) {
-    const auto type = static_cast<SortingType>(i);
-    for (std::size_t n = 0; n < counts[i]; ++n) {
-      StreamItem item;
-      item.type = std::string(toString(type));
-      item.correct_action = correctAction(type);
-      stream.items.push_back(std::move(item));
-      types.push_back(type);
-      seeds.push_back(rng.engine()());
-    }
+  for (SortingType type : types) {
+    StreamItem item;
+    item.type = std::string(toString(type));
+    item.correct_action = correctAction(type);
+    stream.items.push_back(std::move(item));
+    seeds.push_back(rng.engine()());
   }
   std::vector<std::optional<Error>> errors(stream.items.size());
   const render::SceneOptions scene;

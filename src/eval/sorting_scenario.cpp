@@ -126,22 +126,27 @@ std::array<std::size_t, kSortingTypeCount> typeCounts(const SortingScenarioOptio
   return counts;
 }
 
+std::vector<SortingType> multisetTypes(const SortingScenarioOptions& options) {
+  std::vector<SortingType> types;
+  const auto counts = typeCounts(options);
+  for (std::size_t i = 0; i < kSortingTypeCount; ++i) {
+    types.insert(types.end(), counts[i], static_cast<SortingType>(i));
+  }
+  return types;
+}
+
 Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
   if (auto error = options.validate()) return *error;
   if (options.variant == SortingVariant::Images) return makeImageMultiset(options, rng);
   ObjectStream stream{
       knowledge::Schema::sortingScenario(), knowledge::ActionSet::sortingScenario(), {}};
-  const auto counts = typeCounts(options);
-  for (std::size_t i = 0; i < kSortingTypeCount; ++i) {
-    const auto type = static_cast<SortingType>(i);
-    for (std::size_t n = 0; n < counts[i]; ++n) {
-      StreamItem item;
-      item.type = std::string(toString(type));
-      item.correct_action = correctAction(type);
-      item.values = options.variant == SortingVariant::Exact ? exactFeatures(type)
-                                                             : uncertainFeatures(type, rng);
-      stream.items.push_back(std::move(item));
-    }
+  for (SortingType type : multisetTypes(options)) {
+    StreamItem item;
+    item.type = std::string(toString(type));
+    item.correct_action = correctAction(type);
+    item.values = options.variant == SortingVariant::Exact ? exactFeatures(type)
+                                                           : uncertainFeatures(type, rng);
+    stream.items.push_back(std::move(item));
   }
   return stream;
 }

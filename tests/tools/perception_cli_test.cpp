@@ -2,41 +2,22 @@
 // perception-eval.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_process.h"
+
 namespace {
 
-struct Output {
-  int exit_code = -1;
-  std::string out;
-};
+using Output = hybridcat::test_support::CliOutput;
 
-Output run(const std::string& arguments) {
-  const std::string command = std::string(HYBRIDCAT_CLI) + " " + arguments + " 2>/dev/null";
-  Output result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+Output run(const std::string& arguments) { return hybridcat::test_support::runCli(arguments); }
 
 std::filesystem::path scratch(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("hybridcat_perception_cli_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return hybridcat::test_support::scratchDirectory("hybridcat_perception_cli_", name);
 }
 
 TEST(PerceptionCli, ClassifyJsonHasOneEntryPerImageAndErrorsForBadOnes) {

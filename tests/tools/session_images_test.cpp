@@ -2,16 +2,15 @@
 // the prompt, and a watched folder. Each picture goes through the shipped perception.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <thread>
 
+#include "cli_process.h"
 #include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/render/dataset.h"
 #include "hybridcat/vision/perception.h"
@@ -21,16 +20,10 @@ namespace {
 using namespace hybridcat;
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hybridcat_session_images_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using hybridcat::test_support::runShell;
 
-int runShell(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+fs::path scratch(const std::string& name) {
+  return hybridcat::test_support::scratchDirectory("hybridcat_session_images_", name);
 }
 
 // Scene i of the held-out set, written as a PNG (kinds cycle apple, ball, block, box).

@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "cli_process.h"
 #include "hybridcat/core/rng.h"
 #include "hybridcat/eval/sorting_scenario.h"
 #include "hybridcat/io/knowledge_store.h"
@@ -26,16 +27,10 @@ namespace {
 using namespace hybridcat;
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hybridcat_session_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using hybridcat::test_support::runShell;
 
-int runShell(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+fs::path scratch(const std::string& name) {
+  return hybridcat::test_support::scratchDirectory("hybridcat_session_test_", name);
 }
 
 TEST(Session, ScriptGivesTheSameKnowledgeAsTheLibrary) {

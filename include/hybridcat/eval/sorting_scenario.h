@@ -59,6 +59,9 @@ struct SortingScenarioOptions {
 /// How many objects of each type the multiset holds.
 std::array<std::size_t, kSortingTypeCount> typeCounts(const SortingScenarioOptions& options);
 
+/// The types of a scenario's multiset in order: typeCounts() of each, red apples first.
+std::vector<SortingType> multisetTypes(const SortingScenarioOptions& options);
+
 /// The fixed multiset of a scenario, types in order (red apples first). Uncertain features and
 /// the Images variant's scenes (see makeImageMultiset()) are drawn from `rng` once, so every
 /// permutation presents the same feature vectors.
