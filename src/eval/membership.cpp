@@ -41,6 +41,7 @@ void MembershipTracker::apply(const Event& event) {
       members_.erase(event.category);
       break;
     case Event::Kind::WeightsAdapted:
+    case Event::Kind::WorldChanged:
       break;
   }
 }

@@ -19,7 +19,10 @@ class RandomAgent : public Agent {
 
 class LearnerAgent : public Agent {
  public:
-  explicit LearnerAgent(knowledge::Learner learner) : learner_(std::move(learner)) {}
+  LearnerAgent(knowledge::Learner learner, KeyCards key_cards)
+      : learner_(std::move(learner)), key_cards_(key_cards) {}
+
+  Status start() { return key_cards_ == KeyCards::Shown ? showKeyCards() : Status(Ok{}); }
 
   std::size_t choose(const Card& card) override {
     auto decision = learner_.perceive(cardFeatures(card));
@@ -31,6 +34,7 @@ class LearnerAgent : public Agent {
     auto summary = learner_.reward(
         decision_, correct ? knowledge::Reward::Positive : knowledge::Reward::Negative);
     if (!summary) return summary.error();
+    if (key_cards_ == KeyCards::Shown && worldChanged()) return showKeyCards();
     return Ok{};
   }
   std::vector<double> weights() const override {
@@ -39,7 +43,25 @@ class LearnerAgent : public Agent {
   std::size_t categories() const override { return learner_.categoryCount(); }
 
  private:
+  bool worldChanged() const {
+    const auto events = learner_.lastEvents();
+    return std::any_of(events.begin(), events.end(), [](const knowledge::Event& e) {
+      return e.kind == knowledge::Event::Kind::WorldChanged;
+    });
+  }
+  Status showKeyCards() {
+    for (std::size_t pile = 0; pile < kPileCount; ++pile) {
+      auto decision = learner_.perceive(cardFeatures(keyCard(pile)));
+      if (!decision) return decision.error();
+      decision->action = pile;
+      auto summary = learner_.reward(*decision, knowledge::Reward::Positive);
+      if (!summary) return summary.error();
+    }
+    return Ok{};
+  }
+
   knowledge::Learner learner_;
+  KeyCards key_cards_;
   knowledge::Decision decision_;
 };
 
@@ -65,10 +87,23 @@ Result<AgentKind> parseAgentKind(std::string_view name) {
                "unknown agent '" + std::string(name) + "' (known: learner, random, ideal)"};
 }
 
+std::string_view toString(KeyCards key_cards) {
+  return key_cards == KeyCards::Shown ? "shown" : "hidden";
+}
+
+Result<KeyCards> parseKeyCards(std::string_view name) {
+  for (auto key_cards : {KeyCards::Shown, KeyCards::Hidden}) {
+    if (toString(key_cards) == name) return key_cards;
+  }
+  return Error{ErrorCode::InvalidArgument,
+               "unknown key-card setting '" + std::string(name) + "' (known: shown, hidden)"};
+}
+
 Result<std::unique_ptr<Agent>> makeAgent(AgentKind kind,
                                          const knowledge::LearnerOptions& options,
                                          std::size_t run_length,
-                                         std::uint64_t seed) {
+                                         std::uint64_t seed,
+                                         KeyCards key_cards) {
   switch (kind) {
     case AgentKind::Random:
       return std::unique_ptr<Agent>(std::make_unique<RandomAgent>(seed));
@@ -79,7 +114,9 @@ Result<std::unique_ptr<Agent>> makeAgent(AgentKind kind,
   }
   auto learner = knowledge::Learner::create(cardSchema(), pileActions(), options, seed);
   if (!learner) return learner.error();
-  return std::unique_ptr<Agent>(std::make_unique<LearnerAgent>(std::move(*learner)));
+  auto agent = std::make_unique<LearnerAgent>(std::move(*learner), key_cards);
+  if (auto status = agent->start(); !status) return status.error();
+  return std::unique_ptr<Agent>(std::move(agent));
 }
 
 IdealObserver::IdealObserver(std::size_t run_length, std::uint64_t seed)

@@ -10,8 +10,8 @@ namespace hybridcat::eval::wcst {
 
 Result<TestRecord> runTest(const TestOptions& options, std::uint64_t seed) {
   if (auto error = options.protocol.validate()) return *error;
-  auto agent =
-      makeAgent(options.agent, options.learner, options.protocol.run_length, Rng::derive(seed, 1));
+  auto agent = makeAgent(options.agent, options.learner, options.protocol.run_length,
+                         Rng::derive(seed, 1), options.key_cards);
   if (!agent) return agent.error();
   Examiner examiner(options.protocol, Rng::derive(seed, 0));
   TestRecord record;

@@ -177,8 +177,9 @@ Result<std::vector<Event>> eventsFromJson(const json& j) {
       Event e;
       const std::string kind = je.at("kind").get<std::string>();
       bool known = false;
-      for (auto k : {Event::Kind::Created, Event::Kind::Assigned, Event::Kind::Split,
-                     Event::Kind::Merged, Event::Kind::Removed, Event::Kind::WeightsAdapted}) {
+      for (auto k :
+           {Event::Kind::Created, Event::Kind::Assigned, Event::Kind::Split, Event::Kind::Merged,
+            Event::Kind::Removed, Event::Kind::WeightsAdapted, Event::Kind::WorldChanged}) {
         if (toString(k) == kind) {
           e.kind = k;
           known = true;
@@ -189,7 +190,8 @@ Result<std::vector<Event>> eventsFromJson(const json& j) {
       e.other = je.value("other", kNoCategory);
       if (e.kind == Event::Kind::WeightsAdapted) {
         const std::string cause = je.at("cause").get<std::string>();
-        for (auto c : {WeightCause::Merge, WeightCause::Split, WeightCause::Contradiction}) {
+        for (auto c : {WeightCause::Merge, WeightCause::Split, WeightCause::Contradiction,
+                       WeightCause::Witness}) {
           if (toString(c) == cause) e.cause = c;
         }
         e.attribute = je.at("attribute").get<std::size_t>();

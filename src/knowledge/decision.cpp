@@ -26,6 +26,8 @@ std::string_view toString(WeightCause cause) {
       return "split";
     case WeightCause::Contradiction:
       return "contradiction";
+    case WeightCause::Witness:
+      return "witness";
   }
   return "?";
 }
@@ -44,6 +46,8 @@ std::string_view toString(Event::Kind kind) {
       return "removed";
     case Event::Kind::WeightsAdapted:
       return "weights-adapted";
+    case Event::Kind::WorldChanged:
+      return "world-changed";
   }
   return "?";
 }

@@ -87,6 +87,14 @@ struct Learner::Impl {
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, Reward reward);
   bool holdsOnlyPending(std::size_t slot) const;
+  /// world_change = forget-all: every category but `slot` forgets its experiences; `witness`
+  /// is the category whose contradicted experience showed the change.
+  void forgetOtherExperiences(std::size_t slot, std::size_t witness);
+  /// weight_evidence = every-witness: the weight moves the reward's witnesses justify.
+  void weighWitnesses(std::size_t slot,
+                      ActionId action,
+                      Experience received,
+                      RewardSummary& summary);
   std::size_t splitObjectOff(std::size_t slot, ActionId action, Reward reward);
   void adaptWeights(std::size_t attribute,
                     WeightCause cause,

@@ -49,6 +49,11 @@ constexpr EnumNames<Contradiction, 2> kContradictionNames{
       {Contradiction::OverwriteIdentical, "overwrite-identical"}}}};
 constexpr EnumNames<WorldChange, 2> kWorldChangeNames{
     {{{WorldChange::KeepOthers, "keep-others"}, {WorldChange::ForgetAll, "forget-all"}}}};
+constexpr EnumNames<WorldChangeWeights, 2> kWorldChangeWeightsNames{
+    {{{WorldChangeWeights::Keep, "keep"}, {WorldChangeWeights::Equalize, "equalize"}}}};
+constexpr EnumNames<WeightEvidence, 2> kWeightEvidenceNames{
+    {{{WeightEvidence::PaperCases, "paper-cases"},
+      {WeightEvidence::EveryWitness, "every-witness"}}}};
 constexpr EnumNames<MergeConflict, 2> kMergeConflictNames{
     {{{MergeConflict::KeepLarger, "keep-larger"}, {MergeConflict::Refuse, "refuse"}}}};
 
@@ -122,6 +127,10 @@ const std::vector<Accessor>& accessors() {
               &LearnerOptions::theta_mc),
       numeric("theta_mf", "interval distance at or below which feature vectors merge", 0.0, 2.0,
               &LearnerOptions::theta_mf),
+      numeric("theta_wc",
+              "similarity at which contradicting the most similar category is a world change "
+              "(1: only the object itself)",
+              0.0, 1.0, &LearnerOptions::theta_wc),
       choice("fit_tie", "which category gets an object that fits several", kFitTieNames,
              &LearnerOptions::fit_tie),
       choice("shared_negative", "how a failure both categories share counts in sigma_e",
@@ -138,6 +147,10 @@ const std::vector<Accessor>& accessors() {
              &LearnerOptions::contradiction),
       choice("world_change", "what the other categories do when the world changed",
              kWorldChangeNames, &LearnerOptions::world_change),
+      choice("world_change_weights", "what a world change does to the feature weights",
+             kWorldChangeWeightsNames, &LearnerOptions::world_change_weights),
+      choice("weight_evidence", "which categories a reward lets adapt the weights",
+             kWeightEvidenceNames, &LearnerOptions::weight_evidence),
       choice("analogy_from", "which similarity lets a category lend its action (rule 2)",
              kAnalogyFromNames, &LearnerOptions::analogy_from),
   };
@@ -171,6 +184,8 @@ std::string_view toString(MergeAdaption value) { return kMergeAdaptionNames.name
 std::string_view toString(AnalogyFrom value) { return kAnalogyFromNames.name(value); }
 std::string_view toString(Contradiction value) { return kContradictionNames.name(value); }
 std::string_view toString(WorldChange value) { return kWorldChangeNames.name(value); }
+std::string_view toString(WeightEvidence value) { return kWeightEvidenceNames.name(value); }
+std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
   LearnerOptions options;
@@ -183,18 +198,32 @@ LearnerOptions LearnerOptions::reference() {
   options.analogy_from = AnalogyFrom::Positive;
   options.contradiction = Contradiction::Split;
   options.world_change = WorldChange::KeepOthers;
+  options.weight_evidence = WeightEvidence::PaperCases;
+  options.world_change_weights = WorldChangeWeights::Keep;
   return options;
 }
 
 LearnerOptions LearnerOptions::defaults() { return LearnerOptions{}; }
 
-std::vector<std::string> LearnerOptions::presetNames() { return {"default", "reference"}; }
+LearnerOptions LearnerOptions::relearning() {
+  LearnerOptions options;
+  options.theta_mc = 1.0;
+  options.delta_aw = 0.3;
+  options.theta_wc = 0.3;
+  options.weight_evidence = WeightEvidence::EveryWitness;
+  return options;
+}
+
+std::vector<std::string> LearnerOptions::presetNames() {
+  return {"default", "reference", "relearning"};
+}
 
 Result<LearnerOptions> LearnerOptions::preset(std::string_view name) {
   if (name == "default") return defaults();
   if (name == "reference") return reference();
-  return Error{ErrorCode::InvalidArgument,
-               "unknown configuration '" + std::string(name) + "' (known: default, reference)"};
+  if (name == "relearning") return relearning();
+  return Error{ErrorCode::InvalidArgument, "unknown configuration '" + std::string(name) +
+                                               "' (known: default, reference, relearning)"};
 }
 
 std::optional<Error> LearnerOptions::validate() const {

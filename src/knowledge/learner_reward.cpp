@@ -18,10 +18,17 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   if (stored == Experience::None) {
     // Weight adaption, case 3: a first experience that contradicts the most similar category's.
     const auto [similar, similarity] = mostSimilar(slot);
-    (void)similarity;
     if (similar != kNoSlot && contradicts(slots[similar].experiences[action], received)) {
       adaptWeights(mostResponsibleAttribute(slot, similar), WeightCause::Contradiction, slot,
                    similar, summary);
+      // A category that similar was as good as the object's own experience: it too shows
+      // that the world changed.
+      if (options.world_change == WorldChange::ForgetAll && options.theta_wc < 1.0 &&
+          similarity >= options.theta_wc) {
+        forgetOtherExperiences(slot, similar);
+        auto& own = slots[slot].experiences;
+        std::fill(own.begin(), own.end(), Experience::None);
+      }
     }
     slots[slot].experiences[action] = received;
     summary.experience_changed = true;
@@ -29,19 +36,7 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
              options.contradiction == Contradiction::OverwriteIdentical && holdsOnlyPending(slot)) {
     // The world changed, so everything else known about this object is stale as well, and
     // with world_change = forget-all so is what every other category learned.
-    if (options.world_change == WorldChange::ForgetAll) {
-      for (std::size_t t = 0; t < slots.size(); ++t) {
-        if (!alive[t] || t == slot) continue;
-        auto& other = slots[t].experiences;
-        if (std::all_of(other.begin(), other.end(),
-                        [](Experience e) { return e == Experience::None; })) {
-          continue;
-        }
-        std::fill(other.begin(), other.end(), Experience::None);
-        recomputeRow(t);
-        markDirty(t);
-      }
-    }
+    forgetOtherExperiences(slot, slot);
     auto& experiences = slots[slot].experiences;
     std::fill(experiences.begin(), experiences.end(), Experience::None);
     experiences[action] = received;
@@ -64,6 +59,9 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     recomputeRow(slot);
     markDirty(slot);
   }
+  if (options.weight_evidence == WeightEvidence::EveryWitness && received != Experience::Neutral) {
+    weighWitnesses(slot, action, received, summary);
+  }
   const CategoryId object_id = slots[slot].id;
   runMergeLoop(summary);
   // Follow the object through the merges to report where it ended up.
@@ -73,6 +71,55 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   }
   summary.object_category = where;
   return summary;
+}
+
+void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness) {
+  if (options.world_change != WorldChange::ForgetAll) return;
+  for (std::size_t t = 0; t < slots.size(); ++t) {
+    if (!alive[t] || t == slot) continue;
+    auto& other = slots[t].experiences;
+    if (std::all_of(other.begin(), other.end(),
+                    [](Experience e) { return e == Experience::None; })) {
+      continue;
+    }
+    std::fill(other.begin(), other.end(), Experience::None);
+    recomputeRow(t);
+    markDirty(t);
+  }
+  if (options.world_change_weights == WorldChangeWeights::Equalize && weights.equalizeFeatures()) {
+    weights_changed = true;
+  }
+  emit({Event::Kind::WorldChanged, step, slots[slot].id, slots[witness].id});
+}
+
+void Learner::Impl::weighWitnesses(std::size_t slot,
+                                   ActionId action,
+                                   Experience received,
+                                   RewardSummary& summary) {
+  // Every category that tried the action testifies about which features matter. Two failures
+  // say nothing (see SharedNegative::NoEvidence).
+  const std::size_t features = schema.featureCount();
+  for (std::size_t t = 0; t < slots.size(); ++t) {
+    if (!alive[t] || t == slot) continue;
+    const Experience theirs = slots[t].experiences[action];
+    if (theirs == Experience::None || theirs == Experience::Neutral) continue;
+    if (theirs == Experience::Negative && received == Experience::Negative) continue;
+    const bool agree = theirs == received;
+    const auto values = cache.at(slot, t);
+    for (std::size_t f = 0; f < features; ++f) {
+      // Agreeing categories lose what tells them apart; disagreeing ones what they share.
+      if (agree ? values[f] > 0.0 : values[f] <= 0.0) continue;
+      const double moved = weights.decreaseAmongFeatures(f, options.delta_aw);
+      if (moved <= 0.0) continue;
+      weights_changed = true;
+      ++summary.weight_adaptions;
+      Event event{Event::Kind::WeightsAdapted, step, slots[slot].id, slots[t].id};
+      event.cause = WeightCause::Witness;
+      event.attribute = f;
+      event.amount = moved;
+      emit(event);
+    }
+  }
 }
 
 bool Learner::Impl::holdsOnlyPending(std::size_t slot) const {

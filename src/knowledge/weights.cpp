@@ -17,6 +17,31 @@ double Weights::decrease(std::size_t attribute, double delta) {
   return moved;
 }
 
+double Weights::decreaseAmongFeatures(std::size_t feature, double delta) {
+  const std::size_t features = experienceIndex();
+  const double moved = std::min(delta, values_[feature]);
+  if (moved <= 0.0 || features < 2) return 0.0;
+  const double share = moved / static_cast<double>(features - 1);
+  for (std::size_t i = 0; i < features; ++i) {
+    values_[i] += (i == feature) ? -moved : share;
+  }
+  values_[feature] = std::max(0.0, values_[feature]);
+  return moved;
+}
+
+bool Weights::equalizeFeatures() {
+  const std::size_t features = experienceIndex();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < features; ++i) sum += values_[i];
+  const double mean = sum / static_cast<double>(features);
+  bool changed = false;
+  for (std::size_t i = 0; i < features; ++i) {
+    changed |= values_[i] != mean;
+    values_[i] = mean;
+  }
+  return changed;
+}
+
 bool Weights::assign(std::span<const double> values) {
   if (values.size() != values_.size()) return false;
   double sum = 0.0;

@@ -235,5 +235,44 @@ TEST(WcstTests, LearnerCompletesWhenOnlyIdenticalCardsMerge) {
   EXPECT_EQ(summary.categories_completed.median, 9.0);
 }
 
+TEST(WcstTests, KeyCardsAreShownToTheLearnerBeforeTheFirstCard) {
+  const auto options = knowledge::LearnerOptions::relearning();
+  auto shown = makeAgent(AgentKind::Learner, options, 5, 1, KeyCards::Shown).value();
+  EXPECT_EQ(shown->categories(), 4u);
+  auto hidden = makeAgent(AgentKind::Learner, options, 5, 1, KeyCards::Hidden).value();
+  EXPECT_EQ(hidden->categories(), 0u);
+  EXPECT_EQ(parseKeyCards("shown").value(), KeyCards::Shown);
+  EXPECT_FALSE(parseKeyCards("visible").ok());
+}
+
+// The paper's observation: just before a rule change the sorting feature's weight is the
+// highest. The first rule is color.
+TEST(WcstTests, RelearningColorWeightIsHighestWhenTheFirstRuleIsComplete) {
+  TestOptions options;
+  options.learner = knowledge::LearnerOptions::relearning();
+  const auto record = runTest(options, 3).value();
+  const std::size_t first = record.score.trials_to_first_category.value();
+  ASSERT_GE(record.weights.size(), first);
+  const auto& at_change = record.weights[first - 1];
+  EXPECT_GT(at_change[0], at_change[1]);  // color above form
+  EXPECT_GT(at_change[0], at_change[2]);  // and above number
+}
+
+// What the relearning configuration buys on the paper protocol, each piece measured against
+// the default with only identical cards merging (docs/results.md has the 1000-test figures).
+TEST(WcstTests, RelearningNeedsFarFewerCardsThanTheDefault) {
+  TestOptions options;
+  options.keep_trials = false;
+  options.learner = knowledge::LearnerOptions::relearning();
+  const WcstSummary relearning = summarise(runTests(options, 1, 40, 0).value());
+  options.learner = knowledge::LearnerOptions::defaults();
+  options.learner.theta_mc = 1.0;
+  options.key_cards = KeyCards::Hidden;
+  const WcstSummary plain = summarise(runTests(options, 1, 40, 0).value());
+  EXPECT_EQ(relearning.completed_fraction, 1.0);
+  EXPECT_LT(relearning.cards.median * 3.0, plain.cards.median);
+  EXPECT_LT(relearning.perseverative_errors.median * 2.0, plain.perseverative_errors.median);
+}
+
 }  // namespace
 }  // namespace hybridcat::eval::wcst

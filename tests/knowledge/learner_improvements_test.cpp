@@ -24,6 +24,12 @@ void teach(Learner& learner, const SortingObject& object, ActionId action) {
   ASSERT_TRUE(learner.reward(d, Reward::Positive).ok());
 }
 
+std::size_t countEvents(const Learner& learner, Event::Kind kind) {
+  std::size_t n = 0;
+  for (const Event& e : learner.lastEvents()) n += e.kind == kind;
+  return n;
+}
+
 TEST(AnalogyFrom, NonNegativeLendsAtZeroSimilarity) {
   LearnerOptions options = LearnerOptions::reference();
   options.analogy_from = AnalogyFrom::NonNegative;
@@ -149,6 +155,8 @@ TEST(WorldChange, ForgetAllClearsEveryCategorysExperience) {
     ASSERT_EQ(red.action, kFruitBasket);
     const RewardSummary summary = learner.reward(red, Reward::Negative).value();
     EXPECT_FALSE(summary.split);
+    EXPECT_EQ(countEvents(learner, Event::Kind::WorldChanged),
+              mode == WorldChange::ForgetAll ? 1u : 0u);
     Decision block = learner.perceive(kYellowBlock).value();
     const Category& category = *learner.findCategory(block.category);
     if (mode == WorldChange::ForgetAll) {
@@ -157,6 +165,104 @@ TEST(WorldChange, ForgetAllClearsEveryCategorysExperience) {
     } else {
       EXPECT_EQ(category.experiences[kToyBox], Experience::Positive);
       EXPECT_EQ(block.rule, SelectionRule::OwnExperience);
+    }
+  }
+}
+
+// Every category that tried the rewarded action is a witness. Red and green apples both
+// belong in the basket: they differ in color, so color loses weight to shape, and the
+// experience weight does not move. A red block failing there shares its color with the red
+// apple, which found the basket right: color loses again.
+TEST(WeightEvidence, EveryWitnessMovesWeightBetweenFeatures) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.theta_mc = 1.0;  // keep every object in a category of its own
+  options.delta_aw = 0.1;
+  options.weight_evidence = WeightEvidence::EveryWitness;
+  Learner learner = make(options, 4);
+  teach(learner, kRedApple, kFruitBasket);
+  teach(learner, kGreenApple, kFruitBasket);
+  EXPECT_DOUBLE_EQ(learner.weights()[0], 0.9);
+  EXPECT_DOUBLE_EQ(learner.weights()[1], 1.1);
+  EXPECT_DOUBLE_EQ(learner.weights()[2], 1.0);
+
+  Decision block = learner.perceive(kRedBlock).value();
+  block.action = kFruitBasket;
+  ASSERT_TRUE(learner.reward(block, Reward::Negative).ok());
+  // Case 3 first (the red apple is the most similar and contradicted; color is most
+  // responsible): 0.9 -> 0.8, the others +0.05. Then the red apple as a witness: 0.8 -> 0.7,
+  // shape +0.1. The green apple shares nothing with the red block and says nothing.
+  EXPECT_NEAR(learner.weights()[0], 0.7, 1e-12);
+  EXPECT_NEAR(learner.weights()[1], 1.25, 1e-12);
+  EXPECT_NEAR(learner.weights()[2], 1.05, 1e-12);
+  std::size_t witnesses = 0;
+  for (const Event& e : learner.lastEvents()) {
+    if (e.kind == Event::Kind::WeightsAdapted && e.cause == WeightCause::Witness) ++witnesses;
+  }
+  EXPECT_EQ(witnesses, 1u);
+}
+
+// After a world change the feature weights are as stale as the experiences: equalize gives
+// every feature their mean, keep leaves them.
+TEST(WorldChangeWeights, EqualizeResetsTheFeatureWeightsOnly) {
+  for (WorldChangeWeights mode : {WorldChangeWeights::Equalize, WorldChangeWeights::Keep}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.theta_mc = 1.0;
+    options.delta_aw = 0.1;
+    options.weight_evidence = WeightEvidence::EveryWitness;
+    options.world_change_weights = mode;
+    Learner learner = make(options, 6);
+    teach(learner, kRedApple, kFruitBasket);
+    teach(learner, kGreenApple, kFruitBasket);  // color 0.9, shape 1.1
+    Decision red = learner.perceive(kRedApple).value();
+    ASSERT_EQ(red.rule, SelectionRule::OwnExperience);
+    ASSERT_TRUE(learner.reward(red, Reward::Negative).ok());
+    ASSERT_EQ(countEvents(learner, Event::Kind::WorldChanged), 1u);
+    const auto w = learner.weights();
+    if (mode == WorldChangeWeights::Equalize) {
+      EXPECT_DOUBLE_EQ(w[0], 1.0);
+      EXPECT_DOUBLE_EQ(w[1], 1.0);
+    } else {
+      EXPECT_DOUBLE_EQ(w[0], 0.9);
+      EXPECT_DOUBLE_EQ(w[1], 1.1);
+    }
+    EXPECT_DOUBLE_EQ(w[2], 1.0);
+  }
+}
+
+TEST(WeightEvidence, PaperCasesIgnoreWitnesses) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.theta_mc = 1.0;
+  options.delta_aw = 0.1;
+  Learner learner = make(options, 4);
+  teach(learner, kRedApple, kFruitBasket);
+  teach(learner, kGreenApple, kFruitBasket);
+  for (double w : learner.weights()) EXPECT_EQ(w, 1.0);
+}
+
+// theta_wc: a contradicted analogy from a category at least theta_wc similar shows that the
+// world changed, so with forget-all every other category forgets; theta_wc = 1 leaves that to
+// a contradiction on the object itself.
+TEST(WorldChange, SimilarContradictionMarksAWorldChange) {
+  for (double theta_wc : {0.0, 1.0}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.theta_mc = 1.0;
+    options.theta_wc = theta_wc;
+    Learner learner = make(options, 5);
+    teach(learner, kRedApple, kFruitBasket);
+    teach(learner, kYellowBlock, kToyBox);
+    Decision green = learner.perceive(kGreenApple).value();
+    ASSERT_EQ(green.rule, SelectionRule::Analogy);  // from the red apple, similarity 0
+    ASSERT_EQ(green.action, kFruitBasket);
+    ASSERT_TRUE(learner.reward(green, Reward::Negative).ok());
+    const bool changed = countEvents(learner, Event::Kind::WorldChanged) == 1;
+    Decision block = learner.perceive(kYellowBlock).value();
+    const Category& category = *learner.findCategory(block.category);
+    if (theta_wc == 0.0) {
+      EXPECT_TRUE(changed);
+      EXPECT_EQ(category.experiences[kToyBox], Experience::None);
+    } else {
+      EXPECT_FALSE(changed);
+      EXPECT_EQ(category.experiences[kToyBox], Experience::Positive);
     }
   }
 }

@@ -36,6 +36,29 @@ TEST(Weights, NeverBelowZero) {
   EXPECT_NEAR(sum(weights), 3.0, 1e-12);
 }
 
+TEST(Weights, DecreaseAmongFeaturesLeavesTheExperienceWeight) {
+  Weights weights(3);
+  EXPECT_DOUBLE_EQ(weights.decreaseAmongFeatures(0, 0.2), 0.2);
+  EXPECT_DOUBLE_EQ(weights[0], 0.8);
+  EXPECT_DOUBLE_EQ(weights[1], 1.1);
+  EXPECT_DOUBLE_EQ(weights[2], 1.1);
+  EXPECT_EQ(weights[3], 1.0);
+  EXPECT_DOUBLE_EQ(weights.decreaseAmongFeatures(0, 1.0), 0.8);  // only what is left
+  EXPECT_EQ(weights[0], 0.0);
+  EXPECT_EQ(weights[3], 1.0);
+  EXPECT_NEAR(sum(weights), 4.0, 1e-12);
+}
+
+TEST(Weights, EqualizeFeaturesKeepsTheirSumAndTheExperienceWeight) {
+  Weights weights(3);
+  weights.decrease(3, 0.6);  // experience 0.4, features 1.2 each
+  weights.decreaseAmongFeatures(1, 0.9);
+  EXPECT_TRUE(weights.equalizeFeatures());
+  for (std::size_t f = 0; f < 3; ++f) EXPECT_NEAR(weights[f], 1.2, 1e-12);
+  EXPECT_NEAR(weights[3], 0.4, 1e-12);
+  EXPECT_FALSE(weights.equalizeFeatures());
+}
+
 TEST(Weights, AssignChecksTheInvariant) {
   Weights weights(1);
   EXPECT_TRUE(weights.assign(std::vector<double>{0.5, 1.5}));

@@ -20,8 +20,9 @@ void addParamsCommand(CLI::App& app, Runner& runner) {
   command->callback([json, &runner] {
     runner = [json] {
       using namespace knowledge;
-      const auto defaults = LearnerOptions::defaults();
-      const auto reference = LearnerOptions::reference();
+      const auto names = LearnerOptions::presetNames();
+      std::vector<LearnerOptions> presets;
+      for (const auto& name : names) presets.push_back(LearnerOptions::preset(name).value());
       if (*json) {
         nlohmann::json out = nlohmann::json::array();
         for (const auto& p : learnerParameters()) {
@@ -32,14 +33,18 @@ void addParamsCommand(CLI::App& app, Runner& runner) {
           } else {
             entry["choices"] = p.choices;
           }
-          entry["default"] = getParameter(defaults, p.name).value();
-          entry["reference"] = getParameter(reference, p.name).value();
+          for (std::size_t i = 0; i < names.size(); ++i) {
+            entry[names[i]] = getParameter(presets[i], p.name).value();
+          }
           out.push_back(entry);
         }
         std::cout << out.dump(2) << '\n';
         return kExitOk;
       }
-      TextTable table({"name", "default", "reference", "range", "meaning"});
+      std::vector<std::string> header{"name"};
+      header.insert(header.end(), names.begin(), names.end());
+      header.insert(header.end(), {"range", "meaning"});
+      TextTable table(header);
       for (const auto& p : learnerParameters()) {
         std::string range;
         if (p.numeric) {
@@ -47,8 +52,10 @@ void addParamsCommand(CLI::App& app, Runner& runner) {
         } else {
           for (const auto& c : p.choices) range += (range.empty() ? "" : "|") + c;
         }
-        table.addRow({p.name, getParameter(defaults, p.name).value(),
-                      getParameter(reference, p.name).value(), range, p.description});
+        std::vector<std::string> row{p.name};
+        for (const auto& preset : presets) row.push_back(getParameter(preset, p.name).value());
+        row.insert(row.end(), {range, p.description});
+        table.addRow(row);
       }
       table.print(std::cout);
       return kExitOk;

@@ -161,6 +161,9 @@ std::string describeEvents(std::span<const Event> events) {
       case Event::Kind::WeightsAdapted:
         text = "weights adapted (" + std::string(toString(e.cause)) + ")";
         break;
+      case Event::Kind::WorldChanged:
+        text = "the world changed: experiences forgotten";
+        break;
       default:
         continue;
     }

@@ -22,7 +22,8 @@ using namespace eval::wcst;
 struct WcstOptions {
   std::string protocol = "paper";
   std::string agent = "learner";
-  LearnerFlags learner;
+  std::string key_cards = "shown";
+  LearnerFlags learner{.config = "relearning", .overrides = {}};  // the rule changes
   std::size_t seeds = 100;
   std::uint64_t first_seed = 1;
   std::size_t cap = 0;
@@ -96,15 +97,10 @@ int runWcst(const WcstOptions& o) {
   auto agent = parseAgentKind(o.agent);
   if (!agent) return reportError(agent.error());
   options.agent = *agent;
-  // One-hot cards differ in at least one feature, so with the default configuration only
-  // identical cards may merge (docs/wcst.md); an explicit --set theta_mc wins.
-  LearnerFlags flags = o.learner;
-  const bool theta_given =
-      std::any_of(flags.overrides.begin(), flags.overrides.end(),
-                  [](const std::string& s) { return s.rfind("theta_mc=", 0) == 0; });
-  if (flags.config == "default" && !theta_given)
-    flags.overrides.insert(flags.overrides.begin(), "theta_mc=1");
-  auto learner = flags.resolve();
+  auto key_cards = parseKeyCards(o.key_cards);
+  if (!key_cards) return reportError(key_cards.error());
+  options.key_cards = *key_cards;
+  auto learner = o.learner.resolve();
   if (!learner) return reportError(learner.error());
   options.learner = *learner;
   options.keep_trials = false;
@@ -138,7 +134,10 @@ int runWcst(const WcstOptions& o) {
     out["protocol"] = o.protocol;
     out["agent"] = o.agent;
     out["card_cap"] = options.protocol.card_cap;
-    if (options.agent == AgentKind::Learner) out["learner"] = toJson(*learner);
+    if (options.agent == AgentKind::Learner) {
+      out["learner"] = toJson(*learner);
+      out["key_cards"] = o.key_cards;
+    }
     nlohmann::json s = nlohmann::json::object();
     s["tests"] = summary.tests;
     for (const Measure& m : kMeasures) s[m.name] = toJson(summary.*(m.field));
@@ -182,7 +181,8 @@ int runWcst(const WcstOptions& o) {
             << options.protocol.maxCards() << " cards), agent " << o.agent << ", " << o.seeds
             << " tests from seed " << o.first_seed << '\n';
   if (options.agent == AgentKind::Learner) {
-    std::cout << "learner: " << o.learner.config << " (" << describeOptions(*learner) << ")\n";
+    std::cout << "learner: " << o.learner.config << " (" << describeOptions(*learner)
+              << "), key cards " << o.key_cards << '\n';
   }
   std::cout << '\n';
   TextTable table({"measure", "median", "p10", "p90"});
@@ -222,6 +222,11 @@ void addWcstCommand(CLI::App& app, Runner& runner) {
       "row, nine categories) or the 128-card clinical one, scored with the standard measures");
   command->add_option("--protocol", o->protocol, "paper or standard")->capture_default_str();
   command->add_option("--agent", o->agent, "learner, random or ideal")->capture_default_str();
+  command
+      ->add_option("--key-cards", o->key_cards,
+                   "shown: the learner is shown the key cards, as a person sees them; hidden: "
+                   "it must find out what each pile is for")
+      ->capture_default_str();
   command->add_option("--seeds", o->seeds, "number of tests")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -31,8 +31,8 @@ Result<knowledge::LearnerOptions> LearnerFlags::resolve() const {
 void addLearnerFlags(CLI::App& command, LearnerFlags& flags) {
   command
       .add_option("--config", flags.config,
-                  "learner configuration: 'default' (hybridcat's) or 'reference' (the paper "
-                  "read literally)")
+                  "learner configuration: 'default' (hybridcat's), 'reference' (the paper "
+                  "read literally) or 'relearning' (for a world whose rules change)")
       ->capture_default_str();
   command.add_option("--set", flags.overrides,
                      "override one learner option, name=value (repeatable; list them with "

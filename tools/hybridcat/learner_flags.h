@@ -15,13 +15,14 @@ namespace hybridcat::cli {
 /// The learner options every learning subcommand takes: a named configuration and
 /// individual overrides.
 struct LearnerFlags {
-  std::string config = "default";
+  std::string config = "default";      ///< a LearnerOptions preset name
   std::vector<std::string> overrides;  ///< "name=value"
 
   /// The configuration with the overrides applied, validated.
   Result<knowledge::LearnerOptions> resolve() const;
 };
 
+/// --config (defaulting to flags.config as set by the caller) and --set.
 void addLearnerFlags(CLI::App& command, LearnerFlags& flags);
 
 /// Applies "name=value" overrides in order; `options` is unchanged on error.

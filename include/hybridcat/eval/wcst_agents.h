@@ -35,11 +35,25 @@ enum class AgentKind {
 std::string_view toString(AgentKind kind);
 Result<AgentKind> parseAgentKind(std::string_view name);
 
+/// Whether the learner sees the key cards. They lie on the table above the piles, so a person
+/// sees them all the time; an agent that is never shown them must find out by trial and error
+/// what each pile is for.
+enum class KeyCards {
+  Shown,   ///< before the first card, and again whenever the learner reports a world change
+           ///< (it has just forgotten what it knew), each key card is shown and rewarded for
+           ///< its own pile; these showings are not trials
+  Hidden,  ///< the learner sees only the response cards
+};
+std::string_view toString(KeyCards key_cards);
+Result<KeyCards> parseKeyCards(std::string_view name);
+
 /// `run_length` is the protocol's shift criterion, which the ideal observer knows.
+/// `key_cards` matters to the learner only.
 Result<std::unique_ptr<Agent>> makeAgent(AgentKind kind,
                                          const knowledge::LearnerOptions& options,
                                          std::size_t run_length,
-                                         std::uint64_t seed);
+                                         std::uint64_t seed,
+                                         KeyCards key_cards = KeyCards::Shown);
 
 /// The ideal observer: a belief over the three rules, updated by every feedback; after the
 /// shift criterion is met, the rule is known to have changed to one of the other two. It sorts

@@ -17,6 +17,7 @@ struct TestOptions {
   Protocol protocol = Protocol::paper();
   AgentKind agent = AgentKind::Learner;
   knowledge::LearnerOptions learner;
+  KeyCards key_cards = KeyCards::Shown;
   /// Keep every trial and the weights after every card (for plots); off saves memory.
   bool keep_trials = true;
 };

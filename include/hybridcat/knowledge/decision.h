@@ -42,8 +42,9 @@ struct Decision {
   bool operator==(const Decision&) const = default;
 };
 
-/// Why weights moved (paper: Dynamic Weight Adaption, its three cases).
-enum class WeightCause : std::uint8_t { Merge, Split, Contradiction };
+/// Why weights moved (paper: Dynamic Weight Adaption, its three cases; Witness for
+/// LearnerOptions::weight_evidence = every-witness).
+enum class WeightCause : std::uint8_t { Merge, Split, Contradiction, Witness };
 std::string_view toString(WeightCause cause);
 
 /// A structural change of the knowledge graph, reported so that harnesses and user interfaces
@@ -57,6 +58,10 @@ struct Event {
     Removed,         ///< `category` lost its last object (by a split) and no longer exists.
     WeightsAdapted,  ///< `attribute` lost `amount` (the others gained it), for `cause`;
                      ///< `category` and `other` are the pair that caused it.
+    WorldChanged,    ///< A reward showed the world changed (LearnerOptions::world_change =
+                     ///< forget-all): every category but `category` forgot its experiences;
+                     ///< `other` is the category whose contradicted experience showed it
+                     ///< (`category` itself when the object was contradicted).
   };
   Kind kind = Kind::Created;
   std::uint64_t step = 0;

@@ -65,6 +65,24 @@ enum class WorldChange {
                ///< learn anew is shared through analogy
 };
 
+/// What a world change (see WorldChange) does to the feature weights.
+enum class WorldChangeWeights {
+  Keep,      ///< they stay: the feature that decided the old rule keeps deciding analogies
+  Equalize,  ///< every feature gets the mean feature weight (the experience weight stays):
+             ///< what the weights learned about the old rule is as stale as the experiences
+};
+
+/// Which categories a reward lets adapt the weights (paper: Dynamic Weight Adaption).
+enum class WeightEvidence {
+  PaperCases,    ///< only the pairs of the paper's three cases (a merge, a split, a first
+                 ///< experience contradicting the most similar category's)
+  EveryWitness,  ///< also every other category that has tried the rewarded action: when both
+                 ///< found it positive, each feature in which they differ is lowered; when one
+                 ///< found it positive and the other negative, each feature they share is.
+                 ///< These moves stay among the features: a witness says nothing about the
+                 ///< experience weight.
+};
+
 /// Which categories rule 2 may borrow an action from.
 enum class AnalogyFrom {
   Positive,     ///< normalised similarity > 0, as the paper says
@@ -88,6 +106,8 @@ std::string_view toString(UntriedChoice value);
 std::string_view toString(SharedNegative value);
 std::string_view toString(DistinctPositives value);
 std::string_view toString(MergeConflict value);
+std::string_view toString(WeightEvidence value);
+std::string_view toString(WorldChangeWeights value);
 
 /// Everything that shapes a learner's behaviour: the paper's four parameters and the readings
 /// of the points the paper leaves open. Field defaults are hybridcat's defaults; see
@@ -104,6 +124,11 @@ struct LearnerOptions {
   /// theta_mf: two interval vectors of one feature merge during a category merge when their
   /// distance Delta is at most this; in [0, 2] for percentage vectors.
   double theta_mf = 0.3;
+  /// theta_wc: with world_change = forget-all, a first experience that contradicts the most
+  /// similar category's, at a normalised similarity of at least this, also marks a world
+  /// change (that category's experience was as good as the object's own); 1 leaves only the
+  /// contradiction on the object itself. In [0, 1].
+  double theta_wc = 1.0;
 
   FitTieRule fit_tie = FitTieRule::Newest;
   SharedNegative shared_negative = SharedNegative::NoEvidence;
@@ -114,12 +139,21 @@ struct LearnerOptions {
   AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
   Contradiction contradiction = Contradiction::OverwriteIdentical;
   WorldChange world_change = WorldChange::ForgetAll;
+  WorldChangeWeights world_change_weights = WorldChangeWeights::Equalize;
+  WeightEvidence weight_evidence = WeightEvidence::PaperCases;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();
   /// hybridcat's defaults (the field initialisers above).
   static LearnerOptions defaults();
-  /// "reference" or "default"; an error lists the known names.
+  /// The defaults tuned for a world whose rules change, such as the card-sorting test: every
+  /// object keeps its own category (theta_mc = 1), every category that tried the rewarded
+  /// action steers the weights (weight_evidence = every-witness, delta_aw = 0.3), and a
+  /// contradicted analogy from a category at least 0.3 similar marks a world change
+  /// (theta_wc = 0.3). In a world that does not change these cost accuracy
+  /// (docs/algorithm.md, D26).
+  static LearnerOptions relearning();
+  /// "default", "reference" or "relearning"; an error lists the known names.
   static Result<LearnerOptions> preset(std::string_view name);
   static std::vector<std::string> presetNames();
 

@@ -23,6 +23,12 @@ class Weights {
   /// Lowers `attribute` by delta (or by what is left of it, so it stays >= 0) and spreads the
   /// same amount equally over the other attributes. Returns the amount moved.
   double decrease(std::size_t attribute, double delta);
+  /// Like decrease(), but the amount goes to the other features only; the experience weight
+  /// keeps its value. `feature` must not be the experience.
+  double decreaseAmongFeatures(std::size_t feature, double delta);
+  /// Gives every feature the mean of the feature weights; the experience weight keeps its
+  /// value. Returns whether any weight changed.
+  bool equalizeFeatures();
 
   /// Replaces all values; they must be >= 0 and sum to total() (used when loading a store).
   bool assign(std::span<const double> values);
