@@ -90,6 +90,10 @@ struct Learner::Impl {
   /// world_change = forget-all: every category but `slot` forgets its experiences; `witness`
   /// is the category whose contradicted experience showed the change.
   void forgetOtherExperiences(std::size_t slot, std::size_t witness);
+  /// The category whose positive experience the decision borrowed (rule 2) at a similarity of
+  /// at least theta_wc, when `received` contradicts it and world_change = forget-all; else
+  /// kNoSlot.
+  std::size_t contradictedLender(const Decision& decision, Experience received) const;
   /// weight_evidence = every-witness: the weight moves the reward's witnesses justify.
   void weighWitnesses(std::size_t slot,
                       ActionId action,

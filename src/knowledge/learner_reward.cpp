@@ -18,17 +18,17 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   if (stored == Experience::None) {
     // Weight adaption, case 3: a first experience that contradicts the most similar category's.
     const auto [similar, similarity] = mostSimilar(slot);
+    (void)similarity;
     if (similar != kNoSlot && contradicts(slots[similar].experiences[action], received)) {
       adaptWeights(mostResponsibleAttribute(slot, similar), WeightCause::Contradiction, slot,
                    similar, summary);
-      // A category that similar was as good as the object's own experience: it too shows
-      // that the world changed.
-      if (options.world_change == WorldChange::ForgetAll && options.theta_wc < 1.0 &&
-          similarity >= options.theta_wc) {
-        forgetOtherExperiences(slot, similar);
-        auto& own = slots[slot].experiences;
-        std::fill(own.begin(), own.end(), Experience::None);
-      }
+    }
+    // An analogy from a category this similar was as good as the object's own experience: its
+    // failure shows that the world changed.
+    if (const std::size_t lender = contradictedLender(decision, received); lender != kNoSlot) {
+      forgetOtherExperiences(slot, lender);
+      auto& own = slots[slot].experiences;
+      std::fill(own.begin(), own.end(), Experience::None);
     }
     slots[slot].experiences[action] = received;
     summary.experience_changed = true;
@@ -90,6 +90,17 @@ void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness
     weights_changed = true;
   }
   emit({Event::Kind::WorldChanged, step, slots[slot].id, slots[witness].id});
+}
+
+std::size_t Learner::Impl::contradictedLender(const Decision& decision, Experience received) const {
+  if (options.world_change != WorldChange::ForgetAll || options.theta_wc >= 1.0) return kNoSlot;
+  if (decision.rule != SelectionRule::Analogy) return kNoSlot;
+  if (decision.analogy_similarity < options.theta_wc) return kNoSlot;
+  const std::size_t lender = slot_of_id[decision.analogy];
+  if (lender == kNoSlot || !contradicts(slots[lender].experiences[decision.action], received)) {
+    return kNoSlot;
+  }
+  return lender;
 }
 
 void Learner::Impl::weighWitnesses(std::size_t slot,

@@ -19,7 +19,7 @@ struct PerceptionTrainingOptions {
   /// Seed of the training renders (render::datasetScene). The shipped models use the default.
   std::uint64_t seed = render::kTrainingSeed;
   /// Rendered scenes, >= 16 (a multiple of 16 keeps kinds and colors balanced).
-  std::size_t scenes = 1600;
+  std::size_t scenes = 3200;
   render::SceneOptions scene;
   /// Features are taken through the same segmentation perception uses, so the networks learn
   /// the segmentation's own imperfections. Every scene is segmented in both modes, so one
