@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Evaluates perception on photographs of real objects: the cut-out photographs (PNG with an
+# alpha channel) that Debian ships as Tux Paint stamps (package tuxpaint-stamps-default),
+# placed on three plain backgrounds, two of them with a soft cast shadow. The alpha channel
+# gives the true mask, so segmentation is measured too. As reported in docs/perception.md.
+# Needs Debian's package registry (the package is about 160 MB) and ImageMagick
+# (apt-get install imagemagick); writes into ${1:-cutout-photos}.
+#
+#   examples/cutout_photos.sh [DIR]
+set -euo pipefail
+cli="${HYBRIDCAT:-$(dirname "$0")/../build/tools/hybridcat/hybridcat}"
+dir="${1:-cutout-photos}"
+mkdir -p "$dir"
+cd "$dir"
+if [[ ! -d extracted ]]; then
+  apt-get download tuxpaint-stamps-default >/dev/null
+  dpkg -x tuxpaint-stamps-default_*.deb extracted
+fi
+stamps=extracted/usr/share/tuxpaint/stamps
+
+# stamp, color, shape: every photograph of a single whole object among the fruit, vegetable and
+# nut stamps, and the red toolbox and the rubber duck. Left out: stamps with several objects
+# (cherries, grapes, garlic bulbs) and slices. The color is the everyday name of the object's
+# color when it is one of the four classes, else "other" (orange, purple, white, black or
+# mixed); "other" shapes are neither round nor box-like.
+objects=(
+  "food/fruit/apple_fuji red circular"
+  "food/fruit/apple_red red circular"
+  "food/fruit/pomegranate red circular"
+  "food/fruit/raspberry red circular"
+  "food/fruit/strawberry red other"
+  "food/fruit/Strawberry2 red other"
+  "food/vegetables/chilepepper red other"
+  "food/vegetables/tomato red circular"
+  "household/tools/toolbox red rectangular"
+  "food/fruit/apple_granny_smith green circular"
+  "food/fruit/apple_green green circular"
+  "food/fruit/cherimoya green other"
+  "food/vegetables/broccoli green other"
+  "food/vegetables/lettuce green other"
+  "food/vegetables/pepper green other"
+  "food/fruit/banana yellow other"
+  "food/fruit/lemon yellow circular"
+  "food/vegetables/corn yellow other"
+  "food/vegetables/yellowpepper yellow other"
+  "household/rubberduck yellow other"
+  "food/fruit/kiwi brown circular"
+  "food/fruit/pear brown other"
+  "food/vegetables/mushroom brown other"
+  "food/vegetables/potato brown circular"
+  "food/nuts/almond brown circular"
+  "food/nuts/pecan brown other"
+  "food/nuts/walnut brown other"
+  "food/nuts/walnut_shelled brown circular"
+  "food/fruit/Apricot_whole other circular"
+  "food/fruit/apricot other circular"
+  "food/fruit/avocado other other"
+  "food/fruit/apple_sierra_beauty other circular"
+  "food/fruit/mandarine other circular"
+  "food/fruit/mango other other"
+  "food/fruit/orange other circular"
+  "food/fruit/orange_seville other circular"
+  "food/fruit/pineapple other other"
+  "food/vegetables/carrot other other"
+  "food/vegetables/eggplant other other"
+  "food/vegetables/garlic other other"
+  "food/vegetables/onion other circular"
+  "food/vegetables/pattypan_squash other other"
+  "food/vegetables/pumpkin_small other circular"
+  "food/vegetables/redlettuce other other"
+  "food/vegetables/yam other other"
+)
+# name, background color, whether the object casts a shadow
+backgrounds=("paper #efece4 no" "grey #a9aaa6 yes" "wood #c9ab84 yes")
+
+mkdir -p images masks
+echo "file,color,shape,mask" >labels.csv
+for entry in "${objects[@]}"; do
+  read -r stamp color shape <<<"$entry"
+  name=$(basename "$stamp")
+  for background in "${backgrounds[@]}"; do
+    read -r where fill shadow <<<"$background"
+    out="images/${name}_$where.jpg"
+    mask="masks/${name}_$where.png"
+    object=(\( "$stamps/$stamp.png" -resize 300x240 \))
+    if [[ $shadow == yes ]]; then
+      convert -size 640x480 "xc:$fill" \
+        \( "${object[@]}" -background black -shadow 45x6+14+10 \) -gravity center \
+        -geometry +14+10 -composite "${object[@]}" -gravity center -composite \
+        -quality 92 "$out"
+    else
+      convert -size 640x480 "xc:$fill" "${object[@]}" -gravity center -composite \
+        -quality 92 "$out"
+    fi
+    convert -size 640x480 xc:black \( "$stamps/$stamp.png" -resize 300x240 -alpha extract \) \
+      -gravity center -composite -threshold 50% "$mask"
+    echo "$out,$color,$shape,$mask" >>labels.csv
+  done
+done
+"$cli" perception-eval --labels labels.csv -q
