@@ -128,8 +128,8 @@ const std::vector<Accessor>& accessors() {
       numeric("theta_mf", "interval distance at or below which feature vectors merge", 0.0, 2.0,
               &LearnerOptions::theta_mf),
       numeric("theta_wc",
-              "similarity at which contradicting the most similar category is a world change "
-              "(1: only the object itself)",
+              "similarity of the category an analogy borrowed from at which its failure is a "
+              "world change (1: only a contradiction on the object itself)",
               0.0, 1.0, &LearnerOptions::theta_wc),
       choice("fit_tie", "which category gets an object that fits several", kFitTieNames,
              &LearnerOptions::fit_tie),

@@ -124,10 +124,10 @@ struct LearnerOptions {
   /// theta_mf: two interval vectors of one feature merge during a category merge when their
   /// distance Delta is at most this; in [0, 2] for percentage vectors.
   double theta_mf = 0.3;
-  /// theta_wc: with world_change = forget-all, a first experience that contradicts the most
-  /// similar category's, at a normalised similarity of at least this, also marks a world
-  /// change (that category's experience was as good as the object's own); 1 leaves only the
-  /// contradiction on the object itself. In [0, 1].
+  /// theta_wc: with world_change = forget-all, a reward that contradicts the experience rule 2
+  /// borrowed (Decision::analogy) from a category at a normalised similarity of at least this
+  /// also marks a world change (that category's experience was as good as the object's own);
+  /// 1 leaves only the contradiction on the object itself. In [0, 1].
   double theta_wc = 1.0;
 
   FitTieRule fit_tie = FitTieRule::Newest;
@@ -151,7 +151,7 @@ struct LearnerOptions {
   /// action steers the weights (weight_evidence = every-witness, delta_aw = 0.3), and a
   /// contradicted analogy from a category at least 0.3 similar marks a world change
   /// (theta_wc = 0.3). In a world that does not change these cost accuracy
-  /// (docs/algorithm.md, D26).
+  /// (docs/algorithm.md, D26-D29).
   static LearnerOptions relearning();
   /// "default", "reference" or "relearning"; an error lists the known names.
   static Result<LearnerOptions> preset(std::string_view name);
