@@ -272,6 +272,11 @@ TEST(WcstTests, RelearningNeedsFarFewerCardsThanTheDefault) {
   EXPECT_EQ(relearning.completed_fraction, 1.0);
   EXPECT_LT(relearning.cards.median * 3.0, plain.cards.median);
   EXPECT_LT(relearning.perseverative_errors.median * 2.0, plain.perseverative_errors.median);
+
+  // The key cards are what lets the weights decide the pile of an unseen card.
+  options.learner = knowledge::LearnerOptions::relearning();
+  const WcstSummary unseen_keys = summarise(runTests(options, 1, 40, 0).value());
+  EXPECT_LT(relearning.cards.median * 1.5, unseen_keys.cards.median);
 }
 
 }  // namespace
