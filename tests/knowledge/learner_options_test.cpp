@@ -12,7 +12,20 @@ TEST(LearnerOptions, PresetsAreValidAndDiffer) {
   EXPECT_FALSE(LearnerOptions::reference().validate());
   EXPECT_NE(LearnerOptions::defaults(), LearnerOptions::reference());
   EXPECT_EQ(LearnerOptions::preset("reference").value(), LearnerOptions::reference());
+  EXPECT_FALSE(LearnerOptions::relearning().validate());
+  EXPECT_NE(LearnerOptions::relearning(), LearnerOptions::defaults());
+  EXPECT_EQ(LearnerOptions::preset("relearning").value(), LearnerOptions::relearning());
+  for (const auto& name : LearnerOptions::presetNames()) {
+    EXPECT_TRUE(LearnerOptions::preset(name).ok()) << name;
+  }
   EXPECT_FALSE(LearnerOptions::preset("fancy").ok());
+}
+
+TEST(LearnerOptions, ReferenceKeepsThePapersWeightAdaption) {
+  const auto reference = LearnerOptions::reference();
+  EXPECT_EQ(reference.weight_evidence, WeightEvidence::PaperCases);
+  EXPECT_EQ(reference.world_change_weights, WorldChangeWeights::Keep);
+  EXPECT_EQ(reference.theta_wc, 1.0);
 }
 
 TEST(LearnerOptions, ReferenceIsTheLiteralReading) {
