@@ -35,7 +35,7 @@ void feed(Learner& learner, Rng& rng, int steps, std::vector<Decision>* decision
 }
 
 TEST(LearnerState, RestoredLearnerContinuesIdentically) {
-  for (const char* preset : {"default", "reference"}) {
+  for (const char* preset : {"default", "reference", "relearning"}) {
     LearnerOptions options = LearnerOptions::preset(preset).value();
     options.rho_ra = 0.1;  // the random engine's state matters too
     Learner learner =
