@@ -51,6 +51,11 @@ LearnerOptions randomOptions(Rng& rng) {
   options.theta_mf = 0.6 * rng.uniform01();
   options.rho_ra = rng.bernoulli(0.3) ? 0.2 : 0.0;
   options.fit_tie = static_cast<FitTieRule>(rng.uniformIndex(3));
+  options.weight_evidence =
+      rng.bernoulli(0.5) ? WeightEvidence::EveryWitness : WeightEvidence::PaperCases;
+  options.theta_wc = rng.bernoulli(0.5) ? 1.0 : rng.uniform01();
+  options.world_change_weights =
+      rng.bernoulli(0.5) ? WorldChangeWeights::Equalize : WorldChangeWeights::Keep;
   return options;
 }
 
