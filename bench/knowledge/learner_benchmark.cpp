@@ -33,8 +33,12 @@ std::vector<double> randomObject(Rng& rng) {
 
 void BM_SteadyStateStep(benchmark::State& state) {
   const auto categories = static_cast<std::size_t>(state.range(0));
-  LearnerOptions options = LearnerOptions::defaults();
-  options.theta_mc = 1.0;  // keep every object its own category
+  const bool relearning = state.range(1) != 0;
+  // Both keep every object its own category (theta_mc = 1); relearning also lets every
+  // category that tried the action move the weights, which makes the merge check look at
+  // every pair again.
+  LearnerOptions options = relearning ? LearnerOptions::relearning() : LearnerOptions::defaults();
+  options.theta_mc = 1.0;
   Learner learner = Learner::create(benchmarkSchema(),
                                     ActionSet::create({"w", "x", "y", "z"}).value(), options, 1)
                         .value();
@@ -53,7 +57,11 @@ void BM_SteadyStateStep(benchmark::State& state) {
   }
   state.counters["categories"] = static_cast<double>(learner.categoryCount());
   state.SetItemsProcessed(state.iterations());
+  state.SetLabel(relearning ? "relearning" : "default");
 }
-BENCHMARK(BM_SteadyStateStep)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SteadyStateStep)
+    ->ArgsProduct({{10, 100, 1000}, {0, 1}})
+    ->ArgNames({"categories", "relearning"})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
