@@ -1,6 +1,7 @@
 #include "hybridcat/eval/perception_eval.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -40,10 +41,13 @@ TEST(ConfusionMatrix, UnknownTruthsGetTheirOwnRow) {
   EXPECT_TRUE(std::isnan(m.precision(1)));  // nothing of a known class was called green
 }
 
+// A file of its own per test: CTest runs the tests of this file in parallel processes.
 std::filesystem::path writeLabels(const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / "hybridcat_labels_test";
   std::filesystem::create_directories(dir);
-  const auto path = dir / "labels.csv";
+  const auto path =
+      dir / (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()) + ".csv");
   std::ofstream(path) << text;
   return path;
 }
