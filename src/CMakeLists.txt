@@ -36,6 +36,7 @@ add_library(hybridcat
   learning/mlp_classifier.cpp
   learning/scaler.cpp
   render/color_classes.cpp
+  render/color_names.cpp
   render/dataset.cpp
   render/scene.cpp
   vision/background_model.cpp
@@ -90,6 +91,7 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/learning/mlp_classifier.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/learning/scaler.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/render/color_classes.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/render/color_names.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/render/dataset.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/render/scene.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/vision/debug_figures.h

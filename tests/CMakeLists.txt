@@ -40,6 +40,7 @@ hybridcat_add_test_suite(eval_tests
 
 hybridcat_add_test_suite(vision_tests
   learning/mlp_classifier_test.cpp
+  render/color_names_test.cpp
   render/scene_test.cpp
   vision/feature_extractor_test.cpp
   vision/image_input_test.cpp

@@ -17,6 +17,7 @@
 #include "hybridcat/knowledge/similarity.h"
 #include "hybridcat/knowledge/weights.h"
 #include "hybridcat/learning/mlp_classifier.h"
+#include "hybridcat/render/color_names.h"
 #include "hybridcat/render/scene.h"
 #include "hybridcat/version.h"
 #include "hybridcat/vision/debug_figures.h"

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "hybridcat/render/color_names.h"
+
 namespace hybridcat::render {
 namespace {
 
@@ -60,6 +62,17 @@ std::optional<ColorClass> parseColorClass(std::string_view name) {
   for (ColorClass color : {ColorClass::Red, ColorClass::Green, ColorClass::Yellow,
                            ColorClass::Brown, ColorClass::Other}) {
     if (name == toString(color)) return color;
+  }
+  return std::nullopt;
+}
+
+std::string_view toString(Palette palette) {
+  return palette == Palette::Survey ? "survey" : "ranges";
+}
+
+std::optional<Palette> parsePalette(std::string_view name) {
+  for (Palette palette : {Palette::Ranges, Palette::Survey}) {
+    if (name == toString(palette)) return palette;
   }
   return std::nullopt;
 }
@@ -130,6 +143,13 @@ cv::Vec3f sampleSurfaceColor(ColorClass color, Rng& rng, std::string_view* range
   const double val = uniform(rng, chosen->val_from, chosen->val_to);
   if (range_name != nullptr) *range_name = chosen->name;
   return hsvToBgr(hue, sat, val);
+}
+
+cv::Vec3f sampleSurfaceColor(ColorClass color, Palette palette, Rng& rng, std::string_view* name) {
+  if (palette == Palette::Survey && color != ColorClass::Other) {
+    return sampleSurveyColor(color, rng, name);
+  }
+  return sampleSurfaceColor(color, rng, name);
 }
 
 }  // namespace hybridcat::render

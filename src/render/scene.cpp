@@ -276,13 +276,16 @@ SceneSpec randomScene(ObjectKind kind, ColorClass color, const SceneOptions& opt
   spec.width = options.width;
   spec.height = options.height;
   const bool hard = rng.bernoulli(options.hard_case_rate);
-  // Hard scenes redraw the color until it falls in a hard range, or elongate a round object.
+  // Hard scenes elongate a round object or, with hand-drawn ranges, redraw the color until it
+  // falls in a hard range. The survey palette has its borderline colors ("brownish red",
+  // "greenish yellow", "pale green") among its names already, at the survey's own frequency.
   const bool round = kind == ObjectKind::Apple || kind == ObjectKind::Ball;
   const bool hard_shape = hard && round && rng.bernoulli(0.4);
+  const bool hard_range = hard && !hard_shape && options.palette == Palette::Ranges;
   std::string_view range;
-  spec.surface_bgr = sampleSurfaceColor(color, rng, &range);
-  for (int tries = 0; hard && !hard_shape && range == "typical" && tries < 20; ++tries) {
-    spec.surface_bgr = sampleSurfaceColor(color, rng, &range);
+  spec.surface_bgr = sampleSurfaceColor(color, options.palette, rng, &range);
+  for (int tries = 0; hard_range && range == "typical" && tries < 20; ++tries) {
+    spec.surface_bgr = sampleSurfaceColor(color, options.palette, rng, &range);
   }
   spec.color_range = std::string(range);
   spec.background = static_cast<Background>(rng.uniformIndex(4));

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_process.h"
 
@@ -101,6 +103,36 @@ TEST(PerceptionCli, PerceptionEvalRefusesALabelsFileWithoutTheColumns) {
   std::ofstream(dir / "labels.csv") << "name,colour\na.png,red\n";
   const Output result = run("perception-eval -q --labels " + (dir / "labels.csv").string());
   EXPECT_NE(result.exit_code, 0);
+}
+
+TEST(PerceptionCli, RenderTakesItsColorsFromThePaletteAskedFor) {
+  const auto dir = scratch("palette");
+  ASSERT_EQ(
+      run("render -q -n 8 --palette survey --width 320 --height 240 -o " + dir.string()).exit_code,
+      0);
+  std::ifstream labels(dir / "labels.csv");
+  std::string line;
+  std::getline(labels, line);
+  int rows = 0;
+  while (std::getline(labels, line)) {
+    // file,color,shape,object,color_range,...: a survey name ends in the row's color.
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 5u) << line;
+    EXPECT_TRUE(cells[4].ends_with(cells[1])) << line;
+    EXPECT_NE(cells[4], "typical") << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 8);
+
+  EXPECT_NE(run("render -q -n 1 --palette xkcd -o " + dir.string()).exit_code, 0);
+
+  const Output eval = run("perception-eval -q --json -n 4 --palette survey");
+  ASSERT_EQ(eval.exit_code, 0);
+  const auto json = nlohmann::json::parse(eval.out);
+  EXPECT_EQ(json["palette"], "survey");
+  EXPECT_EQ(json["images"], 4);
 }
 
 }  // namespace

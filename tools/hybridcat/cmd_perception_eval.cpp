@@ -25,6 +25,7 @@ struct PerceptionEvalOptions {
   std::size_t count = 800;
   std::uint64_t seed = render::kHeldOutSeed;
   bool other = false;
+  std::string palette{render::toString(render::SceneOptions{}.palette)};
   PerceptionFlags perception;
   std::size_t threads = 0;
   bool json = false;
@@ -104,8 +105,13 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
     description = std::to_string(count) + " labeled images of " + o.labels;
     source = eval::labeledFiles(std::move(*rows));
   } else {
-    source = eval::renderedImages(o.seed, render::SceneOptions{}, o.other);
-    description = std::to_string(count) + " held-out renders (seed " + std::to_string(o.seed) + ")";
+    auto palette = resolvePalette(o.palette);
+    if (!palette) return reportError(palette.error());
+    render::SceneOptions scene;
+    scene.palette = *palette;
+    source = eval::renderedImages(o.seed, scene, o.other);
+    description = std::to_string(count) + " held-out renders (seed " + std::to_string(o.seed) +
+                  ", palette " + o.palette + ")";
   }
   Progress progress("perceive", !o.quiet);
   const eval::PerceptionEvaluation result =
@@ -121,6 +127,10 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
     out["images"] = result.images;
     out["mode"] = o.perception.mode;
     out["source"] = o.labels.empty() ? "renders" : o.labels;
+    if (o.labels.empty()) {
+      out["seed"] = o.seed;
+      out["palette"] = o.palette;
+    }
     out["color"] = tableJson(result.color);
     out["shape"] = tableJson(result.shape);
     out["failed"] = result.failures.size();
@@ -170,6 +180,7 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
       ->capture_default_str();
   command->add_option("--seed", o->seed, "seed of the held-out renders")->capture_default_str();
   command->add_flag("--other", o->other, "include renders of unknown colors (without --labels)");
+  addPaletteOption(*command, o->palette);
   addPerceptionFlags(*command, o->perception);
   command->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
   command->add_flag("--json", o->json,

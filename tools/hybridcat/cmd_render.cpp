@@ -12,6 +12,7 @@
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/render/dataset.h"
+#include "perception_flags.h"
 
 namespace hybridcat::cli {
 namespace {
@@ -23,6 +24,7 @@ struct RenderOptions {
   int width = 640;
   int height = 480;
   double hard_rate = 0.3;
+  std::string palette{render::toString(render::SceneOptions{}.palette)};
   bool other = false;
   bool masks = false;
   bool quiet = false;
@@ -33,6 +35,9 @@ int runRenderCommand(const RenderOptions& o) {
   scene.width = o.width;
   scene.height = o.height;
   scene.hard_case_rate = o.hard_rate;
+  auto palette = resolvePalette(o.palette);
+  if (!palette) return reportError(palette.error());
+  scene.palette = *palette;
   if (auto error = scene.validate()) return reportError(*error);
   std::error_code ec;
   std::filesystem::create_directories(o.output, ec);
@@ -83,9 +88,12 @@ void addRenderCommand(CLI::App& app, Runner& runner) {
   command->add_option("--seed", o->seed, "seed of the scenes")->capture_default_str();
   command->add_option("--width", o->width, "image width in pixels")->capture_default_str();
   command->add_option("--height", o->height, "image height in pixels")->capture_default_str();
-  command->add_option("--hard-rate", o->hard_rate, "fraction of hard cases (hard colors, ovals)")
+  command
+      ->add_option("--hard-rate", o->hard_rate,
+                   "fraction of hard cases (ovals; hard colors with --palette ranges)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  addPaletteOption(*command, o->palette);
   command->add_flag("--other", o->other, "also render objects of unknown colors (label 'other')");
   command->add_flag("--masks", o->masks, "also write the true object masks (column 'mask')");
   command->add_flag("--quiet,-q", o->quiet, "no progress on stderr");

@@ -18,10 +18,14 @@ namespace {
 struct TrainOptions {
   std::string output = "models";
   eval::PerceptionTrainingOptions training;
+  std::string palette{render::toString(render::SceneOptions{}.palette)};
   bool quiet = false;
 };
 
-int runTrainCommand(const TrainOptions& o) {
+int runTrainCommand(TrainOptions o) {
+  auto palette = resolvePalette(o.palette);
+  if (!palette) return reportError(palette.error());
+  o.training.scene.palette = *palette;
   std::error_code ec;
   std::filesystem::create_directories(o.output, ec);
   if (ec) return reportError({ErrorCode::IoError, o.output + ": cannot create: " + ec.message()});
@@ -77,6 +81,7 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
                    "depend on it")
       ->capture_default_str();
   addSegmentationTuning(*command, o->training.segmentation);
+  addPaletteOption(*command, o->palette);
   command->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
   command->callback([o, &runner] { runner = [o] { return runTrainCommand(*o); }; });
 }

@@ -51,4 +51,18 @@ void addSegmentationTuning(CLI::App& command, vision::SegmentationOptions& optio
       ->check(CLI::Range(0.0, 1.0));
 }
 
+void addPaletteOption(CLI::App& command, std::string& palette) {
+  command
+      .add_option("--palette", palette,
+                  "what the rendered colors mean: ranges (hand-drawn HSV ranges) or survey (the "
+                  "colors people name red, green, yellow, brown in the xkcd color survey)")
+      ->capture_default_str();
+}
+
+Result<render::Palette> resolvePalette(const std::string& palette) {
+  if (auto parsed = render::parsePalette(palette)) return *parsed;
+  return Error{ErrorCode::InvalidArgument,
+               "--palette: unknown palette '" + palette + "' (ranges or survey)"};
+}
+
 }  // namespace hybridcat::cli

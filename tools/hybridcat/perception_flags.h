@@ -3,6 +3,7 @@
 #include <string>
 
 #include "hybridcat/core/result.h"
+#include "hybridcat/render/color_classes.h"
 #include "hybridcat/vision/perception.h"
 
 namespace CLI {
@@ -26,6 +27,10 @@ void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags);
 
 /// --threshold and --darkening-weight, the segmentation's two tuning knobs.
 void addSegmentationTuning(CLI::App& command, vision::SegmentationOptions& options);
+
+/// --palette: what the renderer's four colors mean (survey or ranges).
+void addPaletteOption(CLI::App& command, std::string& palette);
+Result<render::Palette> resolvePalette(const std::string& palette);
 
 /// The model files `hybridcat train` writes into a directory.
 inline constexpr const char* kColorModelFile = "color_mlp.yml";

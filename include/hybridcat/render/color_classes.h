@@ -17,10 +17,22 @@ inline constexpr int kKnownColorCount = 4;
 std::string_view toString(ColorClass color);
 std::optional<ColorClass> parseColorClass(std::string_view name);
 
-/// What a color class means, as ranges of the object's surface color in HSV before lighting:
-/// hue in degrees (a range may wrap through 0), saturation and value in [0, 1]. Each class is
-/// a union of a typical range and its hard cases; the ranges of different classes are apart
-/// by at least 7 degrees of hue, so every rendered object has one true color.
+/// Where the renderer takes the meaning of the four colors from.
+enum class Palette {
+  /// Hand-drawn HSV ranges (colorRanges()), kept apart by gaps in hue. The default.
+  Ranges,
+  /// The xkcd color survey: a color is red if people call the survey color nearest to it
+  /// "... red" (see color_names.h). Independent of this project's own judgement.
+  Survey,
+};
+/// "ranges", "survey".
+std::string_view toString(Palette palette);
+std::optional<Palette> parsePalette(std::string_view name);
+
+/// What a color class means under Palette::Ranges, as ranges of the object's surface color in HSV
+/// before lighting: hue in degrees (a range may wrap through 0), saturation and value in [0, 1].
+/// Each class is a union of a typical range and its hard cases; the ranges of different classes are
+/// apart by at least 7 degrees of hue, so every rendered object has one true color.
 struct HsvRange {
   double hue_from;
   double hue_to;  ///< may be below hue_from: the range wraps through 0 (red)
@@ -38,6 +50,14 @@ std::span<const HsvRange> colorRanges(ColorClass color);
 /// A surface color drawn from the class's ranges: which range by weight, then uniformly
 /// inside it. Returns BGR in [0, 1] and names the range in `range_name` when given.
 cv::Vec3f sampleSurfaceColor(ColorClass color, Rng& rng, std::string_view* range_name = nullptr);
+
+/// A surface color of `color` under `palette`: sampleSurveyColor() (color_names.h) for the four
+/// classes under Palette::Survey, else sampleSurfaceColor(). Other always comes from its ranges
+/// (blue, purple, grey), far from the four classes under either palette.
+cv::Vec3f sampleSurfaceColor(ColorClass color,
+                             Palette palette,
+                             Rng& rng,
+                             std::string_view* name = nullptr);
 
 /// HSV (hue in degrees, s and v in [0, 1]) to BGR in [0, 1].
 cv::Vec3f hsvToBgr(double hue, double sat, double val);

@@ -33,8 +33,13 @@ struct SceneOptions {
   /// Object diameter as a fraction of the shorter image side, drawn uniformly in this range.
   double min_size = 0.25;
   double max_size = 0.6;
-  /// Probability that the scene gets one of the hard cases: a hard color range (orange-red,
-  /// dull red, pale green, dark brown...) or, for circular objects, an elongated oval.
+  /// What the four colors mean (color_classes.h). The shipped models are trained on Ranges:
+  /// under Survey the paper's a/b features cannot tell people's browns from their yellows
+  /// (docs/perception.md).
+  Palette palette = Palette::Ranges;
+  /// Probability that the scene gets one of the hard cases: for circular objects an elongated
+  /// oval, and under Palette::Ranges a hard color range (orange-red, dull red, pale green,
+  /// dark brown...).
   double hard_case_rate = 0.3;
   /// Probability of saving through JPEG (quality drawn in [35, 95]).
   double jpeg_rate = 0.6;
@@ -46,7 +51,7 @@ struct SceneOptions {
 struct SceneSpec {
   ObjectKind kind = ObjectKind::Apple;
   ColorClass color = ColorClass::Red;
-  std::string color_range;  ///< which range of the color class (see colorRanges())
+  std::string color_range;  ///< the range (Palette::Ranges) or survey color name it came from
   cv::Vec3f surface_bgr;    ///< object albedo, BGR in [0, 1]
   Background background = Background::Plain;
   cv::Vec3f background_bgr;

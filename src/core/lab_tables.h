@@ -3,7 +3,7 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
-namespace hybridcat::vision::detail {
+namespace hybridcat::detail {
 
 /// OpenCV builds its 8-bit L*a*b* lookup tables on the first conversion without a lock, so two
 /// threads converting their first images at once both build them and one copy leaks. One
@@ -17,4 +17,4 @@ inline void ensureLabTables() {
   });
 }
 
-}  // namespace hybridcat::vision::detail
+}  // namespace hybridcat::detail
