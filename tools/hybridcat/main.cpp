@@ -43,7 +43,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (or the help) and has codes of its own for each kind of parse
+    // error; the tool promises one code for every bad option.
+    return app.exit(e) == 0 ? hybridcat::cli::kExitOk : hybridcat::cli::kExitUsage;
   }
   try {
     return runner ? runner() : hybridcat::cli::kExitUsage;
