@@ -70,6 +70,10 @@ TEST(Cli, BadParameterIsAUsageError) {
   EXPECT_EQ(run("sort --set theta_mc=7").exit_code, 2);
   EXPECT_EQ(run("sort --set nonsense=1").exit_code, 2);
   EXPECT_EQ(run("sort --config fancy").exit_code, 2);
+  // Errors CLI11 finds itself get the same code: an unknown option, a missing value.
+  EXPECT_EQ(run("sort --no-such-option").exit_code, 2);
+  EXPECT_EQ(run("sort --permutations").exit_code, 2);
+  EXPECT_EQ(run("sort --help").exit_code, 0);
 }
 
 TEST(Cli, SweepWritesTableAndFigures) {
