@@ -3,6 +3,7 @@
 #include <atomic>
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "hybridcat/eval/episode.h"
 #include "parallel_for.h"
@@ -50,16 +51,50 @@ std::uint64_t learnerSeed(std::uint64_t seed, std::size_t run) {
   return Rng::derive(seed, 2 * run + 1);
 }
 
+Rng redrawnMultisetRng(std::uint64_t seed, std::size_t run) {
+  return Rng(Rng::derive(Rng::derive(seed, std::numeric_limits<std::uint64_t>::max() / 2), run));
+}
+
+Result<std::vector<ObjectStream>> makeExperimentMultisets(const SortExperimentOptions& options,
+                                                          const ProgressCallback& progress) {
+  if (options.permutations == 0) {
+    return Error{ErrorCode::InvalidArgument, "permutations must be at least 1"};
+  }
+  const std::size_t count = options.redraw_objects ? options.permutations : 1;
+  std::vector<ObjectStream> multisets;
+  for (std::size_t i = 0; i < count; ++i) {
+    Rng rng =
+        options.redraw_objects ? redrawnMultisetRng(options.seed, i) : multisetRng(options.seed);
+    auto multiset = makeSortingMultiset(options.scenario, rng);
+    if (!multiset) return multiset.error();
+    multisets.push_back(std::move(*multiset));
+    if (progress) progress(i + 1, count);
+  }
+  return multisets;
+}
+
 Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
+                                             const SortExperimentOptions& options,
+                                             const ProgressCallback& progress) {
+  return runPermutations(std::vector<ObjectStream>{multiset}, options, progress);
+}
+
+Result<SortExperimentResult> runPermutations(const std::vector<ObjectStream>& multisets,
                                              const SortExperimentOptions& options,
                                              const ProgressCallback& progress) {
   if (options.permutations == 0) {
     return Error{ErrorCode::InvalidArgument, "permutations must be at least 1"};
   }
+  if (multisets.size() != 1 && multisets.size() != options.permutations) {
+    return Error{ErrorCode::InvalidArgument, "need one multiset or one per order (" +
+                                                 std::to_string(options.permutations) + "), got " +
+                                                 std::to_string(multisets.size())};
+  }
   if (auto error = options.learner.validate()) return *error;
   std::vector<std::optional<Result<RunRecord>>> results(options.permutations);
   std::atomic<std::size_t> done{0};
   detail::parallelFor(options.permutations, options.threads, [&](std::size_t i) {
+    const ObjectStream& multiset = multisets[multisets.size() == 1 ? 0 : i];
     Rng order = orderRng(options.seed, i);
     auto run = runStream(shuffled(multiset, order), options.learner, learnerSeed(options.seed, i));
     if (run && !options.keep_steps) {
@@ -80,10 +115,9 @@ Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
 
 Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& options,
                                                const ProgressCallback& progress) {
-  Rng multiset_rng = multisetRng(options.seed);
-  auto multiset = makeSortingMultiset(options.scenario, multiset_rng);
-  if (!multiset) return multiset.error();
-  return runPermutations(*multiset, options, progress);
+  auto multisets = makeExperimentMultisets(options);
+  if (!multisets) return multisets.error();
+  return runPermutations(*multisets, options, progress);
 }
 
 }  // namespace hybridcat::eval

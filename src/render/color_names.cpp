@@ -41,7 +41,8 @@ struct SurveyTable {
   std::array<std::vector<std::size_t>, kKnownColorCount> members;
 
   SurveyTable() {
-    // Both conversions' lookup tables are built here, before any thread renders.
+    // OpenCV's lookup tables for both conversions are built here, once: a function-local
+    // static is initialised under a lock, so no two threads build them (lab_tables.h).
     detail::ensureLabTables();
     for (std::size_t i = 0; i < std::size(kSurvey); ++i) {
       lab.push_back(labOf(bgrOf(kSurvey[i].rgb)));
@@ -78,8 +79,7 @@ std::span<const NamedColor> surveyColors() { return kSurvey; }
 ColorClass classOfColorName(std::string_view name) {
   const auto space = name.rfind(' ');
   const std::string_view last = space == std::string_view::npos ? name : name.substr(space + 1);
-  const auto color = parseColorClass(last);
-  return color && *color != ColorClass::Other ? *color : ColorClass::Other;
+  return parseColorClass(last).value_or(ColorClass::Other);
 }
 
 const NamedColor& nearestSurveyColor(cv::Vec3f bgr) { return kSurvey[table().nearest(labOf(bgr))]; }
@@ -89,8 +89,8 @@ cv::Vec3f sampleSurveyColor(ColorClass color, Rng& rng, std::string_view* name) 
   const auto& members = survey.members.at(static_cast<std::size_t>(color));
   const std::size_t start = members[rng.uniformIndex(members.size())];
   if (name != nullptr) *name = kSurvey[start].name;
-  // Rejection sampling inside the ball; the survey color itself is the fallback (in practice
-  // a handful of tries find a point of the class).
+  // Rejection sampling inside the ball. The survey color itself is the fallback, for 1 to 3%
+  // of the draws: colors at the edge of sRGB, where most of the ball lies outside it.
   constexpr int kTries = 64;
   for (int attempt = 0; attempt < kTries; ++attempt) {
     cv::Vec3f offset;

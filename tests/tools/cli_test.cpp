@@ -66,6 +66,23 @@ TEST(Cli, MalformedStreamNamesLineAndColumn) {
   EXPECT_NE(err.find("bad.csv:3: column 2 (color_green)"), std::string::npos) << err;
 }
 
+TEST(Cli, SortRedrawGivesEveryOrderObjectsOfItsOwn) {
+  const Output fixed = run("sort --variant uncertain --permutations 4 --json --quiet");
+  const Output redrawn = run("sort --variant uncertain --permutations 4 --redraw --json --quiet");
+  ASSERT_EQ(fixed.exit_code, 0);
+  ASSERT_EQ(redrawn.exit_code, 0);
+  const auto a = nlohmann::json::parse(fixed.out);
+  const auto b = nlohmann::json::parse(redrawn.out);
+  EXPECT_NE(b["input"].get<std::string>().find("drawn anew for every order"), std::string::npos);
+  EXPECT_EQ(a["input"].get<std::string>().find("drawn anew"), std::string::npos);
+  EXPECT_NE(a["runs"], b["runs"]);
+  // A stream's objects are what they are: nothing to redraw.
+  const auto dir = scratch("redraw");
+  const auto file = (dir / "objects.csv").string();
+  ASSERT_EQ(run("stream --variant exact -o " + file).exit_code, 0);
+  EXPECT_EQ(run("sort --stream " + file + " --redraw").exit_code, 2);
+}
+
 TEST(Cli, BadParameterIsAUsageError) {
   EXPECT_EQ(run("sort --set theta_mc=7").exit_code, 2);
   EXPECT_EQ(run("sort --set nonsense=1").exit_code, 2);

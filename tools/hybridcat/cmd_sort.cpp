@@ -24,6 +24,7 @@ struct SortOptions {
   ScenarioFlags scenario;
   LearnerFlags learner;
   std::size_t permutations = 50;
+  bool redraw = false;
   std::size_t threads = 0;
   std::string stream;
   bool json = false;
@@ -177,10 +178,13 @@ int runSort(const SortOptions& o) {
     auto scenario = o.scenario.resolve(*variant);
     if (!scenario) return reportError(scenario.error());
     experiment.scenario = *scenario;
-    Rng multiset_rng = eval::multisetRng(o.scenario.seed);
-    auto made = eval::makeSortingMultiset(*scenario, multiset_rng);
+    experiment.redraw_objects = o.redraw;
+    const bool slow = *variant == eval::SortingVariant::Images && o.redraw;
+    Progress drawing("draw objects", !o.quiet && slow);
+    auto made = eval::makeExperimentMultisets(
+        experiment, [&drawing](std::size_t d, std::size_t t) { drawing(d, t); });
     if (!made) return reportError(made.error());
-    multiset = *made;
+    multiset = made->front();
     const auto counts = eval::typeCounts(*scenario);
     description = "variant " + o.variant + ", " + std::to_string(scenario->objects) + " objects (";
     for (std::size_t i = 0; i < eval::kSortingTypeCount; ++i) {
@@ -188,11 +192,16 @@ int runSort(const SortOptions& o) {
                      std::string(eval::toString(static_cast<eval::SortingType>(i)));
     }
     description += ") in " + std::to_string(o.permutations) + " random orders";
+    if (o.redraw) description += ", drawn anew for every order";
     if (*variant == eval::SortingVariant::Images) {
-      description += "; perception misread the color or shape of " +
-                     std::to_string(eval::misperceivedCount(multiset)) + " of them";
+      std::size_t misread = 0;
+      for (const eval::ObjectStream& drawn : *made) misread += eval::misperceivedCount(drawn);
+      description +=
+          "; perception misread the color or shape of " + std::to_string(misread) +
+          (o.redraw ? " of the " + std::to_string(made->size() * scenario->objects) + " pictures"
+                    : " of them");
     }
-    result = eval::runPermutations(multiset, experiment,
+    result = eval::runPermutations(*made, experiment,
                                    [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   }
   if (!result) return reportError(result.error());
@@ -247,13 +256,19 @@ void addSortCommand(CLI::App& app, Runner& runner) {
       command->add_option("--permutations", o->permutations, "random orders of the objects")
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
+  auto* redraw =
+      command->add_flag("--redraw", o->redraw,
+                        "draw the objects anew for every order (uncertain: new noise; images: new "
+                        "pictures), as a robot sees each object anew; without it every order "
+                        "presents the same objects");
   command->add_option("--threads", o->threads, "worker threads, 0 for every core")
       ->capture_default_str();
   command
       ->add_option("--stream", o->stream,
                    "run on the objects of this CSV file (see docs/file_formats.md) instead; "
                    "one run in file order unless --permutations is given")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->excludes(redraw);
   addLearnerFlags(*command, o->learner);
   auto* json = command->add_flag("--json", o->json, "print the summary and every run as JSON");
   command->add_flag("--csv", o->csv, "print one CSV row per run")->excludes(json);

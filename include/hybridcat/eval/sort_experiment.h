@@ -46,6 +46,9 @@ struct SortExperimentOptions {
   std::size_t threads = 0;
   /// Keep every run's step records (for --json runs and plots); off saves memory in sweeps.
   bool keep_steps = true;
+  /// Draw the objects anew for every order (uncertain features: new noise; images: new
+  /// pictures), as a robot sees each object anew; off, every order presents one multiset.
+  bool redraw_objects = false;
 };
 
 struct SortExperimentResult {
@@ -60,7 +63,15 @@ Rng multisetRng(std::uint64_t seed);
 Rng orderRng(std::uint64_t seed, std::size_t run);
 std::uint64_t learnerSeed(std::uint64_t seed, std::size_t run);
 
-/// Builds the multiset of `options.scenario` and runs the permutations.
+/// The random stream of the multiset that order `run` presents when objects are redrawn.
+Rng redrawnMultisetRng(std::uint64_t seed, std::size_t run);
+
+/// The multisets an experiment presents: one for every order (from multisetRng()), or with
+/// `redraw_objects` one per order (from redrawnMultisetRng()). `progress` counts multisets.
+Result<std::vector<ObjectStream>> makeExperimentMultisets(const SortExperimentOptions& options,
+                                                          const ProgressCallback& progress = {});
+
+/// Builds the multisets of `options.scenario` and runs the permutations.
 Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& options,
                                                const ProgressCallback& progress = {});
 
@@ -68,6 +79,12 @@ Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& opti
 /// Run i shows the order drawn from Rng::derive(seed, 2 i) to a learner seeded with
 /// Rng::derive(seed, 2 i + 1).
 Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
+                                             const SortExperimentOptions& options,
+                                             const ProgressCallback& progress = {});
+
+/// The same, order i presenting multisets[i] (or multisets[0] to every order when it holds
+/// one): the form makeExperimentMultisets() returns.
+Result<SortExperimentResult> runPermutations(const std::vector<ObjectStream>& multisets,
                                              const SortExperimentOptions& options,
                                              const ProgressCallback& progress = {});
 
