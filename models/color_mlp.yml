@@ -9,6 +9,7 @@ labels:
    - yellow
    - brown
 target: 9.0000000000000002e-01
+provenance: "hybridcat train: palette ranges, seed 2011, 3200 scenes of 640x480, hard-case rate 0.3, segmentation threshold 4.5, darkening weight 0.5"
 scaler:
    mean: !!opencv-matrix
       rows: 1

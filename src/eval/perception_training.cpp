@@ -1,6 +1,7 @@
 #include "hybridcat/eval/perception_training.h"
 
 #include <atomic>
+#include <cstdio>
 #include <string>
 
 #include "hybridcat/vision/feature_extractor.h"
@@ -8,6 +9,13 @@
 
 namespace hybridcat::eval {
 namespace {
+
+// A number as people write it (0.3, 4.5), not std::to_string's 0.300000.
+std::string formatShort(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
 
 constexpr int kColorInputs = 8;
 constexpr int kShapeInputs = 2;
@@ -107,6 +115,16 @@ Result<PerceptionTrainingResult> trainPerceptionModels(const PerceptionTrainingO
   if (!shape) return shape.error();
   result.color_training_accuracy = trainingAccuracy(*color, color_inputs, color_labels);
   result.shape_training_accuracy = trainingAccuracy(*shape, shape_inputs, shape_labels);
+  const std::string provenance =
+      "hybridcat train: palette " + std::string(render::toString(options.scene.palette)) +
+      ", seed " + std::to_string(options.seed) + ", " + std::to_string(options.scenes) +
+      " scenes of " + std::to_string(options.scene.width) + "x" +
+      std::to_string(options.scene.height) + ", hard-case rate " +
+      formatShort(options.scene.hard_case_rate) + ", segmentation threshold " +
+      formatShort(options.segmentation.threshold) + ", darkening weight " +
+      formatShort(options.segmentation.darkening_weight);
+  color->setProvenance(provenance);
+  shape->setProvenance(provenance);
   result.color = std::move(*color);
   result.shape = std::move(*shape);
   return result;

@@ -131,6 +131,7 @@ std::string MlpClassifier::toYaml() const {
   for (const std::string& label : labels_) storage << label;
   storage << "]";
   storage << "target" << target_;
+  if (!provenance_.empty()) storage << "provenance" << provenance_;
   scaler_.write(storage, "scaler");
   storage << "network"
           << "{";
@@ -203,6 +204,10 @@ Result<MlpClassifier> MlpClassifier::read(cv::FileStorage& storage, std::string_
   storage["target"] >> model.target_;
   if (!(model.target_ > 0 && model.target_ < 1)) {
     return Error{ErrorCode::ParseError, where + "the output target must be in (0, 1)"};
+  }
+  // Optional: models written before it existed have none.
+  if (const cv::FileNode provenance = storage["provenance"]; provenance.isString()) {
+    model.provenance_ = static_cast<std::string>(provenance);
   }
   auto scaler = StandardScaler::read(storage["scaler"]);
   if (!scaler) return Error{ErrorCode::ParseError, where + scaler.error().message};

@@ -62,6 +62,17 @@ TEST(MlpClassifier, SaveLoadRoundTripGivesTheSameOutputs) {
   EXPECT_EQ(loaded->toYaml(), model.toYaml());
 }
 
+TEST(MlpClassifier, KeepsItsProvenanceAndLoadsWithoutOne) {
+  MlpClassifier model = trained();
+  EXPECT_TRUE(model.provenance().empty());
+  EXPECT_EQ(model.toYaml().find("provenance"), std::string::npos);
+  model.setProvenance("toy clusters: seed 1, 90 points");
+  auto loaded = MlpClassifier::fromYaml(model.toYaml(), "with provenance");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->provenance(), "toy clusters: seed 1, 90 points");
+  EXPECT_EQ(loaded->toYaml(), model.toYaml());
+}
+
 TEST(MlpClassifier, RefusesWrongInputs) {
   const MlpClassifier model = trained();
   const float three[3] = {1, 2, 3};

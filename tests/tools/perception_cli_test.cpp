@@ -133,6 +133,11 @@ TEST(PerceptionCli, RenderTakesItsColorsFromThePaletteAskedFor) {
   const auto json = nlohmann::json::parse(eval.out);
   EXPECT_EQ(json["palette"], "survey");
   EXPECT_EQ(json["images"], 4);
+  // The shipped models say they were trained on the ranges, whatever the renders here are.
+  for (const char* feature : {"color", "shape"}) {
+    EXPECT_EQ(
+        json["models"][feature].get<std::string>().rfind("hybridcat train: palette ranges", 0), 0u);
+  }
 }
 
 }  // namespace

@@ -26,6 +26,14 @@ TEST(Perception, ShippedModelsGiveTheSortingScenarioSchema) {
   EXPECT_EQ(perception->schema(), knowledge::Schema::sortingScenario());
   EXPECT_EQ(perception->channels()[0].classifier.hiddenNodes(), 10);
   EXPECT_EQ(perception->channels()[1].classifier.hiddenNodes(), 2);
+  // They say how they were made: `hybridcat train` with its defaults.
+  for (const FeatureChannel& channel : perception->channels()) {
+    EXPECT_EQ(channel.classifier.provenance().rfind("hybridcat train: palette ranges, seed 2011, "
+                                                    "3200 scenes of 640x480",
+                                                    0),
+              0u)
+        << channel.classifier.provenance();
+  }
 }
 
 TEST(Perception, RecognisesTypicalRenders) {

@@ -133,6 +133,11 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
     }
     out["color"] = tableJson(result.color);
     out["shape"] = tableJson(result.shape);
+    nlohmann::json models;
+    for (const vision::FeatureChannel& channel : perception->channels()) {
+      models[channel.classifier.feature()] = channel.classifier.provenance();
+    }
+    out["models"] = models;
     out["failed"] = result.failures.size();
     out["competing"] = result.competing;
     nlohmann::json failures = nlohmann::json::array();
@@ -150,6 +155,12 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
             << result.failures.size() << " without an answer";
   if (result.competing > 0) std::cout << ", " << result.competing << " with competing regions";
   std::cout << "\n";
+  for (const vision::FeatureChannel& channel : perception->channels()) {
+    const std::string& provenance = channel.classifier.provenance();
+    std::cout << channel.classifier.feature() << " model: "
+              << (provenance.empty() ? "(its file does not say how it was trained)" : provenance)
+              << "\n";
+  }
   if (!iou.empty()) {
     std::cout << "segmentation overlap with the true mask (IoU): median "
               << formatNumber(eval::quantile(iou, 0.5), 3) << ", 10th percentile "

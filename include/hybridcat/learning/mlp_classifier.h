@@ -54,6 +54,11 @@ class MlpClassifier {
   int hiddenNodes() const { return hidden_nodes_; }
   double target() const { return target_; }
 
+  /// Where the model came from, in words (e.g. the training set's seed, size and palette);
+  /// saved with it and empty when not set. Only for people: loading does not check it.
+  const std::string& provenance() const { return provenance_; }
+  void setProvenance(std::string provenance) { provenance_ = std::move(provenance); }
+
   /// The model as cv::FileStorage YAML text, and written to / read from a file.
   std::string toYaml() const;
   Status save(const std::string& path) const;
@@ -69,6 +74,7 @@ class MlpClassifier {
   StandardScaler scaler_;
   int hidden_nodes_ = 0;
   double target_ = 0.9;
+  std::string provenance_;
   cv::Ptr<cv::ml::ANN_MLP> network_;
 };
 
