@@ -51,6 +51,20 @@ TEST(Cli, StreamFileReproducesTheFirstSortRun) {
   EXPECT_EQ(a, b);
 }
 
+TEST(Cli, RedrawnStreamFileReproducesTheFirstRedrawnSortRun) {
+  const auto dir = scratch("redrawn_stream");
+  const auto file = (dir / "objects.csv").string();
+  ASSERT_EQ(run("stream --variant uncertain --redraw --seed 7 -o " + file).exit_code, 0);
+  const Output from_file = run("sort --stream " + file + " --seed 7 --json");
+  const Output generated =
+      run("sort --variant uncertain --seed 7 --permutations 3 --redraw --json --quiet");
+  ASSERT_EQ(from_file.exit_code, 0);
+  ASSERT_EQ(generated.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(from_file.out)["runs"][0],
+            nlohmann::json::parse(generated.out)["runs"][0]);
+  EXPECT_EQ(run("stream --variant uncertain --redraw --permutation 0").exit_code, 2);
+}
+
 TEST(Cli, MalformedStreamNamesLineAndColumn) {
   const auto dir = scratch("malformed");
   const auto file = (dir / "bad.csv").string();

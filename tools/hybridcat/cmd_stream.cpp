@@ -20,6 +20,7 @@ struct StreamOptions {
   std::string variant = "exact";
   ScenarioFlags scenario;
   std::size_t permutation = 1;
+  bool redraw = false;
   std::string output;
 };
 
@@ -28,7 +29,12 @@ int runStreamCommand(const StreamOptions& o) {
   if (!variant) return reportError(variant.error());
   auto scenario = o.scenario.resolve(*variant);
   if (!scenario) return reportError(scenario.error());
-  Rng multiset_rng = eval::multisetRng(o.scenario.seed);
+  if (o.redraw && o.permutation == 0) {
+    return reportError({ErrorCode::InvalidArgument,
+                        "--redraw: objects are drawn per order, so name one with --permutation"});
+  }
+  Rng multiset_rng = o.redraw ? eval::redrawnMultisetRng(o.scenario.seed, o.permutation - 1)
+                              : eval::multisetRng(o.scenario.seed);
   auto multiset = eval::makeSortingMultiset(*scenario, multiset_rng);
   if (!multiset) return reportError(multiset.error());
   eval::ObjectStream stream = *multiset;
@@ -62,6 +68,8 @@ void addStreamCommand(CLI::App& app, Runner& runner) {
                    "write the order of this run of 'hybridcat sort' (1 = the first); 0 writes "
                    "the multiset sorted by type")
       ->capture_default_str();
+  command->add_flag("--redraw", o->redraw,
+                    "the objects of that order as 'hybridcat sort --redraw' draws them");
   command->add_option("-o,--output", o->output, "output file; standard output by default");
   command->callback([o, &runner] { runner = [o] { return runStreamCommand(*o); }; });
 }
