@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hybridcat/eval/episode.h"
+#include "hybridcat/eval/image_objects.h"
 #include "parallel_for.h"
 
 namespace hybridcat::eval {
@@ -65,7 +66,10 @@ Result<std::vector<ObjectStream>> makeExperimentMultisets(const SortExperimentOp
   for (std::size_t i = 0; i < count; ++i) {
     Rng rng =
         options.redraw_objects ? redrawnMultisetRng(options.seed, i) : multisetRng(options.seed);
-    auto multiset = makeSortingMultiset(options.scenario, rng);
+    // Pictures are rendered and perceived on the experiment's threads too.
+    auto multiset = options.scenario.variant == SortingVariant::Images
+                        ? makeImageMultiset(options.scenario, rng, options.threads)
+                        : makeSortingMultiset(options.scenario, rng);
     if (!multiset) return multiset.error();
     multisets.push_back(std::move(*multiset));
     if (progress) progress(i + 1, count);
