@@ -10,9 +10,10 @@
 
 namespace hybridcat::render {
 
-/// A color as people name it: one entry of the xkcd color survey (2010; 949 names, each the
-/// sRGB color most often given that name by about 222,000 people; public domain). Only the
-/// renderer's survey palette uses it, as an independent definition of the four color classes.
+/// A color as people name it: one entry of the xkcd color survey (2010; public domain), as
+/// matplotlib ships it: 949 names, each with the sRGB color the survey's participants gave it.
+/// Only the renderer's survey palette uses it, as an independent definition of the four
+/// color classes.
 struct NamedColor {
   std::string_view name;  ///< e.g. "brick red", "pale green", "light brown"
   std::uint32_t rgb;      ///< 0xRRGGBB, sRGB
