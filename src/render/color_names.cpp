@@ -15,11 +15,6 @@ constexpr NamedColor kSurvey[] = {
 #include "survey_colors.inc"
 };
 
-cv::Vec3f bgrOf(std::uint32_t rgb) {
-  return {static_cast<float>(rgb & 0xFFu) / 255.0f, static_cast<float>((rgb >> 8) & 0xFFu) / 255.0f,
-          static_cast<float>((rgb >> 16) & 0xFFu) / 255.0f};
-}
-
 cv::Vec3f labOf(cv::Vec3f bgr) {
   const cv::Mat pixel(1, 1, CV_32FC3, &bgr);
   cv::Mat lab;
@@ -45,7 +40,7 @@ struct SurveyTable {
     // static is initialised under a lock, so no two threads build them (lab_tables.h).
     detail::ensureLabTables();
     for (std::size_t i = 0; i < std::size(kSurvey); ++i) {
-      lab.push_back(labOf(bgrOf(kSurvey[i].rgb)));
+      lab.push_back(labOf(kSurvey[i].bgr()));
       classes.push_back(classOfColorName(kSurvey[i].name));
       const auto index = static_cast<std::size_t>(classes.back());
       if (index < kKnownColorCount) members[index].push_back(i);
@@ -105,7 +100,7 @@ cv::Vec3f sampleSurveyColor(ColorClass color, Rng& rng, std::string_view* name) 
     if (cv::norm(back - lab) > kRoundTripTolerance) continue;
     if (survey.classes[survey.nearest(back)] == color) return bgr;
   }
-  return bgrOf(kSurvey[start].rgb);
+  return kSurvey[start].bgr();
 }
 
 }  // namespace hybridcat::render

@@ -12,11 +12,6 @@
 namespace hybridcat::render {
 namespace {
 
-cv::Vec3f bgrOf(std::uint32_t rgb) {
-  return {static_cast<float>(rgb & 0xFFu) / 255.0f, static_cast<float>((rgb >> 8) & 0xFFu) / 255.0f,
-          static_cast<float>((rgb >> 16) & 0xFFu) / 255.0f};
-}
-
 cv::Vec3f labOf(cv::Vec3f bgr) {
   const cv::Mat pixel(1, 1, CV_32FC3, &bgr);
   cv::Mat lab;
@@ -59,7 +54,7 @@ TEST(SurveyColors, ANameBelongsToTheClassOfItsLastWord) {
 TEST(SurveyColors, NearestToASurveyColorIsThatColor) {
   for (const NamedColor& color : surveyColors()) {
     // Two names may share one sRGB value; then either is nearest.
-    ASSERT_EQ(nearestSurveyColor(bgrOf(color.rgb)).rgb, color.rgb) << color.name;
+    ASSERT_EQ(nearestSurveyColor(color.bgr()).rgb, color.rgb) << color.name;
   }
   // Pure sRGB red lies nearest to a red, a mid grey nearest to a grey.
   EXPECT_EQ(classOfColorName(nearestSurveyColor({0, 0, 1}).name), ColorClass::Red);
@@ -82,7 +77,7 @@ TEST(SurveyPalette, SampledColorsStayNearTheirNameAndInTheirClass) {
       ASSERT_EQ(classOfColorName(start), color) << start;
       ASSERT_EQ(classOfColorName(nearestSurveyColor(bgr).name), color)
           << toString(color) << " from " << start;
-      const double distance = cv::norm(labOf(bgr) - labOf(bgrOf(named(start).rgb)));
+      const double distance = cv::norm(labOf(bgr) - labOf(named(start).bgr()));
       ASSERT_LE(distance, kSurveyJitter + 0.5) << start;
       if (distance > 1.0) ++moved;
     }

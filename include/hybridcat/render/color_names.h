@@ -17,6 +17,13 @@ namespace hybridcat::render {
 struct NamedColor {
   std::string_view name;  ///< e.g. "brick red", "pale green", "light brown"
   std::uint32_t rgb;      ///< 0xRRGGBB, sRGB
+
+  /// The color as the renderer uses it: BGR in [0, 1].
+  cv::Vec3f bgr() const {
+    return {static_cast<float>(rgb & 0xFFu) / 255.0f,
+            static_cast<float>((rgb >> 8) & 0xFFu) / 255.0f,
+            static_cast<float>((rgb >> 16) & 0xFFu) / 255.0f};
+  }
 };
 
 /// All survey colors, in the survey's order.
