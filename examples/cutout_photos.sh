@@ -2,7 +2,8 @@
 # Evaluates perception on photographs of real objects: the cut-out photographs (PNG with an
 # alpha channel) that Debian ships as Tux Paint stamps (package tuxpaint-stamps-default),
 # placed on three plain backgrounds, two of them with a soft cast shadow. The alpha channel
-# gives the true mask, so segmentation is measured too. As reported in docs/perception.md.
+# gives the true mask, so segmentation is measured too. Then cross-validates training on the
+# photographs next to the renders, in five folds by object. As reported in docs/perception.md.
 # Needs Debian's package registry (the package is about 160 MB) and ImageMagick
 # (apt-get install imagemagick); writes into ${1:-cutout-photos}.
 #
@@ -74,7 +75,7 @@ objects=(
 backgrounds=("paper #efece4 no" "grey #a9aaa6 yes" "wood #c9ab84 yes")
 
 mkdir -p images masks
-echo "file,color,shape,mask" >labels.csv
+echo "file,color,shape,mask,group" >labels.csv
 for entry in "${objects[@]}"; do
   read -r stamp color shape <<<"$entry"
   name=$(basename "$stamp")
@@ -94,7 +95,9 @@ for entry in "${objects[@]}"; do
     fi
     convert -size 640x480 xc:black \( "$stamps/$stamp.png" -resize 300x240 -alpha extract \) \
       -gravity center -composite -threshold 50% "$mask"
-    echo "$out,$color,$shape,$mask" >>labels.csv
+    echo "$out,$color,$shape,$mask,$name" >>labels.csv
   done
 done
 "$cli" perception-eval --labels labels.csv -q
+# The three pictures of an object share its group, so they are held out together.
+"$cli" perception-eval --labels labels.csv -q --cross-validate 5

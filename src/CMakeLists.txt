@@ -5,6 +5,8 @@ add_library(hybridcat
   eval/episode.cpp
   eval/image_objects.cpp
   eval/membership.cpp
+  eval/labels_csv.cpp
+  eval/perception_cross_validation.cpp
   eval/perception_eval.cpp
   eval/perception_training.cpp
   eval/run_record.cpp
@@ -62,6 +64,8 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/image_objects.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/membership.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/object_stream.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/labels_csv.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/perception_cross_validation.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/perception_eval.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/perception_training.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/run_record.h

@@ -33,6 +33,7 @@ hybridcat_add_test_suite(eval_tests
   eval/episode_test.cpp
   eval/membership_test.cpp
   eval/perception_eval_test.cpp
+  eval/perception_training_test.cpp
   eval/run_record_test.cpp
   eval/sorting_scenario_test.cpp
   eval/statistics_test.cpp

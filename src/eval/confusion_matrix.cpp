@@ -1,6 +1,7 @@
 #include "hybridcat/eval/confusion_matrix.h"
 
 #include <limits>
+#include <stdexcept>
 
 namespace hybridcat::eval {
 
@@ -19,6 +20,20 @@ void ConfusionMatrix::add(std::string_view truth, std::optional<std::size_t> pre
   auto& row = unknown_[std::string(truth)];
   if (row.empty()) row.assign(classes_.size() + 1, 0);
   ++row[column];
+}
+
+void ConfusionMatrix::merge(const ConfusionMatrix& other) {
+  if (other.classes_ != classes_) {
+    throw std::invalid_argument("ConfusionMatrix::merge: the matrices have different classes");
+  }
+  for (std::size_t c = 0; c < counts_.size(); ++c) {
+    for (std::size_t a = 0; a < counts_[c].size(); ++a) counts_[c][a] += other.counts_[c][a];
+  }
+  for (const auto& [truth, row] : other.unknown_) {
+    auto& mine = unknown_[truth];
+    if (mine.empty()) mine.assign(row.size(), 0);
+    for (std::size_t a = 0; a < row.size(); ++a) mine[a] += row[a];
+  }
 }
 
 std::size_t ConfusionMatrix::support(std::size_t c) const {

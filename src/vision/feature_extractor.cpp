@@ -9,6 +9,23 @@
 
 namespace hybridcat::vision {
 
+std::string_view toString(ColorInputs inputs) { return inputs == ColorInputs::AB ? "ab" : "abl"; }
+
+std::optional<ColorInputs> parseColorInputs(std::string_view name) {
+  if (name == "ab") return ColorInputs::AB;
+  if (name == "abl") return ColorInputs::ABL;
+  return std::nullopt;
+}
+
+int colorInputCount(ColorInputs inputs) { return inputs == ColorInputs::AB ? 8 : 12; }
+
+std::optional<ColorInputs> colorInputsWithCount(int count) {
+  for (ColorInputs inputs : {ColorInputs::AB, ColorInputs::ABL}) {
+    if (colorInputCount(inputs) == count) return inputs;
+  }
+  return std::nullopt;
+}
+
 Result<std::vector<float>> ColorQuarterExtractor::extract(const Segmentation& segmentation) const {
   const cv::Rect box = segmentation.box;
   if (box.area() == 0 || segmentation.mask.empty()) {
@@ -23,6 +40,7 @@ Result<std::vector<float>> ColorQuarterExtractor::extract(const Segmentation& se
   const int mid_y = box.height / 2;
   // Sums of a and b and pixel counts per quarter (0 top-left, 1 top-right, 2 bottom-left,
   // 3 bottom-right). An odd middle row or column goes to the lower or right quarter.
+  std::array<double, 4> sum_l{};
   std::array<double, 4> sum_a{};
   std::array<double, 4> sum_b{};
   std::array<double, 4> count{};
@@ -33,6 +51,7 @@ Result<std::vector<float>> ColorQuarterExtractor::extract(const Segmentation& se
     for (int x = 0; x < box.width; ++x) {
       if (inside[x] == 0) continue;
       const std::size_t q = row_half + (x < mid_x ? 0 : 1);
+      sum_l[q] += pixel[x][0];
       sum_a[q] += pixel[x][1];
       sum_b[q] += pixel[x][2];
       count[q] += 1.0;
@@ -43,11 +62,17 @@ Result<std::vector<float>> ColorQuarterExtractor::extract(const Segmentation& se
   const double all_a = (sum_a[0] + sum_a[1] + sum_a[2] + sum_a[3]) / total;
   const double all_b = (sum_b[0] + sum_b[1] + sum_b[2] + sum_b[3]) / total;
   std::vector<float> inputs;
-  inputs.reserve(8);
+  inputs.reserve(static_cast<std::size_t>(inputCount()));
   for (std::size_t q = 0; q < 4; ++q) {
     const bool empty = count[q] == 0.0;
     inputs.push_back(static_cast<float>(empty ? all_a : sum_a[q] / count[q]));
     inputs.push_back(static_cast<float>(empty ? all_b : sum_b[q] / count[q]));
+  }
+  if (inputs_ == ColorInputs::ABL) {
+    const double all_l = (sum_l[0] + sum_l[1] + sum_l[2] + sum_l[3]) / total;
+    for (std::size_t q = 0; q < 4; ++q) {
+      inputs.push_back(static_cast<float>(count[q] == 0.0 ? all_l : sum_l[q] / count[q]));
+    }
   }
   return inputs;
 }

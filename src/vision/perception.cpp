@@ -42,8 +42,11 @@ Result<Perception> Perception::create(std::vector<FeatureChannel> channels,
 Result<Perception> Perception::paper(learning::MlpClassifier color,
                                      learning::MlpClassifier shape,
                                      const PerceptionOptions& options) {
+  // The color model says which inputs it was trained on by their number; any other number is
+  // refused by create() as a mismatch with the paper's 8.
+  const ColorInputs inputs = colorInputsWithCount(color.inputCount()).value_or(ColorInputs::AB);
   std::vector<FeatureChannel> channels;
-  channels.push_back({std::make_shared<ColorQuarterExtractor>(), std::move(color)});
+  channels.push_back({std::make_shared<ColorQuarterExtractor>(inputs), std::move(color)});
   channels.push_back({std::make_shared<ShapeRatioExtractor>(), std::move(shape)});
   return create(std::move(channels), options);
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "hybridcat/eval/confusion_matrix.h"
 #include "hybridcat/render/dataset.h"
@@ -39,6 +40,22 @@ TEST(ConfusionMatrix, UnknownTruthsGetTheirOwnRow) {
   EXPECT_EQ(m.unknown().at("other")[1], 2u);
   EXPECT_EQ(m.total(), 1u);                 // unknown objects are not in the known-class totals
   EXPECT_TRUE(std::isnan(m.precision(1)));  // nothing of a known class was called green
+}
+
+TEST(ConfusionMatrix, MergeAddsTheCountsOfAnother) {
+  ConfusionMatrix a({"red", "green"});
+  a.add("red", 0);
+  a.add("other", 1);
+  ConfusionMatrix b({"red", "green"});
+  b.add("red", 1);
+  b.add("other", 1);
+  b.add("purple", std::nullopt);
+  a.merge(b);
+  EXPECT_EQ(a.counts()[0][0], 1u);
+  EXPECT_EQ(a.counts()[0][1], 1u);
+  EXPECT_EQ(a.unknown().at("other")[1], 2u);
+  EXPECT_EQ(a.unknown().at("purple")[2], 1u);
+  EXPECT_THROW(a.merge(ConfusionMatrix({"red"})), std::invalid_argument);
 }
 
 // A file of its own per test: CTest runs the tests of this file in parallel processes.
@@ -78,7 +95,7 @@ TEST(ReadLabelsCsv, NamesTheMissingColumnAndTheShortLine) {
 TEST(EvaluatePerception, CountsUnreadableImagesAsUnanswered) {
   auto perception = vision::Perception::withShippedModels();
   ASSERT_TRUE(perception.ok());
-  std::vector<LabelRow> rows{{"/nonexistent.png", "red", "circular", ""}};
+  std::vector<LabelRow> rows{{"/nonexistent.png", "red", "circular", "", ""}};
   const PerceptionEvaluation result = evaluatePerception(*perception, 1, labeledFiles(rows), 1);
   ASSERT_EQ(result.failures.size(), 1u);
   EXPECT_EQ(result.color.counts()[0][4], 1u);

@@ -140,4 +140,35 @@ TEST(PerceptionCli, RenderTakesItsColorsFromThePaletteAskedFor) {
   }
 }
 
+TEST(PerceptionCli, PerceptionEvalCrossValidatesTrainingOnTheLabeledPhotographs) {
+  const auto dir = scratch("cross_validate");
+  ASSERT_EQ(run("render -q -n 6 --width 320 --height 240 -o " + dir.string()).exit_code, 0);
+  const std::string labels = (dir / "labels.csv").string();
+  const Output result = run("perception-eval -q --json --labels " + labels +
+                            " --cross-validate 3 --training-scenes 32 --photo-weight 5");
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["cross_validation"]["folds"], 3);
+  EXPECT_EQ(json["cross_validation"]["groups"], 6);  // render's labels have no group column
+  EXPECT_EQ(json["cross_validation"]["photo_weight"], 5);
+  std::size_t support = 0;
+  for (const char* color : {"red", "green", "yellow", "brown"}) {
+    support += json["color"][color]["support"].get<std::size_t>();
+    EXPECT_EQ(json["renders_only"]["color"][color]["support"], json["color"][color]["support"]);
+  }
+  EXPECT_EQ(support, 6u);
+
+  EXPECT_EQ(run("perception-eval -q --cross-validate 3").exit_code, 2);  // needs --labels
+  EXPECT_EQ(run("perception-eval -q --labels " + labels + " --cross-validate 7").exit_code, 2);
+}
+
+TEST(PerceptionCli, TrainRefusesAPhotographItCannotRead) {
+  const auto dir = scratch("train_photos");
+  std::ofstream(dir / "labels.csv") << "file,color,shape\nmissing.jpg,red,circular\n";
+  const Output result = run("train -q --scenes 16 -o " + (dir / "models").string() + " --photos " +
+                            (dir / "labels.csv").string());
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "models" / "color_mlp.yml"));
+}
+
 }  // namespace

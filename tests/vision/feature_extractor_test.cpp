@@ -96,5 +96,36 @@ TEST(ColorQuarterExtractor, EmptyQuarterTakesTheObjectAverage) {
   EXPECT_NEAR((*inputs)[3], y[2], 0.5);
 }
 
+TEST(ColorQuarterExtractor, WithLightnessAppendsEachQuartersL) {
+  // Top half light yellow, bottom half dark brown: a/b first, as in the paper, then L.
+  cv::Mat image(200, 200, CV_8UC3, cv::Scalar(0, 0, 0));
+  cv::Mat mask = cv::Mat::zeros(image.size(), CV_8U);
+  mask(cv::Rect(40, 40, 120, 120)).setTo(255);
+  const cv::Scalar light(60, 210, 230);
+  const cv::Scalar dark(20, 50, 90);
+  image(cv::Rect(0, 0, 200, 100)).setTo(light);
+  image(cv::Rect(0, 100, 200, 100)).setTo(dark);
+  const Segmentation segmentation = segmentationOf(image, mask);
+  auto paper = ColorQuarterExtractor().extract(segmentation);
+  auto with_l = ColorQuarterExtractor(ColorInputs::ABL).extract(segmentation);
+  ASSERT_TRUE(paper.ok() && with_l.ok());
+  ASSERT_EQ(with_l->size(), 12u);
+  EXPECT_EQ(ColorQuarterExtractor(ColorInputs::ABL).inputCount(), 12);
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ((*with_l)[i], (*paper)[i]) << "input " << i;
+  const cv::Vec3b l = labOf(light);
+  const cv::Vec3b d = labOf(dark);
+  const float expected_l[4] = {float(l[0]), float(l[0]), float(d[0]), float(d[0])};
+  for (std::size_t q = 0; q < 4; ++q) EXPECT_NEAR((*with_l)[8 + q], expected_l[q], 0.5);
+}
+
+TEST(ColorInputs, NamesAndCountsRoundTrip) {
+  for (ColorInputs inputs : {ColorInputs::AB, ColorInputs::ABL}) {
+    EXPECT_EQ(parseColorInputs(toString(inputs)), inputs);
+    EXPECT_EQ(colorInputsWithCount(colorInputCount(inputs)), inputs);
+  }
+  EXPECT_FALSE(parseColorInputs("lab").has_value());
+  EXPECT_FALSE(colorInputsWithCount(9).has_value());
+}
+
 }  // namespace
 }  // namespace hybridcat::vision

@@ -11,6 +11,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/eval/perception_cross_validation.h"
 #include "hybridcat/eval/perception_eval.h"
 #include "hybridcat/eval/statistics.h"
 #include "hybridcat/render/dataset.h"
@@ -26,7 +27,11 @@ struct PerceptionEvalOptions {
   std::uint64_t seed = render::kHeldOutSeed;
   bool other = false;
   std::string palette{render::toString(render::SceneOptions{}.palette)};
+  std::string color_inputs{vision::toString(vision::ColorInputs::AB)};
   PerceptionFlags perception;
+  std::size_t cross_validate = 0;  ///< folds; 0: evaluate the given models
+  std::size_t photo_weight = eval::PerceptionTrainingOptions{}.photo_weight;
+  std::size_t training_scenes = eval::PerceptionTrainingOptions{}.scenes;
   std::size_t threads = 0;
   bool json = false;
   bool quiet = false;
@@ -92,7 +97,96 @@ nlohmann::json tableJson(const eval::ConfusionMatrix& m) {
   return out;
 }
 
+// One feature's cross-validated table next to the renders-only one and the paper's.
+void printComparison(std::ostream& out,
+                     const std::string& feature,
+                     const eval::ConfusionMatrix& renders_only,
+                     const eval::ConfusionMatrix& with_photos) {
+  TextTable table({feature, "renders only P(Y=c|X=c)", "P(X=c|Y=c)", "with photos P(Y=c|X=c)",
+                   "P(X=c|Y=c)", "paper P(Y|X)", "paper P(X|Y)"});
+  for (std::size_t c = 0; c < with_photos.classes().size(); ++c) {
+    const std::string& name = with_photos.classes()[c];
+    const auto paper = kPaperTable.find(name);
+    table.addRow({name, ratio(renders_only.counts()[c][c], renders_only.support(c)),
+                  ratio(renders_only.counts()[c][c], renders_only.answered(c)),
+                  ratio(with_photos.counts()[c][c], with_photos.support(c)),
+                  ratio(with_photos.counts()[c][c], with_photos.answered(c)),
+                  paper == kPaperTable.end() ? "-" : formatNumber(paper->second.first, 2),
+                  paper == kPaperTable.end() ? "-" : formatNumber(paper->second.second, 2)});
+  }
+  table.print(out);
+  out << "accuracy " << formatNumber(renders_only.accuracy(), 4) << " renders only, "
+      << formatNumber(with_photos.accuracy(), 4) << " with photos, over " << with_photos.total()
+      << " objects\n\n";
+}
+
+int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRow> rows) {
+  auto perception = o.perception.options();
+  if (!perception) return reportError(perception.error());
+  auto palette = resolvePalette(o.palette);
+  if (!palette) return reportError(palette.error());
+  eval::CrossValidationOptions options;
+  options.folds = o.cross_validate;
+  options.perception = *perception;
+  options.training.scene.palette = *palette;
+  auto color_inputs = resolveColorInputs(o.color_inputs);
+  if (!color_inputs) return reportError(color_inputs.error());
+  options.training.color_inputs = *color_inputs;
+  options.training.segmentation = perception->segmentation;
+  options.training.photo_weight = o.photo_weight;
+  options.training.scenes = o.training_scenes;
+  options.training.threads = o.threads;
+  std::string stage_shown;
+  std::optional<Progress> progress;
+  auto report = [&](std::string_view stage, std::size_t done, std::size_t total) {
+    if (stage != stage_shown) {
+      stage_shown = std::string(stage);
+      progress.emplace(stage_shown, !o.quiet);
+    }
+    (*progress)(done, total);
+  };
+  auto result = eval::crossValidatePerception(rows, options, report);
+  if (!result) return reportError(result.error());
+  for (const Error& left_out : result->photos_left_out) {
+    std::cerr << "hybridcat: warning: " << left_out.message << "\n";
+  }
+  if (o.json) {
+    nlohmann::json out;
+    out["images"] = rows.size();
+    out["mode"] = o.perception.mode;
+    out["source"] = o.labels;
+    out["palette"] = o.palette;
+    out["cross_validation"] = {
+        {"folds", result->folds}, {"groups", result->groups}, {"photo_weight", o.photo_weight}};
+    out["color"] = tableJson(result->with_photos.color);
+    out["shape"] = tableJson(result->with_photos.shape);
+    out["renders_only"] = {{"color", tableJson(result->renders_only.color)},
+                           {"shape", tableJson(result->renders_only.shape)}};
+    out["failed"] = result->with_photos.failures.size();
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::cout << "perception (" << o.perception.mode << " segmentation) on " << rows.size()
+            << " labeled images of " << o.labels << ", cross-validated in " << result->folds
+            << " folds of " << result->groups << " objects: each fold trains on "
+            << options.training.scenes << " renders (palette " << o.palette
+            << ") and the other folds' photographs, each weighted " << o.photo_weight
+            << "; renders only: the same training without photographs\n";
+  std::cout << result->with_photos.failures.size() << " without an answer\n\n";
+  printComparison(std::cout, "color", result->renders_only.color, result->with_photos.color);
+  printComparison(std::cout, "shape", result->renders_only.shape, result->with_photos.shape);
+  std::cout << "with photos:\n";
+  printTable(std::cout, "color", result->with_photos.color);
+  printTable(std::cout, "shape", result->with_photos.shape);
+  return kExitOk;
+}
+
 int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
+  if (o.cross_validate > 0) {
+    auto rows = eval::readLabelsCsv(o.labels);
+    if (!rows) return reportError(rows.error());
+    return runCrossValidation(o, std::move(*rows));
+  }
   auto perception = o.perception.resolve();
   if (!perception) return reportError(perception.error());
   eval::LabeledImageSource source;
@@ -193,6 +287,28 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
   command->add_flag("--other", o->other, "include renders of unknown colors (without --labels)");
   addPaletteOption(*command, o->palette);
   addPerceptionFlags(*command, o->perception);
+  auto* cross_validate =
+      command
+          ->add_option("--cross-validate", o->cross_validate,
+                       "with --labels: K-fold cross-validation of training on the photographs "
+                       "next to the renders (an optional column group keeps the pictures of "
+                       "one object in one fold); prints it next to training on renders alone")
+          ->check(CLI::Range(std::size_t{2}, std::size_t{1000}));
+  command
+      ->add_option("--photo-weight", o->photo_weight,
+                   "with --cross-validate: how many times each photograph counts against one "
+                   "render")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+  command
+      ->add_option("--training-scenes", o->training_scenes,
+                   "with --cross-validate: renders each fold trains on (as hybridcat train "
+                   "--scenes)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}));
+  addColorInputsOption(*command, o->color_inputs, "with --cross-validate: ");
+  cross_validate->needs(command->get_option("--labels"));
+  cross_validate->excludes(command->get_option("--models"));
   command->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
   command->add_flag("--json", o->json,
                     "print JSON: color and shape, each with accuracy and per "

@@ -1,5 +1,6 @@
-// hybridcat train: renders the training scenes and trains the paper's two MLPs. With the
-// default options it rewrites the shipped models in models/ bit for bit.
+// hybridcat train: renders the training scenes and trains the paper's two MLPs, optionally on
+// labeled photographs too. With the default options it rewrites the shipped models in models/
+// bit for bit.
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -17,8 +18,10 @@ namespace {
 
 struct TrainOptions {
   std::string output = "models";
+  std::string photos;
   eval::PerceptionTrainingOptions training;
   std::string palette{render::toString(render::SceneOptions{}.palette)};
+  std::string color_inputs{vision::toString(vision::ColorInputs::AB)};
   bool quiet = false;
 };
 
@@ -26,6 +29,18 @@ int runTrainCommand(TrainOptions o) {
   auto palette = resolvePalette(o.palette);
   if (!palette) return reportError(palette.error());
   o.training.scene.palette = *palette;
+  auto color_inputs = resolveColorInputs(o.color_inputs);
+  if (!color_inputs) return reportError(color_inputs.error());
+  o.training.color_inputs = *color_inputs;
+  if (!o.photos.empty()) {
+    auto rows = eval::readLabelsCsv(o.photos);
+    if (!rows) return reportError(rows.error());
+    if (rows->empty()) {
+      return reportError({ErrorCode::InvalidInput, o.photos + ": the labels file has no rows"});
+    }
+    o.training.photos = std::move(*rows);
+    o.training.photos_source = o.photos;
+  }
   std::error_code ec;
   std::filesystem::create_directories(o.output, ec);
   if (ec) return reportError({ErrorCode::IoError, o.output + ": cannot create: " + ec.message()});
@@ -49,6 +64,14 @@ int runTrainCommand(TrainOptions o) {
   table.print(std::cout);
   if (trained->skipped > 0) {
     std::cout << trained->skipped << " segmentations found no object and were left out\n";
+  }
+  if (!o.training.photos.empty()) {
+    std::cout << "photographs of " << o.photos << ": " << trained->color_photos
+              << " trained the color network and " << trained->shape_photos
+              << " the shape network, each weighted " << o.training.photo_weight << "\n";
+  }
+  for (const Error& left_out : trained->photos_left_out) {
+    std::cerr << "hybridcat: warning: " << left_out.message << "\n";
   }
   return kExitOk;
 }
@@ -80,8 +103,18 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
                    "threads for rendering and features (0: all cores); results do not "
                    "depend on it")
       ->capture_default_str();
+  command->add_option("--photos", o->photos,
+                      "labels file of photographs to train on next to the renders (header "
+                      "file,color,shape as for perception-eval; a color or shape outside the "
+                      "classes trains only the other network)");
+  command
+      ->add_option("--photo-weight", o->training.photo_weight,
+                   "how many times each photograph counts against one render")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
   addSegmentationTuning(*command, o->training.segmentation);
   addPaletteOption(*command, o->palette);
+  addColorInputsOption(*command, o->color_inputs);
   command->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
   command->callback([o, &runner] { runner = [o] { return runTrainCommand(*o); }; });
 }

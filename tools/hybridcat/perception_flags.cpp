@@ -5,7 +5,7 @@
 
 namespace hybridcat::cli {
 
-Result<vision::Perception> PerceptionFlags::resolve() const {
+Result<vision::PerceptionOptions> PerceptionFlags::options() const {
   vision::PerceptionOptions options;
   options.segmentation = tuning;
   auto segmentation_mode = vision::parseSegmentationMode(mode);
@@ -14,6 +14,13 @@ Result<vision::Perception> PerceptionFlags::resolve() const {
   }
   options.segmentation.mode = *segmentation_mode;
   options.parallel = parallel;
+  return options;
+}
+
+Result<vision::Perception> PerceptionFlags::resolve() const {
+  auto resolved = options();
+  if (!resolved) return resolved.error();
+  const vision::PerceptionOptions& options = *resolved;
   if (models.empty()) return vision::Perception::withShippedModels(options);
   const std::filesystem::path directory(models);
   auto color = learning::MlpClassifier::load((directory / kColorModelFile).string());
@@ -63,6 +70,21 @@ Result<render::Palette> resolvePalette(const std::string& palette) {
   if (auto parsed = render::parsePalette(palette)) return *parsed;
   return Error{ErrorCode::InvalidArgument,
                "--palette: unknown palette '" + palette + "' (ranges or survey)"};
+}
+
+void addColorInputsOption(CLI::App& command, std::string& color_inputs, std::string when) {
+  command
+      .add_option("--color-inputs", color_inputs,
+                  when +
+                      "inputs of the color network: ab (the paper's a/b quarter averages) or "
+                      "abl (those and the quarters' lightness L)")
+      ->capture_default_str();
+}
+
+Result<vision::ColorInputs> resolveColorInputs(const std::string& color_inputs) {
+  if (auto parsed = vision::parseColorInputs(color_inputs)) return *parsed;
+  return Error{ErrorCode::InvalidArgument,
+               "--color-inputs: unknown inputs '" + color_inputs + "' (ab or abl)"};
 }
 
 }  // namespace hybridcat::cli

@@ -21,6 +21,8 @@ struct PerceptionFlags {
 
   /// The perception these flags describe, or an error naming the bad flag or model file.
   Result<vision::Perception> resolve() const;
+  /// The perception options alone (without the models), or an error naming the bad flag.
+  Result<vision::PerceptionOptions> options() const;
 };
 
 void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags);
@@ -31,6 +33,11 @@ void addSegmentationTuning(CLI::App& command, vision::SegmentationOptions& optio
 /// --palette: what the renderer's four colors mean (survey or ranges).
 void addPaletteOption(CLI::App& command, std::string& palette);
 Result<render::Palette> resolvePalette(const std::string& palette);
+
+/// --color-inputs: which L*a*b* channels the color network is trained on (ab or abl); `when`
+/// starts the help text (e.g. "with --cross-validate: ").
+void addColorInputsOption(CLI::App& command, std::string& color_inputs, std::string when = "");
+Result<vision::ColorInputs> resolveColorInputs(const std::string& color_inputs);
 
 /// The model files `hybridcat train` writes into a directory.
 inline constexpr const char* kColorModelFile = "color_mlp.yml";

@@ -20,6 +20,8 @@ class ConfusionMatrix {
   /// `predicted`, or no answer (std::nullopt). A truth outside classes() is kept on its own
   /// row in unknown(): what the classifier says about objects it does not know.
   void add(std::string_view truth, std::optional<std::size_t> predicted);
+  /// Adds the counts of `other`, which must have the same classes (std::invalid_argument).
+  void merge(const ConfusionMatrix& other);
 
   const std::vector<std::string>& classes() const { return classes_; }
   /// counts()[truth][answer], answer classes().size() being "none".

@@ -10,6 +10,7 @@
 
 #include "hybridcat/core/result.h"
 #include "hybridcat/eval/confusion_matrix.h"
+#include "hybridcat/eval/labels_csv.h"
 #include "hybridcat/render/scene.h"
 #include "hybridcat/vision/perception.h"
 
@@ -35,19 +36,6 @@ LabeledImageSource renderedImages(std::uint64_t seed,
                                   const render::SceneOptions& options,
                                   bool with_other = false);
 
-/// One row of a labels file: an image path (relative paths are taken from the labels file's
-/// directory) and its true color and shape.
-struct LabelRow {
-  std::string file;
-  std::string color;
-  std::string shape;
-  std::string mask;  ///< optional column "mask": the true mask's image file
-};
-
-/// Reads a CSV labels file whose header names at least `file`, `color` and `shape`; other
-/// columns are ignored. Errors name the line.
-Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path);
-
 /// The images of a labels file, loaded one at a time.
 LabeledImageSource labeledFiles(std::vector<LabelRow> rows);
 
@@ -62,6 +50,9 @@ struct PerceptionEvaluation {
   std::vector<double> mask_iou;
   /// Images where other object-like regions competed with the chosen one.
   std::size_t competing = 0;
+
+  /// Adds the tallies of an evaluation of other images (e.g. another cross-validation fold).
+  void merge(const PerceptionEvaluation& other);
 };
 
 using EvaluationProgress = std::function<void(std::size_t, std::size_t)>;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -23,16 +24,37 @@ class FeatureExtractor {
   virtual Result<std::vector<float>> extract(const Segmentation& segmentation) const = 0;
 };
 
+/// Which L*a*b* channels the color inputs keep.
+enum class ColorInputs {
+  /// a and b, L dropped: the paper's 8 inputs. The default.
+  AB,
+  /// a and b as above, then L of the same four quarters: 12 inputs. Lightness is what tells a
+  /// light brown from a yellow and a dark red from a brown; the paper drops it.
+  ABL,
+};
+/// "ab", "abl".
+std::string_view toString(ColorInputs inputs);
+std::optional<ColorInputs> parseColorInputs(std::string_view name);
+/// The number of inputs ColorQuarterExtractor gives: 8 or 12.
+int colorInputCount(ColorInputs inputs);
+/// The ColorInputs that give `count` inputs, if any.
+std::optional<ColorInputs> colorInputsWithCount(int count);
+
 /// The paper's color inputs: the a and b channels of L*a*b, in OpenCV's 8-bit scaling
 /// (a + 128 and b + 128, so neutral grey is 128 and every value lies in [0, 255]), averaged
 /// over the object's pixels in each quarter of the upright bounding box. Order: a and b of
-/// the top-left, top-right, bottom-left, bottom-right quarter. A quarter without object
-/// pixels takes the whole object's average.
+/// the top-left, top-right, bottom-left, bottom-right quarter; with ColorInputs::ABL then L
+/// (0 to 255) of the same quarters. A quarter without object pixels takes the whole
+/// object's average.
 class ColorQuarterExtractor final : public FeatureExtractor {
  public:
+  explicit ColorQuarterExtractor(ColorInputs inputs = ColorInputs::AB) : inputs_(inputs) {}
   std::string_view name() const override { return "color"; }
-  int inputCount() const override { return 8; }
+  int inputCount() const override { return colorInputCount(inputs_); }
   Result<std::vector<float>> extract(const Segmentation& segmentation) const override;
+
+ private:
+  ColorInputs inputs_;
 };
 
 /// The paper's shape inputs: the object's contour area over the area of its minimum-area

@@ -50,7 +50,7 @@ class Perception {
   static Result<Perception> create(std::vector<FeatureChannel> channels,
                                    const PerceptionOptions& options = {});
   /// The paper's two channels, color (ColorQuarterExtractor) and shape (ShapeRatioExtractor),
-  /// with the given classifiers.
+  /// with the given classifiers. A color model with 12 inputs gets ColorInputs::ABL.
   static Result<Perception> paper(learning::MlpClassifier color,
                                   learning::MlpClassifier shape,
                                   const PerceptionOptions& options = {});

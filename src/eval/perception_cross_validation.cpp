@@ -1,0 +1,121 @@
+#include "hybridcat/eval/perception_cross_validation.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <string>
+
+#include "training_examples.h"
+
+namespace hybridcat::eval {
+namespace {
+
+constexpr std::string_view kExtractStage = "render and extract";
+constexpr std::string_view kTrainStage = "train and perceive";
+
+// Perceives `rows` with the networks of `models`.
+Result<PerceptionEvaluation> perceiveWith(const PerceptionTrainingResult& models,
+                                          const std::vector<LabelRow>& rows,
+                                          const CrossValidationOptions& options) {
+  auto perception = vision::Perception::paper(models.color, models.shape, options.perception);
+  if (!perception) return perception.error();
+  return evaluatePerception(*perception, rows.size(), labeledFiles(rows), options.training.threads);
+}
+
+}  // namespace
+
+std::optional<Error> CrossValidationOptions::validate() const {
+  if (folds < 2)
+    return Error{ErrorCode::InvalidArgument, "cross-validation needs at least 2 folds"};
+  if (auto error = training.validate()) return error;
+  return perception.validate();
+}
+
+Result<std::vector<std::size_t>> assignFolds(const std::vector<LabelRow>& rows, std::size_t folds) {
+  if (folds < 2)
+    return Error{ErrorCode::InvalidArgument, "cross-validation needs at least 2 folds"};
+  // Groups in order of first appearance; a row without a group is a group of its own.
+  std::map<std::string, std::size_t> named_groups;
+  std::vector<std::string> group_colors;
+  std::vector<std::size_t> group_of_row(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const LabelRow& row = rows[i];
+    auto [found, added] = named_groups.try_emplace(row.group, group_colors.size());
+    if (row.group.empty() || added) {
+      group_of_row[i] = group_colors.size();
+      group_colors.push_back(row.color);
+    } else {
+      group_of_row[i] = found->second;
+    }
+  }
+  if (group_colors.size() < folds) {
+    return Error{ErrorCode::InvalidArgument, std::to_string(group_colors.size()) +
+                                                 " objects (groups) cannot fill " +
+                                                 std::to_string(folds) + " folds"};
+  }
+  std::vector<std::size_t> order(group_colors.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return group_colors[a] < group_colors[b]; });
+  std::vector<std::size_t> fold_of_group(group_colors.size());
+  for (std::size_t k = 0; k < order.size(); ++k) fold_of_group[order[k]] = k % folds;
+  std::vector<std::size_t> fold_of_row(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) fold_of_row[i] = fold_of_group[group_of_row[i]];
+  return fold_of_row;
+}
+
+Result<CrossValidation> crossValidatePerception(const std::vector<LabelRow>& rows,
+                                                const CrossValidationOptions& options,
+                                                const CrossValidationProgress& progress) {
+  if (auto error = options.validate()) return *error;
+  auto folds = assignFolds(rows, options.folds);
+  if (!folds) return folds.error();
+  CrossValidation result;
+  result.folds = options.folds;
+  result.groups = 0;
+  {
+    std::map<std::string, int> named;
+    for (const LabelRow& row : rows) result.groups += row.group.empty() || named[row.group]++ == 0;
+  }
+  auto photos = detail::photoExamples(rows, options.training, result.photos_left_out);
+  if (!photos) return photos.error();
+  const std::vector<detail::TrainingExample> renders =
+      detail::renderExamples(options.training, [&](std::size_t done, std::size_t total) {
+        if (progress) progress(kExtractStage, done, total);
+      });
+  std::vector<detail::WeightedExample> render_examples;
+  for (const detail::TrainingExample& example : renders) render_examples.push_back({&example, 1});
+
+  const std::size_t steps = options.folds + 1;
+  auto baseline = detail::trainOnExamples(render_examples, options.training);
+  if (!baseline) return baseline.error();
+  auto renders_only = perceiveWith(*baseline, rows, options);
+  if (!renders_only) return renders_only.error();
+  result.renders_only = std::move(*renders_only);
+  if (progress) progress(kTrainStage, 1, steps);
+
+  for (std::size_t fold = 0; fold < options.folds; ++fold) {
+    std::vector<detail::WeightedExample> examples = render_examples;
+    std::vector<LabelRow> held_out;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if ((*folds)[i] == fold) {
+        held_out.push_back(rows[i]);
+      } else {
+        examples.push_back({&(*photos)[i], options.training.photo_weight});
+      }
+    }
+    auto models = detail::trainOnExamples(examples, options.training);
+    if (!models) return models.error();
+    auto evaluation = perceiveWith(*models, held_out, options);
+    if (!evaluation) return evaluation.error();
+    if (fold == 0) {
+      result.with_photos = std::move(*evaluation);
+    } else {
+      result.with_photos.merge(*evaluation);
+    }
+    if (progress) progress(kTrainStage, fold + 2, steps);
+  }
+  return result;
+}
+
+}  // namespace hybridcat::eval
