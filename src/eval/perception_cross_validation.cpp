@@ -22,32 +22,45 @@ Result<PerceptionEvaluation> perceiveWith(const PerceptionTrainingResult& models
   return evaluatePerception(*perception, rows.size(), labeledFiles(rows), options.training.threads);
 }
 
+Error tooFewFolds() {
+  return {ErrorCode::InvalidArgument, "cross-validation needs at least 2 folds"};
+}
+
+// The groups of a labels file in order of first appearance (a row without a group is a group
+// of its own): each group's color (that of its first row) and each row's group.
+struct Groups {
+  std::vector<std::string> colors;
+  std::vector<std::size_t> of_row;
+};
+
+Groups groupsOf(const std::vector<LabelRow>& rows) {
+  Groups groups;
+  std::map<std::string, std::size_t> named;
+  for (const LabelRow& row : rows) {
+    auto [found, added] = named.try_emplace(row.group, groups.colors.size());
+    if (row.group.empty() || added) {
+      groups.of_row.push_back(groups.colors.size());
+      groups.colors.push_back(row.color);
+    } else {
+      groups.of_row.push_back(found->second);
+    }
+  }
+  return groups;
+}
+
 }  // namespace
 
 std::optional<Error> CrossValidationOptions::validate() const {
-  if (folds < 2)
-    return Error{ErrorCode::InvalidArgument, "cross-validation needs at least 2 folds"};
+  if (folds < 2) return tooFewFolds();
   if (auto error = training.validate()) return error;
   return perception.validate();
 }
 
 Result<std::vector<std::size_t>> assignFolds(const std::vector<LabelRow>& rows, std::size_t folds) {
-  if (folds < 2)
-    return Error{ErrorCode::InvalidArgument, "cross-validation needs at least 2 folds"};
-  // Groups in order of first appearance; a row without a group is a group of its own.
-  std::map<std::string, std::size_t> named_groups;
-  std::vector<std::string> group_colors;
-  std::vector<std::size_t> group_of_row(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const LabelRow& row = rows[i];
-    auto [found, added] = named_groups.try_emplace(row.group, group_colors.size());
-    if (row.group.empty() || added) {
-      group_of_row[i] = group_colors.size();
-      group_colors.push_back(row.color);
-    } else {
-      group_of_row[i] = found->second;
-    }
-  }
+  if (folds < 2) return tooFewFolds();
+  const Groups groups = groupsOf(rows);
+  const std::vector<std::string>& group_colors = groups.colors;
+  const std::vector<std::size_t>& group_of_row = groups.of_row;
   if (group_colors.size() < folds) {
     return Error{ErrorCode::InvalidArgument, std::to_string(group_colors.size()) +
                                                  " objects (groups) cannot fill " +
@@ -72,11 +85,7 @@ Result<CrossValidation> crossValidatePerception(const std::vector<LabelRow>& row
   if (!folds) return folds.error();
   CrossValidation result;
   result.folds = options.folds;
-  result.groups = 0;
-  {
-    std::map<std::string, int> named;
-    for (const LabelRow& row : rows) result.groups += row.group.empty() || named[row.group]++ == 0;
-  }
+  result.groups = groupsOf(rows).colors.size();
   auto photos = detail::photoExamples(rows, options.training, result.photos_left_out);
   if (!photos) return photos.error();
   const std::vector<detail::TrainingExample> renders =

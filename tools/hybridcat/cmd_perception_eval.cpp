@@ -299,7 +299,7 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
                    "with --cross-validate: how many times each photograph counts against one "
                    "render")
       ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
   command
       ->add_option("--training-scenes", o->training_scenes,
                    "with --cross-validate: renders each fold trains on (as hybridcat train "

@@ -111,7 +111,7 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
       ->add_option("--photo-weight", o->training.photo_weight,
                    "how many times each photograph counts against one render")
       ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
   addSegmentationTuning(*command, o->training.segmentation);
   addPaletteOption(*command, o->palette);
   addColorInputsOption(*command, o->color_inputs);
