@@ -159,6 +159,10 @@ TEST(PerceptionCli, PerceptionEvalCrossValidatesTrainingOnTheLabeledPhotographs)
   EXPECT_EQ(support, 6u);
 
   EXPECT_EQ(run("perception-eval -q --cross-validate 3").exit_code, 2);  // needs --labels
+  // Options that would be ignored are refused.
+  EXPECT_EQ(run("perception-eval -q --photo-weight 5").exit_code, 2);
+  EXPECT_EQ(run("perception-eval -q --labels " + labels + " --seed 3").exit_code, 2);
+  EXPECT_EQ(run("perception-eval -q --labels " + labels + " --palette survey").exit_code, 2);
   EXPECT_EQ(run("perception-eval -q --labels " + labels + " --cross-validate 7").exit_code, 2);
 }
 

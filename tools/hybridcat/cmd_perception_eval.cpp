@@ -27,6 +27,7 @@ struct PerceptionEvalOptions {
   std::uint64_t seed = render::kHeldOutSeed;
   bool other = false;
   std::string palette{render::toString(render::SceneOptions{}.palette)};
+  bool palette_given = false;
   std::string color_inputs{vision::toString(vision::ColorInputs::AB)};
   PerceptionFlags perception;
   std::size_t cross_validate = 0;  ///< folds; 0: evaluate the given models
@@ -182,6 +183,11 @@ int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRo
 }
 
 int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
+  if (!o.labels.empty() && o.cross_validate == 0 && o.palette_given) {
+    return reportError({ErrorCode::InvalidArgument,
+                        "--palette describes renders: with --labels it needs --cross-validate, "
+                        "whose training renders it chooses"});
+  }
   if (o.cross_validate > 0) {
     auto rows = eval::readLabelsCsv(o.labels);
     if (!rows) return reportError(rows.error());
@@ -278,14 +284,22 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
       "perception-eval",
       "The paper's classification tables (P(Y=c|X=c), P(X=c|Y=c)) and confusion matrices, on "
       "held-out renders or on a labels file of photographs");
-  command->add_option("--labels", o->labels,
-                      "CSV with header file,color,shape (other columns ignored; paths relative "
-                      "to the file); colors outside the four classes get their own row");
+  auto* labels =
+      command->add_option("--labels", o->labels,
+                          "CSV with header file,color,shape (other columns ignored; paths "
+                          "relative to the file); colors outside the four classes get their "
+                          "own row");
+  // The options that describe held-out renders are refused with --labels rather than ignored.
   command->add_option("--count,-n", o->count, "held-out renders to evaluate (without --labels)")
-      ->capture_default_str();
-  command->add_option("--seed", o->seed, "seed of the held-out renders")->capture_default_str();
-  command->add_flag("--other", o->other, "include renders of unknown colors (without --labels)");
+      ->capture_default_str()
+      ->excludes(labels);
+  command->add_option("--seed", o->seed, "seed of the held-out renders (without --labels)")
+      ->capture_default_str()
+      ->excludes(labels);
+  command->add_flag("--other", o->other, "include renders of unknown colors (without --labels)")
+      ->excludes(labels);
   addPaletteOption(*command, o->palette);
+  command->get_option("--palette")->each([o](const std::string&) { o->palette_given = true; });
   addPerceptionFlags(*command, o->perception);
   auto* cross_validate =
       command
@@ -299,15 +313,18 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
                    "with --cross-validate: how many times each photograph counts against one "
                    "render")
       ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}))
+      ->needs(cross_validate);
   command
       ->add_option("--training-scenes", o->training_scenes,
                    "with --cross-validate: renders each fold trains on (as hybridcat train "
                    "--scenes)")
       ->capture_default_str()
-      ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}));
+      ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}))
+      ->needs(cross_validate);
   addColorInputsOption(*command, o->color_inputs, "with --cross-validate: ");
-  cross_validate->needs(command->get_option("--labels"));
+  command->get_option("--color-inputs")->needs(cross_validate);
+  cross_validate->needs(labels);
   cross_validate->excludes(command->get_option("--models"));
   command->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
   command->add_flag("--json", o->json,
