@@ -98,6 +98,13 @@ nlohmann::json tableJson(const eval::ConfusionMatrix& m) {
   return out;
 }
 
+// The first ten images without an answer, with the reason.
+void printFailures(std::ostream& out, const std::vector<Error>& failures) {
+  for (std::size_t i = 0; i < std::min<std::size_t>(failures.size(), 10); ++i) {
+    out << "no answer: " << failures[i].message << "\n";
+  }
+}
+
 // One feature's cross-validated table next to the renders-only one and the paper's.
 void printComparison(std::ostream& out,
                      const std::string& feature,
@@ -157,28 +164,35 @@ int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRo
     out["mode"] = o.perception.mode;
     out["source"] = o.labels;
     out["palette"] = o.palette;
-    out["cross_validation"] = {
-        {"folds", result->folds}, {"groups", result->groups}, {"photo_weight", o.photo_weight}};
+    out["cross_validation"] = {{"folds", result->folds},
+                               {"groups", result->groups},
+                               {"photo_weight", o.photo_weight},
+                               {"training_scenes", o.training_scenes},
+                               {"color_inputs", o.color_inputs}};
     out["color"] = tableJson(result->with_photos.color);
     out["shape"] = tableJson(result->with_photos.shape);
     out["renders_only"] = {{"color", tableJson(result->renders_only.color)},
                            {"shape", tableJson(result->renders_only.shape)}};
     out["failed"] = result->with_photos.failures.size();
+    nlohmann::json failures = nlohmann::json::array();
+    for (const Error& e : result->with_photos.failures) failures.push_back(e.message);
+    out["failures"] = failures;
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
   std::cout << "perception (" << o.perception.mode << " segmentation) on " << rows.size()
             << " labeled images of " << o.labels << ", cross-validated in " << result->folds
-            << " folds of " << result->groups << " objects: each fold trains on "
-            << options.training.scenes << " renders (palette " << o.palette
-            << ") and the other folds' photographs, each weighted " << o.photo_weight
-            << "; renders only: the same training without photographs\n";
+            << " folds of " << result->groups << " objects\neach fold trains on "
+            << options.training.scenes << " renders (palette " << o.palette << ", color inputs "
+            << o.color_inputs << ") and the other folds' photographs, each weighted "
+            << o.photo_weight << "; renders only: the same training without photographs\n";
   std::cout << result->with_photos.failures.size() << " without an answer\n\n";
   printComparison(std::cout, "color", result->renders_only.color, result->with_photos.color);
   printComparison(std::cout, "shape", result->renders_only.shape, result->with_photos.shape);
   std::cout << "with photos:\n";
   printTable(std::cout, "color", result->with_photos.color);
   printTable(std::cout, "shape", result->with_photos.shape);
+  printFailures(std::cout, result->with_photos.failures);
   return kExitOk;
 }
 
@@ -270,9 +284,7 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
   std::cout << "\n";
   printTable(std::cout, "color", result.color);
   printTable(std::cout, "shape", result.shape);
-  for (std::size_t i = 0; i < std::min<std::size_t>(result.failures.size(), 10); ++i) {
-    std::cout << "no answer: " << result.failures[i].message << "\n";
-  }
+  printFailures(std::cout, result.failures);
   return kExitOk;
 }
 
