@@ -28,8 +28,9 @@ class FeatureExtractor {
 enum class ColorInputs {
   /// a and b, L dropped: the paper's 8 inputs. The default.
   AB,
-  /// a and b as above, then L of the same four quarters: 12 inputs. Lightness is what tells a
-  /// light brown from a yellow and a dark red from a brown; the paper drops it.
+  /// a and b as above, then L of the same four quarters: 12 inputs. Beyond the paper, for
+  /// asking what lightness adds (a light brown and a yellow differ mostly in L);
+  /// docs/perception.md measures it.
   ABL,
 };
 /// "ab", "abl".
