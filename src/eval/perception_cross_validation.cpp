@@ -62,9 +62,11 @@ Result<std::vector<std::size_t>> assignFolds(const std::vector<LabelRow>& rows, 
   const std::vector<std::string>& group_colors = groups.colors;
   const std::vector<std::size_t>& group_of_row = groups.of_row;
   if (group_colors.size() < folds) {
-    return Error{ErrorCode::InvalidArgument, std::to_string(group_colors.size()) +
-                                                 " objects (groups) cannot fill " +
-                                                 std::to_string(folds) + " folds"};
+    const std::size_t objects = group_colors.size();
+    return Error{ErrorCode::InvalidArgument,
+                 "the labels show " + std::to_string(objects) +
+                     (objects == 1 ? " object (group)" : " objects (groups)") + ", too few for " +
+                     std::to_string(folds) + " folds"};
   }
   std::vector<std::size_t> order(group_colors.size());
   std::iota(order.begin(), order.end(), 0);
