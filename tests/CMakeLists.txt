@@ -57,7 +57,8 @@ if(HYBRIDCAT_BUILD_TOOLS)
   hybridcat_add_test_suite(cli_tests tools/cli_test.cpp tools/perception_cli_test.cpp
                            tools/session_images_test.cpp tools/session_test.cpp)
   target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_definitions(cli_tests PRIVATE HYBRIDCAT_CLI="$<TARGET_FILE:hybridcat_cli>")
+  target_compile_definitions(cli_tests PRIVATE HYBRIDCAT_CLI="$<TARGET_FILE:hybridcat_cli>"
+                                               HYBRIDCAT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   add_dependencies(cli_tests hybridcat_cli)
 endif()
 

@@ -56,8 +56,15 @@ Result<ObjectStream> makeImageMultiset(const SortingScenarioOptions& options,
                                        Rng& rng,
                                        std::size_t threads) {
   if (auto error = options.validate()) return *error;
-  static const Result<vision::Perception> perception = vision::Perception::withShippedModels();
-  if (!perception) return perception.error();
+  static const Result<vision::Perception> shipped = vision::Perception::withShippedModels();
+  if (!options.perception && !shipped) return shipped.error();
+  const vision::Perception* perception = options.perception ? options.perception.get() : &*shipped;
+  const knowledge::Schema expected = knowledge::Schema::sortingScenario();
+  if (perception->schema() != expected) {
+    return Error{ErrorCode::InvalidArgument,
+                 "the perception's features " + perception->schema().describe() +
+                     " are not the sorting scenario's " + expected.describe()};
+  }
   ObjectStream stream{perception->schema(), knowledge::ActionSet::sortingScenario(), {}};
   // Each object gets its own scene stream, drawn in order, so threads cannot change a pixel.
   const std::vector<SortingType> types = multisetTypes(options);

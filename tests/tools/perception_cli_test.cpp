@@ -175,4 +175,31 @@ TEST(PerceptionCli, TrainRefusesAPhotographItCannotRead) {
   EXPECT_FALSE(std::filesystem::exists(dir / "models" / "color_mlp.yml"));
 }
 
+TEST(PerceptionCli, SortImagesVariantPerceivesWithTheModelsAskedFor) {
+  const std::string sort = "sort --variant images --objects 12 --permutations 2 --json";
+  const Output shipped = run(sort);
+  ASSERT_EQ(shipped.exit_code, 0);
+  // The model files the shipped models were compiled from see exactly the same objects.
+  const Output from_files = run(sort + " --models " + HYBRIDCAT_MODELS_DIR);
+  ASSERT_EQ(from_files.exit_code, 0);
+  const auto shipped_json = nlohmann::json::parse(shipped.out);
+  const auto files_json = nlohmann::json::parse(from_files.out);
+  EXPECT_EQ(files_json["runs"], shipped_json["runs"]);
+  EXPECT_EQ(files_json["summary"], shipped_json["summary"]);
+  EXPECT_NE(files_json["input"].get<std::string>().find("with the models of"), std::string::npos);
+
+  const auto dir = scratch("sort_models");
+  std::filesystem::create_directories(dir / "broken");
+  std::ofstream(dir / "broken" / "color_mlp.yml") << "not a model";
+  std::filesystem::copy_file(std::string(HYBRIDCAT_MODELS_DIR) + "/shape_mlp.yml",
+                             dir / "broken" / "shape_mlp.yml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const Output broken = run(sort + " --models " + (dir / "broken").string());
+  EXPECT_NE(broken.exit_code, 0);
+  EXPECT_TRUE(broken.out.empty());
+  EXPECT_EQ(
+      run("stream --variant images --objects 6 --models " + (dir / "missing").string()).exit_code,
+      4);
+}
+
 }  // namespace

@@ -200,6 +200,11 @@ int runSort(const SortOptions& o) {
           "; perception misread the color or shape of " + std::to_string(misread) +
           (o.redraw ? " of the " + std::to_string(made->size() * scenario->objects) + " pictures"
                     : " of them");
+      const PerceptionFlags& perception = o.scenario.perception;
+      if (!perception.models.empty()) description += ", with the models of " + perception.models;
+      if (perception.mode != PerceptionFlags{}.mode) {
+        description += ", " + perception.mode + " segmentation";
+      }
     }
     result = eval::runPermutations(*made, experiment,
                                    [&progress](std::size_t d, std::size_t t) { progress(d, t); });

@@ -30,30 +30,37 @@ Result<vision::Perception> PerceptionFlags::resolve() const {
   return vision::Perception::paper(std::move(*color), std::move(*shape), options);
 }
 
-void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags) {
+void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::string& when) {
   command
       .add_option("--mode", flags.mode,
-                  "segmentation: accurate (background model + GrabCut) or fast (background "
-                  "model only, smaller working image)")
+                  when +
+                      "segmentation: accurate (background model + GrabCut) or fast "
+                      "(background model only, smaller working image)")
       ->capture_default_str();
   command.add_option("--models", flags.models,
-                     "directory with color_mlp.yml and shape_mlp.yml (default: the shipped "
-                     "models)");
+                     when +
+                         "directory with color_mlp.yml and shape_mlp.yml (default: the "
+                         "shipped models)");
   command.add_flag("--parallel", flags.parallel,
-                   "run the color and shape extractors on two threads per image");
-  addSegmentationTuning(command, flags.tuning);
+                   when + "run the color and shape extractors on two threads per image");
+  addSegmentationTuning(command, flags.tuning, when);
 }
 
-void addSegmentationTuning(CLI::App& command, vision::SegmentationOptions& options) {
+void addSegmentationTuning(CLI::App& command,
+                           vision::SegmentationOptions& options,
+                           const std::string& when) {
   command
       .add_option("--threshold", options.threshold,
-                  "segmentation: distance from the background model, in robust standard "
-                  "deviations of the image border, above which a pixel is object-like")
+                  when +
+                      "segmentation: distance from the background model, in robust standard "
+                      "deviations of the image border, above which a pixel is object-like")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       .add_option("--darkening-weight", options.darkening_weight,
-                  "segmentation: weight of darkening in the distance (low ignores shadows)")
+                  when +
+                      "segmentation: weight of darkening in the distance (low ignores "
+                      "shadows)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
 }

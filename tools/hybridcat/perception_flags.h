@@ -25,10 +25,14 @@ struct PerceptionFlags {
   Result<vision::PerceptionOptions> options() const;
 };
 
-void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags);
+/// --mode, --models, --parallel and the segmentation tuning; `when` starts each help text
+/// (e.g. "images variant: ").
+void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::string& when = "");
 
 /// --threshold and --darkening-weight, the segmentation's two tuning knobs.
-void addSegmentationTuning(CLI::App& command, vision::SegmentationOptions& options);
+void addSegmentationTuning(CLI::App& command,
+                           vision::SegmentationOptions& options,
+                           const std::string& when = "");
 
 /// --palette: what the renderer's four colors mean (survey or ranges).
 void addPaletteOption(CLI::App& command, std::string& palette);

@@ -1,6 +1,7 @@
 #include "scenario_flags.h"
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <sstream>
 
 namespace hybridcat::cli {
@@ -32,6 +33,10 @@ Result<eval::SortingScenarioOptions> ScenarioFlags::resolve(eval::SortingVariant
                      std::to_string(i)};
   }
   if (auto error = options.validate()) return *error;
+  // Loaded for every variant: sweep resolves the scenario once for all its variants.
+  auto perceiving = perception.resolve();
+  if (!perceiving) return perceiving.error();
+  options.perception = std::make_shared<const vision::Perception>(std::move(*perceiving));
   return options;
 }
 
@@ -46,6 +51,7 @@ void addScenarioFlags(CLI::App& command, ScenarioFlags& flags) {
       ->capture_default_str();
   command.add_option("--seed", flags.seed, "seed of the objects, their orders and the learners")
       ->capture_default_str();
+  addPerceptionFlags(command, flags.perception, "images variant: ");
 }
 
 }  // namespace hybridcat::cli

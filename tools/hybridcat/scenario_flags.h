@@ -5,6 +5,7 @@
 
 #include "hybridcat/core/result.h"
 #include "hybridcat/eval/sorting_scenario.h"
+#include "perception_flags.h"
 
 namespace CLI {
 class App;
@@ -17,8 +18,10 @@ struct ScenarioFlags {
   std::size_t objects = 100;
   std::string frequencies = "1,1,1,1,1,1";
   std::uint64_t seed = 1;
+  /// How the Images variant perceives its rendered objects.
+  PerceptionFlags perception;
 
-  /// Scenario options for `variant`, or an error naming the bad flag.
+  /// Scenario options for `variant`, or an error naming the bad flag or model file.
   Result<eval::SortingScenarioOptions> resolve(eval::SortingVariant variant) const;
 };
 

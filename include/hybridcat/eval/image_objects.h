@@ -26,9 +26,10 @@ Result<std::vector<double>> perceivedFeatures(SortingType type,
                                               const render::SceneOptions& scene,
                                               Rng& rng);
 
-/// The Images variant's multiset: per object perceivedFeatures() with the shipped models,
-/// scenes drawn in order from `rng`, rendered and perceived on `threads` threads (the result
-/// does not depend on it).
+/// The Images variant's multiset: per object perceivedFeatures() with options.perception (by
+/// default the shipped models), scenes drawn in order from `rng`, rendered and perceived on
+/// `threads` threads (the result does not depend on it). A perception whose schema is not the
+/// sorting scenario's is an InvalidArgument error.
 Result<ObjectStream> makeImageMultiset(const SortingScenarioOptions& options,
                                        Rng& rng,
                                        std::size_t threads = 0);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,6 +11,10 @@
 #include "hybridcat/core/result.h"
 #include "hybridcat/core/rng.h"
 #include "hybridcat/eval/object_stream.h"
+
+namespace hybridcat::vision {
+class Perception;
+}
 
 namespace hybridcat::eval {
 
@@ -52,6 +57,9 @@ struct SortingScenarioOptions {
   /// holds objects * f / sum(f) of each, rounded by largest remainder.
   std::array<double, kSortingTypeCount> frequencies{1, 1, 1, 1, 1, 1};
   SortingVariant variant = SortingVariant::Exact;
+  /// The Images variant's perception, which sees the rendered objects (e.g. with models of
+  /// `hybridcat train --photos` or `--color-inputs abl`); empty: the shipped models.
+  std::shared_ptr<const vision::Perception> perception;
 
   std::optional<Error> validate() const;
 };
