@@ -82,8 +82,9 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
   auto o = std::make_shared<TrainOptions>();
   auto* command = app.add_subcommand(
       "train",
-      "Render labeled scenes and train the color (8-10-4) and shape (2-2-2) MLPs with RPROP; "
-      "the defaults reproduce the shipped models in models/ bit for bit");
+      "Render labeled scenes and train the color (8-10-4) and shape (2-2-2) MLPs with RPROP, "
+      "on labeled photographs too with --photos; the defaults reproduce the shipped models in "
+      "models/ bit for bit");
   command->add_option("--out,-o", o->output, "directory for color_mlp.yml and shape_mlp.yml")
       ->capture_default_str();
   command->add_option("--seed", o->training.seed, "seed of the training scenes")
