@@ -49,15 +49,24 @@ std::string ratio(std::size_t part, std::size_t whole) {
          std::to_string(part) + "/" + std::to_string(whole) + ")";
 }
 
+// P(Y=c|X=c) and P(X=c|Y=c) of class c, with their counts.
+std::pair<std::string, std::string> classCells(const eval::ConfusionMatrix& m, std::size_t c) {
+  return {ratio(m.counts()[c][c], m.support(c)), ratio(m.counts()[c][c], m.answered(c))};
+}
+
+// The paper's two entries for a class, "-" for a class it does not have.
+std::pair<std::string, std::string> paperCells(const std::string& name) {
+  const auto paper = kPaperTable.find(name);
+  if (paper == kPaperTable.end()) return {"-", "-"};
+  return {formatNumber(paper->second.first, 2), formatNumber(paper->second.second, 2)};
+}
+
 void printTable(std::ostream& out, const std::string& feature, const eval::ConfusionMatrix& m) {
   TextTable table({feature, "P(Y=c|X=c)", "P(X=c|Y=c)", "paper P(Y|X)", "paper P(X|Y)"});
   for (std::size_t c = 0; c < m.classes().size(); ++c) {
-    const std::string& name = m.classes()[c];
-    const auto paper = kPaperTable.find(name);
-    table.addRow({name, ratio(m.counts()[c][c], m.support(c)),
-                  ratio(m.counts()[c][c], m.answered(c)),
-                  paper == kPaperTable.end() ? "-" : formatNumber(paper->second.first, 2),
-                  paper == kPaperTable.end() ? "-" : formatNumber(paper->second.second, 2)});
+    const auto [recall, precision] = classCells(m, c);
+    const auto [paper_recall, paper_precision] = paperCells(m.classes()[c]);
+    table.addRow({m.classes()[c], recall, precision, paper_recall, paper_precision});
   }
   table.print(out);
   out << "accuracy " << formatNumber(m.accuracy(), 4) << " over " << m.total() << " objects\n\n";
@@ -113,14 +122,11 @@ void printComparison(std::ostream& out,
   TextTable table({feature, "renders only P(Y=c|X=c)", "P(X=c|Y=c)", "with photos P(Y=c|X=c)",
                    "P(X=c|Y=c)", "paper P(Y|X)", "paper P(X|Y)"});
   for (std::size_t c = 0; c < with_photos.classes().size(); ++c) {
-    const std::string& name = with_photos.classes()[c];
-    const auto paper = kPaperTable.find(name);
-    table.addRow({name, ratio(renders_only.counts()[c][c], renders_only.support(c)),
-                  ratio(renders_only.counts()[c][c], renders_only.answered(c)),
-                  ratio(with_photos.counts()[c][c], with_photos.support(c)),
-                  ratio(with_photos.counts()[c][c], with_photos.answered(c)),
-                  paper == kPaperTable.end() ? "-" : formatNumber(paper->second.first, 2),
-                  paper == kPaperTable.end() ? "-" : formatNumber(paper->second.second, 2)});
+    const auto [before_recall, before_precision] = classCells(renders_only, c);
+    const auto [recall, precision] = classCells(with_photos, c);
+    const auto [paper_recall, paper_precision] = paperCells(with_photos.classes()[c]);
+    table.addRow({with_photos.classes()[c], before_recall, before_precision, recall, precision,
+                  paper_recall, paper_precision});
   }
   table.print(out);
   out << "accuracy " << formatNumber(renders_only.accuracy(), 4) << " renders only, "
@@ -320,13 +326,7 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
                        "next to the renders (an optional column group keeps the pictures of "
                        "one object in one fold); prints it next to training on renders alone")
           ->check(CLI::Range(std::size_t{2}, std::size_t{1000}));
-  command
-      ->add_option("--photo-weight", o->photo_weight,
-                   "with --cross-validate: how many times each photograph counts against one "
-                   "render")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}))
-      ->needs(cross_validate);
+  addPhotoWeightOption(*command, o->photo_weight, "with --cross-validate: ")->needs(cross_validate);
   command
       ->add_option("--training-scenes", o->training_scenes,
                    "with --cross-validate: renders each fold trains on (as hybridcat train "

@@ -108,11 +108,7 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
                       "labels file of photographs to train on next to the renders (header "
                       "file,color,shape as for perception-eval; a color or shape outside the "
                       "classes trains only the other network)");
-  command
-      ->add_option("--photo-weight", o->training.photo_weight,
-                   "how many times each photograph counts against one render")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
+  addPhotoWeightOption(*command, o->training.photo_weight);
   addSegmentationTuning(*command, o->training.segmentation);
   addPaletteOption(*command, o->palette);
   addColorInputsOption(*command, o->color_inputs);

@@ -94,4 +94,12 @@ Result<vision::ColorInputs> resolveColorInputs(const std::string& color_inputs) 
                "--color-inputs: unknown inputs '" + color_inputs + "' (ab or abl)"};
 }
 
+CLI::Option* addPhotoWeightOption(CLI::App& command, std::size_t& weight, const std::string& when) {
+  return command
+      .add_option("--photo-weight", weight,
+                  when + "how many times each photograph counts against one render")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
+}
+
 }  // namespace hybridcat::cli

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "hybridcat/core/result.h"
@@ -8,7 +9,8 @@
 
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace hybridcat::cli {
 
@@ -42,6 +44,12 @@ Result<render::Palette> resolvePalette(const std::string& palette);
 /// starts the help text (e.g. "with --cross-validate: ").
 void addColorInputsOption(CLI::App& command, std::string& color_inputs, std::string when = "");
 Result<vision::ColorInputs> resolveColorInputs(const std::string& color_inputs);
+
+/// --photo-weight: how many times a training photograph counts against one render; `when`
+/// starts the help text. Returns the option, for further constraints.
+CLI::Option* addPhotoWeightOption(CLI::App& command,
+                                  std::size_t& weight,
+                                  const std::string& when = "");
 
 /// The model files `hybridcat train` writes into a directory.
 inline constexpr const char* kColorModelFile = "color_mlp.yml";
