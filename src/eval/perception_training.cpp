@@ -121,6 +121,9 @@ std::string provenanceOf(const PerceptionTrainingOptions& options) {
                      formatShort(options.segmentation.threshold) + ", darkening weight " +
                      formatShort(options.segmentation.darkening_weight);
   // Only a choice other than the paper's is named, so the shipped models' files stay as they are.
+  if (options.segmentation.shadow_texture > 0) {
+    text += ", shadow texture " + formatShort(options.segmentation.shadow_texture);
+  }
   if (options.color_inputs != vision::ColorInputs::AB) {
     text += ", color inputs " + std::string(vision::toString(options.color_inputs));
   }

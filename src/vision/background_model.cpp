@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 namespace hybridcat::vision::detail {
@@ -46,6 +48,10 @@ constexpr double kShadowNoise = 4.0;
 // Cast shadows under room light keep at least this share of the light; anything darker that
 // keeps the table's chromaticity is a dark object of the table's hue (a brown apple on wood).
 constexpr float kDarkestShadow = 0.45f;
+
+// Floor of the border's texture level (median absolute Laplacian of L, 8-bit Lab units), so a
+// perfectly flat synthetic table does not make every speck of JPEG or sensor noise "rough".
+constexpr double kMinTexture = 2.0;
 
 struct Sample {
   cv::Point point;
@@ -135,6 +141,25 @@ cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const Distanc
     }
   }
 
+  // Texture: the median absolute Laplacian of L around each pixel. A shadow darkens the table
+  // and keeps its texture; fur, grain and print are rougher than the table. The median, unlike
+  // the mean, ignores the two pixel rows a shadow's sharp edge lights up.
+  cv::Mat texture;
+  float texture_limit = std::numeric_limits<float>::infinity();
+  if (weights.shadow_texture > 0) {
+    cv::Mat lightness;
+    cv::extractChannel(lab, lightness, 0);
+    cv::Mat laplacian;
+    cv::Laplacian(lightness, laplacian, CV_32F, 1);
+    texture = cv::abs(laplacian);
+    cv::medianBlur(texture, texture, 5);
+    std::vector<float> border_texture;
+    border_texture.reserve(samples.size());
+    for (const Sample& s : samples) border_texture.push_back(texture.at<float>(s.point));
+    texture_limit = static_cast<float>(weights.shadow_texture *
+                                       std::max(kMinTexture, median(std::move(border_texture))));
+  }
+
   cv::Mat distance(rows, cols, CV_32F);
   const float inv_l = static_cast<float>(1.0 / spread[0]);
   const float inv_a = static_cast<float>(1.0 / spread[1]);
@@ -168,6 +193,7 @@ cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const Distanc
         const float expected = factor * model[static_cast<std::size_t>(3 + c)];
         shadow = std::fabs(color[x][c] - expected) <= tolerance * expected + noise;
       }
+      if (shadow && !texture.empty() && texture.at<float>(y, x) > texture_limit) shadow = false;
       if (shadow) out[x] = 0.0f;
     }
   }

@@ -9,6 +9,7 @@ struct DistanceWeights {
   double border_fraction = 0.05;
   double darkening_weight = 0.5;
   double shadow_tolerance = 0.08;
+  double shadow_texture = 0.0;
 };
 
 /// How far each pixel is from a background modelled on the image border. Per channel of
@@ -21,7 +22,9 @@ struct DistanceWeights {
 /// A pixel darker than the model by the same factor in all three BGR channels (within
 /// `shadow_tolerance` of that factor) is a cast shadow on the table, not an object, and gets
 /// distance 0: shadows scale light, objects change its color. Only factors of at least 0.45
-/// count: a darker patch with the table's chromaticity is an object of the table's hue.
+/// count: a darker patch with the table's chromaticity is an object of the table's hue. With
+/// `shadow_texture` > 0, a would-be shadow pixel whose 5x5 median absolute Laplacian of L
+/// exceeds that many times the border's median is object too: shadows keep the table's texture.
 cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const DistanceWeights& weights);
 
 }  // namespace hybridcat::vision::detail

@@ -163,6 +163,9 @@ std::optional<Error> SegmentationOptions::validate() const {
   if (!(shadow_tolerance >= 0 && shadow_tolerance < 1)) {
     return Error{ErrorCode::InvalidArgument, "shadow_tolerance must be in [0, 1)"};
   }
+  if (!(shadow_texture >= 0 && std::isfinite(shadow_texture))) {
+    return Error{ErrorCode::InvalidArgument, "shadow_texture must be 0 (off) or positive"};
+  }
   if (!(darkening_weight >= 0 && darkening_weight <= 1)) {
     return Error{ErrorCode::InvalidArgument, "darkening_weight must be in [0, 1]"};
   }
@@ -203,8 +206,10 @@ Result<Segmentation> segmentObject(const cv::Mat& image,
   lab8.convertTo(lab, CV_32F);
   cv::Mat bgr;
   result.image.convertTo(bgr, CV_32F);
-  const cv::Mat distance = detail::backgroundDistance(
-      lab, bgr, {options.border_fraction, options.darkening_weight, options.shadow_tolerance});
+  const cv::Mat distance =
+      detail::backgroundDistance(lab, bgr,
+                                 {options.border_fraction, options.darkening_weight,
+                                  options.shadow_tolerance, options.shadow_texture});
   cv::Mat foreground = distance > options.threshold;
   const cv::Mat small = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3));
   const cv::Mat medium = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "hybridcat/eval/perception_eval.h"
@@ -44,12 +45,17 @@ TEST_P(SegmentationModes, FindsADiscOnAShadedTable) {
   image.convertTo(darker, -1, 0.6);
   darker.copyTo(image, shadow);
   image.setTo(cv::Scalar(30, 40, 190), truth);
-  auto found = segmentObject(image, mode(GetParam()));
-  ASSERT_TRUE(found.ok()) << found.error().message;
-  cv::Mat expected;
-  cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
-  EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93);
-  EXPECT_EQ(found->competing, 0);
+  // The shadow's sharp edge must not pass for texture either.
+  for (const double texture : {0.0, 3.0}) {
+    SegmentationOptions options = mode(GetParam());
+    options.shadow_texture = texture;
+    auto found = segmentObject(image, options);
+    ASSERT_TRUE(found.ok()) << found.error().message;
+    cv::Mat expected;
+    cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
+    EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93) << "shadow_texture " << texture;
+    EXPECT_EQ(found->competing, 0);
+  }
 }
 
 TEST_P(SegmentationModes, FindsAPaleBlockOnWhitePaper) {
@@ -66,6 +72,52 @@ TEST_P(SegmentationModes, FindsAPaleBlockOnWhitePaper) {
   cv::Mat expected;
   cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
   EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93);
+}
+
+// Grey fur on light paper: every pixel is the paper darkened by one factor in all channels,
+// as in a shadow, but the factor changes from patch to patch. Beside it lies a smooth shadow.
+TEST_P(SegmentationModes, ShadowTextureKeepsATexturedNeutralObject) {
+  cv::Mat image = table({640, 480}, cv::Scalar(226, 232, 236));
+  const cv::Mat paper = image.clone();
+  cv::Mat truth = cv::Mat::zeros(image.size(), CV_8U);
+  cv::circle(truth, {300, 240}, 100, cv::Scalar(255), cv::FILLED, cv::LINE_8);
+  cv::Mat shadow = cv::Mat::zeros(image.size(), CV_8U);
+  cv::circle(shadow, {340, 270}, 100, cv::Scalar(255), cv::FILLED);
+  cv::Mat darker;
+  paper.convertTo(darker, -1, 0.6);
+  darker.copyTo(image, shadow);
+  cv::RNG rng(11);
+  for (int y = 0; y < image.rows; y += 4) {
+    for (int x = 0; x < image.cols; x += 4) {
+      const double factor = rng.uniform(0.45, 0.8);
+      for (int dy = 0; dy < 4; ++dy) {
+        for (int dx = 0; dx < 4; ++dx) {
+          if (truth.at<uchar>(y + dy, x + dx) == 0) continue;
+          const cv::Vec3b p = paper.at<cv::Vec3b>(y + dy, x + dx);
+          for (int c = 0; c < 3; ++c) {
+            image.at<cv::Vec3b>(y + dy, x + dx)[c] = cv::saturate_cast<uchar>(p[c] * factor);
+          }
+        }
+      }
+    }
+  }
+  SegmentationOptions options = mode(GetParam());
+  options.shadow_texture = 3;
+  auto found = segmentObject(image, options);
+  ASSERT_TRUE(found.ok()) << found.error().message;
+  cv::Mat expected;
+  cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
+  EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.9);
+  EXPECT_EQ(found->competing, 0);
+
+  // Without the texture rule the fur passes for shadow.
+  options.shadow_texture = 0;
+  auto untextured = segmentObject(image, options);
+  if (untextured.ok()) {
+    EXPECT_LT(eval::maskIou(untextured->mask, expected > 127), 0.5);
+  } else {
+    EXPECT_EQ(untextured.error().code, ErrorCode::NoObject);
+  }
 }
 
 TEST_P(SegmentationModes, EmptyTableIsNoObject) {
@@ -112,6 +164,11 @@ TEST(SegmentationOptions, RejectsOutOfRangeValues) {
   EXPECT_TRUE(options.validate().has_value());
   options = {};
   options.shadow_tolerance = 1.5;
+  EXPECT_TRUE(options.validate().has_value());
+  options = {};
+  options.shadow_texture = -1;
+  EXPECT_TRUE(options.validate().has_value());
+  options.shadow_texture = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(options.validate().has_value());
   EXPECT_FALSE(SegmentationOptions{}.validate().has_value());
 }

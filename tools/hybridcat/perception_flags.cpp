@@ -63,6 +63,13 @@ void addSegmentationTuning(CLI::App& command,
                       "shadows)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  command
+      .add_option("--shadow-texture", options.shadow_texture,
+                  when +
+                      "segmentation: a would-be shadow rougher in lightness than this many "
+                      "times the image border is object, not shadow (0: off)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
 }
 
 void addPaletteOption(CLI::App& command, std::string& palette) {

@@ -34,6 +34,12 @@ struct SegmentationOptions {
   /// A pixel darker than the background by one factor in all of B, G and R, within this
   /// relative tolerance, is a cast shadow and never object. In [0, 1); 0 turns the test off.
   double shadow_tolerance = 0.08;
+  /// When positive, a would-be shadow pixel whose neighbourhood is rougher in lightness than
+  /// this many times the border's own texture is object (fur, grain, print), not shadow: a
+  /// shadow darkens the table and keeps its texture. 0 (the default, with which the shipped
+  /// models were trained) leaves the shadow test as it is; docs/perception.md P4 has what 3
+  /// measures.
+  double shadow_texture = 0.0;
   /// Candidate regions smaller than this fraction of the image are ignored.
   double min_area_fraction = 0.004;
   /// Another candidate at least this large relative to the chosen one is reported as competing.
