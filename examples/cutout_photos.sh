@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Evaluates perception on photographs of real objects: the cut-out photographs (PNG with an
 # alpha channel) that Debian ships as Tux Paint stamps (package tuxpaint-stamps-default),
-# placed on three plain backgrounds, two of them with a soft cast shadow. The alpha channel
-# gives the true mask, so segmentation is measured too. Then cross-validates training on the
-# photographs next to the renders, in five folds by object. As reported in docs/perception.md.
+# placed on three plain backgrounds, two of them with a soft cast shadow: 92 objects, 276
+# images. The alpha channel gives the true mask, so segmentation is measured too. Then
+# cross-validates training on the photographs next to the renders, in five folds by object. As
+# reported in docs/perception.md.
 # Needs Debian's package registry (the package is about 160 MB) and ImageMagick
 # (apt-get install imagemagick); writes into ${1:-cutout-photos}.
 #
@@ -23,7 +24,11 @@ stamps=extracted/usr/share/tuxpaint/stamps
 # nut stamps, and the red toolbox and the rubber duck. Left out: stamps with several objects
 # (cherries, grapes, garlic bulbs) and slices. The color is the everyday name of the object's
 # color when it is one of the four classes, else "other" (orange, purple, white, black or
-# mixed); "other" shapes are neither round nor box-like.
+# mixed); "other" shapes are neither round nor box-like. After them, from the other
+# photographed stamps (animals, plants, vehicles, tools, instruments, sports, seasonal), every
+# object most of whose surface has one of the four colors by its everyday name; objects of
+# several colors or of a color between two names (a tennis ball, a fox, a marigold, a ginger
+# root) and drawings are left out.
 objects=(
   "food/fruit/apple_fuji red circular"
   "food/fruit/apple_red red circular"
@@ -53,6 +58,53 @@ objects=(
   "food/nuts/pecan brown other"
   "food/nuts/walnut brown other"
   "food/nuts/walnut_shelled brown circular"
+  "sports/cricketball red circular"
+  "sports/australian_rules_football red other"
+  "town/uk_post_box red other"
+  "plants/flowers/rose red other"
+  "plants/flowers/anemone_red red other"
+  "plants/flowers/flower10 red other"
+  "vehicles/auto/beetle red other"
+  "vehicles/auto/sportscar2 red other"
+  "vehicles/emergency/firetruck red other"
+  "household/cylinder red other"
+  "animals/lizards/iguana green other"
+  "animals/insects/grasshopper green other"
+  "household/wheelie_bin green other"
+  "vehicles/masstransit/green_korean_bus green other"
+  "plants/trees/holly_leaves green other"
+  "plants/lettuce_bolted green other"
+  "plants/flowers/daffodil yellow other"
+  "plants/flowers/flower2 yellow other"
+  "plants/flowers/flower3 yellow other"
+  "plants/flowers/yellow-flower yellow other"
+  "military/ammunition/old_naval_shell yellow other"
+  "animals/amphibians/frog-1 brown other"
+  "animals/insects/Brown_slug brown other"
+  "animals/mammals/aquatic/otter brown other"
+  "animals/mammals/bears/bear brown other"
+  "animals/mammals/bears/european-bear brown other"
+  "animals/mammals/bears/toys/edward_bear brown other"
+  "animals/mammals/bovines/cow brown other"
+  "animals/mammals/bovines/gnu-baby brown other"
+  "animals/mammals/camel/camel brown other"
+  "animals/mammals/deer/deer brown other"
+  "animals/mammals/deer/wapiti brown other"
+  "animals/mammals/equines/donkey brown other"
+  "animals/mammals/equines/horse brown other"
+  "animals/mammals/rodents/beaver brown other"
+  "animals/mammals/rodents/marmot brown other"
+  "animals/mammals/rodents/mouse brown other"
+  "animals/mammals/rodents/rat brown other"
+  "animals/marsupials/kangaroo brown other"
+  "hobbies/music/string/cello brown other"
+  "hobbies/music/string/guitar2 brown other"
+  "hobbies/music/string/violin brown other"
+  "household/dishes/utensils/pepper_grinder brown other"
+  "plants/trees/pinecone brown other"
+  "seasonal/christmas/Mince_Pie brown other"
+  "seasonal/christmas/Roast_turkey brown other"
+  "sports/football brown other"
   "food/fruit/Apricot_whole other circular"
   "food/fruit/apricot other circular"
   "food/fruit/avocado other other"
