@@ -105,12 +105,14 @@ Result<CrossValidation> crossValidatePerception(const std::vector<LabelRow>& row
   result.renders_only = std::move(*renders_only);
   if (progress) progress(kTrainStage, 1, steps);
 
+  std::vector<std::size_t> answer_rows;  // the labels row of each answer, fold by fold
   for (std::size_t fold = 0; fold < options.folds; ++fold) {
     std::vector<detail::WeightedExample> examples = render_examples;
     std::vector<LabelRow> held_out;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if ((*folds)[i] == fold) {
         held_out.push_back(rows[i]);
+        answer_rows.push_back(i);
       } else {
         examples.push_back({&(*photos)[i], options.training.photo_weight});
       }
@@ -126,6 +128,12 @@ Result<CrossValidation> crossValidatePerception(const std::vector<LabelRow>& row
     }
     if (progress) progress(kTrainStage, fold + 2, steps);
   }
+  // The folds' answers, put back in the order of the labels file.
+  std::vector<ImageAnswer> in_row_order(rows.size());
+  for (std::size_t k = 0; k < answer_rows.size(); ++k) {
+    in_row_order[answer_rows[k]] = std::move(result.with_photos.answers[k]);
+  }
+  result.with_photos.answers = std::move(in_row_order);
   return result;
 }
 

@@ -62,6 +62,25 @@ void PerceptionEvaluation::merge(const PerceptionEvaluation& other) {
   failures.insert(failures.end(), other.failures.begin(), other.failures.end());
   mask_iou.insert(mask_iou.end(), other.mask_iou.begin(), other.mask_iou.end());
   competing += other.competing;
+  answers.insert(answers.end(), other.answers.begin(), other.answers.end());
+}
+
+namespace {
+
+// A known label answered with another class, or not at all.
+bool misread(const std::string& label, const std::string& answer, const ConfusionMatrix& known) {
+  const auto& classes = known.classes();
+  return std::find(classes.begin(), classes.end(), label) != classes.end() && answer != label;
+}
+
+}  // namespace
+
+bool ImageAnswer::colorMisread(const ConfusionMatrix& known) const {
+  return misread(color, color_answer, known);
+}
+
+bool ImageAnswer::shapeMisread(const ConfusionMatrix& known) const {
+  return misread(shape, shape_answer, known);
 }
 
 double maskIou(const cv::Mat& a, const cv::Mat& b) {
@@ -76,6 +95,7 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
                                         std::size_t threads,
                                         const EvaluationProgress& progress) {
   struct Outcome {
+    std::string name;
     std::string color;
     std::string shape;
     std::optional<std::size_t> color_answer;
@@ -89,6 +109,7 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
   detail::parallelFor(count, threads, [&](std::size_t i) {
     Outcome& outcome = outcomes[i];
     const LabeledImage labeled = source(i);
+    outcome.name = labeled.name;
     outcome.color = labeled.color;
     outcome.shape = labeled.shape;
     if (labeled.unreadable) {
@@ -117,7 +138,14 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
   evaluation.color = ConfusionMatrix(schema.feature(0).characteristics);
   evaluation.shape = ConfusionMatrix(schema.feature(1).characteristics);
   evaluation.images = count;
+  const auto name_of = [](const ConfusionMatrix& matrix, std::optional<std::size_t> answer) {
+    return answer ? matrix.classes().at(*answer) : std::string();
+  };
+  evaluation.answers.reserve(count);
   for (Outcome& outcome : outcomes) {
+    evaluation.answers.push_back({outcome.name, outcome.color, outcome.shape,
+                                  name_of(evaluation.color, outcome.color_answer),
+                                  name_of(evaluation.shape, outcome.shape_answer), outcome.iou});
     if (outcome.failure) evaluation.failures.push_back(*outcome.failure);
     if (!outcome.color.empty()) evaluation.color.add(outcome.color, outcome.color_answer);
     if (!outcome.shape.empty()) evaluation.shape.add(outcome.shape, outcome.shape_answer);

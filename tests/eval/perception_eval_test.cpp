@@ -115,6 +115,33 @@ TEST(EvaluatePerception, HeldOutRendersAreMostlyRight) {
   EXPECT_GE(result.color.accuracy(), 0.9);
   EXPECT_GE(result.shape.accuracy(), 0.9);
   ASSERT_EQ(result.mask_iou.size(), 32u - result.failures.size());
+
+  // Every image's answers, consistent with the tallies.
+  ASSERT_EQ(result.answers.size(), 32u);
+  std::size_t color_misread = 0;
+  std::size_t unanswered = 0;
+  for (const ImageAnswer& answer : result.answers) {
+    EXPECT_FALSE(answer.name.empty());
+    EXPECT_EQ(answer.mask_iou.has_value(), !answer.color_answer.empty());
+    if (answer.color_answer.empty()) ++unanswered;
+    if (answer.colorMisread(result.color)) ++color_misread;
+  }
+  EXPECT_EQ(unanswered, result.failures.size());
+  std::size_t right = 0;
+  for (std::size_t c = 0; c < result.color.classes().size(); ++c) {
+    right += result.color.counts()[c][c];
+  }
+  EXPECT_EQ(color_misread, 32u - right);
+}
+
+TEST(ImageAnswer, AnUnknownLabelIsNeverMisread) {
+  const ConfusionMatrix known({"red", "green"});
+  ImageAnswer answer{"a.png", "other", "circular", "red", "circular", std::nullopt};
+  EXPECT_FALSE(answer.colorMisread(known));
+  answer.color = "green";
+  EXPECT_TRUE(answer.colorMisread(known));
+  answer.color_answer.clear();  // no answer to a known label is a misreading too
+  EXPECT_TRUE(answer.colorMisread(known));
 }
 
 }  // namespace

@@ -169,6 +169,12 @@ TEST(CrossValidatePerception, PerceivesEveryPhotographOnceInEachArm) {
   EXPECT_EQ(result->renders_only.images, 4u);
   EXPECT_EQ(result->with_photos.color.total(), 4u);
   EXPECT_EQ(result->renders_only.shape.total(), 4u);
+  // Each fold's answers go back to their rows.
+  ASSERT_EQ(result->with_photos.answers.size(), photos.size());
+  for (std::size_t i = 0; i < photos.size(); ++i) {
+    EXPECT_EQ(result->with_photos.answers[i].name, photos[i].file) << i;
+    EXPECT_EQ(result->renders_only.answers[i].name, photos[i].file) << i;
+  }
 }
 
 }  // namespace

@@ -85,6 +85,48 @@ TEST(PerceptionCli, PerceptionEvalOnALabelsFileReportsThePapersTables) {
   EXPECT_EQ(json["shape"]["circular"]["support"], 8);
 }
 
+TEST(PerceptionCli, PerceptionEvalNamesTheImagesItMisread) {
+  const auto dir = scratch("misread");
+  ASSERT_EQ(run("render -q -n 8 --width 320 --height 240 -o " + dir.string()).exit_code, 0);
+  // Relabel the first image with a color it does not have.
+  std::ifstream in(dir / "labels.csv");
+  std::string header;
+  std::string first;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::stringstream rest;
+  rest << in.rdbuf();
+  in.close();
+  std::vector<std::string> fields;
+  std::stringstream row(first);
+  for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+  ASSERT_GE(fields.size(), 3u);
+  const std::string file = fields[0];
+  const std::string wrong = fields[1] == "green" ? "red" : "green";
+  fields[1] = wrong;
+  std::string relabeled;
+  for (std::size_t i = 0; i < fields.size(); ++i) relabeled += (i ? "," : "") + fields[i];
+  std::ofstream(dir / "labels.csv") << header << "\n" << relabeled << "\n" << rest.str();
+  const std::string labels = (dir / "labels.csv").string();
+
+  const Output text = run("perception-eval -q --labels " + labels);
+  ASSERT_EQ(text.exit_code, 0);
+  EXPECT_NE(text.out.find(file + ": color " + wrong + " read as "), std::string::npos) << text.out;
+
+  const Output result = run("perception-eval -q --json --labels " + labels);
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  ASSERT_EQ(json["answers"].size(), 8u);
+  const auto& answer = json["answers"][0];
+  EXPECT_NE(answer["file"].get<std::string>().find(file), std::string::npos);
+  EXPECT_EQ(answer["color"], wrong);
+  EXPECT_NE(answer["color_answer"], wrong);
+  EXPECT_TRUE(answer["shape_answer"].is_string());
+  int misread = 0;
+  for (const auto& entry : json["answers"]) misread += entry["color"] != entry["color_answer"];
+  EXPECT_EQ(misread, 8 - static_cast<int>(json["color"]["accuracy"].get<double>() * 8 + 0.5));
+}
+
 TEST(PerceptionCli, PerceptionEvalKeepsUnknownColorsOnTheirOwnRow) {
   const auto dir = scratch("other");
   ASSERT_EQ(run("render -q -n 20 --other --width 320 --height 240 -o " + dir.string()).exit_code,

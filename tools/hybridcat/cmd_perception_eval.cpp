@@ -114,6 +114,46 @@ void printFailures(std::ostream& out, const std::vector<Error>& failures) {
   }
 }
 
+// Images whose known color or shape was read as another class, so they can be looked at; the
+// JSON lists every image's answers.
+void printMisreads(std::ostream& out, const eval::PerceptionEvaluation& evaluation) {
+  constexpr std::size_t kShown = 50;
+  std::size_t misread = 0;
+  for (const eval::ImageAnswer& answer : evaluation.answers) {
+    if (answer.color_answer.empty()) continue;  // no answer at all: listed as such
+    std::string what;
+    if (answer.colorMisread(evaluation.color)) {
+      what += "color " + answer.color + " read as " + answer.color_answer;
+    }
+    if (answer.shapeMisread(evaluation.shape)) {
+      if (!what.empty()) what += ", ";
+      what += "shape " + answer.shape + " read as " + answer.shape_answer;
+    }
+    if (what.empty()) continue;
+    if (++misread <= kShown) out << "misread: " << answer.name << ": " << what << "\n";
+  }
+  if (misread > kShown) {
+    out << "misread: " << misread - kShown << " more (--json lists every image's answers)\n";
+  }
+}
+
+nlohmann::json answersJson(const eval::PerceptionEvaluation& evaluation) {
+  auto name_or_null = [](const std::string& name) {
+    return name.empty() ? nlohmann::json() : nlohmann::json(name);
+  };
+  nlohmann::json out = nlohmann::json::array();
+  for (const eval::ImageAnswer& answer : evaluation.answers) {
+    nlohmann::json entry = {{"file", answer.name},
+                            {"color", answer.color},
+                            {"color_answer", name_or_null(answer.color_answer)},
+                            {"shape", answer.shape},
+                            {"shape_answer", name_or_null(answer.shape_answer)}};
+    if (answer.mask_iou) entry["mask_iou"] = *answer.mask_iou;
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
 // One feature's cross-validated table next to the renders-only one and the paper's.
 void printComparison(std::ostream& out,
                      const std::string& feature,
@@ -178,11 +218,13 @@ int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRo
     out["color"] = tableJson(result->with_photos.color);
     out["shape"] = tableJson(result->with_photos.shape);
     out["renders_only"] = {{"color", tableJson(result->renders_only.color)},
-                           {"shape", tableJson(result->renders_only.shape)}};
+                           {"shape", tableJson(result->renders_only.shape)},
+                           {"answers", answersJson(result->renders_only)}};
     out["failed"] = result->with_photos.failures.size();
     nlohmann::json failures = nlohmann::json::array();
     for (const Error& e : result->with_photos.failures) failures.push_back(e.message);
     out["failures"] = failures;
+    out["answers"] = answersJson(result->with_photos);
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
@@ -199,6 +241,7 @@ int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRo
   printTable(std::cout, "color", result->with_photos.color);
   printTable(std::cout, "shape", result->with_photos.shape);
   printFailures(std::cout, result->with_photos.failures);
+  printMisreads(std::cout, result->with_photos);
   return kExitOk;
 }
 
@@ -268,6 +311,7 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
                          {"p10", eval::quantile(iou, 0.1)},
                          {"at_least_0.9", share_at_least(0.9)}};
     }
+    out["answers"] = answersJson(result);
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
@@ -291,6 +335,7 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
   printTable(std::cout, "color", result.color);
   printTable(std::cout, "shape", result.shape);
   printFailures(std::cout, result.failures);
+  printMisreads(std::cout, result);
   return kExitOk;
 }
 
@@ -341,7 +386,7 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
   command->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
   command->add_flag("--json", o->json,
                     "print JSON: color and shape, each with accuracy and per "
-                    "class recall, precision and support");
+                    "class recall, precision and support, and every image's answers");
   command->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
   command->callback([o, &runner] { runner = [o] { return runPerceptionEvalCommand(*o); }; });
 }

@@ -30,7 +30,7 @@ struct CrossValidationOptions {
 
 struct CrossValidation {
   /// Every photograph perceived by the networks of the fold that held it out: trained on the
-  /// renders and on the photographs of the other folds.
+  /// renders and on the photographs of the other folds. Its answers follow the labels' rows.
   PerceptionEvaluation with_photos;
   /// Every photograph perceived by networks trained on the renders alone, with the same recipe.
   PerceptionEvaluation renders_only;

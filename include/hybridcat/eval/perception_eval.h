@@ -39,6 +39,21 @@ LabeledImageSource renderedImages(std::uint64_t seed,
 /// The images of a labels file, loaded one at a time.
 LabeledImageSource labeledFiles(std::vector<LabelRow> rows);
 
+/// What perception answered for one image, next to its labels.
+struct ImageAnswer {
+  std::string name;
+  std::string color;         ///< the label
+  std::string shape;         ///< the label
+  std::string color_answer;  ///< the class with the highest percentage; empty: no answer
+  std::string shape_answer;
+  std::optional<double> mask_iou;  ///< when the image has a true mask and an answer
+
+  /// Whether an answer differs from a label of a known class (an unknown color such as
+  /// "other" has no right answer).
+  bool colorMisread(const ConfusionMatrix& known) const;
+  bool shapeMisread(const ConfusionMatrix& known) const;
+};
+
 /// What perception got right on a labeled set.
 struct PerceptionEvaluation {
   ConfusionMatrix color;
@@ -50,6 +65,8 @@ struct PerceptionEvaluation {
   std::vector<double> mask_iou;
   /// Images where other object-like regions competed with the chosen one.
   std::size_t competing = 0;
+  /// Every image's answers, in the order of the source.
+  std::vector<ImageAnswer> answers;
 
   /// Adds the tallies of an evaluation of other images (e.g. another cross-validation fold).
   void merge(const PerceptionEvaluation& other);
