@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -58,6 +57,32 @@ struct Sample {
   Basis basis;
   std::array<float, kChannels> value;
 };
+
+// The shadow candidates that lie in rough patches: where the median absolute Laplacian of L
+// over 5x5 pixels exceeds `ratio` times the image border's. A shadow darkens the table and
+// keeps its texture; grey fur, grain and print are rougher. Laplacians that reach outside the
+// candidates count as 0, so the outline of the object makes nothing rough, and the median
+// ignores the one or two pixel rows along the rim of a shadow: both are edges, not texture.
+cv::Mat roughCandidates(const cv::Mat& lab,
+                        const cv::Mat& candidates,
+                        const std::vector<Sample>& samples,
+                        double ratio) {
+  cv::Mat lightness;
+  cv::extractChannel(lab, lightness, 0);
+  cv::Mat laplacian;
+  cv::Laplacian(lightness, laplacian, CV_32F, 1);
+  cv::Mat roughness = cv::abs(laplacian);
+  std::vector<float> border;
+  border.reserve(samples.size());
+  for (const Sample& s : samples) border.push_back(roughness.at<float>(s.point));
+  const double limit = ratio * std::max(kMinTexture, median(std::move(border)));
+
+  cv::Mat inside;
+  cv::erode(candidates, inside, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
+  roughness.setTo(0.0f, ~inside);
+  cv::medianBlur(roughness, roughness, 5);
+  return (roughness > limit) & candidates;
+}
 
 }  // namespace
 
@@ -141,26 +166,8 @@ cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const Distanc
     }
   }
 
-  // Texture: the median absolute Laplacian of L around each pixel. A shadow darkens the table
-  // and keeps its texture; fur, grain and print are rougher than the table. The median, unlike
-  // the mean, ignores the two pixel rows a shadow's sharp edge lights up.
-  cv::Mat texture;
-  float texture_limit = std::numeric_limits<float>::infinity();
-  if (weights.shadow_texture > 0) {
-    cv::Mat lightness;
-    cv::extractChannel(lab, lightness, 0);
-    cv::Mat laplacian;
-    cv::Laplacian(lightness, laplacian, CV_32F, 1);
-    texture = cv::abs(laplacian);
-    cv::medianBlur(texture, texture, 5);
-    std::vector<float> border_texture;
-    border_texture.reserve(samples.size());
-    for (const Sample& s : samples) border_texture.push_back(texture.at<float>(s.point));
-    texture_limit = static_cast<float>(weights.shadow_texture *
-                                       std::max(kMinTexture, median(std::move(border_texture))));
-  }
-
   cv::Mat distance(rows, cols, CV_32F);
+  cv::Mat candidates = cv::Mat::zeros(rows, cols, CV_8U);  // pixels the shadow test explains
   const float inv_l = static_cast<float>(1.0 / spread[0]);
   const float inv_a = static_cast<float>(1.0 / spread[1]);
   const float inv_b = static_cast<float>(1.0 / spread[2]);
@@ -193,10 +200,13 @@ cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const Distanc
         const float expected = factor * model[static_cast<std::size_t>(3 + c)];
         shadow = std::fabs(color[x][c] - expected) <= tolerance * expected + noise;
       }
-      if (shadow && !texture.empty() && texture.at<float>(y, x) > texture_limit) shadow = false;
-      if (shadow) out[x] = 0.0f;
+      if (shadow) candidates.at<uchar>(y, x) = 255;
     }
   }
+  if (weights.shadow_texture > 0) {
+    candidates &= ~roughCandidates(lab, candidates, samples, weights.shadow_texture);
+  }
+  distance.setTo(0.0f, candidates);
   return distance;
 }
 

@@ -24,7 +24,8 @@ struct DistanceWeights {
 /// distance 0: shadows scale light, objects change its color. Only factors of at least 0.45
 /// count: a darker patch with the table's chromaticity is an object of the table's hue. With
 /// `shadow_texture` > 0, a would-be shadow pixel whose 5x5 median absolute Laplacian of L
-/// exceeds that many times the border's median is object too: shadows keep the table's texture.
+/// (counting 0 where the Laplacian reaches outside the would-be shadow) exceeds that many times
+/// the border's median is object too: shadows keep the table's texture.
 cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const DistanceWeights& weights);
 
 }  // namespace hybridcat::vision::detail
