@@ -117,6 +117,18 @@ TEST(TrainPerceptionModels, ALightnessModelGetsTheLightnessExtractor) {
   EXPECT_EQ(percept->inputs.at(0).size(), 12u);
 }
 
+TEST(TrainPerceptionModels, TheProvenanceNamesTheShadowTextureOnlyWhenUsed) {
+  PerceptionTrainingOptions options = quickTraining();
+  auto plain = trainPerceptionModels(options);
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  EXPECT_EQ(plain->color.provenance().find("shadow texture"), std::string::npos);
+  options.segmentation.shadow_texture = 3;
+  auto textured = trainPerceptionModels(options);
+  ASSERT_TRUE(textured.ok()) << textured.error().message;
+  EXPECT_NE(textured->color.provenance().find("shadow texture 3"), std::string::npos);
+  EXPECT_NE(textured->shape.provenance().find("shadow texture 3"), std::string::npos);
+}
+
 LabelRow row(const std::string& color, const std::string& group) {
   return {"f.png", color, "circular", "", group};
 }

@@ -127,6 +127,11 @@ TEST(PerceptionCli, PerceptionEvalNamesTheImagesItMisread) {
   EXPECT_EQ(misread, 8 - static_cast<int>(json["color"]["accuracy"].get<double>() * 8 + 0.5));
 }
 
+TEST(PerceptionCli, ANegativeShadowTextureIsRefused) {
+  EXPECT_EQ(run("perception-eval -q -n 1 --shadow-texture -1").exit_code, 2);
+  EXPECT_EQ(run("classify --shadow-texture nan x.png").exit_code, 2);
+}
+
 TEST(PerceptionCli, PerceptionEvalKeepsUnknownColorsOnTheirOwnRow) {
   const auto dir = scratch("other");
   ASSERT_EQ(run("render -q -n 20 --other --width 320 --height 240 -o " + dir.string()).exit_code,
