@@ -167,7 +167,11 @@ cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const Distanc
   }
 
   cv::Mat distance(rows, cols, CV_32F);
-  cv::Mat candidates = cv::Mat::zeros(rows, cols, CV_8U);  // pixels the shadow test explains
+  // Without the texture rule a shadow is zeroed at once; with it the shadow test's pixels are
+  // collected first, since roughness needs their neighbours.
+  const bool texture_rule = weights.shadow_texture > 0;
+  cv::Mat candidates;
+  if (texture_rule) candidates = cv::Mat::zeros(rows, cols, CV_8U);
   const float inv_l = static_cast<float>(1.0 / spread[0]);
   const float inv_a = static_cast<float>(1.0 / spread[1]);
   const float inv_b = static_cast<float>(1.0 / spread[2]);
@@ -200,13 +204,18 @@ cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const Distanc
         const float expected = factor * model[static_cast<std::size_t>(3 + c)];
         shadow = std::fabs(color[x][c] - expected) <= tolerance * expected + noise;
       }
-      if (shadow) candidates.at<uchar>(y, x) = 255;
+      if (!shadow) continue;
+      if (texture_rule) {
+        candidates.at<uchar>(y, x) = 255;
+      } else {
+        out[x] = 0.0f;
+      }
     }
   }
-  if (weights.shadow_texture > 0) {
+  if (texture_rule) {
     candidates &= ~roughCandidates(lab, candidates, samples, weights.shadow_texture);
+    distance.setTo(0.0f, candidates);
   }
-  distance.setTo(0.0f, candidates);
   return distance;
 }
 

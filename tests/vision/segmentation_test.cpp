@@ -26,6 +26,15 @@ cv::Mat table(cv::Size size, cv::Scalar color) {
   return image;
 }
 
+// Darkens `image` by 40 percent inside a disc: a cast shadow with a sharp rim.
+void castShadow(cv::Mat& image, cv::Point center, int radius) {
+  cv::Mat shadow = cv::Mat::zeros(image.size(), CV_8U);
+  cv::circle(shadow, center, radius, cv::Scalar(255), cv::FILLED);
+  cv::Mat darker;
+  image.convertTo(darker, -1, 0.6);
+  darker.copyTo(image, shadow);
+}
+
 SegmentationOptions mode(SegmentationMode m) {
   SegmentationOptions options;
   options.mode = m;
@@ -38,12 +47,7 @@ TEST_P(SegmentationModes, FindsADiscOnAShadedTable) {
   cv::Mat image = table({640, 480}, cv::Scalar(170, 190, 200));
   cv::Mat truth = cv::Mat::zeros(image.size(), CV_8U);
   cv::circle(truth, {300, 260}, 90, cv::Scalar(255), cv::FILLED, cv::LINE_8);
-  // Its cast shadow: the table darkened by 40 percent beside it.
-  cv::Mat shadow = cv::Mat::zeros(image.size(), CV_8U);
-  cv::circle(shadow, {330, 280}, 90, cv::Scalar(255), cv::FILLED);
-  cv::Mat darker;
-  image.convertTo(darker, -1, 0.6);
-  darker.copyTo(image, shadow);
+  castShadow(image, {330, 280}, 90);  // beside the disc
   image.setTo(cv::Scalar(30, 40, 190), truth);
   // The shadow's sharp edge must not pass for texture either.
   for (const double texture : {0.0, 3.0}) {
@@ -81,11 +85,7 @@ TEST_P(SegmentationModes, ShadowTextureKeepsATexturedNeutralObject) {
   const cv::Mat paper = image.clone();
   cv::Mat truth = cv::Mat::zeros(image.size(), CV_8U);
   cv::circle(truth, {300, 240}, 100, cv::Scalar(255), cv::FILLED, cv::LINE_8);
-  cv::Mat shadow = cv::Mat::zeros(image.size(), CV_8U);
-  cv::circle(shadow, {340, 270}, 100, cv::Scalar(255), cv::FILLED);
-  cv::Mat darker;
-  paper.convertTo(darker, -1, 0.6);
-  darker.copyTo(image, shadow);
+  castShadow(image, {340, 270}, 100);
   cv::RNG rng(11);
   for (int y = 0; y < image.rows; y += 4) {
     for (int x = 0; x < image.cols; x += 4) {
