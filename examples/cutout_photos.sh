@@ -1,155 +1,18 @@
 #!/usr/bin/env bash
-# Evaluates perception on photographs of real objects: the cut-out photographs (PNG with an
-# alpha channel) that Debian ships as Tux Paint stamps (package tuxpaint-stamps-default),
-# placed on three plain backgrounds, two of them with a soft cast shadow: 92 objects, 276
-# images. The alpha channel gives the true mask, so segmentation is measured too. Then
-# cross-validates training on the photographs next to the renders, in five folds by object. As
-# reported in docs/perception.md.
-# Needs Debian's package registry (the package is about 160 MB) and ImageMagick
-# (apt-get install imagemagick); writes into ${1:-cutout-photos}.
+# Evaluates perception on photographs of real objects, the cut-out photograph set of
+# tools/cutout_photos/make.sh (92 objects, 276 images), as reported in docs/perception.md. The
+# shipped models were trained on these photographs, so the first evaluation measures how well
+# they fit them; the cross-validation (five folds by object) measures what the same training
+# does on objects it has not seen, next to the same training without photographs. Needs
+# Debian's package registry and ImageMagick; writes into ${1:-cutout-photos}.
 #
 #   examples/cutout_photos.sh [DIR]
 set -euo pipefail
-cli="${HYBRIDCAT:-$(dirname "$0")/../build/tools/hybridcat/hybridcat}"
+here="$(cd "$(dirname "$0")" && pwd)"
+cli="${HYBRIDCAT:-$here/../build/tools/hybridcat/hybridcat}"
 dir="${1:-cutout-photos}"
-mkdir -p "$dir"
+"$here/../tools/cutout_photos/make.sh" "$dir"
 cd "$dir"
-if [[ ! -d extracted ]]; then
-  apt-get download tuxpaint-stamps-default >/dev/null
-  dpkg -x tuxpaint-stamps-default_*.deb extracted
-fi
-stamps=extracted/usr/share/tuxpaint/stamps
-
-# stamp, color, shape: every photograph of a single whole object among the fruit, vegetable and
-# nut stamps, and the red toolbox and the rubber duck. Left out: stamps with several objects
-# (cherries, grapes, garlic bulbs) and slices. The color is the everyday name of the object's
-# color when it is one of the four classes, else "other" (orange, purple, white, black or
-# mixed); "other" shapes are neither round nor box-like. After them, from the other
-# photographed stamps (animals, plants, vehicles, tools, instruments, sports, seasonal), every
-# object most of whose surface has one of the four colors by its everyday name; objects of
-# several colors or of a color between two names (a tennis ball, a fox, a marigold, a ginger
-# root) and drawings are left out.
-objects=(
-  "food/fruit/apple_fuji red circular"
-  "food/fruit/apple_red red circular"
-  "food/fruit/pomegranate red circular"
-  "food/fruit/raspberry red circular"
-  "food/fruit/strawberry red other"
-  "food/fruit/Strawberry2 red other"
-  "food/vegetables/chilepepper red other"
-  "food/vegetables/tomato red circular"
-  "household/tools/toolbox red rectangular"
-  "food/fruit/apple_granny_smith green circular"
-  "food/fruit/apple_green green circular"
-  "food/fruit/cherimoya green other"
-  "food/vegetables/broccoli green other"
-  "food/vegetables/lettuce green other"
-  "food/vegetables/pepper green other"
-  "food/fruit/banana yellow other"
-  "food/fruit/lemon yellow circular"
-  "food/vegetables/corn yellow other"
-  "food/vegetables/yellowpepper yellow other"
-  "household/rubberduck yellow other"
-  "food/fruit/kiwi brown circular"
-  "food/fruit/pear brown other"
-  "food/vegetables/mushroom brown other"
-  "food/vegetables/potato brown circular"
-  "food/nuts/almond brown circular"
-  "food/nuts/pecan brown other"
-  "food/nuts/walnut brown other"
-  "food/nuts/walnut_shelled brown circular"
-  "sports/cricketball red circular"
-  "sports/australian_rules_football red other"
-  "town/uk_post_box red other"
-  "plants/flowers/rose red other"
-  "plants/flowers/anemone_red red other"
-  "plants/flowers/flower10 red other"
-  "vehicles/auto/beetle red other"
-  "vehicles/auto/sportscar2 red other"
-  "vehicles/emergency/firetruck red other"
-  "household/cylinder red other"
-  "animals/lizards/iguana green other"
-  "animals/insects/grasshopper green other"
-  "household/wheelie_bin green other"
-  "vehicles/masstransit/green_korean_bus green other"
-  "plants/trees/holly_leaves green other"
-  "plants/lettuce_bolted green other"
-  "plants/flowers/daffodil yellow other"
-  "plants/flowers/flower2 yellow other"
-  "plants/flowers/flower3 yellow other"
-  "plants/flowers/yellow-flower yellow other"
-  "military/ammunition/old_naval_shell yellow other"
-  "animals/amphibians/frog-1 brown other"
-  "animals/insects/Brown_slug brown other"
-  "animals/mammals/aquatic/otter brown other"
-  "animals/mammals/bears/bear brown other"
-  "animals/mammals/bears/european-bear brown other"
-  "animals/mammals/bears/toys/edward_bear brown other"
-  "animals/mammals/bovines/cow brown other"
-  "animals/mammals/bovines/gnu-baby brown other"
-  "animals/mammals/camel/camel brown other"
-  "animals/mammals/deer/deer brown other"
-  "animals/mammals/deer/wapiti brown other"
-  "animals/mammals/equines/donkey brown other"
-  "animals/mammals/equines/horse brown other"
-  "animals/mammals/rodents/beaver brown other"
-  "animals/mammals/rodents/marmot brown other"
-  "animals/mammals/rodents/mouse brown other"
-  "animals/mammals/rodents/rat brown other"
-  "animals/marsupials/kangaroo brown other"
-  "hobbies/music/string/cello brown other"
-  "hobbies/music/string/guitar2 brown other"
-  "hobbies/music/string/violin brown other"
-  "household/dishes/utensils/pepper_grinder brown other"
-  "plants/trees/pinecone brown other"
-  "seasonal/christmas/Mince_Pie brown other"
-  "seasonal/christmas/Roast_turkey brown other"
-  "sports/football brown other"
-  "food/fruit/Apricot_whole other circular"
-  "food/fruit/apricot other circular"
-  "food/fruit/avocado other other"
-  "food/fruit/apple_sierra_beauty other circular"
-  "food/fruit/mandarine other circular"
-  "food/fruit/mango other other"
-  "food/fruit/orange other circular"
-  "food/fruit/orange_seville other circular"
-  "food/fruit/pineapple other other"
-  "food/vegetables/carrot other other"
-  "food/vegetables/eggplant other other"
-  "food/vegetables/garlic other other"
-  "food/vegetables/onion other circular"
-  "food/vegetables/pattypan_squash other other"
-  "food/vegetables/pumpkin_small other circular"
-  "food/vegetables/redlettuce other other"
-  "food/vegetables/yam other other"
-)
-# name, background color, whether the object casts a shadow
-backgrounds=("paper #efece4 no" "grey #a9aaa6 yes" "wood #c9ab84 yes")
-
-mkdir -p images masks
-echo "file,color,shape,mask,group" >labels.csv
-for entry in "${objects[@]}"; do
-  read -r stamp color shape <<<"$entry"
-  name=$(basename "$stamp")
-  for background in "${backgrounds[@]}"; do
-    read -r where fill shadow <<<"$background"
-    out="images/${name}_$where.jpg"
-    mask="masks/${name}_$where.png"
-    object=(\( "$stamps/$stamp.png" -resize 300x240 \))
-    if [[ $shadow == yes ]]; then
-      convert -size 640x480 "xc:$fill" \
-        \( "${object[@]}" -background black -shadow 45x6+14+10 \) -gravity center \
-        -geometry +14+10 -composite "${object[@]}" -gravity center -composite \
-        -quality 92 "$out"
-    else
-      convert -size 640x480 "xc:$fill" "${object[@]}" -gravity center -composite \
-        -quality 92 "$out"
-    fi
-    convert -size 640x480 xc:black \( "$stamps/$stamp.png" -resize 300x240 -alpha extract \) \
-      -gravity center -composite -threshold 50% "$mask"
-    echo "$out,$color,$shape,$mask,$name" >>labels.csv
-  done
-done
 "$cli" perception-eval --labels labels.csv -q
 # The three pictures of an object share its group, so they are held out together.
 "$cli" perception-eval --labels labels.csv -q --cross-validate 5

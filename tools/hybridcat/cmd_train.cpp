@@ -39,7 +39,8 @@ int runTrainCommand(TrainOptions o) {
       return reportError({ErrorCode::InvalidInput, o.photos + ": the labels file has no rows"});
     }
     o.training.photos = std::move(*rows);
-    o.training.photos_source = o.photos;
+    // The file's name only: where the set lies must not change the model files.
+    o.training.photos_source = std::filesystem::path(o.photos).filename().string();
   }
   std::error_code ec;
   std::filesystem::create_directories(o.output, ec);
@@ -83,8 +84,9 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
   auto* command = app.add_subcommand(
       "train",
       "Render labeled scenes and train the color (8-10-4) and shape (2-2-2) MLPs with RPROP, "
-      "on labeled photographs too with --photos; the defaults reproduce the shipped models in "
-      "models/ bit for bit");
+      "on labeled photographs too with --photos; the defaults with --photos on the cut-out "
+      "photograph set (tools/cutout_photos/make.sh) reproduce the shipped models in models/ bit "
+      "for bit");
   command->add_option("--out,-o", o->output, "directory for color_mlp.yml and shape_mlp.yml")
       ->capture_default_str();
   command->add_option("--seed", o->training.seed, "seed of the training scenes")
