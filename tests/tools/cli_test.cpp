@@ -146,6 +146,17 @@ TEST(Cli, WcstPlotsOneTest) {
   EXPECT_EQ(run("wcst --agent sorcerer").exit_code, 2);
 }
 
+TEST(Cli, PlotsIntoARelativeDirectory) {
+  // gnuplot runs inside the output directory; its log must still land there.
+  const auto dir = scratch("wcst_relative");
+  ASSERT_EQ(
+      hybridcat::test_support::runShell("cd " + dir.string() + " && " + HYBRIDCAT_CLI +
+                                        " wcst --seeds 2 --quiet --plot plots > /dev/null 2>&1"),
+      0);
+  EXPECT_GT(std::filesystem::file_size(dir / "plots" / "wcst_weights.png"), 1000u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "plots" / "wcst.gp.log"));
+}
+
 TEST(Cli, KnowledgeStoreShowExportImportGraph) {
   const auto dir = scratch("kb");
   const std::string kb = (dir / "kb.db").string();

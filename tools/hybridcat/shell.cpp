@@ -1,6 +1,8 @@
 #include "shell.h"
 
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 #include <vector>
 
 namespace hybridcat::cli {
@@ -22,6 +24,13 @@ Status runTool(const std::string& directory,
                const std::vector<std::string>& arguments,
                const std::string& log,
                const std::string& what) {
+  // The log is named from the caller's working directory, but the program runs in `directory`.
+  std::string log_path = log;
+  if (!log.empty()) {
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(log, ec);
+    if (!ec) log_path = absolute.string();
+  }
   std::string command;
   if (!directory.empty()) {
     command += "cd ";
@@ -34,7 +43,7 @@ Status runTool(const std::string& directory,
     command += shellQuote(argument);
   }
   command += " > ";
-  command += log.empty() ? std::string("/dev/null") : shellQuote(log);
+  command += log_path.empty() ? std::string("/dev/null") : shellQuote(log_path);
   command += " 2>&1";
   if (std::system(command.c_str()) != 0) {
     return Error{ErrorCode::IoError, what + " failed (is " + program + " installed?" +
