@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -220,6 +221,22 @@ TEST(PerceptionCli, TrainRefusesAPhotographItCannotRead) {
                             (dir / "labels.csv").string());
   EXPECT_NE(result.exit_code, 0);
   EXPECT_FALSE(std::filesystem::exists(dir / "models" / "color_mlp.yml"));
+}
+
+TEST(PerceptionCli, TrainNamesThePhotographsWithoutTheirDirectory) {
+  // The shipped models are retrained from a photograph set that may lie anywhere, so where it
+  // lies must not reach the model files.
+  const auto dir = scratch("train_photos_anywhere");
+  const std::string set = (dir / "somewhere" / "set").string();
+  ASSERT_EQ(run("render -q -n 4 --width 320 --height 240 -o " + set).exit_code, 0);
+  ASSERT_EQ(run("train -q --scenes 16 --iterations 20 --photo-weight 3 -o " +
+                (dir / "models").string() + " --photos " + set + "/labels.csv")
+                .exit_code,
+            0);
+  std::ifstream model(dir / "models" / "color_mlp.yml");
+  const std::string text((std::istreambuf_iterator<char>(model)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("plus 4 photographs of labels.csv weighted 3"), std::string::npos);
+  EXPECT_EQ(text.find("somewhere"), std::string::npos);
 }
 
 TEST(PerceptionCli, SortImagesVariantPerceivesWithTheModelsAskedFor) {
