@@ -20,8 +20,7 @@ jobs="$(nproc)"
 
 packages=(cmake g++ make libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
           libsqlite3-dev libopencv-dev gnuplot-nox graphviz)
-# ImageMagick makes the cut-out photograph set that the shipped models are trained on.
-if [[ "$mode" == test ]]; then packages+=(clang-format imagemagick); fi
+if [[ "$mode" == test ]]; then packages+=(clang-format); fi
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
@@ -45,16 +44,12 @@ build() {  # build <dir> <cmake args...>
   cmake --build "$dir" -j "$jobs"
 }
 
+build build -DCMAKE_BUILD_TYPE=Release
+
 if [[ "$mode" == main ]]; then
-  build build -DCMAKE_BUILD_TYPE=Release
   ./build/tools/hybridcat/hybridcat sort --variant exact
   exit 0
 fi
-
-# The shipped models' reproduction test retrains them on the cut-out photographs.
-echo "== cut-out photograph set" >&2
-tools/cutout_photos/make.sh build/cutout-photos
-build build -DCMAKE_BUILD_TYPE=Release -DHYBRIDCAT_TRAINING_PHOTOS="$PWD/build/cutout-photos/labels.csv"
 
 echo "== tests (release)" >&2
 ctest --test-dir build --output-on-failure --timeout 600 -j "$jobs"

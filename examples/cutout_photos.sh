@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Evaluates perception on photographs of real objects, the cut-out photograph set of
-# tools/cutout_photos/make.sh (92 objects, 276 images), as reported in docs/perception.md. The
-# shipped models were trained on these photographs, so the first evaluation measures how well
-# they fit them; the cross-validation (five folds by object) measures what the same training
-# does on objects it has not seen, next to the same training without photographs. Needs
-# Debian's package registry and ImageMagick; writes into ${1:-cutout-photos}.
+# tools/cutout_photos/make.sh (92 objects, 276 images), as reported in docs/perception.md: first
+# the shipped models, which never saw these photographs; then what training on them buys, by
+# cross-validation in five folds by object and by training on one of the set's two halves and
+# testing on the other. Needs Debian's package registry and ImageMagick; writes into
+# ${1:-cutout-photos}.
 #
 #   examples/cutout_photos.sh [DIR]
 set -euo pipefail
@@ -16,3 +16,13 @@ cd "$dir"
 "$cli" perception-eval --labels labels.csv -q
 # The three pictures of an object share its group, so they are held out together.
 "$cli" perception-eval --labels labels.csv -q --cross-validate 5
+# Train on one part (the first: fruit, vegetables and nuts; the second: everything else) and
+# perceive the other.
+for part in 1 2; do
+  awk -F, -v part="$part" 'NR == 1 || $6 == part' labels.csv >"part$part.csv"
+done
+for part in 1 2; do
+  other=$((3 - part))
+  "$cli" train -q --photos "part$part.csv" -o "models-part$part" >/dev/null
+  "$cli" perception-eval --labels "part$other.csv" --models "models-part$part" -q
+done

@@ -7,18 +7,18 @@ labels:
    - circular
    - rectangular
 target: 9.0000000000000002e-01
-provenance: "hybridcat train: palette ranges, seed 2011, 3200 scenes of 640x480, hard-case rate 0.3, segmentation threshold 4.5, darkening weight 0.5, plus 276 photographs of labels.csv weighted 20"
+provenance: "hybridcat train: palette ranges, seed 2011, 3200 scenes of 640x480, hard-case rate 0.3, segmentation threshold 4.5, darkening weight 0.5"
 scaler:
    mean: !!opencv-matrix
       rows: 1
       cols: 2
       dt: f
-      data: [ 8.44567537e-01, 7.45173454e-01 ]
+      data: [ 8.68253827e-01, 7.25750923e-01 ]
    scale: !!opencv-matrix
       rows: 1
       cols: 2
       dt: f
-      data: [ 8.21362585e-02, 1.65902048e-01 ]
+      data: [ 8.32493976e-02, 1.74444750e-01 ]
 network:
    format: 3
    layer_sizes: [ 2, 2, 2 ]
@@ -56,16 +56,16 @@ network:
       - 0.
    weights:
       -
-         - 9.7277222425962007e-01
-         - 1.1337207957548864e+01
-         - 6.4802261810896509e+00
-         - -5.2688986474511648e+00
-         - 1.1878030710648638e+01
-         - -1.9802192256140076e+00
+         - -6.4002423474830525e+00
+         - 8.8593970451150206e+00
+         - 4.4716414585305184e+00
+         - -5.8077573194565213e+00
+         - 3.2809935345682667e-01
+         - -3.8827394962876023e-02
       -
-         - 2.2115742349514411e+00
-         - -2.2027368250477477e+00
-         - -2.9161414076551484e+00
-         - 2.9132343683772013e+00
-         - -2.1764044190622820e+00
-         - 2.1678572720627587e+00
+         - 1.5591582384153297e+00
+         - -1.3248887679605521e+00
+         - -1.3445277313190722e+00
+         - 1.5774147686280950e+00
+         - -4.3128312935858927e-02
+         - 4.3887459265028912e-02

@@ -62,22 +62,13 @@ if(HYBRIDCAT_BUILD_TOOLS)
   add_dependencies(cli_tests hybridcat_cli)
 endif()
 
-# `hybridcat train --photos` on the cut-out photograph set must rewrite the shipped models byte
-# for byte. The set is made from a Debian package (tools/cutout_photos/make.sh), so the test
-# needs its labels file; ./setup.sh test makes the set and passes it. Too slow to be worth
-# running under the sanitizers, which check the same code in the other tests.
-set(HYBRIDCAT_TRAINING_PHOTOS "" CACHE FILEPATH
-    "labels.csv of the cut-out photograph set, for the shipped-model reproduction test")
+# `hybridcat train` with its defaults must rewrite the shipped models byte for byte. Too slow to
+# be worth running under the sanitizers, which check the same code in the other tests.
 if(HYBRIDCAT_BUILD_TOOLS AND NOT HYBRIDCAT_SANITIZE)
-  if(HYBRIDCAT_TRAINING_PHOTOS)
-    add_test(NAME shipped_models_are_reproducible
-             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:hybridcat_cli>
-                     -DMODELS=${PROJECT_SOURCE_DIR}/models -DPHOTOS=${HYBRIDCAT_TRAINING_PHOTOS}
-                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/retrained_models
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_shipped_models.cmake)
-  else()
-    message(STATUS "hybridcat: shipped_models_are_reproducible left out: set "
-                   "HYBRIDCAT_TRAINING_PHOTOS to the labels.csv of tools/cutout_photos/make.sh")
-  endif()
+  add_test(NAME shipped_models_are_reproducible
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:hybridcat_cli>
+                   -DMODELS=${PROJECT_SOURCE_DIR}/models
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/retrained_models
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_shipped_models.cmake)
 endif()
 

@@ -1,8 +1,7 @@
-# Retrains the perception models with the defaults and the cut-out photographs and compares them
-# with the shipped files. Arguments: CLI (hybridcat binary), MODELS (shipped models directory),
-# PHOTOS (labels file of the cut-out photograph set), OUT (scratch directory).
+# Retrains the perception models with the defaults and compares them with the shipped files.
+# Arguments: CLI (hybridcat binary), MODELS (shipped models directory), OUT (scratch directory).
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${CLI} train --quiet --photos ${PHOTOS} --out ${OUT} RESULT_VARIABLE trained)
+execute_process(COMMAND ${CLI} train --quiet --out ${OUT} RESULT_VARIABLE trained)
 if(NOT trained EQUAL 0)
   message(FATAL_ERROR "hybridcat train failed (${trained})")
 endif()

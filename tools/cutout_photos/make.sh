@@ -2,11 +2,10 @@
 # Makes the cut-out photograph set: the cut-out photographs (PNG with an alpha channel) that
 # Debian ships as Tux Paint stamps (package tuxpaint-stamps-default), each placed on three plain
 # backgrounds, two of them with a soft cast shadow: 92 objects, 276 JPEG images, their true
-# masks (from the alpha channel) and a labels file (file,color,shape,mask,group) for
-# `hybridcat perception-eval --labels` and `hybridcat train --photos`. The shipped models are
-# trained on it (docs/perception.md, P11). Needs Debian's package registry (the package is
-# about 160 MB) and ImageMagick; writes into ${1:-cutout-photos}, and does nothing if the set
-# is already there.
+# masks (from the alpha channel) and a labels file (file,color,shape,mask,group,part) for
+# `hybridcat perception-eval --labels` and `hybridcat train --photos` (docs/perception.md, "Real
+# photographs"). Needs Debian's package registry (the package is about 160 MB) and ImageMagick;
+# writes into ${1:-cutout-photos}, and does nothing if the set is already there.
 #
 #   tools/cutout_photos/make.sh [DIR]
 set -euo pipefail
@@ -21,7 +20,7 @@ cd "$dir"
 # photographed stamps (animals, plants, vehicles, tools, instruments, sports, seasonal), every
 # object most of whose surface has one of the four colors by its everyday name; objects of
 # several colors or of a color between two names (a tennis ball, a fox, a marigold, a ginger
-# root) and drawings are left out.
+# root) and drawings are left out. Objects of the second set are marked 2 (the labels' "part").
 objects=(
   "food/fruit/apple_fuji red circular"
   "food/fruit/apple_red red circular"
@@ -51,53 +50,53 @@ objects=(
   "food/nuts/pecan brown other"
   "food/nuts/walnut brown other"
   "food/nuts/walnut_shelled brown circular"
-  "sports/cricketball red circular"
-  "sports/australian_rules_football red other"
-  "town/uk_post_box red other"
-  "plants/flowers/rose red other"
-  "plants/flowers/anemone_red red other"
-  "plants/flowers/flower10 red other"
-  "vehicles/auto/beetle red other"
-  "vehicles/auto/sportscar2 red other"
-  "vehicles/emergency/firetruck red other"
-  "household/cylinder red other"
-  "animals/lizards/iguana green other"
-  "animals/insects/grasshopper green other"
-  "household/wheelie_bin green other"
-  "vehicles/masstransit/green_korean_bus green other"
-  "plants/trees/holly_leaves green other"
-  "plants/lettuce_bolted green other"
-  "plants/flowers/daffodil yellow other"
-  "plants/flowers/flower2 yellow other"
-  "plants/flowers/flower3 yellow other"
-  "plants/flowers/yellow-flower yellow other"
-  "military/ammunition/old_naval_shell yellow other"
-  "animals/amphibians/frog-1 brown other"
-  "animals/insects/Brown_slug brown other"
-  "animals/mammals/aquatic/otter brown other"
-  "animals/mammals/bears/bear brown other"
-  "animals/mammals/bears/european-bear brown other"
-  "animals/mammals/bears/toys/edward_bear brown other"
-  "animals/mammals/bovines/cow brown other"
-  "animals/mammals/bovines/gnu-baby brown other"
-  "animals/mammals/camel/camel brown other"
-  "animals/mammals/deer/deer brown other"
-  "animals/mammals/deer/wapiti brown other"
-  "animals/mammals/equines/donkey brown other"
-  "animals/mammals/equines/horse brown other"
-  "animals/mammals/rodents/beaver brown other"
-  "animals/mammals/rodents/marmot brown other"
-  "animals/mammals/rodents/mouse brown other"
-  "animals/mammals/rodents/rat brown other"
-  "animals/marsupials/kangaroo brown other"
-  "hobbies/music/string/cello brown other"
-  "hobbies/music/string/guitar2 brown other"
-  "hobbies/music/string/violin brown other"
-  "household/dishes/utensils/pepper_grinder brown other"
-  "plants/trees/pinecone brown other"
-  "seasonal/christmas/Mince_Pie brown other"
-  "seasonal/christmas/Roast_turkey brown other"
-  "sports/football brown other"
+  "sports/cricketball red circular 2"
+  "sports/australian_rules_football red other 2"
+  "town/uk_post_box red other 2"
+  "plants/flowers/rose red other 2"
+  "plants/flowers/anemone_red red other 2"
+  "plants/flowers/flower10 red other 2"
+  "vehicles/auto/beetle red other 2"
+  "vehicles/auto/sportscar2 red other 2"
+  "vehicles/emergency/firetruck red other 2"
+  "household/cylinder red other 2"
+  "animals/lizards/iguana green other 2"
+  "animals/insects/grasshopper green other 2"
+  "household/wheelie_bin green other 2"
+  "vehicles/masstransit/green_korean_bus green other 2"
+  "plants/trees/holly_leaves green other 2"
+  "plants/lettuce_bolted green other 2"
+  "plants/flowers/daffodil yellow other 2"
+  "plants/flowers/flower2 yellow other 2"
+  "plants/flowers/flower3 yellow other 2"
+  "plants/flowers/yellow-flower yellow other 2"
+  "military/ammunition/old_naval_shell yellow other 2"
+  "animals/amphibians/frog-1 brown other 2"
+  "animals/insects/Brown_slug brown other 2"
+  "animals/mammals/aquatic/otter brown other 2"
+  "animals/mammals/bears/bear brown other 2"
+  "animals/mammals/bears/european-bear brown other 2"
+  "animals/mammals/bears/toys/edward_bear brown other 2"
+  "animals/mammals/bovines/cow brown other 2"
+  "animals/mammals/bovines/gnu-baby brown other 2"
+  "animals/mammals/camel/camel brown other 2"
+  "animals/mammals/deer/deer brown other 2"
+  "animals/mammals/deer/wapiti brown other 2"
+  "animals/mammals/equines/donkey brown other 2"
+  "animals/mammals/equines/horse brown other 2"
+  "animals/mammals/rodents/beaver brown other 2"
+  "animals/mammals/rodents/marmot brown other 2"
+  "animals/mammals/rodents/mouse brown other 2"
+  "animals/mammals/rodents/rat brown other 2"
+  "animals/marsupials/kangaroo brown other 2"
+  "hobbies/music/string/cello brown other 2"
+  "hobbies/music/string/guitar2 brown other 2"
+  "hobbies/music/string/violin brown other 2"
+  "household/dishes/utensils/pepper_grinder brown other 2"
+  "plants/trees/pinecone brown other 2"
+  "seasonal/christmas/Mince_Pie brown other 2"
+  "seasonal/christmas/Roast_turkey brown other 2"
+  "sports/football brown other 2"
   "food/fruit/Apricot_whole other circular"
   "food/fruit/apricot other circular"
   "food/fruit/avocado other other"
@@ -119,7 +118,8 @@ objects=(
 # name, background color, whether the object casts a shadow
 backgrounds=("paper #efece4 no" "grey #a9aaa6 yes" "wood #c9ab84 yes")
 
-if [[ -f labels.csv ]] && (($(wc -l <labels.csv) == ${#objects[@]} * ${#backgrounds[@]} + 1)); then
+if [[ -f labels.csv && $(head -n 1 labels.csv) == file,color,shape,mask,group,part ]] &&
+  (($(wc -l <labels.csv) == ${#objects[@]} * ${#backgrounds[@]} + 1)); then
   exit 0
 fi
 if [[ ! -d extracted ]]; then
@@ -131,9 +131,9 @@ stamps=extracted/usr/share/tuxpaint/stamps
 
 mkdir -p images masks
 rm -f labels.csv
-echo "file,color,shape,mask,group" >labels.csv.partial
+echo "file,color,shape,mask,group,part" >labels.csv.partial
 for entry in "${objects[@]}"; do
-  read -r stamp color shape <<<"$entry"
+  read -r stamp color shape part <<<"$entry"
   name=$(basename "$stamp")
   for background in "${backgrounds[@]}"; do
     read -r where fill shadow <<<"$background"
@@ -151,7 +151,7 @@ for entry in "${objects[@]}"; do
     fi
     convert -size 640x480 xc:black \( "$stamps/$stamp.png" -resize 300x240 -alpha extract \) \
       -gravity center -composite -threshold 50% -define png:exclude-chunks=date,time "$mask"
-    echo "$out,$color,$shape,$mask,$name" >>labels.csv.partial
+    echo "$out,$color,$shape,$mask,$name,${part:-1}" >>labels.csv.partial
   done
 done
 mv labels.csv.partial labels.csv

@@ -84,9 +84,8 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
   auto* command = app.add_subcommand(
       "train",
       "Render labeled scenes and train the color (8-10-4) and shape (2-2-2) MLPs with RPROP, "
-      "on labeled photographs too with --photos; the defaults with --photos on the cut-out "
-      "photograph set (tools/cutout_photos/make.sh) reproduce the shipped models in models/ bit "
-      "for bit");
+      "on labeled photographs too with --photos; the defaults reproduce the shipped models in "
+      "models/ bit for bit");
   command->add_option("--out,-o", o->output, "directory for color_mlp.yml and shape_mlp.yml")
       ->capture_default_str();
   command->add_option("--seed", o->training.seed, "seed of the training scenes")
