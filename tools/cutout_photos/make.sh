@@ -122,10 +122,12 @@ if [[ -f labels.csv && $(head -n 1 labels.csv) == file,color,shape,mask,group,pa
   (($(wc -l <labels.csv) == ${#objects[@]} * ${#backgrounds[@]} + 1)); then
   exit 0
 fi
-if [[ ! -d extracted ]]; then
+if [[ ! -d extracted ]]; then  # unpacked under another name first, so a broken run is redone
+  rm -rf extracted.partial tuxpaint-stamps-default_*.deb
   apt-get download tuxpaint-stamps-default >/dev/null
-  dpkg -x tuxpaint-stamps-default_*.deb extracted
+  dpkg -x tuxpaint-stamps-default_*.deb extracted.partial
   rm tuxpaint-stamps-default_*.deb
+  mv extracted.partial extracted
 fi
 stamps=extracted/usr/share/tuxpaint/stamps
 
