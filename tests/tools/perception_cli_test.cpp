@@ -224,8 +224,8 @@ TEST(PerceptionCli, TrainRefusesAPhotographItCannotRead) {
 }
 
 TEST(PerceptionCli, TrainNamesThePhotographsWithoutTheirDirectory) {
-  // The shipped models are retrained from a photograph set that may lie anywhere, so where it
-  // lies must not reach the model files.
+  // A photograph set gives the same model files wherever it lies, so its directory must not
+  // reach them.
   const auto dir = scratch("train_photos_anywhere");
   const std::string set = (dir / "somewhere" / "set").string();
   ASSERT_EQ(run("render -q -n 4 --width 320 --height 240 -o " + set).exit_code, 0);
