@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Evaluates perception on photographs of real objects, the cut-out photograph set of
-# tools/cutout_photos/make.sh (92 objects, 276 images), as reported in docs/perception.md: first
-# the shipped models, which never saw these photographs; then what training on them buys, by
-# cross-validation in five folds by object and by training on one of the set's two halves and
-# testing on the other. Needs Debian's package registry and ImageMagick; writes into
+# Evaluates perception on photographs of real objects, the cut-out photograph sets of
+# tools/cutout_photos/make.sh (92 objects on plain and on textured backgrounds), as reported in
+# docs/perception.md: first the shipped models, which never saw these photographs, in both
+# segmentation modes; then what training on them buys, by cross-validation in five folds by
+# object and by training on one of the plain set's two halves and testing on the other. Needs Debian's package registry and ImageMagick; writes into
 # ${1:-cutout-photos}.
 #
 #   examples/cutout_photos.sh [DIR]
@@ -13,7 +13,10 @@ cli="${HYBRIDCAT:-$here/../build/tools/hybridcat/hybridcat}"
 dir="${1:-cutout-photos}"
 "$here/../tools/cutout_photos/make.sh" "$dir"
 cd "$dir"
-"$cli" perception-eval --labels labels.csv -q
+for mode in accurate fast; do
+  "$cli" perception-eval --labels labels.csv -q --mode "$mode"
+  "$cli" perception-eval --labels textured.csv -q --mode "$mode"
+done
 # The three pictures of an object share its group, so they are held out together.
 "$cli" perception-eval --labels labels.csv -q --cross-validate 5
 # Train on one part (the first: fruit, vegetables and nuts; the second: everything else) and

@@ -124,6 +124,9 @@ std::string provenanceOf(const PerceptionTrainingOptions& options) {
   if (options.segmentation.shadow_texture > 0) {
     text += ", shadow texture " + formatShort(options.segmentation.shadow_texture);
   }
+  if (options.segmentation.closing > 0) {
+    text += ", closing " + std::to_string(options.segmentation.closing);
+  }
   if (options.color_inputs != vision::ColorInputs::AB) {
     text += ", color inputs " + std::string(vision::toString(options.color_inputs));
   }

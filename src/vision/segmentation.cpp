@@ -16,6 +16,15 @@ int workingSize(const SegmentationOptions& options) {
   return options.mode == SegmentationMode::Fast ? 160 : 320;
 }
 
+// Diameter of the closing that joins an object's pieces: gaps between them are of a size in
+// the scene, so by default the closing grows with the working image (5 pixels at 160, 11 at
+// 320: about 3% of the longer side). The opening stays 3 pixels at any size, since the
+// speckles it removes are single pixels of noise.
+int closingDiameter(const SegmentationOptions& options) {
+  if (options.closing > 0) return options.closing;
+  return std::max(3, (workingSize(options) / 32) | 1);
+}
+
 // The region of `mask` with all its holes filled: everything not reachable from the image
 // border through background pixels. Highlights inside an object often match the background.
 cv::Mat filledRegion(const cv::Mat& mask) {
@@ -169,6 +178,9 @@ std::optional<Error> SegmentationOptions::validate() const {
   if (!(darkening_weight >= 0 && darkening_weight <= 1)) {
     return Error{ErrorCode::InvalidArgument, "darkening_weight must be in [0, 1]"};
   }
+  if (closing < 0) {
+    return Error{ErrorCode::InvalidArgument, "closing must be 0 (automatic) or >= 1"};
+  }
   if (!(min_area_fraction > 0 && min_area_fraction < 0.5)) {
     return Error{ErrorCode::InvalidArgument, "min_area_fraction must be in (0, 0.5)"};
   }
@@ -212,7 +224,8 @@ Result<Segmentation> segmentObject(const cv::Mat& image,
                                   options.shadow_tolerance, options.shadow_texture});
   cv::Mat foreground = distance > options.threshold;
   const cv::Mat small = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3));
-  const cv::Mat medium = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+  const int closing = closingDiameter(options);
+  const cv::Mat medium = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(closing, closing));
   cv::morphologyEx(foreground, foreground, cv::MORPH_OPEN, small);
   cv::morphologyEx(foreground, foreground, cv::MORPH_CLOSE, medium);
 

@@ -137,6 +137,33 @@ TEST_P(SegmentationModes, PureNoiseIsNoObject) {
   EXPECT_EQ(found.error().code, ErrorCode::NoObject);
 }
 
+// Texture on the object or the table breaks an object's mask into pieces along thin lines
+// that match the table (a dark groove of a walnut on dark wood). A gap of 2.5% of the image
+// side is the same physical gap in both working sizes, and both must bridge it.
+TEST_P(SegmentationModes, JoinsAnObjectSplitByAThinLineOfTableColor) {
+  const cv::Mat bare = table({640, 480}, cv::Scalar(170, 190, 200));
+  cv::Mat image = bare.clone();
+  cv::Mat truth = cv::Mat::zeros(image.size(), CV_8U);
+  cv::circle(truth, {320, 240}, 110, cv::Scalar(255), cv::FILLED, cv::LINE_8);
+  table({640, 480}, cv::Scalar(30, 40, 190)).copyTo(image, truth);
+  cv::Mat groove = cv::Mat::zeros(image.size(), CV_8U);
+  cv::line(groove, {320, 100}, {320, 380}, cv::Scalar(255), 16);  // 8 pixels at 320, 4 at 160
+  bare.copyTo(image, groove);
+  auto found = segmentObject(image, mode(GetParam()));
+  ASSERT_TRUE(found.ok()) << found.error().message;
+  cv::Mat expected;
+  cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
+  EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93);
+  // A closing of 5 pixels at 320 leaves the groove open: half the disc is the object.
+  SegmentationOptions narrow = mode(GetParam());
+  narrow.working_size = 320;
+  narrow.closing = 5;
+  auto split = segmentObject(image, narrow);
+  ASSERT_TRUE(split.ok()) << split.error().message;
+  cv::resize(truth, expected, split->mask.size(), 0, 0, cv::INTER_AREA);
+  EXPECT_LT(eval::maskIou(split->mask, expected > 127), 0.6);
+}
+
 TEST_P(SegmentationModes, ReportsCompetingObjects) {
   cv::Mat image = table({640, 480}, cv::Scalar(200, 200, 200));
   cv::circle(image, {180, 240}, 70, cv::Scalar(30, 30, 200), cv::FILLED);
@@ -169,6 +196,9 @@ TEST(SegmentationOptions, RejectsOutOfRangeValues) {
   options.shadow_texture = -1;
   EXPECT_TRUE(options.validate().has_value());
   options.shadow_texture = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(options.validate().has_value());
+  options = {};
+  options.closing = -1;
   EXPECT_TRUE(options.validate().has_value());
   EXPECT_FALSE(SegmentationOptions{}.validate().has_value());
 }

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Makes the cut-out photograph set: the cut-out photographs (PNG with an alpha channel) that
-# Debian ships as Tux Paint stamps (package tuxpaint-stamps-default), each placed on three plain
-# backgrounds, two of them with a soft cast shadow: 92 objects, 276 JPEG images, their true
-# masks (from the alpha channel) and a labels file (file,color,shape,mask,group,part) for
-# `hybridcat perception-eval --labels` and `hybridcat train --photos` (docs/perception.md, "Real
-# photographs"). Needs Debian's package registry (the package is about 160 MB) and ImageMagick;
-# writes into ${1:-cutout-photos}, and does nothing if the set is already there.
+# Makes the cut-out photograph sets: the cut-out photographs (PNG with an alpha channel) that
+# Debian ships as Tux Paint stamps (package tuxpaint-stamps-default), 92 objects, each placed on
+# three plain backgrounds, two of them with a soft cast shadow (276 JPEG images, labels.csv),
+# and on five mildly textured ones, tiles of GIMP's photographic patterns (package gimp-data),
+# all with a shadow (460 images, textured.csv); their true masks (from the alpha channel) and
+# the labels files (file,color,shape,mask,group,part) are for `hybridcat perception-eval
+# --labels` and `hybridcat train --photos` (docs/perception.md, "Real photographs"). Needs
+# Debian's package registry (the packages are about 175 MB) and ImageMagick; writes into
+# ${1:-cutout-photos}, and does nothing if both sets are already there.
 #
 #   tools/cutout_photos/make.sh [DIR]
 set -euo pipefail
@@ -115,47 +117,88 @@ objects=(
   "food/vegetables/redlettuce other other"
   "food/vegetables/yam other other"
 )
-# name, background color, whether the object casts a shadow
-backgrounds=("paper #efece4 no" "grey #a9aaa6 yes" "wood #c9ab84 yes")
+# name, what the background is (an ImageMagick color, or a tile of a GIMP pattern), whether the
+# object casts a shadow, and the labels file the picture goes to: three plain backgrounds
+# (labels.csv), and five mildly textured ones (textured.csv), GIMP's photographic patterns of
+# wood grain from light to dark, crinkled paper and slate.
+backgrounds=(
+  "paper xc:#efece4 no labels" "grey xc:#a9aaa6 yes labels" "wood xc:#c9ab84 yes labels"
+  "oak tile:tiles/oak.png yes textured" "darkwood tile:tiles/darkwood.png yes textured"
+  "palewood tile:tiles/palewood.png yes textured" "crinkled tile:tiles/crinkled.png yes textured"
+  "slate tile:tiles/slate.png yes textured"
+)
+# tile, GIMP pattern
+tiles=("oak Wood/wood1" "darkwood Wood/wood4" "palewood Wood/wood5" "crinkled Paper/crinklepaper"
+  "slate Stone/slate")
+header=file,color,shape,mask,group,part
 
-if [[ -f labels.csv && $(head -n 1 labels.csv) == file,color,shape,mask,group,part ]] &&
-  (($(wc -l <labels.csv) == ${#objects[@]} * ${#backgrounds[@]} + 1)); then
+complete() {  # labels file, number of backgrounds that go to it
+  [[ -f $1.csv && $(head -n 1 "$1.csv") == "$header" ]] &&
+    (($(wc -l <"$1.csv") == ${#objects[@]} * $2 + 1))
+}
+if complete labels 3 && complete textured 5; then
   exit 0
 fi
-if [[ ! -d extracted ]]; then  # unpacked under another name first, so a broken run is redone
-  rm -rf extracted.partial tuxpaint-stamps-default_*.deb
-  apt-get download tuxpaint-stamps-default >/dev/null
-  dpkg -x tuxpaint-stamps-default_*.deb extracted.partial
-  rm tuxpaint-stamps-default_*.deb
-  mv extracted.partial extracted
-fi
+# Each package is unpacked under another name first, so an interrupted run is redone.
+unpack() {  # package, directory
+  if [[ ! -d $2 ]]; then
+    rm -rf "$2.partial" "$1"_*.deb
+    apt-get download "$1" >/dev/null
+    dpkg -x "$1"_*.deb "$2.partial"
+    rm "$1"_*.deb
+    mv "$2.partial" "$2"
+  fi
+}
+unpack tuxpaint-stamps-default extracted
+unpack gimp-data extracted-gimp
 stamps=extracted/usr/share/tuxpaint/stamps
 
+# A GIMP pattern (.pat) is a header of big-endian 32-bit fields (header size, version, width,
+# height, bytes per pixel, magic, then the name) followed by the raw pixels.
+field() { od -An -tu1 -j "$2" -N4 "$1" | awk '{ print (($1 * 256 + $2) * 256 + $3) * 256 + $4 }'; }
+mkdir -p tiles
+for entry in "${tiles[@]}"; do
+  read -r tile pattern <<<"$entry"
+  pat="extracted-gimp/usr/share/gimp/2.0/patterns/$pattern.pat"
+  case $(field "$pat" 16) in
+    1) format=gray ;;
+    3) format=rgb ;;
+    *) echo "$pat: not a gray or RGB pattern" >&2 && exit 1 ;;
+  esac
+  # Always saved as RGB: on a grey tile ImageMagick would otherwise write grey pictures.
+  tail -c +$(($(field "$pat" 0) + 1)) "$pat" |
+    convert -size "$(field "$pat" 8)x$(field "$pat" 12)" -depth 8 "$format:-" \
+      -colorspace sRGB -type TrueColor "PNG24:tiles/$tile.png"
+done
+
 mkdir -p images masks
-rm -f labels.csv
-echo "file,color,shape,mask,group,part" >labels.csv.partial
+rm -f labels.csv textured.csv
+echo "$header" >labels.csv.partial
+echo "$header" >textured.csv.partial
 for entry in "${objects[@]}"; do
   read -r stamp color shape part <<<"$entry"
   name=$(basename "$stamp")
   for background in "${backgrounds[@]}"; do
-    read -r where fill shadow <<<"$background"
+    read -r where fill shadow labels <<<"$background"
     out="images/${name}_$where.jpg"
     mask="masks/${name}_$where.png"
     object=(\( "$stamps/$stamp.png" -resize 300x240 \))
     if [[ $shadow == yes ]]; then
-      convert -size 640x480 "xc:$fill" \
+      convert -size 640x480 "$fill" \
         \( "${object[@]}" -background black -shadow 45x6+14+10 \) -gravity center \
         -geometry +14+10 -composite "${object[@]}" -gravity center -composite \
         -quality 92 "$out"
     else
-      convert -size 640x480 "xc:$fill" "${object[@]}" -gravity center -composite \
+      convert -size 640x480 "$fill" "${object[@]}" -gravity center -composite \
         -quality 92 "$out"
     fi
     convert -size 640x480 xc:black \( "$stamps/$stamp.png" -resize 300x240 -alpha extract \) \
       -gravity center -composite -threshold 50% -define png:exclude-chunks=date,time "$mask"
-    echo "$out,$color,$shape,$mask,$name,${part:-1}" >>labels.csv.partial
+    echo "$out,$color,$shape,$mask,$name,${part:-1}" >>"$labels.csv.partial"
   done
 done
 mv labels.csv.partial labels.csv
-rm -rf extracted
-echo "cutout photographs: $(($(wc -l <labels.csv) - 1)) images in $PWD" >&2
+mv textured.csv.partial textured.csv
+rm -rf extracted extracted-gimp tiles
+echo "cutout photographs: $(($(wc -l <labels.csv) - 1)) images on plain backgrounds" \
+  "(labels.csv), $(($(wc -l <textured.csv) - 1)) on textured ones (textured.csv) in $PWD" >&2

@@ -70,6 +70,13 @@ void addSegmentationTuning(CLI::App& command,
                       "times the image border is object, not shadow (0: off)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--closing", options.closing,
+                  when +
+                      "segmentation: diameter in pixels of the closing that joins an object's "
+                      "pieces (0: 1/32 of the working size, 5 in fast mode and 11 in accurate)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
 }
 
 void addPaletteOption(CLI::App& command, std::string& palette) {

@@ -40,6 +40,10 @@ struct SegmentationOptions {
   /// models were trained) leaves the shadow test as it is; docs/perception.md P4 has what 3
   /// measures.
   double shadow_texture = 0.0;
+  /// Diameter in pixels of the closing that joins an object's pieces before the regions are
+  /// counted (P5): 0 picks about 1/32 of the working size (5 pixels at 160, 11 at 320), so a
+  /// gap is bridged by its size in the scene whatever the mode; otherwise >= 1.
+  int closing = 0;
   /// Candidate regions smaller than this fraction of the image are ignored.
   double min_area_fraction = 0.004;
   /// Another candidate at least this large relative to the chosen one is reported as competing.
