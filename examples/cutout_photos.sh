@@ -3,8 +3,8 @@
 # tools/cutout_photos/make.sh (92 objects on plain and on textured backgrounds), as reported in
 # docs/perception.md: first the shipped models, which never saw these photographs, in both
 # segmentation modes; then what training on them buys, by cross-validation in five folds by
-# object and by training on one of the plain set's two halves and testing on the other. Needs Debian's package registry and ImageMagick; writes into
-# ${1:-cutout-photos}.
+# object and by training on one of the plain set's two halves and testing on the other. Needs
+# Debian's package registry and ImageMagick; writes into ${1:-cutout-photos}.
 #
 #   examples/cutout_photos.sh [DIR]
 set -euo pipefail
