@@ -119,24 +119,27 @@ objects=(
 )
 # name, what the background is (an ImageMagick color, or a tile of a GIMP pattern), whether the
 # object casts a shadow, and the labels file the picture goes to: three plain backgrounds
-# (labels.csv), and five mildly textured ones (textured.csv), GIMP's photographic patterns of
-# wood grain from light to dark, crinkled paper and slate.
-backgrounds=(
-  "paper xc:#efece4 no labels" "grey xc:#a9aaa6 yes labels" "wood xc:#c9ab84 yes labels"
-  "oak tile:tiles/oak.png yes textured" "darkwood tile:tiles/darkwood.png yes textured"
-  "palewood tile:tiles/palewood.png yes textured" "crinkled tile:tiles/crinkled.png yes textured"
-  "slate tile:tiles/slate.png yes textured"
-)
-# tile, GIMP pattern
+# (labels.csv), then one textured background (textured.csv) per tile below.
+backgrounds=("paper xc:#efece4 no labels" "grey xc:#a9aaa6 yes labels" "wood xc:#c9ab84 yes labels")
+# tile, GIMP pattern: the photographic patterns of wood grain from light to dark, crinkled paper
+# and slate; each object casts a shadow on them.
 tiles=("oak Wood/wood1" "darkwood Wood/wood4" "palewood Wood/wood5" "crinkled Paper/crinklepaper"
   "slate Stone/slate")
+for entry in "${tiles[@]}"; do
+  read -r tile _ <<<"$entry"
+  backgrounds+=("$tile tile:tiles/$tile.png yes textured")
+done
 header=file,color,shape,mask,group,part
 
-complete() {  # labels file, number of backgrounds that go to it
+complete() {  # labels file (without .csv): has it a row per object and background of its own?
+  local count=0 background
+  for background in "${backgrounds[@]}"; do
+    [[ ${background##* } == "$1" ]] && count=$((count + 1))
+  done
   [[ -f $1.csv && $(head -n 1 "$1.csv") == "$header" ]] &&
-    (($(wc -l <"$1.csv") == ${#objects[@]} * $2 + 1))
+    (($(wc -l <"$1.csv") == ${#objects[@]} * count + 1))
 }
-if complete labels 3 && complete textured 5; then
+if complete labels && complete textured; then
   exit 0
 fi
 # Each package is unpacked under another name first, so an interrupted run is redone.
