@@ -2,9 +2,10 @@
 # Evaluates perception on photographs of real objects, the cut-out photograph sets of
 # tools/cutout_photos/make.sh (92 objects on plain and on textured backgrounds), as reported in
 # docs/perception.md: first the shipped models, which never saw these photographs, in both
-# segmentation modes; then what training on them buys, by cross-validation in five folds by
-# object and by training on one of the plain set's two halves and testing on the other. Needs
-# Debian's package registry and ImageMagick; writes into ${1:-cutout-photos}.
+# segmentation modes; how well the features alone separate the labels (nearest pictures); then
+# what training on them buys, by cross-validation in five folds by object and by training on
+# one of the plain set's two halves and testing on the other. Needs Debian's package registry
+# and ImageMagick; writes into ${1:-cutout-photos}.
 #
 #   examples/cutout_photos.sh [DIR]
 set -euo pipefail
@@ -16,6 +17,12 @@ cd "$dir"
 for mode in accurate fast; do
   "$cli" perception-eval --labels labels.csv -q --mode "$mode"
   "$cli" perception-eval --labels textured.csv -q --mode "$mode"
+done
+# How far the features alone separate the labels: each picture by its nearest pictures of other
+# objects.
+for k in 1 3 5 9 25; do
+  "$cli" perception-eval --labels labels.csv -q --neighbours "$k"
+  "$cli" perception-eval --labels textured.csv -q --neighbours "$k"
 done
 # The three pictures of an object share its group, so they are held out together.
 "$cli" perception-eval --labels labels.csv -q --cross-validate 5

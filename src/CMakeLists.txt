@@ -3,6 +3,7 @@ add_library(hybridcat
   core/rng.cpp
   eval/confusion_matrix.cpp
   eval/episode.cpp
+  eval/feature_neighbours.cpp
   eval/image_objects.cpp
   eval/membership.cpp
   eval/labels_csv.cpp
@@ -61,6 +62,7 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/core/rng.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/confusion_matrix.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/episode.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/feature_neighbours.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/image_objects.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/membership.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/object_stream.h

@@ -31,6 +31,7 @@ hybridcat_add_test_suite(knowledge_tests
 
 hybridcat_add_test_suite(eval_tests
   eval/episode_test.cpp
+  eval/feature_neighbours_test.cpp
   eval/membership_test.cpp
   eval/perception_eval_test.cpp
   eval/perception_training_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <string_view>
 
@@ -86,6 +87,22 @@ Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path) {
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+std::vector<std::size_t> objectOfRows(const std::vector<LabelRow>& rows) {
+  std::vector<std::size_t> object_of_row;
+  std::map<std::string, std::size_t> named;
+  std::size_t objects = 0;
+  for (const LabelRow& row : rows) {
+    if (row.group.empty()) {
+      object_of_row.push_back(objects++);
+      continue;
+    }
+    auto [found, added] = named.try_emplace(row.group, objects);
+    if (added) ++objects;
+    object_of_row.push_back(found->second);
+  }
+  return object_of_row;
 }
 
 }  // namespace hybridcat::eval

@@ -1,7 +1,6 @@
 #include "hybridcat/eval/perception_cross_validation.h"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 #include <string>
 
@@ -35,15 +34,9 @@ struct Groups {
 
 Groups groupsOf(const std::vector<LabelRow>& rows) {
   Groups groups;
-  std::map<std::string, std::size_t> named;
-  for (const LabelRow& row : rows) {
-    auto [found, added] = named.try_emplace(row.group, groups.colors.size());
-    if (row.group.empty() || added) {
-      groups.of_row.push_back(groups.colors.size());
-      groups.colors.push_back(row.color);
-    } else {
-      groups.of_row.push_back(found->second);
-    }
+  groups.of_row = objectOfRows(rows);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (groups.of_row[i] == groups.colors.size()) groups.colors.push_back(rows[i].color);
   }
   return groups;
 }

@@ -103,6 +103,7 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
     std::optional<Error> failure;
     std::optional<double> iou;
     bool competing = false;
+    std::vector<std::vector<float>> inputs;
   };
   std::vector<Outcome> outcomes(count);
   std::atomic<std::size_t> done{0};
@@ -122,6 +123,7 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
         outcome.color_answer = predictedClass(percept->percentages.at(0));
         outcome.shape_answer = predictedClass(percept->percentages.at(1));
         outcome.competing = percept->segmentation.competing > 0;
+        outcome.inputs = std::move(percept->inputs);
         if (!labeled.true_mask.empty()) {
           // Compared at the working resolution, where the mask was found.
           cv::Mat truth;
@@ -145,7 +147,8 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
   for (Outcome& outcome : outcomes) {
     evaluation.answers.push_back({outcome.name, outcome.color, outcome.shape,
                                   name_of(evaluation.color, outcome.color_answer),
-                                  name_of(evaluation.shape, outcome.shape_answer), outcome.iou});
+                                  name_of(evaluation.shape, outcome.shape_answer), outcome.iou,
+                                  std::move(outcome.inputs)});
     if (outcome.failure) evaluation.failures.push_back(*outcome.failure);
     if (!outcome.color.empty()) evaluation.color.add(outcome.color, outcome.color_answer);
     if (!outcome.shape.empty()) evaluation.shape.add(outcome.shape, outcome.shape_answer);

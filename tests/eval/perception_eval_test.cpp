@@ -92,6 +92,15 @@ TEST(ReadLabelsCsv, NamesTheMissingColumnAndTheShortLine) {
   EXPECT_NE(short_line.error().message.find(":2:"), std::string::npos);
 }
 
+TEST(ObjectOfRows, RowsOfAGroupAreOneObjectAndARowWithoutOneIsItsOwn) {
+  const std::vector<LabelRow> rows{{"a1.png", "red", "circular", "", "apple"},
+                                   {"x.png", "red", "circular", "", ""},
+                                   {"b.png", "green", "circular", "", "bear"},
+                                   {"a2.png", "red", "circular", "", "apple"},
+                                   {"y.png", "red", "circular", "", ""}};
+  EXPECT_EQ(objectOfRows(rows), (std::vector<std::size_t>{0, 1, 2, 0, 3}));
+}
+
 TEST(EvaluatePerception, CountsUnreadableImagesAsUnanswered) {
   auto perception = vision::Perception::withShippedModels();
   ASSERT_TRUE(perception.ok());
@@ -136,7 +145,7 @@ TEST(EvaluatePerception, HeldOutRendersAreMostlyRight) {
 
 TEST(ImageAnswer, AnUnknownLabelIsNeverMisread) {
   const ConfusionMatrix known({"red", "green"});
-  ImageAnswer answer{"a.png", "other", "circular", "red", "circular", std::nullopt};
+  ImageAnswer answer{"a.png", "other", "circular", "red", "circular", std::nullopt, {}};
   EXPECT_FALSE(answer.colorMisread(known));
   answer.color = "green";
   EXPECT_TRUE(answer.colorMisread(known));

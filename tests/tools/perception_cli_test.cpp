@@ -214,6 +214,34 @@ TEST(PerceptionCli, PerceptionEvalCrossValidatesTrainingOnTheLabeledPhotographs)
   EXPECT_EQ(run("perception-eval -q --labels " + labels + " --cross-validate 7").exit_code, 2);
 }
 
+TEST(PerceptionCli, PerceptionEvalComparesTheNetworksWithTheNearestPictures) {
+  const auto dir = scratch("neighbours");
+  ASSERT_EQ(run("render -q -n 32 --width 320 --height 240 -o " + dir.string()).exit_code, 0);
+  const std::string labels = (dir / "labels.csv").string();
+  const Output result = run("perception-eval -q --json --labels " + labels + " --neighbours 3");
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  const auto& neighbours = json["neighbours"];
+  EXPECT_EQ(neighbours["k"], 3);
+  EXPECT_EQ(neighbours["answers"].size(), 32u);
+  for (const char* color : {"red", "green", "yellow", "brown"}) {
+    EXPECT_EQ(neighbours["color"][color]["support"], json["color"][color]["support"]) << color;
+  }
+  // Renders of the four colors lie apart in a and b: far above the chance of 1 in 4.
+  EXPECT_GT(neighbours["color"]["accuracy"].get<double>(), 0.75);
+
+  const Output text = run("perception-eval -q --labels " + labels + " --neighbours 3");
+  ASSERT_EQ(text.exit_code, 0);
+  EXPECT_NE(text.out.find("3 nearest pictures of other objects"), std::string::npos);
+  EXPECT_NE(text.out.find("neighbours P(Y=c|X=c)"), std::string::npos);
+
+  EXPECT_EQ(run("perception-eval -q --neighbours 3").exit_code, 2);  // needs --labels
+  EXPECT_EQ(run("perception-eval -q --labels " + labels + " --neighbours 0").exit_code, 2);
+  EXPECT_EQ(
+      run("perception-eval -q --labels " + labels + " --neighbours 3 --cross-validate 2").exit_code,
+      2);
+}
+
 TEST(PerceptionCli, TrainRefusesAPhotographItCannotRead) {
   const auto dir = scratch("train_photos");
   std::ofstream(dir / "labels.csv") << "file,color,shape\nmissing.jpg,red,circular\n";

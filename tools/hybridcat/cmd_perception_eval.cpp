@@ -11,6 +11,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/eval/feature_neighbours.h"
 #include "hybridcat/eval/perception_cross_validation.h"
 #include "hybridcat/eval/perception_eval.h"
 #include "hybridcat/eval/statistics.h"
@@ -31,6 +32,7 @@ struct PerceptionEvalOptions {
   std::string color_inputs{vision::toString(vision::ColorInputs::AB)};
   PerceptionFlags perception;
   std::size_t cross_validate = 0;  ///< folds; 0: evaluate the given models
+  std::size_t neighbours = 0;      ///< k of the nearest-pictures comparison; 0: none
   std::size_t photo_weight = eval::PerceptionTrainingOptions{}.photo_weight;
   std::size_t training_scenes = eval::PerceptionTrainingOptions{}.scenes;
   std::size_t threads = 0;
@@ -154,24 +156,31 @@ nlohmann::json answersJson(const eval::PerceptionEvaluation& evaluation) {
   return out;
 }
 
-// One feature's cross-validated table next to the renders-only one and the paper's.
+// One feature's table under two ways of answering (e.g. renders only and with photos) next to
+// the paper's.
+struct Answerer {
+  std::string name;
+  const eval::ConfusionMatrix* matrix;
+};
+
 void printComparison(std::ostream& out,
                      const std::string& feature,
-                     const eval::ConfusionMatrix& renders_only,
-                     const eval::ConfusionMatrix& with_photos) {
-  TextTable table({feature, "renders only P(Y=c|X=c)", "P(X=c|Y=c)", "with photos P(Y=c|X=c)",
+                     const Answerer& first,
+                     const Answerer& second) {
+  TextTable table({feature, first.name + " P(Y=c|X=c)", "P(X=c|Y=c)", second.name + " P(Y=c|X=c)",
                    "P(X=c|Y=c)", "paper P(Y|X)", "paper P(X|Y)"});
-  for (std::size_t c = 0; c < with_photos.classes().size(); ++c) {
-    const auto [before_recall, before_precision] = classCells(renders_only, c);
-    const auto [recall, precision] = classCells(with_photos, c);
-    const auto [paper_recall, paper_precision] = paperCells(with_photos.classes()[c]);
-    table.addRow({with_photos.classes()[c], before_recall, before_precision, recall, precision,
-                  paper_recall, paper_precision});
+  const std::vector<std::string>& classes = second.matrix->classes();
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const auto [first_recall, first_precision] = classCells(*first.matrix, c);
+    const auto [recall, precision] = classCells(*second.matrix, c);
+    const auto [paper_recall, paper_precision] = paperCells(classes[c]);
+    table.addRow({classes[c], first_recall, first_precision, recall, precision, paper_recall,
+                  paper_precision});
   }
   table.print(out);
-  out << "accuracy " << formatNumber(renders_only.accuracy(), 4) << " renders only, "
-      << formatNumber(with_photos.accuracy(), 4) << " with photos, over " << with_photos.total()
-      << " objects\n\n";
+  out << "accuracy " << formatNumber(first.matrix->accuracy(), 4) << " " << first.name << ", "
+      << formatNumber(second.matrix->accuracy(), 4) << " " << second.name << ", over "
+      << second.matrix->total() << " objects\n\n";
 }
 
 int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRow> rows) {
@@ -235,8 +244,10 @@ int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRo
             << o.color_inputs << ") and the other folds' photographs, each weighted "
             << o.photo_weight << "; renders only: the same training without photographs\n";
   std::cout << result->with_photos.failures.size() << " without an answer\n\n";
-  printComparison(std::cout, "color", result->renders_only.color, result->with_photos.color);
-  printComparison(std::cout, "shape", result->renders_only.shape, result->with_photos.shape);
+  printComparison(std::cout, "color", {"renders only", &result->renders_only.color},
+                  {"with photos", &result->with_photos.color});
+  printComparison(std::cout, "shape", {"renders only", &result->renders_only.shape},
+                  {"with photos", &result->with_photos.shape});
   std::cout << "with photos:\n";
   printTable(std::cout, "color", result->with_photos.color);
   printTable(std::cout, "shape", result->with_photos.shape);
@@ -261,12 +272,14 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
   eval::LabeledImageSource source;
   std::size_t count = o.count;
   std::string description;
+  std::vector<eval::LabelRow> rows;
   if (!o.labels.empty()) {
-    auto rows = eval::readLabelsCsv(o.labels);
-    if (!rows) return reportError(rows.error());
-    count = rows->size();
+    auto read = eval::readLabelsCsv(o.labels);
+    if (!read) return reportError(read.error());
+    rows = std::move(*read);
+    count = rows.size();
     description = std::to_string(count) + " labeled images of " + o.labels;
-    source = eval::labeledFiles(std::move(*rows));
+    source = eval::labeledFiles(rows);
   } else {
     auto palette = resolvePalette(o.palette);
     if (!palette) return reportError(palette.error());
@@ -279,6 +292,12 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
   Progress progress("perceive", !o.quiet);
   const eval::PerceptionEvaluation result =
       eval::evaluatePerception(*perception, count, source, o.threads, std::ref(progress));
+  std::optional<eval::PerceptionEvaluation> neighbours;
+  if (o.neighbours > 0) {
+    auto by_neighbours = eval::classifyByNeighbours(result, rows, o.neighbours);
+    if (!by_neighbours) return reportError(by_neighbours.error());
+    neighbours = std::move(*by_neighbours);
+  }
   std::vector<double> iou = result.mask_iou;
   // Share of images whose overlap reaches `bound`.
   const auto share_at_least = [&](double bound) {
@@ -312,6 +331,12 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
                          {"at_least_0.9", share_at_least(0.9)}};
     }
     out["answers"] = answersJson(result);
+    if (neighbours) {
+      out["neighbours"] = {{"k", o.neighbours},
+                           {"color", tableJson(neighbours->color)},
+                           {"shape", tableJson(neighbours->shape)},
+                           {"answers", answersJson(*neighbours)}};
+    }
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
@@ -334,6 +359,14 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
   std::cout << "\n";
   printTable(std::cout, "color", result.color);
   printTable(std::cout, "shape", result.shape);
+  if (neighbours) {
+    std::cout << "the features alone: each picture called what most of its " << o.neighbours
+              << " nearest pictures of other objects are labeled\n";
+    printComparison(std::cout, "color", {"networks", &result.color},
+                    {"neighbours", &neighbours->color});
+    printComparison(std::cout, "shape", {"networks", &result.shape},
+                    {"neighbours", &neighbours->shape});
+  }
   printFailures(std::cout, result.failures);
   printMisreads(std::cout, result);
   return kExitOk;
@@ -371,6 +404,14 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
                        "next to the renders (an optional column group keeps the pictures of "
                        "one object in one fold); prints it next to training on renders alone")
           ->check(CLI::Range(std::size_t{2}, std::size_t{1000}));
+  command
+      ->add_option("--neighbours", o->neighbours,
+                   "with --labels: also call every picture what most of its K nearest pictures "
+                   "of other objects (by group) are labeled, by the networks' own inputs: how "
+                   "well the features alone separate the labels")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}))
+      ->needs(labels)
+      ->excludes(cross_validate);
   addPhotoWeightOption(*command, o->photo_weight, "with --cross-validate: ")->needs(cross_validate);
   command
       ->add_option("--training-scenes", o->training_scenes,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,9 @@ struct LabelRow {
 /// Reads a CSV labels file whose header names at least `file`, `color` and `shape`; other
 /// columns are ignored. Errors name the line.
 Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path);
+
+/// The physical object of every row, numbered from 0 in order of first appearance: rows that
+/// share a group are one object, a row without a group is an object of its own.
+std::vector<std::size_t> objectOfRows(const std::vector<LabelRow>& rows);
 
 }  // namespace hybridcat::eval

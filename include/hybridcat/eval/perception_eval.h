@@ -47,6 +47,9 @@ struct ImageAnswer {
   std::string color_answer;  ///< the class with the highest percentage; empty: no answer
   std::string shape_answer;
   std::optional<double> mask_iou;  ///< when the image has a true mask and an answer
+  /// The classifier inputs of each feature channel (color, shape) that gave the answers; empty
+  /// without an answer.
+  std::vector<std::vector<float>> inputs;
 
   /// Whether an answer differs from a label of a known class (an unknown color such as
   /// "other" has no right answer).
