@@ -60,7 +60,7 @@ void addStreamCommand(CLI::App& app, Runner& runner) {
       "stream",
       "Write a sorting scenario's objects as CSV (header, one object per row; see "
       "docs/file_formats.md) for 'hybridcat sort --stream' or another learner");
-  command->add_option("--variant", o->variant, "features: exact or uncertain")
+  command->add_option("--variant", o->variant, "features: exact, uncertain or images")
       ->capture_default_str();
   addScenarioFlags(*command, o->scenario);
   command
