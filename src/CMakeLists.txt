@@ -7,14 +7,17 @@ add_library(hybridcat
   eval/image_objects.cpp
   eval/membership.cpp
   eval/labels_csv.cpp
+  eval/linucb.cpp
   eval/perception_cross_validation.cpp
   eval/perception_eval.cpp
   eval/perception_training.cpp
+  eval/rule_change.cpp
   eval/run_record.cpp
   eval/sort_experiment.cpp
   eval/sorting_scenario.cpp
   eval/statistics.cpp
   eval/sweep.cpp
+  eval/task_family.cpp
   eval/wcst_agents.cpp
   eval/wcst_cards.cpp
   eval/wcst_protocol.cpp
@@ -67,14 +70,17 @@ target_sources(hybridcat PUBLIC
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/membership.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/object_stream.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/labels_csv.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/linucb.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/perception_cross_validation.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/perception_eval.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/perception_training.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/rule_change.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/run_record.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sort_experiment.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sorting_scenario.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/statistics.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/sweep.h
+    ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/task_family.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_agents.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_cards.h
     ${PROJECT_SOURCE_DIR}/include/hybridcat/eval/wcst_protocol.h

@@ -32,12 +32,15 @@ hybridcat_add_test_suite(knowledge_tests
 hybridcat_add_test_suite(eval_tests
   eval/episode_test.cpp
   eval/feature_neighbours_test.cpp
+  eval/linucb_test.cpp
   eval/membership_test.cpp
   eval/perception_eval_test.cpp
   eval/perception_training_test.cpp
+  eval/rule_change_test.cpp
   eval/run_record_test.cpp
   eval/sorting_scenario_test.cpp
   eval/statistics_test.cpp
+  eval/task_family_test.cpp
   eval/wcst_test.cpp)
 
 hybridcat_add_test_suite(vision_tests

@@ -71,4 +71,19 @@ RunMeasures computeMeasures(const std::vector<StepRecord>& steps,
   return measures;
 }
 
+ChangeMeasures changeMeasures(const std::vector<char>& wrong_at_step, std::size_t at_object) {
+  ChangeMeasures measures;
+  const std::size_t first_changed = at_object == 0 ? 0 : at_object - 1;
+  for (std::size_t i = 0; i < wrong_at_step.size(); ++i) {
+    if (!wrong_at_step[i]) continue;
+    if (i < first_changed) {
+      ++measures.wrong_before;
+    } else {
+      ++measures.wrong_after;
+      measures.objects_to_stable = i - first_changed + 1;
+    }
+  }
+  return measures;
+}
+
 }  // namespace hybridcat::eval

@@ -39,6 +39,29 @@ SortSummary summarise(const std::vector<RunRecord>& runs) {
   for (double& mean : summary.mean_wrong_by_cause) {
     mean = runs.empty() ? 0.0 : mean / static_cast<double>(runs.size());
   }
+  std::vector<double> baseline, before, after, stable, baseline_after, baseline_stable;
+  for (const RunRecord& run : runs) {
+    if (run.baseline) baseline.push_back(static_cast<double>(run.baseline->wrong_actions));
+    if (run.change) {
+      before.push_back(static_cast<double>(run.change->wrong_before));
+      after.push_back(static_cast<double>(run.change->wrong_after));
+      stable.push_back(static_cast<double>(run.change->objects_to_stable));
+    }
+    if (run.baseline_change) {
+      baseline_after.push_back(static_cast<double>(run.baseline_change->wrong_after));
+      baseline_stable.push_back(static_cast<double>(run.baseline_change->objects_to_stable));
+    }
+  }
+  if (!baseline.empty()) summary.baseline_wrong_actions = percentiles(baseline);
+  if (!before.empty()) {
+    summary.wrong_before_change = percentiles(before);
+    summary.wrong_after_change = percentiles(after);
+    summary.objects_to_stable = percentiles(stable);
+  }
+  if (!baseline_after.empty()) {
+    summary.baseline_wrong_after_change = percentiles(baseline_after);
+    summary.baseline_objects_to_stable = percentiles(baseline_stable);
+  }
   summary.reached_fraction =
       runs.empty() ? 0.0 : static_cast<double>(reached) / static_cast<double>(runs.size());
   return summary;
@@ -77,6 +100,28 @@ Result<std::vector<ObjectStream>> makeExperimentMultisets(const SortExperimentOp
   return multisets;
 }
 
+Result<RunRecord> runOrder(const ObjectStream& order,
+                           const SortExperimentOptions& options,
+                           std::uint64_t learner_seed) {
+  auto run = runStream(order, options.learner, learner_seed);
+  if (!run) return run;
+  if (options.rule_change) {
+    std::vector<char> wrong;
+    for (const StepRecord& step : run->steps) wrong.push_back(step.wrong ? 1 : 0);
+    run->change = changeMeasures(wrong, options.rule_change->at_object);
+  }
+  if (options.baseline) {
+    std::vector<char> wrong;
+    auto baseline = runLinUcb(order, *options.baseline, learner_seed, &wrong);
+    if (!baseline) return baseline.error();
+    run->baseline = *baseline;
+    if (options.rule_change) {
+      run->baseline_change = changeMeasures(wrong, options.rule_change->at_object);
+    }
+  }
+  return run;
+}
+
 Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
                                              const SortExperimentOptions& options,
                                              const ProgressCallback& progress) {
@@ -100,7 +145,9 @@ Result<SortExperimentResult> runPermutations(const std::vector<ObjectStream>& mu
   detail::parallelFor(options.permutations, options.threads, [&](std::size_t i) {
     const ObjectStream& multiset = multisets[multisets.size() == 1 ? 0 : i];
     Rng order = orderRng(options.seed, i);
-    auto run = runStream(shuffled(multiset, order), options.learner, learnerSeed(options.seed, i));
+    ObjectStream presented = shuffled(multiset, order);
+    if (options.rule_change) presented = withRuleChange(std::move(presented), *options.rule_change);
+    auto run = runOrder(presented, options, learnerSeed(options.seed, i));
     if (run && !options.keep_steps) {
       run->steps.clear();
       run->steps.shrink_to_fit();

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "hybridcat/eval/image_objects.h"
+#include "hybridcat/eval/task_family.h"
 
 namespace hybridcat::eval {
 namespace {
@@ -18,20 +19,6 @@ constexpr std::size_t kColorWidth = 4;
 constexpr std::size_t kShapeWidth = 2;
 
 std::size_t index(SortingType type) { return static_cast<std::size_t>(type); }
-
-// One uncertain feature: the true characteristic at `truth` among `width`, written at `out`.
-void uncertainFeature(std::size_t truth, std::size_t width, Rng& rng, double* out) {
-  constexpr int kQuanta = 20;                                          // 1 / 0.05
-  const int true_quanta = 12 + static_cast<int>(rng.uniformIndex(8));  // 0.60 .. 0.95
-  std::vector<int> quanta(width, 0);
-  quanta[truth] = true_quanta;
-  for (int q = true_quanta; q < kQuanta; ++q) {
-    std::size_t other = rng.uniformIndex(width - 1);
-    if (other >= truth) ++other;
-    ++quanta[other];
-  }
-  for (std::size_t i = 0; i < width; ++i) out[i] = quanta[i] / static_cast<double>(kQuanta);
-}
 
 }  // namespace
 
@@ -68,16 +55,19 @@ std::string_view toString(SortingVariant variant) {
       return "uncertain";
     case SortingVariant::Images:
       return "images";
+    case SortingVariant::Continuous:
+      return "continuous";
   }
   return "?";
 }
 
 Result<SortingVariant> parseSortingVariant(std::string_view name) {
-  for (auto variant : {SortingVariant::Exact, SortingVariant::Uncertain, SortingVariant::Images}) {
+  for (auto variant : {SortingVariant::Exact, SortingVariant::Uncertain, SortingVariant::Continuous,
+                       SortingVariant::Images}) {
     if (toString(variant) == name) return variant;
   }
-  return Error{ErrorCode::InvalidArgument,
-               "unknown variant '" + std::string(name) + "' (known: exact, uncertain, images)"};
+  return Error{ErrorCode::InvalidArgument, "unknown variant '" + std::string(name) +
+                                               "' (known: exact, uncertain, continuous, images)"};
 }
 
 std::vector<double> exactFeatures(SortingType type) {
@@ -87,11 +77,21 @@ std::vector<double> exactFeatures(SortingType type) {
   return values;
 }
 
-std::vector<double> uncertainFeatures(SortingType type, Rng& rng) {
+namespace {
+std::vector<double> noisyFeatures(SortingType type, FeatureNoise noise, Rng& rng) {
   std::vector<double> values(kColorWidth + kShapeWidth, 0.0);
-  uncertainFeature(kColor[index(type)], kColorWidth, rng, values.data());
-  uncertainFeature(kShape[index(type)], kShapeWidth, rng, values.data() + kColorWidth);
+  drawFeatureValues(kColor[index(type)], kColorWidth, noise, rng, values.data());
+  drawFeatureValues(kShape[index(type)], kShapeWidth, noise, rng, values.data() + kColorWidth);
   return values;
+}
+}  // namespace
+
+std::vector<double> uncertainFeatures(SortingType type, Rng& rng) {
+  return noisyFeatures(type, FeatureNoise::Grid, rng);
+}
+
+std::vector<double> continuousFeatures(SortingType type, Rng& rng) {
+  return noisyFeatures(type, FeatureNoise::Continuous, rng);
 }
 
 std::optional<Error> SortingScenarioOptions::validate() const {
@@ -104,26 +104,26 @@ std::optional<Error> SortingScenarioOptions::validate() const {
     sum += f;
   }
   if (sum <= 0.0) return Error{ErrorCode::InvalidArgument, "type frequencies are all 0"};
+  if (family != "sorting") {
+    if (auto found = findTaskFamily(family); !found) return found.error();
+    if (variant == SortingVariant::Images) {
+      return Error{ErrorCode::InvalidArgument,
+                   "task family '" + family + "': the images variant exists only for 'sorting'"};
+    }
+    if (frequencies != std::array<double, kSortingTypeCount>{1, 1, 1, 1, 1, 1}) {
+      return Error{ErrorCode::InvalidArgument,
+                   "task family '" + family + "': type frequencies apply to 'sorting' only"};
+    }
+  }
   return std::nullopt;
 }
 
 std::array<std::size_t, kSortingTypeCount> typeCounts(const SortingScenarioOptions& options) {
-  const double sum = std::accumulate(options.frequencies.begin(), options.frequencies.end(), 0.0);
-  std::array<std::size_t, kSortingTypeCount> counts{};
-  std::array<double, kSortingTypeCount> remainder{};
-  std::size_t assigned = 0;
-  for (std::size_t i = 0; i < kSortingTypeCount; ++i) {
-    const double exact = static_cast<double>(options.objects) * options.frequencies[i] / sum;
-    counts[i] = static_cast<std::size_t>(std::floor(exact));
-    remainder[i] = exact - std::floor(exact);
-    assigned += counts[i];
-  }
-  // Largest remainder first, the earlier type on a tie.
-  std::array<std::size_t, kSortingTypeCount> order{0, 1, 2, 3, 4, 5};
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return remainder[a] > remainder[b]; });
-  for (std::size_t k = 0; assigned < options.objects; ++k, ++assigned) ++counts[order[k]];
-  return counts;
+  const auto counts = largestRemainderCounts(
+      std::vector<double>(options.frequencies.begin(), options.frequencies.end()), options.objects);
+  std::array<std::size_t, kSortingTypeCount> out{};
+  std::copy(counts.begin(), counts.end(), out.begin());
+  return out;
 }
 
 std::vector<SortingType> multisetTypes(const SortingScenarioOptions& options) {
@@ -137,6 +137,12 @@ std::vector<SortingType> multisetTypes(const SortingScenarioOptions& options) {
 
 Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
   if (auto error = options.validate()) return *error;
+  if (options.family != "sorting") {
+    const auto noise = options.variant == SortingVariant::Exact       ? FeatureNoise::Exact
+                       : options.variant == SortingVariant::Uncertain ? FeatureNoise::Grid
+                                                                      : FeatureNoise::Continuous;
+    return makeFamilyMultiset(findTaskFamily(options.family).value(), options.objects, noise, rng);
+  }
   if (options.variant == SortingVariant::Images) return makeImageMultiset(options, rng);
   ObjectStream stream{
       knowledge::Schema::sortingScenario(), knowledge::ActionSet::sortingScenario(), {}};
@@ -144,8 +150,9 @@ Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, 
     StreamItem item;
     item.type = std::string(toString(type));
     item.correct_action = correctAction(type);
-    item.values = options.variant == SortingVariant::Exact ? exactFeatures(type)
-                                                           : uncertainFeatures(type, rng);
+    item.values = options.variant == SortingVariant::Exact       ? exactFeatures(type)
+                  : options.variant == SortingVariant::Uncertain ? uncertainFeatures(type, rng)
+                                                                 : continuousFeatures(type, rng);
     stream.items.push_back(std::move(item));
   }
   return stream;
@@ -156,6 +163,18 @@ ObjectStream shuffled(const ObjectStream& stream, Rng& rng) {
   for (std::size_t i = out.items.size(); i > 1; --i) {
     const std::size_t j = rng.uniformIndex(i);
     std::swap(out.items[i - 1], out.items[j]);
+  }
+  // Late types: taken out in their drawn order, then each put back no earlier than allowed.
+  std::vector<StreamItem> late;
+  std::erase_if(out.items, [&late](StreamItem& item) {
+    if (item.first_position == 0) return false;
+    late.push_back(std::move(item));
+    return true;
+  });
+  for (StreamItem& item : late) {
+    const std::size_t earliest = std::min(item.first_position, out.items.size());
+    const std::size_t at = earliest + rng.uniformIndex(out.items.size() - earliest + 1);
+    out.items.insert(out.items.begin() + static_cast<std::ptrdiff_t>(at), std::move(item));
   }
   return out;
 }

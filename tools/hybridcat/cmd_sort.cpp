@@ -22,6 +22,8 @@ namespace {
 struct SortOptions {
   std::string variant = "exact";
   ScenarioFlags scenario;
+  RuleChangeFlag rule_change;
+  double baseline_alpha = 0.25;
   LearnerFlags learner;
   std::size_t permutations = 50;
   bool redraw = false;
@@ -59,6 +61,18 @@ void printSummary(const eval::SortSummary& s, std::ostream& out) {
   row("lower bound", s.lower_bound);
   row("step of last wrong action", s.last_wrong_step);
   row("final categories", s.final_categories);
+  if (s.wrong_after_change.count > 0) {
+    row("wrong actions before the rule change", s.wrong_before_change);
+    row("wrong actions after it", s.wrong_after_change);
+    row("objects to stable again", s.objects_to_stable);
+  }
+  if (s.baseline_wrong_actions.count > 0) {
+    row("LinUCB baseline: wrong actions", s.baseline_wrong_actions);
+  }
+  if (s.baseline_wrong_after_change.count > 0) {
+    row("LinUCB baseline: wrong after the change", s.baseline_wrong_after_change);
+    row("LinUCB baseline: objects to stable", s.baseline_objects_to_stable);
+  }
   table.print(out);
   out << "wrong actions by cause (mean per run):";
   for (std::size_t c = 0; c < eval::kWrongCauseCount; ++c) {
@@ -147,6 +161,7 @@ int runSort(const SortOptions& o) {
   experiment.seed = o.scenario.seed;
   experiment.learner = *learner;
   experiment.threads = o.threads;
+  experiment.baseline = eval::LinUcbOptions{o.baseline_alpha};
 
   eval::ObjectStream multiset;
   std::string description;
@@ -159,11 +174,16 @@ int runSort(const SortOptions& o) {
       return reportError({ErrorCode::InvalidInput, o.stream + ": the stream holds no objects"});
     }
     multiset = *stream;
+    auto change = o.rule_change.resolve(multiset);
+    if (!change) return reportError(change.error());
+    experiment.rule_change = *change;
     description = o.stream + ", " + std::to_string(multiset.items.size()) + " objects";
     if (o.permutations_option->count() == 0) {
       // One run in the file's order, with the learner seed of the first permutation of
       // `hybridcat sort`, so a file written by `hybridcat stream` reproduces that run.
-      auto run = eval::runStream(multiset, *learner, eval::learnerSeed(o.scenario.seed, 0));
+      const eval::ObjectStream presented =
+          change->has_value() ? eval::withRuleChange(multiset, **change) : multiset;
+      auto run = eval::runOrder(presented, experiment, eval::learnerSeed(o.scenario.seed, 0));
       if (!run) return reportError(run.error());
       eval::SortExperimentResult single;
       single.runs.push_back(std::move(*run));
@@ -185,13 +205,12 @@ int runSort(const SortOptions& o) {
         experiment, [&drawing](std::size_t d, std::size_t t) { drawing(d, t); });
     if (!made) return reportError(made.error());
     multiset = made->front();
-    const auto counts = eval::typeCounts(*scenario);
-    description = "variant " + o.variant + ", " + std::to_string(scenario->objects) + " objects (";
-    for (std::size_t i = 0; i < eval::kSortingTypeCount; ++i) {
-      description += (i ? ", " : "") + std::to_string(counts[i]) + " " +
-                     std::string(eval::toString(static_cast<eval::SortingType>(i)));
-    }
-    description += ") in " + std::to_string(o.permutations) + " random orders";
+    auto change = o.rule_change.resolve(multiset);
+    if (!change) return reportError(change.error());
+    experiment.rule_change = *change;
+    description = (o.scenario.family == "sorting" ? "" : "family " + o.scenario.family + ", ") +
+                  "variant " + o.variant + ", " + describeMultiset(multiset) + " in " +
+                  std::to_string(o.permutations) + " random orders";
     if (o.redraw) description += ", drawn anew for every order";
     if (*variant == eval::SortingVariant::Images) {
       std::size_t misread = 0;
@@ -210,6 +229,10 @@ int runSort(const SortOptions& o) {
                                    [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   }
   if (!result) return reportError(result.error());
+  if (experiment.rule_change) {
+    description +=
+        ", rules changing at object " + eval::toString(*experiment.rule_change, multiset.actions);
+  }
 
   if (o.json) {
     nlohmann::json out;
@@ -254,9 +277,17 @@ void addSortCommand(CLI::App& app, Runner& runner) {
       "Run the paper's sorting scenario (apples and blocks into fruit basket, toy box, rubbish "
       "bin) from an empty learner, or a stream of objects from a CSV file, and report how fast "
       "the desired categories form");
-  command->add_option("--variant", o->variant, "features: exact, uncertain or images")
+  command
+      ->add_option("--variant", o->variant,
+                   "features: exact, uncertain (on a 0.05 grid), continuous or images")
       ->capture_default_str();
   addScenarioFlags(*command, o->scenario);
+  addRuleChangeFlag(*command, o->rule_change);
+  command
+      ->add_option("--baseline-alpha", o->baseline_alpha,
+                   "confidence width of the LinUCB baseline run on the same orders")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   o->permutations_option =
       command->add_option("--permutations", o->permutations, "random orders of the objects")
           ->capture_default_str()

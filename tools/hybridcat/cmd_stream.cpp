@@ -19,6 +19,7 @@ namespace {
 struct StreamOptions {
   std::string variant = "exact";
   ScenarioFlags scenario;
+  RuleChangeFlag rule_change;
   std::size_t permutation = 1;
   bool redraw = false;
   std::string output;
@@ -42,6 +43,9 @@ int runStreamCommand(const StreamOptions& o) {
     Rng order = eval::orderRng(o.scenario.seed, o.permutation - 1);
     stream = eval::shuffled(*multiset, order);
   }
+  auto change = o.rule_change.resolve(stream);
+  if (!change) return reportError(change.error());
+  if (*change) stream = eval::withRuleChange(std::move(stream), **change);
   if (o.output.empty() || o.output == "-") {
     io::writeStreamCsv(std::cout, stream);
     return kExitOk;
@@ -60,9 +64,12 @@ void addStreamCommand(CLI::App& app, Runner& runner) {
       "stream",
       "Write a sorting scenario's objects as CSV (header, one object per row; see "
       "docs/file_formats.md) for 'hybridcat sort --stream' or another learner");
-  command->add_option("--variant", o->variant, "features: exact, uncertain or images")
+  command
+      ->add_option("--variant", o->variant,
+                   "features: exact, uncertain (on a 0.05 grid), continuous or images")
       ->capture_default_str();
   addScenarioFlags(*command, o->scenario);
+  addRuleChangeFlag(*command, o->rule_change);
   command
       ->add_option("--permutation", o->permutation,
                    "write the order of this run of 'hybridcat sort' (1 = the first); 0 writes "

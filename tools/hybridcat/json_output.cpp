@@ -30,14 +30,28 @@ nlohmann::json toJson(const eval::SortSummary& s) {
     causes[std::string(eval::toString(static_cast<eval::WrongCause>(c)))] =
         s.mean_wrong_by_cause[c];
   }
-  return {{"runs", s.runs},
-          {"mean_wrong_actions_by_cause", causes},
-          {"wrong_actions", toJson(s.wrong_actions)},
-          {"steps_to_desired", toJson(s.steps_to_desired)},
-          {"lower_bound", toJson(s.lower_bound)},
-          {"last_wrong_step", toJson(s.last_wrong_step)},
-          {"final_categories", toJson(s.final_categories)},
-          {"reached_fraction", s.reached_fraction}};
+  nlohmann::json out = {{"runs", s.runs},
+                        {"mean_wrong_actions_by_cause", causes},
+                        {"wrong_actions", toJson(s.wrong_actions)},
+                        {"steps_to_desired", toJson(s.steps_to_desired)},
+                        {"lower_bound", toJson(s.lower_bound)},
+                        {"last_wrong_step", toJson(s.last_wrong_step)},
+                        {"final_categories", toJson(s.final_categories)},
+                        {"reached_fraction", s.reached_fraction}};
+  if (s.baseline_wrong_actions.count > 0) {
+    out["baseline_linucb_wrong_actions"] = toJson(s.baseline_wrong_actions);
+  }
+  if (s.wrong_after_change.count > 0) {
+    out["rule_change"] = {{"wrong_before", toJson(s.wrong_before_change)},
+                          {"wrong_after", toJson(s.wrong_after_change)},
+                          {"objects_to_stable", toJson(s.objects_to_stable)}};
+    if (s.baseline_wrong_after_change.count > 0) {
+      out["rule_change"]["baseline_linucb_wrong_after"] = toJson(s.baseline_wrong_after_change);
+      out["rule_change"]["baseline_linucb_objects_to_stable"] =
+          toJson(s.baseline_objects_to_stable);
+    }
+  }
+  return out;
 }
 
 nlohmann::json toJson(const knowledge::LearnerOptions& options) {

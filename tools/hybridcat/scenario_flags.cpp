@@ -1,8 +1,11 @@
 #include "scenario_flags.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <memory>
 #include <sstream>
+
+#include "hybridcat/eval/task_family.h"
 
 namespace hybridcat::cli {
 
@@ -10,6 +13,7 @@ Result<eval::SortingScenarioOptions> ScenarioFlags::resolve(eval::SortingVariant
   eval::SortingScenarioOptions options;
   options.objects = objects;
   options.variant = variant;
+  options.family = family;
   std::stringstream in(frequencies);
   std::string field;
   std::size_t i = 0;
@@ -49,9 +53,49 @@ void addScenarioFlags(CLI::App& command, ScenarioFlags& flags) {
                   "relative frequency of red-apple, green-apple, brown-apple, red-block, "
                   "green-block, yellow-block")
       ->capture_default_str();
+  std::string families;
+  for (const auto& family : eval::taskFamilies()) {
+    families += (families.empty() ? "" : ", ") + family.name;
+  }
+  command
+      .add_option("--family", flags.family,
+                  "task family (" + families + "; docs/results.md, \"Task families\")")
+      ->capture_default_str();
   command.add_option("--seed", flags.seed, "seed of the objects, their orders and the learners")
       ->capture_default_str();
   addPerceptionFlags(command, flags.perception, "images variant: ");
+}
+
+Result<std::optional<eval::RuleChange>> RuleChangeFlag::resolve(
+    const eval::ObjectStream& multiset) const {
+  if (text.empty()) return std::optional<eval::RuleChange>{};
+  auto change = eval::parseRuleChange(text, multiset);
+  if (!change) return Error{change.error().code, "--rule-change: " + change.error().message};
+  return std::optional<eval::RuleChange>{*change};
+}
+
+void addRuleChangeFlag(CLI::App& command, RuleChangeFlag& flag) {
+  command.add_option("--rule-change", flag.text,
+                     "from object STEP on, the named types are rewarded for other actions: "
+                     "STEP:TYPE=ACTION,TYPE=ACTION,... (e.g. 75:red-apple=rubbish-bin)");
+}
+
+std::string describeMultiset(const eval::ObjectStream& multiset) {
+  std::vector<std::pair<std::string, std::size_t>> counts;
+  for (const auto& item : multiset.items) {
+    auto it = std::find_if(counts.begin(), counts.end(),
+                           [&](const auto& entry) { return entry.first == item.type; });
+    if (it == counts.end()) {
+      counts.emplace_back(item.type, 1);
+    } else {
+      ++it->second;
+    }
+  }
+  std::string text = std::to_string(multiset.items.size()) + " objects (";
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    text += (i ? ", " : "") + std::to_string(counts[i].second) + " " + counts[i].first;
+  }
+  return text + ")";
 }
 
 }  // namespace hybridcat::cli

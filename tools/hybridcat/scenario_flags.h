@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "hybridcat/core/result.h"
+#include "hybridcat/eval/rule_change.h"
 #include "hybridcat/eval/sorting_scenario.h"
 #include "perception_flags.h"
 
@@ -18,6 +20,7 @@ struct ScenarioFlags {
   std::size_t objects = 100;
   std::string frequencies = "1,1,1,1,1,1";
   std::uint64_t seed = 1;
+  std::string family = "sorting";
   /// How the Images variant perceives its rendered objects.
   PerceptionFlags perception;
 
@@ -26,5 +29,18 @@ struct ScenarioFlags {
 };
 
 void addScenarioFlags(CLI::App& command, ScenarioFlags& flags);
+
+/// --rule-change: the supervisor's rules change partway through every order (sort, stream).
+struct RuleChangeFlag {
+  std::string text;  ///< "STEP:TYPE=ACTION,..."; empty for none
+
+  /// The change for streams of `multiset`'s types and actions; nullopt when none was given.
+  Result<std::optional<eval::RuleChange>> resolve(const eval::ObjectStream& multiset) const;
+};
+
+void addRuleChangeFlag(CLI::App& command, RuleChangeFlag& flag);
+
+/// "variant exact, 100 objects (17 red-apple, ...)": the types of a multiset in order.
+std::string describeMultiset(const eval::ObjectStream& multiset);
 
 }  // namespace hybridcat::cli

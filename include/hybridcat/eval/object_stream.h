@@ -15,6 +15,9 @@ struct StreamItem {
   std::vector<double> values;
   std::string type;  ///< e.g. "red-apple"; empty when the stream names no types
   knowledge::ActionId correct_action = 0;
+  /// In a random order (shuffled()), the object comes no earlier than this 0-based position:
+  /// a type that first appears late. Not part of the CSV format.
+  std::size_t first_position = 0;
 
   bool operator==(const StreamItem&) const = default;
 };

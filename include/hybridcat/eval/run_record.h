@@ -63,11 +63,31 @@ struct RunMeasures {
   std::uint64_t steps = 0;
 };
 
+/// How a run fared around a change of the supervisor's rules (RuleChange).
+struct ChangeMeasures {
+  std::uint64_t wrong_before = 0;  ///< wrong actions before the changed object
+  std::uint64_t wrong_after = 0;   ///< from it on
+  /// Objects from the change to the last wrong action after it (1 if that was the first
+  /// changed object itself), 0 without one: how long the learner took to be stable again.
+  std::uint64_t objects_to_stable = 0;
+
+  bool operator==(const ChangeMeasures&) const = default;
+};
+
+/// The measures around a change at object `at_object` (1-based) of a run whose step i
+/// (0-based) was wrong when wrong_at_step[i] is nonzero.
+ChangeMeasures changeMeasures(const std::vector<char>& wrong_at_step, std::size_t at_object);
+
 /// A whole run: its steps, measures and the final knowledge.
 struct RunRecord {
   std::uint64_t seed = 0;
   std::vector<StepRecord> steps;
   RunMeasures measures;
+  /// The LinUCB baseline on the same stream (eval/linucb.h), when it was run.
+  std::optional<RunMeasures> baseline;
+  /// With a rule change: the learner's and the baseline's measures around it.
+  std::optional<ChangeMeasures> change;
+  std::optional<ChangeMeasures> baseline_change;
   std::vector<FinalCategory> categories;
   std::vector<double> weights;
 };

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "hybridcat/core/result.h"
+#include "hybridcat/eval/linucb.h"
 #include "hybridcat/eval/object_stream.h"
+#include "hybridcat/eval/rule_change.h"
 #include "hybridcat/eval/run_record.h"
 #include "hybridcat/eval/sorting_scenario.h"
 #include "hybridcat/eval/statistics.h"
@@ -30,6 +32,12 @@ struct SortSummary {
   double reached_fraction = 0.0;
   /// Mean wrong actions per run by cause (index: WrongCause).
   std::array<double, kWrongCauseCount> mean_wrong_by_cause{};
+  /// The LinUCB baseline's wrong actions on the same streams (count 0 when it was not run).
+  Percentiles baseline_wrong_actions;
+  /// With a rule change (count 0 otherwise): wrong actions before and after it, and objects
+  /// from it to the last wrong action, for the learner and the baseline.
+  Percentiles wrong_before_change, wrong_after_change, objects_to_stable;
+  Percentiles baseline_wrong_after_change, baseline_objects_to_stable;
 };
 
 SortSummary summarise(const std::vector<RunRecord>& runs);
@@ -49,7 +57,18 @@ struct SortExperimentOptions {
   /// Draw the objects anew for every order (uncertain features: new noise; images: new
   /// pictures), as a robot sees each object anew; off, every order presents one multiset.
   bool redraw_objects = false;
+  /// The supervisor's rules change partway through every order.
+  std::optional<RuleChange> rule_change;
+  /// Also run the LinUCB baseline on every order, with these options.
+  std::optional<LinUcbOptions> baseline = LinUcbOptions{};
 };
+
+/// One run of an experiment on a presented order: runStream() with `learner_seed`, the
+/// baseline on the same order when asked (the same seed draws its ties), and the measures
+/// around a rule change when the options have one (the order must already carry it).
+Result<RunRecord> runOrder(const ObjectStream& order,
+                           const SortExperimentOptions& options,
+                           std::uint64_t learner_seed);
 
 struct SortExperimentResult {
   std::vector<RunRecord> runs;  ///< in permutation order

@@ -32,9 +32,10 @@ knowledge::ActionId correctAction(SortingType type);
 
 /// How an object's features are produced.
 enum class SortingVariant {
-  Exact,      ///< One-hot, 100 percent correct: red apple = [1,0,0,0], [1,0].
-  Uncertain,  ///< Correctly classified but uncertain; see uncertainFeatures().
-  Images,     ///< Rendered images run through perception with the shipped models.
+  Exact,       ///< One-hot, 100 percent correct: red apple = [1,0,0,0], [1,0].
+  Uncertain,   ///< Correctly classified but uncertain, on a 0.05 grid; see uncertainFeatures().
+  Images,      ///< Rendered images run through perception with the shipped models.
+  Continuous,  ///< Correctly classified, uncertain and continuous; see continuousFeatures().
 };
 std::string_view toString(SortingVariant variant);
 Result<SortingVariant> parseSortingVariant(std::string_view name);
@@ -49,6 +50,12 @@ std::vector<double> exactFeatures(SortingType type);
 /// the paper's example [0.8, 0, 0.05, 0.15].
 std::vector<double> uncertainFeatures(SortingType type, Rng& rng);
 
+/// Continuous uncertain features of a type, as perception gives them: per feature the true
+/// characteristic uniform in [0.55, 1], the remainder split among the other characteristics in
+/// uniformly random proportions (FeatureNoise::Continuous). The vector sums to 1 and the true
+/// characteristic is the largest, but no two objects share a value.
+std::vector<double> continuousFeatures(SortingType type, Rng& rng);
+
 /// What objects a sorting run presents.
 struct SortingScenarioOptions {
   /// Objects per run, >= 1.
@@ -57,6 +64,9 @@ struct SortingScenarioOptions {
   /// holds objects * f / sum(f) of each, rounded by largest remainder.
   std::array<double, kSortingTypeCount> frequencies{1, 1, 1, 1, 1, 1};
   SortingVariant variant = SortingVariant::Exact;
+  /// The task family (taskFamilies()): "sorting" is the paper's scenario, the only one with
+  /// images and `frequencies`; the others use their types' own frequencies.
+  std::string family = "sorting";
   /// The Images variant's perception, which sees the rendered objects (e.g. with models of
   /// `hybridcat train --photos` or `--color-inputs abl`); empty: the shipped models.
   std::shared_ptr<const vision::Perception> perception;
@@ -75,7 +85,9 @@ std::vector<SortingType> multisetTypes(const SortingScenarioOptions& options);
 /// permutation presents the same feature vectors.
 Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng);
 
-/// The same items in a uniformly random order (Fisher-Yates with Rng).
+/// The same items in a uniformly random order (Fisher-Yates with Rng). Items with a
+/// first_position are then moved, in their drawn order, each to a uniformly drawn place no
+/// earlier than it (or the end, for a stream too short).
 ObjectStream shuffled(const ObjectStream& stream, Rng& rng);
 
 }  // namespace hybridcat::eval
