@@ -20,6 +20,7 @@ hybridcat_add_test_suite(knowledge_tests
   knowledge/interval_test.cpp
   knowledge/learner_allocation_test.cpp
   knowledge/learner_examples_test.cpp
+  knowledge/learner_generalization_test.cpp
   knowledge/learner_improvements_test.cpp
   knowledge/learner_input_test.cpp
   knowledge/learner_options_test.cpp

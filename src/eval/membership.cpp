@@ -42,6 +42,7 @@ void MembershipTracker::apply(const Event& event) {
       break;
     case Event::Kind::WeightsAdapted:
     case Event::Kind::WorldChanged:
+    case Event::Kind::Relearned:
       break;
   }
 }

@@ -39,8 +39,15 @@ json knowledgeToJson(const LearnerState& state) {
         experiences[state.actions.name(a)] = std::string(toString(c.experiences[a]));
       }
     }
-    categories.push_back(
-        {{"id", c.id}, {"objects", c.objects}, {"features", cf}, {"experiences", experiences}});
+    json category = {
+        {"id", c.id}, {"objects", c.objects}, {"features", cf}, {"experiences", experiences}};
+    json contradictions = json::object();
+    for (std::size_t a = 0; a < c.contradictions.size(); ++a) {
+      if (c.contradictions[a] != 0) contradictions[state.actions.name(a)] = c.contradictions[a];
+    }
+    // Written only when some count is set, so knowledge without them reads as before.
+    if (!contradictions.empty()) category["contradictions"] = contradictions;
+    categories.push_back(std::move(category));
   }
   return {{"format", kKnowledgeFormat}, {"version", kKnowledgeVersion},
           {"features", features},       {"actions", state.actions.names()},
@@ -105,6 +112,14 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
         auto e = parseExperience(value.get<std::string>());
         if (!e) return bad("category " + std::to_string(c.id) + ": " + e.error().message);
         c.experiences[*a] = *e;
+      }
+      c.contradictions.assign(state.actions.size(), 0);
+      if (const auto found = jc.find("contradictions"); found != jc.end()) {
+        for (const auto& [action, value] : found->items()) {
+          auto a = state.actions.lookup(action);
+          if (!a) return bad("category " + std::to_string(c.id) + ": " + a.error().message);
+          c.contradictions[*a] = value.get<std::uint32_t>();
+        }
       }
       state.categories.push_back(std::move(c));
     }
@@ -177,9 +192,9 @@ Result<std::vector<Event>> eventsFromJson(const json& j) {
       Event e;
       const std::string kind = je.at("kind").get<std::string>();
       bool known = false;
-      for (auto k :
-           {Event::Kind::Created, Event::Kind::Assigned, Event::Kind::Split, Event::Kind::Merged,
-            Event::Kind::Removed, Event::Kind::WeightsAdapted, Event::Kind::WorldChanged}) {
+      for (auto k : {Event::Kind::Created, Event::Kind::Assigned, Event::Kind::Split,
+                     Event::Kind::Merged, Event::Kind::Removed, Event::Kind::WeightsAdapted,
+                     Event::Kind::WorldChanged, Event::Kind::Relearned}) {
         if (toString(k) == kind) {
           e.kind = k;
           known = true;

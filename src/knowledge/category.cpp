@@ -15,6 +15,7 @@ Category Category::fromObject(CategoryId id,
         IntervalVector::point(values.subspan(schema.offset(f), schema.width(f))));
   }
   category.experiences.assign(action_count, Experience::None);
+  category.contradictions.assign(action_count, 0);
   return category;
 }
 

@@ -48,6 +48,8 @@ std::string_view toString(Event::Kind kind) {
       return "weights-adapted";
     case Event::Kind::WorldChanged:
       return "world-changed";
+    case Event::Kind::Relearned:
+      return "relearned";
   }
   return "?";
 }

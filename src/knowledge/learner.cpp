@@ -1,6 +1,7 @@
 #include "hybridcat/knowledge/learner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -148,7 +149,8 @@ void Learner::Impl::recomputeRow(std::size_t slot) {
     const Category& b = slots[t];
     auto forward = cache.at(slot, t);
     for (std::size_t f = 0; f < schema.featureCount(); ++f) {
-      forward[f] = featureSimilarity(a.features[f], a.objects, b.features[f], b.objects);
+      forward[f] = featureSimilarity(a.features[f], a.objects, b.features[f], b.objects,
+                                     options.feature_similarity);
     }
     forward[schema.featureCount()] = experienceSimilarity(
         a.experiences, b.experiences, options.shared_negative, options.distinct_positives);
@@ -189,6 +191,46 @@ ActionId Learner::Impl::unclaimedAction(std::size_t slot, bool& found) {
       [&](ActionId a) { return experiences[a] != Experience::Negative && !claimed(a); }, found);
 }
 
+bool Learner::Impl::voteForAction(std::size_t slot, Decision& decision) {
+  const Category& category = slots[slot];
+  votes.assign(actions.size(), 0.0);
+  best_voter.assign(actions.size(), {0.0, kNoSlot});
+  for (std::size_t t = 0; t < slots.size(); ++t) {
+    if (!alive[t] || t == slot) continue;
+    const double similarity = combined(slot, t);
+    const bool votes_at_all =
+        options.analogy_from == AnalogyFrom::Positive ? similarity > 0.0 : similarity >= 0.0;
+    if (!votes_at_all) continue;
+    // Relative to the best possible similarity, so the weights stay finite for any tau.
+    const double weight = std::exp((similarity - 1.0) / options.analogy_tau);
+    const auto& experiences = slots[t].experiences;
+    for (ActionId a = 0; a < actions.size(); ++a) {
+      if (experiences[a] == Experience::Positive) {
+        votes[a] += weight;
+        if (best_voter[a].second == kNoSlot || weight > best_voter[a].first) {
+          best_voter[a] = {weight, t};
+        }
+      } else if (experiences[a] == Experience::Negative) {
+        votes[a] -= weight;
+      }
+    }
+  }
+  ActionId best = actions.size();
+  for (ActionId a = 0; a < actions.size(); ++a) {
+    if (category.experiences[a] == Experience::Negative || best_voter[a].second == kNoSlot) {
+      continue;
+    }
+    if (votes[a] > 0.0 && (best == actions.size() || votes[a] > votes[best])) best = a;
+  }
+  if (best == actions.size()) return false;
+  const std::size_t lender = best_voter[best].second;
+  decision.action = best;
+  decision.rule = SelectionRule::Analogy;
+  decision.analogy = slots[lender].id;
+  decision.analogy_similarity = combined(slot, lender);
+  return true;
+}
+
 void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
   const Category& category = slots[slot];
   const auto [similar_slot, similar_value] = mostSimilar(slot);
@@ -207,33 +249,37 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
     decision.rule = SelectionRule::OwnExperience;
     return;
   }
-  // Rule 2: borrow from positively similar categories, most similar first; never an action
-  // that failed with this category or with the most similar one.
-  ranking.clear();
-  for (std::size_t t = 0; t < slots.size(); ++t) {
-    if (!alive[t] || t == slot) continue;
-    const double similarity = combined(slot, t);
-    const bool lends =
-        options.analogy_from == AnalogyFrom::Positive ? similarity > 0.0 : similarity >= 0.0;
-    if (lends) ranking.emplace_back(similarity, t);
-  }
-  std::sort(ranking.begin(), ranking.end(), [this](const auto& x, const auto& y) {
-    if (x.first != y.first) return x.first > y.first;
-    return slots[x.second].id < slots[y.second].id;
-  });
-  if (!ranking.empty()) {
-    const Category& top = slots[ranking.front().second];
-    for (const auto& [similarity, t] : ranking) {
-      const Category& other = slots[t];
-      for (ActionId a = 0; a < actions.size(); ++a) {
-        if (other.experiences[a] != Experience::Positive) continue;
-        if (category.experiences[a] == Experience::Negative) continue;
-        if (top.experiences[a] == Experience::Negative) continue;
-        decision.action = a;
-        decision.rule = SelectionRule::Analogy;
-        decision.analogy = other.id;
-        decision.analogy_similarity = similarity;
-        return;
+  if (options.analogy_rule == AnalogyRule::EvidenceVote) {
+    if (voteForAction(slot, decision)) return;
+  } else {
+    // Rule 2: borrow from positively similar categories, most similar first; never an action
+    // that failed with this category or with the most similar one.
+    ranking.clear();
+    for (std::size_t t = 0; t < slots.size(); ++t) {
+      if (!alive[t] || t == slot) continue;
+      const double similarity = combined(slot, t);
+      const bool lends =
+          options.analogy_from == AnalogyFrom::Positive ? similarity > 0.0 : similarity >= 0.0;
+      if (lends) ranking.emplace_back(similarity, t);
+    }
+    std::sort(ranking.begin(), ranking.end(), [this](const auto& x, const auto& y) {
+      if (x.first != y.first) return x.first > y.first;
+      return slots[x.second].id < slots[y.second].id;
+    });
+    if (!ranking.empty()) {
+      const Category& top = slots[ranking.front().second];
+      for (const auto& [similarity, t] : ranking) {
+        const Category& other = slots[t];
+        for (ActionId a = 0; a < actions.size(); ++a) {
+          if (other.experiences[a] != Experience::Positive) continue;
+          if (category.experiences[a] == Experience::Negative) continue;
+          if (top.experiences[a] == Experience::Negative) continue;
+          decision.action = a;
+          decision.rule = SelectionRule::Analogy;
+          decision.analogy = other.id;
+          decision.analogy_similarity = similarity;
+          return;
+        }
       }
     }
   }

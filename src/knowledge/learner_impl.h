@@ -53,6 +53,8 @@ struct Learner::Impl {
   std::vector<Event> events;
   std::function<void(const Event&)> listener;
   std::vector<std::pair<double, std::size_t>> ranking;
+  std::vector<double> votes;                               // evidence-vote: score per action
+  std::vector<std::pair<double, std::size_t>> best_voter;  // per action: heaviest positive vote
 
   // learner.cpp: perception and action selection
   std::size_t slotOf(CategoryId id) const;
@@ -69,6 +71,8 @@ struct Learner::Impl {
   void selectAction(std::size_t slot, Decision& decision);
   ActionId randomAction(std::size_t slot, bool avoid_negative, bool& found);
   ActionId unclaimedAction(std::size_t slot, bool& found);
+  /// Rule 2 as analogy_rule = evidence-vote; false when no action scores above 0.
+  bool voteForAction(std::size_t slot, Decision& decision);
   /// A uniformly drawn action among those `eligible` accepts; `found` is false when none is.
   template <typename Eligible>
   ActionId uniformAction(Eligible eligible, bool& found) {
@@ -100,6 +104,13 @@ struct Learner::Impl {
                       Experience received,
                       RewardSummary& summary);
   std::size_t splitObjectOff(std::size_t slot, ActionId action, Reward reward);
+  /// Contradiction::OverwriteRepeated: the part of `slot` held by the object's vectors moves
+  /// to a new category that has only the received experience (or, when that part is all of
+  /// it, the category itself relearns); returns the slot now holding the object.
+  std::size_t relearnPartOf(std::size_t slot,
+                            ActionId action,
+                            Experience received,
+                            RewardSummary& summary);
   void adaptWeights(std::size_t attribute,
                     WeightCause cause,
                     std::size_t s,
@@ -108,6 +119,8 @@ struct Learner::Impl {
   std::size_t mostResponsibleAttribute(std::size_t s, std::size_t t) const;
   std::size_t mostDifferentAttribute(std::size_t s, std::size_t t) const;
   bool mergeable(std::size_t s, std::size_t t) const;
+  /// The weighted similarity of the features alone, without experience, in [-1, 1].
+  double featureOnlySimilarity(std::size_t s, std::size_t t) const;
   std::pair<std::size_t, std::size_t> mergeCandidate() const;
   void mergeInto(std::size_t keep, std::size_t absorb);
   void mergeFeatureVectors(std::vector<IntervalVector>& vectors) const;

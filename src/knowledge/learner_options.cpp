@@ -44,9 +44,10 @@ constexpr EnumNames<MergeAdaption, 2> kMergeAdaptionNames{
     {{{MergeAdaption::Always, "always"}, {MergeAdaption::Differing, "differing"}}}};
 constexpr EnumNames<AnalogyFrom, 2> kAnalogyFromNames{
     {{{AnalogyFrom::Positive, "positive"}, {AnalogyFrom::NonNegative, "non-negative"}}}};
-constexpr EnumNames<Contradiction, 2> kContradictionNames{
+constexpr EnumNames<Contradiction, 3> kContradictionNames{
     {{{Contradiction::Split, "split"},
-      {Contradiction::OverwriteIdentical, "overwrite-identical"}}}};
+      {Contradiction::OverwriteIdentical, "overwrite-identical"},
+      {Contradiction::OverwriteRepeated, "overwrite-repeated"}}}};
 constexpr EnumNames<WorldChange, 2> kWorldChangeNames{
     {{{WorldChange::KeepOthers, "keep-others"}, {WorldChange::ForgetAll, "forget-all"}}}};
 constexpr EnumNames<WorldChangeWeights, 2> kWorldChangeWeightsNames{
@@ -54,8 +55,22 @@ constexpr EnumNames<WorldChangeWeights, 2> kWorldChangeWeightsNames{
 constexpr EnumNames<WeightEvidence, 2> kWeightEvidenceNames{
     {{{WeightEvidence::PaperCases, "paper-cases"},
       {WeightEvidence::EveryWitness, "every-witness"}}}};
-constexpr EnumNames<MergeConflict, 2> kMergeConflictNames{
-    {{{MergeConflict::KeepLarger, "keep-larger"}, {MergeConflict::Refuse, "refuse"}}}};
+constexpr EnumNames<FeatureSimilarity, 3> kFeatureSimilarityNames{
+    {{{FeatureSimilarity::Paper, "paper"},
+      {FeatureSimilarity::ExpectedNearest, "expected-nearest"},
+      {FeatureSimilarity::Expected, "expected"}}}};
+constexpr EnumNames<AnalogyRule, 2> kAnalogyRuleNames{
+    {{{AnalogyRule::MostSimilarLender, "most-similar-lender"},
+      {AnalogyRule::EvidenceVote, "evidence-vote"}}}};
+constexpr EnumNames<MergeEvidence, 4> kMergeEvidenceNames{
+    {{{MergeEvidence::Similarity, "similarity"},
+      {MergeEvidence::SharedPositive, "shared-positive"},
+      {MergeEvidence::SamePositives, "same-positives"},
+      {MergeEvidence::OnePositive, "one-positive"}}}};
+constexpr EnumNames<MergeConflict, 3> kMergeConflictNames{
+    {{{MergeConflict::KeepLarger, "keep-larger"},
+      {MergeConflict::Refuse, "refuse"},
+      {MergeConflict::RefuseDistinct, "refuse-distinct"}}}};
 
 // Shortest text that reads back as the same double.
 std::string formatNumber(double value) {
@@ -153,6 +168,19 @@ const std::vector<Accessor>& accessors() {
              kWeightEvidenceNames, &LearnerOptions::weight_evidence),
       choice("analogy_from", "which similarity lets a category lend its action (rule 2)",
              kAnalogyFromNames, &LearnerOptions::analogy_from),
+      choice("feature_similarity",
+             "how equation 2 weighs a vector's best partner among another category's vectors",
+             kFeatureSimilarityNames, &LearnerOptions::feature_similarity),
+      choice("analogy_rule", "how rule 2 borrows from similar categories", kAnalogyRuleNames,
+             &LearnerOptions::analogy_rule),
+      numeric("analogy_tau", "evidence-vote: a vote weighs exp(similarity / analogy_tau)", 1e-3,
+              10.0, &LearnerOptions::analogy_tau),
+      numeric("theta_mn",
+              "shared-positive merges: similarity at which a category that only failed joins "
+              "another (1: never)",
+              -1.0, 1.0, &LearnerOptions::theta_mn),
+      choice("merge_evidence", "what a merge needs besides theta_mc", kMergeEvidenceNames,
+             &LearnerOptions::merge_evidence),
   };
   return table;
 }
@@ -176,6 +204,9 @@ Error unknownParameter(std::string_view name) {
 }  // namespace
 
 std::string_view toString(FitTieRule value) { return kFitTieNames.name(value); }
+std::string_view toString(FeatureSimilarity value) { return kFeatureSimilarityNames.name(value); }
+std::string_view toString(AnalogyRule value) { return kAnalogyRuleNames.name(value); }
+std::string_view toString(MergeEvidence value) { return kMergeEvidenceNames.name(value); }
 std::string_view toString(SharedNegative value) { return kSharedNegativeNames.name(value); }
 std::string_view toString(DistinctPositives value) { return kDistinctPositivesNames.name(value); }
 std::string_view toString(MergeConflict value) { return kMergeConflictNames.name(value); }
@@ -200,6 +231,10 @@ LearnerOptions LearnerOptions::reference() {
   options.world_change = WorldChange::KeepOthers;
   options.weight_evidence = WeightEvidence::PaperCases;
   options.world_change_weights = WorldChangeWeights::Keep;
+  options.feature_similarity = FeatureSimilarity::Paper;
+  options.analogy_rule = AnalogyRule::MostSimilarLender;
+  options.merge_evidence = MergeEvidence::Similarity;
+  options.theta_mn = 1.0;
   return options;
 }
 
@@ -207,6 +242,14 @@ LearnerOptions LearnerOptions::defaults() { return LearnerOptions{}; }
 
 LearnerOptions LearnerOptions::relearning() {
   LearnerOptions options;
+  // The default's readings up to D29; the later ones (D30-D35) do not help a world of one
+  // card per category (docs/algorithm.md).
+  options.merge_conflict = MergeConflict::Refuse;
+  options.contradiction = Contradiction::OverwriteIdentical;
+  options.feature_similarity = FeatureSimilarity::Paper;
+  options.analogy_rule = AnalogyRule::MostSimilarLender;
+  options.merge_evidence = MergeEvidence::Similarity;
+  options.theta_mn = 1.0;
   options.theta_mc = 1.0;
   options.delta_aw = 0.3;
   options.theta_wc = 0.3;

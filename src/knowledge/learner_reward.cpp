@@ -32,8 +32,8 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     }
     slots[slot].experiences[action] = received;
     summary.experience_changed = true;
-  } else if (contradicts(stored, received) &&
-             options.contradiction == Contradiction::OverwriteIdentical && holdsOnlyPending(slot)) {
+  } else if (contradicts(stored, received) && options.contradiction != Contradiction::Split &&
+             holdsOnlyPending(slot)) {
     // The world changed, so everything else known about this object is stale as well, and
     // with world_change = forget-all so is what every other category learned.
     forgetOtherExperiences(slot, slot);
@@ -41,7 +41,14 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     std::fill(experiences.begin(), experiences.end(), Experience::None);
     experiences[action] = received;
     summary.experience_changed = true;
+  } else if (contradicts(stored, received) &&
+             options.contradiction == Contradiction::OverwriteRepeated &&
+             slots[slot].contradictions[action] > 0) {
+    // Contradicted again before any confirmation: not a misfit but a new wish for the part of
+    // the category that is like the object.
+    slot = relearnPartOf(slot, action, received, summary);
   } else if (contradicts(stored, received)) {
+    ++slots[slot].contradictions[action];
     slot = splitObjectOff(slot, action, reward);
     summary.split = true;
     const std::size_t from = slot_of_id[decision.category];  // kNoSlot if the split emptied it
@@ -49,6 +56,8 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
       // Weight adaption, case 2: the pair looked alike but is not.
       adaptWeights(mostResponsibleAttribute(from, slot), WeightCause::Split, from, slot, summary);
     }
+  } else if (stored == received && received != Experience::Neutral) {
+    slots[slot].contradictions[action] = 0;  // confirmed
   } else if (stored == Experience::Neutral && received != Experience::Neutral) {
     slots[slot].experiences[action] = received;  // one neutral: keep the other
     summary.experience_changed = true;
@@ -133,6 +142,51 @@ void Learner::Impl::weighWitnesses(std::size_t slot,
   }
 }
 
+std::size_t Learner::Impl::relearnPartOf(std::size_t slot,
+                                         ActionId action,
+                                         Experience received,
+                                         RewardSummary& summary) {
+  // The part is what the object's vectors hold: as many objects as the smallest of them (the
+  // members are not stored, only the counts per vector of each feature).
+  std::int64_t part = slots[slot].objects;
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    part = std::min(part, slots[slot].features[f][pending_vectors[f]].count);
+  }
+  const CategoryId from_id = slots[slot].id;
+  std::fill(slots[slot].contradictions.begin(), slots[slot].contradictions.end(), 0u);
+  if (part == slots[slot].objects) {
+    auto& experiences = slots[slot].experiences;
+    std::fill(experiences.begin(), experiences.end(), Experience::None);
+    experiences[action] = received;
+    summary.experience_changed = true;
+    emit({Event::Kind::Relearned, step, from_id});
+    return slot;
+  }
+  const std::vector<std::size_t> object_vectors = pending_vectors;  // createCategory resets it
+  const std::size_t created = createCategory(pending_values);
+  Category& whole = slots[slot];
+  Category& piece = slots[created];
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    auto& vectors = whole.features[f];
+    const std::size_t v = object_vectors[f];
+    piece.features[f] = {vectors[v]};
+    piece.features[f].front().count = part;
+    vectors[v].count -= part;
+    if (vectors[v].count == 0) vectors.erase(vectors.begin() + static_cast<std::ptrdiff_t>(v));
+  }
+  whole.objects -= part;
+  piece.objects = part;
+  piece.experiences[action] = received;
+  recomputeRow(slot);
+  markDirty(slot);
+  recomputeRow(created);
+  markDirty(created);
+  summary.split = true;
+  emit({Event::Kind::Split, step, piece.id, from_id});
+  emit({Event::Kind::Relearned, step, piece.id});
+  return created;
+}
+
 bool Learner::Impl::holdsOnlyPending(std::size_t slot) const {
   const Category& category = slots[slot];
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
@@ -205,12 +259,47 @@ std::size_t Learner::Impl::mostDifferentAttribute(std::size_t s, std::size_t t) 
   return static_cast<std::size_t>(std::min_element(values.begin(), values.end()) - values.begin());
 }
 
+double Learner::Impl::featureOnlySimilarity(std::size_t s, std::size_t t) const {
+  const auto values = cache.at(s, t);
+  double sum = 0.0, total = 0.0;
+  for (std::size_t f = 0; f + 1 < values.size(); ++f) {
+    sum += weights[f] * values[f];
+    total += weights[f];
+  }
+  return total > 0.0 ? sum / total : 0.0;
+}
+
 bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
-  if (options.merge_conflict == MergeConflict::KeepLarger) return true;
   const auto& a = slots[s].experiences;
   const auto& b = slots[t].experiences;
+  bool a_positive = false, b_positive = false, shared_positive = false, conflict = false;
   for (std::size_t action = 0; action < a.size(); ++action) {
-    if (contradicts(a[action], b[action])) return false;
+    conflict |= contradicts(a[action], b[action]);
+    a_positive |= a[action] == Experience::Positive;
+    b_positive |= b[action] == Experience::Positive;
+    shared_positive |= a[action] == Experience::Positive && b[action] == Experience::Positive;
+  }
+  switch (options.merge_evidence) {
+    case MergeEvidence::Similarity:
+      break;
+    case MergeEvidence::SharedPositive:
+      if (!shared_positive && (a_positive && b_positive)) return false;
+      if (!shared_positive && featureOnlySimilarity(s, t) < options.theta_mn) return false;
+      break;
+    case MergeEvidence::SamePositives:
+      if (a_positive != b_positive || (a_positive && !shared_positive)) return false;
+      break;
+    case MergeEvidence::OnePositive:
+      if (!a_positive && !b_positive) return false;
+      break;
+  }
+  switch (options.merge_conflict) {
+    case MergeConflict::KeepLarger:
+      return true;
+    case MergeConflict::Refuse:
+      return !conflict;
+    case MergeConflict::RefuseDistinct:
+      return !conflict && !(a_positive && b_positive && !shared_positive);
   }
   return true;
 }

@@ -18,6 +18,7 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
   if (c.objects <= 0) return "holds no objects";
   if (c.features.size() != schema.featureCount()) return "has the wrong number of features";
   if (c.experiences.size() != actions) return "has the wrong number of experiences";
+  if (c.contradictions.size() != actions) return "has the wrong number of contradiction counts";
   for (std::size_t f = 0; f < c.features.size(); ++f) {
     if (c.features[f].empty()) return "has no vector for feature " + schema.feature(f).name;
     std::int64_t counted = 0;

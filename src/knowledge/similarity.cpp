@@ -10,13 +10,15 @@ namespace {
 double directedSimilarity(const std::vector<IntervalVector>& from,
                           double objects_from,
                           const std::vector<IntervalVector>& to,
-                          double objects_to) {
+                          double objects_to,
+                          FeatureSimilarity reading) {
+  const bool weigh_partner = reading == FeatureSimilarity::Paper;
   double sum = 0.0;
   for (const IntervalVector& cj : from) {
     const double pj = static_cast<double>(cj.count) / objects_from;
     double best = -std::numeric_limits<double>::infinity();
     for (const IntervalVector& ck : to) {
-      const double pk = static_cast<double>(ck.count) / objects_to;
+      const double pk = weigh_partner ? static_cast<double>(ck.count) / objects_to : 1.0;
       best = std::max(best, (1.0 - intervalDistance(cj.bounds, ck.bounds)) * pj * pk);
     }
     sum += best;
@@ -29,13 +31,29 @@ double directedSimilarity(const std::vector<IntervalVector>& from,
 double featureSimilarity(const std::vector<IntervalVector>& a,
                          std::int64_t objects_a,
                          const std::vector<IntervalVector>& b,
-                         std::int64_t objects_b) {
+                         std::int64_t objects_b,
+                         FeatureSimilarity reading) {
   if (a.empty() || b.empty()) return 0.0;
   const auto na = static_cast<double>(objects_a);
   const auto nb = static_cast<double>(objects_b);
-  if (a.size() < b.size()) return directedSimilarity(a, na, b, nb);
-  if (b.size() < a.size()) return directedSimilarity(b, nb, a, na);
-  return 0.5 * (directedSimilarity(a, na, b, nb) + directedSimilarity(b, nb, a, na));
+  if (reading == FeatureSimilarity::Expected) {
+    // Summed in both orders and averaged, so that (a, b) and (b, a) agree to the last bit.
+    auto pairs = [](const std::vector<IntervalVector>& x, const std::vector<IntervalVector>& y) {
+      double sum = 0.0;
+      for (const IntervalVector& cj : x) {
+        for (const IntervalVector& ck : y) {
+          sum += (1.0 - intervalDistance(cj.bounds, ck.bounds)) * static_cast<double>(cj.count) *
+                 static_cast<double>(ck.count);
+        }
+      }
+      return sum;
+    };
+    return 0.5 * (pairs(a, b) + pairs(b, a)) / (na * nb);
+  }
+  if (a.size() < b.size()) return directedSimilarity(a, na, b, nb, reading);
+  if (b.size() < a.size()) return directedSimilarity(b, nb, a, na, reading);
+  return 0.5 *
+         (directedSimilarity(a, na, b, nb, reading) + directedSimilarity(b, nb, a, na, reading));
 }
 
 double experienceSimilarity(std::span<const Experience> a,

@@ -171,7 +171,7 @@ TEST_P(PaperExamples, ContradictingRewardSplitsTheObjectOff) {
 
 TEST(SplitReadings, RefusedConflictMergeKeepsTheSplitOff) {
   LearnerOptions options = LearnerOptions::defaults();
-  ASSERT_EQ(options.merge_conflict, MergeConflict::Refuse);
+  options.merge_conflict = MergeConflict::Refuse;
   options.contradiction = Contradiction::Split;
   Learner learner =
       Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 7).value();

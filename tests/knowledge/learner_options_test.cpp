@@ -79,7 +79,7 @@ TEST(Parameters, BadValuesLeaveOptionsUnchanged) {
 
 TEST(Parameters, RegistryListsEveryOption) {
   const auto& parameters = learnerParameters();
-  ASSERT_EQ(parameters.size(), 16u);
+  ASSERT_EQ(parameters.size(), 21u);
   EXPECT_EQ(parameters[0].name, "rho_ra");
   for (const auto& p : parameters) {
     EXPECT_TRUE(getParameter(LearnerOptions{}, p.name).ok()) << p.name;

@@ -56,6 +56,12 @@ LearnerOptions randomOptions(Rng& rng) {
   options.theta_wc = rng.bernoulli(0.5) ? 1.0 : rng.uniform01();
   options.world_change_weights =
       rng.bernoulli(0.5) ? WorldChangeWeights::Equalize : WorldChangeWeights::Keep;
+  options.merge_conflict = static_cast<MergeConflict>(rng.uniformIndex(3));
+  options.merge_evidence = static_cast<MergeEvidence>(rng.uniformIndex(3));
+  options.theta_mn = rng.bernoulli(0.5) ? 1.0 : rng.uniform01();
+  options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
+  options.feature_similarity = static_cast<FeatureSimilarity>(rng.uniformIndex(3));
+  options.analogy_rule = static_cast<AnalogyRule>(rng.uniformIndex(2));
   return options;
 }
 
@@ -103,7 +109,8 @@ void checkInvariants(const Learner& learner, std::uint64_t objects_counted) {
       const auto cached = learner.attributeSimilarities(a, b);
       for (std::size_t f = 0; f < ca.features.size(); ++f) {
         ASSERT_DOUBLE_EQ(cached[f],
-                         featureSimilarity(ca.features[f], ca.objects, cb.features[f], cb.objects));
+                         featureSimilarity(ca.features[f], ca.objects, cb.features[f], cb.objects,
+                                           learner.options().feature_similarity));
       }
       ASSERT_DOUBLE_EQ(cached.back(), experienceSimilarity(ca.experiences, cb.experiences,
                                                            learner.options().shared_negative,
@@ -112,18 +119,53 @@ void checkInvariants(const Learner& learner, std::uint64_t objects_counted) {
   }
 }
 
+// Whether the options let the pair merge apart from theta_mc (LearnerOptions::merge_conflict,
+// merge_evidence), computed here from the categories alone.
+bool mayMerge(const Learner& learner, CategoryId i, CategoryId j) {
+  const LearnerOptions& options = learner.options();
+  const auto& a = learner.findCategory(i)->experiences;
+  const auto& b = learner.findCategory(j)->experiences;
+  bool conflict = false, a_positive = false, b_positive = false, shared = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    conflict |= contradicts(a[k], b[k]);
+    a_positive |= a[k] == Experience::Positive;
+    b_positive |= b[k] == Experience::Positive;
+    shared |= a[k] == Experience::Positive && b[k] == Experience::Positive;
+  }
+  if (options.merge_evidence == MergeEvidence::SharedPositive && !shared) {
+    if (a_positive && b_positive) return false;
+    const auto values = learner.attributeSimilarities(i, j);
+    const auto weights = learner.weights();
+    double sum = 0.0, total = 0.0;
+    for (std::size_t f = 0; f + 1 < values.size(); ++f) {
+      sum += weights[f] * values[f];
+      total += weights[f];
+    }
+    if ((total > 0.0 ? sum / total : 0.0) < options.theta_mn) return false;
+  }
+  if (options.merge_evidence == MergeEvidence::SamePositives &&
+      (a_positive != b_positive || (a_positive && !shared))) {
+    return false;
+  }
+  switch (options.merge_conflict) {
+    case MergeConflict::KeepLarger:
+      return true;
+    case MergeConflict::Refuse:
+      return !conflict;
+    case MergeConflict::RefuseDistinct:
+      return !conflict && !(a_positive && b_positive && !shared);
+  }
+  return true;
+}
+
 // After a reward, the merge loop has run: no pair it may merge reaches theta_mc.
 void checkNoMergeLeft(const Learner& learner) {
   const auto ids = learner.categoryIds();
   for (std::size_t i = 0; i < ids.size(); ++i) {
     for (std::size_t j = i + 1; j < ids.size(); ++j) {
       if (learner.similarity(ids[i], ids[j]) < learner.options().theta_mc) continue;
-      ASSERT_EQ(learner.options().merge_conflict, MergeConflict::Refuse);
-      const auto& a = learner.findCategory(ids[i])->experiences;
-      const auto& b = learner.findCategory(ids[j])->experiences;
-      bool conflict = false;
-      for (std::size_t k = 0; k < a.size(); ++k) conflict |= contradicts(a[k], b[k]);
-      ASSERT_TRUE(conflict) << "categories " << ids[i] << " and " << ids[j] << " should merge";
+      ASSERT_FALSE(mayMerge(learner, ids[i], ids[j]))
+          << "categories " << ids[i] << " and " << ids[j] << " should merge";
     }
   }
 }

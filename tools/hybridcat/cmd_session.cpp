@@ -164,6 +164,9 @@ std::string describeEvents(std::span<const Event> events) {
       case Event::Kind::WorldChanged:
         text = "the world changed: experiences forgotten";
         break;
+      case Event::Kind::Relearned:
+        text = "contradicted again: " + std::to_string(e.category) + " relearns";
+        break;
       default:
         continue;
     }

@@ -28,6 +28,9 @@ struct Category {
   std::int64_t objects = 0;
   /// experiences[a] is what the category has experienced with action a.
   std::vector<Experience> experiences;
+  /// contradictions[a] counts the rewards with action a that contradicted experiences[a]
+  /// since it was last confirmed (Contradiction::OverwriteRepeated); 0 for the paper's readings.
+  std::vector<std::uint32_t> contradictions;
 
   /// A category holding one object, with no experience yet.
   static Category fromObject(CategoryId id,

@@ -62,6 +62,9 @@ struct Event {
                      ///< forget-all): every category but `category` forgot its experiences;
                      ///< `other` is the category whose contradicted experience showed it
                      ///< (`category` itself when the object was contradicted).
+    Relearned,       ///< `category` was contradicted again before any confirmation and
+                     ///< replaced its experiences by the new reward
+                     ///< (Contradiction::OverwriteRepeated).
   };
   Kind kind = Kind::Created;
   std::uint64_t step = 0;

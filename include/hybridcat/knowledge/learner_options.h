@@ -34,8 +34,10 @@ enum class DistinctPositives {
 
 /// What a merge does with an action one category found positive and the other negative.
 enum class MergeConflict {
-  KeepLarger,  ///< Merge anyway; the category with more objects keeps its experience.
-  Refuse,      ///< Such a pair is never merged, whatever its similarity.
+  KeepLarger,      ///< Merge anyway; the category with more objects keeps its experience.
+  Refuse,          ///< Such a pair is never merged, whatever its similarity.
+  RefuseDistinct,  ///< Neither is a pair positive on different actions: merged, the category
+                   ///< would hold two positive actions, and rule 1 takes the first.
 };
 
 /// How rule 3 picks among the actions that have not failed with the category.
@@ -53,6 +55,11 @@ enum class Contradiction {
                        ///< feature one point vector equal to it), the object cannot "not fit":
                        ///< the world changed, so the new reward replaces the kept one; split
                        ///< otherwise
+  OverwriteRepeated,   ///< as OverwriteIdentical; and when the category's experience with the
+                       ///< action was already contradicted once since it was last confirmed,
+                       ///< the supervisor now wants another action for what the category holds:
+                       ///< the category relearns (its experiences are replaced by the new
+                       ///< reward) instead of splitting again; the other categories keep theirs
 };
 
 /// What the other categories make of a world change: a contradiction on a category that holds
@@ -97,7 +104,46 @@ enum class MergeAdaption {
               ///< near-identical objects merging say nothing about which attribute matters
 };
 
+/// How equation 2 scores a category's interval vector against another category's vectors.
+enum class FeatureSimilarity {
+  Paper,            ///< max over partners of (1 - Delta) P(c_j) P(c_k), summed, as the paper
+                    ///< writes: a category of n equally likely vectors scores at most 1/n
+                    ///< against an object matching one of them exactly
+  ExpectedNearest,  ///< sum of P(c_j) max over partners of (1 - Delta): how similar a member of
+                    ///< one category is, on average, to its nearest vector of the other
+  Expected,         ///< sum over all pairs of P(c_j) P(c_k) (1 - Delta): how similar a member
+                    ///< of one category is, on average, to a member of the other; a feature in
+                    ///< which a category varies counts less, while vectors that noise split
+                    ///< apart still count as alike
+};
+
+/// What a merge needs besides theta_mc (paper: Reward Processing and Knowledge
+/// Generalization).
+enum class MergeEvidence {
+  Similarity,      ///< nothing: the similarity alone, as the paper says
+  SharedPositive,  ///< both categories found the same action positive: features alone (or
+                   ///< shared failures) never show that two categories call for one action
+  SamePositives,   ///< a category with a positive action merges only with one sharing it, and
+                   ///< one without any only with another without: a failed object never joins
+                   ///< the category whose action it failed with, nor one it has no evidence for
+  OnePositive,     ///< at least one of the two has a positive action: two categories that
+                   ///< only failed resemble each other in features alone, and merged they pool
+                   ///< objects of different classes into one category that fails at everything
+};
+
+/// How rule 2 borrows an action from similar categories.
+enum class AnalogyRule {
+  MostSimilarLender,  ///< the first positive action of the most similar category that has one,
+                      ///< unless it failed with this category or the most similar one (paper)
+  EvidenceVote,       ///< every similar category votes for its positive actions and against
+                      ///< its negative ones, weighted by exp(similarity / analogy_tau); the
+                      ///< best-scoring action is taken if its score is positive
+};
+
 std::string_view toString(FitTieRule value);
+std::string_view toString(AnalogyRule value);
+std::string_view toString(FeatureSimilarity value);
+std::string_view toString(MergeEvidence value);
 std::string_view toString(MergeAdaption value);
 std::string_view toString(AnalogyFrom value);
 std::string_view toString(Contradiction value);
@@ -133,25 +179,34 @@ struct LearnerOptions {
   FitTieRule fit_tie = FitTieRule::Newest;
   SharedNegative shared_negative = SharedNegative::NoEvidence;
   DistinctPositives distinct_positives = DistinctPositives::Disagreement;
-  MergeConflict merge_conflict = MergeConflict::Refuse;
+  MergeConflict merge_conflict = MergeConflict::RefuseDistinct;
   UntriedChoice untried_choice = UntriedChoice::UnclaimedFirst;
   MergeAdaption merge_adaption = MergeAdaption::Differing;
   AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
-  Contradiction contradiction = Contradiction::OverwriteIdentical;
+  Contradiction contradiction = Contradiction::OverwriteRepeated;
   WorldChange world_change = WorldChange::ForgetAll;
   WorldChangeWeights world_change_weights = WorldChangeWeights::Equalize;
   WeightEvidence weight_evidence = WeightEvidence::PaperCases;
+  FeatureSimilarity feature_similarity = FeatureSimilarity::ExpectedNearest;
+  AnalogyRule analogy_rule = AnalogyRule::EvidenceVote;
+  /// With analogy_rule = evidence-vote: how sharply the vote favours the most similar
+  /// categories (a vote weighs exp(similarity / analogy_tau)); > 0.
+  double analogy_tau = 0.1;
+  /// With merge_evidence = shared-positive: a category without any positive experience (it
+  /// only failed) still joins another at this normalised similarity; 1 never. In [-1, 1].
+  double theta_mn = 0.85;
+  MergeEvidence merge_evidence = MergeEvidence::SharedPositive;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();
   /// hybridcat's defaults (the field initialisers above).
   static LearnerOptions defaults();
-  /// The defaults tuned for a world whose rules change, such as the card-sorting test: every
-  /// object keeps its own category (theta_mc = 1), every category that tried the rewarded
-  /// action steers the weights (weight_evidence = every-witness, delta_aw = 0.3), and a
-  /// contradicted analogy from a category at least 0.3 similar marks a world change
-  /// (theta_wc = 0.3). In a world that does not change these cost accuracy
-  /// (docs/algorithm.md, D26-D29).
+  /// For a world whose rules change, such as the card-sorting test: every object keeps its
+  /// own category (theta_mc = 1), every category that tried the rewarded action steers the
+  /// weights (weight_evidence = every-witness, delta_aw = 0.3), a contradicted analogy from a
+  /// category at least 0.3 similar marks a world change (theta_wc = 0.3), and rule 2, the
+  /// similarity and the merges read the paper (docs/algorithm.md, D26-D29). In a world that
+  /// does not change these cost accuracy.
   static LearnerOptions relearning();
   /// "default", "reference" or "relearning"; an error lists the known names.
   static Result<LearnerOptions> preset(std::string_view name);

@@ -15,10 +15,12 @@ namespace hybridcat::knowledge {
 /// where C_j is the smaller of the two sets of interval vectors. With sets of equal size the
 /// two directions can differ, so their mean is taken, which keeps the measure symmetric.
 /// `objects_*` are the categories' object counts (for P). In [-1, 1] for percentage vectors.
+/// FeatureSimilarity::ExpectedNearest drops P(c_k) from the product (docs/algorithm.md D31).
 double featureSimilarity(const std::vector<IntervalVector>& a,
                          std::int64_t objects_a,
                          const std::vector<IntervalVector>& b,
-                         std::int64_t objects_b);
+                         std::int64_t objects_b,
+                         FeatureSimilarity reading = FeatureSimilarity::Paper);
 
 /// sigma_e, the similarity regarding experience: the mean over the pieces of evidence of +1
 /// (agreement) and -1 (disagreement), 0 without evidence. Evidence is every action both have
