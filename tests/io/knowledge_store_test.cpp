@@ -76,6 +76,41 @@ TEST(KnowledgeJson, ExportImportRoundTripIsExact) {
   EXPECT_EQ(knowledgeToJson(*back).dump(2), text);
 }
 
+TEST(KnowledgeJson, ContradictionCountsAreWrittenOnlyWhenSet) {
+  LearnerState state = freshLearner().state();
+  Category category =
+      Category::fromObject(1, state.schema, state.actions.size(), std::vector<double>(6, 0.5));
+  category.experiences[1] = Experience::Positive;
+  state.categories.push_back(category);
+  state.next_id = 2;
+  const auto plain = knowledgeToJson(state);
+  EXPECT_FALSE(plain.at("categories").at(0).contains("contradictions"));
+  state.categories[0].contradictions[1] = 2;
+  const auto counted = knowledgeToJson(state);
+  EXPECT_EQ(counted.at("categories").at(0).at("contradictions").at("fruit-basket"), 2);
+  auto back = knowledgeFromJson(counted);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, state);
+  auto zero = knowledgeFromJson(plain);
+  ASSERT_TRUE(zero.ok());
+  EXPECT_EQ(zero->categories[0].contradictions, (std::vector<std::uint32_t>{0, 0, 0}));
+  auto wrong = counted;
+  wrong["categories"][0]["contradictions"] = {{"oven", 1}};
+  const auto refused = knowledgeFromJson(wrong);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("oven"), std::string::npos);
+}
+
+TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
+  auto json = knowledgeToJson(freshLearner().state());
+  json["options"].erase("feature_similarity");
+  json["options"].erase("merge_evidence");
+  auto back = knowledgeFromJson(json);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->options.feature_similarity, FeatureSimilarity::Paper);
+  EXPECT_EQ(back->options.merge_evidence, MergeEvidence::Similarity);
+}
+
 TEST(KnowledgeJson, RefusesNewerVersionsAndOtherFormats) {
   auto json = knowledgeToJson(freshLearner().state());
   json["version"] = kKnowledgeVersion + 1;

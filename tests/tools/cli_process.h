@@ -17,9 +17,8 @@ struct CliOutput {
   std::string out;  ///< standard output; standard error is dropped
 };
 
-/// Runs `hybridcat <arguments>` and collects its standard output and exit code.
-inline CliOutput runCli(const std::string& arguments) {
-  const std::string command = std::string(HYBRIDCAT_CLI) + " " + arguments + " 2>/dev/null";
+/// Runs a shell command line and collects what it writes to its standard output.
+inline CliOutput captureCommand(const std::string& command) {
   CliOutput result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -30,6 +29,16 @@ inline CliOutput runCli(const std::string& arguments) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+/// Runs `hybridcat <arguments>` and collects its standard output and exit code.
+inline CliOutput runCli(const std::string& arguments) {
+  return captureCommand(std::string(HYBRIDCAT_CLI) + " " + arguments + " 2>/dev/null");
+}
+
+/// Runs `hybridcat <arguments>` and collects its standard error (in `out`) and exit code.
+inline CliOutput runCliForErrors(const std::string& arguments) {
+  return captureCommand(std::string(HYBRIDCAT_CLI) + " " + arguments + " 2>&1 >/dev/null");
 }
 
 /// Runs a shell command line and returns its exit code (-1 if it did not exit normally).

@@ -22,6 +22,10 @@ std::filesystem::path scratch(const std::string& name) {
   return hybridcat::test_support::scratchDirectory("hybridcat_cli_test_", name);
 }
 
+Output runForErrors(const std::string& arguments) {
+  return hybridcat::test_support::runCliForErrors(arguments);
+}
+
 TEST(Cli, SortJsonHasTheSummary) {
   const Output result = run("sort --variant uncertain --permutations 5 --json --quiet");
   ASSERT_EQ(result.exit_code, 0);
@@ -36,6 +40,54 @@ TEST(Cli, SortJsonHasTheSummary) {
   ASSERT_EQ(json["runs"].size(), 5u);
   EXPECT_TRUE(json["runs"][0].contains("wrong_actions"));
   EXPECT_TRUE(json["runs"][0].contains("categories"));
+}
+
+TEST(Cli, SortReportsTheBaselineOnTheSameOrders) {
+  const Output result = run("sort --variant continuous --permutations 5 --json --quiet");
+  ASSERT_EQ(result.exit_code, 0);
+  const auto summary = nlohmann::json::parse(result.out)["summary"];
+  ASSERT_TRUE(summary.contains("baseline_linucb_wrong_actions"));
+  EXPECT_GT(summary["baseline_linucb_wrong_actions"]["median"].get<double>(), 0.0);
+  const Output table = run("sort --variant continuous --permutations 5 --quiet");
+  EXPECT_NE(table.out.find("LinUCB baseline: wrong actions"), std::string::npos);
+}
+
+TEST(Cli, RuleChangeInAStreamFileIsTheSameAsInSort) {
+  const auto dir = scratch("rule_change");
+  const auto file = (dir / "objects.csv").string();
+  const std::string change = " --objects 60 --rule-change 30:brown-apple=fruit-basket";
+  ASSERT_EQ(run("stream --seed 3 -o " + file + change).exit_code, 0);
+  const Output from_file = run("sort --stream " + file + " --seed 3 --json");
+  const Output generated = run("sort --seed 3 --permutations 2 --json --quiet" + change);
+  ASSERT_EQ(from_file.exit_code, 0);
+  ASSERT_EQ(generated.exit_code, 0);
+  const auto a = nlohmann::json::parse(from_file.out)["runs"][0];
+  const auto b = nlohmann::json::parse(generated.out)["runs"][0];
+  EXPECT_EQ(a, b);
+  const auto summary = nlohmann::json::parse(generated.out)["summary"];
+  ASSERT_TRUE(summary.contains("rule_change"));
+  EXPECT_TRUE(summary["rule_change"].contains("objects_to_stable"));
+}
+
+TEST(Cli, BadRuleChangesAndFamiliesAreNamed) {
+  const Output unknown_type = runForErrors("sort --rule-change 5:blue-apple=toy-box --quiet");
+  EXPECT_EQ(unknown_type.exit_code, 2);
+  EXPECT_NE(unknown_type.out.find("blue-apple"), std::string::npos);
+  const Output unknown_family = runForErrors("sort --family chess --quiet");
+  EXPECT_EQ(unknown_family.exit_code, 2);
+  EXPECT_NE(unknown_family.out.find("chess"), std::string::npos);
+  const Output images = run("sort --family sizes --variant images --quiet");
+  EXPECT_EQ(images.exit_code, 2);
+}
+
+TEST(Cli, EveryFamilyRuns) {
+  for (const char* family : {"sizes", "five-actions", "conjunction", "late-type"}) {
+    const Output result =
+        run(std::string("sort --family ") + family + " --permutations 3 --json --quiet");
+    ASSERT_EQ(result.exit_code, 0) << family;
+    const auto json = nlohmann::json::parse(result.out);
+    EXPECT_NE(json["input"].get<std::string>().find(family), std::string::npos);
+  }
 }
 
 TEST(Cli, StreamFileReproducesTheFirstSortRun) {
@@ -117,7 +169,8 @@ TEST(Cli, SweepWritesTableAndFigures) {
   std::string line;
   int rows = -1;  // header
   while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 3 * 3 * 3);  // variants (exact, uncertain, images) x theta_mc x delta_aw
+  // Variants (exact, uncertain, continuous, images) x theta_mc x delta_aw.
+  EXPECT_EQ(rows, 4 * 3 * 3);
   EXPECT_GT(std::filesystem::file_size(dir / "sweep.png"), 1000u);
   EXPECT_GT(std::filesystem::file_size(dir / "sweep.svg"), 1000u);
 }

@@ -21,7 +21,7 @@ namespace {
 struct SweepCommandOptions {
   std::string theta_mc = "0:1:0.05";
   std::string delta_aw = "0:0.3:0.025";
-  std::string variants = "exact,uncertain,images";
+  std::string variants = "exact,uncertain,continuous,images";
   ScenarioFlags scenario;
   LearnerFlags learner;
   std::size_t permutations = 20;

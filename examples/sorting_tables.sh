@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Prints the sorting tables of docs/results.md (each option measured, the continuous variant,
+# the task families, the other frequencies, the rule changes), every row from one
+# `hybridcat sort` run with the flags shown in it. Takes a few minutes on two cores.
+#
+#   examples/sorting_tables.sh [path/to/hybridcat]
+set -euo pipefail
+hybridcat="${1:-build/tools/hybridcat/hybridcat}"
+
+# field <output> <row label> <column>: a column of one row of sort's summary table.
+field() { grep -E "^$2  " <<<"$1" | awk -v c="$3" '{print $(NF - 3 + c)}'; }
+reached() { grep -E 'reached in' <<<"$1" | awk '{print $5}'; }
+cause() { grep -E 'by cause' <<<"$1" | sed -E "s/.*$2 ([0-9.]+).*/\1/"; }
+
+# row <flags...>: wrong actions, reached, steps, causes and the baseline's wrong actions.
+row() {
+  local out
+  out="$("$hybridcat" sort --quiet "$@")"
+  printf '| `%s` | %s (%s-%s) | %s | %s | %s | %s | %s | %s | %s |\n' "$*" \
+    "$(field "$out" 'wrong actions' 1)" "$(field "$out" 'wrong actions' 2)" \
+    "$(field "$out" 'wrong actions' 3)" "$(reached "$out")" \
+    "$(field "$out" 'steps to desired categories' 1)" "$(cause "$out" first-guess)" \
+    "$(cause "$out" retry)" "$(cause "$out" analogy)" "$(cause "$out" own-experience)" \
+    "$(field "$out" 'LinUCB baseline: wrong actions' 1)"
+}
+header() {
+  echo
+  echo "$1"
+  echo
+  echo "| flags | wrong actions median (p10-p90) | reached | steps to desired median | first guess | retry | analogy | own experience | LinUCB wrong |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+}
+
+options=(
+  "--config reference"
+  "--config relearning"
+  "--set feature_similarity=paper"
+  "--set feature_similarity=expected"
+  "--set analogy_rule=most-similar-lender"
+  "--set merge_evidence=similarity"
+  "--set merge_evidence=same-positives"
+  "--set theta_mn=0.7"
+  "--set theta_mn=1"
+  "--set merge_conflict=refuse"
+  "--set contradiction=overwrite-identical"
+  "--set analogy_from=positive"
+  "--set untried_choice=uniform"
+  "--set merge_adaption=always"
+  ""
+)
+for variant in exact uncertain "continuous --redraw"; do
+  header "Variant ${variant%% *}:"
+  for flags in "${options[@]}"; do
+    # shellcheck disable=SC2086
+    row --variant $variant $flags
+  done
+done
+
+header "Other type frequencies (200 orders each):"
+for frequencies in 1,1,0.2,1,1,1 3,1,1,1,1,3 1,1,1,3,0.3,0.3; do
+  for variant in exact uncertain; do
+    for config in reference default; do
+      row --frequencies "$frequencies" --permutations 200 --variant "$variant" --config "$config"
+    done
+  done
+done
+
+header "Task families (docs/results.md, \"Task families\"):"
+for family in sorting sizes five-actions conjunction late-type; do
+  for variant in exact uncertain "continuous --redraw"; do
+    for config in reference default; do
+      # shellcheck disable=SC2086
+      row --family "$family" --variant $variant --config "$config"
+    done
+  done
+done
+
+echo
+echo "Rule changes at object 75 of 150 (50 orders each):"
+echo
+echo "| flags | wrong actions median (p10-p90) | before | after | objects to stable | LinUCB wrong | LinUCB after | LinUCB to stable |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+changes=(
+  "75:red-apple=rubbish-bin,red-block=fruit-basket,yellow-block=rubbish-bin"
+  "75:brown-apple=fruit-basket"
+  "75:red-apple=toy-box,green-apple=toy-box,red-block=fruit-basket,green-block=fruit-basket,yellow-block=fruit-basket"
+)
+for change in "${changes[@]}"; do
+  for variant in exact uncertain "continuous --redraw"; do
+    for config in reference default relearning; do
+      # shellcheck disable=SC2086
+      out="$("$hybridcat" sort --quiet --objects 150 --variant $variant --config "$config" --rule-change "$change")"
+      printf '| `--objects 150 --variant %s --config %s --rule-change %s` | %s (%s-%s) | %s | %s | %s | %s | %s | %s |\n' \
+        "$variant" "$config" "$change" \
+        "$(field "$out" 'wrong actions' 1)" "$(field "$out" 'wrong actions' 2)" \
+        "$(field "$out" 'wrong actions' 3)" \
+        "$(field "$out" 'wrong actions before the rule change' 1)" \
+        "$(field "$out" 'wrong actions after it' 1)" \
+        "$(field "$out" 'objects to stable again' 1)" \
+        "$(field "$out" 'LinUCB baseline: wrong actions' 1)" \
+        "$(field "$out" 'LinUCB baseline: wrong after the change' 1)" \
+        "$(field "$out" 'LinUCB baseline: objects to stable' 1)"
+    done
+  done
+done
