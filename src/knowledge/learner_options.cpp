@@ -176,8 +176,8 @@ const std::vector<Accessor>& accessors() {
       numeric("analogy_tau", "evidence-vote: a vote weighs exp(similarity / analogy_tau)", 1e-3,
               10.0, &LearnerOptions::analogy_tau),
       numeric("theta_mn",
-              "shared-positive merges: similarity at which a category that only failed joins "
-              "another (1: never)",
+              "shared-positive merges: similarity of the features alone at which a category "
+              "that only failed joins another (1: only when they look the same)",
               -1.0, 1.0, &LearnerOptions::theta_mn),
       choice("merge_evidence", "what a merge needs besides theta_mc", kMergeEvidenceNames,
              &LearnerOptions::merge_evidence),

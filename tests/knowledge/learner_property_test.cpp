@@ -57,7 +57,7 @@ LearnerOptions randomOptions(Rng& rng) {
   options.world_change_weights =
       rng.bernoulli(0.5) ? WorldChangeWeights::Equalize : WorldChangeWeights::Keep;
   options.merge_conflict = static_cast<MergeConflict>(rng.uniformIndex(3));
-  options.merge_evidence = static_cast<MergeEvidence>(rng.uniformIndex(3));
+  options.merge_evidence = static_cast<MergeEvidence>(rng.uniformIndex(4));
   options.theta_mn = rng.bernoulli(0.5) ? 1.0 : rng.uniform01();
   options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
   options.feature_similarity = static_cast<FeatureSimilarity>(rng.uniformIndex(3));
@@ -145,6 +145,9 @@ bool mayMerge(const Learner& learner, CategoryId i, CategoryId j) {
   }
   if (options.merge_evidence == MergeEvidence::SamePositives &&
       (a_positive != b_positive || (a_positive && !shared))) {
+    return false;
+  }
+  if (options.merge_evidence == MergeEvidence::OnePositive && !a_positive && !b_positive) {
     return false;
   }
   switch (options.merge_conflict) {

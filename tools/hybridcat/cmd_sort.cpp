@@ -230,8 +230,9 @@ int runSort(const SortOptions& o) {
   }
   if (!result) return reportError(result.error());
   if (experiment.rule_change) {
-    description +=
-        ", rules changing at object " + eval::toString(*experiment.rule_change, multiset.actions);
+    std::string change = eval::toString(*experiment.rule_change, multiset.actions);
+    change.replace(change.find(':'), 1, ": ");
+    description += ", rules changing at object " + change;
   }
 
   if (o.json) {

@@ -121,8 +121,10 @@ enum class FeatureSimilarity {
 /// Generalization).
 enum class MergeEvidence {
   Similarity,      ///< nothing: the similarity alone, as the paper says
-  SharedPositive,  ///< both categories found the same action positive: features alone (or
-                   ///< shared failures) never show that two categories call for one action
+  SharedPositive,  ///< both categories found the same action positive; a category without
+                   ///< any positive action (its objects only failed) joins another only when
+                   ///< the features alone are theta_mn alike: features alone, or shared
+                   ///< failures, do not show that two categories call for one action
   SamePositives,   ///< a category with a positive action merges only with one sharing it, and
                    ///< one without any only with another without: a failed object never joins
                    ///< the category whose action it failed with, nor one it has no evidence for
@@ -193,7 +195,8 @@ struct LearnerOptions {
   /// categories (a vote weighs exp(similarity / analogy_tau)); > 0.
   double analogy_tau = 0.1;
   /// With merge_evidence = shared-positive: a category without any positive experience (it
-  /// only failed) still joins another at this normalised similarity; 1 never. In [-1, 1].
+  /// only failed) joins another when the weighted similarity of their features alone, without
+  /// experience, is at least this; 1 only when they look the same. In [-1, 1].
   double theta_mn = 0.85;
   MergeEvidence merge_evidence = MergeEvidence::SharedPositive;
 
