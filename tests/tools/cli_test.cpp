@@ -63,10 +63,22 @@ TEST(Cli, RuleChangeInAStreamFileIsTheSameAsInSort) {
   ASSERT_EQ(generated.exit_code, 0);
   const auto a = nlohmann::json::parse(from_file.out)["runs"][0];
   const auto b = nlohmann::json::parse(generated.out)["runs"][0];
-  EXPECT_EQ(a, b);
+  // The file carries the changed actions but not where the change was, so only sort measures
+  // around it; every other figure is the same.
+  auto without_change = b;
+  without_change.erase("rule_change");
+  EXPECT_EQ(a, without_change);
   const auto summary = nlohmann::json::parse(generated.out)["summary"];
   ASSERT_TRUE(summary.contains("rule_change"));
   EXPECT_TRUE(summary["rule_change"].contains("objects_to_stable"));
+  ASSERT_TRUE(b.contains("rule_change"));
+  EXPECT_EQ(
+      b["rule_change"]["wrong_before"].get<int>() + b["rule_change"]["wrong_after"].get<int>(),
+      b["wrong_actions"].get<int>());
+  // The CSV has the same figures.
+  const Output csv = run("sort --seed 3 --permutations 2 --csv --quiet" + change);
+  ASSERT_EQ(csv.exit_code, 0);
+  EXPECT_NE(csv.out.find(",objects_to_stable,"), std::string::npos);
 }
 
 TEST(Cli, BadRuleChangesAndFamiliesAreNamed) {

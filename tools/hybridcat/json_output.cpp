@@ -86,6 +86,17 @@ nlohmann::json toJson(const eval::RunRecord& run,
     causes[std::string(eval::toString(static_cast<eval::WrongCause>(c)))] = m.wrong_by_cause[c];
   }
   out["wrong_actions_by_cause"] = causes;
+  if (run.baseline) out["baseline_linucb_wrong_actions"] = run.baseline->wrong_actions;
+  if (run.change) {
+    out["rule_change"] = {{"wrong_before", run.change->wrong_before},
+                          {"wrong_after", run.change->wrong_after},
+                          {"objects_to_stable", run.change->objects_to_stable}};
+    if (run.baseline_change) {
+      out["rule_change"]["baseline_linucb_wrong_after"] = run.baseline_change->wrong_after;
+      out["rule_change"]["baseline_linucb_objects_to_stable"] =
+          run.baseline_change->objects_to_stable;
+    }
+  }
   nlohmann::json categories = nlohmann::json::array();
   for (const auto& category : run.categories) {
     nlohmann::json members = nlohmann::json::object();
