@@ -2,7 +2,9 @@
 // and gets the reward its category already has) on a graph of N categories.
 
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
+#include <fstream>
 #include <vector>
 
 #include "hybridcat/core/rng.h"
@@ -31,6 +33,14 @@ std::vector<double> randomObject(Rng& rng) {
   return values;
 }
 
+// The process's resident memory in MiB, from /proc (0 where it cannot be read).
+double residentMiB() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  if (!(statm >> pages >> resident)) return 0.0;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
+}
+
 void BM_SteadyStateStep(benchmark::State& state) {
   const auto categories = static_cast<std::size_t>(state.range(0));
   const bool relearning = state.range(1) != 0;
@@ -56,11 +66,18 @@ void BM_SteadyStateStep(benchmark::State& state) {
     next = (next + 1) % objects.size();
   }
   state.counters["categories"] = static_cast<double>(learner.categoryCount());
+  state.counters["resident_MiB"] = residentMiB();
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(relearning ? "relearning" : "default");
 }
 BENCHMARK(BM_SteadyStateStep)
     ->ArgsProduct({{10, 100, 1000}, {0, 1}})
+    ->ArgNames({"categories", "relearning"})
+    ->Unit(benchmark::kMicrosecond);
+// 10,000 categories with the default only: building them under relearning rechecks every pair
+// after each of the 10,000 rewards (docs/results.md, "Speed").
+BENCHMARK(BM_SteadyStateStep)
+    ->Args({10000, 0})
     ->ArgNames({"categories", "relearning"})
     ->Unit(benchmark::kMicrosecond);
 
