@@ -43,9 +43,9 @@ class LinUcb {
   std::vector<double> scratch_;
 };
 
-/// Runs a fresh LinUCB over a stream, rewarding as runStream() does. The record holds the
-/// wrong actions and their steps (measures.wrong_actions, last_wrong_step, steps); it forms no
-/// categories. `seed` draws the ties.
+/// Runs a fresh LinUCB over a stream, rewarding as runStream() does, and returns its wrong
+/// actions, the step of the last one and the steps; the category measures stay empty, as it
+/// forms no categories. `seed` draws the ties; `wrong_at_step`, if given, gets one flag per step.
 Result<RunMeasures> runLinUcb(const ObjectStream& stream,
                               const LinUcbOptions& options,
                               std::uint64_t seed,
