@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hybridcat/eval/episode.h"
+#include "hybridcat/eval/linucb.h"
 #include "parallel_for.h"
 
 namespace hybridcat::eval {
@@ -92,6 +93,23 @@ Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
         std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>(c * per_cell)),
         std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * per_cell)));
     cells[c].summary = summarise(cell_runs);
+  }
+  // The baseline depends on no cell: one run per order and variant, on the cells' own orders.
+  if (options.base.baseline) {
+    for (std::size_t v = 0; v < multisets.size(); ++v) {
+      std::vector<double> wrong;
+      for (std::size_t i = 0; i < per_cell; ++i) {
+        Rng order = orderRng(options.base.seed, i);
+        auto run = runLinUcb(shuffled(multisets[v], order), *options.base.baseline,
+                             learnerSeed(options.base.seed, i));
+        if (!run) return run.error();
+        wrong.push_back(static_cast<double>(run->wrong_actions));
+      }
+      const Percentiles baseline = percentiles(wrong);
+      for (std::size_t c = v * cells_per_variant; c < (v + 1) * cells_per_variant; ++c) {
+        cells[c].summary.baseline_wrong_actions = baseline;
+      }
+    }
   }
   return cells;
 }

@@ -177,6 +177,7 @@ TEST(Cli, SweepWritesTableAndFigures) {
       run("sweep --out " + dir.string() +
           " --theta-mc 0.2:0.4:0.1 --delta-aw 0:0.1:0.05 --permutations 3 --quiet");
   ASSERT_EQ(result.exit_code, 0);
+  EXPECT_NE(result.out.find("LinUCB wrong"), std::string::npos);
   std::ifstream csv(dir / "sweep.csv");
   std::string line;
   int rows = -1;  // header

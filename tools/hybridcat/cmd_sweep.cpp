@@ -91,7 +91,7 @@ int runSweepCommand(const SweepCommandOptions& o) {
             << " orders per cell, learner " << o.learner.config << " (" << describeOptions(*learner)
             << ")\n\n";
   TextTable table({"variant", "cells reaching in 90% of orders", "best theta_mc", "best delta_aw",
-                   "reached", "median steps", "median wrong"});
+                   "reached", "median steps", "median wrong", "LinUCB wrong"});
   for (std::size_t v = 0; v < options.variants.size(); ++v) {
     std::size_t reaching = 0;
     const eval::SweepCell* best = nullptr;
@@ -111,7 +111,10 @@ int runSweepCommand(const SweepCommandOptions& o) {
                   best ? formatNumber(best->delta_aw, 3) : "-",
                   best ? formatNumber(100.0 * best->summary.reached_fraction) + "%" : "-",
                   best ? formatNumber(best->summary.steps_to_desired.median) : "-",
-                  best ? formatNumber(best->summary.wrong_actions.median) : "-"});
+                  best ? formatNumber(best->summary.wrong_actions.median) : "-",
+                  best && best->summary.baseline_wrong_actions.count > 0
+                      ? formatNumber(best->summary.baseline_wrong_actions.median)
+                      : "-"});
   }
   table.print(std::cout);
   const auto good = goodInEveryVariant(*cells, options.variants.size());
