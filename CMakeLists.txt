@@ -16,6 +16,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HybridcatWarnings)
 include(HybridcatSanitizers)
+include(HybridcatModules)
 include(GNUInstallDirs)
 
 configure_file(cmake/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/hybridcat/version.h" @ONLY)

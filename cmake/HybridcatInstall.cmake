@@ -1,10 +1,14 @@
 include(CMakePackageConfigHelpers)
 
-install(TARGETS hybridcat
+get_property(_hybridcat_modules GLOBAL PROPERTY HYBRIDCAT_MODULES)
+list(TRANSFORM _hybridcat_modules PREPEND hybridcat_)
+install(TARGETS hybridcat ${_hybridcat_modules}
         EXPORT hybridcatTargets
-        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hybridcat
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/generated/hybridcat/version.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hybridcat)
 

@@ -9,8 +9,9 @@
 using namespace hybridcat::knowledge;
 
 int main() {
-  auto created = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
-                                 LearnerOptions::defaults(), /*seed=*/42);
+  auto created =
+      Learner::create(hybridcat::Schema::sortingScenario(), hybridcat::ActionSet::sortingScenario(),
+                      LearnerOptions::defaults(), /*seed=*/42);
   if (!created) {
     std::fprintf(stderr, "%s\n", created.error().message.c_str());
     return 1;

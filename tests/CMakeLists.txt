@@ -31,18 +31,19 @@ hybridcat_add_test_suite(knowledge_tests
   knowledge/weights_test.cpp)
 
 hybridcat_add_test_suite(eval_tests
-  eval/episode_test.cpp
-  eval/feature_neighbours_test.cpp
-  eval/linucb_test.cpp
+  eval/stream_run_test.cpp
+  eval/sorting/experiment_test.cpp
+  eval/perception/feature_neighbours_test.cpp
+  eval/baselines/linucb_test.cpp
   eval/membership_test.cpp
-  eval/perception_eval_test.cpp
-  eval/perception_training_test.cpp
-  eval/rule_change_test.cpp
+  eval/perception/evaluation_test.cpp
+  eval/perception/training_test.cpp
+  eval/sorting/rule_change_test.cpp
   eval/run_record_test.cpp
-  eval/sorting_scenario_test.cpp
+  eval/sorting/scenario_test.cpp
   eval/statistics_test.cpp
-  eval/task_family_test.cpp
-  eval/wcst_test.cpp)
+  eval/sorting/task_family_test.cpp
+  eval/wcst/card_test_test.cpp)
 
 hybridcat_add_test_suite(vision_tests
   learning/mlp_classifier_test.cpp

@@ -11,9 +11,6 @@
 namespace hybridcat::io {
 namespace {
 
-using eval::ObjectStream;
-using eval::StreamItem;
-
 constexpr std::string_view kActionsComment = "# actions:";
 
 std::string_view trim(std::string_view text) {
@@ -54,7 +51,7 @@ std::string formatValue(double value) {
 
 Result<ObjectStream> readStreamCsv(std::istream& in,
                                    const std::string& source,
-                                   const knowledge::ActionSet* actions) {
+                                   const ActionSet* actions) {
   std::string line;
   std::size_t line_number = 0;
   std::vector<std::string> declared_actions;
@@ -79,7 +76,7 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
   const std::vector<std::string> header = splitFields(trim(line));
   const std::size_t header_line = line_number;
   std::optional<std::size_t> type_column, action_column;
-  std::vector<knowledge::Feature> features;
+  std::vector<Feature> features;
   // For each value column: (feature index, characteristic index).
   std::map<std::size_t, std::pair<std::size_t, std::size_t>> value_columns;
   std::map<std::string, std::size_t> seen;
@@ -117,7 +114,7 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
   if (features.empty()) {
     return parseError(source, header_line, "no <feature>_<characteristic> value columns");
   }
-  auto schema = knowledge::Schema::create(features);
+  auto schema = Schema::create(features);
   if (!schema) return parseError(source, header_line, schema.error().message);
 
   std::vector<std::vector<std::string>> rows;
@@ -154,7 +151,7 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
     }
     if (action_names.empty()) return parseError(source, line_number, "no objects");
   }
-  auto action_set = knowledge::ActionSet::create(action_names);
+  auto action_set = ActionSet::create(action_names);
   if (!action_set) return parseError(source, header_line, action_set.error().message);
 
   ObjectStream stream{*schema, *action_set, {}};
@@ -189,8 +186,7 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
   return stream;
 }
 
-Result<ObjectStream> readStreamCsvFile(const std::string& path,
-                                       const knowledge::ActionSet* actions) {
+Result<ObjectStream> readStreamCsvFile(const std::string& path, const ActionSet* actions) {
   std::ifstream in(path);
   if (!in) return Error{ErrorCode::IoError, path + ": cannot open for reading"};
   return readStreamCsv(in, path, actions);

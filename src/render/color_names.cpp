@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "../core/lab_tables.h"
+#include "hybridcat/imaging/lab_tables.h"
 
 namespace hybridcat::render {
 namespace {
@@ -38,7 +38,7 @@ struct SurveyTable {
   SurveyTable() {
     // OpenCV's lookup tables for both conversions are built here, once: a function-local
     // static is initialised under a lock, so no two threads build them (lab_tables.h).
-    detail::ensureLabTables();
+    imaging::ensureLabTables();
     for (std::size_t i = 0; i < std::size(kSurvey); ++i) {
       lab.push_back(labOf(kSurvey[i].bgr()));
       classes.push_back(classOfColorName(kSurvey[i].name));

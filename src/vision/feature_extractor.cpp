@@ -5,7 +5,7 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
-#include "../core/lab_tables.h"
+#include "hybridcat/imaging/lab_tables.h"
 
 namespace hybridcat::vision {
 
@@ -32,7 +32,7 @@ Result<std::vector<float>> ColorQuarterExtractor::extract(const Segmentation& se
     return Error{ErrorCode::NoObject, "color: the segmentation holds no object"};
   }
   // Only the box is converted: the rest of the image never enters the features.
-  hybridcat::detail::ensureLabTables();
+  imaging::ensureLabTables();
   cv::Mat lab;
   cv::cvtColor(segmentation.image(box), lab, cv::COLOR_BGR2Lab);
   const cv::Mat mask = segmentation.mask(box);

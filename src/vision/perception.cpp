@@ -18,7 +18,7 @@ Result<Perception> Perception::create(std::vector<FeatureChannel> channels,
                                       const PerceptionOptions& options) {
   if (auto error = options.validate()) return *error;
   if (channels.empty()) return Error{ErrorCode::InvalidArgument, "perception needs a channel"};
-  std::vector<knowledge::Feature> features;
+  std::vector<Feature> features;
   for (const FeatureChannel& channel : channels) {
     if (!channel.extractor) return Error{ErrorCode::InvalidArgument, "a channel has no extractor"};
     const std::string name(channel.extractor->name());
@@ -34,7 +34,7 @@ Result<Perception> Perception::create(std::vector<FeatureChannel> channels,
     }
     features.push_back({name, channel.classifier.labels()});
   }
-  auto schema = knowledge::Schema::create(std::move(features));
+  auto schema = Schema::create(std::move(features));
   if (!schema) return schema.error();
   return Perception(std::move(channels), std::move(*schema), options);
 }

@@ -5,8 +5,8 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "../core/lab_tables.h"
 #include "background_model.h"
+#include "hybridcat/imaging/lab_tables.h"
 
 namespace hybridcat::vision {
 namespace {
@@ -211,7 +211,7 @@ Result<Segmentation> segmentObject(const cv::Mat& image,
   } else {
     result.image = image;
   }
-  hybridcat::detail::ensureLabTables();
+  imaging::ensureLabTables();
   cv::Mat lab8;
   cv::cvtColor(result.image, lab8, cv::COLOR_BGR2Lab);
   cv::Mat lab;

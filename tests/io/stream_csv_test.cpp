@@ -4,12 +4,12 @@
 
 #include <sstream>
 
-#include "hybridcat/eval/sorting_scenario.h"
+#include "hybridcat/eval/sorting/scenario.h"
 
 namespace hybridcat::io {
 namespace {
 
-Result<eval::ObjectStream> parse(const std::string& text) {
+Result<ObjectStream> parse(const std::string& text) {
   std::istringstream in(text);
   return readStreamCsv(in, "test.csv");
 }
@@ -23,10 +23,10 @@ void expectError(const std::string& text, const std::string& fragment) {
 
 TEST(StreamCsv, RoundTripsExactly) {
   Rng rng(3);
-  eval::SortingScenarioOptions options;
-  options.variant = eval::SortingVariant::Uncertain;
+  eval::sorting::SortingScenarioOptions options;
+  options.variant = eval::sorting::SortingVariant::Uncertain;
   options.objects = 40;
-  const auto stream = eval::makeSortingMultiset(options, rng).value();
+  const auto stream = eval::sorting::makeSortingMultiset(options, rng).value();
   std::ostringstream out;
   writeStreamCsv(out, stream);
   auto back = parse(out.str());

@@ -1,11 +1,11 @@
-#include "hybridcat/knowledge/schema.h"
+#include "hybridcat/core/schema.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "hybridcat/knowledge/action_set.h"
+#include "hybridcat/core/action_set.h"
 
 namespace hybridcat::knowledge {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "hybridcat/knowledge/action_set.h"
+#include "hybridcat/core/action_set.h"
 
 // Exact (one-hot) objects of the paper's example scenario, in the order of
 // Schema::sortingScenario(): color red, green, yellow, brown; shape circular, rectangular.

@@ -17,7 +17,7 @@
 
 #include "cli_process.h"
 #include "hybridcat/core/rng.h"
-#include "hybridcat/eval/sorting_scenario.h"
+#include "hybridcat/eval/sorting/scenario.h"
 #include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/io/stream_csv.h"
 #include "hybridcat/knowledge/learner.h"
@@ -42,8 +42,8 @@ TEST(Session, ScriptGivesTheSameKnowledgeAsTheLibrary) {
   std::vector<std::string> rewards;
   const char* words[] = {"+", "-", "0", "good", "bad", "fruit-basket", "toy-box"};
   for (int i = 0; i < 60; ++i) {
-    const auto type = static_cast<eval::SortingType>(rng.uniformIndex(6));
-    objects.push_back(eval::uncertainFeatures(type, rng));
+    const auto type = static_cast<eval::sorting::SortingType>(rng.uniformIndex(6));
+    objects.push_back(eval::sorting::uncertainFeatures(type, rng));
     rewards.emplace_back(words[rng.uniformIndex(7)]);
     for (double v : objects.back()) script << v << ' ';
     script << '\n' << rewards.back() << '\n';
@@ -55,8 +55,7 @@ TEST(Session, ScriptGivesTheSameKnowledgeAsTheLibrary) {
                      (dir / "script.txt").string() + " > " + (dir / "out.txt").string()),
             0);
 
-  auto learner = knowledge::Learner::create(knowledge::Schema::sortingScenario(),
-                                            knowledge::ActionSet::sortingScenario(),
+  auto learner = knowledge::Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
                                             knowledge::LearnerOptions::defaults(), 5)
                      .value();
   for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -104,15 +103,15 @@ TEST(Session, BadInputIsRefusedAndStoresNothing) {
 TEST(Session, CrashSafetyUnderKill9) {
   const auto dir = scratch("crash");
   Rng rng(99);
-  eval::SortingScenarioOptions scenario;
+  eval::sorting::SortingScenarioOptions scenario;
   scenario.objects = 3000;
-  scenario.variant = eval::SortingVariant::Uncertain;
+  scenario.variant = eval::sorting::SortingVariant::Uncertain;
   Rng objects_rng(1);
-  const auto stream = eval::makeSortingMultiset(scenario, objects_rng).value();
+  const auto stream = eval::sorting::makeSortingMultiset(scenario, objects_rng).value();
   const auto csv = (dir / "objects.csv").string();
   {
     std::ofstream out(csv);
-    io::writeStreamCsv(out, eval::shuffled(stream, rng));
+    io::writeStreamCsv(out, eval::sorting::shuffled(stream, rng));
   }
   for (int run = 0; run < 12; ++run) {
     const auto kb = (dir / ("kb" + std::to_string(run) + ".db")).string();

@@ -23,7 +23,7 @@ cv::Mat renderOf(render::ObjectKind kind, render::ColorClass color, std::uint64_
 TEST(Perception, ShippedModelsGiveTheSortingScenarioSchema) {
   auto perception = Perception::withShippedModels();
   ASSERT_TRUE(perception.ok()) << perception.error().message;
-  EXPECT_EQ(perception->schema(), knowledge::Schema::sortingScenario());
+  EXPECT_EQ(perception->schema(), Schema::sortingScenario());
   EXPECT_EQ(perception->channels()[0].classifier.hiddenNodes(), 10);
   EXPECT_EQ(perception->channels()[1].classifier.hiddenNodes(), 2);
   // They say how they were made: `hybridcat train` with its defaults.

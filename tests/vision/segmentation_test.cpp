@@ -5,7 +5,7 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
-#include "hybridcat/eval/perception_eval.h"
+#include "hybridcat/eval/perception/evaluation.h"
 
 namespace hybridcat::vision {
 namespace {
@@ -57,7 +57,8 @@ TEST_P(SegmentationModes, FindsADiscOnAShadedTable) {
     ASSERT_TRUE(found.ok()) << found.error().message;
     cv::Mat expected;
     cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
-    EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93) << "shadow_texture " << texture;
+    EXPECT_GT(eval::perception::maskIou(found->mask, expected > 127), 0.93)
+        << "shadow_texture " << texture;
     EXPECT_EQ(found->competing, 0);
   }
 }
@@ -75,7 +76,7 @@ TEST_P(SegmentationModes, FindsAPaleBlockOnWhitePaper) {
   ASSERT_TRUE(found.ok()) << found.error().message;
   cv::Mat expected;
   cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
-  EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93);
+  EXPECT_GT(eval::perception::maskIou(found->mask, expected > 127), 0.93);
 }
 
 // Grey fur on light paper: every pixel is the paper darkened by one factor in all channels,
@@ -107,14 +108,14 @@ TEST_P(SegmentationModes, ShadowTextureKeepsATexturedNeutralObject) {
   ASSERT_TRUE(found.ok()) << found.error().message;
   cv::Mat expected;
   cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
-  EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.9);
+  EXPECT_GT(eval::perception::maskIou(found->mask, expected > 127), 0.9);
   EXPECT_EQ(found->competing, 0);
 
   // Without the texture rule the fur passes for shadow.
   options.shadow_texture = 0;
   auto untextured = segmentObject(image, options);
   if (untextured.ok()) {
-    EXPECT_LT(eval::maskIou(untextured->mask, expected > 127), 0.5);
+    EXPECT_LT(eval::perception::maskIou(untextured->mask, expected > 127), 0.5);
   } else {
     EXPECT_EQ(untextured.error().code, ErrorCode::NoObject);
   }
@@ -153,7 +154,7 @@ TEST_P(SegmentationModes, JoinsAnObjectSplitByAThinLineOfTableColor) {
   ASSERT_TRUE(found.ok()) << found.error().message;
   cv::Mat expected;
   cv::resize(truth, expected, found->mask.size(), 0, 0, cv::INTER_AREA);
-  EXPECT_GT(eval::maskIou(found->mask, expected > 127), 0.93);
+  EXPECT_GT(eval::perception::maskIou(found->mask, expected > 127), 0.93);
   // A closing of 5 pixels at 320 leaves the groove open: half the disc is the object.
   SegmentationOptions narrow = mode(GetParam());
   narrow.working_size = 320;
@@ -161,7 +162,7 @@ TEST_P(SegmentationModes, JoinsAnObjectSplitByAThinLineOfTableColor) {
   auto split = segmentObject(image, narrow);
   ASSERT_TRUE(split.ok()) << split.error().message;
   cv::resize(truth, expected, split->mask.size(), 0, 0, cv::INTER_AREA);
-  EXPECT_LT(eval::maskIou(split->mask, expected > 127), 0.6);
+  EXPECT_LT(eval::perception::maskIou(split->mask, expected > 127), 0.6);
 }
 
 TEST_P(SegmentationModes, ReportsCompetingObjects) {

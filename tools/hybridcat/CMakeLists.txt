@@ -31,6 +31,6 @@ add_executable(hybridcat_cli
   wcst_plot.cpp)
 set_target_properties(hybridcat_cli PROPERTIES OUTPUT_NAME hybridcat)
 target_link_libraries(hybridcat_cli PRIVATE hybridcat::hybridcat CLI11::CLI11
-                                            nlohmann_json::nlohmann_json)
+                                            nlohmann_json::nlohmann_json opencv_videoio)
 hybridcat_set_warnings(hybridcat_cli)
 install(TARGETS hybridcat_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

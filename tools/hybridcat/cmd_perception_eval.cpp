@@ -11,9 +11,9 @@
 
 #include "cli_support.h"
 #include "commands.h"
-#include "hybridcat/eval/feature_neighbours.h"
-#include "hybridcat/eval/perception_cross_validation.h"
-#include "hybridcat/eval/perception_eval.h"
+#include "hybridcat/eval/perception/cross_validation.h"
+#include "hybridcat/eval/perception/evaluation.h"
+#include "hybridcat/eval/perception/feature_neighbours.h"
 #include "hybridcat/eval/statistics.h"
 #include "hybridcat/render/dataset.h"
 #include "perception_flags.h"
@@ -33,8 +33,8 @@ struct PerceptionEvalOptions {
   PerceptionFlags perception;
   std::size_t cross_validate = 0;  ///< folds; 0: evaluate the given models
   std::size_t neighbours = 0;      ///< k of the nearest-pictures comparison; 0: none
-  std::size_t photo_weight = eval::PerceptionTrainingOptions{}.photo_weight;
-  std::size_t training_scenes = eval::PerceptionTrainingOptions{}.scenes;
+  std::size_t photo_weight = eval::perception::PerceptionTrainingOptions{}.photo_weight;
+  std::size_t training_scenes = eval::perception::PerceptionTrainingOptions{}.scenes;
   std::size_t threads = 0;
   bool json = false;
   bool quiet = false;
@@ -52,7 +52,8 @@ std::string ratio(std::size_t part, std::size_t whole) {
 }
 
 // P(Y=c|X=c) and P(X=c|Y=c) of class c, with their counts.
-std::pair<std::string, std::string> classCells(const eval::ConfusionMatrix& m, std::size_t c) {
+std::pair<std::string, std::string> classCells(const eval::perception::ConfusionMatrix& m,
+                                               std::size_t c) {
   return {ratio(m.counts()[c][c], m.support(c)), ratio(m.counts()[c][c], m.answered(c))};
 }
 
@@ -63,7 +64,9 @@ std::pair<std::string, std::string> paperCells(const std::string& name) {
   return {formatNumber(paper->second.first, 2), formatNumber(paper->second.second, 2)};
 }
 
-void printTable(std::ostream& out, const std::string& feature, const eval::ConfusionMatrix& m) {
+void printTable(std::ostream& out,
+                const std::string& feature,
+                const eval::perception::ConfusionMatrix& m) {
   TextTable table({feature, "P(Y=c|X=c)", "P(X=c|Y=c)", "paper P(Y|X)", "paper P(X|Y)"});
   for (std::size_t c = 0; c < m.classes().size(); ++c) {
     const auto [recall, precision] = classCells(m, c);
@@ -88,7 +91,7 @@ void printTable(std::ostream& out, const std::string& feature, const eval::Confu
   out << "\n";
 }
 
-nlohmann::json tableJson(const eval::ConfusionMatrix& m) {
+nlohmann::json tableJson(const eval::perception::ConfusionMatrix& m) {
   auto number = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
   nlohmann::json out;
   out["accuracy"] = number(m.accuracy());
@@ -118,10 +121,10 @@ void printFailures(std::ostream& out, const std::vector<Error>& failures) {
 
 // Images whose known color or shape was read as another class, so they can be looked at; the
 // JSON lists every image's answers.
-void printMisreads(std::ostream& out, const eval::PerceptionEvaluation& evaluation) {
+void printMisreads(std::ostream& out, const eval::perception::PerceptionEvaluation& evaluation) {
   constexpr std::size_t kShown = 50;
   std::size_t misread = 0;
-  for (const eval::ImageAnswer& answer : evaluation.answers) {
+  for (const eval::perception::ImageAnswer& answer : evaluation.answers) {
     if (answer.color_answer.empty()) continue;  // no answer at all: listed as such
     std::string what;
     if (answer.colorMisread(evaluation.color)) {
@@ -139,12 +142,12 @@ void printMisreads(std::ostream& out, const eval::PerceptionEvaluation& evaluati
   }
 }
 
-nlohmann::json answersJson(const eval::PerceptionEvaluation& evaluation) {
+nlohmann::json answersJson(const eval::perception::PerceptionEvaluation& evaluation) {
   auto name_or_null = [](const std::string& name) {
     return name.empty() ? nlohmann::json() : nlohmann::json(name);
   };
   nlohmann::json out = nlohmann::json::array();
-  for (const eval::ImageAnswer& answer : evaluation.answers) {
+  for (const eval::perception::ImageAnswer& answer : evaluation.answers) {
     nlohmann::json entry = {{"file", answer.name},
                             {"color", answer.color},
                             {"color_answer", name_or_null(answer.color_answer)},
@@ -160,7 +163,7 @@ nlohmann::json answersJson(const eval::PerceptionEvaluation& evaluation) {
 // the paper's.
 struct Answerer {
   std::string name;
-  const eval::ConfusionMatrix* matrix;
+  const eval::perception::ConfusionMatrix* matrix;
 };
 
 void printComparison(std::ostream& out,
@@ -183,12 +186,12 @@ void printComparison(std::ostream& out,
       << second.matrix->total() << " objects\n\n";
 }
 
-int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRow> rows) {
+int runCrossValidation(const PerceptionEvalOptions& o, std::vector<io::LabelRow> rows) {
   auto perception = o.perception.options();
   if (!perception) return reportError(perception.error());
   auto palette = resolvePalette(o.palette);
   if (!palette) return reportError(palette.error());
-  eval::CrossValidationOptions options;
+  eval::perception::CrossValidationOptions options;
   options.folds = o.cross_validate;
   options.perception = *perception;
   options.training.scene.palette = *palette;
@@ -208,7 +211,7 @@ int runCrossValidation(const PerceptionEvalOptions& o, std::vector<eval::LabelRo
     }
     (*progress)(done, total);
   };
-  auto result = eval::crossValidatePerception(rows, options, report);
+  auto result = eval::perception::crossValidatePerception(rows, options, report);
   if (!result) return reportError(result.error());
   for (const Error& left_out : result->photos_left_out) {
     std::cerr << "hybridcat: warning: " << left_out.message << "\n";
@@ -263,38 +266,38 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
                         "whose training renders it chooses"});
   }
   if (o.cross_validate > 0) {
-    auto rows = eval::readLabelsCsv(o.labels);
+    auto rows = io::readLabelsCsv(o.labels);
     if (!rows) return reportError(rows.error());
     return runCrossValidation(o, std::move(*rows));
   }
   auto perception = o.perception.resolve();
   if (!perception) return reportError(perception.error());
-  eval::LabeledImageSource source;
+  eval::perception::LabeledImageSource source;
   std::size_t count = o.count;
   std::string description;
-  std::vector<eval::LabelRow> rows;
+  std::vector<io::LabelRow> rows;
   if (!o.labels.empty()) {
-    auto read = eval::readLabelsCsv(o.labels);
+    auto read = io::readLabelsCsv(o.labels);
     if (!read) return reportError(read.error());
     rows = std::move(*read);
     count = rows.size();
     description = std::to_string(count) + " labeled images of " + o.labels;
-    source = eval::labeledFiles(rows);
+    source = eval::perception::labeledFiles(rows);
   } else {
     auto palette = resolvePalette(o.palette);
     if (!palette) return reportError(palette.error());
     render::SceneOptions scene;
     scene.palette = *palette;
-    source = eval::renderedImages(o.seed, scene, o.other);
+    source = eval::perception::renderedImages(o.seed, scene, o.other);
     description = std::to_string(count) + " held-out renders (seed " + std::to_string(o.seed) +
                   ", palette " + o.palette + ")";
   }
   Progress progress("perceive", !o.quiet);
-  const eval::PerceptionEvaluation result =
-      eval::evaluatePerception(*perception, count, source, o.threads, std::ref(progress));
-  std::optional<eval::PerceptionEvaluation> neighbours;
+  const eval::perception::PerceptionEvaluation result = eval::perception::evaluatePerception(
+      *perception, count, source, o.threads, std::ref(progress));
+  std::optional<eval::perception::PerceptionEvaluation> neighbours;
   if (o.neighbours > 0) {
-    auto by_neighbours = eval::classifyByNeighbours(result, rows, o.neighbours);
+    auto by_neighbours = eval::perception::classifyByNeighbours(result, rows, o.neighbours);
     if (!by_neighbours) return reportError(by_neighbours.error());
     neighbours = std::move(*by_neighbours);
   }

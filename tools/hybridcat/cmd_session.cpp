@@ -23,7 +23,7 @@
 #include "camera_source.h"
 #include "cli_support.h"
 #include "commands.h"
-#include "hybridcat/eval/object_stream.h"
+#include "hybridcat/core/object_stream.h"
 #include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/io/stream_csv.h"
 #include "hybridcat/vision/image_input.h"
@@ -285,7 +285,7 @@ class Session {
 };
 
 int runSession(const SessionOptions& o) {
-  std::optional<eval::ObjectStream> stream;
+  std::optional<ObjectStream> stream;
   if (!o.stream.empty()) {
     auto read = io::readStreamCsvFile(o.stream);
     if (!read) return reportError(read.error());

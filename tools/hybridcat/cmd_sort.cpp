@@ -7,9 +7,9 @@
 
 #include "cli_support.h"
 #include "commands.h"
-#include "hybridcat/eval/episode.h"
-#include "hybridcat/eval/image_objects.h"
-#include "hybridcat/eval/sort_experiment.h"
+#include "hybridcat/eval/sorting/experiment.h"
+#include "hybridcat/eval/sorting/image_objects.h"
+#include "hybridcat/eval/stream_run.h"
 #include "hybridcat/io/stream_csv.h"
 #include "json_output.h"
 #include "learner_flags.h"
@@ -37,8 +37,7 @@ struct SortOptions {
   CLI::Option* permutations_option = nullptr;
 };
 
-std::string experienceText(const eval::FinalCategory& category,
-                           const knowledge::ActionSet& actions) {
+std::string experienceText(const eval::FinalCategory& category, const ActionSet& actions) {
   std::string text;
   for (std::size_t a = 0; a < category.experiences.size(); ++a) {
     const auto e = category.experiences[a];
@@ -51,7 +50,7 @@ std::string experienceText(const eval::FinalCategory& category,
   return text;
 }
 
-void printSummary(const eval::SortSummary& s, std::ostream& out) {
+void printSummary(const eval::sorting::SortSummary& s, std::ostream& out) {
   TextTable table({"measure", "median", "p10", "p90"});
   auto row = [&](const char* name, const eval::Percentiles& p) {
     table.addRow({name, formatNumber(p.median), formatNumber(p.p10), formatNumber(p.p90)});
@@ -85,7 +84,7 @@ void printSummary(const eval::SortSummary& s, std::ostream& out) {
 }
 
 void printFinalKnowledge(const eval::RunRecord& run,
-                         const eval::ObjectStream& stream,
+                         const ObjectStream& stream,
                          std::ostream& out) {
   TextTable table({"category", "objects", "members", "experiences"});
   for (const auto& category : run.categories) {
@@ -118,9 +117,7 @@ void printRuns(const std::vector<eval::RunRecord>& runs, std::ostream& out) {
   table.print(out);
 }
 
-void printTrace(const eval::RunRecord& run,
-                const knowledge::ActionSet& actions,
-                std::ostream& out) {
+void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostream& out) {
   TextTable table({"step", "object", "category", "rule", "action", "reward", "similar",
                    "categories", "desired"});
   for (const auto& step : run.steps) {
@@ -166,19 +163,19 @@ void printCsv(const std::vector<eval::RunRecord>& runs, std::ostream& out) {
 int runSort(const SortOptions& o) {
   auto learner = o.learner.resolve();
   if (!learner) return reportError(learner.error());
-  auto variant = eval::parseSortingVariant(o.variant);
+  auto variant = eval::sorting::parseSortingVariant(o.variant);
   if (!variant) return reportError(variant.error());
 
-  eval::SortExperimentOptions experiment;
+  eval::sorting::SortExperimentOptions experiment;
   experiment.permutations = o.permutations;
   experiment.seed = o.scenario.seed;
   experiment.learner = *learner;
   experiment.threads = o.threads;
-  experiment.baseline = eval::LinUcbOptions{o.baseline_alpha};
+  experiment.baseline = eval::baselines::LinUcbOptions{o.baseline_alpha};
 
-  eval::ObjectStream multiset;
+  ObjectStream multiset;
   std::string description;
-  Result<eval::SortExperimentResult> result = Error{ErrorCode::InvalidArgument, ""};
+  Result<eval::sorting::SortExperimentResult> result = Error{ErrorCode::InvalidArgument, ""};
   Progress progress("sort", !o.quiet && o.permutations >= 20);
   if (!o.stream.empty()) {
     auto stream = io::readStreamCsvFile(o.stream);
@@ -194,27 +191,28 @@ int runSort(const SortOptions& o) {
     if (o.permutations_option->count() == 0) {
       // One run in the file's order, with the learner seed of the first permutation of
       // `hybridcat sort`, so a file written by `hybridcat stream` reproduces that run.
-      const eval::ObjectStream presented =
-          change->has_value() ? eval::withRuleChange(multiset, **change) : multiset;
-      auto run = eval::runOrder(presented, experiment, eval::learnerSeed(o.scenario.seed, 0));
+      const ObjectStream presented =
+          change->has_value() ? eval::sorting::withRuleChange(multiset, **change) : multiset;
+      auto run = eval::sorting::runOrder(presented, experiment,
+                                         eval::sorting::learnerSeed(o.scenario.seed, 0));
       if (!run) return reportError(run.error());
-      eval::SortExperimentResult single;
+      eval::sorting::SortExperimentResult single;
       single.runs.push_back(std::move(*run));
-      single.summary = eval::summarise(single.runs);
+      single.summary = eval::sorting::summarise(single.runs);
       result = std::move(single);
     } else {
       description += " in " + std::to_string(o.permutations) + " random orders";
-      result = eval::runPermutations(multiset, experiment,
-                                     [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+      result = eval::sorting::runPermutations(
+          multiset, experiment, [&progress](std::size_t d, std::size_t t) { progress(d, t); });
     }
   } else {
     auto scenario = o.scenario.resolve(*variant);
     if (!scenario) return reportError(scenario.error());
     experiment.scenario = *scenario;
     experiment.redraw_objects = o.redraw;
-    const bool slow = *variant == eval::SortingVariant::Images && o.redraw;
+    const bool slow = *variant == eval::sorting::SortingVariant::Images && o.redraw;
     Progress drawing("draw objects", !o.quiet && slow);
-    auto made = eval::makeExperimentMultisets(
+    auto made = eval::sorting::makeExperimentMultisets(
         experiment, [&drawing](std::size_t d, std::size_t t) { drawing(d, t); });
     if (!made) return reportError(made.error());
     multiset = made->front();
@@ -225,9 +223,9 @@ int runSort(const SortOptions& o) {
                   "variant " + o.variant + ", " + describeMultiset(multiset) + " in " +
                   std::to_string(o.permutations) + " random orders";
     if (o.redraw) description += ", drawn anew for every order";
-    if (*variant == eval::SortingVariant::Images) {
+    if (*variant == eval::sorting::SortingVariant::Images) {
       std::size_t misread = 0;
-      for (const eval::ObjectStream& drawn : *made) misread += eval::misperceivedCount(drawn);
+      for (const ObjectStream& drawn : *made) misread += eval::sorting::misperceivedCount(drawn);
       description +=
           "; perception misread the color or shape of " + std::to_string(misread) +
           (o.redraw ? " of the " + std::to_string(made->size() * scenario->objects) + " pictures"
@@ -238,12 +236,12 @@ int runSort(const SortOptions& o) {
         description += ", " + perception.mode + " segmentation";
       }
     }
-    result = eval::runPermutations(*made, experiment,
-                                   [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+    result = eval::sorting::runPermutations(
+        *made, experiment, [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   }
   if (!result) return reportError(result.error());
   if (experiment.rule_change) {
-    std::string change = eval::toString(*experiment.rule_change, multiset.actions);
+    std::string change = eval::sorting::toString(*experiment.rule_change, multiset.actions);
     change.replace(change.find(':'), 1, ": ");
     description += ", rules changing at object " + change;
   }

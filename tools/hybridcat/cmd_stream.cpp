@@ -9,7 +9,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
-#include "hybridcat/eval/sort_experiment.h"
+#include "hybridcat/eval/sorting/experiment.h"
 #include "hybridcat/io/stream_csv.h"
 #include "scenario_flags.h"
 
@@ -26,7 +26,7 @@ struct StreamOptions {
 };
 
 int runStreamCommand(const StreamOptions& o) {
-  auto variant = eval::parseSortingVariant(o.variant);
+  auto variant = eval::sorting::parseSortingVariant(o.variant);
   if (!variant) return reportError(variant.error());
   auto scenario = o.scenario.resolve(*variant);
   if (!scenario) return reportError(scenario.error());
@@ -34,18 +34,19 @@ int runStreamCommand(const StreamOptions& o) {
     return reportError({ErrorCode::InvalidArgument,
                         "--redraw: objects are drawn per order, so name one with --permutation"});
   }
-  Rng multiset_rng = o.redraw ? eval::redrawnMultisetRng(o.scenario.seed, o.permutation - 1)
-                              : eval::multisetRng(o.scenario.seed);
-  auto multiset = eval::makeSortingMultiset(*scenario, multiset_rng);
+  Rng multiset_rng = o.redraw
+                         ? eval::sorting::redrawnMultisetRng(o.scenario.seed, o.permutation - 1)
+                         : eval::sorting::multisetRng(o.scenario.seed);
+  auto multiset = eval::sorting::makeSortingMultiset(*scenario, multiset_rng);
   if (!multiset) return reportError(multiset.error());
-  eval::ObjectStream stream = *multiset;
+  ObjectStream stream = *multiset;
   if (o.permutation > 0) {
-    Rng order = eval::orderRng(o.scenario.seed, o.permutation - 1);
-    stream = eval::shuffled(*multiset, order);
+    Rng order = eval::sorting::orderRng(o.scenario.seed, o.permutation - 1);
+    stream = eval::sorting::shuffled(*multiset, order);
   }
   auto change = o.rule_change.resolve(stream);
   if (!change) return reportError(change.error());
-  if (*change) stream = eval::withRuleChange(std::move(stream), **change);
+  if (*change) stream = eval::sorting::withRuleChange(std::move(stream), **change);
   if (o.output.empty() || o.output == "-") {
     io::writeStreamCsv(std::cout, stream);
     return kExitOk;

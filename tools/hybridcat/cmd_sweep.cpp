@@ -9,7 +9,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
-#include "hybridcat/eval/sweep.h"
+#include "hybridcat/eval/sorting/sweep.h"
 #include "learner_flags.h"
 #include "scenario_flags.h"
 #include "sweep_plot.h"
@@ -46,11 +46,11 @@ Result<std::vector<double>> parseRange(const std::string& flag, const std::strin
     return Error{ErrorCode::InvalidArgument,
                  flag + ": expected first:last:step with step > 0, or one value"};
   }
-  return eval::SweepOptions::range(parts[0], parts[1], parts[2]);
+  return eval::sorting::SweepOptions::range(parts[0], parts[1], parts[2]);
 }
 
 int runSweepCommand(const SweepCommandOptions& o) {
-  eval::SweepOptions options;
+  eval::sorting::SweepOptions options;
   auto theta = parseRange("--theta-mc", o.theta_mc);
   if (!theta) return reportError(theta.error());
   auto delta = parseRange("--delta-aw", o.delta_aw);
@@ -61,13 +61,13 @@ int runSweepCommand(const SweepCommandOptions& o) {
   std::stringstream in(o.variants);
   std::string name;
   while (std::getline(in, name, ',')) {
-    auto variant = eval::parseSortingVariant(name);
+    auto variant = eval::sorting::parseSortingVariant(name);
     if (!variant) return reportError(variant.error());
     options.variants.push_back(*variant);
   }
   auto learner = o.learner.resolve();
   if (!learner) return reportError(learner.error());
-  auto scenario = o.scenario.resolve(eval::SortingVariant::Exact);
+  auto scenario = o.scenario.resolve(eval::sorting::SortingVariant::Exact);
   if (!scenario) return reportError(scenario.error());
   options.base.learner = *learner;
   options.base.scenario = *scenario;
@@ -77,8 +77,8 @@ int runSweepCommand(const SweepCommandOptions& o) {
   options.base.keep_steps = false;
 
   Progress progress("sweep runs", !o.quiet);
-  auto cells =
-      eval::runSweep(options, [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+  auto cells = eval::sorting::runSweep(
+      options, [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   if (!cells) return reportError(cells.error());
   if (auto status = writeSweepOutputs(o.out, options, *cells); !status) {
     return reportError(status.error());
@@ -94,18 +94,18 @@ int runSweepCommand(const SweepCommandOptions& o) {
                    "reached", "median steps", "median wrong", "LinUCB wrong"});
   for (std::size_t v = 0; v < options.variants.size(); ++v) {
     std::size_t reaching = 0;
-    const eval::SweepCell* best = nullptr;
+    const eval::sorting::SweepCell* best = nullptr;
     for (std::size_t i = 0; i < per_variant; ++i) {
       const auto& cell = (*cells)[v * per_variant + i];
       reaching += cell.summary.reached_fraction >= kGoodReachedFraction;
       // Best: most often reached, then fewest wrong actions, then fastest.
-      auto key = [](const eval::SweepCell& c) {
+      auto key = [](const eval::sorting::SweepCell& c) {
         return std::tuple(-c.summary.reached_fraction, c.summary.wrong_actions.median,
                           c.summary.steps_to_desired.median);
       };
       if (!best || key(cell) < key(*best)) best = &cell;
     }
-    table.addRow({std::string(eval::toString(options.variants[v])),
+    table.addRow({std::string(eval::sorting::toString(options.variants[v])),
                   std::to_string(reaching) + " of " + std::to_string(per_variant),
                   best ? formatNumber(best->theta_mc, 3) : "-",
                   best ? formatNumber(best->delta_aw, 3) : "-",

@@ -9,7 +9,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
-#include "hybridcat/eval/perception_training.h"
+#include "hybridcat/eval/perception/training.h"
 #include "perception_flags.h"
 #include "text_table.h"
 
@@ -19,7 +19,7 @@ namespace {
 struct TrainOptions {
   std::string output = "models";
   std::string photos;
-  eval::PerceptionTrainingOptions training;
+  eval::perception::PerceptionTrainingOptions training;
   std::string palette{render::toString(render::SceneOptions{}.palette)};
   std::string color_inputs{vision::toString(vision::ColorInputs::AB)};
   bool quiet = false;
@@ -33,7 +33,7 @@ int runTrainCommand(TrainOptions o) {
   if (!color_inputs) return reportError(color_inputs.error());
   o.training.color_inputs = *color_inputs;
   if (!o.photos.empty()) {
-    auto rows = eval::readLabelsCsv(o.photos);
+    auto rows = io::readLabelsCsv(o.photos);
     if (!rows) return reportError(rows.error());
     if (rows->empty()) {
       return reportError({ErrorCode::InvalidInput, o.photos + ": the labels file has no rows"});
@@ -46,7 +46,7 @@ int runTrainCommand(TrainOptions o) {
   std::filesystem::create_directories(o.output, ec);
   if (ec) return reportError({ErrorCode::IoError, o.output + ": cannot create: " + ec.message()});
   Progress progress("render and extract", !o.quiet);
-  auto trained = eval::trainPerceptionModels(o.training, std::ref(progress));
+  auto trained = eval::perception::trainPerceptionModels(o.training, std::ref(progress));
   if (!trained) return reportError(trained.error());
   const std::filesystem::path directory(o.output);
   if (auto saved = trained->color.save((directory / kColorModelFile).string()); !saved) {

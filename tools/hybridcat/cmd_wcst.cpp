@@ -8,7 +8,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
-#include "hybridcat/eval/wcst_test.h"
+#include "hybridcat/eval/wcst/card_test.h"
 #include "json_output.h"
 #include "learner_flags.h"
 #include "text_table.h"

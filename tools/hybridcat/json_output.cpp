@@ -11,7 +11,7 @@ nlohmann::json finiteOrNull(double value) {
 
 }  // namespace
 
-std::vector<std::string> attributeNames(const knowledge::Schema& schema) {
+std::vector<std::string> attributeNames(const Schema& schema) {
   std::vector<std::string> names;
   for (const auto& feature : schema.features()) names.push_back(feature.name);
   names.emplace_back("experience");
@@ -24,7 +24,7 @@ nlohmann::json toJson(const eval::Percentiles& p) {
           {"p90", finiteOrNull(p.p90)}};
 }
 
-nlohmann::json toJson(const eval::SortSummary& s) {
+nlohmann::json toJson(const eval::sorting::SortSummary& s) {
   nlohmann::json causes = nlohmann::json::object();
   for (std::size_t c = 0; c < eval::kWrongCauseCount; ++c) {
     causes[std::string(eval::toString(static_cast<eval::WrongCause>(c)))] =
@@ -68,8 +68,8 @@ nlohmann::json toJson(const knowledge::LearnerOptions& options) {
 }
 
 nlohmann::json toJson(const eval::RunRecord& run,
-                      const knowledge::Schema& schema,
-                      const knowledge::ActionSet& actions,
+                      const Schema& schema,
+                      const ActionSet& actions,
                       bool with_steps) {
   const auto& m = run.measures;
   nlohmann::json out;

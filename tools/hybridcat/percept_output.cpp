@@ -9,11 +9,11 @@
 
 namespace hybridcat::cli {
 
-nlohmann::json perceptJson(const vision::Percept& percept, const knowledge::Schema& schema) {
+nlohmann::json perceptJson(const vision::Percept& percept, const Schema& schema) {
   nlohmann::json entry;
   nlohmann::json inputs;
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
-    const knowledge::Feature& feature = schema.feature(f);
+    const Feature& feature = schema.feature(f);
     nlohmann::json classes = nlohmann::json::object();
     for (std::size_t c = 0; c < feature.characteristics.size(); ++c) {
       // Rounded to 4 decimals: percentages, not the network's full float precision.
@@ -34,7 +34,7 @@ nlohmann::json perceptJson(const vision::Percept& percept, const knowledge::Sche
 void printPercept(std::ostream& out,
                   const std::string& name,
                   const vision::Percept& percept,
-                  const knowledge::Schema& schema) {
+                  const Schema& schema) {
   out << name;
   if (percept.segmentation.competing > 0) {
     out << "  (warning: " << percept.segmentation.competing
@@ -42,7 +42,7 @@ void printPercept(std::ostream& out,
   }
   out << "\n";
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
-    const knowledge::Feature& feature = schema.feature(f);
+    const Feature& feature = schema.feature(f);
     std::vector<std::size_t> order(feature.characteristics.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

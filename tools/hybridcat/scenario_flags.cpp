@@ -5,12 +5,13 @@
 #include <memory>
 #include <sstream>
 
-#include "hybridcat/eval/task_family.h"
+#include "hybridcat/eval/sorting/task_family.h"
 
 namespace hybridcat::cli {
 
-Result<eval::SortingScenarioOptions> ScenarioFlags::resolve(eval::SortingVariant variant) const {
-  eval::SortingScenarioOptions options;
+Result<eval::sorting::SortingScenarioOptions> ScenarioFlags::resolve(
+    eval::sorting::SortingVariant variant) const {
+  eval::sorting::SortingScenarioOptions options;
   options.objects = objects;
   options.variant = variant;
   options.family = family;
@@ -18,7 +19,7 @@ Result<eval::SortingScenarioOptions> ScenarioFlags::resolve(eval::SortingVariant
   std::string field;
   std::size_t i = 0;
   while (std::getline(in, field, ',')) {
-    if (i >= eval::kSortingTypeCount) {
+    if (i >= eval::sorting::kSortingTypeCount) {
       return Error{ErrorCode::InvalidArgument, "--frequencies: more than six values"};
     }
     try {
@@ -30,7 +31,7 @@ Result<eval::SortingScenarioOptions> ScenarioFlags::resolve(eval::SortingVariant
     }
     ++i;
   }
-  if (i != eval::kSortingTypeCount) {
+  if (i != eval::sorting::kSortingTypeCount) {
     return Error{ErrorCode::InvalidArgument,
                  "--frequencies: expected six values (red-apple, green-apple, brown-apple, "
                  "red-block, green-block, yellow-block), got " +
@@ -54,7 +55,7 @@ void addScenarioFlags(CLI::App& command, ScenarioFlags& flags) {
                   "green-block, yellow-block")
       ->capture_default_str();
   std::string families;
-  for (const auto& family : eval::taskFamilies()) {
+  for (const auto& family : eval::sorting::taskFamilies()) {
     families += (families.empty() ? "" : ", ") + family.name;
   }
   command
@@ -66,12 +67,12 @@ void addScenarioFlags(CLI::App& command, ScenarioFlags& flags) {
   addPerceptionFlags(command, flags.perception, "images variant: ");
 }
 
-Result<std::optional<eval::RuleChange>> RuleChangeFlag::resolve(
-    const eval::ObjectStream& multiset) const {
-  if (text.empty()) return std::optional<eval::RuleChange>{};
-  auto change = eval::parseRuleChange(text, multiset);
+Result<std::optional<eval::sorting::RuleChange>> RuleChangeFlag::resolve(
+    const ObjectStream& multiset) const {
+  if (text.empty()) return std::optional<eval::sorting::RuleChange>{};
+  auto change = eval::sorting::parseRuleChange(text, multiset);
   if (!change) return Error{change.error().code, "--rule-change: " + change.error().message};
-  return std::optional<eval::RuleChange>{*change};
+  return std::optional<eval::sorting::RuleChange>{*change};
 }
 
 void addRuleChangeFlag(CLI::App& command, RuleChangeFlag& flag) {
@@ -80,7 +81,7 @@ void addRuleChangeFlag(CLI::App& command, RuleChangeFlag& flag) {
                      "STEP:TYPE=ACTION,TYPE=ACTION,... (e.g. 75:red-apple=rubbish-bin)");
 }
 
-std::string describeMultiset(const eval::ObjectStream& multiset) {
+std::string describeMultiset(const ObjectStream& multiset) {
   std::vector<std::pair<std::string, std::size_t>> counts;
   for (const auto& item : multiset.items) {
     auto it = std::find_if(counts.begin(), counts.end(),

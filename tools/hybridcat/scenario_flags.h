@@ -5,8 +5,8 @@
 #include <string>
 
 #include "hybridcat/core/result.h"
-#include "hybridcat/eval/rule_change.h"
-#include "hybridcat/eval/sorting_scenario.h"
+#include "hybridcat/eval/sorting/rule_change.h"
+#include "hybridcat/eval/sorting/scenario.h"
 #include "perception_flags.h"
 
 namespace CLI {
@@ -25,7 +25,8 @@ struct ScenarioFlags {
   PerceptionFlags perception;
 
   /// Scenario options for `variant`, or an error naming the bad flag or model file.
-  Result<eval::SortingScenarioOptions> resolve(eval::SortingVariant variant) const;
+  Result<eval::sorting::SortingScenarioOptions> resolve(
+      eval::sorting::SortingVariant variant) const;
 };
 
 void addScenarioFlags(CLI::App& command, ScenarioFlags& flags);
@@ -35,12 +36,12 @@ struct RuleChangeFlag {
   std::string text;  ///< "STEP:TYPE=ACTION,..."; empty for none
 
   /// The change for streams of `multiset`'s types and actions; nullopt when none was given.
-  Result<std::optional<eval::RuleChange>> resolve(const eval::ObjectStream& multiset) const;
+  Result<std::optional<eval::sorting::RuleChange>> resolve(const ObjectStream& multiset) const;
 };
 
 void addRuleChangeFlag(CLI::App& command, RuleChangeFlag& flag);
 
 /// "variant exact, 100 objects (17 red-apple, ...)": the types of a multiset in order.
-std::string describeMultiset(const eval::ObjectStream& multiset);
+std::string describeMultiset(const ObjectStream& multiset);
 
 }  // namespace hybridcat::cli

@@ -19,7 +19,7 @@ std::string number(double value) {
 
 }  // namespace
 
-std::vector<bool> goodInEveryVariant(const std::vector<eval::SweepCell>& cells,
+std::vector<bool> goodInEveryVariant(const std::vector<eval::sorting::SweepCell>& cells,
                                      std::size_t variants) {
   const std::size_t per_variant = cells.size() / variants;
   std::vector<bool> good(per_variant, true);
@@ -30,8 +30,8 @@ std::vector<bool> goodInEveryVariant(const std::vector<eval::SweepCell>& cells,
 }
 
 Status writeSweepOutputs(const std::string& directory,
-                         const eval::SweepOptions& options,
-                         const std::vector<eval::SweepCell>& cells) {
+                         const eval::sorting::SweepOptions& options,
+                         const std::vector<eval::sorting::SweepCell>& cells) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(directory, ec);
@@ -45,7 +45,7 @@ Status writeSweepOutputs(const std::string& directory,
            "wrong_actions_p90,lower_bound_median,final_categories_median\n";
     for (const auto& cell : cells) {
       const auto& s = cell.summary;
-      csv << eval::toString(cell.variant) << ',' << number(cell.theta_mc) << ','
+      csv << eval::sorting::toString(cell.variant) << ',' << number(cell.theta_mc) << ','
           << number(cell.delta_aw) << ',' << s.runs << ',' << number(s.reached_fraction) << ','
           << number(s.steps_to_desired.median) << ',' << number(s.steps_to_desired.p10) << ','
           << number(s.steps_to_desired.p90) << ',' << number(s.wrong_actions.median) << ','
@@ -59,8 +59,8 @@ Status writeSweepOutputs(const std::string& directory,
   const std::size_t nt = options.theta_mc.size();
   const std::size_t nd = options.delta_aw.size();
   for (std::size_t v = 0; v < options.variants.size(); ++v) {
-    std::ofstream dots(dir /
-                       ("sweep_" + std::string(eval::toString(options.variants[v])) + ".dat"));
+    std::ofstream dots(
+        dir / ("sweep_" + std::string(eval::sorting::toString(options.variants[v])) + ".dat"));
     dots << "# theta_mc delta_aw median_reached steps_to_desired_median reached_fraction\n";
     for (std::size_t i = 0; i < nt * nd; ++i) {
       const auto& cell = cells[v * nt * nd + i];
@@ -114,7 +114,7 @@ Status writeSweepOutputs(const std::string& directory,
            << " orders per cell; cross: the median run does not reach the desired "
            << "categories; outline: reached in 90% of orders in every variant'\n";
     for (std::size_t v = 0; v < panels; ++v) {
-      const std::string name(eval::toString(options.variants[v]));
+      const std::string name(eval::sorting::toString(options.variants[v]));
       script << "set title '" << name << " features'\n"
              << "plot 'sweep_" << name << ".dat' using 1:($3==0?$2:NaN) with points pt 2 ps 1 "
              << "lc rgb '#d73027', \\\n"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "hybridcat/core/result.h"
-#include "hybridcat/eval/sweep.h"
+#include "hybridcat/eval/sorting/sweep.h"
 
 namespace hybridcat::cli {
 
@@ -12,7 +12,7 @@ namespace hybridcat::cli {
 inline constexpr double kGoodReachedFraction = 0.9;
 
 /// Which cells were good in every variant.
-std::vector<bool> goodInEveryVariant(const std::vector<eval::SweepCell>& cells,
+std::vector<bool> goodInEveryVariant(const std::vector<eval::sorting::SweepCell>& cells,
                                      std::size_t variants);
 
 /// Writes DIR/sweep.csv, the gnuplot script and data, and renders DIR/sweep.png and
@@ -20,7 +20,7 @@ std::vector<bool> goodInEveryVariant(const std::vector<eval::SweepCell>& cells,
 /// the median run does not reach the desired categories, a dot colored by the median objects
 /// needed where it does, and the region good in every variant outlined.
 Status writeSweepOutputs(const std::string& directory,
-                         const eval::SweepOptions& options,
-                         const std::vector<eval::SweepCell>& cells);
+                         const eval::sorting::SweepOptions& options,
+                         const std::vector<eval::sorting::SweepCell>& cells);
 
 }  // namespace hybridcat::cli

@@ -1,12 +1,12 @@
 #include "task_schema.h"
 
-#include "hybridcat/eval/wcst_cards.h"
+#include "hybridcat/eval/wcst/cards.h"
 
 namespace hybridcat::cli {
 
-Result<std::pair<knowledge::Schema, knowledge::ActionSet>> taskSchema(const std::string& name) {
+Result<std::pair<Schema, ActionSet>> taskSchema(const std::string& name) {
   if (name == "sorting") {
-    return std::pair{knowledge::Schema::sortingScenario(), knowledge::ActionSet::sortingScenario()};
+    return std::pair{Schema::sortingScenario(), ActionSet::sortingScenario()};
   }
   if (name == "wcst") return std::pair{eval::wcst::cardSchema(), eval::wcst::pileActions()};
   return Error{ErrorCode::InvalidArgument,

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "hybridcat/core/result.h"
-#include "hybridcat/eval/wcst_test.h"
+#include "hybridcat/eval/wcst/card_test.h"
 
 namespace hybridcat::cli {
 

@@ -30,7 +30,7 @@ struct StepRecord {
   std::uint64_t step = 0;
   std::string type;
   knowledge::Decision decision;
-  knowledge::ActionId correct_action = 0;
+  ActionId correct_action = 0;
   bool wrong = false;          ///< the action was not the correct one (rewarded negatively)
   bool desired = false;        ///< after the step, the objects so far form the desired partition
   std::size_t categories = 0;  ///< categories after the step

@@ -23,10 +23,8 @@ nlohmann::json knowledgeToJson(const knowledge::LearnerState& state);
 Result<knowledge::LearnerState> knowledgeFromJson(const nlohmann::json& json);
 
 /// A decision and structural events as JSON (the episode log; actions by name).
-nlohmann::json decisionToJson(const knowledge::Decision& decision,
-                              const knowledge::ActionSet& actions);
-Result<knowledge::Decision> decisionFromJson(const nlohmann::json& json,
-                                             const knowledge::ActionSet& actions);
+nlohmann::json decisionToJson(const knowledge::Decision& decision, const ActionSet& actions);
+Result<knowledge::Decision> decisionFromJson(const nlohmann::json& json, const ActionSet& actions);
 nlohmann::json eventsToJson(const std::vector<knowledge::Event>& events);
 Result<std::vector<knowledge::Event>> eventsFromJson(const nlohmann::json& json);
 

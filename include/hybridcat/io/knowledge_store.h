@@ -19,11 +19,11 @@ struct Episode {
   std::string time;     ///< UTC, ISO 8601
   std::string source;   ///< where the object came from (file, "stdin", "stream:3")
   std::vector<double> features;
-  knowledge::Decision decision;       ///< what the learner chose, and why
-  knowledge::ActionId performed = 0;  ///< the action rewarded (the chosen one unless overridden)
+  knowledge::Decision decision;  ///< what the learner chose, and why
+  ActionId performed = 0;        ///< the action rewarded (the chosen one unless overridden)
   knowledge::Reward reward = knowledge::Reward::Neutral;
-  std::vector<knowledge::Event> events;               ///< of the reward
-  std::optional<knowledge::ActionId> correct_action;  ///< when the input named it
+  std::vector<knowledge::Event> events;    ///< of the reward
+  std::optional<ActionId> correct_action;  ///< when the input named it
 };
 
 /// A learner's knowledge in an SQLite file (docs/file_formats.md): its initial state, its

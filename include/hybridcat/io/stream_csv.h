@@ -3,8 +3,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "hybridcat/core/object_stream.h"
 #include "hybridcat/core/result.h"
-#include "hybridcat/eval/object_stream.h"
 
 namespace hybridcat::io {
 
@@ -17,14 +17,13 @@ namespace hybridcat::io {
 /// The schema is read from the header, the actions from the `correct_action` values in order
 /// of first appearance unless `actions` is given. `source` names the input in messages, which
 /// also give line and column.
-Result<eval::ObjectStream> readStreamCsv(std::istream& in,
-                                         const std::string& source,
-                                         const knowledge::ActionSet* actions = nullptr);
-Result<eval::ObjectStream> readStreamCsvFile(const std::string& path,
-                                             const knowledge::ActionSet* actions = nullptr);
+Result<ObjectStream> readStreamCsv(std::istream& in,
+                                   const std::string& source,
+                                   const ActionSet* actions = nullptr);
+Result<ObjectStream> readStreamCsvFile(const std::string& path, const ActionSet* actions = nullptr);
 
 /// Writes a stream so that readStreamCsv reads back exactly the same values (shortest
 /// round-trip formatting).
-void writeStreamCsv(std::ostream& out, const eval::ObjectStream& stream);
+void writeStreamCsv(std::ostream& out, const ObjectStream& stream);
 
 }  // namespace hybridcat::io

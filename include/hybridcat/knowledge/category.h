@@ -6,10 +6,10 @@
 #include <span>
 #include <vector>
 
-#include "hybridcat/knowledge/action_set.h"
+#include "hybridcat/core/action_set.h"
+#include "hybridcat/core/schema.h"
 #include "hybridcat/knowledge/experience.h"
 #include "hybridcat/knowledge/interval.h"
-#include "hybridcat/knowledge/schema.h"
 
 namespace hybridcat::knowledge {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "hybridcat/knowledge/action_set.h"
+#include "hybridcat/core/action_set.h"
 #include "hybridcat/knowledge/category.h"
 
 namespace hybridcat::knowledge {

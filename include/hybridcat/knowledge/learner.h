@@ -7,14 +7,14 @@
 #include <span>
 #include <vector>
 
+#include "hybridcat/core/action_set.h"
 #include "hybridcat/core/result.h"
-#include "hybridcat/knowledge/action_set.h"
+#include "hybridcat/core/schema.h"
 #include "hybridcat/knowledge/category.h"
 #include "hybridcat/knowledge/decision.h"
 #include "hybridcat/knowledge/experience.h"
 #include "hybridcat/knowledge/learner_options.h"
 #include "hybridcat/knowledge/learner_state.h"
-#include "hybridcat/knowledge/schema.h"
 
 namespace hybridcat::knowledge {
 

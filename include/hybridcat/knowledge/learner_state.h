@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "hybridcat/knowledge/action_set.h"
+#include "hybridcat/core/action_set.h"
+#include "hybridcat/core/schema.h"
 #include "hybridcat/knowledge/category.h"
 #include "hybridcat/knowledge/learner_options.h"
-#include "hybridcat/knowledge/schema.h"
 
 namespace hybridcat::knowledge {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "hybridcat/core/result.h"
-#include "hybridcat/knowledge/schema.h"
+#include "hybridcat/core/schema.h"
 #include "hybridcat/learning/mlp_classifier.h"
 #include "hybridcat/vision/feature_extractor.h"
 #include "hybridcat/vision/segmentation.h"
@@ -62,18 +62,16 @@ class Perception {
 
   /// The learner schema this perception produces: one feature per channel, its classifier's
   /// labels as characteristics. For the paper's channels: Schema::sortingScenario().
-  const knowledge::Schema& schema() const { return schema_; }
+  const Schema& schema() const { return schema_; }
   const std::vector<FeatureChannel>& channels() const { return channels_; }
   const PerceptionOptions& options() const { return options_; }
 
  private:
-  Perception(std::vector<FeatureChannel> channels,
-             knowledge::Schema schema,
-             PerceptionOptions options)
+  Perception(std::vector<FeatureChannel> channels, Schema schema, PerceptionOptions options)
       : channels_(std::move(channels)), schema_(std::move(schema)), options_(options) {}
 
   std::vector<FeatureChannel> channels_;
-  knowledge::Schema schema_;
+  Schema schema_;
   PerceptionOptions options_;
 };
 

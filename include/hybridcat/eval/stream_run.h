@@ -1,0 +1,19 @@
+#pragma once
+
+#include <cstdint>
+
+#include "hybridcat/core/object_stream.h"
+#include "hybridcat/core/result.h"
+#include "hybridcat/eval/run_record.h"
+#include "hybridcat/knowledge/learner_options.h"
+
+namespace hybridcat::eval {
+
+/// Runs a fresh learner over a stream: each object is perceived, its action rewarded positive
+/// when it is the item's correct action and negative otherwise, and the learner's events are
+/// followed to measure when the desired categories form. `seed` seeds the learner.
+Result<RunRecord> runStream(const ObjectStream& stream,
+                            const knowledge::LearnerOptions& options,
+                            std::uint64_t seed);
+
+}  // namespace hybridcat::eval

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "hybridcat/core/result.h"
+#include "hybridcat/eval/sorting/experiment.h"
+#include "hybridcat/eval/statistics.h"
+#include "hybridcat/eval/wcst/agents.h"
+#include "hybridcat/eval/wcst/protocol.h"
+#include "hybridcat/eval/wcst/scoring.h"
+
+namespace hybridcat::eval::wcst {
+
+struct TestOptions {
+  Protocol protocol = Protocol::paper();
+  AgentKind agent = AgentKind::Learner;
+  knowledge::LearnerOptions learner;
+  KeyCards key_cards = KeyCards::Shown;
+  /// Keep every trial and the weights after every card (for plots); off saves memory.
+  bool keep_trials = true;
+};
+
+/// One administered test.
+struct TestRecord {
+  std::uint64_t seed = 0;
+  Score score;
+  std::vector<Trial> trials;
+  /// Weights after each card (learner only): color, form, number, experience.
+  std::vector<std::vector<double>> weights;
+  std::size_t final_categories = 0;
+  /// Rule changes, and how many found the completed category's feature with the highest of
+  /// the three feature weights (learner only; the paper's observation, chance is 1/3).
+  std::size_t rule_changes = 0;
+  std::size_t rule_weight_highest = 0;
+};
+
+/// Deals the deck from Rng::derive(seed, 0) and seeds the agent with Rng::derive(seed, 1), so
+/// every agent sees the same cards for the same seed.
+Result<TestRecord> runTest(const TestOptions& options, std::uint64_t seed);
+
+struct WcstSummary {
+  std::size_t tests = 0;
+  Percentiles cards, errors, perseverative_responses, perseverative_errors, nonperseverative_errors,
+      simple_perseverative_errors, categories_completed, trials_to_first_category,
+      failures_to_maintain_set, final_categories;
+  double completed_fraction = 0.0;
+  /// Over all rule changes of all tests: the fraction where the completed rule's feature had
+  /// the highest feature weight (learner only).
+  double rule_weight_highest_fraction = 0.0;
+};
+WcstSummary summarise(const std::vector<TestRecord>& tests);
+
+/// Tests for seeds first_seed .. first_seed + count - 1 on every core; the result does not
+/// depend on the thread count.
+Result<std::vector<TestRecord>> runTests(const TestOptions& options,
+                                         std::uint64_t first_seed,
+                                         std::size_t count,
+                                         std::size_t threads,
+                                         const ProgressCallback& progress = {});
+
+}  // namespace hybridcat::eval::wcst

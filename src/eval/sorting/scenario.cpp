@@ -1,0 +1,181 @@
+#include "hybridcat/eval/sorting/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "hybridcat/eval/sorting/image_objects.h"
+#include "hybridcat/eval/sorting/task_family.h"
+
+namespace hybridcat::eval::sorting {
+namespace {
+
+constexpr std::array<std::string_view, kSortingTypeCount> kTypeNames{
+    "red-apple", "green-apple", "brown-apple", "red-block", "green-block", "yellow-block"};
+// Color index (red, green, yellow, brown) and shape index (circular, rectangular) per type.
+constexpr std::array<std::size_t, kSortingTypeCount> kColor{0, 1, 3, 0, 1, 2};
+constexpr std::array<std::size_t, kSortingTypeCount> kShape{0, 0, 0, 1, 1, 1};
+constexpr std::size_t kColorWidth = 4;
+constexpr std::size_t kShapeWidth = 2;
+
+std::size_t index(SortingType type) { return static_cast<std::size_t>(type); }
+
+}  // namespace
+
+std::string_view toString(SortingType type) { return kTypeNames[index(type)]; }
+
+std::optional<SortingType> parseSortingType(std::string_view name) {
+  for (std::size_t i = 0; i < kSortingTypeCount; ++i) {
+    if (kTypeNames[i] == name) return static_cast<SortingType>(i);
+  }
+  return std::nullopt;
+}
+
+ActionId correctAction(SortingType type) {
+  // ActionSet::sortingScenario(): toy-box 0, fruit-basket 1, rubbish-bin 2.
+  switch (type) {
+    case SortingType::RedApple:
+    case SortingType::GreenApple:
+      return 1;
+    case SortingType::BrownApple:
+      return 2;
+    case SortingType::RedBlock:
+    case SortingType::GreenBlock:
+    case SortingType::YellowBlock:
+      return 0;
+  }
+  return 0;
+}
+
+std::string_view toString(SortingVariant variant) {
+  switch (variant) {
+    case SortingVariant::Exact:
+      return "exact";
+    case SortingVariant::Uncertain:
+      return "uncertain";
+    case SortingVariant::Images:
+      return "images";
+    case SortingVariant::Continuous:
+      return "continuous";
+  }
+  return "?";
+}
+
+Result<SortingVariant> parseSortingVariant(std::string_view name) {
+  for (auto variant : {SortingVariant::Exact, SortingVariant::Uncertain, SortingVariant::Continuous,
+                       SortingVariant::Images}) {
+    if (toString(variant) == name) return variant;
+  }
+  return Error{ErrorCode::InvalidArgument, "unknown variant '" + std::string(name) +
+                                               "' (known: exact, uncertain, continuous, images)"};
+}
+
+std::vector<double> exactFeatures(SortingType type) {
+  std::vector<double> values(kColorWidth + kShapeWidth, 0.0);
+  values[kColor[index(type)]] = 1.0;
+  values[kColorWidth + kShape[index(type)]] = 1.0;
+  return values;
+}
+
+namespace {
+std::vector<double> noisyFeatures(SortingType type, FeatureNoise noise, Rng& rng) {
+  std::vector<double> values(kColorWidth + kShapeWidth, 0.0);
+  drawFeatureValues(kColor[index(type)], kColorWidth, noise, rng, values.data());
+  drawFeatureValues(kShape[index(type)], kShapeWidth, noise, rng, values.data() + kColorWidth);
+  return values;
+}
+}  // namespace
+
+std::vector<double> uncertainFeatures(SortingType type, Rng& rng) {
+  return noisyFeatures(type, FeatureNoise::Grid, rng);
+}
+
+std::vector<double> continuousFeatures(SortingType type, Rng& rng) {
+  return noisyFeatures(type, FeatureNoise::Continuous, rng);
+}
+
+std::optional<Error> SortingScenarioOptions::validate() const {
+  if (objects == 0) return Error{ErrorCode::InvalidArgument, "objects must be at least 1"};
+  double sum = 0.0;
+  for (double f : frequencies) {
+    if (!(f >= 0.0) || !std::isfinite(f)) {
+      return Error{ErrorCode::InvalidArgument, "type frequencies must be finite and >= 0"};
+    }
+    sum += f;
+  }
+  if (sum <= 0.0) return Error{ErrorCode::InvalidArgument, "type frequencies are all 0"};
+  if (family != "sorting") {
+    if (auto found = findTaskFamily(family); !found) return found.error();
+    if (variant == SortingVariant::Images) {
+      return Error{ErrorCode::InvalidArgument,
+                   "task family '" + family + "': the images variant exists only for 'sorting'"};
+    }
+    if (frequencies != std::array<double, kSortingTypeCount>{1, 1, 1, 1, 1, 1}) {
+      return Error{ErrorCode::InvalidArgument,
+                   "task family '" + family + "': type frequencies apply to 'sorting' only"};
+    }
+  }
+  return std::nullopt;
+}
+
+std::array<std::size_t, kSortingTypeCount> typeCounts(const SortingScenarioOptions& options) {
+  const auto counts = largestRemainderCounts(
+      std::vector<double>(options.frequencies.begin(), options.frequencies.end()), options.objects);
+  std::array<std::size_t, kSortingTypeCount> out{};
+  std::copy(counts.begin(), counts.end(), out.begin());
+  return out;
+}
+
+std::vector<SortingType> multisetTypes(const SortingScenarioOptions& options) {
+  std::vector<SortingType> types;
+  const auto counts = typeCounts(options);
+  for (std::size_t i = 0; i < kSortingTypeCount; ++i) {
+    types.insert(types.end(), counts[i], static_cast<SortingType>(i));
+  }
+  return types;
+}
+
+Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
+  if (auto error = options.validate()) return *error;
+  if (options.family != "sorting") {
+    const auto noise = options.variant == SortingVariant::Exact       ? FeatureNoise::Exact
+                       : options.variant == SortingVariant::Uncertain ? FeatureNoise::Grid
+                                                                      : FeatureNoise::Continuous;
+    return makeFamilyMultiset(findTaskFamily(options.family).value(), options.objects, noise, rng);
+  }
+  if (options.variant == SortingVariant::Images) return makeImageMultiset(options, rng);
+  ObjectStream stream{Schema::sortingScenario(), ActionSet::sortingScenario(), {}};
+  for (SortingType type : multisetTypes(options)) {
+    StreamItem item;
+    item.type = std::string(toString(type));
+    item.correct_action = correctAction(type);
+    item.values = options.variant == SortingVariant::Exact       ? exactFeatures(type)
+                  : options.variant == SortingVariant::Uncertain ? uncertainFeatures(type, rng)
+                                                                 : continuousFeatures(type, rng);
+    stream.items.push_back(std::move(item));
+  }
+  return stream;
+}
+
+ObjectStream shuffled(const ObjectStream& stream, Rng& rng) {
+  ObjectStream out = stream;
+  for (std::size_t i = out.items.size(); i > 1; --i) {
+    const std::size_t j = rng.uniformIndex(i);
+    std::swap(out.items[i - 1], out.items[j]);
+  }
+  // Late types: taken out in their drawn order, then each put back no earlier than allowed.
+  std::vector<StreamItem> late;
+  std::erase_if(out.items, [&late](StreamItem& item) {
+    if (item.first_position == 0) return false;
+    late.push_back(std::move(item));
+    return true;
+  });
+  for (StreamItem& item : late) {
+    const std::size_t earliest = std::min(item.first_position, out.items.size());
+    const std::size_t at = earliest + rng.uniformIndex(out.items.size() - earliest + 1);
+    out.items.insert(out.items.begin() + static_cast<std::ptrdiff_t>(at), std::move(item));
+  }
+  return out;
+}
+
+}  // namespace hybridcat::eval::sorting

@@ -1,0 +1,117 @@
+#include "hybridcat/eval/sorting/sweep.h"
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include "../parallel_for.h"
+#include "hybridcat/eval/baselines/linucb.h"
+#include "hybridcat/eval/stream_run.h"
+
+namespace hybridcat::eval::sorting {
+
+std::vector<double> SweepOptions::range(double first, double last, double step) {
+  std::vector<double> values;
+  if (!(step > 0.0) || last < first) return values;
+  const auto n = static_cast<std::size_t>(std::floor((last - first) / step + 1e-9));
+  for (std::size_t i = 0; i <= n; ++i) {
+    // Round to 1e-9 so that 0.1 * 3 prints as 0.3.
+    values.push_back(std::round((first + step * static_cast<double>(i)) * 1e9) / 1e9);
+  }
+  return values;
+}
+
+std::optional<Error> SweepOptions::validate() const {
+  if (theta_mc.empty() || delta_aw.empty()) {
+    return Error{ErrorCode::InvalidArgument, "sweep: the theta_mc and delta_aw grids are empty"};
+  }
+  if (variants.empty()) return Error{ErrorCode::InvalidArgument, "sweep: no variants"};
+  if (base.permutations == 0) {
+    return Error{ErrorCode::InvalidArgument, "sweep: permutations must be at least 1"};
+  }
+  for (double t : theta_mc) {
+    knowledge::LearnerOptions o = base.learner;
+    o.theta_mc = t;
+    if (auto error = o.validate()) return error;
+  }
+  for (double d : delta_aw) {
+    knowledge::LearnerOptions o = base.learner;
+    o.delta_aw = d;
+    if (auto error = o.validate()) return error;
+  }
+  return base.scenario.validate();
+}
+
+Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
+                                        const ProgressCallback& progress) {
+  if (auto error = options.validate()) return *error;
+  // One multiset per variant, shared by every cell, so cells differ only in parameters.
+  std::vector<ObjectStream> multisets;
+  for (SortingVariant variant : options.variants) {
+    SortingScenarioOptions scenario = options.base.scenario;
+    scenario.variant = variant;
+    Rng rng = multisetRng(options.base.seed);
+    auto multiset = makeSortingMultiset(scenario, rng);
+    if (!multiset) return multiset.error();
+    multisets.push_back(std::move(*multiset));
+  }
+  std::vector<SweepCell> cells;
+  for (SortingVariant variant : options.variants) {
+    for (double t : options.theta_mc) {
+      for (double d : options.delta_aw) cells.push_back({t, d, variant, {}});
+    }
+  }
+  const std::size_t per_cell = options.base.permutations;
+  const std::size_t jobs = cells.size() * per_cell;
+  // Every run of every cell is one job, so all cores stay busy to the end.
+  std::vector<RunRecord> runs(jobs);
+  std::vector<std::optional<Error>> errors(jobs);
+  std::atomic<std::size_t> done{0};
+  const std::size_t cells_per_variant = options.theta_mc.size() * options.delta_aw.size();
+  detail::parallelFor(jobs, options.base.threads, [&](std::size_t job) {
+    const std::size_t c = job / per_cell;
+    const std::size_t i = job % per_cell;
+    knowledge::LearnerOptions learner = options.base.learner;
+    learner.theta_mc = cells[c].theta_mc;
+    learner.delta_aw = cells[c].delta_aw;
+    Rng order = orderRng(options.base.seed, i);
+    auto run = runStream(shuffled(multisets[c / cells_per_variant], order), learner,
+                         learnerSeed(options.base.seed, i));
+    if (run) {
+      run->steps.clear();
+      runs[job] = std::move(*run);
+    } else {
+      errors[job] = run.error();
+    }
+    if (progress) progress(++done, jobs);
+  });
+  for (const auto& error : errors) {
+    if (error) return *error;
+  }
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    std::vector<RunRecord> cell_runs(
+        std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>(c * per_cell)),
+        std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * per_cell)));
+    cells[c].summary = summarise(cell_runs);
+  }
+  // The baseline depends on no cell: one run per order and variant, on the cells' own orders.
+  if (options.base.baseline) {
+    for (std::size_t v = 0; v < multisets.size(); ++v) {
+      std::vector<double> wrong;
+      for (std::size_t i = 0; i < per_cell; ++i) {
+        Rng order = orderRng(options.base.seed, i);
+        auto run = baselines::runLinUcb(shuffled(multisets[v], order), *options.base.baseline,
+                                        learnerSeed(options.base.seed, i));
+        if (!run) return run.error();
+        wrong.push_back(static_cast<double>(run->wrong_actions));
+      }
+      const Percentiles baseline = percentiles(wrong);
+      for (std::size_t c = v * cells_per_variant; c < (v + 1) * cells_per_variant; ++c) {
+        cells[c].summary.baseline_wrong_actions = baseline;
+      }
+    }
+  }
+  return cells;
+}
+
+}  // namespace hybridcat::eval::sorting

@@ -1,0 +1,84 @@
+#include "hybridcat/eval/stream_run.h"
+
+#include <algorithm>
+
+#include "hybridcat/eval/membership.h"
+#include "hybridcat/knowledge/learner.h"
+
+namespace hybridcat::eval {
+
+using namespace knowledge;
+
+Result<RunRecord> runStream(const ObjectStream& stream,
+                            const LearnerOptions& options,
+                            std::uint64_t seed) {
+  auto created = Learner::create(stream.schema, stream.actions, options, seed);
+  if (!created) return created.error();
+  Learner& learner = *created;
+
+  RunRecord record;
+  record.seed = seed;
+  record.steps.reserve(stream.items.size());
+  std::vector<std::size_t> classes;
+  classes.reserve(stream.items.size());
+  MembershipTracker tracker;
+  learner.setEventListener([&tracker](const Event& event) { tracker.apply(event); });
+
+  for (std::size_t i = 0; i < stream.items.size(); ++i) {
+    const StreamItem& item = stream.items[i];
+    if (item.correct_action >= stream.actions.size()) {
+      return Error{ErrorCode::InvalidInput,
+                   "object " + std::to_string(i + 1) + ": correct action out of range"};
+    }
+    tracker.present(learner.step() + 1, item.correct_action);
+    auto decision = learner.perceive(item.values);
+    if (!decision) {
+      return Error{decision.error().code,
+                   "object " + std::to_string(i + 1) + ": " + decision.error().message};
+    }
+    const bool wrong = decision->action != item.correct_action;
+    auto summary = learner.reward(*decision, wrong ? Reward::Negative : Reward::Positive);
+    if (!summary) return summary.error();
+
+    StepRecord step;
+    step.step = decision->step;
+    step.type = item.type;
+    step.decision = *decision;
+    step.correct_action = item.correct_action;
+    step.wrong = wrong;
+    step.desired = tracker.desiredPartition();
+    step.categories = learner.categoryCount();
+    record.steps.push_back(std::move(step));
+    classes.push_back(item.correct_action);
+  }
+  learner.setEventListener(nullptr);
+  record.measures = computeMeasures(record.steps, classes);
+
+  // Final categories with their member types, in order of first appearance of each type.
+  std::vector<std::string> type_order;
+  for (const StreamItem& item : stream.items) {
+    if (std::find(type_order.begin(), type_order.end(), item.type) == type_order.end()) {
+      type_order.push_back(item.type);
+    }
+  }
+  for (CategoryId id : learner.categoryIds()) {
+    const Category& category = *learner.findCategory(id);
+    FinalCategory final_category;
+    final_category.id = id;
+    final_category.objects = category.objects;
+    final_category.experiences = category.experiences;
+    const auto members_it = tracker.members().find(id);
+    for (const std::string& type : type_order) {
+      std::int64_t count = 0;
+      if (members_it != tracker.members().end()) {
+        for (std::uint64_t step : members_it->second) count += stream.items[step - 1].type == type;
+      }
+      if (count > 0) final_category.members.emplace_back(type, count);
+    }
+    record.categories.push_back(std::move(final_category));
+  }
+  record.weights.assign(learner.weights().begin(), learner.weights().end());
+  return record;
+}
+
+}  // namespace hybridcat::eval

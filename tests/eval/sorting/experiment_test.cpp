@@ -1,0 +1,76 @@
+#include "hybridcat/eval/sorting/experiment.h"
+
+#include <gtest/gtest.h>
+
+#include "hybridcat/eval/sorting/scenario.h"
+#include "hybridcat/eval/stream_run.h"
+
+namespace hybridcat::eval::sorting {
+namespace {
+
+TEST(SortExperiment, SameNumbersWhateverTheThreadCount) {
+  SortExperimentOptions options;
+  options.scenario.variant = SortingVariant::Uncertain;
+  options.permutations = 12;
+  options.threads = 1;
+  const auto one = runSortExperiment(options).value();
+  options.threads = 4;
+  const auto four = runSortExperiment(options).value();
+  ASSERT_EQ(one.runs.size(), four.runs.size());
+  for (std::size_t i = 0; i < one.runs.size(); ++i) {
+    EXPECT_EQ(one.runs[i].measures.wrong_actions, four.runs[i].measures.wrong_actions);
+    EXPECT_EQ(one.runs[i].measures.steps_to_desired, four.runs[i].measures.steps_to_desired);
+    EXPECT_EQ(one.runs[i].weights, four.runs[i].weights);
+  }
+  EXPECT_EQ(one.summary.wrong_actions, four.summary.wrong_actions);
+}
+
+TEST(SortExperiment, RedrawnObjectsGiveEveryOrderItsOwnMultiset) {
+  SortExperimentOptions options;
+  options.scenario.variant = SortingVariant::Uncertain;
+  options.permutations = 6;
+  options.seed = 3;
+  const auto fixed = makeExperimentMultisets(options).value();
+  ASSERT_EQ(fixed.size(), 1u);
+  Rng rng = multisetRng(options.seed);
+  EXPECT_EQ(fixed[0].items, makeSortingMultiset(options.scenario, rng).value().items);
+
+  options.redraw_objects = true;
+  const auto drawn = makeExperimentMultisets(options).value();
+  ASSERT_EQ(drawn.size(), 6u);
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    // The same types in the same counts, with noise of their own.
+    ASSERT_EQ(drawn[i].items.size(), fixed[0].items.size());
+    for (std::size_t k = 0; k < drawn[i].items.size(); ++k) {
+      EXPECT_EQ(drawn[i].items[k].type, fixed[0].items[k].type);
+    }
+    if (i > 0) {
+      EXPECT_NE(drawn[i].items, drawn[i - 1].items);
+    }
+  }
+
+  // Order i presents multiset i, shuffled and learned as runPermutations() documents.
+  const auto result = runSortExperiment(options).value();
+  ASSERT_EQ(result.runs.size(), 6u);
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    Rng order = orderRng(options.seed, i);
+    const auto alone =
+        runStream(shuffled(drawn[i], order), options.learner, learnerSeed(options.seed, i)).value();
+    EXPECT_EQ(result.runs[i].measures.wrong_actions, alone.measures.wrong_actions);
+    EXPECT_EQ(result.runs[i].weights, alone.weights);
+  }
+  // A multiset count that is neither one nor one per order is refused.
+  EXPECT_FALSE(runPermutations(std::vector<ObjectStream>(2, drawn[0]), options).ok());
+}
+
+TEST(SortExperiment, RejectsBadOptions) {
+  SortExperimentOptions options;
+  options.permutations = 0;
+  EXPECT_FALSE(runSortExperiment(options).ok());
+  options.permutations = 2;
+  options.scenario.objects = 0;
+  EXPECT_FALSE(runSortExperiment(options).ok());
+}
+
+}  // namespace
+}  // namespace hybridcat::eval::sorting
