@@ -3,8 +3,10 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml videoio)
 
-# The modules, from the bottom up. docs/architecture.md says what each owns and must not
-# include; tests/architecture proves that the build refuses a wrong-way include.
+# The modules, from the bottom up. A module sees what it depends on and, through them, what
+# they depend on: each names only its nearest dependencies. docs/architecture.md says what each
+# owns and must not include; tests/architecture proves that the build refuses a wrong-way
+# include.
 
 # Value types every module shares: errors and results, random numbers, the schema of features,
 # the action set, and the object stream.
@@ -36,12 +38,12 @@ hybridcat_add_module(learning DEPENDS core
 hybridcat_add_module(imaging INTERFACE DEPENDS core PUBLIC_LIBS opencv_core opencv_imgproc)
 
 # Synthetic photographs of the sorting scenario's objects and the colour classes' names.
-hybridcat_add_module(render DEPENDS core imaging
+hybridcat_add_module(render DEPENDS imaging
   SOURCES render/color_classes.cpp render/color_names.cpp render/dataset.cpp render/scene.cpp
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_imgcodecs)
 
 # Perception: segmentation, the paper's colour and shape features, the shipped networks.
-hybridcat_add_module(vision DEPENDS core imaging learning
+hybridcat_add_module(vision DEPENDS imaging learning
   SOURCES
     vision/background_model.cpp
     vision/debug_figures.cpp
@@ -53,14 +55,14 @@ hybridcat_add_module(vision DEPENDS core imaging learning
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_imgcodecs)
 
 # File formats: the knowledge JSON, the SQLite knowledge store, stream and label CSV files.
-hybridcat_add_module(io DEPENDS core knowledge
+hybridcat_add_module(io DEPENDS knowledge
   SOURCES io/knowledge_json.cpp io/knowledge_store.cpp io/labels_csv.cpp io/stream_csv.cpp
   PUBLIC_LIBS nlohmann_json::nlohmann_json
   PRIVATE_LIBS SQLite::SQLite3)
 
 # The experiments: stream runs and their records, the sorting scenario, the card test, the
 # perception's training and evaluation, and the baselines.
-hybridcat_add_module(eval DEPENDS core knowledge learning render vision io
+hybridcat_add_module(eval DEPENDS io render vision
   SOURCES
     eval/membership.cpp
     eval/run_record.cpp
@@ -102,6 +104,17 @@ foreach(_module IN LISTS _modules)
   target_link_libraries(hybridcat INTERFACE hybridcat::${_module})
 endforeach()
 set_target_properties(hybridcat PROPERTIES EXPORT_NAME hybridcat)
+
+hybridcat_write_module_graph(${PROJECT_BINARY_DIR}/architecture/modules.dot)
+find_program(HYBRIDCAT_DOT dot)
+if(HYBRIDCAT_DOT)
+  add_custom_target(architecture_figure
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_BINARY_DIR}/architecture/modules.dot
+            ${PROJECT_SOURCE_DIR}/docs/images/modules.dot
+    COMMAND ${HYBRIDCAT_DOT} -Tsvg ${PROJECT_SOURCE_DIR}/docs/images/modules.dot
+            -o ${PROJECT_SOURCE_DIR}/docs/images/modules.svg
+    COMMENT "Drawing docs/images/modules.svg from the modules' declared dependencies")
+endif()
 
 # The shipped MLP models (models/*.yml, written by `hybridcat train`) are compiled into the
 # library, so perception works without locating data files at run time.

@@ -11,6 +11,8 @@ function(hybridcat_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(architecture)
+
 hybridcat_add_test_suite(core_tests
   core/result_test.cpp
   core/rng_test.cpp)
