@@ -57,8 +57,9 @@ ctest --test-dir build --output-on-failure --timeout 600 -j "$jobs"
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)" >&2
 build build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDCAT_SANITIZE=ON \
   -DHYBRIDCAT_BUILD_BENCHMARKS=OFF -DHYBRIDCAT_BUILD_EXAMPLES=OFF
+# The architecture probes check include paths, not code: the release run has done that.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-sanitize --output-on-failure --timeout 900 -j "$jobs"
+  ctest --test-dir build-sanitize --output-on-failure --timeout 900 -j "$jobs" -LE architecture
 
 echo "== installed package consumer" >&2
 rm -rf build/install build/consumer
@@ -66,6 +67,7 @@ cmake --install build --prefix build/install >/dev/null
 cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/install" >/dev/null
 cmake --build build/consumer -j "$jobs"
 ./build/consumer/consumer
+./build/consumer/learner_only
 
 echo "== benchmarks build and run once" >&2
 # Without the 10,000-category case: building its graph takes minutes and 8 GiB (docs/results.md).

@@ -6,3 +6,6 @@ find_package(hybridcat 0.1 CONFIG REQUIRED)
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE hybridcat::hybridcat)
+
+add_executable(learner_only learner_only.cpp)
+target_link_libraries(learner_only PRIVATE hybridcat::knowledge)

@@ -16,10 +16,10 @@ int main() {
   if (!percept) return 1;
   const std::vector<double> seen = percept->featureValues();
 
-  auto learner = Learner::create(perception->schema(), ActionSet::sortingScenario(),
+  auto learner = Learner::create(perception->schema(), hybridcat::ActionSet::sortingScenario(),
                                  LearnerOptions::defaults(), 1);
   if (!learner) return 1;
-  const ActionId fruit_basket = learner->actions().find("fruit-basket").value();
+  const hybridcat::ActionId fruit_basket = learner->actions().find("fruit-basket").value();
   for (int i = 0; i < 10; ++i) {
     auto decision = learner->perceive(seen);
     if (!decision) return 1;
