@@ -11,7 +11,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml videoio)
 # Value types every module shares: errors and results, random numbers, the schema of features,
 # the action set, and the object stream.
 hybridcat_add_module(core
-  SOURCES core/action_set.cpp core/error.cpp core/name_rules.cpp core/rng.cpp core/schema.cpp)
+  SOURCES
+    core/action_set.cpp core/error.cpp core/format.cpp core/name_rules.cpp core/rng.cpp
+    core/schema.cpp)
 target_include_directories(hybridcat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
 # The paper's symbolic knowledge: categories, interval vectors, experiences, similarity,
@@ -64,6 +66,7 @@ hybridcat_add_module(io DEPENDS knowledge
 # perception's training and evaluation, and the baselines.
 hybridcat_add_module(eval DEPENDS io render vision
   SOURCES
+    eval/builtin_tasks.cpp
     eval/membership.cpp
     eval/run_record.cpp
     eval/statistics.cpp
@@ -86,6 +89,17 @@ hybridcat_add_module(eval DEPENDS io render vision
     eval/wcst/protocol.cpp
     eval/wcst/scoring.cpp
   PUBLIC_LIBS Threads::Threads)
+
+# The supervisor session: one step as one unit (present, answer, commit), undo, and the sources
+# objects come from (files, a watched folder, a camera, a CSV stream, typed lines).
+hybridcat_add_module(session DEPENDS io vision
+  SOURCES
+    session/describe.cpp
+    session/feedback.cpp
+    session/image_perceiver.cpp
+    session/object_source.cpp
+    session/session.cpp
+  PRIVATE_LIBS opencv_videoio)
 
 # hybridcat::hybridcat: every module and the umbrella header hybridcat/hybridcat.h.
 set(_umbrella_root ${PROJECT_BINARY_DIR}/module_include/umbrella)

@@ -56,6 +56,10 @@ hybridcat_add_test_suite(vision_tests
   vision/perception_test.cpp
   vision/segmentation_test.cpp)
 
+hybridcat_add_test_suite(session_tests
+  session/object_source_test.cpp
+  session/session_test.cpp)
+
 hybridcat_add_test_suite(io_tests
   io/knowledge_store_test.cpp
   io/stream_csv_test.cpp)

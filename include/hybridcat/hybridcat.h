@@ -4,6 +4,7 @@
 
 #include "hybridcat/core/action_set.h"
 #include "hybridcat/core/error.h"
+#include "hybridcat/core/object_stream.h"
 #include "hybridcat/core/result.h"
 #include "hybridcat/core/rng.h"
 #include "hybridcat/core/schema.h"
@@ -19,6 +20,8 @@
 #include "hybridcat/learning/mlp_classifier.h"
 #include "hybridcat/render/color_names.h"
 #include "hybridcat/render/scene.h"
+#include "hybridcat/session/object_source.h"
+#include "hybridcat/session/session.h"
 #include "hybridcat/version.h"
 #include "hybridcat/vision/debug_figures.h"
 #include "hybridcat/vision/image_input.h"

@@ -1,8 +1,10 @@
 #include "hybridcat/vision/image_input.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
 namespace hybridcat::vision {
 
@@ -61,6 +63,15 @@ Result<cv::Mat> loadColorImage(const std::string& path) {
                  path + ": cannot decode image (corrupt, truncated or not an image format)"};
   }
   return checkedColorImage(image, path);
+}
+
+bool hasImageExtension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const std::set<std::string> known{".png", ".jpg", ".jpeg", ".bmp", ".ppm",
+                                           ".pgm", ".tif", ".tiff", ".webp"};
+  return known.count(extension) > 0;
 }
 
 }  // namespace hybridcat::vision

@@ -12,7 +12,6 @@ add_executable(hybridcat_cli
   cmd_perception_eval.cpp
   perception_flags.cpp
   percept_output.cpp
-  camera_source.cpp
   cmd_replay.cpp
   cmd_session.cpp
   cmd_sort.cpp
@@ -26,7 +25,6 @@ add_executable(hybridcat_cli
   scenario_flags.cpp
   shell.cpp
   sweep_plot.cpp
-  task_schema.cpp
   text_table.cpp
   wcst_plot.cpp)
 set_target_properties(hybridcat_cli PROPERTIES OUTPUT_NAME hybridcat)

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "hybridcat/core/error.h"
+#include "hybridcat/core/format.h"
 
 namespace hybridcat::cli {
 
@@ -33,9 +34,5 @@ class Progress {
   bool terminal_;
   std::size_t last_decile_ = 0;
 };
-
-/// Formats a number for tables: integers without decimals, others with `digits` decimals;
-/// infinity as "never".
-std::string formatNumber(double value, int digits = 1);
 
 }  // namespace hybridcat::cli

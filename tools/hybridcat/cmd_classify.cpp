@@ -7,9 +7,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "camera_source.h"
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/session/object_source.h"
 #include "hybridcat/vision/debug_figures.h"
 #include "hybridcat/vision/image_input.h"
 #include "percept_output.h"
@@ -59,15 +59,17 @@ int runClassifyCommand(const ClassifyOptions& o) {
   };
   for (const std::string& file : o.images) classify(file, vision::loadColorImage(file));
   if (o.camera >= 0) {
-    auto camera = CameraSource::open(o.camera);
+    auto camera = session::CameraSource::open(o.camera);
     if (!camera) return reportError(camera.error());
     std::cerr << "camera " << o.camera
               << ": press Enter to classify a frame, q and Enter to stop\n";
     std::string line;
     int frame = 0;
     while (std::getline(std::cin, line) && line != "q") {
-      auto image = camera->grab();
-      classify("camera" + std::to_string(o.camera) + "_frame" + std::to_string(++frame), image);
+      // A camera always gives an item: a frame, or why there is none.
+      auto taken = camera->next();
+      classify("camera" + std::to_string(o.camera) + "_frame" + std::to_string(++frame),
+               (*taken)->image);
     }
   }
   if (o.json) std::cout << results.dump(2) << "\n";

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <opencv2/core.hpp>
 #include <string>
 #include <string_view>
@@ -21,5 +22,9 @@ Result<cv::Mat> checkedColorImage(const cv::Mat& image, std::string_view name);
 /// Reads an image file (any format OpenCV decodes) and checks it as above. A missing file is an
 /// IoError, an undecodable one a ParseError.
 Result<cv::Mat> loadColorImage(const std::string& path);
+
+/// Whether the file name ends like a picture's (.png, .jpg, .jpeg, .bmp, .ppm, .pgm, .tif,
+/// .tiff, .webp; any case).
+bool hasImageExtension(const std::filesystem::path& path);
 
 }  // namespace hybridcat::vision

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "hybridcat/core/action_set.h"
+#include "hybridcat/core/result.h"
+#include "hybridcat/knowledge/decision.h"
+#include "hybridcat/knowledge/experience.h"
+
+namespace hybridcat::session {
+
+/// A supervisor's answer to one decision: the reward, and the right action when the answer
+/// named it.
+struct Feedback {
+  knowledge::Reward reward = knowledge::Reward::Neutral;
+  std::optional<ActionId> correct_action;
+
+  bool operator==(const Feedback&) const = default;
+};
+
+/// The feedback of the one action that is right: positive when the decision chose it.
+Feedback feedbackFromCorrect(const knowledge::Decision& decision, ActionId correct);
+
+/// Reads a supervisor's word: a reward (+, -, 0, positive, negative, neutral, good, bad, ...:
+/// knowledge::parseReward) or the name of the right action. An unknown word is an error that
+/// lists what is understood.
+Result<Feedback> parseFeedback(std::string_view word, const knowledge::Decision& decision,
+                               const ActionSet& actions);
+
+}  // namespace hybridcat::session

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "hybridcat/core/result.h"
+#include "hybridcat/core/schema.h"
+#include "hybridcat/vision/perception.h"
+
+namespace hybridcat::session {
+
+/// Turns pictures into a store's feature values. Perception is built by `make` only when the
+/// first picture arrives, so sessions fed vectors never load models, and it is refused when
+/// its features are not the store's.
+class ImagePerceiver {
+ public:
+  using Factory = std::function<Result<vision::Perception>()>;
+  ImagePerceiver(Factory make, Schema store_schema);
+
+  /// The feature values of the object in `image`; `warning` is called when perception saw
+  /// other object-like regions and took the largest.
+  Result<std::vector<double>> features(const std::string& name, const cv::Mat& image,
+                                       const std::function<void(const std::string&)>& warning);
+
+ private:
+  Factory make_;
+  Schema store_schema_;
+  std::shared_ptr<const vision::Perception> perception_;
+};
+
+}  // namespace hybridcat::session

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hybridcat/core/action_set.h"
+#include "hybridcat/core/result.h"
+#include "hybridcat/core/schema.h"
+#include "hybridcat/io/knowledge_store.h"
+#include "hybridcat/knowledge/learner.h"
+#include "hybridcat/knowledge/learner_options.h"
+#include "hybridcat/session/feedback.h"
+
+namespace hybridcat::session {
+
+/// What a new knowledge store starts from.
+struct NewStore {
+  Schema schema = Schema::sortingScenario();
+  ActionSet actions = ActionSet::sortingScenario();
+  knowledge::LearnerOptions options = knowledge::LearnerOptions::defaults();
+  std::uint64_t seed = 1;
+};
+
+/// The decision awaiting the supervisor's answer.
+struct PendingDecision {
+  knowledge::Decision decision;
+  std::vector<double> values;
+  std::string source;  ///< where the object came from: a file, "stdin:3", "stream.csv:7"
+};
+
+/// A supervisor session on one knowledge store (paper: the person beside the robot who rewards
+/// each decision). One step is present() then answer(): the learner decides and explains, the
+/// answer is learnt, and the step is committed to the store before answer() returns, so an
+/// acknowledged step is never lost. A step that fails to commit leaves the learner as the
+/// store holds it. Not thread-safe: one caller at a time.
+class Session {
+ public:
+  /// Opens an existing store.
+  static Result<Session> open(const std::string& path);
+  /// Creates a store; refuses an existing file.
+  static Result<Session> create(const std::string& path, const NewStore& start);
+  /// Opens `path` if it exists, otherwise creates it from `start()` (called only then).
+  /// `options_given`: the caller asked for learner options, which an existing store cannot
+  /// take (its options are fixed; `hybridcat replay` tries others): refused.
+  static Result<Session> openOrCreate(const std::string& path,
+                                      const std::function<Result<NewStore>()>& start,
+                                      bool options_given, bool* created = nullptr);
+
+  Session(Session&&) noexcept;
+  Session& operator=(Session&&) noexcept;
+  ~Session();
+
+  /// Shows the learner an object: its decision with the explanation, pending until answer()
+  /// or discard(). Refuses values the schema does not accept, and a second object while a
+  /// decision is pending.
+  Result<PendingDecision> present(std::span<const double> values, std::string source);
+
+  /// Learns the supervisor's answer to the pending decision and commits the step; returns the
+  /// stored episode (its id, decision, reward and events).
+  Result<io::Episode> answer(const Feedback& feedback);
+
+  /// Drops the pending decision: the learner returns to what the store holds.
+  Status discard();
+
+  /// Takes back the last stored step; returns how many episodes remain.
+  Result<std::int64_t> undo();
+
+  const std::optional<PendingDecision>& pending() const;
+  const knowledge::Learner& learner() const;
+  const io::KnowledgeStore& store() const;
+  const Schema& schema() const { return learner().schema(); }
+  const ActionSet& actions() const { return learner().actions(); }
+
+ private:
+  struct State;
+  explicit Session(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace hybridcat::session

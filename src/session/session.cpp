@@ -1,0 +1,117 @@
+#include "hybridcat/session/session.h"
+
+#include <filesystem>
+#include <utility>
+
+namespace hybridcat::session {
+
+struct Session::State {
+  io::KnowledgeStore store;
+  knowledge::Learner learner;
+  std::optional<PendingDecision> pending;
+};
+
+Session::Session(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Session::Session(Session&&) noexcept = default;
+Session& Session::operator=(Session&&) noexcept = default;
+Session::~Session() = default;
+
+Result<Session> Session::open(const std::string& path) {
+  auto store = io::KnowledgeStore::open(path);
+  if (!store) return store.error();
+  auto learner = store->learner();
+  if (!learner) return learner.error();
+  return Session(std::make_unique<State>(State{std::move(*store), std::move(*learner), {}}));
+}
+
+Result<Session> Session::create(const std::string& path, const NewStore& start) {
+  auto learner = knowledge::Learner::create(start.schema, start.actions, start.options, start.seed);
+  if (!learner) return learner.error();
+  auto store = io::KnowledgeStore::create(path, learner->state());
+  if (!store) return store.error();
+  return Session(std::make_unique<State>(State{std::move(*store), std::move(*learner), {}}));
+}
+
+Result<Session> Session::openOrCreate(const std::string& path,
+                                      const std::function<Result<NewStore>()>& start,
+                                      bool options_given, bool* created) {
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path, ec);
+  if (created) *created = !exists;
+  if (exists) {
+    if (options_given) {
+      return Error{ErrorCode::InvalidArgument,
+                   path + " exists: its options are fixed; use hybridcat replay to try others"};
+    }
+    return open(path);
+  }
+  auto fresh = start();
+  if (!fresh) return fresh.error();
+  return create(path, *fresh);
+}
+
+Result<PendingDecision> Session::present(std::span<const double> values, std::string source) {
+  State& s = *state_;
+  if (s.pending) {
+    return Error{ErrorCode::InvalidInput, "object " + std::to_string(s.learner.step()) + " (" +
+                                              s.pending->source +
+                                              ") still awaits its reward; answer or discard it"};
+  }
+  auto decision = s.learner.perceive(values);
+  if (!decision) return decision.error();
+  s.pending = PendingDecision{*decision, std::vector<double>(values.begin(), values.end()),
+                              std::move(source)};
+  return *s.pending;
+}
+
+Result<io::Episode> Session::answer(const Feedback& feedback) {
+  State& s = *state_;
+  if (!s.pending) return Error{ErrorCode::InvalidInput, "no decision awaits a reward"};
+  const PendingDecision pending = std::move(*s.pending);
+  s.pending.reset();
+  auto summary = s.learner.reward(pending.decision, feedback.reward);
+  if (!summary) {
+    if (auto status = discard(); !status) return status.error();
+    return summary.error();
+  }
+  io::Episode episode;
+  episode.source = pending.source;
+  episode.features = pending.values;
+  episode.decision = pending.decision;
+  episode.performed = pending.decision.action;
+  episode.reward = feedback.reward;
+  episode.events.assign(s.learner.lastEvents().begin(), s.learner.lastEvents().end());
+  episode.correct_action = feedback.correct_action;
+  if (auto status = s.store.recordStep(s.learner, episode); !status) {
+    // The step did not happen: go back to what the store holds.
+    if (auto stored = s.store.learner()) s.learner = std::move(*stored);
+    return status.error();
+  }
+  return episode;
+}
+
+Status Session::discard() {
+  State& s = *state_;
+  s.pending.reset();
+  auto stored = s.store.learner();
+  if (!stored) return stored.error();
+  s.learner = std::move(*stored);
+  return Ok{};
+}
+
+Result<std::int64_t> Session::undo() {
+  State& s = *state_;
+  if (s.pending) {
+    if (auto status = discard(); !status) return status.error();
+  }
+  auto undone = s.store.undoLast();
+  if (!undone) return undone.error();
+  s.learner = std::move(*undone);
+  return s.store.episodeCount();
+}
+
+const std::optional<PendingDecision>& Session::pending() const { return state_->pending; }
+const knowledge::Learner& Session::learner() const { return state_->learner; }
+const io::KnowledgeStore& Session::store() const { return state_->store; }
+
+}  // namespace hybridcat::session
