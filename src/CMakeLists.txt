@@ -51,14 +51,15 @@ hybridcat_add_module(vision DEPENDS imaging learning
     vision/debug_figures.cpp
     vision/feature_extractor.cpp
     vision/image_input.cpp
+    vision/percept_json.cpp
     vision/perception.cpp
     vision/segmentation.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/shipped_models.cpp
-  PUBLIC_LIBS opencv_core opencv_imgproc opencv_imgcodecs)
+  PUBLIC_LIBS opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 # File formats: the knowledge JSON, the SQLite knowledge store, stream and label CSV files.
 hybridcat_add_module(io DEPENDS knowledge
-  SOURCES io/knowledge_json.cpp io/knowledge_store.cpp io/labels_csv.cpp io/stream_csv.cpp
+  SOURCES io/knowledge_dot.cpp io/knowledge_json.cpp io/knowledge_store.cpp io/labels_csv.cpp io/stream_csv.cpp
   PUBLIC_LIBS nlohmann_json::nlohmann_json
   PRIVATE_LIBS SQLite::SQLite3)
 
@@ -68,6 +69,7 @@ hybridcat_add_module(eval DEPENDS io render vision
   SOURCES
     eval/builtin_tasks.cpp
     eval/membership.cpp
+    eval/records_json.cpp
     eval/run_record.cpp
     eval/statistics.cpp
     eval/stream_run.cpp
@@ -75,16 +77,19 @@ hybridcat_add_module(eval DEPENDS io render vision
     eval/perception/confusion_matrix.cpp
     eval/perception/cross_validation.cpp
     eval/perception/evaluation.cpp
+    eval/perception/evaluation_json.cpp
     eval/perception/feature_neighbours.cpp
     eval/perception/training.cpp
     eval/sorting/experiment.cpp
     eval/sorting/image_objects.cpp
     eval/sorting/rule_change.cpp
     eval/sorting/scenario.cpp
+    eval/sorting/summary_json.cpp
     eval/sorting/sweep.cpp
     eval/sorting/task_family.cpp
     eval/wcst/agents.cpp
     eval/wcst/card_test.cpp
+    eval/wcst/card_test_json.cpp
     eval/wcst/cards.cpp
     eval/wcst/protocol.cpp
     eval/wcst/scoring.cpp

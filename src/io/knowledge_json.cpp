@@ -1,5 +1,7 @@
 #include "hybridcat/io/knowledge_json.h"
 
+#include "hybridcat/knowledge/weights.h"
+
 namespace hybridcat::io {
 namespace {
 
@@ -12,14 +14,97 @@ Error bad(const std::string& what) {
 
 }  // namespace
 
+json optionsToJson(const LearnerOptions& options) {
+  json out = json::object();
+  for (const ParameterInfo& p : learnerParameters()) {
+    const std::string value = getParameter(options, p.name).value();
+    if (p.numeric) {
+      out[p.name] = std::stod(value);
+    } else {
+      out[p.name] = value;
+    }
+  }
+  return out;
+}
+
+Result<LearnerOptions> optionsFromJson(const json& j, LearnerOptions base) {
+  if (!j.is_object()) {
+    return Error{ErrorCode::ParseError, "options: expected an object of option names"};
+  }
+  for (const auto& [name, value] : j.items()) {
+    std::string text;
+    if (value.is_string()) {
+      text = value.get<std::string>();
+    } else if (value.is_number()) {
+      // Shortest text that reads back as the same double.
+      text = value.dump();
+    } else {
+      return Error{ErrorCode::ParseError, "options: " + name + " must be a number or a name"};
+    }
+    auto status = setParameter(base, name, text);
+    if (!status) return Error{ErrorCode::ParseError, "options: " + status.error().message};
+  }
+  return base;
+}
+
+json parametersToJson() {
+  std::vector<json> presets;
+  const auto names = LearnerOptions::presetNames();
+  for (const auto& name : names)
+    presets.push_back(optionsToJson(LearnerOptions::preset(name).value()));
+  json out = json::array();
+  for (const ParameterInfo& p : learnerParameters()) {
+    json entry{{"name", p.name}, {"description", p.description}};
+    if (p.numeric) {
+      entry["min"] = p.min;
+      entry["max"] = p.max;
+    } else {
+      entry["choices"] = p.choices;
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) entry[names[i]] = presets[i].at(p.name);
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
+json weightsToJson(std::span<const double> weights, const Schema& schema) {
+  json out = json::object();
+  const auto names = weightNames(schema);
+  for (std::size_t i = 0; i < weights.size() && i < names.size(); ++i) out[names[i]] = weights[i];
+  return out;
+}
+
+json episodeToJson(const Episode& e, const ActionSet& actions) {
+  return {{"id", e.id},
+          {"time", e.time},
+          {"source", e.source},
+          {"features", e.features},
+          {"decision", decisionToJson(e.decision, actions)},
+          {"performed", actions.name(e.performed)},
+          {"reward", std::string(toString(e.reward))},
+          {"events", eventsToJson(e.events)}};
+}
+
+json knowledgeDocument(const Learner& learner, std::int64_t episodes) {
+  json out = knowledgeToJson(learner.state());
+  out["episodes"] = episodes;
+  out["weights"] = weightsToJson(learner.weights(), learner.schema());
+  const auto ids = learner.categoryIds();
+  const auto matrix = learner.similarityMatrix();
+  json similarities = json::array();
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const auto row = matrix.begin() + static_cast<std::ptrdiff_t>(i * ids.size());
+    similarities.push_back(std::vector<double>(row, row + static_cast<std::ptrdiff_t>(ids.size())));
+  }
+  out["category_ids"] = ids;
+  out["similarities"] = similarities;
+  return out;
+}
+
 json knowledgeToJson(const LearnerState& state) {
   json features = json::array();
   for (const Feature& f : state.schema.features()) {
     features.push_back({{"name", f.name}, {"characteristics", f.characteristics}});
-  }
-  json options = json::object();
-  for (const ParameterInfo& p : learnerParameters()) {
-    options[p.name] = getParameter(state.options, p.name).value();
   }
   json categories = json::array();
   for (const Category& c : state.categories) {
@@ -49,11 +134,16 @@ json knowledgeToJson(const LearnerState& state) {
     if (!contradictions.empty()) category["contradictions"] = contradictions;
     categories.push_back(std::move(category));
   }
-  return {{"format", kKnowledgeFormat}, {"version", kKnowledgeVersion},
-          {"features", features},       {"actions", state.actions.names()},
-          {"options", options},         {"weights", state.weights},
-          {"step", state.step},         {"next_id", state.next_id},
-          {"rng", state.rng},           {"categories", categories}};
+  return {{"format", kKnowledgeFormat},
+          {"version", kKnowledgeVersion},
+          {"features", features},
+          {"actions", state.actions.names()},
+          {"options", optionsToJson(state.options)},
+          {"weights", state.weights},
+          {"step", state.step},
+          {"next_id", state.next_id},
+          {"rng", state.rng},
+          {"categories", categories}};
 }
 
 Result<LearnerState> knowledgeFromJson(const json& j) {
@@ -79,12 +169,11 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
     if (!schema) return bad(schema.error().message);
     auto actions = ActionSet::create(j.at("actions").get<std::vector<std::string>>());
     if (!actions) return bad(actions.error().message);
-    LearnerOptions options = LearnerOptions::reference();
-    for (const auto& [name, value] : j.at("options").items()) {
-      auto status = setParameter(options, name, value.get<std::string>());
-      if (!status) return bad("options: " + status.error().message);
-    }
-    LearnerState state{*schema, *actions, options, {}, 0, 1, {}, {}};
+    // Options a file does not name take their reference values: files written before an
+    // option existed were learnt with the paper's reading.
+    auto options = optionsFromJson(j.at("options"), LearnerOptions::reference());
+    if (!options) return bad(options.error().message);
+    LearnerState state{*schema, *actions, *options, {}, 0, 1, {}, {}};
     state.weights = j.at("weights").get<std::vector<double>>();
     state.step = j.at("step").get<std::uint64_t>();
     state.next_id = j.at("next_id").get<CategoryId>();

@@ -54,4 +54,11 @@ bool Weights::assign(std::span<const double> values) {
   return true;
 }
 
+std::vector<std::string> weightNames(const Schema& schema) {
+  std::vector<std::string> names;
+  for (const auto& feature : schema.features()) names.push_back(feature.name);
+  names.emplace_back("experience");
+  return names;
+}
+
 }  // namespace hybridcat::knowledge

@@ -9,7 +9,8 @@ Feedback feedbackFromCorrect(const knowledge::Decision& decision, ActionId corre
           correct};
 }
 
-Result<Feedback> parseFeedback(std::string_view word, const knowledge::Decision& decision,
+Result<Feedback> parseFeedback(std::string_view word,
+                               const knowledge::Decision& decision,
                                const ActionSet& actions) {
   if (auto reward = knowledge::parseReward(word)) return Feedback{*reward, std::nullopt};
   if (auto action = actions.find(word)) return feedbackFromCorrect(decision, *action);

@@ -8,15 +8,16 @@ ImagePerceiver::ImagePerceiver(Factory make, Schema store_schema)
     : make_(std::move(make)), store_schema_(std::move(store_schema)) {}
 
 Result<std::vector<double>> ImagePerceiver::features(
-    const std::string& name, const cv::Mat& image,
+    const std::string& name,
+    const cv::Mat& image,
     const std::function<void(const std::string&)>& warning) {
   if (!perception_) {
     auto made = make_();
     if (!made) return made.error();
     if (made->schema() != store_schema_) {
-      return Error{ErrorCode::InvalidInput, name + ": perception gives " +
-                                                made->schema().describe() +
-                                                ", but the store holds " + store_schema_.describe()};
+      return Error{ErrorCode::InvalidInput,
+                   name + ": perception gives " + made->schema().describe() +
+                       ", but the store holds " + store_schema_.describe()};
     }
     perception_ = std::make_shared<const vision::Perception>(std::move(*made));
   }

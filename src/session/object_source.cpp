@@ -130,7 +130,9 @@ Result<std::optional<SourceItem>> CameraSource::next() {
   return std::optional<SourceItem>(std::move(item));
 }
 
-TypedLinesSource::TypedLinesSource(std::istream& in, Schema schema, CameraSource* camera,
+TypedLinesSource::TypedLinesSource(std::istream& in,
+                                   Schema schema,
+                                   CameraSource* camera,
                                    std::function<void()> before_line)
     : in_(&in), schema_(std::move(schema)), camera_(camera), before_line_(std::move(before_line)) {}
 

@@ -34,7 +34,8 @@ Result<Session> Session::create(const std::string& path, const NewStore& start) 
 
 Result<Session> Session::openOrCreate(const std::string& path,
                                       const std::function<Result<NewStore>()>& start,
-                                      bool options_given, bool* created) {
+                                      bool options_given,
+                                      bool* created) {
   std::error_code ec;
   const bool exists = std::filesystem::exists(path, ec);
   if (created) *created = !exists;

@@ -111,6 +111,30 @@ TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
   EXPECT_EQ(back->options.merge_evidence, MergeEvidence::Similarity);
 }
 
+TEST(KnowledgeJson, OptionsAreNumbersAndNamesAndVersionOneStringsStillRead) {
+  const auto state = freshLearner().state();
+  auto json = knowledgeToJson(state);
+  EXPECT_TRUE(json["options"]["theta_mc"].is_number());
+  EXPECT_TRUE(json["options"]["fit_tie"].is_string());
+  // Version 1 wrote every option as text.
+  json["version"] = 1;
+  for (auto& [name, value] : json["options"].items()) {
+    if (value.is_number()) value = value.dump();
+  }
+  auto back = knowledgeFromJson(json);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->options, state.options);
+
+  json["options"]["theta_mc"] = true;
+  const auto wrong_type = knowledgeFromJson(json);
+  ASSERT_FALSE(wrong_type.ok());
+  EXPECT_NE(wrong_type.error().message.find("theta_mc"), std::string::npos);
+  json["options"]["theta_mc"] = 7.5;
+  const auto out_of_range = knowledgeFromJson(json);
+  ASSERT_FALSE(out_of_range.ok());
+  EXPECT_NE(out_of_range.error().message.find("theta_mc"), std::string::npos);
+}
+
 TEST(KnowledgeJson, RefusesNewerVersionsAndOtherFormats) {
   auto json = knowledgeToJson(freshLearner().state());
   json["version"] = kKnowledgeVersion + 1;

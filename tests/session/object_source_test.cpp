@@ -124,7 +124,8 @@ TEST(WatchedFolderSource, TakesNewPicturesOnlyOnceTheyStopGrowing) {
 }
 
 TEST(WatchedFolderSource, AMissingFolderIsAnIoError) {
-  const auto started = WatchedFolderSource::start("/nonexistent/hybridcat", std::chrono::seconds(1));
+  const auto started =
+      WatchedFolderSource::start("/nonexistent/hybridcat", std::chrono::seconds(1));
   ASSERT_FALSE(started.ok());
   EXPECT_EQ(started.error().code, ErrorCode::IoError);
   EXPECT_NE(started.error().message.find("/nonexistent/hybridcat"), std::string::npos);

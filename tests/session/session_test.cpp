@@ -19,9 +19,10 @@ const std::vector<double> kGreenBlock = {0, 1, 0, 0, 0, 1};
 class SessionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("hybridcat_session_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        std::filesystem::temp_directory_path() /
+        ("hybridcat_session_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     path_ = (dir_ / "kb.sqlite").string();
@@ -134,9 +135,9 @@ TEST(Describe, DecisionFeaturesAndEvents) {
   d.rule = knowledge::SelectionRule::Analogy;
   d.analogy = 1;
   d.analogy_similarity = 0.8126;
-  EXPECT_EQ(explainDecision(d, actions),
-            "category 3 -> " + actions.name(0) + " by " + std::string(toString(d.rule)) +
-                " with category 1 (similarity 0.813)");
+  EXPECT_EQ(explainDecision(d, actions), "category 3 -> " + actions.name(0) + " by " +
+                                             std::string(toString(d.rule)) +
+                                             " with category 1 (similarity 0.813)");
   EXPECT_EQ(describeFeatures(kRedApple, Schema::sortingScenario()),
             "color: red 1 green 0 yellow 0 brown 0; shape: circular 1 rectangular 0");
   knowledge::Event merged;

@@ -19,8 +19,6 @@ add_executable(hybridcat_cli
   cmd_sweep.cpp
   cmd_wcst.cpp
   gnuplot.cpp
-  json_output.cpp
-  knowledge_dot.cpp
   learner_flags.cpp
   scenario_flags.cpp
   shell.cpp

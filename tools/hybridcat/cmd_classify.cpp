@@ -12,6 +12,7 @@
 #include "hybridcat/session/object_source.h"
 #include "hybridcat/vision/debug_figures.h"
 #include "hybridcat/vision/image_input.h"
+#include "hybridcat/vision/percept_json.h"
 #include "percept_output.h"
 #include "perception_flags.h"
 
@@ -43,7 +44,7 @@ int runClassifyCommand(const ClassifyOptions& o) {
       return;
     }
     if (!o.json) printPercept(std::cout, name, *percept, perception->schema());
-    nlohmann::json entry = perceptJson(*percept, perception->schema());
+    nlohmann::json entry = vision::perceptToJson(*percept, perception->schema());
     entry["file"] = name;
     if (!o.debug.empty()) {
       const std::string stem = std::filesystem::path(name).stem().string();

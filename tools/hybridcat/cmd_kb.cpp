@@ -11,10 +11,10 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/io/knowledge_dot.h"
 #include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/io/knowledge_store.h"
-#include "json_output.h"
-#include "knowledge_dot.h"
+#include "hybridcat/knowledge/weights.h"
 #include "shell.h"
 #include "text_table.h"
 
@@ -68,23 +68,9 @@ int show(const KbOptions& o) {
   auto learner = store->learner();
   if (!learner) return reportError(learner.error());
   const auto ids = learner->categoryIds();
-  const auto names = attributeNames(learner->schema());
+  const auto names = weightNames(learner->schema());
   if (o.json) {
-    nlohmann::json out = io::knowledgeToJson(learner->state());
-    out["episodes"] = store->episodeCount();
-    nlohmann::json weights = nlohmann::json::object();
-    for (std::size_t i = 0; i < names.size(); ++i) weights[names[i]] = learner->weights()[i];
-    out["weights"] = weights;
-    nlohmann::json similarities = nlohmann::json::array();
-    const auto matrix = learner->similarityMatrix();
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      similarities.push_back(
-          std::vector<double>(matrix.begin() + static_cast<long>(i * ids.size()),
-                              matrix.begin() + static_cast<long>((i + 1) * ids.size())));
-    }
-    out["category_ids"] = ids;
-    out["similarities"] = similarities;
-    std::cout << out.dump(2) << '\n';
+    std::cout << io::knowledgeDocument(*learner, store->episodeCount()).dump(2) << '\n';
     return kExitOk;
   }
   std::cout << o.kb << ": " << store->episodeCount() << " episodes, " << ids.size()
@@ -166,16 +152,7 @@ int history(const KbOptions& o) {
   const ActionSet& actions = store->initialState().actions;
   if (o.json) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& e : *episodes) {
-      out.push_back({{"id", e.id},
-                     {"time", e.time},
-                     {"source", e.source},
-                     {"features", e.features},
-                     {"decision", io::decisionToJson(e.decision, actions)},
-                     {"performed", actions.name(e.performed)},
-                     {"reward", std::string(toString(e.reward))},
-                     {"events", io::eventsToJson(e.events)}});
-    }
+    for (const auto& e : *episodes) out.push_back(io::episodeToJson(e, actions));
     std::cout << out.dump(2) << '\n';
     return kExitOk;
   }
@@ -207,7 +184,7 @@ int graph(const KbOptions& o) {
   const std::string dot_path = extension == ".dot" ? o.output : o.output + ".dot";
   {
     std::ofstream dot(dot_path);
-    dot << knowledgeDot(*learner, o.min_similarity);
+    dot << io::knowledgeDot(*learner, o.min_similarity);
     if (!dot) return reportError({ErrorCode::IoError, dot_path + ": cannot write"});
   }
   if (extension == ".dot") return kExitOk;

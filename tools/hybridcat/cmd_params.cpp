@@ -6,8 +6,8 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/knowledge/learner_options.h"
-#include "json_output.h"
 #include "text_table.h"
 
 namespace hybridcat::cli {
@@ -24,20 +24,7 @@ void addParamsCommand(CLI::App& app, Runner& runner) {
       std::vector<LearnerOptions> presets;
       for (const auto& name : names) presets.push_back(LearnerOptions::preset(name).value());
       if (*json) {
-        nlohmann::json out = nlohmann::json::array();
-        for (const auto& p : learnerParameters()) {
-          nlohmann::json entry{{"name", p.name}, {"description", p.description}};
-          if (p.numeric) {
-            entry["min"] = p.min;
-            entry["max"] = p.max;
-          } else {
-            entry["choices"] = p.choices;
-          }
-          for (std::size_t i = 0; i < names.size(); ++i) {
-            entry[names[i]] = getParameter(presets[i], p.name).value();
-          }
-          out.push_back(entry);
-        }
+        const nlohmann::json out = io::parametersToJson();
         std::cout << out.dump(2) << '\n';
         return kExitOk;
       }

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "hybridcat/eval/perception/cross_validation.h"
 #include "hybridcat/eval/perception/evaluation.h"
+#include "hybridcat/eval/perception/evaluation_json.h"
 #include "hybridcat/eval/perception/feature_neighbours.h"
 #include "hybridcat/eval/statistics.h"
 #include "hybridcat/render/dataset.h"
@@ -40,11 +41,6 @@ struct PerceptionEvalOptions {
   bool quiet = false;
 };
 
-// The paper's tables (section "Feature extraction"), for side-by-side reading.
-const std::map<std::string, std::pair<double, double>> kPaperTable{
-    {"red", {0.82, 1.0}},   {"green", {0.86, 0.93}},   {"yellow", {0.96, 1.0}},
-    {"brown", {1.0, 0.77}}, {"circular", {1.0, 0.97}}, {"rectangular", {0.97, 1.0}}};
-
 std::string ratio(std::size_t part, std::size_t whole) {
   if (whole == 0) return "-";
   return formatNumber(static_cast<double>(part) / static_cast<double>(whole), 3) + " (" +
@@ -59,9 +55,9 @@ std::pair<std::string, std::string> classCells(const eval::perception::Confusion
 
 // The paper's two entries for a class, "-" for a class it does not have.
 std::pair<std::string, std::string> paperCells(const std::string& name) {
-  const auto paper = kPaperTable.find(name);
-  if (paper == kPaperTable.end()) return {"-", "-"};
-  return {formatNumber(paper->second.first, 2), formatNumber(paper->second.second, 2)};
+  const auto paper = eval::perception::paperTableEntry(name);
+  if (!paper) return {"-", "-"};
+  return {formatNumber(paper->recall, 2), formatNumber(paper->precision, 2)};
 }
 
 void printTable(std::ostream& out,
@@ -89,27 +85,6 @@ void printTable(std::ostream& out,
   for (const auto& [name, row] : m.unknown()) add(name + " (unknown)", row);
   confusion.print(out);
   out << "\n";
-}
-
-nlohmann::json tableJson(const eval::perception::ConfusionMatrix& m) {
-  auto number = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-  nlohmann::json out;
-  out["accuracy"] = number(m.accuracy());
-  nlohmann::json confusion = nlohmann::json::object();
-  for (std::size_t c = 0; c < m.classes().size(); ++c) {
-    const std::string& name = m.classes()[c];
-    out[name] = {{"recall", number(m.recall(c))},
-                 {"precision", number(m.precision(c))},
-                 {"support", m.support(c)}};
-    confusion[name] = m.counts()[c];
-  }
-  out["confusion"] = confusion;
-  out["confusion_columns"] = m.classes();
-  out["confusion_columns"].push_back("none");
-  nlohmann::json unknown = nlohmann::json::object();
-  for (const auto& [name, row] : m.unknown()) unknown[name] = row;
-  out["unknown"] = unknown;
-  return out;
 }
 
 // The first ten images without an answer, with the reason.
@@ -140,23 +115,6 @@ void printMisreads(std::ostream& out, const eval::perception::PerceptionEvaluati
   if (misread > kShown) {
     out << "misread: " << misread - kShown << " more (--json lists every image's answers)\n";
   }
-}
-
-nlohmann::json answersJson(const eval::perception::PerceptionEvaluation& evaluation) {
-  auto name_or_null = [](const std::string& name) {
-    return name.empty() ? nlohmann::json() : nlohmann::json(name);
-  };
-  nlohmann::json out = nlohmann::json::array();
-  for (const eval::perception::ImageAnswer& answer : evaluation.answers) {
-    nlohmann::json entry = {{"file", answer.name},
-                            {"color", answer.color},
-                            {"color_answer", name_or_null(answer.color_answer)},
-                            {"shape", answer.shape},
-                            {"shape_answer", name_or_null(answer.shape_answer)}};
-    if (answer.mask_iou) entry["mask_iou"] = *answer.mask_iou;
-    out.push_back(std::move(entry));
-  }
-  return out;
 }
 
 // One feature's table under two ways of answering (e.g. renders only and with photos) next to
@@ -227,16 +185,16 @@ int runCrossValidation(const PerceptionEvalOptions& o, std::vector<io::LabelRow>
                                {"photo_weight", o.photo_weight},
                                {"training_scenes", o.training_scenes},
                                {"color_inputs", o.color_inputs}};
-    out["color"] = tableJson(result->with_photos.color);
-    out["shape"] = tableJson(result->with_photos.shape);
-    out["renders_only"] = {{"color", tableJson(result->renders_only.color)},
-                           {"shape", tableJson(result->renders_only.shape)},
-                           {"answers", answersJson(result->renders_only)}};
+    out["color"] = eval::perception::confusionToJson(result->with_photos.color);
+    out["shape"] = eval::perception::confusionToJson(result->with_photos.shape);
+    out["renders_only"] = {{"color", eval::perception::confusionToJson(result->renders_only.color)},
+                           {"shape", eval::perception::confusionToJson(result->renders_only.shape)},
+                           {"answers", eval::perception::answersToJson(result->renders_only)}};
     out["failed"] = result->with_photos.failures.size();
     nlohmann::json failures = nlohmann::json::array();
     for (const Error& e : result->with_photos.failures) failures.push_back(e.message);
     out["failures"] = failures;
-    out["answers"] = answersJson(result->with_photos);
+    out["answers"] = eval::perception::answersToJson(result->with_photos);
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
@@ -316,8 +274,8 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
       out["seed"] = o.seed;
       out["palette"] = o.palette;
     }
-    out["color"] = tableJson(result.color);
-    out["shape"] = tableJson(result.shape);
+    out["color"] = eval::perception::confusionToJson(result.color);
+    out["shape"] = eval::perception::confusionToJson(result.shape);
     nlohmann::json models;
     for (const vision::FeatureChannel& channel : perception->channels()) {
       models[channel.classifier.feature()] = channel.classifier.provenance();
@@ -333,12 +291,12 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
                          {"p10", eval::quantile(iou, 0.1)},
                          {"at_least_0.9", share_at_least(0.9)}};
     }
-    out["answers"] = answersJson(result);
+    out["answers"] = eval::perception::answersToJson(result);
     if (neighbours) {
       out["neighbours"] = {{"k", o.neighbours},
-                           {"color", tableJson(neighbours->color)},
-                           {"shape", tableJson(neighbours->shape)},
-                           {"answers", answersJson(*neighbours)}};
+                           {"color", eval::perception::confusionToJson(neighbours->color)},
+                           {"shape", eval::perception::confusionToJson(neighbours->shape)},
+                           {"answers", eval::perception::answersToJson(*neighbours)}};
     }
     std::cout << out.dump(2) << "\n";
     return kExitOk;

@@ -7,11 +7,14 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/eval/records_json.h"
 #include "hybridcat/eval/sorting/experiment.h"
 #include "hybridcat/eval/sorting/image_objects.h"
+#include "hybridcat/eval/sorting/summary_json.h"
 #include "hybridcat/eval/stream_run.h"
+#include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/io/stream_csv.h"
-#include "json_output.h"
+#include "hybridcat/knowledge/weights.h"
 #include "learner_flags.h"
 #include "scenario_flags.h"
 #include "text_table.h"
@@ -98,7 +101,7 @@ void printFinalKnowledge(const eval::RunRecord& run,
   }
   table.print(out);
   out << "weights:";
-  const auto names = attributeNames(stream.schema);
+  const auto names = knowledge::weightNames(stream.schema);
   for (std::size_t i = 0; i < run.weights.size(); ++i) {
     out << ' ' << names[i] << ' ' << formatNumber(run.weights[i], 3);
   }
@@ -250,11 +253,11 @@ int runSort(const SortOptions& o) {
     nlohmann::json out;
     out["input"] = description;
     out["seed"] = o.scenario.seed;
-    out["learner"] = toJson(*learner);
-    out["summary"] = toJson(result->summary);
+    out["learner"] = io::optionsToJson(*learner);
+    out["summary"] = eval::sorting::sortSummaryToJson(result->summary);
     nlohmann::json runs = nlohmann::json::array();
     for (const auto& run : result->runs) {
-      runs.push_back(toJson(run, multiset.schema, multiset.actions, o.trace));
+      runs.push_back(eval::runRecordToJson(run, multiset.schema, multiset.actions, o.trace));
     }
     out["runs"] = runs;
     std::cout << out.dump(2) << '\n';

@@ -9,7 +9,8 @@
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/eval/wcst/card_test.h"
-#include "json_output.h"
+#include "hybridcat/eval/wcst/card_test_json.h"
+#include "hybridcat/io/knowledge_json.h"
 #include "learner_flags.h"
 #include "text_table.h"
 #include "wcst_plot.h"
@@ -34,41 +35,6 @@ struct WcstOptions {
   bool trace = false;
   bool quiet = false;
 };
-
-struct Measure {
-  const char* name;
-  eval::Percentiles WcstSummary::*field;
-};
-constexpr Measure kMeasures[] = {
-    {"cards", &WcstSummary::cards},
-    {"categories_completed", &WcstSummary::categories_completed},
-    {"errors", &WcstSummary::errors},
-    {"perseverative_responses", &WcstSummary::perseverative_responses},
-    {"perseverative_errors", &WcstSummary::perseverative_errors},
-    {"nonperseverative_errors", &WcstSummary::nonperseverative_errors},
-    {"simple_perseverative_errors", &WcstSummary::simple_perseverative_errors},
-    {"trials_to_first_category", &WcstSummary::trials_to_first_category},
-    {"failures_to_maintain_set", &WcstSummary::failures_to_maintain_set},
-    {"final_categories", &WcstSummary::final_categories},
-};
-
-nlohmann::json testJson(const TestRecord& test) {
-  const Score& s = test.score;
-  return {{"seed", test.seed},
-          {"cards", s.cards},
-          {"completed", s.completed},
-          {"categories_completed", s.categories_completed},
-          {"errors", s.errors},
-          {"perseverative_responses", s.perseverative_responses},
-          {"perseverative_errors", s.perseverative_errors},
-          {"nonperseverative_errors", s.nonperseverative_errors},
-          {"simple_perseverative_errors", s.simple_perseverative_errors},
-          {"trials_to_first_category", s.trials_to_first_category
-                                           ? nlohmann::json(*s.trials_to_first_category)
-                                           : nlohmann::json(nullptr)},
-          {"failures_to_maintain_set", s.failures_to_maintain_set},
-          {"final_categories", test.final_categories}};
-}
 
 void printTrace(const TestRecord& test, std::ostream& out) {
   TextTable table({"card", "shown", "rule", "pile", "correct", "perseverative", "weights"});
@@ -135,32 +101,25 @@ int runWcst(const WcstOptions& o) {
     out["agent"] = o.agent;
     out["card_cap"] = options.protocol.card_cap;
     if (options.agent == AgentKind::Learner) {
-      out["learner"] = toJson(*learner);
+      out["learner"] = io::optionsToJson(*learner);
       out["key_cards"] = o.key_cards;
     }
-    nlohmann::json s = nlohmann::json::object();
-    s["tests"] = summary.tests;
-    for (const Measure& m : kMeasures) s[m.name] = toJson(summary.*(m.field));
-    s["completed_fraction"] = summary.completed_fraction;
-    if (options.agent == AgentKind::Learner) {
-      s["rule_weight_highest_fraction"] = summary.rule_weight_highest_fraction;
-    }
-    out["summary"] = s;
+    out["summary"] = eval::wcst::summaryToJson(summary, options.agent == AgentKind::Learner);
     nlohmann::json runs = nlohmann::json::array();
-    for (const TestRecord& test : *tests) runs.push_back(testJson(test));
+    for (const TestRecord& test : *tests) runs.push_back(eval::wcst::testToJson(test));
     out["tests"] = runs;
     std::cout << out.dump(2) << '\n';
     return kExitOk;
   }
   if (o.csv) {
-    const nlohmann::json header = testJson(tests->front());
+    const nlohmann::json header = eval::wcst::testToJson(tests->front());
     std::cout << "seed";
     for (const auto& item : header.items()) {
       if (item.key() != "seed") std::cout << ',' << item.key();
     }
     std::cout << '\n';
     for (const TestRecord& test : *tests) {
-      const nlohmann::json row = testJson(test);
+      const nlohmann::json row = eval::wcst::testToJson(test);
       std::cout << test.seed;
       for (const auto& item : row.items()) {
         if (item.key() == "seed") continue;
@@ -186,7 +145,7 @@ int runWcst(const WcstOptions& o) {
   }
   std::cout << '\n';
   TextTable table({"measure", "median", "p10", "p90"});
-  for (const Measure& m : kMeasures) {
+  for (const auto& m : eval::wcst::summaryMeasures()) {
     if (options.agent != AgentKind::Learner && std::string(m.name) == "final_categories") continue;
     const auto& p = summary.*(m.field);
     std::string name = m.name;

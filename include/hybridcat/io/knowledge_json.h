@@ -1,10 +1,14 @@
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 
 #include "hybridcat/core/result.h"
+#include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/knowledge/decision.h"
+#include "hybridcat/knowledge/learner.h"
 #include "hybridcat/knowledge/learner_state.h"
 
 namespace hybridcat::io {
@@ -12,9 +16,18 @@ namespace hybridcat::io {
 /// The knowledge export format (docs/file_formats.md): a JSON object with "format":
 /// "hybridcat-knowledge", "version": 1, the schema, actions, options, weights, step counters,
 /// the random engine state and the categories. Numbers are written so that they read back as
-/// the same doubles, so export followed by import is exact.
+/// the same doubles, so export followed by import is exact. Version 2 writes numeric options
+/// as numbers (version 1 wrote every option as a string; both read).
 inline constexpr const char* kKnowledgeFormat = "hybridcat-knowledge";
-inline constexpr int kKnowledgeVersion = 1;
+inline constexpr int kKnowledgeVersion = 2;
+
+/// The learner's options by name (knowledge::learnerParameters()): numbers as numbers, named
+/// readings as strings. The one encoding of options, in knowledge files and every result.
+nlohmann::json optionsToJson(const knowledge::LearnerOptions& options);
+/// Reads options written by optionsToJson(), or strings of numbers; an option not named keeps
+/// its value in `base`. An unknown name or a bad value is a ParseError naming it.
+Result<knowledge::LearnerOptions> optionsFromJson(const nlohmann::json& json,
+                                                  knowledge::LearnerOptions base);
 
 nlohmann::json knowledgeToJson(const knowledge::LearnerState& state);
 
@@ -27,6 +40,21 @@ nlohmann::json decisionToJson(const knowledge::Decision& decision, const ActionS
 Result<knowledge::Decision> decisionFromJson(const nlohmann::json& json, const ActionSet& actions);
 nlohmann::json eventsToJson(const std::vector<knowledge::Event>& events);
 Result<std::vector<knowledge::Event>> eventsFromJson(const nlohmann::json& json);
+
+/// Every learner option with its description, its range or choices, and its value in each
+/// preset (knowledge::LearnerOptions::presetNames()), as `hybridcat params --json` prints.
+nlohmann::json parametersToJson();
+
+/// One logged episode as `hybridcat kb history --json` prints it.
+nlohmann::json episodeToJson(const Episode& episode, const ActionSet& actions);
+
+/// The learner's weights by attribute name: {"color": 1.0, "shape": 1.0, "experience": 1.0}.
+nlohmann::json weightsToJson(std::span<const double> weights, const Schema& schema);
+
+/// What `hybridcat kb show --json` prints: the knowledge (knowledgeToJson()) with the number of
+/// logged episodes, the weights by name, the category ids and their similarity matrix
+/// (normalised equation 1).
+nlohmann::json knowledgeDocument(const knowledge::Learner& learner, std::int64_t episodes);
 
 /// Parses text, then knowledgeFromJson(); `source` names the input in messages.
 Result<knowledge::LearnerState> parseKnowledge(const std::string& text, const std::string& source);

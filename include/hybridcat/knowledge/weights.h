@@ -2,7 +2,10 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
+
+#include "hybridcat/core/schema.h"
 
 namespace hybridcat::knowledge {
 
@@ -38,5 +41,8 @@ class Weights {
  private:
   std::vector<double> values_;
 };
+
+/// What each weight weighs: the features' names, then "experience".
+std::vector<std::string> weightNames(const Schema& schema);
 
 }  // namespace hybridcat::knowledge

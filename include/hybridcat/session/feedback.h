@@ -25,7 +25,8 @@ Feedback feedbackFromCorrect(const knowledge::Decision& decision, ActionId corre
 /// Reads a supervisor's word: a reward (+, -, 0, positive, negative, neutral, good, bad, ...:
 /// knowledge::parseReward) or the name of the right action. An unknown word is an error that
 /// lists what is understood.
-Result<Feedback> parseFeedback(std::string_view word, const knowledge::Decision& decision,
+Result<Feedback> parseFeedback(std::string_view word,
+                               const knowledge::Decision& decision,
                                const ActionSet& actions);
 
 }  // namespace hybridcat::session

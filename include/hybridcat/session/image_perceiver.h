@@ -22,7 +22,8 @@ class ImagePerceiver {
 
   /// The feature values of the object in `image`; `warning` is called when perception saw
   /// other object-like regions and took the largest.
-  Result<std::vector<double>> features(const std::string& name, const cv::Mat& image,
+  Result<std::vector<double>> features(const std::string& name,
+                                       const cv::Mat& image,
                                        const std::function<void(const std::string&)>& warning);
 
  private:

@@ -104,7 +104,9 @@ class CameraSource final : public ObjectSource {
 /// `before_line` is called before each line is read (a prompt).
 class TypedLinesSource final : public ObjectSource {
  public:
-  TypedLinesSource(std::istream& in, Schema schema, CameraSource* camera = nullptr,
+  TypedLinesSource(std::istream& in,
+                   Schema schema,
+                   CameraSource* camera = nullptr,
                    std::function<void()> before_line = {});
   Result<std::optional<SourceItem>> next() override;
 

@@ -49,7 +49,8 @@ class Session {
   /// take (its options are fixed; `hybridcat replay` tries others): refused.
   static Result<Session> openOrCreate(const std::string& path,
                                       const std::function<Result<NewStore>()>& start,
-                                      bool options_given, bool* created = nullptr);
+                                      bool options_given,
+                                      bool* created = nullptr);
 
   Session(Session&&) noexcept;
   Session& operator=(Session&&) noexcept;

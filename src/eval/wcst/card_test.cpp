@@ -113,4 +113,20 @@ Result<std::vector<TestRecord>> runTests(const TestOptions& options,
   return tests;
 }
 
+std::span<const SummaryMeasure> summaryMeasures() {
+  static constexpr SummaryMeasure kMeasures[] = {
+      {"cards", &WcstSummary::cards},
+      {"categories_completed", &WcstSummary::categories_completed},
+      {"errors", &WcstSummary::errors},
+      {"perseverative_responses", &WcstSummary::perseverative_responses},
+      {"perseverative_errors", &WcstSummary::perseverative_errors},
+      {"nonperseverative_errors", &WcstSummary::nonperseverative_errors},
+      {"simple_perseverative_errors", &WcstSummary::simple_perseverative_errors},
+      {"trials_to_first_category", &WcstSummary::trials_to_first_category},
+      {"failures_to_maintain_set", &WcstSummary::failures_to_maintain_set},
+      {"final_categories", &WcstSummary::final_categories},
+  };
+  return kMeasures;
+}
+
 }  // namespace hybridcat::eval::wcst

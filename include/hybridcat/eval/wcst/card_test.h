@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "hybridcat/core/result.h"
@@ -51,6 +52,14 @@ struct WcstSummary {
   double rule_weight_highest_fraction = 0.0;
 };
 WcstSummary summarise(const std::vector<TestRecord>& tests);
+
+/// A measure of WcstSummary and its name in tables, JSON and CSV ("perseverative_errors").
+struct SummaryMeasure {
+  const char* name;
+  Percentiles WcstSummary::*field;
+};
+/// Every measure of WcstSummary, in the order tables list them.
+std::span<const SummaryMeasure> summaryMeasures();
 
 /// Tests for seeds first_seed .. first_seed + count - 1 on every core; the result does not
 /// depend on the thread count.

@@ -1,8 +1,10 @@
-#include "json_output.h"
+#include "hybridcat/eval/records_json.h"
 
 #include <cmath>
 
-namespace hybridcat::cli {
+#include "hybridcat/io/knowledge_json.h"
+
+namespace hybridcat::eval {
 namespace {
 
 nlohmann::json finiteOrNull(double value) {
@@ -11,66 +13,14 @@ nlohmann::json finiteOrNull(double value) {
 
 }  // namespace
 
-std::vector<std::string> attributeNames(const Schema& schema) {
-  std::vector<std::string> names;
-  for (const auto& feature : schema.features()) names.push_back(feature.name);
-  names.emplace_back("experience");
-  return names;
-}
-
-nlohmann::json toJson(const eval::Percentiles& p) {
+nlohmann::json percentilesToJson(const Percentiles& p) {
   return {{"median", finiteOrNull(p.median)},
           {"p10", finiteOrNull(p.p10)},
           {"p90", finiteOrNull(p.p90)}};
 }
 
-nlohmann::json toJson(const eval::sorting::SortSummary& s) {
-  nlohmann::json causes = nlohmann::json::object();
-  for (std::size_t c = 0; c < eval::kWrongCauseCount; ++c) {
-    causes[std::string(eval::toString(static_cast<eval::WrongCause>(c)))] =
-        s.mean_wrong_by_cause[c];
-  }
-  nlohmann::json out = {{"runs", s.runs},
-                        {"mean_wrong_actions_by_cause", causes},
-                        {"wrong_actions", toJson(s.wrong_actions)},
-                        {"steps_to_desired", toJson(s.steps_to_desired)},
-                        {"lower_bound", toJson(s.lower_bound)},
-                        {"last_wrong_step", toJson(s.last_wrong_step)},
-                        {"final_categories", toJson(s.final_categories)},
-                        {"reached_fraction", s.reached_fraction}};
-  if (s.baseline_wrong_actions.count > 0) {
-    out["baseline_linucb_wrong_actions"] = toJson(s.baseline_wrong_actions);
-  }
-  if (s.wrong_after_change.count > 0) {
-    out["rule_change"] = {{"wrong_before", toJson(s.wrong_before_change)},
-                          {"wrong_after", toJson(s.wrong_after_change)},
-                          {"objects_to_stable", toJson(s.objects_to_stable)}};
-    if (s.baseline_wrong_after_change.count > 0) {
-      out["rule_change"]["baseline_linucb_wrong_after"] = toJson(s.baseline_wrong_after_change);
-      out["rule_change"]["baseline_linucb_objects_to_stable"] =
-          toJson(s.baseline_objects_to_stable);
-    }
-  }
-  return out;
-}
-
-nlohmann::json toJson(const knowledge::LearnerOptions& options) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const auto& parameter : knowledge::learnerParameters()) {
-    const std::string value = knowledge::getParameter(options, parameter.name).value();
-    if (parameter.numeric) {
-      out[parameter.name] = std::stod(value);
-    } else {
-      out[parameter.name] = value;
-    }
-  }
-  return out;
-}
-
-nlohmann::json toJson(const eval::RunRecord& run,
-                      const Schema& schema,
-                      const ActionSet& actions,
-                      bool with_steps) {
+nlohmann::json runRecordToJson(const RunRecord& run, const Schema& schema,
+                               const ActionSet& actions, bool with_steps) {
   const auto& m = run.measures;
   nlohmann::json out;
   out["seed"] = run.seed;
@@ -82,8 +32,8 @@ nlohmann::json toJson(const eval::RunRecord& run,
   out["reached"] = m.reached;
   out["last_wrong_step"] = m.last_wrong_step;
   nlohmann::json causes = nlohmann::json::object();
-  for (std::size_t c = 0; c < eval::kWrongCauseCount; ++c) {
-    causes[std::string(eval::toString(static_cast<eval::WrongCause>(c)))] = m.wrong_by_cause[c];
+  for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
+    causes[std::string(toString(static_cast<WrongCause>(c)))] = m.wrong_by_cause[c];
   }
   out["wrong_actions_by_cause"] = causes;
   if (run.baseline) out["baseline_linucb_wrong_actions"] = run.baseline->wrong_actions;
@@ -113,12 +63,7 @@ nlohmann::json toJson(const eval::RunRecord& run,
                           {"experiences", experiences}});
   }
   out["categories"] = categories;
-  nlohmann::json weights = nlohmann::json::object();
-  const auto names = attributeNames(schema);
-  for (std::size_t i = 0; i < run.weights.size() && i < names.size(); ++i) {
-    weights[names[i]] = run.weights[i];
-  }
-  out["weights"] = weights;
+  out["weights"] = io::weightsToJson(run.weights, schema);
   if (with_steps) {
     nlohmann::json steps = nlohmann::json::array();
     for (const auto& step : run.steps) {
@@ -143,4 +88,4 @@ nlohmann::json toJson(const eval::RunRecord& run,
   return out;
 }
 
-}  // namespace hybridcat::cli
+}  // namespace hybridcat::eval

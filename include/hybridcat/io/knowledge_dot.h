@@ -4,7 +4,7 @@
 
 #include "hybridcat/knowledge/learner.h"
 
-namespace hybridcat::cli {
+namespace hybridcat::io {
 
 /// The knowledge graph in Graphviz DOT, drawn like the paper's example graph: a node per
 /// category, its feature nodes with the interval tables, the occurrence probabilities on the
@@ -12,4 +12,4 @@ namespace hybridcat::cli {
 /// at least `min_similarity`.
 std::string knowledgeDot(const knowledge::Learner& learner, double min_similarity);
 
-}  // namespace hybridcat::cli
+}  // namespace hybridcat::io

@@ -1,10 +1,10 @@
-#include "knowledge_dot.h"
+#include "hybridcat/io/knowledge_dot.h"
 
 #include <sstream>
 
-#include "cli_support.h"
+#include "hybridcat/core/format.h"
 
-namespace hybridcat::cli {
+namespace hybridcat::io {
 namespace {
 
 std::string escape(const std::string& text) {
@@ -85,4 +85,4 @@ std::string knowledgeDot(const knowledge::Learner& learner, double min_similarit
   return dot.str();
 }
 
-}  // namespace hybridcat::cli
+}  // namespace hybridcat::io

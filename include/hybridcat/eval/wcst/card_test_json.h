@@ -1,0 +1,16 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "hybridcat/eval/wcst/card_test.h"
+
+namespace hybridcat::eval::wcst {
+
+/// One test's scores, as `hybridcat wcst --json` lists them (and --csv's columns).
+nlohmann::json testToJson(const TestRecord& test);
+
+/// The percentiles of every score over the tests; `learner` adds how often the rule's weight
+/// was the highest, which only the learner has.
+nlohmann::json summaryToJson(const WcstSummary& summary, bool learner);
+
+}  // namespace hybridcat::eval::wcst

@@ -1,0 +1,37 @@
+#include "hybridcat/eval/sorting/summary_json.h"
+
+#include "hybridcat/eval/records_json.h"
+
+namespace hybridcat::eval::sorting {
+
+nlohmann::json sortSummaryToJson(const SortSummary& s) {
+  nlohmann::json causes = nlohmann::json::object();
+  for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
+    causes[std::string(toString(static_cast<WrongCause>(c)))] =
+        s.mean_wrong_by_cause[c];
+  }
+  nlohmann::json out = {{"runs", s.runs},
+                        {"mean_wrong_actions_by_cause", causes},
+                        {"wrong_actions", percentilesToJson(s.wrong_actions)},
+                        {"steps_to_desired", percentilesToJson(s.steps_to_desired)},
+                        {"lower_bound", percentilesToJson(s.lower_bound)},
+                        {"last_wrong_step", percentilesToJson(s.last_wrong_step)},
+                        {"final_categories", percentilesToJson(s.final_categories)},
+                        {"reached_fraction", s.reached_fraction}};
+  if (s.baseline_wrong_actions.count > 0) {
+    out["baseline_linucb_wrong_actions"] = percentilesToJson(s.baseline_wrong_actions);
+  }
+  if (s.wrong_after_change.count > 0) {
+    out["rule_change"] = {{"wrong_before", percentilesToJson(s.wrong_before_change)},
+                          {"wrong_after", percentilesToJson(s.wrong_after_change)},
+                          {"objects_to_stable", percentilesToJson(s.objects_to_stable)}};
+    if (s.baseline_wrong_after_change.count > 0) {
+      out["rule_change"]["baseline_linucb_wrong_after"] = percentilesToJson(s.baseline_wrong_after_change);
+      out["rule_change"]["baseline_linucb_objects_to_stable"] =
+          percentilesToJson(s.baseline_objects_to_stable);
+    }
+  }
+  return out;
+}
+
+}  // namespace hybridcat::eval::sorting

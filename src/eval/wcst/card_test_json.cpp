@@ -1,0 +1,35 @@
+#include "hybridcat/eval/wcst/card_test_json.h"
+
+#include "hybridcat/eval/records_json.h"
+
+namespace hybridcat::eval::wcst {
+nlohmann::json testToJson(const TestRecord& test) {
+  const Score& s = test.score;
+  return {{"seed", test.seed},
+          {"cards", s.cards},
+          {"completed", s.completed},
+          {"categories_completed", s.categories_completed},
+          {"errors", s.errors},
+          {"perseverative_responses", s.perseverative_responses},
+          {"perseverative_errors", s.perseverative_errors},
+          {"nonperseverative_errors", s.nonperseverative_errors},
+          {"simple_perseverative_errors", s.simple_perseverative_errors},
+          {"trials_to_first_category", s.trials_to_first_category
+                                           ? nlohmann::json(*s.trials_to_first_category)
+                                           : nlohmann::json(nullptr)},
+          {"failures_to_maintain_set", s.failures_to_maintain_set},
+          {"final_categories", test.final_categories}};
+}
+
+nlohmann::json summaryToJson(const WcstSummary& summary, bool learner) {
+  nlohmann::json s = nlohmann::json::object();
+  s["tests"] = summary.tests;
+  for (const SummaryMeasure& m : summaryMeasures()) {
+    s[m.name] = percentilesToJson(summary.*(m.field));
+  }
+  s["completed_fraction"] = summary.completed_fraction;
+  if (learner) s["rule_weight_highest_fraction"] = summary.rule_weight_highest_fraction;
+  return s;
+}
+
+}  // namespace hybridcat::eval::wcst
