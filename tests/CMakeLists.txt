@@ -14,8 +14,10 @@ endfunction()
 add_subdirectory(architecture)
 
 hybridcat_add_test_suite(core_tests
+  core/format_test.cpp
   core/result_test.cpp
-  core/rng_test.cpp)
+  core/rng_test.cpp
+  core/schema_test.cpp)
 
 hybridcat_add_test_suite(knowledge_tests
   knowledge/category_test.cpp
@@ -28,13 +30,14 @@ hybridcat_add_test_suite(knowledge_tests
   knowledge/learner_options_test.cpp
   knowledge/learner_property_test.cpp
   knowledge/learner_state_test.cpp
-  knowledge/schema_test.cpp
   knowledge/similarity_test.cpp
   knowledge/weights_test.cpp)
 
 hybridcat_add_test_suite(eval_tests
+  eval/records_json_test.cpp
   eval/stream_run_test.cpp
   eval/sorting/experiment_test.cpp
+  eval/sorting/sweep_test.cpp
   eval/perception/feature_neighbours_test.cpp
   eval/baselines/linucb_test.cpp
   eval/membership_test.cpp
@@ -45,12 +48,15 @@ hybridcat_add_test_suite(eval_tests
   eval/sorting/scenario_test.cpp
   eval/statistics_test.cpp
   eval/sorting/task_family_test.cpp
+  eval/wcst/card_test_json_test.cpp
   eval/wcst/card_test_test.cpp)
 
 hybridcat_add_test_suite(vision_tests
   learning/mlp_classifier_test.cpp
+  learning/scaler_test.cpp
   render/color_names_test.cpp
   render/scene_test.cpp
+  vision/background_model_test.cpp
   vision/feature_extractor_test.cpp
   vision/image_input_test.cpp
   vision/perception_test.cpp
@@ -61,6 +67,7 @@ hybridcat_add_test_suite(session_tests
   session/session_test.cpp)
 
 hybridcat_add_test_suite(io_tests
+  io/knowledge_json_test.cpp
   io/knowledge_store_test.cpp
   io/stream_csv_test.cpp)
 

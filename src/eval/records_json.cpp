@@ -1,6 +1,7 @@
 #include "hybridcat/eval/records_json.h"
 
 #include <cmath>
+#include <string>
 
 #include "hybridcat/io/knowledge_json.h"
 
@@ -19,8 +20,10 @@ nlohmann::json percentilesToJson(const Percentiles& p) {
           {"p90", finiteOrNull(p.p90)}};
 }
 
-nlohmann::json runRecordToJson(const RunRecord& run, const Schema& schema,
-                               const ActionSet& actions, bool with_steps) {
+nlohmann::json runRecordToJson(const RunRecord& run,
+                               const Schema& schema,
+                               const ActionSet& actions,
+                               bool with_steps) {
   const auto& m = run.measures;
   nlohmann::json out;
   out["seed"] = run.seed;
@@ -86,6 +89,31 @@ nlohmann::json runRecordToJson(const RunRecord& run, const Schema& schema,
     out["trace"] = steps;
   }
   return out;
+}
+
+void writeRunsCsv(const std::vector<RunRecord>& runs, std::ostream& out) {
+  // The baseline's and the rule change's columns are empty when they were not measured.
+  out << "run,seed,steps,wrong_actions,steps_to_desired,lower_bound,reached,last_wrong_step,"
+         "final_categories,baseline_wrong_actions,wrong_before_change,wrong_after_change,"
+         "objects_to_stable,baseline_wrong_after_change\n";
+  auto optional = [](bool known, std::uint64_t value) {
+    return known ? std::to_string(value) : std::string();
+  };
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& run = runs[i];
+    const auto& m = run.measures;
+    const auto change = run.change.value_or(ChangeMeasures{});
+    out << i + 1 << ',' << run.seed << ',' << m.steps << ',' << m.wrong_actions << ','
+        << (m.steps_to_desired ? std::to_string(*m.steps_to_desired) : "") << ',' << m.lower_bound
+        << ',' << (m.reached ? 1 : 0) << ',' << m.last_wrong_step << ',' << run.categories.size()
+        << ',' << optional(run.baseline.has_value(), run.baseline.value_or(m).wrong_actions) << ','
+        << optional(run.change.has_value(), change.wrong_before) << ','
+        << optional(run.change.has_value(), change.wrong_after) << ','
+        << optional(run.change.has_value(), change.objects_to_stable) << ','
+        << optional(run.baseline_change.has_value(),
+                    run.baseline_change.value_or(ChangeMeasures{}).wrong_after)
+        << '\n';
+  }
 }
 
 }  // namespace hybridcat::eval

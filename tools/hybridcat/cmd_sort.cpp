@@ -138,31 +138,6 @@ void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostre
   table.print(out);
 }
 
-void printCsv(const std::vector<eval::RunRecord>& runs, std::ostream& out) {
-  // The baseline's and the rule change's columns are empty when they were not measured.
-  out << "run,seed,steps,wrong_actions,steps_to_desired,lower_bound,reached,last_wrong_step,"
-         "final_categories,baseline_wrong_actions,wrong_before_change,wrong_after_change,"
-         "objects_to_stable,baseline_wrong_after_change\n";
-  auto optional = [](bool known, std::uint64_t value) {
-    return known ? std::to_string(value) : std::string();
-  };
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const auto& run = runs[i];
-    const auto& m = run.measures;
-    const auto change = run.change.value_or(eval::ChangeMeasures{});
-    out << i + 1 << ',' << run.seed << ',' << m.steps << ',' << m.wrong_actions << ','
-        << (m.steps_to_desired ? std::to_string(*m.steps_to_desired) : "") << ',' << m.lower_bound
-        << ',' << (m.reached ? 1 : 0) << ',' << m.last_wrong_step << ',' << run.categories.size()
-        << ',' << optional(run.baseline.has_value(), run.baseline.value_or(m).wrong_actions) << ','
-        << optional(run.change.has_value(), change.wrong_before) << ','
-        << optional(run.change.has_value(), change.wrong_after) << ','
-        << optional(run.change.has_value(), change.objects_to_stable) << ','
-        << optional(run.baseline_change.has_value(),
-                    run.baseline_change.value_or(eval::ChangeMeasures{}).wrong_after)
-        << '\n';
-  }
-}
-
 int runSort(const SortOptions& o) {
   auto learner = o.learner.resolve();
   if (!learner) return reportError(learner.error());
@@ -264,7 +239,7 @@ int runSort(const SortOptions& o) {
     return kExitOk;
   }
   if (o.csv) {
-    printCsv(result->runs, std::cout);
+    eval::writeRunsCsv(result->runs, std::cout);
     return kExitOk;
   }
   std::cout << "hybridcat sort: " << description << ", seed " << o.scenario.seed << '\n'

@@ -97,7 +97,7 @@ int runSweepCommand(const SweepCommandOptions& o) {
     const eval::sorting::SweepCell* best = nullptr;
     for (std::size_t i = 0; i < per_variant; ++i) {
       const auto& cell = (*cells)[v * per_variant + i];
-      reaching += cell.summary.reached_fraction >= kGoodReachedFraction;
+      reaching += cell.summary.reached_fraction >= eval::sorting::kGoodReachedFraction;
       // Best: most often reached, then fewest wrong actions, then fastest.
       auto key = [](const eval::sorting::SweepCell& c) {
         return std::tuple(-c.summary.reached_fraction, c.summary.wrong_actions.median,
@@ -117,7 +117,7 @@ int runSweepCommand(const SweepCommandOptions& o) {
                       : "-"});
   }
   table.print(std::cout);
-  const auto good = goodInEveryVariant(*cells, options.variants.size());
+  const auto good = eval::sorting::goodInEveryVariant(*cells, options.variants.size());
   std::cout << "\ncells good in every variant: " << std::count(good.begin(), good.end(), true)
             << " of " << per_variant << "\nwrote " << o.out << "/sweep.csv, sweep.png, sweep.svg\n";
   return kExitOk;

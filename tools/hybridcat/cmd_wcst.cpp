@@ -112,27 +112,7 @@ int runWcst(const WcstOptions& o) {
     return kExitOk;
   }
   if (o.csv) {
-    const nlohmann::json header = eval::wcst::testToJson(tests->front());
-    std::cout << "seed";
-    for (const auto& item : header.items()) {
-      if (item.key() != "seed") std::cout << ',' << item.key();
-    }
-    std::cout << '\n';
-    for (const TestRecord& test : *tests) {
-      const nlohmann::json row = eval::wcst::testToJson(test);
-      std::cout << test.seed;
-      for (const auto& item : row.items()) {
-        if (item.key() == "seed") continue;
-        const auto& value = item.value();
-        std::cout << ',';
-        if (value.is_boolean()) {
-          std::cout << (value.get<bool>() ? 1 : 0);
-        } else if (!value.is_null()) {
-          std::cout << value.dump();
-        }
-      }
-      std::cout << '\n';
-    }
+    eval::wcst::writeTestsCsv(*tests, std::cout);
     return kExitOk;
   }
   std::cout << "hybridcat wcst: protocol " << o.protocol << " (" << options.protocol.run_length

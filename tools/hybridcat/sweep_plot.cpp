@@ -19,16 +19,6 @@ std::string number(double value) {
 
 }  // namespace
 
-std::vector<bool> goodInEveryVariant(const std::vector<eval::sorting::SweepCell>& cells,
-                                     std::size_t variants) {
-  const std::size_t per_variant = cells.size() / variants;
-  std::vector<bool> good(per_variant, true);
-  for (std::size_t c = 0; c < cells.size(); ++c) {
-    if (cells[c].summary.reached_fraction < kGoodReachedFraction) good[c % per_variant] = false;
-  }
-  return good;
-}
-
 Status writeSweepOutputs(const std::string& directory,
                          const eval::sorting::SweepOptions& options,
                          const std::vector<eval::sorting::SweepCell>& cells) {
@@ -40,18 +30,7 @@ Status writeSweepOutputs(const std::string& directory,
 
   {
     std::ofstream csv(dir / "sweep.csv");
-    csv << "variant,theta_mc,delta_aw,runs,reached_fraction,steps_to_desired_median,"
-           "steps_to_desired_p10,steps_to_desired_p90,wrong_actions_median,wrong_actions_p10,"
-           "wrong_actions_p90,lower_bound_median,final_categories_median\n";
-    for (const auto& cell : cells) {
-      const auto& s = cell.summary;
-      csv << eval::sorting::toString(cell.variant) << ',' << number(cell.theta_mc) << ','
-          << number(cell.delta_aw) << ',' << s.runs << ',' << number(s.reached_fraction) << ','
-          << number(s.steps_to_desired.median) << ',' << number(s.steps_to_desired.p10) << ','
-          << number(s.steps_to_desired.p90) << ',' << number(s.wrong_actions.median) << ','
-          << number(s.wrong_actions.p10) << ',' << number(s.wrong_actions.p90) << ','
-          << number(s.lower_bound.median) << ',' << number(s.final_categories.median) << '\n';
-    }
+    eval::sorting::writeSweepCsv(cells, csv);
     if (!csv) return Error{ErrorCode::IoError, (dir / "sweep.csv").string() + ": cannot write"};
   }
 
@@ -72,7 +51,7 @@ Status writeSweepOutputs(const std::string& directory,
     }
   }
   // Outline of the good region: the edges between good cells and the rest.
-  const auto good = goodInEveryVariant(cells, options.variants.size());
+  const auto good = eval::sorting::goodInEveryVariant(cells, options.variants.size());
   const double dt = nt > 1 ? options.theta_mc[1] - options.theta_mc[0] : 0.05;
   const double dd = nd > 1 ? options.delta_aw[1] - options.delta_aw[0] : 0.025;
   {

@@ -8,13 +8,6 @@
 
 namespace hybridcat::cli {
 
-/// A cell is good when at least this fraction of its runs reach the desired categories.
-inline constexpr double kGoodReachedFraction = 0.9;
-
-/// Which cells were good in every variant.
-std::vector<bool> goodInEveryVariant(const std::vector<eval::sorting::SweepCell>& cells,
-                                     std::size_t variants);
-
 /// Writes DIR/sweep.csv, the gnuplot script and data, and renders DIR/sweep.png and
 /// DIR/sweep.svg with gnuplot: per variant a panel over theta_mc and delta_aw, a cross where
 /// the median run does not reach the desired categories, a dot colored by the median objects

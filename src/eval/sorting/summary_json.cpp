@@ -7,8 +7,7 @@ namespace hybridcat::eval::sorting {
 nlohmann::json sortSummaryToJson(const SortSummary& s) {
   nlohmann::json causes = nlohmann::json::object();
   for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
-    causes[std::string(toString(static_cast<WrongCause>(c)))] =
-        s.mean_wrong_by_cause[c];
+    causes[std::string(toString(static_cast<WrongCause>(c)))] = s.mean_wrong_by_cause[c];
   }
   nlohmann::json out = {{"runs", s.runs},
                         {"mean_wrong_actions_by_cause", causes},
@@ -26,7 +25,8 @@ nlohmann::json sortSummaryToJson(const SortSummary& s) {
                           {"wrong_after", percentilesToJson(s.wrong_after_change)},
                           {"objects_to_stable", percentilesToJson(s.objects_to_stable)}};
     if (s.baseline_wrong_after_change.count > 0) {
-      out["rule_change"]["baseline_linucb_wrong_after"] = percentilesToJson(s.baseline_wrong_after_change);
+      out["rule_change"]["baseline_linucb_wrong_after"] =
+          percentilesToJson(s.baseline_wrong_after_change);
       out["rule_change"]["baseline_linucb_objects_to_stable"] =
           percentilesToJson(s.baseline_objects_to_stable);
     }

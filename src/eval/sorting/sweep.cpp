@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "../parallel_for.h"
 #include "hybridcat/eval/baselines/linucb.h"
@@ -112,6 +113,42 @@ Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
     }
   }
   return cells;
+}
+
+std::vector<bool> goodInEveryVariant(const std::vector<SweepCell>& cells, std::size_t variants) {
+  const std::size_t per_variant = cells.size() / variants;
+  std::vector<bool> good(per_variant, true);
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (cells[c].summary.reached_fraction < kGoodReachedFraction) good[c % per_variant] = false;
+  }
+  return good;
+}
+
+namespace {
+
+// Six significant digits, as an ostream writes them; empty for a percentile no run reached.
+std::string csvNumber(double value) {
+  if (!std::isfinite(value)) return "";
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+void writeSweepCsv(const std::vector<SweepCell>& cells, std::ostream& out) {
+  out << "variant,theta_mc,delta_aw,runs,reached_fraction,steps_to_desired_median,"
+         "steps_to_desired_p10,steps_to_desired_p90,wrong_actions_median,wrong_actions_p10,"
+         "wrong_actions_p90,lower_bound_median,final_categories_median\n";
+  for (const auto& cell : cells) {
+    const auto& s = cell.summary;
+    out << toString(cell.variant) << ',' << csvNumber(cell.theta_mc) << ','
+        << csvNumber(cell.delta_aw) << ',' << s.runs << ',' << csvNumber(s.reached_fraction) << ','
+        << csvNumber(s.steps_to_desired.median) << ',' << csvNumber(s.steps_to_desired.p10) << ','
+        << csvNumber(s.steps_to_desired.p90) << ',' << csvNumber(s.wrong_actions.median) << ','
+        << csvNumber(s.wrong_actions.p10) << ',' << csvNumber(s.wrong_actions.p90) << ','
+        << csvNumber(s.lower_bound.median) << ',' << csvNumber(s.final_categories.median) << '\n';
+  }
 }
 
 }  // namespace hybridcat::eval::sorting

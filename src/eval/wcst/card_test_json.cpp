@@ -32,4 +32,29 @@ nlohmann::json summaryToJson(const WcstSummary& summary, bool learner) {
   return s;
 }
 
+void writeTestsCsv(const std::vector<TestRecord>& tests, std::ostream& out) {
+  if (tests.empty()) return;
+  const nlohmann::json header = testToJson(tests.front());
+  out << "seed";
+  for (const auto& item : header.items()) {
+    if (item.key() != "seed") out << ',' << item.key();
+  }
+  out << '\n';
+  for (const TestRecord& test : tests) {
+    const nlohmann::json row = testToJson(test);
+    out << test.seed;
+    for (const auto& item : row.items()) {
+      if (item.key() == "seed") continue;
+      const auto& value = item.value();
+      out << ',';
+      if (value.is_boolean()) {
+        out << (value.get<bool>() ? 1 : 0);
+      } else if (!value.is_null()) {
+        out << value.dump();
+      }
+    }
+    out << '\n';
+  }
+}
+
 }  // namespace hybridcat::eval::wcst

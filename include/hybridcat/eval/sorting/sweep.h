@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <ostream>
 #include <vector>
 
 #include "hybridcat/core/result.h"
@@ -35,5 +36,16 @@ struct SweepCell {
 /// theta_mc, then delta_aw) and do not depend on the thread count.
 Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
                                         const ProgressCallback& progress = {});
+
+/// A cell is good when at least this fraction of its runs reach the desired categories.
+inline constexpr double kGoodReachedFraction = 0.9;
+
+/// Which cells (of one variant's grid) were good in every variant; `cells` holds the variants'
+/// grids one after another, as runSweep() returns them.
+std::vector<bool> goodInEveryVariant(const std::vector<SweepCell>& cells, std::size_t variants);
+
+/// sweep.csv (docs/file_formats.md): a header, then one line per cell; a percentile that no
+/// run reached is empty.
+void writeSweepCsv(const std::vector<SweepCell>& cells, std::ostream& out);
 
 }  // namespace hybridcat::eval::sorting

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <ostream>
+#include <vector>
 
 #include "hybridcat/eval/wcst/card_test.h"
 
@@ -12,5 +14,9 @@ nlohmann::json testToJson(const TestRecord& test);
 /// The percentiles of every score over the tests; `learner` adds how often the rule's weight
 /// was the highest, which only the learner has.
 nlohmann::json summaryToJson(const WcstSummary& summary, bool learner);
+
+/// `hybridcat wcst --csv`: a header, then one line per test with testToJson()'s scores (seed
+/// first, true as 1, an unknown score empty). Writes nothing for no tests.
+void writeTestsCsv(const std::vector<TestRecord>& tests, std::ostream& out);
 
 }  // namespace hybridcat::eval::wcst

@@ -7,7 +7,7 @@
 
 #include "hybridcat/core/action_set.h"
 
-namespace hybridcat::knowledge {
+namespace hybridcat {
 namespace {
 
 TEST(Schema, SortingScenarioLayout) {
@@ -65,4 +65,4 @@ TEST(ActionSet, LookupNamesTheUnknownAction) {
 }
 
 }  // namespace
-}  // namespace hybridcat::knowledge
+}  // namespace hybridcat

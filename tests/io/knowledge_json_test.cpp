@@ -1,0 +1,137 @@
+#include "hybridcat/io/knowledge_json.h"
+
+#include <gtest/gtest.h>
+
+#include "hybridcat/core/rng.h"
+
+namespace hybridcat::io {
+namespace {
+
+using namespace knowledge;
+
+Learner freshLearner() {
+  return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                         LearnerOptions::defaults(), 21)
+      .value();
+}
+
+TEST(KnowledgeJson, ExportImportRoundTripIsExact) {
+  Learner learner = freshLearner();
+  Rng rng(5);
+  for (int i = 0; i < 200; ++i) {
+    std::vector<double> v(6);
+    for (double& x : v) x = rng.uniform01();
+    const Decision d = learner.perceive(v).value();
+    ASSERT_TRUE(learner.reward(d, static_cast<Reward>(rng.uniformIndex(3))).ok());
+  }
+  const LearnerState state = learner.state();
+  const std::string text = knowledgeToJson(state).dump(2);
+  auto back = parseKnowledge(text, "export.json");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, state);
+  EXPECT_EQ(knowledgeToJson(*back).dump(2), text);
+}
+
+TEST(KnowledgeJson, ContradictionCountsAreWrittenOnlyWhenSet) {
+  LearnerState state = freshLearner().state();
+  Category category =
+      Category::fromObject(1, state.schema, state.actions.size(), std::vector<double>(6, 0.5));
+  category.experiences[1] = Experience::Positive;
+  state.categories.push_back(category);
+  state.next_id = 2;
+  const auto plain = knowledgeToJson(state);
+  EXPECT_FALSE(plain.at("categories").at(0).contains("contradictions"));
+  state.categories[0].contradictions[1] = 2;
+  const auto counted = knowledgeToJson(state);
+  EXPECT_EQ(counted.at("categories").at(0).at("contradictions").at("fruit-basket"), 2);
+  auto back = knowledgeFromJson(counted);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, state);
+  auto zero = knowledgeFromJson(plain);
+  ASSERT_TRUE(zero.ok());
+  EXPECT_EQ(zero->categories[0].contradictions, (std::vector<std::uint32_t>{0, 0, 0}));
+  auto wrong = counted;
+  wrong["categories"][0]["contradictions"] = {{"oven", 1}};
+  const auto refused = knowledgeFromJson(wrong);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("oven"), std::string::npos);
+}
+
+TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
+  auto json = knowledgeToJson(freshLearner().state());
+  json["options"].erase("feature_similarity");
+  json["options"].erase("merge_evidence");
+  auto back = knowledgeFromJson(json);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->options.feature_similarity, FeatureSimilarity::Paper);
+  EXPECT_EQ(back->options.merge_evidence, MergeEvidence::Similarity);
+}
+
+TEST(KnowledgeJson, OptionsAreNumbersAndNamesAndVersionOneStringsStillRead) {
+  const auto state = freshLearner().state();
+  auto json = knowledgeToJson(state);
+  EXPECT_TRUE(json["options"]["theta_mc"].is_number());
+  EXPECT_TRUE(json["options"]["fit_tie"].is_string());
+  // Version 1 wrote every option as text.
+  json["version"] = 1;
+  for (auto& [name, value] : json["options"].items()) {
+    if (value.is_number()) value = value.dump();
+  }
+  auto back = knowledgeFromJson(json);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->options, state.options);
+
+  json["options"]["theta_mc"] = true;
+  const auto wrong_type = knowledgeFromJson(json);
+  ASSERT_FALSE(wrong_type.ok());
+  EXPECT_NE(wrong_type.error().message.find("theta_mc"), std::string::npos);
+  json["options"]["theta_mc"] = 7.5;
+  const auto out_of_range = knowledgeFromJson(json);
+  ASSERT_FALSE(out_of_range.ok());
+  EXPECT_NE(out_of_range.error().message.find("theta_mc"), std::string::npos);
+}
+
+TEST(KnowledgeJson, RefusesNewerVersionsAndOtherFormats) {
+  auto json = knowledgeToJson(freshLearner().state());
+  json["version"] = kKnowledgeVersion + 1;
+  auto newer = knowledgeFromJson(json);
+  ASSERT_FALSE(newer.ok());
+  EXPECT_EQ(newer.error().code, ErrorCode::Unsupported);
+  EXPECT_NE(newer.error().message.find("newer"), std::string::npos);
+  json["format"] = "something-else";
+  EXPECT_FALSE(knowledgeFromJson(json).ok());
+  EXPECT_FALSE(parseKnowledge("{ not json", "x.json").ok());
+}
+
+TEST(KnowledgeJson, TheShowDocumentAddsWeightsByNameAndTheSimilarities) {
+  Learner learner = freshLearner();
+  for (const std::vector<double>& object :
+       {std::vector<double>{1, 0, 0, 0, 1, 0}, std::vector<double>{0, 0, 1, 0, 0, 1}}) {
+    const Decision d = learner.perceive(object).value();
+    ASSERT_TRUE(learner.reward(d, Reward::Negative).ok());
+  }
+  const auto document = knowledgeDocument(learner, 2);
+  EXPECT_EQ(document["episodes"], 2);
+  EXPECT_EQ(document["weights"]["color"], learner.weights()[0]);
+  EXPECT_EQ(document["weights"]["experience"], learner.weights()[2]);
+  ASSERT_EQ(document["category_ids"].size(), learner.categoryCount());
+  ASSERT_EQ(document["similarities"].size(), learner.categoryCount());
+  const auto ids = learner.categoryIds();
+  EXPECT_EQ(document["similarities"][0][1].get<double>(), learner.similarity(ids[0], ids[1]));
+  EXPECT_EQ(document["categories"].size(), learner.categoryCount());
+}
+
+TEST(KnowledgeJson, EveryParameterWithItsValueInEveryPreset) {
+  const auto parameters = parametersToJson();
+  ASSERT_EQ(parameters.size(), learnerParameters().size());
+  for (const auto& entry : parameters) {
+    for (const auto& preset : LearnerOptions::presetNames()) {
+      ASSERT_TRUE(entry.contains(preset)) << entry["name"];
+    }
+  }
+  EXPECT_EQ(parameters[0]["name"], learnerParameters()[0].name);
+  EXPECT_TRUE(parameters[0]["reference"].is_number());
+}
+
+}  // namespace
+}  // namespace hybridcat::io
