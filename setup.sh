@@ -4,7 +4,7 @@
 #
 #   ./setup.sh main    build, then run the sorting scenario (the paper's main evaluation)
 #   ./setup.sh test    build, then run every test: release, ASan+UBSan, installed-package
-#                      consumer, and the source format check
+#                      consumer, the documents' transcripts, the source format and clang-tidy
 set -euo pipefail
 
 mode="${1:-main}"
@@ -20,7 +20,7 @@ jobs="$(nproc)"
 
 packages=(cmake g++ make libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
           libsqlite3-dev libopencv-dev gnuplot-nox graphviz)
-if [[ "$mode" == test ]]; then packages+=(clang-format); fi
+if [[ "$mode" == test ]]; then packages+=(clang-format clang-tidy); fi
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
@@ -40,7 +40,7 @@ fi
 build() {  # build <dir> <cmake args...>
   local dir="$1"
   shift
-  cmake -S . -B "$dir" -DHYBRIDCAT_WERROR=ON "$@" >/dev/null
+  cmake -S . -B "$dir" -DHYBRIDCAT_WERROR=ON -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "$@" >/dev/null
   cmake --build "$dir" -j "$jobs"
 }
 
@@ -78,4 +78,10 @@ echo "== benchmarks build and run once" >&2
 
 echo "== source format" >&2
 git ls-files '*.h' '*.cpp' | xargs clang-format --dry-run --Werror
+
+echo "== clang-tidy (.clang-tidy) over the library and the tool" >&2
+if ! run-clang-tidy -p build -j "$jobs" -quiet "$PWD/(src|tools)/" >build/clang-tidy.log 2>&1; then
+  grep -E "(warning|error):" build/clang-tidy.log | sort -u >&2 || cat build/clang-tidy.log >&2
+  exit 1
+fi
 echo "setup: all tests passed" >&2

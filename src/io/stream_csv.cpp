@@ -33,7 +33,7 @@ std::vector<std::string> splitFields(std::string_view line) {
   return fields;
 }
 
-Error parseError(const std::string& source, std::size_t line, std::string message) {
+Error parseError(const std::string& source, std::size_t line, const std::string& message) {
   return Error{ErrorCode::ParseError, source + ":" + std::to_string(line) + ": " + message};
 }
 

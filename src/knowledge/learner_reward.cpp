@@ -376,11 +376,9 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
   for (std::size_t a = 0; a < kept.experiences.size(); ++a) {
     Experience& mine = kept.experiences[a];
     const Experience theirs = gone.experiences[a];
-    if (mine == Experience::None || (mine == Experience::Neutral && theirs != Experience::None)) {
-      mine = theirs;
-    } else if (contradicts(mine, theirs) && gone_is_larger) {
-      mine = theirs;
-    }
+    const bool mine_is_empty =
+        mine == Experience::None || (mine == Experience::Neutral && theirs != Experience::None);
+    if (mine_is_empty || (contradicts(mine, theirs) && gone_is_larger)) mine = theirs;
   }
   kept.objects += gone.objects;
   const CategoryId gone_id = gone.id;

@@ -48,7 +48,7 @@ struct SurveyTable {
     (void)bgrOfLab(lab.front());
   }
 
-  std::size_t nearest(cv::Vec3f to) const {
+  std::size_t nearest(const cv::Vec3f& to) const {
     std::size_t best = 0;
     double best_distance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < lab.size(); ++i) {
@@ -77,7 +77,7 @@ ColorClass classOfColorName(std::string_view name) {
   return parseColorClass(last).value_or(ColorClass::Other);
 }
 
-const NamedColor& nearestSurveyColor(cv::Vec3f bgr) { return kSurvey[table().nearest(labOf(bgr))]; }
+const NamedColor& nearestSurveyColor(const cv::Vec3f& bgr) { return kSurvey[table().nearest(labOf(bgr))]; }
 
 cv::Vec3f sampleSurveyColor(ColorClass color, Rng& rng, std::string_view* name) {
   const SurveyTable& survey = table();

@@ -201,7 +201,7 @@ cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const Distanc
       if (factor >= 1.0f || factor < kDarkestShadow) continue;
       bool shadow = true;
       for (int c = 0; c < 3 && shadow; ++c) {
-        const float expected = factor * model[static_cast<std::size_t>(3 + c)];
+        const float expected = factor * model[3 + static_cast<std::size_t>(c)];
         shadow = std::fabs(color[x][c] - expected) <= tolerance * expected + noise;
       }
       if (!shadow) continue;

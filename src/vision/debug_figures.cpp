@@ -20,9 +20,12 @@ DebugFigures drawDebugFigures(const cv::Mat& original, const Segmentation& segme
   const cv::Scalar red(0, 0, 255);
   const int thickness = std::max(1, original.cols / 320);
   cv::rectangle(figures.quarters, box, red, thickness);
-  // The split the color extractor uses: the middle column and row of the working box.
-  const int mid_x = cvRound((b.x + b.width / 2) * to_original);
-  const int mid_y = cvRound((b.y + b.height / 2) * to_original);
+  // The split the color extractor uses: the middle column and row of the working box, whole
+  // pixels of it.
+  const int half_width = b.width / 2;
+  const int half_height = b.height / 2;
+  const int mid_x = cvRound((b.x + half_width) * to_original);
+  const int mid_y = cvRound((b.y + half_height) * to_original);
   cv::line(figures.quarters, {mid_x, box.y}, {mid_x, box.y + box.height}, red, thickness);
   cv::line(figures.quarters, {box.x, mid_y}, {box.x + box.width, mid_y}, red, thickness);
 

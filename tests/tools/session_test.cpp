@@ -113,6 +113,9 @@ TEST(Session, CrashSafetyUnderKill9) {
     std::ofstream out(csv);
     io::writeStreamCsv(out, eval::sorting::shuffled(stream, rng));
   }
+  // Runs whose kill landed while steps were being stored: the test has checked nothing unless
+  // some did.
+  std::size_t checked = 0;
   for (int run = 0; run < 12; ++run) {
     const auto kb = (dir / ("kb" + std::to_string(run) + ".db")).string();
     const auto out = (dir / ("out" + std::to_string(run) + ".txt")).string();
@@ -142,7 +145,9 @@ TEST(Session, CrashSafetyUnderKill9) {
     std::int64_t acknowledged = 0;
     while (std::getline(printed, line)) acknowledged += line.rfind("stored episode", 0) == 0;
     EXPECT_GE(store->episodeCount(), acknowledged) << "run " << run;
+    if (WIFSIGNALED(status) && store->episodeCount() > 0) ++checked;
   }
+  EXPECT_GT(checked, 0u) << "no kill landed while the session was storing steps";
 }
 
 }  // namespace

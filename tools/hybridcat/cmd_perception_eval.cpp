@@ -144,7 +144,7 @@ void printComparison(std::ostream& out,
       << second.matrix->total() << " objects\n\n";
 }
 
-int runCrossValidation(const PerceptionEvalOptions& o, std::vector<io::LabelRow> rows) {
+int runCrossValidation(const PerceptionEvalOptions& o, const std::vector<io::LabelRow>& rows) {
   auto perception = o.perception.options();
   if (!perception) return reportError(perception.error());
   auto palette = resolvePalette(o.palette);
@@ -226,7 +226,7 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
   if (o.cross_validate > 0) {
     auto rows = io::readLabelsCsv(o.labels);
     if (!rows) return reportError(rows.error());
-    return runCrossValidation(o, std::move(*rows));
+    return runCrossValidation(o, *rows);
   }
   auto perception = o.perception.resolve();
   if (!perception) return reportError(perception.error());

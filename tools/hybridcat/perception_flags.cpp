@@ -93,7 +93,7 @@ Result<render::Palette> resolvePalette(const std::string& palette) {
                "--palette: unknown palette '" + palette + "' (ranges or survey)"};
 }
 
-void addColorInputsOption(CLI::App& command, std::string& color_inputs, std::string when) {
+void addColorInputsOption(CLI::App& command, std::string& color_inputs, const std::string& when) {
   command
       .add_option("--color-inputs", color_inputs,
                   when +

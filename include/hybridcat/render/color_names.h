@@ -36,7 +36,7 @@ ColorClass classOfColorName(std::string_view name);
 
 /// The survey color nearest to `bgr` (BGR in [0, 1], sRGB) by Euclidean distance in CIE
 /// L*a*b* (Delta E 1976).
-const NamedColor& nearestSurveyColor(cv::Vec3f bgr);
+const NamedColor& nearestSurveyColor(const cv::Vec3f& bgr);
 
 /// How far the survey palette moves a surface color away from the survey color it starts
 /// from, in Delta E (uniformly inside a ball of this radius in L*a*b*).
