@@ -81,6 +81,20 @@ if(HYBRIDCAT_BUILD_TOOLS)
   add_dependencies(cli_tests hybridcat_cli)
 endif()
 
+# The transcripts in README.md and docs/ are what the tool prints today (tests/docs explains the
+# markers). Under the sanitizers the same commands run in the other tests.
+if(HYBRIDCAT_BUILD_TOOLS AND NOT HYBRIDCAT_SANITIZE)
+  add_test(NAME docs_transcripts_are_current
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_transcripts.sh $<TARGET_FILE:hybridcat_cli>)
+  set_tests_properties(docs_transcripts_are_current PROPERTIES TIMEOUT 600)
+  # ... and the check fails on a transcript that the tool does not print.
+  add_test(NAME docs_transcripts_check_refuses_a_stale_one
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_transcripts.sh $<TARGET_FILE:hybridcat_cli>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/docs/stale_transcript.md)
+  set_tests_properties(docs_transcripts_check_refuses_a_stale_one PROPERTIES
+    PASS_REGULAR_EXPRESSION "transcripts: 1 checked, 1 failing")
+endif()
+
 # `hybridcat train` with its defaults must rewrite the shipped models byte for byte. Too slow to
 # be worth running under the sanitizers, which check the same code in the other tests.
 if(HYBRIDCAT_BUILD_TOOLS AND NOT HYBRIDCAT_SANITIZE)
