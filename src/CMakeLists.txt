@@ -12,8 +12,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml videoio)
 # the action set, and the object stream.
 hybridcat_add_module(core
   SOURCES
-    core/action_set.cpp core/error.cpp core/format.cpp core/name_rules.cpp core/rng.cpp
-    core/schema.cpp)
+    core/action_set.cpp core/error.cpp core/format.cpp core/name_rules.cpp core/provenance.cpp
+    core/rng.cpp core/schema.cpp)
 target_include_directories(hybridcat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
 # The paper's symbolic knowledge: categories, interval vectors, experiences, similarity,
@@ -59,7 +59,8 @@ hybridcat_add_module(vision DEPENDS imaging learning
 
 # File formats: the knowledge JSON, the SQLite knowledge store, stream and label CSV files.
 hybridcat_add_module(io DEPENDS knowledge
-  SOURCES io/knowledge_dot.cpp io/knowledge_json.cpp io/knowledge_store.cpp io/labels_csv.cpp io/stream_csv.cpp
+  SOURCES io/knowledge_dot.cpp io/knowledge_json.cpp io/knowledge_store.cpp io/labels_csv.cpp io/provenance_json.cpp
+          io/stream_csv.cpp
   PUBLIC_LIBS nlohmann_json::nlohmann_json
   PRIVATE_LIBS SQLite::SQLite3)
 

@@ -15,6 +15,7 @@ add_subdirectory(architecture)
 
 hybridcat_add_test_suite(core_tests
   core/format_test.cpp
+  core/provenance_test.cpp
   core/result_test.cpp
   core/rng_test.cpp
   core/schema_test.cpp)

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <ctime>
 
+#include "hybridcat/core/provenance.h"
 #include "hybridcat/io/knowledge_json.h"
 #include "sqlite_database.h"
 
@@ -31,15 +32,6 @@ CREATE TABLE episodes (id INTEGER PRIMARY KEY, time TEXT NOT NULL, source TEXT N
 bool fileExists(const std::string& path) {
   struct stat info {};
   return ::stat(path.c_str(), &info) == 0;
-}
-
-std::string utcNow() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buffer;
 }
 
 Error storeError(const std::string& path, const std::string& what) {
@@ -102,9 +94,12 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
     if (auto s = impl.configure(); !s) return s.error();
     if (auto s = execute(impl.db, "BEGIN IMMEDIATE;", path); !s) return s.error();
     if (auto s = execute(impl.db, kSchemaSql, path); !s) return s.error();
+    const Provenance provenance = makeProvenance(kStoreFormat, kVersion);
     for (const auto& [key, value] : {std::pair<std::string, std::string>{"format", kStoreFormat},
                                      {"version", std::to_string(kVersion)},
                                      {"created", utcNow()},
+                                     {"created_by", "hybridcat " + provenance.hybridcat},
+                                     {"created_on", provenance.host},
                                      {"initial_state", knowledgeToJson(initial).dump()}}) {
       Statement insert(impl.db, "INSERT INTO meta (key, value) VALUES (?, ?)");
       insert.bind(1, key);

@@ -77,7 +77,9 @@ ColorClass classOfColorName(std::string_view name) {
   return parseColorClass(last).value_or(ColorClass::Other);
 }
 
-const NamedColor& nearestSurveyColor(const cv::Vec3f& bgr) { return kSurvey[table().nearest(labOf(bgr))]; }
+const NamedColor& nearestSurveyColor(const cv::Vec3f& bgr) {
+  return kSurvey[table().nearest(labOf(bgr))];
+}
 
 cv::Vec3f sampleSurveyColor(ColorClass color, Rng& rng, std::string_view* name) {
   const SurveyTable& survey = table();

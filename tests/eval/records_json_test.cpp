@@ -36,8 +36,7 @@ RunRecord twoStepRun() {
 }
 
 TEST(RecordsJson, PercentilesNeverReachedAreNull) {
-  const auto json =
-      percentilesToJson({std::numeric_limits<double>::infinity(), 2, 9, 10});
+  const auto json = percentilesToJson({std::numeric_limits<double>::infinity(), 2, 9, 10});
   EXPECT_TRUE(json["median"].is_null());
   EXPECT_EQ(json["p10"], 2.0);
   EXPECT_EQ(json["p90"], 9.0);

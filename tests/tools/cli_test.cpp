@@ -181,6 +181,9 @@ TEST(Cli, SweepWritesTableAndFigures) {
   std::ifstream csv(dir / "sweep.csv");
   std::string line;
   int rows = -1;  // header
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("# hybridcat ", 0), 0u) << line;
+  EXPECT_NE(line.find("format hybridcat-sweep 1"), std::string::npos) << line;
   while (std::getline(csv, line)) ++rows;
   // Variants (exact, uncertain, continuous, images) x theta_mc x delta_aw.
   EXPECT_EQ(rows, 4 * 3 * 3);
@@ -237,7 +240,7 @@ TEST(Cli, KnowledgeStoreShowExportImportGraph) {
   EXPECT_EQ(json["categories"].size(), 3u);  // the finished scenario's desired categories
   EXPECT_TRUE(json["weights"].contains("color"));
 
-  // export -> import into a new store -> export gives the same text.
+  // export -> import into a new store -> export gives the same text, but for when it was made.
   const std::string exported = (dir / "export.json").string();
   ASSERT_EQ(run("kb --kb " + kb + " export --json -o " + exported).exit_code, 0);
   const std::string copy = (dir / "copy.db").string();
@@ -246,7 +249,14 @@ TEST(Cli, KnowledgeStoreShowExportImportGraph) {
   std::ifstream in(exported);
   const std::string original((std::istreambuf_iterator<char>(in)),
                              std::istreambuf_iterator<char>());
-  EXPECT_EQ(again.out, original);
+  auto without_time = [](const std::string& text) {
+    auto parsed = nlohmann::json::parse(text);
+    EXPECT_EQ(parsed["provenance"]["format"], "hybridcat-knowledge");
+    EXPECT_FALSE(parsed["provenance"]["time"].get<std::string>().empty());
+    parsed["provenance"].erase("time");
+    return parsed.dump(2);
+  };
+  EXPECT_EQ(without_time(again.out), without_time(original));
 
   ASSERT_EQ(run("kb --kb " + kb + " graph -o " + (dir / "graph.svg").string()).exit_code, 0);
   std::ifstream svg(dir / "graph.svg");

@@ -14,6 +14,7 @@
 #include "hybridcat/io/knowledge_dot.h"
 #include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/io/knowledge_store.h"
+#include "hybridcat/io/provenance_json.h"
 #include "hybridcat/knowledge/weights.h"
 #include "shell.h"
 #include "text_table.h"
@@ -110,7 +111,10 @@ int show(const KbOptions& o) {
 int exportKnowledge(const KbOptions& o) {
   auto store = io::KnowledgeStore::open(o.kb);
   if (!store) return reportError(store.error());
-  const std::string text = io::knowledgeToJson(store->currentState()).dump(2) + "\n";
+  nlohmann::json knowledge = io::knowledgeToJson(store->currentState());
+  knowledge["provenance"] =
+      io::provenanceToJson(makeProvenance(io::kKnowledgeFormat, io::kKnowledgeVersion));
+  const std::string text = knowledge.dump(2) + "\n";
   if (o.output.empty() || o.output == "-") {
     std::cout << text;
     return kExitOk;

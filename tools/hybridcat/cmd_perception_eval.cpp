@@ -16,6 +16,7 @@
 #include "hybridcat/eval/perception/evaluation_json.h"
 #include "hybridcat/eval/perception/feature_neighbours.h"
 #include "hybridcat/eval/statistics.h"
+#include "hybridcat/io/provenance_json.h"
 #include "hybridcat/render/dataset.h"
 #include "perception_flags.h"
 #include "text_table.h"
@@ -176,6 +177,8 @@ int runCrossValidation(const PerceptionEvalOptions& o, const std::vector<io::Lab
   }
   if (o.json) {
     nlohmann::json out;
+    out["provenance"] = io::provenanceToJson(makeProvenance(
+        "hybridcat-perception-eval", 1, o.perception.mode + " segmentation, cross-validated"));
     out["images"] = rows.size();
     out["mode"] = o.perception.mode;
     out["source"] = o.labels;
@@ -267,6 +270,9 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
   };
   if (o.json) {
     nlohmann::json out;
+    out["provenance"] = io::provenanceToJson(
+        makeProvenance("hybridcat-perception-eval", 1, o.perception.mode + " segmentation",
+                       o.labels.empty() ? std::optional<std::uint64_t>(o.seed) : std::nullopt));
     out["images"] = result.images;
     out["mode"] = o.perception.mode;
     out["source"] = o.labels.empty() ? "renders" : o.labels;

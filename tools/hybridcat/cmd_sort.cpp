@@ -13,6 +13,7 @@
 #include "hybridcat/eval/sorting/summary_json.h"
 #include "hybridcat/eval/stream_run.h"
 #include "hybridcat/io/knowledge_json.h"
+#include "hybridcat/io/provenance_json.h"
 #include "hybridcat/io/stream_csv.h"
 #include "hybridcat/knowledge/weights.h"
 #include "learner_flags.h"
@@ -226,6 +227,8 @@ int runSort(const SortOptions& o) {
 
   if (o.json) {
     nlohmann::json out;
+    out["provenance"] = io::provenanceToJson(
+        makeProvenance("hybridcat-sort", 1, o.learner.describe(), o.scenario.seed));
     out["input"] = description;
     out["seed"] = o.scenario.seed;
     out["learner"] = io::optionsToJson(*learner);
@@ -239,6 +242,9 @@ int runSort(const SortOptions& o) {
     return kExitOk;
   }
   if (o.csv) {
+    std::cout << provenanceComment(makeProvenance("hybridcat-sort-runs", 1, o.learner.describe(),
+                                                  o.scenario.seed))
+              << '\n';
     eval::writeRunsCsv(result->runs, std::cout);
     return kExitOk;
   }

@@ -9,6 +9,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/core/provenance.h"
 #include "hybridcat/eval/sorting/experiment.h"
 #include "hybridcat/io/stream_csv.h"
 #include "scenario_flags.h"
@@ -47,11 +48,16 @@ int runStreamCommand(const StreamOptions& o) {
   auto change = o.rule_change.resolve(stream);
   if (!change) return reportError(change.error());
   if (*change) stream = eval::sorting::withRuleChange(std::move(stream), **change);
+  // The stream reader skips comment lines before the header.
+  const std::string provenance =
+      provenanceComment(makeProvenance("hybridcat-stream", 1, {}, o.scenario.seed));
   if (o.output.empty() || o.output == "-") {
+    std::cout << provenance << '\n';
     io::writeStreamCsv(std::cout, stream);
     return kExitOk;
   }
   std::ofstream out(o.output);
+  out << provenance << '\n';
   if (out) io::writeStreamCsv(out, stream);
   if (!out) return reportError({ErrorCode::IoError, o.output + ": cannot write"});
   return kExitOk;

@@ -80,7 +80,9 @@ int runSweepCommand(const SweepCommandOptions& o) {
   auto cells = eval::sorting::runSweep(
       options, [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   if (!cells) return reportError(cells.error());
-  if (auto status = writeSweepOutputs(o.out, options, *cells); !status) {
+  const Provenance provenance =
+      makeProvenance("hybridcat-sweep", 1, o.learner.describe(), o.scenario.seed);
+  if (auto status = writeSweepOutputs(o.out, options, *cells, provenance); !status) {
     return reportError(status.error());
   }
 

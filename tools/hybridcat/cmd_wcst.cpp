@@ -11,6 +11,7 @@
 #include "hybridcat/eval/wcst/card_test.h"
 #include "hybridcat/eval/wcst/card_test_json.h"
 #include "hybridcat/io/knowledge_json.h"
+#include "hybridcat/io/provenance_json.h"
 #include "learner_flags.h"
 #include "text_table.h"
 #include "wcst_plot.h"
@@ -52,6 +53,17 @@ void printTrace(const TestRecord& test, std::ostream& out) {
                   test.score.perseverative[t] ? "yes" : "", weights});
   }
   table.print(out);
+}
+
+// The agent, protocol and key cards, and for the learner its configuration.
+std::string configuration(const WcstOptions& o) {
+  std::string text = "agent " + o.agent + ", protocol " + o.protocol;
+  if (o.agent == "learner")
+    text.append(", key cards ")
+        .append(o.key_cards)
+        .append(", learner ")
+        .append(o.learner.describe());
+  return text;
 }
 
 int runWcst(const WcstOptions& o) {
@@ -97,6 +109,8 @@ int runWcst(const WcstOptions& o) {
 
   if (o.json) {
     nlohmann::json out;
+    out["provenance"] =
+        io::provenanceToJson(makeProvenance("hybridcat-wcst", 1, configuration(o), o.first_seed));
     out["protocol"] = o.protocol;
     out["agent"] = o.agent;
     out["card_cap"] = options.protocol.card_cap;
@@ -112,6 +126,9 @@ int runWcst(const WcstOptions& o) {
     return kExitOk;
   }
   if (o.csv) {
+    std::cout << provenanceComment(
+                     makeProvenance("hybridcat-wcst-tests", 1, configuration(o), o.first_seed))
+              << '\n';
     eval::wcst::writeTestsCsv(*tests, std::cout);
     return kExitOk;
   }

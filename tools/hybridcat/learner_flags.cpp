@@ -48,4 +48,10 @@ std::string describeOptions(const knowledge::LearnerOptions& options) {
   return text;
 }
 
+std::string LearnerFlags::describe() const {
+  std::string text = config;
+  for (const std::string& o : overrides) text.append(" --set ").append(o);
+  return text;
+}
+
 }  // namespace hybridcat::cli

@@ -20,6 +20,8 @@ struct LearnerFlags {
 
   /// The configuration with the overrides applied, validated.
   Result<knowledge::LearnerOptions> resolve() const;
+  /// As a person would type it: "default --set theta_mc=0.5".
+  std::string describe() const;
 };
 
 /// --config (defaulting to flags.config as set by the caller) and --set.

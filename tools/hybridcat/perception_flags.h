@@ -42,7 +42,8 @@ Result<render::Palette> resolvePalette(const std::string& palette);
 
 /// --color-inputs: which L*a*b* channels the color network is trained on (ab or abl); `when`
 /// starts the help text (e.g. "with --cross-validate: ").
-void addColorInputsOption(CLI::App& command, std::string& color_inputs,
+void addColorInputsOption(CLI::App& command,
+                          std::string& color_inputs,
                           const std::string& when = "");
 Result<vision::ColorInputs> resolveColorInputs(const std::string& color_inputs);
 

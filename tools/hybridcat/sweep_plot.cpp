@@ -21,7 +21,8 @@ std::string number(double value) {
 
 Status writeSweepOutputs(const std::string& directory,
                          const eval::sorting::SweepOptions& options,
-                         const std::vector<eval::sorting::SweepCell>& cells) {
+                         const std::vector<eval::sorting::SweepCell>& cells,
+                         const Provenance& provenance) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(directory, ec);
@@ -30,6 +31,7 @@ Status writeSweepOutputs(const std::string& directory,
 
   {
     std::ofstream csv(dir / "sweep.csv");
+    csv << provenanceComment(provenance) << '\n';
     eval::sorting::writeSweepCsv(cells, csv);
     if (!csv) return Error{ErrorCode::IoError, (dir / "sweep.csv").string() + ": cannot write"};
   }

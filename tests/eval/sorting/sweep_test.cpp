@@ -54,10 +54,10 @@ TEST(Sweep, RangeIncludesTheLastValue) {
 
 TEST(Sweep, GoodInEveryVariantNeedsEveryVariantsCellGood) {
   std::vector<SweepCell> cells(4);
-  cells[0].summary.reached_fraction = 1.0;  // variant 1, cell 1
+  cells[0].summary.reached_fraction = 1.0;   // variant 1, cell 1
   cells[1].summary.reached_fraction = 0.95;  // variant 1, cell 2
-  cells[2].summary.reached_fraction = 0.9;  // variant 2, cell 1: exactly the bound
-  cells[3].summary.reached_fraction = 0.5;  // variant 2, cell 2
+  cells[2].summary.reached_fraction = 0.9;   // variant 2, cell 1: exactly the bound
+  cells[3].summary.reached_fraction = 0.5;   // variant 2, cell 2
   EXPECT_EQ(goodInEveryVariant(cells, 2), (std::vector<bool>{true, false}));
 }
 
