@@ -14,6 +14,7 @@ endfunction()
 add_subdirectory(architecture)
 
 hybridcat_add_test_suite(core_tests
+  core/enum_names_test.cpp
   core/format_test.cpp
   core/provenance_test.cpp
   core/result_test.cpp

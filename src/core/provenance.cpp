@@ -28,10 +28,12 @@ std::string utcNow() {
   return buffer;
 }
 
-Provenance makeProvenance(std::string format, int format_version, std::string configuration,
+Provenance makeProvenance(std::string format,
+                          int format_version,
+                          std::string configuration,
                           std::optional<std::uint64_t> seed) {
-  return {kVersion,        std::move(format), format_version, std::move(configuration),
-          seed,            utcNow(),          hostName()};
+  return {kVersion, std::move(format), format_version, std::move(configuration),
+          seed,     utcNow(),          hostName()};
 }
 
 std::string provenanceComment(const Provenance& p) {

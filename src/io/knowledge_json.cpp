@@ -54,7 +54,8 @@ json parametersToJson() {
     presets.push_back(optionsToJson(LearnerOptions::preset(name).value()));
   json out = json::array();
   for (const ParameterInfo& p : learnerParameters()) {
-    json entry{{"name", p.name}, {"description", p.description}};
+    json entry{{"name", p.name}, {"description", p.description}, {"group", p.group}};
+    if (!p.acts_only_with.empty()) entry["acts_only_with"] = p.acts_only_with;
     if (p.numeric) {
       entry["min"] = p.min;
       entry["max"] = p.max;

@@ -4,70 +4,64 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <map>
+
+#include "hybridcat/core/enum_names.h"
 
 namespace hybridcat::knowledge {
 namespace {
 
-template <typename Enum, std::size_t N>
-struct EnumNames {
-  std::array<std::pair<Enum, std::string_view>, N> entries;
-
-  std::string_view name(Enum value) const {
-    for (const auto& [v, n] : entries) {
-      if (v == value) return n;
-    }
-    return "?";
-  }
-  std::optional<Enum> parse(std::string_view text) const {
-    for (const auto& [v, n] : entries) {
-      if (n == text) return v;
-    }
-    return std::nullopt;
-  }
-  std::vector<std::string> names() const {
-    std::vector<std::string> out;
-    for (const auto& entry : entries) out.emplace_back(entry.second);
-    return out;
-  }
-};
-
-constexpr EnumNames<FitTieRule, 3> kFitTieNames{{{{FitTieRule::MostSpecific, "most-specific"},
+constexpr EnumNames<FitTieRule, 3> kFitTieNames{"fit_tie",
+                                                {{{FitTieRule::MostSpecific, "most-specific"},
                                                   {FitTieRule::MostObjects, "most-objects"},
                                                   {FitTieRule::Newest, "newest"}}}};
 constexpr EnumNames<SharedNegative, 2> kSharedNegativeNames{
+    "shared_negative",
     {{{SharedNegative::Agreement, "agreement"}, {SharedNegative::NoEvidence, "no-evidence"}}}};
 constexpr EnumNames<DistinctPositives, 2> kDistinctPositivesNames{
+    "distinct_positives",
     {{{DistinctPositives::Ignore, "ignore"}, {DistinctPositives::Disagreement, "disagreement"}}}};
 constexpr EnumNames<UntriedChoice, 2> kUntriedChoiceNames{
+    "untried_choice",
     {{{UntriedChoice::Uniform, "uniform"}, {UntriedChoice::UnclaimedFirst, "unclaimed-first"}}}};
 constexpr EnumNames<MergeAdaption, 2> kMergeAdaptionNames{
+    "merge_adaption",
     {{{MergeAdaption::Always, "always"}, {MergeAdaption::Differing, "differing"}}}};
 constexpr EnumNames<AnalogyFrom, 2> kAnalogyFromNames{
+    "analogy_from",
     {{{AnalogyFrom::Positive, "positive"}, {AnalogyFrom::NonNegative, "non-negative"}}}};
 constexpr EnumNames<Contradiction, 3> kContradictionNames{
+    "contradiction",
     {{{Contradiction::Split, "split"},
       {Contradiction::OverwriteIdentical, "overwrite-identical"},
       {Contradiction::OverwriteRepeated, "overwrite-repeated"}}}};
 constexpr EnumNames<WorldChange, 2> kWorldChangeNames{
+    "world_change",
     {{{WorldChange::KeepOthers, "keep-others"}, {WorldChange::ForgetAll, "forget-all"}}}};
 constexpr EnumNames<WorldChangeWeights, 2> kWorldChangeWeightsNames{
+    "world_change_weights",
     {{{WorldChangeWeights::Keep, "keep"}, {WorldChangeWeights::Equalize, "equalize"}}}};
 constexpr EnumNames<WeightEvidence, 2> kWeightEvidenceNames{
+    "weight_evidence",
     {{{WeightEvidence::PaperCases, "paper-cases"},
       {WeightEvidence::EveryWitness, "every-witness"}}}};
 constexpr EnumNames<FeatureSimilarity, 3> kFeatureSimilarityNames{
+    "feature_similarity",
     {{{FeatureSimilarity::Paper, "paper"},
       {FeatureSimilarity::ExpectedNearest, "expected-nearest"},
       {FeatureSimilarity::Expected, "expected"}}}};
 constexpr EnumNames<AnalogyRule, 2> kAnalogyRuleNames{
+    "analogy_rule",
     {{{AnalogyRule::MostSimilarLender, "most-similar-lender"},
       {AnalogyRule::EvidenceVote, "evidence-vote"}}}};
 constexpr EnumNames<MergeEvidence, 4> kMergeEvidenceNames{
+    "merge_evidence",
     {{{MergeEvidence::Similarity, "similarity"},
       {MergeEvidence::SharedPositive, "shared-positive"},
       {MergeEvidence::SamePositives, "same-positives"},
       {MergeEvidence::OnePositive, "one-positive"}}}};
 constexpr EnumNames<MergeConflict, 3> kMergeConflictNames{
+    "merge_conflict",
     {{{MergeConflict::KeepLarger, "keep-larger"},
       {MergeConflict::Refuse, "refuse"},
       {MergeConflict::RefuseDistinct, "refuse-distinct"}}}};
@@ -95,13 +89,54 @@ struct Accessor {
   std::function<bool(LearnerOptions&, std::string_view)> set;  // false: not a valid value
 };
 
+// What each option tunes, and the reading an option needs to act at all.
+std::string groupOf(std::string_view name) {
+  static const std::map<std::string_view, std::string_view> kGroups{
+      {"rho_ra", "exploration"},
+      {"delta_aw", "weights"},
+      {"theta_mc", "merging"},
+      {"theta_mf", "categories"},
+      {"theta_wc", "world changes"},
+      {"fit_tie", "categories"},
+      {"shared_negative", "merging"},
+      {"distinct_positives", "merging"},
+      {"merge_conflict", "merging"},
+      {"untried_choice", "action selection"},
+      {"merge_adaption", "weights"},
+      {"contradiction", "world changes"},
+      {"world_change", "world changes"},
+      {"world_change_weights", "world changes"},
+      {"weight_evidence", "weights"},
+      {"analogy_from", "action selection"},
+      {"feature_similarity", "similarity"},
+      {"analogy_rule", "action selection"},
+      {"analogy_tau", "action selection"},
+      {"theta_mn", "merging"},
+      {"merge_evidence", "merging"},
+  };
+  const auto found = kGroups.find(name);
+  return found == kGroups.end() ? std::string() : std::string(found->second);
+}
+
+std::string actsOnlyWith(std::string_view name) {
+  static const std::map<std::string_view, std::string_view> kNeeds{
+      {"theta_wc", "world_change=forget-all"},
+      {"world_change_weights", "world_change=forget-all"},
+      {"analogy_tau", "analogy_rule=evidence-vote"},
+      {"theta_mn", "merge_evidence=shared-positive"},
+  };
+  const auto found = kNeeds.find(name);
+  return found == kNeeds.end() ? std::string() : std::string(found->second);
+}
+
 Accessor numeric(std::string name,
                  std::string description,
                  double min,
                  double max,
                  double LearnerOptions::*field) {
   Accessor accessor;
-  accessor.info = {std::move(name), std::move(description), true, min, max, {}};
+  accessor.info = {name,          std::move(description), true, min, max, {},
+                   groupOf(name), actsOnlyWith(name)};
   accessor.get = [field](const LearnerOptions& o) { return formatNumber(o.*field); };
   accessor.number = [field](const LearnerOptions& o) { return o.*field; };
   accessor.set = [field](LearnerOptions& o, std::string_view text) {
@@ -119,12 +154,13 @@ Accessor choice(std::string name,
                 const EnumNames<Enum, N>& names,
                 Enum LearnerOptions::*field) {
   Accessor accessor;
-  accessor.info = {std::move(name), std::move(description), false, 0.0, 0.0, names.names()};
+  accessor.info = {name, std::move(description), false,         0.0,
+                   0.0,  names.names(),          groupOf(name), actsOnlyWith(name)};
   accessor.get = [field, &names](const LearnerOptions& o) {
     return std::string(names.name(o.*field));
   };
   accessor.set = [field, &names](LearnerOptions& o, std::string_view text) {
-    auto value = names.parse(text);
+    auto value = names.find(text);
     if (!value) return false;
     o.*field = *value;
     return true;
@@ -202,6 +238,27 @@ Error unknownParameter(std::string_view name) {
 }
 
 }  // namespace
+
+const EnumNames<FitTieRule, 3>& enumNames(FitTieRule) { return kFitTieNames; }
+const EnumNames<SharedNegative, 2>& enumNames(SharedNegative) { return kSharedNegativeNames; }
+const EnumNames<DistinctPositives, 2>& enumNames(DistinctPositives) {
+  return kDistinctPositivesNames;
+}
+const EnumNames<UntriedChoice, 2>& enumNames(UntriedChoice) { return kUntriedChoiceNames; }
+const EnumNames<MergeAdaption, 2>& enumNames(MergeAdaption) { return kMergeAdaptionNames; }
+const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom) { return kAnalogyFromNames; }
+const EnumNames<Contradiction, 3>& enumNames(Contradiction) { return kContradictionNames; }
+const EnumNames<WorldChange, 2>& enumNames(WorldChange) { return kWorldChangeNames; }
+const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights) {
+  return kWorldChangeWeightsNames;
+}
+const EnumNames<WeightEvidence, 2>& enumNames(WeightEvidence) { return kWeightEvidenceNames; }
+const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity) {
+  return kFeatureSimilarityNames;
+}
+const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule) { return kAnalogyRuleNames; }
+const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence) { return kMergeEvidenceNames; }
+const EnumNames<MergeConflict, 3>& enumNames(MergeConflict) { return kMergeConflictNames; }
 
 std::string_view toString(FitTieRule value) { return kFitTieNames.name(value); }
 std::string_view toString(FeatureSimilarity value) { return kFeatureSimilarityNames.name(value); }
@@ -308,6 +365,38 @@ Status setParameter(LearnerOptions& options, std::string_view name, std::string_
   }
   if (auto error = candidate.validate()) return *error;
   options = candidate;
+  return Ok{};
+}
+
+Status applyAssignments(LearnerOptions& options, const std::vector<std::string>& assignments) {
+  LearnerOptions changed = options;
+  std::vector<std::string> assigned;
+  for (const std::string& assignment : assignments) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos) {
+      return Error{ErrorCode::InvalidArgument,
+                   "'" + assignment + "': expected name=value (see hybridcat params)"};
+    }
+    const std::string name = assignment.substr(0, equals);
+    if (auto status = setParameter(changed, name, assignment.substr(equals + 1)); !status) {
+      return status.error();
+    }
+    assigned.push_back(name);
+  }
+  // As a whole: an option set where it cannot act is a mistake, not a no-op to keep quiet.
+  for (const std::string& name : assigned) {
+    const std::string needs = findAccessor(name)->info.acts_only_with;
+    if (needs.empty()) continue;
+    const auto equals = needs.find('=');
+    const std::string reading = needs.substr(0, equals);
+    const std::string current = getParameter(changed, reading).value();
+    if (current != needs.substr(equals + 1)) {
+      return Error{ErrorCode::InvalidArgument, name + " acts only with " + needs + ", and " +
+                                                   reading + " is " + current +
+                                                   " here: set both, or neither"};
+    }
+  }
+  options = changed;
   return Ok{};
 }
 

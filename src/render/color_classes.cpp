@@ -42,40 +42,25 @@ double uniform(Rng& rng, double from, double to) { return from + (to - from) * r
 
 }  // namespace
 
-std::string_view toString(ColorClass color) {
-  switch (color) {
-    case ColorClass::Red:
-      return "red";
-    case ColorClass::Green:
-      return "green";
-    case ColorClass::Yellow:
-      return "yellow";
-    case ColorClass::Brown:
-      return "brown";
-    case ColorClass::Other:
-      return "other";
-  }
-  return "unknown";
-}
+namespace {
+constexpr EnumNames<ColorClass, 5> kColorClassNames{"color",
+                                                    {{{ColorClass::Red, "red"},
+                                                      {ColorClass::Green, "green"},
+                                                      {ColorClass::Yellow, "yellow"},
+                                                      {ColorClass::Brown, "brown"},
+                                                      {ColorClass::Other, "other"}}}};
+}  // namespace
 
-std::optional<ColorClass> parseColorClass(std::string_view name) {
-  for (ColorClass color : {ColorClass::Red, ColorClass::Green, ColorClass::Yellow,
-                           ColorClass::Brown, ColorClass::Other}) {
-    if (name == toString(color)) return color;
-  }
-  return std::nullopt;
-}
+const EnumNames<ColorClass, 5>& enumNames(ColorClass) { return kColorClassNames; }
+std::string_view toString(ColorClass color) { return kColorClassNames.name(color); }
 
-std::string_view toString(Palette palette) {
-  return palette == Palette::Survey ? "survey" : "ranges";
-}
+namespace {
+constexpr EnumNames<Palette, 2> kPaletteNames{
+    "palette", {{{Palette::Ranges, "ranges"}, {Palette::Survey, "survey"}}}};
+}  // namespace
 
-std::optional<Palette> parsePalette(std::string_view name) {
-  for (Palette palette : {Palette::Ranges, Palette::Survey}) {
-    if (name == toString(palette)) return palette;
-  }
-  return std::nullopt;
-}
+const EnumNames<Palette, 2>& enumNames(Palette) { return kPaletteNames; }
+std::string_view toString(Palette palette) { return kPaletteNames.name(palette); }
 
 std::span<const HsvRange> colorRanges(ColorClass color) {
   switch (color) {

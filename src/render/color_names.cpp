@@ -74,7 +74,7 @@ std::span<const NamedColor> surveyColors() { return kSurvey; }
 ColorClass classOfColorName(std::string_view name) {
   const auto space = name.rfind(' ');
   const std::string_view last = space == std::string_view::npos ? name : name.substr(space + 1);
-  return parseColorClass(last).value_or(ColorClass::Other);
+  return enumNames(ColorClass{}).find(last).value_or(ColorClass::Other);
 }
 
 const NamedColor& nearestSurveyColor(const cv::Vec3f& bgr) {

@@ -9,13 +9,13 @@
 
 namespace hybridcat::vision {
 
-std::string_view toString(ColorInputs inputs) { return inputs == ColorInputs::AB ? "ab" : "abl"; }
+namespace {
+constexpr EnumNames<ColorInputs, 2> kColorInputsNames{
+    "color inputs", {{{ColorInputs::AB, "ab"}, {ColorInputs::ABL, "abl"}}}};
+}  // namespace
 
-std::optional<ColorInputs> parseColorInputs(std::string_view name) {
-  if (name == "ab") return ColorInputs::AB;
-  if (name == "abl") return ColorInputs::ABL;
-  return std::nullopt;
-}
+const EnumNames<ColorInputs, 2>& enumNames(ColorInputs) { return kColorInputsNames; }
+std::string_view toString(ColorInputs inputs) { return kColorInputsNames.name(inputs); }
 
 int colorInputCount(ColorInputs inputs) { return inputs == ColorInputs::AB ? 8 : 12; }
 

@@ -146,18 +146,14 @@ cv::Mat grabCutRefined(const cv::Mat& image, const cv::Mat& mask, int iterations
 
 }  // namespace
 
-std::string_view toString(SegmentationMode mode) {
-  return mode == SegmentationMode::Fast ? "fast" : "accurate";
-}
+namespace {
+constexpr EnumNames<SegmentationMode, 2> kSegmentationModeNames{
+    "segmentation mode",
+    {{{SegmentationMode::Accurate, "accurate"}, {SegmentationMode::Fast, "fast"}}}};
+}  // namespace
 
-Result<SegmentationMode> parseSegmentationMode(std::string_view name) {
-  if (name == "accurate") return SegmentationMode::Accurate;
-  if (name == "fast") return SegmentationMode::Fast;
-  std::string message = "unknown segmentation mode '";
-  message += name;
-  message += "' (known: accurate, fast)";
-  return Error{ErrorCode::InvalidArgument, message};
-}
+const EnumNames<SegmentationMode, 2>& enumNames(SegmentationMode) { return kSegmentationModeNames; }
+std::string_view toString(SegmentationMode mode) { return kSegmentationModeNames.name(mode); }
 
 std::optional<Error> SegmentationOptions::validate() const {
   if (working_size != 0 && working_size < 32) {

@@ -18,7 +18,8 @@ TEST(Provenance, NamesTheBuildTheFormatTheRunTheTimeAndTheHost) {
   const std::string line = provenanceComment(p);
   EXPECT_EQ(line, "# hybridcat " + std::string(kVersion) +
                       "; format hybridcat-sort 1; configuration default --set theta_mc=0.5; "
-                      "seed 7; time " + p.time + "; host " + p.host);
+                      "seed 7; time " +
+                      p.time + "; host " + p.host);
   EXPECT_EQ(provenanceComment(makeProvenance("hybridcat-x", 2)).find("seed"), std::string::npos);
 }
 

@@ -89,5 +89,31 @@ TEST(Parameters, RegistryListsEveryOption) {
   }
 }
 
+TEST(Parameters, AssignmentsAreCheckedAsAWhole) {
+  LearnerOptions options = LearnerOptions::reference();  // world_change=keep-others
+  const LearnerOptions before = options;
+  const auto inert = applyAssignments(options, {"theta_wc=0.5"});
+  ASSERT_FALSE(inert.ok());
+  EXPECT_NE(inert.error().message.find("theta_wc acts only with world_change=forget-all"),
+            std::string::npos)
+      << inert.error().message;
+  EXPECT_EQ(options, before);
+  // Set together, in either order, they act.
+  ASSERT_TRUE(applyAssignments(options, {"theta_wc=0.5", "world_change=forget-all"}).ok());
+  EXPECT_EQ(options.theta_wc, 0.5);
+  EXPECT_EQ(options.world_change, WorldChange::ForgetAll);
+  EXPECT_FALSE(applyAssignments(options, {"theta_mc"}).ok());
+  EXPECT_FALSE(applyAssignments(options, {"analogy_tau=0.2"}).ok());  // needs evidence-vote
+  for (const ParameterInfo& p : learnerParameters()) EXPECT_FALSE(p.group.empty()) << p.name;
+}
+
+TEST(Parameters, EveryReadingParsesByItsTable) {
+  EXPECT_EQ(fromString<MergeEvidence>("shared-positive").value(), MergeEvidence::SharedPositive);
+  EXPECT_EQ(fromString<WorldChange>("forget-all").value(), WorldChange::ForgetAll);
+  const auto unknown = fromString<AnalogyRule>("nearest");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("unknown analogy_rule 'nearest'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hybridcat::knowledge

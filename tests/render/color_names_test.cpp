@@ -107,9 +107,9 @@ TEST(SurveyPalette, ScenesDrawTheirColorFromTheSurveyAndRepeatForASeed) {
 
 TEST(Palette, ParseAndPrintRoundTrip) {
   for (Palette palette : {Palette::Ranges, Palette::Survey}) {
-    EXPECT_EQ(parsePalette(toString(palette)), palette);
+    EXPECT_EQ(fromString<Palette>(toString(palette)).value(), palette);
   }
-  EXPECT_FALSE(parsePalette("xkcd").has_value());
+  EXPECT_FALSE(fromString<Palette>("xkcd").ok());
   EXPECT_EQ(SceneOptions{}.palette, Palette::Ranges);
 }
 

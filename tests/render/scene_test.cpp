@@ -86,9 +86,9 @@ TEST(ColorClasses, KnownClassesAreApartInHueWhereTheirValuesOverlap) {
 TEST(ColorClasses, ParseAndPrintRoundTrip) {
   for (ColorClass c : {ColorClass::Red, ColorClass::Green, ColorClass::Yellow, ColorClass::Brown,
                        ColorClass::Other}) {
-    EXPECT_EQ(parseColorClass(toString(c)), c);
+    EXPECT_EQ(fromString<ColorClass>(toString(c)).value(), c);
   }
-  EXPECT_FALSE(parseColorClass("blue").has_value());
+  EXPECT_FALSE(fromString<ColorClass>("blue").ok());
 }
 
 }  // namespace

@@ -120,10 +120,10 @@ TEST(ColorQuarterExtractor, WithLightnessAppendsEachQuartersL) {
 
 TEST(ColorInputs, NamesAndCountsRoundTrip) {
   for (ColorInputs inputs : {ColorInputs::AB, ColorInputs::ABL}) {
-    EXPECT_EQ(parseColorInputs(toString(inputs)), inputs);
+    EXPECT_EQ(fromString<ColorInputs>(toString(inputs)).value(), inputs);
     EXPECT_EQ(colorInputsWithCount(colorInputCount(inputs)), inputs);
   }
-  EXPECT_FALSE(parseColorInputs("lab").has_value());
+  EXPECT_FALSE(fromString<ColorInputs>("lab").ok());
   EXPECT_FALSE(colorInputsWithCount(9).has_value());
 }
 

@@ -1,6 +1,7 @@
 // hybridcat params: the learner's tunable options, their ranges and the presets' values.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -28,20 +29,26 @@ void addParamsCommand(CLI::App& app, Runner& runner) {
         std::cout << out.dump(2) << '\n';
         return kExitOk;
       }
-      std::vector<std::string> header{"name"};
+      std::vector<std::string> header{"group", "name"};
       header.insert(header.end(), names.begin(), names.end());
       header.insert(header.end(), {"range", "meaning"});
       TextTable table(header);
-      for (const auto& p : learnerParameters()) {
+      // By group, so that what acts together is read together.
+      std::vector<knowledge::ParameterInfo> parameters = learnerParameters();
+      std::stable_sort(parameters.begin(), parameters.end(),
+                       [](const auto& a, const auto& b) { return a.group < b.group; });
+      for (const auto& p : parameters) {
         std::string range;
         if (p.numeric) {
           range = "[" + formatNumber(p.min, 2) + ", " + formatNumber(p.max, 2) + "]";
         } else {
           for (const auto& c : p.choices) range += (range.empty() ? "" : "|") + c;
         }
-        std::vector<std::string> row{p.name};
+        std::vector<std::string> row{p.group, p.name};
         for (const auto& preset : presets) row.push_back(getParameter(preset, p.name).value());
-        row.insert(row.end(), {range, p.description});
+        std::string meaning = p.description;
+        if (!p.acts_only_with.empty()) meaning += " (acts only with " + p.acts_only_with + ")";
+        row.insert(row.end(), {range, meaning});
         table.addRow(row);
       }
       table.print(std::cout);

@@ -40,7 +40,7 @@ int runReplay(const ReplayOptions& o) {
     if (!preset) return reportError(preset.error());
     initial.options = *preset;
   }
-  if (auto status = applyOverrides(initial.options, o.overrides); !status) {
+  if (auto status = knowledge::applyAssignments(initial.options, o.overrides); !status) {
     return reportError(status.error());
   }
   auto learner = Learner::fromState(initial);

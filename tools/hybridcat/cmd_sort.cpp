@@ -142,7 +142,7 @@ void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostre
 int runSort(const SortOptions& o) {
   auto learner = o.learner.resolve();
   if (!learner) return reportError(learner.error());
-  auto variant = eval::sorting::parseSortingVariant(o.variant);
+  auto variant = fromString<eval::sorting::SortingVariant>(o.variant);
   if (!variant) return reportError(variant.error());
 
   eval::sorting::SortExperimentOptions experiment;

@@ -27,7 +27,7 @@ struct StreamOptions {
 };
 
 int runStreamCommand(const StreamOptions& o) {
-  auto variant = eval::sorting::parseSortingVariant(o.variant);
+  auto variant = fromString<eval::sorting::SortingVariant>(o.variant);
   if (!variant) return reportError(variant.error());
   auto scenario = o.scenario.resolve(*variant);
   if (!scenario) return reportError(scenario.error());

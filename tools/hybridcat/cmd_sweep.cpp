@@ -61,7 +61,7 @@ int runSweepCommand(const SweepCommandOptions& o) {
   std::stringstream in(o.variants);
   std::string name;
   while (std::getline(in, name, ',')) {
-    auto variant = eval::sorting::parseSortingVariant(name);
+    auto variant = fromString<eval::sorting::SortingVariant>(name);
     if (!variant) return reportError(variant.error());
     options.variants.push_back(*variant);
   }

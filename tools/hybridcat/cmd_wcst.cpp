@@ -72,10 +72,10 @@ int runWcst(const WcstOptions& o) {
   if (!protocol) return reportError(protocol.error());
   options.protocol = *protocol;
   if (o.cap > 0) options.protocol.card_cap = o.cap;
-  auto agent = parseAgentKind(o.agent);
+  auto agent = fromString<AgentKind>(o.agent);
   if (!agent) return reportError(agent.error());
   options.agent = *agent;
-  auto key_cards = parseKeyCards(o.key_cards);
+  auto key_cards = fromString<KeyCards>(o.key_cards);
   if (!key_cards) return reportError(key_cards.error());
   options.key_cards = *key_cards;
   auto learner = o.learner.resolve();

@@ -4,27 +4,12 @@
 
 namespace hybridcat::cli {
 
-Status applyOverrides(knowledge::LearnerOptions& options,
-                      const std::vector<std::string>& overrides) {
-  knowledge::LearnerOptions changed = options;
-  for (const std::string& assignment : overrides) {
-    const auto equals = assignment.find('=');
-    if (equals == std::string::npos) {
-      return Error{ErrorCode::InvalidArgument,
-                   "--set '" + assignment + "': expected name=value (see hybridcat params)"};
-    }
-    auto status = knowledge::setParameter(changed, assignment.substr(0, equals),
-                                          assignment.substr(equals + 1));
-    if (!status) return status.error();
-  }
-  options = changed;
-  return Ok{};
-}
-
 Result<knowledge::LearnerOptions> LearnerFlags::resolve() const {
   auto options = knowledge::LearnerOptions::preset(config);
   if (!options) return options.error();
-  if (auto status = applyOverrides(*options, overrides); !status) return status.error();
+  if (auto status = knowledge::applyAssignments(*options, overrides); !status) {
+    return Error{status.error().code, "--set: " + status.error().message};
+  }
   return options;
 }
 

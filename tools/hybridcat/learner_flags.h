@@ -27,10 +27,6 @@ struct LearnerFlags {
 /// --config (defaulting to flags.config as set by the caller) and --set.
 void addLearnerFlags(CLI::App& command, LearnerFlags& flags);
 
-/// Applies "name=value" overrides in order; `options` is unchanged on error.
-Status applyOverrides(knowledge::LearnerOptions& options,
-                      const std::vector<std::string>& overrides);
-
 /// "rho_ra=0 delta_aw=0.05 ..." for headers and provenance.
 std::string describeOptions(const knowledge::LearnerOptions& options);
 

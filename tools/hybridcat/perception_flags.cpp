@@ -8,7 +8,7 @@ namespace hybridcat::cli {
 Result<vision::PerceptionOptions> PerceptionFlags::options() const {
   vision::PerceptionOptions options;
   options.segmentation = tuning;
-  auto segmentation_mode = vision::parseSegmentationMode(mode);
+  auto segmentation_mode = fromString<vision::SegmentationMode>(mode);
   if (!segmentation_mode) {
     return Error{ErrorCode::InvalidArgument, "--mode: " + segmentation_mode.error().message};
   }
@@ -88,9 +88,9 @@ void addPaletteOption(CLI::App& command, std::string& palette) {
 }
 
 Result<render::Palette> resolvePalette(const std::string& palette) {
-  if (auto parsed = render::parsePalette(palette)) return *parsed;
-  return Error{ErrorCode::InvalidArgument,
-               "--palette: unknown palette '" + palette + "' (ranges or survey)"};
+  auto parsed = fromString<render::Palette>(palette);
+  if (!parsed) return Error{parsed.error().code, "--palette: " + parsed.error().message};
+  return *parsed;
 }
 
 void addColorInputsOption(CLI::App& command, std::string& color_inputs, const std::string& when) {
@@ -103,9 +103,9 @@ void addColorInputsOption(CLI::App& command, std::string& color_inputs, const st
 }
 
 Result<vision::ColorInputs> resolveColorInputs(const std::string& color_inputs) {
-  if (auto parsed = vision::parseColorInputs(color_inputs)) return *parsed;
-  return Error{ErrorCode::InvalidArgument,
-               "--color-inputs: unknown inputs '" + color_inputs + "' (ab or abl)"};
+  auto parsed = fromString<vision::ColorInputs>(color_inputs);
+  if (!parsed) return Error{parsed.error().code, "--color-inputs: " + parsed.error().message};
+  return *parsed;
 }
 
 CLI::Option* addPhotoWeightOption(CLI::App& command, std::size_t& weight, const std::string& when) {

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/error.h"
 #include "hybridcat/core/result.h"
 
@@ -142,6 +143,21 @@ enum class AnalogyRule {
                       ///< best-scoring action is taken if its score is positive
 };
 
+/// The names of each reading (core/enum_names.h): fromString<FitTieRule>("newest").
+const EnumNames<FitTieRule, 3>& enumNames(FitTieRule);
+const EnumNames<SharedNegative, 2>& enumNames(SharedNegative);
+const EnumNames<DistinctPositives, 2>& enumNames(DistinctPositives);
+const EnumNames<UntriedChoice, 2>& enumNames(UntriedChoice);
+const EnumNames<MergeAdaption, 2>& enumNames(MergeAdaption);
+const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom);
+const EnumNames<Contradiction, 3>& enumNames(Contradiction);
+const EnumNames<WorldChange, 2>& enumNames(WorldChange);
+const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights);
+const EnumNames<WeightEvidence, 2>& enumNames(WeightEvidence);
+const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity);
+const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule);
+const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence);
+const EnumNames<MergeConflict, 3>& enumNames(MergeConflict);
 std::string_view toString(FitTieRule value);
 std::string_view toString(AnalogyRule value);
 std::string_view toString(FeatureSimilarity value);
@@ -229,6 +245,12 @@ struct ParameterInfo {
   bool numeric = true;               ///< false for a choice between named readings
   double min = 0.0, max = 0.0;       ///< valid range of a numeric parameter
   std::vector<std::string> choices;  ///< names of a choice parameter
+  /// What part of the learner it tunes: "merging", "world changes", ... Options of one group
+  /// act together; `hybridcat params` lists them by group.
+  std::string group;
+  /// "world_change=forget-all" for an option that acts only under that reading (empty: always
+  /// acts). Setting it where it does not act is refused (applyAssignments()).
+  std::string acts_only_with;
 };
 
 /// All options of LearnerOptions, in a stable order.
@@ -237,6 +259,12 @@ const std::vector<ParameterInfo>& learnerParameters();
 /// Sets the option `name` from text ("0.3", "refuse"); validates the value and leaves
 /// `options` unchanged on error.
 Status setParameter(LearnerOptions& options, std::string_view name, std::string_view value);
+
+/// Applies "name=value" assignments (the CLI's --set) in order, then checks them as a whole:
+/// each value must be valid, and each option assigned must act in the resulting options (an
+/// option with acts_only_with needs that reading: theta_wc needs world_change=forget-all). On
+/// an error `options` is unchanged.
+Status applyAssignments(LearnerOptions& options, const std::vector<std::string>& assignments);
 
 /// The option's current value as text.
 Result<std::string> getParameter(const LearnerOptions& options, std::string_view name);

@@ -5,6 +5,7 @@
 #include <span>
 #include <string_view>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/rng.h"
 
 namespace hybridcat::render {
@@ -15,7 +16,8 @@ inline constexpr int kKnownColorCount = 4;
 
 /// "red", "green", "yellow", "brown", "other".
 std::string_view toString(ColorClass color);
-std::optional<ColorClass> parseColorClass(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<ColorClass>(name) parses one.
+const EnumNames<ColorClass, 5>& enumNames(ColorClass);
 
 /// Where the renderer takes the meaning of the four colors from.
 enum class Palette {
@@ -27,7 +29,8 @@ enum class Palette {
 };
 /// "ranges", "survey".
 std::string_view toString(Palette palette);
-std::optional<Palette> parsePalette(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<Palette>(name) parses one.
+const EnumNames<Palette, 2>& enumNames(Palette);
 
 /// What a color class means under Palette::Ranges, as ranges of the object's surface color in HSV
 /// before lighting: hue in degrees (a range may wrap through 0), saturation and value in [0, 1].

@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/result.h"
 #include "hybridcat/vision/segmentation.h"
 
@@ -35,7 +36,8 @@ enum class ColorInputs {
 };
 /// "ab", "abl".
 std::string_view toString(ColorInputs inputs);
-std::optional<ColorInputs> parseColorInputs(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<ColorInputs>(name) parses one.
+const EnumNames<ColorInputs, 2>& enumNames(ColorInputs);
 /// The number of inputs ColorQuarterExtractor gives: 8 or 12.
 int colorInputCount(ColorInputs inputs);
 /// The ColorInputs that give `count` inputs, if any.

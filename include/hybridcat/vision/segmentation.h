@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/result.h"
 
 namespace hybridcat::vision {
@@ -13,7 +14,8 @@ namespace hybridcat::vision {
 /// and works on a smaller image (docs/perception.md has the measured trade-off).
 enum class SegmentationMode { Accurate, Fast };
 std::string_view toString(SegmentationMode mode);
-Result<SegmentationMode> parseSegmentationMode(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<SegmentationMode>(name) parses one.
+const EnumNames<SegmentationMode, 2>& enumNames(SegmentationMode);
 
 /// How the object is separated from the table it lies on (paper: "Feature extraction": "a
 /// preprocess identifies the contour of the object").

@@ -53,7 +53,7 @@ void extractInBothModes(const cv::Mat& image,
 }
 
 int colorLabelOf(const std::string& name) {
-  const auto color = render::parseColorClass(name);
+  const auto color = enumNames(render::ColorClass{}).find(name);
   if (!color || *color == render::ColorClass::Other) return -1;
   return static_cast<int>(*color);
 }

@@ -47,28 +47,17 @@ ActionId correctAction(SortingType type) {
   return 0;
 }
 
-std::string_view toString(SortingVariant variant) {
-  switch (variant) {
-    case SortingVariant::Exact:
-      return "exact";
-    case SortingVariant::Uncertain:
-      return "uncertain";
-    case SortingVariant::Images:
-      return "images";
-    case SortingVariant::Continuous:
-      return "continuous";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<SortingVariant, 4> kSortingVariantNames{
+    "variant",
+    {{{SortingVariant::Exact, "exact"},
+      {SortingVariant::Uncertain, "uncertain"},
+      {SortingVariant::Continuous, "continuous"},
+      {SortingVariant::Images, "images"}}}};
+}  // namespace
 
-Result<SortingVariant> parseSortingVariant(std::string_view name) {
-  for (auto variant : {SortingVariant::Exact, SortingVariant::Uncertain, SortingVariant::Continuous,
-                       SortingVariant::Images}) {
-    if (toString(variant) == name) return variant;
-  }
-  return Error{ErrorCode::InvalidArgument, "unknown variant '" + std::string(name) +
-                                               "' (known: exact, uncertain, continuous, images)"};
-}
+const EnumNames<SortingVariant, 4>& enumNames(SortingVariant) { return kSortingVariantNames; }
+std::string_view toString(SortingVariant variant) { return kSortingVariantNames.name(variant); }
 
 std::vector<double> exactFeatures(SortingType type) {
   std::vector<double> values(kColorWidth + kShapeWidth, 0.0);

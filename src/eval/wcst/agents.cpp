@@ -67,37 +67,23 @@ class LearnerAgent : public Agent {
 
 }  // namespace
 
-std::string_view toString(AgentKind kind) {
-  switch (kind) {
-    case AgentKind::Learner:
-      return "learner";
-    case AgentKind::Random:
-      return "random";
-    case AgentKind::Ideal:
-      return "ideal";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<AgentKind, 3> kAgentKindNames{"agent",
+                                                  {{{AgentKind::Learner, "learner"},
+                                                    {AgentKind::Random, "random"},
+                                                    {AgentKind::Ideal, "ideal"}}}};
+}  // namespace
 
-Result<AgentKind> parseAgentKind(std::string_view name) {
-  for (auto kind : {AgentKind::Learner, AgentKind::Random, AgentKind::Ideal}) {
-    if (toString(kind) == name) return kind;
-  }
-  return Error{ErrorCode::InvalidArgument,
-               "unknown agent '" + std::string(name) + "' (known: learner, random, ideal)"};
-}
+const EnumNames<AgentKind, 3>& enumNames(AgentKind) { return kAgentKindNames; }
+std::string_view toString(AgentKind kind) { return kAgentKindNames.name(kind); }
 
-std::string_view toString(KeyCards key_cards) {
-  return key_cards == KeyCards::Shown ? "shown" : "hidden";
-}
+namespace {
+constexpr EnumNames<KeyCards, 2> kKeyCardsNames{
+    "key-card setting", {{{KeyCards::Shown, "shown"}, {KeyCards::Hidden, "hidden"}}}};
+}  // namespace
 
-Result<KeyCards> parseKeyCards(std::string_view name) {
-  for (auto key_cards : {KeyCards::Shown, KeyCards::Hidden}) {
-    if (toString(key_cards) == name) return key_cards;
-  }
-  return Error{ErrorCode::InvalidArgument,
-               "unknown key-card setting '" + std::string(name) + "' (known: shown, hidden)"};
-}
+const EnumNames<KeyCards, 2>& enumNames(KeyCards) { return kKeyCardsNames; }
+std::string_view toString(KeyCards key_cards) { return kKeyCardsNames.name(key_cards); }
 
 Result<std::unique_ptr<Agent>> makeAgent(AgentKind kind,
                                          const knowledge::LearnerOptions& options,

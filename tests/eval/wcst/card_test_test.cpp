@@ -241,8 +241,8 @@ TEST(WcstTests, KeyCardsAreShownToTheLearnerBeforeTheFirstCard) {
   EXPECT_EQ(shown->categories(), 4u);
   auto hidden = makeAgent(AgentKind::Learner, options, 5, 1, KeyCards::Hidden).value();
   EXPECT_EQ(hidden->categories(), 0u);
-  EXPECT_EQ(parseKeyCards("shown").value(), KeyCards::Shown);
-  EXPECT_FALSE(parseKeyCards("visible").ok());
+  EXPECT_EQ(fromString<KeyCards>("shown").value(), KeyCards::Shown);
+  EXPECT_FALSE(fromString<KeyCards>("visible").ok());
 }
 
 // The paper's observation: just before a rule change the sorting feature's weight is the

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/object_stream.h"
 #include "hybridcat/core/result.h"
 #include "hybridcat/core/rng.h"
@@ -38,7 +39,8 @@ enum class SortingVariant {
   Continuous,  ///< Correctly classified, uncertain and continuous; see continuousFeatures().
 };
 std::string_view toString(SortingVariant variant);
-Result<SortingVariant> parseSortingVariant(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<SortingVariant>(name) parses one.
+const EnumNames<SortingVariant, 4>& enumNames(SortingVariant);
 
 /// The exact features of a type, in Schema::sortingScenario() order.
 std::vector<double> exactFeatures(SortingType type);

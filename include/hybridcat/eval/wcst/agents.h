@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/result.h"
 #include "hybridcat/core/rng.h"
 #include "hybridcat/eval/wcst/cards.h"
@@ -33,7 +34,8 @@ enum class AgentKind {
   Ideal,    ///< knows the three rules and the shift criterion; sorts by the most probable rule
 };
 std::string_view toString(AgentKind kind);
-Result<AgentKind> parseAgentKind(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<AgentKind>(name) parses one.
+const EnumNames<AgentKind, 3>& enumNames(AgentKind);
 
 /// Whether the learner sees the key cards. They lie on the table above the piles, so a person
 /// sees them all the time; an agent that is never shown them must find out by trial and error
@@ -45,7 +47,8 @@ enum class KeyCards {
   Hidden,  ///< the learner sees only the response cards
 };
 std::string_view toString(KeyCards key_cards);
-Result<KeyCards> parseKeyCards(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<KeyCards>(name) parses one.
+const EnumNames<KeyCards, 2>& enumNames(KeyCards);
 
 /// `run_length` is the protocol's shift criterion, which the ideal observer knows.
 /// `key_cards` matters to the learner only.
