@@ -43,6 +43,7 @@ hybridcat_add_test_suite(eval_tests
   eval/perception/feature_neighbours_test.cpp
   eval/baselines/linucb_test.cpp
   eval/membership_test.cpp
+  eval/perception/evaluation_json_test.cpp
   eval/perception/evaluation_test.cpp
   eval/perception/training_test.cpp
   eval/sorting/rule_change_test.cpp
@@ -69,6 +70,7 @@ hybridcat_add_test_suite(session_tests
   session/session_test.cpp)
 
 hybridcat_add_test_suite(io_tests
+  io/knowledge_dot_test.cpp
   io/knowledge_json_test.cpp
   io/knowledge_store_test.cpp
   io/stream_csv_test.cpp)

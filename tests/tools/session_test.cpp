@@ -128,7 +128,16 @@ TEST(Session, CrashSafetyUnderKill9) {
             csv.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20 + rng.uniformIndex(400)));
+    // Kill while steps are being stored, however fast this build is (the sanitizers slow the
+    // start by far more than a fixed delay allows): wait for the first acknowledged episode,
+    // then a random moment more.
+    for (int waited = 0; waited < 6000; ++waited) {
+      std::ifstream printed(out);
+      std::string first;
+      if (std::getline(printed, first) && first.rfind("stored episode", 0) == 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(rng.uniformIndex(200)));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
