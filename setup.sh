@@ -80,7 +80,10 @@ echo "== source format" >&2
 git ls-files '*.h' '*.cpp' | xargs clang-format --dry-run --Werror
 
 echo "== clang-tidy (.clang-tidy) over the library and the tool" >&2
-if ! run-clang-tidy -p build -j "$jobs" -quiet "$PWD/(src|tools)/" >build/clang-tidy.log 2>&1; then
+# -Wno-error: the compiler's own warnings are GCC's to report (with -Werror, above); clang-tidy
+# reports the checks of .clang-tidy.
+if ! run-clang-tidy -p build -j "$jobs" -quiet -extra-arg=-Wno-error "$PWD/(src|tools)/" \
+  >build/clang-tidy.log 2>&1; then
   grep -E "(warning|error):" build/clang-tidy.log | sort -u >&2 || cat build/clang-tidy.log >&2
   exit 1
 fi

@@ -129,7 +129,7 @@ std::string actsOnlyWith(std::string_view name) {
   return found == kNeeds.end() ? std::string() : std::string(found->second);
 }
 
-Accessor numeric(std::string name,
+Accessor numeric(const std::string& name,
                  std::string description,
                  double min,
                  double max,
@@ -149,7 +149,7 @@ Accessor numeric(std::string name,
 }
 
 template <typename Enum, std::size_t N>
-Accessor choice(std::string name,
+Accessor choice(const std::string& name,
                 std::string description,
                 const EnumNames<Enum, N>& names,
                 Enum LearnerOptions::*field) {
