@@ -46,6 +46,9 @@ options=(
   "--set analogy_from=positive"
   "--set untried_choice=uniform"
   "--set merge_adaption=always"
+  "--set change_detection=contradiction"
+  "--set world_change_categories=keep"
+  "--set weight_evidence=hypotheses"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -85,12 +88,17 @@ changes=(
   "75:brown-apple=fruit-basket"
   "75:red-apple=toy-box,green-apple=toy-box,red-block=fruit-basket,green-block=fruit-basket,yellow-block=fruit-basket"
 )
+# The previous default is the default with a world change marked only by contradictions and
+# keeping the categories (docs/algorithm.md, D37 and D38).
+configs=("--config reference" "--config default"
+  "--config default --set change_detection=contradiction --set world_change_categories=keep"
+  "--config relearning")
 for change in "${changes[@]}"; do
   for variant in exact uncertain "continuous --redraw"; do
-    for config in reference default relearning; do
+    for config in "${configs[@]}"; do
       # shellcheck disable=SC2086
-      out="$("$hybridcat" sort --quiet --objects 150 --variant $variant --config "$config" --rule-change "$change")"
-      printf '| `--objects 150 --variant %s --config %s --rule-change %s` | %s (%s-%s) | %s | %s | %s | %s | %s | %s |\n' \
+      out="$("$hybridcat" sort --quiet --objects 150 --variant $variant $config --rule-change "$change")"
+      printf '| `--objects 150 --variant %s %s --rule-change %s` | %s (%s-%s) | %s | %s | %s | %s | %s | %s |\n' \
         "$variant" "$config" "$change" \
         "$(field "$out" 'wrong actions' 1)" "$(field "$out" 'wrong actions' 2)" \
         "$(field "$out" 'wrong actions' 3)" \

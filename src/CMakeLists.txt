@@ -26,6 +26,8 @@ hybridcat_add_module(knowledge DEPENDS core
     knowledge/interval.cpp
     knowledge/learner.cpp
     knowledge/learner_options.cpp
+    knowledge/learner_change_evidence.cpp
+    knowledge/learner_hypotheses.cpp
     knowledge/learner_reward.cpp
     knowledge/learner_state.cpp
     knowledge/similarity.cpp

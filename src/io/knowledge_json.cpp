@@ -135,16 +135,20 @@ json knowledgeToJson(const LearnerState& state) {
     if (!contradictions.empty()) category["contradictions"] = contradictions;
     categories.push_back(std::move(category));
   }
-  return {{"format", kKnowledgeFormat},
-          {"version", kKnowledgeVersion},
-          {"features", features},
-          {"actions", state.actions.names()},
-          {"options", optionsToJson(state.options)},
-          {"weights", state.weights},
-          {"step", state.step},
-          {"next_id", state.next_id},
-          {"rng", state.rng},
-          {"categories", categories}};
+  json out = {{"format", kKnowledgeFormat},
+              {"version", kKnowledgeVersion},
+              {"features", features},
+              {"actions", state.actions.names()},
+              {"options", optionsToJson(state.options)},
+              {"weights", state.weights},
+              {"step", state.step},
+              {"next_id", state.next_id},
+              {"rng", state.rng},
+              {"categories", categories}};
+  // Written only when there is some, so knowledge without them reads as before.
+  if (!state.hypothesis_scores.empty()) out["hypothesis_scores"] = state.hypothesis_scores;
+  if (state.change_evidence != 0.0) out["change_evidence"] = state.change_evidence;
+  return out;
 }
 
 Result<LearnerState> knowledgeFromJson(const json& j) {
@@ -174,11 +178,15 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
     // option existed were learnt with the paper's reading.
     auto options = optionsFromJson(j.at("options"), LearnerOptions::reference());
     if (!options) return bad(options.error().message);
-    LearnerState state{*schema, *actions, *options, {}, 0, 1, {}, {}};
+    LearnerState state{*schema, *actions, *options, {}, 0, 1, {}, {}, {}, 0.0};
     state.weights = j.at("weights").get<std::vector<double>>();
     state.step = j.at("step").get<std::uint64_t>();
     state.next_id = j.at("next_id").get<CategoryId>();
     state.rng = j.at("rng").get<std::string>();
+    if (const auto found = j.find("hypothesis_scores"); found != j.end()) {
+      state.hypothesis_scores = found->get<std::vector<double>>();
+    }
+    state.change_evidence = j.value("change_evidence", 0.0);
     for (const json& jc : j.at("categories")) {
       Category c;
       c.id = jc.at("id").get<CategoryId>();

@@ -24,6 +24,7 @@ Learner::Impl::Impl(Schema schema_in,
       pending_values(schema.valueCount(), 0.0) {
   slot_of_id.push_back(kNoSlot);  // id 0 is kNoCategory
   events.reserve(64);
+  initHypotheses();
 }
 
 std::size_t Learner::Impl::slotOf(CategoryId id) const {

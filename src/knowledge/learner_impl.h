@@ -88,6 +88,26 @@ struct Learner::Impl {
     return 0;
   }
 
+  // learner_change_evidence.cpp: change_detection = surprise
+  double change_evidence = 0.0;  // log odds that the world changed since the last change
+  /// How much a witness at this similarity to the object says, in (0, 1].
+  static double witnessKernel(double similarity);
+  /// The probability of an outcome that witnesses saying `agree` of `total` give it.
+  static double predictionOf(double agree, double total);
+  /// +1 or -1: what `t`'s experience says about `action`; 0 when it says nothing.
+  int witnessOutcome(std::size_t t, ActionId action) const;
+  /// Weighs the reward as evidence of a world change; true once the evidence suffices.
+  bool detectsChange(std::size_t slot, ActionId action, Experience received);
+
+  // learner_hypotheses.cpp: weight_evidence = hypotheses
+  std::vector<std::uint64_t> hypothesis_masks;               // the features each one says decide
+  std::vector<std::vector<std::size_t>> hypothesis_members;  // the same, as feature indices
+  std::vector<double> hypothesis_scores;  // each one's log-likelihood of the rewards
+  std::vector<double> witness_agree, witness_total, feature_belief;  // scratch
+  void initHypotheses();
+  /// Scores every hypothesis by the reward and shares the feature weights by the belief.
+  void scoreHypotheses(std::size_t slot, ActionId action, Experience received);
+
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, Reward reward);
   bool holdsOnlyPending(std::size_t slot) const;

@@ -41,10 +41,17 @@ constexpr EnumNames<WorldChange, 2> kWorldChangeNames{
 constexpr EnumNames<WorldChangeWeights, 2> kWorldChangeWeightsNames{
     "world_change_weights",
     {{{WorldChangeWeights::Keep, "keep"}, {WorldChangeWeights::Equalize, "equalize"}}}};
-constexpr EnumNames<WeightEvidence, 2> kWeightEvidenceNames{
+constexpr EnumNames<ChangeDetection, 2> kChangeDetectionNames{
+    "change_detection",
+    {{{ChangeDetection::Contradiction, "contradiction"}, {ChangeDetection::Surprise, "surprise"}}}};
+constexpr EnumNames<WorldChangeCategories, 2> kWorldChangeCategoriesNames{
+    "world_change_categories",
+    {{{WorldChangeCategories::Keep, "keep"}, {WorldChangeCategories::Restart, "restart"}}}};
+constexpr EnumNames<WeightEvidence, 3> kWeightEvidenceNames{
     "weight_evidence",
     {{{WeightEvidence::PaperCases, "paper-cases"},
-      {WeightEvidence::EveryWitness, "every-witness"}}}};
+      {WeightEvidence::EveryWitness, "every-witness"},
+      {WeightEvidence::Hypotheses, "hypotheses"}}}};
 constexpr EnumNames<FeatureSimilarity, 3> kFeatureSimilarityNames{
     "feature_similarity",
     {{{FeatureSimilarity::Paper, "paper"},
@@ -113,6 +120,9 @@ std::string groupOf(std::string_view name) {
       {"analogy_tau", "action selection"},
       {"theta_mn", "merging"},
       {"merge_evidence", "merging"},
+      {"change_detection", "world changes"},
+      {"change_hazard", "world changes"},
+      {"world_change_categories", "world changes"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -124,6 +134,9 @@ std::string actsOnlyWith(std::string_view name) {
       {"world_change_weights", "world_change=forget-all"},
       {"analogy_tau", "analogy_rule=evidence-vote"},
       {"theta_mn", "merge_evidence=shared-positive"},
+      {"change_detection", "world_change=forget-all"},
+      {"change_hazard", "change_detection=surprise"},
+      {"world_change_categories", "world_change=forget-all"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -217,6 +230,15 @@ const std::vector<Accessor>& accessors() {
               -1.0, 1.0, &LearnerOptions::theta_mn),
       choice("merge_evidence", "what a merge needs besides theta_mc", kMergeEvidenceNames,
              &LearnerOptions::merge_evidence),
+      choice("change_detection",
+             "what marks a world change besides a contradiction on the object itself",
+             kChangeDetectionNames, &LearnerOptions::change_detection),
+      numeric("change_hazard",
+              "surprise: the prior probability of a world change at any one object, which sets "
+              "the odds its evidence must reach",
+              1e-6, 0.5, &LearnerOptions::change_hazard),
+      choice("world_change_categories", "what a world change does to the categories themselves",
+             kWorldChangeCategoriesNames, &LearnerOptions::world_change_categories),
   };
   return table;
 }
@@ -252,7 +274,11 @@ const EnumNames<WorldChange, 2>& enumNames(WorldChange) { return kWorldChangeNam
 const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights) {
   return kWorldChangeWeightsNames;
 }
-const EnumNames<WeightEvidence, 2>& enumNames(WeightEvidence) { return kWeightEvidenceNames; }
+const EnumNames<WeightEvidence, 3>& enumNames(WeightEvidence) { return kWeightEvidenceNames; }
+const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection) { return kChangeDetectionNames; }
+const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
+  return kWorldChangeCategoriesNames;
+}
 const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity) {
   return kFeatureSimilarityNames;
 }
@@ -273,6 +299,10 @@ std::string_view toString(AnalogyFrom value) { return kAnalogyFromNames.name(val
 std::string_view toString(Contradiction value) { return kContradictionNames.name(value); }
 std::string_view toString(WorldChange value) { return kWorldChangeNames.name(value); }
 std::string_view toString(WeightEvidence value) { return kWeightEvidenceNames.name(value); }
+std::string_view toString(ChangeDetection value) { return kChangeDetectionNames.name(value); }
+std::string_view toString(WorldChangeCategories value) {
+  return kWorldChangeCategoriesNames.name(value);
+}
 std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
@@ -292,6 +322,8 @@ LearnerOptions LearnerOptions::reference() {
   options.analogy_rule = AnalogyRule::MostSimilarLender;
   options.merge_evidence = MergeEvidence::Similarity;
   options.theta_mn = 1.0;
+  options.change_detection = ChangeDetection::Contradiction;
+  options.world_change_categories = WorldChangeCategories::Keep;
   return options;
 }
 

@@ -14,8 +14,20 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   const ActionId action = decision.action;
   const Experience stored = slots[slot].experiences[action];
   const Experience received = toExperience(reward);
-
-  if (stored == Experience::None) {
+  // Both read what the categories knew before this reward.
+  const bool world_changed = detectsChange(slot, action, received);
+  if (!world_changed && options.weight_evidence == WeightEvidence::Hypotheses) {
+    scoreHypotheses(slot, action, received);
+  }
+  if (world_changed) {
+    // The categories most alike to the object were confidently wrong: what every category
+    // learned is stale, and this object's reward is the first thing known of the new rule.
+    forgetOtherExperiences(slot, slot);
+    auto& own = slots[slot].experiences;
+    std::fill(own.begin(), own.end(), Experience::None);
+    own[action] = received;
+    summary.experience_changed = true;
+  } else if (stored == Experience::None) {
     // Weight adaption, case 3: a first experience that contradicts the most similar category's.
     const auto [similar, similarity] = mostSimilar(slot);
     (void)similarity;
@@ -84,8 +96,17 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
 
 void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness) {
   if (options.world_change != WorldChange::ForgetAll) return;
+  const CategoryId object_id = slots[slot].id;
+  const CategoryId witness_id = slots[witness].id;
+  const bool restart = options.world_change_categories == WorldChangeCategories::Restart;
   for (std::size_t t = 0; t < slots.size(); ++t) {
     if (!alive[t] || t == slot) continue;
+    if (restart) {
+      const CategoryId gone = slots[t].id;
+      removeSlot(t);
+      emit({Event::Kind::Removed, step, gone});
+      continue;
+    }
     auto& other = slots[t].experiences;
     if (std::all_of(other.begin(), other.end(),
                     [](Experience e) { return e == Experience::None; })) {
@@ -95,10 +116,21 @@ void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness
     recomputeRow(t);
     markDirty(t);
   }
+  if (restart) {
+    // The object's category starts again from the object alone (its id stays, so the pending
+    // decision still names it).
+    slots[slot] = Category::fromObject(object_id, schema, actions.size(), pending_values);
+    std::fill(pending_vectors.begin(), pending_vectors.end(), 0);
+    recomputeRow(slot);
+    markDirty(slot);
+  }
   if (options.world_change_weights == WorldChangeWeights::Equalize && weights.equalizeFeatures()) {
     weights_changed = true;
   }
-  emit({Event::Kind::WorldChanged, step, slots[slot].id, slots[witness].id});
+  // The hypotheses were scored on experiences that are gone, and the evidence is spent.
+  std::fill(hypothesis_scores.begin(), hypothesis_scores.end(), 0.0);
+  change_evidence = 0.0;
+  emit({Event::Kind::WorldChanged, step, object_id, witness_id});
 }
 
 std::size_t Learner::Impl::contradictedLender(const Decision& decision, Experience received) const {
@@ -232,6 +264,8 @@ void Learner::Impl::adaptWeights(std::size_t attribute,
                                  std::size_t s,
                                  std::size_t t,
                                  RewardSummary& summary) {
+  // The belief over hypotheses sets the feature weights; the paper's cases would fight it.
+  if (options.weight_evidence == WeightEvidence::Hypotheses) return;
   const double moved = weights.decrease(attribute, options.delta_aw);
   if (moved <= 0.0) return;
   weights_changed = true;

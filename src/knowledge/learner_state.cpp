@@ -41,12 +41,17 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
 
 LearnerState Learner::state() const {
   const Impl& m = *impl_;
-  LearnerState s{m.schema, m.actions, m.options, {}, m.step, m.next_id, {}, {}};
+  LearnerState s{m.schema, m.actions, m.options, {}, m.step, m.next_id, {}, {}, {}, 0.0};
   s.weights.assign(m.weights.values().begin(), m.weights.values().end());
   std::ostringstream rng;
   rng << m.rng.engine();
   s.rng = rng.str();
   for (CategoryId id : categoryIds()) s.categories.push_back(*findCategory(id));
+  if (std::any_of(m.hypothesis_scores.begin(), m.hypothesis_scores.end(),
+                  [](double score) { return score != 0.0; })) {
+    s.hypothesis_scores = m.hypothesis_scores;
+  }
+  s.change_evidence = m.change_evidence;
   return s;
 }
 
@@ -78,6 +83,22 @@ Result<Learner> Learner::fromState(LearnerState state) {
   if (static_cast<std::uint64_t>(objects) > state.step) {
     return damaged("the categories hold more objects than were perceived");
   }
+  if (!state.hypothesis_scores.empty()) {
+    if (state.hypothesis_scores.size() != m.hypothesis_scores.size()) {
+      return damaged("there must be " + std::to_string(m.hypothesis_scores.size()) +
+                     " hypothesis scores, one per set of features the learner weighs");
+    }
+    for (double score : state.hypothesis_scores) {
+      if (!(score <= 0.0) || !std::isfinite(score)) {
+        return damaged("a hypothesis score must be a finite log-likelihood, <= 0");
+      }
+    }
+    m.hypothesis_scores = state.hypothesis_scores;
+  }
+  if (!(state.change_evidence >= 0.0) || !std::isfinite(state.change_evidence)) {
+    return damaged("the change evidence must be finite and >= 0");
+  }
+  m.change_evidence = state.change_evidence;
   m.step = state.step;
   m.next_id = state.next_id;
   m.slot_of_id.assign(state.next_id, kNoSlot);

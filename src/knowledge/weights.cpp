@@ -42,6 +42,23 @@ bool Weights::equalizeFeatures() {
   return changed;
 }
 
+bool Weights::shareFeatures(std::span<const double> shares) {
+  const std::size_t features = experienceIndex();
+  double feature_total = 0.0, share_total = 0.0;
+  for (std::size_t i = 0; i < features; ++i) {
+    feature_total += values_[i];
+    share_total += shares[i];
+  }
+  if (!(share_total > 0.0)) return false;
+  bool changed = false;
+  for (std::size_t i = 0; i < features; ++i) {
+    const double value = feature_total * shares[i] / share_total;
+    changed |= std::abs(value - values_[i]) > 1e-12;
+    values_[i] = value;
+  }
+  return changed;
+}
+
 bool Weights::assign(std::span<const double> values) {
   if (values.size() != values_.size()) return false;
   double sum = 0.0;

@@ -57,6 +57,25 @@ TEST(KnowledgeJson, ContradictionCountsAreWrittenOnlyWhenSet) {
   EXPECT_NE(refused.error().message.find("oven"), std::string::npos);
 }
 
+TEST(KnowledgeJson, ChangeEvidenceAndHypothesisScoresAreWrittenOnlyWhenSet) {
+  LearnerState state = freshLearner().state();
+  const auto plain = knowledgeToJson(state);
+  EXPECT_FALSE(plain.contains("change_evidence"));
+  EXPECT_FALSE(plain.contains("hypothesis_scores"));
+  state.change_evidence = 1.25;
+  state.hypothesis_scores = {-3.5, -1.0, -0.25};
+  const auto scored = knowledgeToJson(state);
+  EXPECT_EQ(scored.at("change_evidence"), 1.25);
+  EXPECT_EQ(scored.at("hypothesis_scores").size(), 3u);
+  auto back = knowledgeFromJson(scored);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, state);
+  auto zero = knowledgeFromJson(plain);
+  ASSERT_TRUE(zero.ok());
+  EXPECT_EQ(zero->change_evidence, 0.0);
+  EXPECT_TRUE(zero->hypothesis_scores.empty());
+}
+
 TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
   auto json = knowledgeToJson(freshLearner().state());
   json["options"].erase("feature_similarity");

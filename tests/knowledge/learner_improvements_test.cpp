@@ -108,7 +108,9 @@ TEST(MergeAdaption, DifferingStillAdaptsWhenColorsDiffer) {
 // A category of one repeated object whose reward flips: the world changed, so the new reward
 // replaces the whole experience instead of splitting the object off.
 TEST(Contradiction, OverwriteIdenticalResetsACategoryOfOneObject) {
-  Learner learner = make(LearnerOptions::defaults(), 2);
+  LearnerOptions options = LearnerOptions::defaults();
+  options.world_change_categories = WorldChangeCategories::Keep;  // see WorldChange tests
+  Learner learner = make(options, 2);
   Decision first = learner.perceive(kRedApple).value();
   first.action = kToyBox;
   ASSERT_TRUE(learner.reward(first, Reward::Negative).ok());

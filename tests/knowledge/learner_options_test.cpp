@@ -79,7 +79,7 @@ TEST(Parameters, BadValuesLeaveOptionsUnchanged) {
 
 TEST(Parameters, RegistryListsEveryOption) {
   const auto& parameters = learnerParameters();
-  ASSERT_EQ(parameters.size(), 21u);
+  ASSERT_EQ(parameters.size(), 24u);
   EXPECT_EQ(parameters[0].name, "rho_ra");
   for (const auto& p : parameters) {
     EXPECT_TRUE(getParameter(LearnerOptions{}, p.name).ok()) << p.name;
@@ -87,6 +87,31 @@ TEST(Parameters, RegistryListsEveryOption) {
       EXPECT_GE(p.choices.size(), 2u) << p.name;
     }
   }
+}
+
+TEST(Parameters, WorldChangeOptionsActOnlyWhereAChangeForgets) {
+  LearnerOptions options = LearnerOptions::reference();  // world_change=keep-others
+  EXPECT_FALSE(applyAssignments(options, {"change_detection=surprise"}).ok());
+  EXPECT_FALSE(applyAssignments(options, {"world_change_categories=restart"}).ok());
+  EXPECT_TRUE(applyAssignments(options, {"world_change=forget-all", "change_detection=surprise",
+                                         "change_hazard=0.05", "world_change_categories=restart"})
+                  .ok());
+  EXPECT_EQ(options.change_hazard, 0.05);
+  LearnerOptions defaults = LearnerOptions::defaults();
+  const auto refused =
+      applyAssignments(defaults, {"change_detection=contradiction", "change_hazard=0.1"});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("change_detection=surprise"), std::string::npos);
+  EXPECT_FALSE(applyAssignments(defaults, {"change_hazard=0"}).ok());
+  EXPECT_FALSE(applyAssignments(defaults, {"change_hazard=0.6"}).ok());
+}
+
+TEST(LearnerOptions, ReferenceNoticesChangesOnlyByContradiction) {
+  const auto reference = LearnerOptions::reference();
+  EXPECT_EQ(reference.change_detection, ChangeDetection::Contradiction);
+  EXPECT_EQ(reference.world_change_categories, WorldChangeCategories::Keep);
+  EXPECT_EQ(LearnerOptions::defaults().change_detection, ChangeDetection::Surprise);
+  EXPECT_EQ(LearnerOptions::defaults().world_change_categories, WorldChangeCategories::Restart);
 }
 
 TEST(Parameters, AssignmentsAreCheckedAsAWhole) {

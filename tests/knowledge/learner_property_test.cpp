@@ -51,8 +51,10 @@ LearnerOptions randomOptions(Rng& rng) {
   options.theta_mf = 0.6 * rng.uniform01();
   options.rho_ra = rng.bernoulli(0.3) ? 0.2 : 0.0;
   options.fit_tie = static_cast<FitTieRule>(rng.uniformIndex(3));
-  options.weight_evidence =
-      rng.bernoulli(0.5) ? WeightEvidence::EveryWitness : WeightEvidence::PaperCases;
+  options.weight_evidence = static_cast<WeightEvidence>(rng.uniformIndex(3));
+  options.change_detection = static_cast<ChangeDetection>(rng.uniformIndex(2));
+  options.change_hazard = rng.bernoulli(0.5) ? 0.01 : 0.49 * rng.uniform01() + 1e-3;
+  options.world_change_categories = static_cast<WorldChangeCategories>(rng.uniformIndex(2));
   options.theta_wc = rng.bernoulli(0.5) ? 1.0 : rng.uniform01();
   options.world_change_weights =
       rng.bernoulli(0.5) ? WorldChangeWeights::Equalize : WorldChangeWeights::Keep;
@@ -180,6 +182,11 @@ void runStream(const StreamSetup& setup, int steps, bool check, std::vector<Deci
                                     setup.options, setup.seed)
                         .value();
   Rng stream(Rng::derive(setup.seed, 1));
+  // The objects the categories hold: every object perceived, but a world change that restarts
+  // the categories leaves only the object that showed it.
+  std::uint64_t held = 0;
+  const bool restarts = setup.options.world_change == WorldChange::ForgetAll &&
+                        setup.options.world_change_categories == WorldChangeCategories::Restart;
   for (int step = 0; step < steps; ++step) {
     const int type = static_cast<int>(stream.uniformIndex(6));
     const auto object = drawObject(stream, type, setup.uncertain);
@@ -195,11 +202,15 @@ void runStream(const StreamSetup& setup, int steps, bool check, std::vector<Deci
       reward = static_cast<Reward>(stream.uniformIndex(3));
     }
     const RewardSummary summary = learner.reward(decision, reward).value();
+    ++held;
+    for (const Event& event : learner.lastEvents()) {
+      if (event.kind == Event::Kind::WorldChanged && restarts) held = 1;
+    }
     if (check) {
       const Category* home = learner.findCategory(summary.object_category);
       ASSERT_NE(home, nullptr);
       ASSERT_TRUE(fits(*home, learner.schema(), object));
-      checkInvariants(learner, learner.step());
+      checkInvariants(learner, restarts ? held : learner.step());
       checkNoMergeLeft(learner);
       if (::testing::Test::HasFatalFailure()) return;
     }

@@ -59,6 +59,20 @@ TEST(Weights, EqualizeFeaturesKeepsTheirSumAndTheExperienceWeight) {
   EXPECT_FALSE(weights.equalizeFeatures());
 }
 
+TEST(Weights, ShareFeaturesKeepsTheirSumAndTheExperienceWeight) {
+  Weights weights(2);
+  weights.decrease(2, 0.5);  // experience 0.5, features 1.25 each
+  const std::vector<double> shares{3.0, 1.0};
+  EXPECT_TRUE(weights.shareFeatures(shares));
+  EXPECT_NEAR(weights[0], 1.875, 1e-12);
+  EXPECT_NEAR(weights[1], 0.625, 1e-12);
+  EXPECT_NEAR(weights[2], 0.5, 1e-12);
+  EXPECT_FALSE(weights.shareFeatures(shares));  // already shared so
+  const std::vector<double> none{0.0, 0.0};
+  EXPECT_FALSE(weights.shareFeatures(none));  // no belief at all: nothing to share by
+  EXPECT_NEAR(weights[0], 1.875, 1e-12);
+}
+
 TEST(Weights, AssignChecksTheInvariant) {
   Weights weights(1);
   EXPECT_TRUE(weights.assign(std::vector<double>{0.5, 1.5}));

@@ -73,6 +73,23 @@ enum class WorldChange {
                ///< learn anew is shared through analogy
 };
 
+/// What marks a world change besides the contradiction on the very object (and, with
+/// theta_wc < 1, on the category an analogy borrowed from).
+enum class ChangeDetection {
+  Contradiction,  ///< nothing else (D23, D27)
+  Surprise,       ///< also rewards that the categories alike to the object, weighed by how
+                  ///< alike they are and how many objects they hold, predicted wrongly: once
+                  ///< their evidence for a change reaches the odds change_hazard sets, the
+                  ///< world changed (docs/algorithm.md, D37)
+};
+
+/// What a world change (see WorldChange) does to the categories themselves.
+enum class WorldChangeCategories {
+  Keep,     ///< they stay, without their experiences: how they grouped the objects remains
+  Restart,  ///< they go: they grouped the objects by what the old rule rewarded alike, and
+            ///< grouped so they keep acting alike; the object starts the graph anew (D38)
+};
+
 /// What a world change (see WorldChange) does to the feature weights.
 enum class WorldChangeWeights {
   Keep,      ///< they stay: the feature that decided the old rule keeps deciding analogies
@@ -89,6 +106,9 @@ enum class WeightEvidence {
                  ///< found it positive and the other negative, each feature they share is.
                  ///< These moves stay among the features: a witness says nothing about the
                  ///< experience weight.
+  Hypotheses,    ///< the feature weights are the belief, over every set of features, that the
+                 ///< action depends on that set: each reward scores each set by how well the
+                 ///< categories alike in it predicted the reward (docs/algorithm.md, D36)
 };
 
 /// Which categories rule 2 may borrow an action from.
@@ -153,7 +173,9 @@ const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom);
 const EnumNames<Contradiction, 3>& enumNames(Contradiction);
 const EnumNames<WorldChange, 2>& enumNames(WorldChange);
 const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights);
-const EnumNames<WeightEvidence, 2>& enumNames(WeightEvidence);
+const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection);
+const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
+const EnumNames<WeightEvidence, 3>& enumNames(WeightEvidence);
 const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity);
 const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule);
 const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence);
@@ -172,6 +194,8 @@ std::string_view toString(DistinctPositives value);
 std::string_view toString(MergeConflict value);
 std::string_view toString(WeightEvidence value);
 std::string_view toString(WorldChangeWeights value);
+std::string_view toString(ChangeDetection value);
+std::string_view toString(WorldChangeCategories value);
 
 /// Everything that shapes a learner's behaviour: the paper's four parameters and the readings
 /// of the points the paper leaves open. Field defaults are hybridcat's defaults; see
@@ -215,6 +239,12 @@ struct LearnerOptions {
   /// experience, is at least this; 1 only when they look the same. In [-1, 1].
   double theta_mn = 0.85;
   MergeEvidence merge_evidence = MergeEvidence::SharedPositive;
+  ChangeDetection change_detection = ChangeDetection::Surprise;
+  /// With change_detection = surprise: the probability, before any evidence, that the world
+  /// changes at a given object. A change is believed once the evidence for it outweighs
+  /// (1 - change_hazard) / change_hazard; in (0, 0.5].
+  double change_hazard = 0.01;
+  WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();

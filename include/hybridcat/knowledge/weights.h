@@ -33,6 +33,9 @@ class Weights {
   /// value. Returns whether any weight changed.
   bool equalizeFeatures();
 
+  /// Shares what the features weigh together in proportion to `shares` (one per feature,
+  /// >= 0, not all 0); the experience weight keeps its value. Returns whether any changed.
+  bool shareFeatures(std::span<const double> shares);
   /// Replaces all values; they must be >= 0 and sum to total() (used when loading a store).
   bool assign(std::span<const double> values);
 

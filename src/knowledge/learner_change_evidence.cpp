@@ -1,0 +1,73 @@
+// change_detection = surprise (docs/algorithm.md, D37): the evidence that the world changed,
+// from how confidently the categories alike to an object predicted its reward wrongly.
+
+#include <algorithm>
+#include <cmath>
+
+#include "learner_impl.h"
+
+namespace hybridcat::knowledge {
+namespace {
+
+// How sharply a witness's say falls with its unlikeness to the object: alike in every feature
+// it counts in full, at a similarity of 0.8 it counts 0.14 (the scale of analogy_tau's
+// default).
+constexpr double kWitnessTau = 0.1;
+
+}  // namespace
+
+double Learner::Impl::witnessKernel(double similarity) {
+  return std::exp((similarity - 1.0) / kWitnessTau);
+}
+
+double Learner::Impl::predictionOf(double agree, double total) {
+  // A half count on either outcome: with no witness, either reward is as likely.
+  return (agree + 0.5) / (total + 1.0);
+}
+
+int Learner::Impl::witnessOutcome(std::size_t t, ActionId action) const {
+  const auto& experiences = slots[t].experiences;
+  if (experiences[action] == Experience::Positive) return 1;
+  if (experiences[action] == Experience::Negative) return -1;
+  // A category that found another action right would have found this one wrong: one action is
+  // right for what a category holds (as distinct_positives = disagreement reads it).
+  for (ActionId a = 0; a < experiences.size(); ++a) {
+    if (a != action && experiences[a] == Experience::Positive) return -1;
+  }
+  return 0;
+}
+
+bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience received) {
+  if (options.world_change != WorldChange::ForgetAll ||
+      options.change_detection != ChangeDetection::Surprise) {
+    return false;
+  }
+  if (received != Experience::Positive && received != Experience::Negative) return false;
+  const int outcome = received == Experience::Positive ? 1 : -1;
+  // Every category with something to say about the action predicts the reward, saying as much
+  // as it holds objects and as it is alike to the object in the learner's weighted features;
+  // the object's own category is alike in everything and holds the object besides.
+  double agree = 0.0, total = 0.0;
+  if (const int own = witnessOutcome(slot, action); own != 0) {
+    const double say = static_cast<double>(slots[slot].objects - 1);
+    total += say;
+    if (own == outcome) agree += say;
+  }
+  for (std::size_t t = 0; t < slots.size(); ++t) {
+    if (!alive[t] || t == slot) continue;
+    const int theirs = witnessOutcome(t, action);
+    if (theirs == 0) continue;
+    const double say =
+        static_cast<double>(slots[t].objects) * witnessKernel(featureOnlySimilarity(slot, t));
+    total += say;
+    if (theirs == outcome) agree += say;
+  }
+  // Had the world changed, the witnesses' experiences would say nothing and either reward
+  // would be as likely as without witnesses. The cumulative sum of the log likelihood ratio,
+  // restarted where it falls below 0, is the evidence that it changed since.
+  change_evidence = std::max(0.0, change_evidence + std::log(0.5 / predictionOf(agree, total)));
+  const double hazard = options.change_hazard;
+  return change_evidence > std::log((1.0 - hazard) / hazard);
+}
+
+}  // namespace hybridcat::knowledge

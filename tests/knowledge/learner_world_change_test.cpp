@@ -1,0 +1,248 @@
+// What the learner makes of the categories' predictions (docs/algorithm.md, D36-D38): the
+// belief over which features decide (weight_evidence = hypotheses), the evidence that the
+// world changed (change_detection = surprise) and what a world change does to the categories
+// (world_change_categories).
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+#include "hybridcat/knowledge/learner.h"
+#include "sorting_objects.h"
+
+namespace hybridcat::knowledge {
+namespace {
+
+using namespace testing;
+
+Learner make(LearnerOptions options, std::uint64_t seed = 7) {
+  return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, seed)
+      .value();
+}
+
+// Presents the object, takes `action` and rewards it; returns whether the world changed.
+bool act(Learner& learner, const SortingObject& object, ActionId action, Reward reward) {
+  Decision d = learner.perceive(object).value();
+  d.action = action;
+  EXPECT_TRUE(learner.reward(d, reward).ok());
+  for (const Event& e : learner.lastEvents()) {
+    if (e.kind == Event::Kind::WorldChanged) return true;
+  }
+  return false;
+}
+
+std::size_t countEvents(const Learner& learner, Event::Kind kind) {
+  std::size_t n = 0;
+  for (const Event& e : learner.lastEvents()) n += e.kind == kind;
+  return n;
+}
+
+// Red apples and blocks whose redness varies a little, so that no category ever holds nothing
+// but the very object (the contradiction of D23 cannot mark the change).
+SortingObject redApple(int i) {
+  const double red = 0.8 + 0.03 * (i % 6);
+  return {red, 1.0 - red, 0, 0, 1, 0};
+}
+SortingObject redBlock(int i) {
+  const double red = 0.95 - 0.03 * (i % 6);
+  return {red, 1.0 - red, 0, 0, 0, 1};
+}
+
+// A world of red apples in the basket and red blocks in the toy box.
+Learner trainedApplesAndBlocks(LearnerOptions options) {
+  Learner learner = make(options);
+  for (int i = 0; i < 6; ++i) {
+    act(learner, redApple(i), kFruitBasket, Reward::Positive);
+    act(learner, redBlock(i), kToyBox, Reward::Positive);
+  }
+  return learner;
+}
+
+TEST(WorldChangeCategories, RestartLeavesTheObjectAlone) {
+  for (const auto categories : {WorldChangeCategories::Keep, WorldChangeCategories::Restart}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.world_change_categories = categories;
+    Learner learner = make(options);
+    act(learner, kRedApple, kFruitBasket, Reward::Positive);
+    act(learner, kBrownApple, kRubbishBin, Reward::Positive);
+    act(learner, kRedBlock, kToyBox, Reward::Positive);
+    act(learner, kRedBlock, kToyBox, Reward::Positive);
+    const std::size_t before = learner.categoryCount();
+    ASSERT_EQ(before, 3u);
+    // The red blocks now go to the bin: a contradiction on a category of one repeated object.
+    ASSERT_TRUE(act(learner, kRedBlock, kToyBox, Reward::Negative));
+    if (categories == WorldChangeCategories::Keep) {
+      EXPECT_EQ(learner.categoryCount(), before);
+      EXPECT_EQ(countEvents(learner, Event::Kind::Removed), 0u);
+      for (CategoryId id : learner.categoryIds()) {
+        const auto& experiences = learner.findCategory(id)->experiences;
+        const bool red_blocks = learner.findCategory(id)->objects == 3;
+        EXPECT_EQ(experiences[kFruitBasket], Experience::None);
+        EXPECT_EQ(experiences[kRubbishBin], Experience::None);
+        EXPECT_EQ(experiences[kToyBox], red_blocks ? Experience::Negative : Experience::None);
+      }
+    } else {
+      ASSERT_EQ(learner.categoryCount(), 1u);
+      EXPECT_EQ(countEvents(learner, Event::Kind::Removed), before - 1);
+      const Category& left = *learner.findCategory(learner.categoryIds().front());
+      EXPECT_EQ(left.objects, 1);
+      EXPECT_EQ(left.experiences[kToyBox], Experience::Negative);
+    }
+  }
+}
+
+TEST(WorldChangeCategories, RestartAlsoFollowsAContradictedLender) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.theta_wc = 0.5;
+  options.change_detection = ChangeDetection::Contradiction;
+  Learner learner = make(options);
+  act(learner, redApple(0), kFruitBasket, Reward::Positive);
+  act(learner, kYellowBlock, kToyBox, Reward::Positive);
+  // A redder apple borrows the basket from the first, and the supervisor now says no.
+  Decision d = learner.perceive(redApple(5)).value();
+  ASSERT_EQ(d.rule, SelectionRule::Analogy);
+  ASSERT_EQ(d.action, kFruitBasket);
+  ASSERT_GE(d.analogy_similarity, options.theta_wc);
+  ASSERT_TRUE(learner.reward(d, Reward::Negative).ok());
+  EXPECT_EQ(countEvents(learner, Event::Kind::WorldChanged), 1u);
+  ASSERT_EQ(learner.categoryCount(), 1u);
+  const Category& left = *learner.findCategory(learner.categoryIds().front());
+  EXPECT_EQ(left.objects, 1);
+  EXPECT_EQ(left.experiences[kFruitBasket], Experience::Negative);
+}
+
+TEST(ChangeDetection, SurpriseNoticesWhatAlikeCategoriesPredictedWrongly) {
+  for (const auto detection : {ChangeDetection::Contradiction, ChangeDetection::Surprise}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.change_detection = detection;
+    Learner learner = trainedApplesAndBlocks(options);
+    // Everything red now goes to the bin; the learner keeps sending it where it went before.
+    int failures = 0;
+    bool changed = false;
+    for (int i = 0; i < 4 && !changed; ++i) {
+      const SortingObject object = i % 2 ? redBlock(i) : redApple(i);
+      Decision d = learner.perceive(object).value();
+      ASSERT_EQ(d.rule, SelectionRule::OwnExperience);
+      ASSERT_EQ(d.action, i % 2 ? kToyBox : kFruitBasket);
+      ASSERT_TRUE(learner.reward(d, Reward::Negative).ok());
+      ++failures;
+      changed = countEvents(learner, Event::Kind::WorldChanged) > 0;
+    }
+    if (detection == ChangeDetection::Surprise) {
+      // Two categories of six objects each, confidently wrong one after the other: odds of
+      // 99 to 1 (change_hazard 0.01) take three such failures.
+      EXPECT_TRUE(changed);
+      EXPECT_LE(failures, 3);
+    } else {
+      EXPECT_FALSE(changed);  // each category splits its misfit off (D34 relearns it later)
+    }
+  }
+}
+
+TEST(ChangeDetection, ConfirmedPredictionsRaiseNoAlarm) {
+  const Learner trained = trainedApplesAndBlocks(LearnerOptions::defaults());
+  Learner learner = trained;
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_FALSE(act(learner, redApple(i), kFruitBasket, Reward::Positive));
+    EXPECT_FALSE(act(learner, redBlock(i), kToyBox, Reward::Positive));
+  }
+  EXPECT_EQ(learner.state().change_evidence, 0.0);
+  EXPECT_EQ(learner.categoryCount(), trained.categoryCount());
+}
+
+TEST(ChangeDetection, ContradictionReadingKeepsNoEvidence) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.change_detection = ChangeDetection::Contradiction;
+  const Learner learner = trainedApplesAndBlocks(options);
+  const LearnerState state = learner.state();
+  EXPECT_TRUE(state.hypothesis_scores.empty());
+  EXPECT_EQ(state.change_evidence, 0.0);
+}
+
+// Color decides (red to the basket, green to the toy box, whatever the shape): the belief
+// moves the feature weights to color within a few rewards, where the paper's cases barely
+// move them.
+TEST(WeightEvidence, HypothesesFindTheDecidingFeature) {
+  const std::array<std::pair<SortingObject, ActionId>, 4> world{{{kRedApple, kFruitBasket},
+                                                                 {kGreenBlock, kToyBox},
+                                                                 {kRedBlock, kFruitBasket},
+                                                                 {kGreenApple, kToyBox}}};
+  for (const auto evidence : {WeightEvidence::PaperCases, WeightEvidence::Hypotheses}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.weight_evidence = evidence;
+    options.theta_mc = 1.0;  // no merges: only the weights can generalise
+    Learner learner = make(options);
+    for (int round = 0; round < 3; ++round) {
+      for (const auto& [object, action] : world) act(learner, object, action, Reward::Positive);
+    }
+    const double color = learner.weights()[0], shape = learner.weights()[1];
+    EXPECT_DOUBLE_EQ(color + shape + learner.weights()[2], 3.0);
+    if (evidence == WeightEvidence::Hypotheses) {
+      EXPECT_GT(color, 1.5);
+      EXPECT_LT(shape, 0.5);
+      EXPECT_EQ(learner.weights()[2], 1.0);  // the experience weight is not a feature
+    } else {
+      EXPECT_LT(color - shape, 0.5);
+    }
+  }
+}
+
+TEST(WeightEvidence, HypothesesKeepBothFeaturesWhenBothDecide) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.weight_evidence = WeightEvidence::Hypotheses;
+  options.theta_mc = 1.0;
+  Learner learner = make(options);
+  // The paper's map: neither color nor shape alone tells the basket from the bin or box.
+  for (int round = 0; round < 3; ++round) {
+    act(learner, kRedApple, kFruitBasket, Reward::Positive);
+    act(learner, kBrownApple, kRubbishBin, Reward::Positive);
+    act(learner, kRedBlock, kToyBox, Reward::Positive);
+    act(learner, kGreenApple, kFruitBasket, Reward::Positive);
+  }
+  EXPECT_GT(learner.weights()[0], 0.5);
+  EXPECT_GT(learner.weights()[1], 0.5);
+}
+
+TEST(ChangeDetection, EvidenceSurvivesTheState) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.weight_evidence = WeightEvidence::Hypotheses;
+  Learner learner = trainedApplesAndBlocks(options);
+  Decision d = learner.perceive(redApple(2)).value();
+  ASSERT_TRUE(learner.reward(d, Reward::Negative).ok());  // evidence, not yet a change
+  const LearnerState state = learner.state();
+  ASSERT_FALSE(state.hypothesis_scores.empty());
+  ASSERT_GT(state.change_evidence, 0.0);
+  Learner restored = Learner::fromState(state).value();
+  EXPECT_EQ(restored.state(), state);
+  for (int i = 0; i < 10; ++i) {
+    const SortingObject object = i % 2 ? redBlock(i) : redApple(i);
+    Decision a = learner.perceive(object).value();
+    Decision b = restored.perceive(object).value();
+    ASSERT_EQ(a, b);
+    ASSERT_TRUE(learner.reward(a, Reward::Negative).ok());
+    ASSERT_TRUE(restored.reward(b, Reward::Negative).ok());
+  }
+  EXPECT_EQ(restored.state(), learner.state());
+}
+
+TEST(ChangeDetection, DamagedEvidenceIsRefused) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.weight_evidence = WeightEvidence::Hypotheses;
+  const LearnerState good = trainedApplesAndBlocks(options).state();
+  ASSERT_EQ(good.hypothesis_scores.size(), 3u);  // color, shape, both
+  LearnerState positive = good;
+  positive.hypothesis_scores[0] = 0.5;
+  EXPECT_FALSE(Learner::fromState(positive).ok());
+  LearnerState short_list = good;
+  short_list.hypothesis_scores.pop_back();
+  const auto refused = Learner::fromState(short_list);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("hypothesis scores"), std::string::npos);
+  LearnerState negative = good;
+  negative.change_evidence = -1.0;
+  EXPECT_FALSE(Learner::fromState(negative).ok());
+}
+
+}  // namespace
+}  // namespace hybridcat::knowledge
