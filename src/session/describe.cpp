@@ -1,5 +1,7 @@
 #include "hybridcat/session/describe.h"
 
+#include <algorithm>
+
 #include "hybridcat/core/format.h"
 
 namespace hybridcat::session {
@@ -37,9 +39,19 @@ std::string describeFeatures(std::span<const double> values, const Schema& schem
 
 std::string describeEvents(std::span<const knowledge::Event> events) {
   using Kind = knowledge::Event::Kind;
+  // A world change that starts the categories again removes all of them: one line says so,
+  // not one removal per category.
+  std::size_t removed_by_change = 0;
+  const bool world_changed = std::any_of(
+      events.begin(), events.end(), [](const auto& e) { return e.kind == Kind::WorldChanged; });
+  if (world_changed) {
+    removed_by_change = static_cast<std::size_t>(std::count_if(
+        events.begin(), events.end(), [](const auto& e) { return e.kind == Kind::Removed; }));
+  }
   std::string out;
   for (const knowledge::Event& e : events) {
     std::string text;
+    if (e.kind == Kind::Removed && removed_by_change > 0) continue;
     switch (e.kind) {
       case Kind::Split:
         text = "split off into " + id(e.category) + " from " + id(e.other);
@@ -54,7 +66,10 @@ std::string describeEvents(std::span<const knowledge::Event> events) {
         text = "weights adapted (" + std::string(toString(e.cause)) + ")";
         break;
       case Kind::WorldChanged:
-        text = "the world changed: experiences forgotten";
+        text = removed_by_change > 0
+                   ? "the world changed: " + std::to_string(removed_by_change) +
+                         " categories removed, category " + id(e.category) + " starts again"
+                   : std::string("the world changed: experiences forgotten");
         break;
       case Kind::Relearned:
         text = "contradicted again: " + id(e.category) + " relearns";

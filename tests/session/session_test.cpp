@@ -146,6 +146,14 @@ TEST(Describe, DecisionFeaturesAndEvents) {
   merged.other = 5;
   EXPECT_EQ(describeEvents(std::vector<knowledge::Event>{merged}), "; merged 5 into 2");
   EXPECT_EQ(describeEvents({}), "");
+  using Kind = knowledge::Event::Kind;
+  const std::vector<knowledge::Event> restart{
+      {Kind::Removed, 9, 1}, {Kind::Removed, 9, 2}, {Kind::WorldChanged, 9, 3, 3}};
+  EXPECT_EQ(describeEvents(restart),
+            "; the world changed: 2 categories removed, category 3 starts again");
+  const std::vector<knowledge::Event> forget{{Kind::WorldChanged, 9, 3, 3}};
+  EXPECT_EQ(describeEvents(forget), "; the world changed: experiences forgotten");
+  EXPECT_EQ(describeEvents(std::vector<knowledge::Event>{{Kind::Removed, 4, 7}}), "; removed 7");
 }
 
 }  // namespace

@@ -239,6 +239,7 @@ TEST(Cli, KnowledgeStoreShowExportImportGraph) {
   EXPECT_EQ(json["episodes"], 100);
   EXPECT_EQ(json["categories"].size(), 3u);  // the finished scenario's desired categories
   EXPECT_TRUE(json["weights"].contains("color"));
+  EXPECT_EQ(json["provenance"]["format"], "hybridcat-knowledge");
 
   // export -> import into a new store -> export gives the same text, but for when it was made.
   const std::string exported = (dir / "export.json").string();

@@ -71,7 +71,10 @@ int show(const KbOptions& o) {
   const auto ids = learner->categoryIds();
   const auto names = weightNames(learner->schema());
   if (o.json) {
-    std::cout << io::knowledgeDocument(*learner, store->episodeCount()).dump(2) << '\n';
+    nlohmann::json document = io::knowledgeDocument(*learner, store->episodeCount());
+    document["provenance"] =
+        io::provenanceToJson(makeProvenance(io::kKnowledgeFormat, io::kKnowledgeVersion));
+    std::cout << document.dump(2) << '\n';
     return kExitOk;
   }
   std::cout << o.kb << ": " << store->episodeCount() << " episodes, " << ids.size()
