@@ -331,8 +331,8 @@ LearnerOptions LearnerOptions::defaults() { return LearnerOptions{}; }
 
 LearnerOptions LearnerOptions::relearning() {
   LearnerOptions options;
-  // The default's readings up to D29; the later ones (D30-D35) do not help a world of one
-  // card per category (docs/algorithm.md).
+  // The default's readings up to D29 and from D37 on; D30-D34 do not help a world of one card
+  // per category (docs/algorithm.md).
   options.merge_conflict = MergeConflict::Refuse;
   options.contradiction = Contradiction::OverwriteIdentical;
   options.feature_similarity = FeatureSimilarity::Paper;

@@ -254,8 +254,9 @@ struct LearnerOptions {
   /// own category (theta_mc = 1), every category that tried the rewarded action steers the
   /// weights (weight_evidence = every-witness, delta_aw = 0.3), a contradicted analogy from a
   /// category at least 0.3 similar marks a world change (theta_wc = 0.3), and rule 2, the
-  /// similarity and the merges read the paper (docs/algorithm.md, D26-D29). In a world that
-  /// does not change these cost accuracy.
+  /// similarity and the merges read the paper (docs/algorithm.md, D26-D29); a world change
+  /// is noticed and acted on as the default does (D37, D38). In a world that does not change
+  /// these cost accuracy.
   static LearnerOptions relearning();
   /// "default", "reference" or "relearning"; an error lists the known names.
   static Result<LearnerOptions> preset(std::string_view name);

@@ -25,8 +25,8 @@ struct LearnerState {
   std::string rng;                   ///< the random engine's state, as std::mt19937_64 writes it
   std::vector<Category> categories;  ///< oldest first
   /// The log-likelihood of the rewards under each hypothesis about which features decide the
-  /// action (weight_evidence = hypotheses, change_detection = surprise), in the learner's
-  /// order of hypotheses; empty when nothing has been scored since the last world change.
+  /// action (weight_evidence = hypotheses), in the learner's order of hypotheses; empty when
+  /// nothing has been scored since the last world change.
   std::vector<double> hypothesis_scores;
   /// The evidence, in log odds, that the world changed since the last change (surprise).
   double change_evidence = 0.0;
