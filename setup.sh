@@ -18,9 +18,11 @@ esac
 cd "$(dirname "$0")"
 jobs="$(nproc)"
 
-packages=(cmake g++ make libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-          libsqlite3-dev libopencv-dev gnuplot-nox graphviz)
-if [[ "$mode" == test ]]; then packages+=(clang-format clang-tidy); fi
+packages=(cmake g++ make pkg-config libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+          libsqlite3-dev libopencv-dev libcpp-httplib-dev gnuplot-nox graphviz python3)
+if [[ "$mode" == test ]]; then
+  packages+=(clang-format clang-tidy chromium chromium-driver python3-selenium)
+fi
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
@@ -44,7 +46,10 @@ build() {  # build <dir> <cmake args...>
   cmake --build "$dir" -j "$jobs"
 }
 
-build build -DCMAKE_BUILD_TYPE=Release
+# Debian's Python, which has Debian's selenium, whatever else is first on the PATH.
+python=(-DPython3_EXECUTABLE=/usr/bin/python3)
+if [[ "$mode" == test ]]; then python+=(-DHYBRIDCAT_REQUIRE_BROWSER_TESTS=ON); fi
+build build -DCMAKE_BUILD_TYPE=Release "${python[@]}"
 
 if [[ "$mode" == main ]]; then
   ./build/tools/hybridcat/hybridcat sort --variant exact
@@ -56,10 +61,12 @@ ctest --test-dir build --output-on-failure --timeout 600 -j "$jobs"
 
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)" >&2
 build build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDCAT_SANITIZE=ON \
-  -DHYBRIDCAT_BUILD_BENCHMARKS=OFF -DHYBRIDCAT_BUILD_EXAMPLES=OFF
-# The architecture probes check include paths, not code: the release run has done that.
+  -DHYBRIDCAT_BUILD_BENCHMARKS=OFF -DHYBRIDCAT_BUILD_EXAMPLES=OFF "${python[@]}"
+# The architecture probes check include paths, not code, and the page's test checks the page:
+# the release run has done both.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-sanitize --output-on-failure --timeout 900 -j "$jobs" -LE architecture
+  ctest --test-dir build-sanitize --output-on-failure --timeout 900 -j "$jobs" \
+  -LE "architecture|browser"
 
 echo "== installed package consumer" >&2
 rm -rf build/install build/consumer

@@ -61,7 +61,7 @@ hybridcat_add_module(vision DEPENDS imaging learning
 
 # File formats: the knowledge JSON, the SQLite knowledge store, stream and label CSV files.
 hybridcat_add_module(io DEPENDS knowledge
-  SOURCES io/knowledge_dot.cpp io/knowledge_json.cpp io/knowledge_store.cpp io/labels_csv.cpp io/provenance_json.cpp
+  SOURCES io/graph_drawing.cpp io/knowledge_dot.cpp io/knowledge_json.cpp io/knowledge_store.cpp io/labels_csv.cpp io/provenance_json.cpp
           io/stream_csv.cpp
   PUBLIC_LIBS nlohmann_json::nlohmann_json
   PRIVATE_LIBS SQLite::SQLite3)
@@ -108,6 +108,28 @@ hybridcat_add_module(session DEPENDS io vision
     session/object_source.cpp
     session/session.cpp
   PRIVATE_LIBS opencv_videoio)
+
+# The supervisor on the web: the session as a JSON API, and its page and API over HTTP.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPPHTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+set(_web_files index.html app.js style.css)
+foreach(_file IN LISTS _web_files)
+  set(_path ${CMAKE_CURRENT_SOURCE_DIR}/server/web/${_file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_path})
+  string(MAKE_C_IDENTIFIER ${_file} _name)
+  file(READ ${_path} HYBRIDCAT_WEB_${_name})
+endforeach()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/web_assets.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp @ONLY)
+hybridcat_add_module(server DEPENDS session
+  SOURCES
+    server/event_hub.cpp
+    server/folder_feeder.cpp
+    server/http_server.cpp
+    server/supervisor_api.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+  PRIVATE_LIBS PkgConfig::CPPHTTPLIB)
+target_include_directories(hybridcat_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/server)
 
 # hybridcat::hybridcat: every module and the umbrella header hybridcat/hybridcat.h.
 set(_umbrella_root ${PROJECT_BINARY_DIR}/module_include/umbrella)

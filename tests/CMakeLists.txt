@@ -70,6 +70,12 @@ hybridcat_add_test_suite(session_tests
   session/object_source_test.cpp
   session/session_test.cpp)
 
+hybridcat_add_test_suite(server_tests
+  server/event_hub_test.cpp
+  server/http_server_test.cpp
+  server/supervisor_api_test.cpp)
+target_link_libraries(server_tests PRIVATE PkgConfig::CPPHTTPLIB)
+
 hybridcat_add_test_suite(io_tests
   io/knowledge_dot_test.cpp
   io/knowledge_json_test.cpp
@@ -110,3 +116,34 @@ if(HYBRIDCAT_BUILD_TOOLS AND NOT HYBRIDCAT_SANITIZE)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_shipped_models.cmake)
 endif()
 
+
+# The server as people and robots use it, in Python: the example robot client against a real
+# `hybridcat serve` (the same decisions as `hybridcat sort --stream`, and 20 kill -9s losing no
+# acknowledged step), and the page in a real headless Chromium through Selenium.
+option(HYBRIDCAT_REQUIRE_BROWSER_TESTS "fail to configure when the browser test cannot run" OFF)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(_server_env "HYBRIDCAT=$<TARGET_FILE:hybridcat_cli>")
+  add_test(NAME server_robot_client
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/robot_client_test.py)
+  set_tests_properties(server_robot_client PROPERTIES ENVIRONMENT "${_server_env}" TIMEOUT 600
+                       LABELS python)
+  find_program(HYBRIDCAT_CHROMIUM chromium)
+  find_program(HYBRIDCAT_CHROMEDRIVER chromedriver)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import selenium"
+                  RESULT_VARIABLE _no_selenium OUTPUT_QUIET ERROR_QUIET)
+  if(HYBRIDCAT_CHROMIUM AND HYBRIDCAT_CHROMEDRIVER AND _no_selenium EQUAL 0)
+    add_test(NAME server_page_in_chromium
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/browser_test.py)
+    set_tests_properties(server_page_in_chromium PROPERTIES
+      ENVIRONMENT "${_server_env};CHROMIUM=${HYBRIDCAT_CHROMIUM};CHROMEDRIVER=${HYBRIDCAT_CHROMEDRIVER}"
+      TIMEOUT 600 LABELS "python;browser" RUN_SERIAL TRUE)
+  elseif(HYBRIDCAT_REQUIRE_BROWSER_TESTS)
+    message(FATAL_ERROR "the browser test needs chromium, chromedriver and python3-selenium "
+                        "(for ${Python3_EXECUTABLE})")
+  else()
+    message(STATUS "hybridcat: no chromium, chromedriver or selenium: the browser test is left out")
+  endif()
+elseif(HYBRIDCAT_REQUIRE_BROWSER_TESTS)
+  message(FATAL_ERROR "the server's tests need python3")
+endif()

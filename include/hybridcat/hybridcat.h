@@ -20,6 +20,8 @@
 #include "hybridcat/learning/mlp_classifier.h"
 #include "hybridcat/render/color_names.h"
 #include "hybridcat/render/scene.h"
+#include "hybridcat/server/http_server.h"
+#include "hybridcat/server/supervisor_api.h"
 #include "hybridcat/session/object_source.h"
 #include "hybridcat/session/session.h"
 #include "hybridcat/version.h"

@@ -7,7 +7,7 @@ namespace hybridcat::session {
 ImagePerceiver::ImagePerceiver(Factory make, Schema store_schema)
     : make_(std::move(make)), store_schema_(std::move(store_schema)) {}
 
-Result<std::vector<double>> ImagePerceiver::features(
+Result<vision::Percept> ImagePerceiver::perceive(
     const std::string& name,
     const cv::Mat& image,
     const std::function<void(const std::string&)>& warning) {
@@ -27,6 +27,15 @@ Result<std::vector<double>> ImagePerceiver::features(
     warning(name + ": " + std::to_string(percept->segmentation.competing) +
             " other object-like region(s) in view; the largest was taken");
   }
+  return percept;
+}
+
+Result<std::vector<double>> ImagePerceiver::features(
+    const std::string& name,
+    const cv::Mat& image,
+    const std::function<void(const std::string&)>& warning) {
+  auto percept = perceive(name, image, warning);
+  if (!percept) return percept.error();
   return percept->featureValues();
 }
 

@@ -64,8 +64,8 @@ Result<WatchedFolderSource> WatchedFolderSource::start(const std::filesystem::pa
   return source;
 }
 
-Result<std::optional<SourceItem>> WatchedFolderSource::next() {
-  while (ready_.empty()) {
+std::optional<SourceItem> WatchedFolderSource::poll() {
+  if (ready_.empty()) {
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
       const std::string path = entry.path().string();
@@ -81,18 +81,22 @@ Result<std::optional<SourceItem>> WatchedFolderSource::next() {
         pending_sizes_[path] = size;
       }
     }
-    if (ready_.empty()) {
-      std::this_thread::sleep_for(poll_);
-    } else {
-      // Taken from the back: the smallest name first.
-      std::sort(ready_.rbegin(), ready_.rend());
-    }
+    // Taken from the back: the smallest name first.
+    std::sort(ready_.rbegin(), ready_.rend());
   }
+  if (ready_.empty()) return std::nullopt;
   const std::string path = ready_.back();
   ready_.pop_back();
   taken_.insert(path);
   pending_sizes_.erase(path);
-  return std::optional<SourceItem>(imageItem(path));
+  return imageItem(path);
+}
+
+Result<std::optional<SourceItem>> WatchedFolderSource::next() {
+  while (true) {
+    if (auto item = poll()) return item;
+    std::this_thread::sleep_for(poll_);
+  }
 }
 
 struct CameraSource::Device {

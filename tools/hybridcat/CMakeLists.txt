@@ -13,6 +13,7 @@ add_executable(hybridcat_cli
   perception_flags.cpp
   percept_output.cpp
   cmd_replay.cpp
+  cmd_serve.cpp
   cmd_session.cpp
   cmd_sort.cpp
   cmd_stream.cpp
@@ -22,6 +23,7 @@ add_executable(hybridcat_cli
   learner_flags.cpp
   scenario_flags.cpp
   shell.cpp
+  store_flags.cpp
   sweep_plot.cpp
   text_table.cpp
   wcst_plot.cpp)

@@ -11,12 +11,12 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/io/graph_drawing.h"
 #include "hybridcat/io/knowledge_dot.h"
 #include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/io/provenance_json.h"
 #include "hybridcat/knowledge/weights.h"
-#include "shell.h"
 #include "text_table.h"
 
 namespace hybridcat::cli {
@@ -188,17 +188,13 @@ int graph(const KbOptions& o) {
   if (extension != ".svg" && extension != ".png" && extension != ".dot") {
     return reportError({ErrorCode::InvalidArgument, "-o must end in .svg, .png or .dot"});
   }
-  const std::string dot_path = extension == ".dot" ? o.output : o.output + ".dot";
-  {
-    std::ofstream dot(dot_path);
-    dot << io::knowledgeDot(*learner, o.min_similarity);
-    if (!dot) return reportError({ErrorCode::IoError, dot_path + ": cannot write"});
-  }
-  if (extension == ".dot") return kExitOk;
-  const Status drawn = runTool("", "dot", {"-T" + extension.substr(1), "-o", o.output, dot_path},
-                               "", "Graphviz 'dot' drawing " + o.output);
-  std::filesystem::remove(dot_path);
-  if (!drawn) return reportError(drawn.error());
+  const std::string dot = io::knowledgeDot(*learner, o.min_similarity);
+  auto drawing =
+      extension == ".dot" ? Result<std::string>(dot) : io::drawDot(dot, extension.substr(1));
+  if (!drawing) return reportError(drawing.error());
+  std::ofstream file(o.output, std::ios::binary);
+  file << *drawing;
+  if (!file.flush()) return reportError({ErrorCode::IoError, o.output + ": cannot write"});
   std::cout << "wrote " << o.output << '\n';
   return kExitOk;
 }

@@ -12,19 +12,17 @@
 #include <memory>
 #include <optional>
 #include <sstream>
-#include <tuple>
 
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/core/object_stream.h"
-#include "hybridcat/eval/builtin_tasks.h"
 #include "hybridcat/io/stream_csv.h"
 #include "hybridcat/session/describe.h"
 #include "hybridcat/session/image_perceiver.h"
 #include "hybridcat/session/object_source.h"
 #include "hybridcat/session/session.h"
-#include "learner_flags.h"
 #include "perception_flags.h"
+#include "store_flags.h"
 
 namespace hybridcat::cli {
 namespace {
@@ -35,9 +33,7 @@ struct SessionOptions {
   std::string kb;
   std::string stream;
   std::string rewards;
-  std::string task = "sorting";
-  LearnerFlags learner;
-  std::uint64_t seed = 1;
+  StoreFlags store;
   bool quiet = false;
   std::vector<std::string> images;
   std::string watch;
@@ -130,23 +126,6 @@ class Supervisor {
 
 using SourcePtr = std::unique_ptr<session::ObjectSource>;
 
-Result<session::NewStore> newStore(const SessionOptions& o, const std::optional<ObjectStream>& s) {
-  auto options = o.learner.resolve();
-  if (!options) return options.error();
-  session::NewStore start;
-  start.options = *options;
-  start.seed = o.seed;
-  if (s) {
-    start.schema = s->schema;
-    start.actions = s->actions;
-  } else {
-    auto task = eval::builtinTask(o.task);
-    if (!task) return task.error();
-    std::tie(start.schema, start.actions) = *task;
-  }
-  return start;
-}
-
 // The object sources the options name, in the order they are used: the image files, then a
 // watched folder or the typed lines (with a camera, an empty line takes a frame).
 Result<std::vector<SourcePtr>> objectSources(const SessionOptions& o,
@@ -188,7 +167,7 @@ int runSession(const SessionOptions& o) {
   }
   bool created = false;
   auto opened = session::Session::openOrCreate(
-      o.kb, [&] { return newStore(o, stream); }, !o.learner.overrides.empty(), &created);
+      o.kb, [&] { return o.store.newStore(stream); }, !o.store.learner.overrides.empty(), &created);
   if (!opened) return reportError(opened.error());
   if (created && !o.quiet)
     std::cerr << "created " << o.kb << " for " << opened->schema().describe() << '\n';
@@ -294,12 +273,6 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
       ->add_option("--rewards", o->rewards,
                    "read the rewards from this file, one per object (objects from stdin)")
       ->check(CLI::ExistingFile);
-  command
-      ->add_option("--task", o->task,
-                   "features and actions of a new store: sorting or wcst (a --stream "
-                   "defines its own)")
-      ->capture_default_str();
-  command->add_option("--seed", o->seed, "seed of a new store's learner")->capture_default_str();
   command->add_option("images", o->images,
                       "image files, perceived and shown one after another (rewards from stdin "
                       "or --rewards)");
@@ -313,7 +286,7 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
   command->add_option("--max-objects", o->max_objects, "stop after this many objects (0: no limit)")
       ->capture_default_str();
   addPerceptionFlags(*command, o->perception);
-  addLearnerFlags(*command, o->learner);
+  addStoreFlags(*command, o->store);
   command->add_flag("--quiet", o->quiet, "print only the stored episodes");
   command->footer(
       "Input, one line per object: the path of an image of it, or its feature values (white "

@@ -18,6 +18,7 @@ void addStreamCommand(CLI::App& app, Runner& runner);
 void addSweepCommand(CLI::App& app, Runner& runner);
 void addWcstCommand(CLI::App& app, Runner& runner);
 void addSessionCommand(CLI::App& app, Runner& runner);
+void addServeCommand(CLI::App& app, Runner& runner);
 void addKbCommand(CLI::App& app, Runner& runner);
 void addReplayCommand(CLI::App& app, Runner& runner);
 void addRenderCommand(CLI::App& app, Runner& runner);

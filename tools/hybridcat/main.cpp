@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   hybridcat::cli::addSweepCommand(app, runner);
   hybridcat::cli::addWcstCommand(app, runner);
   hybridcat::cli::addSessionCommand(app, runner);
+  hybridcat::cli::addServeCommand(app, runner);
   hybridcat::cli::addKbCommand(app, runner);
   hybridcat::cli::addReplayCommand(app, runner);
   hybridcat::cli::addParamsCommand(app, runner);

@@ -20,8 +20,13 @@ class ImagePerceiver {
   using Factory = std::function<Result<vision::Perception>()>;
   ImagePerceiver(Factory make, Schema store_schema);
 
-  /// The feature values of the object in `image`; `warning` is called when perception saw
-  /// other object-like regions and took the largest.
+  /// What perception saw of the object in `image` (its features in percept.featureValues());
+  /// `warning` is called when perception saw other object-like regions and took the largest.
+  Result<vision::Percept> perceive(const std::string& name,
+                                   const cv::Mat& image,
+                                   const std::function<void(const std::string&)>& warning);
+
+  /// The feature values of the object in `image`, as perceive() finds them.
   Result<std::vector<double>> features(const std::string& name,
                                        const cv::Mat& image,
                                        const std::function<void(const std::string&)>& warning);

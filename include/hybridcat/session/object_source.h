@@ -70,6 +70,8 @@ class WatchedFolderSource final : public ObjectSource {
   static Result<WatchedFolderSource> start(const std::filesystem::path& folder,
                                            std::chrono::duration<double> poll);
   Result<std::optional<SourceItem>> next() override;
+  /// One look into the folder without waiting: the next new picture, or nothing yet.
+  std::optional<SourceItem> poll();
 
  private:
   WatchedFolderSource(std::filesystem::path folder, std::chrono::duration<double> poll);

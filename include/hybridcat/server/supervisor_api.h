@@ -1,0 +1,122 @@
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hybridcat/server/event_hub.h"
+#include "hybridcat/session/image_perceiver.h"
+#include "hybridcat/session/object_source.h"
+#include "hybridcat/session/session.h"
+
+namespace hybridcat::server {
+
+/// An answer of the API: an HTTP status and a JSON body ({"error": "..."} when it failed).
+struct Reply {
+  int status = 200;
+  nlohmann::json body;
+};
+
+struct ApiOptions {
+  /// Dashed edges of the knowledge graph's drawing join categories at least this similar.
+  double graph_min_similarity = 0.5;
+  /// The pictures of an object (the photo and the paper's figures) are scaled to this width.
+  int figure_width = 480;
+};
+
+/// The supervisor session as a JSON API, independent of how requests arrive (docs/api.md): the
+/// HTTP server, a watched folder or a camera call it from any thread, one call at a time
+/// inside. Every decision gets an id that is unique across restarts of the server, so an
+/// answer to a decision that is no longer pending (answered, discarded, or from before a
+/// restart) is refused instead of being taken for the next one. Every change is published on
+/// events() for the pages that follow it.
+class SupervisorApi {
+ public:
+  static Result<std::unique_ptr<SupervisorApi>> create(session::Session session,
+                                                       session::ImagePerceiver::Factory perception,
+                                                       ApiOptions options = {});
+
+  /// An object as feature values: {"values": [...]} in schema order, or {"features": {"color":
+  /// [...], "shape": [...]}} by name; "source" (optional) names it in the episode log.
+  Reply presentValues(const nlohmann::json& body);
+  /// An object as an encoded picture (any format OpenCV decodes) named `name`.
+  Reply presentEncodedImage(std::string_view bytes, const std::string& name);
+  /// An object as a decoded picture (a watched folder's file, a camera frame).
+  Reply presentImage(const cv::Mat& image, const std::string& name);
+
+  /// Lets takeFrame() take pictures from `camera` (a session::CameraSource).
+  void attachCamera(std::unique_ptr<session::ObjectSource> camera);
+  /// Shows the newest frame of the attached camera as an object.
+  Reply takeFrame();
+
+  /// The supervisor's answer to decision `id`: {"reward": "+"} (or -, 0, a word, the name of the
+  /// right action) or {"correct_action": "name"}. Committed to the store before it returns.
+  Reply reward(const std::string& id, const nlohmann::json& body);
+  /// Drops pending decision `id` unanswered.
+  Reply discard(const std::string& id);
+  /// Takes back the last stored step (and drops a pending decision).
+  Reply undo();
+
+  /// The pending decision (or null), the counts, weights, actions and features.
+  Reply state() const;
+  /// The knowledge as `hybridcat kb show --json` prints it.
+  Reply knowledge() const;
+  /// The episode log, each episode with the weights after it where they are known.
+  Reply history() const;
+  /// The knowledge graph drawn by Graphviz (`hybridcat kb graph`), redrawn when it changed.
+  Result<std::string> graphSvg();
+  /// A picture of decision `id`'s object as PNG: "photo", "silhouette", "quarters" or "shape";
+  /// nothing for an unknown id or name, or an object given as values. Kept for the newest
+  /// object only.
+  std::optional<std::string> figurePng(const std::string& id, std::string_view figure) const;
+
+  /// Waits up to `timeout` until no decision is pending; whether none is.
+  bool waitUntilIdle(std::chrono::milliseconds timeout);
+
+  EventHub& events() { return events_; }
+
+ private:
+  struct Figures {
+    std::string id;
+    std::vector<std::pair<std::string, std::string>> png;  ///< name, PNG bytes
+  };
+
+  SupervisorApi(session::Session session,
+                session::ImagePerceiver::Factory perception,
+                ApiOptions options);
+  Status loadWeightHistory();
+  Reply present(std::vector<double> values,
+                const std::string& source,
+                std::optional<nlohmann::json> percept,
+                std::optional<Figures> figures);
+  nlohmann::json pendingJson() const;
+  void publish(std::string_view kind);
+
+  std::mutex camera_mutex_;
+  std::unique_ptr<session::ObjectSource> camera_;
+  mutable std::mutex mutex_;
+  std::condition_variable idle_;
+  session::Session session_;
+  session::ImagePerceiver perceiver_;
+  ApiOptions options_;
+  std::string run_id_;  ///< this server run's part of every decision id
+  std::uint64_t decisions_ = 0;
+  std::string pending_id_;
+  std::optional<nlohmann::json> pending_percept_;
+  std::optional<Figures> figures_;
+  std::vector<nlohmann::json> weight_history_;  ///< {"episode": id, "weights": {...}}
+  std::uint64_t version_ = 0;                   ///< bumped by every change of the knowledge
+  std::uint64_t graph_version_ = ~std::uint64_t{0};
+  std::string graph_svg_;
+  EventHub events_;
+};
+
+}  // namespace hybridcat::server

@@ -1,0 +1,398 @@
+#include "hybridcat/server/supervisor_api.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <utility>
+
+#include "hybridcat/core/format.h"
+#include "hybridcat/io/graph_drawing.h"
+#include "hybridcat/io/knowledge_dot.h"
+#include "hybridcat/io/knowledge_json.h"
+#include "hybridcat/knowledge/weights.h"
+#include "hybridcat/session/describe.h"
+#include "hybridcat/vision/debug_figures.h"
+#include "hybridcat/vision/image_input.h"
+#include "hybridcat/vision/percept_json.h"
+
+namespace hybridcat::server {
+namespace {
+
+using nlohmann::json;
+
+Reply failure(int status, const std::string& message) { return {status, {{"error", message}}}; }
+
+// Bad input is the client's fault (400), a picture without an object cannot be processed
+// (422), a store that cannot be written is the server's (500).
+Reply failure(const Error& error) {
+  switch (error.code) {
+    case ErrorCode::InvalidArgument:
+    case ErrorCode::InvalidInput:
+    case ErrorCode::ParseError:
+      return failure(400, error.message);
+    case ErrorCode::NoObject:
+      return failure(422, error.message);
+    case ErrorCode::Unsupported:
+      return failure(415, error.message);
+    case ErrorCode::IoError:
+      break;
+  }
+  return failure(500, error.message);
+}
+
+std::string randomRunId() {
+  std::random_device device;
+  std::uniform_int_distribution<std::uint32_t> digits(0, 0xffffff);
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string id;
+  for (std::uint32_t v = digits(device), i = 0; i < 6; ++i, v >>= 4) id += kHex[v & 15];
+  return id;
+}
+
+std::string encodePng(const cv::Mat& image, int width) {
+  cv::Mat scaled = image;
+  if (image.cols > width) {
+    cv::resize(image, scaled, cv::Size(width, image.rows * width / image.cols), 0, 0,
+               cv::INTER_AREA);
+  }
+  std::vector<unsigned char> png;
+  cv::imencode(".png", scaled, png);
+  return {png.begin(), png.end()};
+}
+
+// {"color": [...], "shape": [...]} in schema order; every feature, and nothing else.
+Result<std::vector<double>> valuesByFeature(const json& features, const Schema& schema) {
+  if (!features.is_object()) {
+    return Error{ErrorCode::InvalidInput,
+                 "\"features\" must be an object of feature name to values"};
+  }
+  std::vector<double> values;
+  for (const Feature& feature : schema.features()) {
+    const auto it = features.find(feature.name);
+    if (it == features.end()) {
+      return Error{ErrorCode::InvalidInput, "\"features\" lacks feature '" + feature.name + "'"};
+    }
+    if (!it->is_array() || it->size() != feature.characteristics.size()) {
+      return Error{ErrorCode::InvalidInput, "feature '" + feature.name + "' needs " +
+                                                std::to_string(feature.characteristics.size()) +
+                                                " numbers"};
+    }
+    for (const json& v : *it) {
+      if (!v.is_number()) {
+        return Error{ErrorCode::InvalidInput, "feature '" + feature.name + "' holds a non-number"};
+      }
+      values.push_back(v.get<double>());
+    }
+  }
+  for (const auto& [name, unused] : features.items()) {
+    if (!schema.findFeature(name)) {
+      return Error{ErrorCode::InvalidInput,
+                   "unknown feature '" + name + "'; the store's are " + schema.describe()};
+    }
+  }
+  return values;
+}
+
+Result<std::vector<double>> valuesOf(const json& body, const Schema& schema) {
+  if (!body.is_object()) return Error{ErrorCode::InvalidInput, "the body must be a JSON object"};
+  if (body.contains("features")) return valuesByFeature(body["features"], schema);
+  const auto it = body.find("values");
+  if (it == body.end() || !it->is_array()) {
+    return Error{ErrorCode::InvalidInput,
+                 "give \"values\" (an array of " + std::to_string(schema.valueCount()) +
+                     " numbers) or \"features\" (an object by feature name)"};
+  }
+  std::vector<double> values;
+  for (const json& v : *it) {
+    if (!v.is_number()) return Error{ErrorCode::InvalidInput, "\"values\" holds a non-number"};
+    values.push_back(v.get<double>());
+  }
+  return values;
+}
+
+}  // namespace
+
+SupervisorApi::SupervisorApi(session::Session session,
+                             session::ImagePerceiver::Factory perception,
+                             ApiOptions options)
+    : session_(std::move(session)),
+      perceiver_(std::move(perception), session_.schema()),
+      options_(options),
+      run_id_(randomRunId()) {}
+
+Result<std::unique_ptr<SupervisorApi>> SupervisorApi::create(
+    session::Session session, session::ImagePerceiver::Factory perception, ApiOptions options) {
+  if (options.figure_width < 16) {
+    return Error{ErrorCode::InvalidArgument, "figure width must be at least 16 pixels"};
+  }
+  std::unique_ptr<SupervisorApi> api(
+      new SupervisorApi(std::move(session), std::move(perception), options));
+  if (auto status = api->loadWeightHistory(); !status) return status.error();
+  return api;
+}
+
+// The weights after each episode are not stored; the learner is deterministic, so replaying
+// the log from its base gives them.
+Status SupervisorApi::loadWeightHistory() {
+  const io::KnowledgeStore& store = session_.store();
+  auto learner = knowledge::Learner::fromState(store.baseState());
+  if (!learner) return learner.error();
+  auto episodes = store.episodes();
+  if (!episodes) return episodes.error();
+  for (io::Episode& episode : *episodes) {
+    if (episode.id <= store.baseEpisode()) continue;
+    if (auto replayed = io::replayEpisodes(*learner, {episode}); !replayed) {
+      return replayed.error();
+    }
+    weight_history_.push_back(
+        {{"episode", episode.id},
+         {"weights", io::weightsToJson(learner->weights(), session_.schema())}});
+  }
+  return Ok{};
+}
+
+Reply SupervisorApi::presentValues(const json& body) {
+  std::lock_guard lock(mutex_);
+  auto values = valuesOf(body, session_.schema());
+  if (!values) return failure(values.error());
+  std::string source = "api";
+  if (body.contains("source")) {
+    if (!body["source"].is_string()) return failure(400, "\"source\" must be a string");
+    source = body["source"].get<std::string>();
+  }
+  return present(std::move(*values), source, std::nullopt, std::nullopt);
+}
+
+Reply SupervisorApi::presentEncodedImage(std::string_view bytes, const std::string& name) {
+  if (bytes.empty()) return failure(400, name + ": the upload is empty");
+  const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U,
+                       const_cast<char*>(bytes.data()));  // read only
+  cv::Mat image;
+  try {
+    image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    image.release();
+  }
+  if (image.empty())
+    return failure(415, name + ": not a picture (PNG, JPEG, ...) that can be read");
+  return presentImage(image, name);
+}
+
+Reply SupervisorApi::presentImage(const cv::Mat& picture, const std::string& name) {
+  auto image = vision::checkedColorImage(picture, name);
+  if (!image) return failure(image.error());
+  std::lock_guard lock(mutex_);
+  if (session_.pending()) {
+    return failure(409, "decision " + pending_id_ + " is pending: answer or discard it first");
+  }
+  std::vector<std::string> warnings;
+  auto percept = perceiver_.perceive(
+      name, *image, [&](const std::string& message) { warnings.push_back(message); });
+  if (!percept) return failure(percept.error());
+  json seen = vision::perceptToJson(*percept, session_.schema());
+  seen["warnings"] = warnings;
+  const vision::DebugFigures drawn = vision::drawDebugFigures(*image, percept->segmentation);
+  Figures figures;
+  figures.png = {{"photo", encodePng(*image, options_.figure_width)},
+                 {"silhouette", encodePng(drawn.silhouette, options_.figure_width)},
+                 {"quarters", encodePng(drawn.quarters, options_.figure_width)},
+                 {"shape", encodePng(drawn.shape, options_.figure_width)}};
+  return present(percept->featureValues(), name, std::move(seen), std::move(figures));
+}
+
+Reply SupervisorApi::present(std::vector<double> values,
+                             const std::string& source,
+                             std::optional<json> percept,
+                             std::optional<Figures> figures) {
+  if (session_.pending()) {
+    return failure(409, "decision " + pending_id_ + " is pending: answer or discard it first");
+  }
+  auto pending = session_.present(values, source);
+  if (!pending) return failure(pending.error());
+  pending_id_ = run_id_ + "-" + std::to_string(++decisions_);
+  pending_percept_ = std::move(percept);
+  figures_ = std::move(figures);
+  if (figures_) figures_->id = pending_id_;
+  ++version_;
+  publish("decision");
+  return {201, pendingJson()};
+}
+
+json SupervisorApi::pendingJson() const {
+  const auto& pending = session_.pending();
+  if (!pending) return nullptr;
+  json out = {{"id", pending_id_},
+              {"source", pending->source},
+              {"values", pending->values},
+              {"decision", io::decisionToJson(pending->decision, session_.actions())},
+              {"explanation", session::explainDecision(pending->decision, session_.actions())},
+              {"features", session::describeFeatures(pending->values, session_.schema())}};
+  if (pending_percept_) out["percept"] = *pending_percept_;
+  json figures = json::array();
+  if (figures_ && figures_->id == pending_id_) {
+    for (const auto& [name, unused] : figures_->png) figures.push_back(name);
+  }
+  out["figures"] = figures;
+  return out;
+}
+
+void SupervisorApi::attachCamera(std::unique_ptr<session::ObjectSource> camera) {
+  std::lock_guard lock(camera_mutex_);
+  camera_ = std::move(camera);
+}
+
+Reply SupervisorApi::takeFrame() {
+  std::lock_guard lock(camera_mutex_);
+  if (!camera_) return failure(404, "this server has no camera (start it with --camera N)");
+  auto frame = camera_->next();
+  if (!frame) return failure(frame.error());
+  if (!*frame || (*frame)->kind != session::SourceItem::Kind::Image) {
+    return failure(500, "the camera gave no frame");
+  }
+  if (!(*frame)->image) return failure((*frame)->image.error());
+  return presentImage(*(*frame)->image, (*frame)->source);
+}
+
+Reply SupervisorApi::reward(const std::string& id, const json& body) {
+  std::lock_guard lock(mutex_);
+  if (!session_.pending() || id != pending_id_) {
+    return failure(409, "decision " + id +
+                            " is not pending (already answered, discarded, or made before the "
+                            "server restarted)");
+  }
+  if (!body.is_object()) return failure(400, "the body must be a JSON object");
+  const knowledge::Decision& decision = session_.pending()->decision;
+  session::Feedback feedback;
+  if (const auto it = body.find("correct_action"); it != body.end()) {
+    if (!it->is_string()) return failure(400, "\"correct_action\" must be an action's name");
+    auto action = session_.actions().lookup(it->get<std::string>());
+    if (!action) return failure(action.error());
+    feedback = session::feedbackFromCorrect(decision, *action);
+  } else if (const auto word = body.find("reward"); word != body.end() && word->is_string()) {
+    auto parsed = session::parseFeedback(word->get<std::string>(), decision, session_.actions());
+    if (!parsed) return failure(parsed.error());
+    feedback = *parsed;
+  } else {
+    return failure(400,
+                   "give \"reward\" (+, -, 0, a word, or the right action's name) or "
+                   "\"correct_action\"");
+  }
+  auto episode = session_.answer(feedback);
+  ++version_;
+  if (!episode) {
+    pending_id_.clear();
+    publish("discard");
+    idle_.notify_all();
+    return failure(episode.error());
+  }
+  const json weights = io::weightsToJson(session_.learner().weights(), session_.schema());
+  weight_history_.push_back({{"episode", episode->id}, {"weights", weights}});
+  pending_id_.clear();
+  publish("episode");
+  idle_.notify_all();
+  json out = {{"episode", io::episodeToJson(*episode, session_.actions())},
+              {"events", session::describeEvents(episode->events)},
+              {"weights", weights}};
+  return {200, out};
+}
+
+Reply SupervisorApi::discard(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  if (!session_.pending() || id != pending_id_) {
+    return failure(409, "decision " + id + " is not pending");
+  }
+  if (auto status = session_.discard(); !status) return failure(status.error());
+  pending_id_.clear();
+  ++version_;
+  publish("discard");
+  idle_.notify_all();
+  return {200, {{"discarded", id}}};
+}
+
+Reply SupervisorApi::undo() {
+  std::lock_guard lock(mutex_);
+  if (session_.store().episodeCount() == 0) return failure(409, "there is no step to undo");
+  const bool had_pending = session_.pending().has_value();
+  auto remaining = session_.undo();
+  if (had_pending) pending_id_.clear();
+  ++version_;
+  if (!remaining) {
+    publish("discard");
+    return failure(remaining.error().code == ErrorCode::InvalidInput ? 409 : 500,
+                   remaining.error().message);
+  }
+  while (!weight_history_.empty() &&
+         weight_history_.back()["episode"].get<std::int64_t>() > *remaining) {
+    weight_history_.pop_back();
+  }
+  publish("undo");
+  idle_.notify_all();
+  return {200, {{"episodes", *remaining}}};
+}
+
+Reply SupervisorApi::state() const {
+  std::lock_guard lock(mutex_);
+  const knowledge::Learner& learner = session_.learner();
+  json features = json::array();
+  for (const Feature& f : session_.schema().features()) {
+    features.push_back({{"name", f.name}, {"characteristics", f.characteristics}});
+  }
+  json out = {{"pending", pendingJson()},
+              {"episodes", session_.store().episodeCount()},
+              {"categories", learner.categoryCount()},
+              {"weights", io::weightsToJson(learner.weights(), session_.schema())},
+              {"actions", session_.actions().names()},
+              {"features", features},
+              {"camera", camera_ != nullptr},
+              {"version", version_}};
+  return {200, out};
+}
+
+Reply SupervisorApi::knowledge() const {
+  std::lock_guard lock(mutex_);
+  return {200, io::knowledgeDocument(session_.learner(), session_.store().episodeCount())};
+}
+
+Reply SupervisorApi::history() const {
+  std::lock_guard lock(mutex_);
+  auto episodes = session_.store().episodes();
+  if (!episodes) return failure(episodes.error());
+  json list = json::array();
+  for (const io::Episode& e : *episodes) list.push_back(io::episodeToJson(e, session_.actions()));
+  return {200, {{"episodes", list}, {"weights", weight_history_}}};
+}
+
+Result<std::string> SupervisorApi::graphSvg() {
+  std::lock_guard lock(mutex_);
+  if (graph_version_ != version_) {
+    auto drawn =
+        io::drawDot(io::knowledgeDot(session_.learner(), options_.graph_min_similarity), "svg");
+    if (!drawn) return drawn.error();
+    graph_svg_ = std::move(*drawn);
+    graph_version_ = version_;
+  }
+  return graph_svg_;
+}
+
+std::optional<std::string> SupervisorApi::figurePng(const std::string& id,
+                                                    std::string_view figure) const {
+  std::lock_guard lock(mutex_);
+  if (!figures_ || figures_->id != id) return std::nullopt;
+  for (const auto& [name, png] : figures_->png) {
+    if (name == figure) return png;
+  }
+  return std::nullopt;
+}
+
+bool SupervisorApi::waitUntilIdle(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  return idle_.wait_for(lock, timeout, [&] { return !session_.pending().has_value(); });
+}
+
+void SupervisorApi::publish(std::string_view kind) {
+  events_.publish(
+      json{{"kind", kind}, {"version", version_}, {"episodes", session_.store().episodeCount()}}
+          .dump());
+}
+
+}  // namespace hybridcat::server

@@ -1,0 +1,134 @@
+"""The supervisor page in a real headless Chromium, used as a person uses it: upload a picture,
+read the decision, click a reward, watch the graph and the episodes change, answer from the
+keyboard, undo, reload; and a second page following the first live. With
+HYBRIDCAT_SCREENSHOTS=DIR it saves the screenshots that docs/api.md shows."""
+
+import os
+import subprocess
+import tempfile
+import unittest
+
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+from selenium.webdriver.support.ui import WebDriverWait
+
+from serve_process import HYBRIDCAT, Serve
+
+SCREENSHOTS = os.environ.get("HYBRIDCAT_SCREENSHOTS")
+
+
+def chromium(width=1280, height=900):
+    options = webdriver.ChromeOptions()
+    options.binary_location = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+    for argument in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage",
+                     "--disable-gpu", f"--window-size={width},{height}"):
+        options.add_argument(argument)
+    service = Service(os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver"))
+    return webdriver.Chrome(service=service, options=options)
+
+
+class SupervisorPageTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        pictures = os.path.join(self.dir.name, "pictures")
+        subprocess.run([HYBRIDCAT, "render", "-o", pictures, "-n", "2", "--seed", "3", "-q"],
+                       check=True, stdout=subprocess.DEVNULL)
+        self.picture = os.path.join(pictures, "scene_00000.png")
+        self.server = Serve(os.path.join(self.dir.name, "lab.db")).start()
+        self.browser = chromium()
+        self.wait = WebDriverWait(self.browser, 20)
+
+    def tearDown(self):
+        self.browser.quit()
+        self.server.kill()
+        self.dir.cleanup()
+
+    def find(self, selector):
+        return self.browser.find_element(By.CSS_SELECTOR, selector)
+
+    def rows(self, browser=None):
+        return (browser or self.browser).find_elements(By.CSS_SELECTOR, "#history tbody tr")
+
+    def open_page(self, browser):
+        browser.get(self.server.url)
+        WebDriverWait(browser, 20).until(
+            lambda b: b.find_element(By.ID, "status").text == "live")
+
+    def shoot(self, name, browser=None):
+        if SCREENSHOTS:
+            (browser or self.browser).save_screenshot(os.path.join(SCREENSHOTS, name))
+
+    def test_a_person_trains_the_robot_in_the_page(self):
+        self.open_page(self.browser)
+        self.assertEqual(self.rows(), [])
+
+        # Upload a picture: the decision, its reasons, the percentages and the figures appear.
+        self.find("#file").send_keys(self.picture)
+        self.wait.until(lambda b: "category 1 (new)" in self.find("#decision").text)
+        self.wait.until(lambda b: b.execute_script(
+            "const i = document.getElementById('figure-shape');"
+            "return i !== null && i.complete && i.naturalWidth > 0;"))
+        self.assertEqual(len(self.browser.find_elements(By.CSS_SELECTOR, "#figures img")), 4)
+        self.assertIn("red", self.find("#bars").text)
+        graph_before = self.find("#graph").get_attribute("innerHTML")
+        self.shoot("supervisor_page.png")
+
+        # Reward it with a click: stored, in the episodes, and the graph redrawn.
+        self.find('button[data-reward="+"]').click()
+        self.wait.until(lambda b: len(self.rows()) == 1)
+        self.assertIn("positive", self.rows()[0].text)
+        self.wait.until(lambda b: self.find("#graph").get_attribute("innerHTML") != graph_before)
+        self.assertTrue(self.browser.find_elements(By.CSS_SELECTOR, "#graph svg g.node"))
+        self.assertEqual(self.server.call("GET", "/api/state")["episodes"], 1)
+
+        # Typed values, answered from the keyboard: '-' is wrong.
+        self.find("#values").send_keys("0 1 0 0 0 1\n")
+        self.wait.until(lambda b: not self.find('button[data-reward="-"]').get_attribute("disabled"))
+        self.find("body").send_keys("-")
+        self.wait.until(lambda b: len(self.rows()) == 2)
+        self.assertIn("negative", self.rows()[0].text)
+        self.assertEqual(len(self.browser.find_elements(By.CSS_SELECTOR, "#weights polyline")), 3)
+
+        # Undo takes the last step back, in the page and in the store.
+        self.find("#undo").click()
+        self.wait.until(lambda b: len(self.rows()) == 1)
+        self.assertEqual(self.server.call("GET", "/api/state")["episodes"], 1)
+
+        # After a reload the page shows what the store holds.
+        self.browser.refresh()
+        self.wait.until(lambda b: len(self.rows()) == 1)
+        self.assertIn("1 episodes", self.find("#counts").text)
+
+    def test_two_pages_follow_each_other_live(self):
+        other = chromium(390, 844)  # a phone's screen
+        try:
+            self.open_page(self.browser)
+            self.open_page(other)
+            # An object from the API (a robot) shows up in both pages without a reload.
+            decision = self.server.call("POST", "/api/objects", {"values": [1, 0, 0, 0, 1, 0]})
+            for page in (self.browser, other):
+                WebDriverWait(page, 20).until(
+                    lambda b: "category 1 (new)" in b.find_element(By.ID, "decision").text)
+            self.shoot("supervisor_phone.png", other)
+            # One page answers; the other sees the episode, and its own answer is refused.
+            other.find_element(By.CSS_SELECTOR, 'button[data-reward="fruit-basket"]').click()
+            WebDriverWait(self.browser, 20).until(lambda b: len(self.rows(b)) == 1)
+            with self.assertRaises(Exception):
+                self.server.call("POST", f"/api/objects/{decision['id']}/reward", {"reward": "+"})
+            self.assertEqual(self.server.call("GET", "/api/state")["episodes"], 1)
+        finally:
+            other.quit()
+
+    def test_a_refused_upload_is_explained(self):
+        self.open_page(self.browser)
+        text = os.path.join(self.dir.name, "notes.png")
+        with open(text, "w") as f:
+            f.write("not a picture")
+        self.find("#file").send_keys(text)
+        self.wait.until(lambda b: "not a picture" in self.find("#message").text)
+        self.assertEqual(self.server.call("GET", "/api/state")["episodes"], 0)
+
+
+if __name__ == "__main__":
+    unittest.main()

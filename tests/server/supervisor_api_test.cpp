@@ -1,0 +1,238 @@
+#include "hybridcat/server/supervisor_api.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <string>
+
+#include "hybridcat/vision/perception.h"
+
+namespace hybridcat::server {
+namespace {
+
+using nlohmann::json;
+
+class SupervisorApiTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("hybridcat_api_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    path_ = (dir_ / "kb.sqlite").string();
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::unique_ptr<SupervisorApi> openApi() {
+    auto session = std::filesystem::exists(path_)
+                       ? session::Session::open(path_)
+                       : session::Session::create(path_, session::NewStore{});
+    return SupervisorApi::create(std::move(session).value(),
+                                 [] { return vision::Perception::withShippedModels(); })
+        .value();
+  }
+
+  std::string fileBytes() const {
+    std::ifstream in(path_, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+  }
+
+  std::filesystem::path dir_;
+  std::string path_;
+};
+
+const json kRedApple = {{"values", {1, 0, 0, 0, 1, 0}}, {"source", "test:red-apple"}};
+
+TEST_F(SupervisorApiTest, ADecisionIsPendingUntilItsRewardIsStored) {
+  auto api = openApi();
+  const Reply shown = api->presentValues(kRedApple);
+  ASSERT_EQ(shown.status, 201) << shown.body.dump();
+  const std::string id = shown.body["id"];
+  EXPECT_EQ(shown.body["source"], "test:red-apple");
+  EXPECT_TRUE(shown.body["decision"]["new_category"].get<bool>());
+  EXPECT_EQ(api->state().body["pending"]["id"], id);
+
+  const Reply answered = api->reward(id, {{"correct_action", "fruit-basket"}});
+  ASSERT_EQ(answered.status, 200) << answered.body.dump();
+  EXPECT_EQ(answered.body["episode"]["id"], 1);
+  EXPECT_TRUE(api->state().body["pending"].is_null());
+  EXPECT_EQ(api->state().body["episodes"], 1);
+
+  // Stored before the answer returned: a new session on the file sees it.
+  api.reset();
+  EXPECT_EQ(openApi()->state().body["episodes"], 1);
+}
+
+TEST_F(SupervisorApiTest, ARewardIsTakenOnceAndOnlyForThePendingDecision) {
+  auto api = openApi();
+  const std::string first = api->presentValues(kRedApple).body["id"];
+  EXPECT_EQ(api->reward("not-an-id", {{"reward", "+"}}).status, 409);
+  EXPECT_EQ(api->reward(first, {{"reward", "+"}}).status, 200);
+  const Reply again = api->reward(first, {{"reward", "+"}});
+  EXPECT_EQ(again.status, 409);
+  EXPECT_NE(again.body["error"].get<std::string>().find(first), std::string::npos);
+
+  // The next decision has another id, so a late answer to the first cannot land on it.
+  const std::string second = api->presentValues(kRedApple).body["id"];
+  EXPECT_NE(second, first);
+  EXPECT_EQ(api->reward(first, {{"reward", "-"}}).status, 409);
+  EXPECT_EQ(api->state().body["episodes"], 1);
+}
+
+TEST_F(SupervisorApiTest, DecisionIdsDifferAcrossRestarts) {
+  std::string before;
+  {
+    auto api = openApi();
+    before = api->presentValues(kRedApple).body["id"];
+  }
+  auto api = openApi();
+  const std::string after = api->presentValues(kRedApple).body["id"];
+  EXPECT_NE(before, after);
+  EXPECT_EQ(api->reward(before, {{"reward", "+"}}).status, 409);
+}
+
+TEST_F(SupervisorApiTest, ASecondObjectWaitsForTheAnswerToTheFirst) {
+  auto api = openApi();
+  const std::string id = api->presentValues(kRedApple).body["id"];
+  const Reply refused = api->presentValues(kRedApple);
+  EXPECT_EQ(refused.status, 409);
+  EXPECT_NE(refused.body["error"].get<std::string>().find(id), std::string::npos);
+  EXPECT_EQ(api->discard(id).status, 200);
+  EXPECT_EQ(api->presentValues(kRedApple).status, 201);
+}
+
+TEST_F(SupervisorApiTest, BadBodiesAreRefusedWithTheirReasonAndChangeNothing) {
+  auto api = openApi();
+  ASSERT_EQ(api->reward(api->presentValues(kRedApple).body["id"], {{"reward", "+"}}).status, 200);
+  const std::string stored = fileBytes();
+  const std::vector<std::pair<json, std::string>> bad = {
+      {json::array(), "JSON object"},
+      {{{"values", {1, 0, 0}}}, "6"},
+      {{{"values", {1, 0, 0, 0, "x", 0}}}, "non-number"},
+      {{{"values", {2, 0, 0, 0, 1, 0}}}, ""},
+      {{{"features", {{"color", {1, 0, 0, 0}}}}}, "shape"},
+      {{{"features", {{"color", {1, 0, 0, 0}}, {"shape", {1, 0}}, {"size", {1}}}}}, "size"},
+      {{{"nothing", 1}}, "values"},
+  };
+  for (const auto& [body, says] : bad) {
+    const Reply reply = api->presentValues(body);
+    EXPECT_EQ(reply.status, 400) << body.dump();
+    EXPECT_NE(reply.body["error"].get<std::string>().find(says), std::string::npos)
+        << body.dump() << " -> " << reply.body.dump();
+  }
+  const std::string id = api->presentValues(kRedApple).body["id"];
+  EXPECT_EQ(api->reward(id, {{"reward", "maybe"}}).status, 400);
+  EXPECT_EQ(api->reward(id, {{"correct_action", "oven"}}).status, 400);
+  EXPECT_EQ(api->reward(id, json::object()).status, 400);
+  EXPECT_EQ(api->state().body["pending"]["id"], id);  // still awaiting a good answer
+  ASSERT_EQ(api->discard(id).status, 200);
+  EXPECT_EQ(fileBytes(), stored);
+}
+
+TEST_F(SupervisorApiTest, ObjectsCanBeGivenByFeatureName) {
+  auto api = openApi();
+  const Reply shown =
+      api->presentValues({{"features", {{"shape", {0, 1}}, {"color", {0, 1, 0, 0}}}}});
+  ASSERT_EQ(shown.status, 201) << shown.body.dump();
+  EXPECT_EQ(shown.body["values"], json({0.0, 1.0, 0.0, 0.0, 0.0, 1.0}));
+}
+
+TEST_F(SupervisorApiTest, UndoTakesBackTheLastStepAndItsWeights) {
+  auto api = openApi();
+  EXPECT_EQ(api->undo().status, 409);
+  for (const char* action : {"fruit-basket", "toy-box"}) {
+    const std::string id = api->presentValues(kRedApple).body["id"];
+    ASSERT_EQ(api->reward(id, {{"correct_action", action}}).status, 200);
+  }
+  EXPECT_EQ(api->history().body["weights"].size(), 2u);
+  const Reply undone = api->undo();
+  ASSERT_EQ(undone.status, 200);
+  EXPECT_EQ(undone.body["episodes"], 1);
+  const json history = api->history().body;
+  EXPECT_EQ(history["episodes"].size(), 1u);
+  ASSERT_EQ(history["weights"].size(), 1u);
+  EXPECT_EQ(history["weights"][0]["episode"], 1);
+}
+
+TEST_F(SupervisorApiTest, TheWeightHistoryIsRebuiltFromTheLog) {
+  json live;
+  {
+    auto api = openApi();
+    for (int i = 0; i < 6; ++i) {
+      const double round = i % 3 == 0 ? 1.0 : 0.0;
+      const json object = {{"values", {i % 2, 1 - i % 2, 0, 0, round, 1 - round}}};
+      const std::string id = api->presentValues(object).body["id"];
+      ASSERT_EQ(api->reward(id, {{"reward", i % 2 ? "+" : "-"}}).status, 200);
+    }
+    live = api->history().body["weights"];
+  }
+  EXPECT_EQ(openApi()->history().body["weights"], live);
+}
+
+TEST_F(SupervisorApiTest, EveryChangeIsPublished) {
+  auto api = openApi();
+  const std::uint64_t start = api->events().latest();
+  const std::string id = api->presentValues(kRedApple).body["id"];
+  auto decision = api->events().waitAfter(start, std::chrono::milliseconds(0));
+  ASSERT_TRUE(decision.has_value());
+  EXPECT_EQ(json::parse(decision->data)["kind"], "decision");
+  api->reward(id, {{"reward", "+"}});
+  auto episode = api->events().waitAfter(decision->sequence, std::chrono::milliseconds(0));
+  ASSERT_TRUE(episode.has_value());
+  EXPECT_EQ(json::parse(episode->data)["kind"], "episode");
+  EXPECT_EQ(json::parse(episode->data)["episodes"], 1);
+  EXPECT_FALSE(api->events().waitAfter(episode->sequence, std::chrono::milliseconds(0)));
+}
+
+TEST_F(SupervisorApiTest, APictureIsPerceivedAndItsFiguresKept) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(200, 200, 200));
+  cv::circle(image, {160, 120}, 50, cv::Scalar(30, 30, 200), cv::FILLED);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  auto api = openApi();
+  const Reply shown =
+      api->presentEncodedImage(std::string(png.begin(), png.end()), "upload:apple.png");
+  ASSERT_EQ(shown.status, 201) << shown.body.dump();
+  EXPECT_GT(shown.body["percept"]["color"]["red"].get<double>(), 0.5);
+  const std::string id = shown.body["id"];
+  for (const char* figure : {"photo", "silhouette", "quarters", "shape"}) {
+    auto figure_png = api->figurePng(id, figure);
+    ASSERT_TRUE(figure_png.has_value()) << figure;
+    EXPECT_FALSE(cv::imdecode(std::vector<unsigned char>(figure_png->begin(), figure_png->end()),
+                              cv::IMREAD_COLOR)
+                     .empty());
+  }
+  EXPECT_FALSE(api->figurePng(id, "../kb.sqlite").has_value());
+  EXPECT_FALSE(api->figurePng("other", "photo").has_value());
+}
+
+TEST_F(SupervisorApiTest, WhatIsNotAPictureIsRefused) {
+  auto api = openApi();
+  EXPECT_EQ(api->presentEncodedImage("", "upload:empty").status, 400);
+  const Reply text = api->presentEncodedImage("just text, not a picture", "upload:notes.txt");
+  EXPECT_EQ(text.status, 415);
+  EXPECT_NE(text.body["error"].get<std::string>().find("notes.txt"), std::string::npos);
+  EXPECT_EQ(api->state().body["episodes"], 0);
+  EXPECT_TRUE(api->state().body["pending"].is_null());
+}
+
+TEST_F(SupervisorApiTest, TheGraphIsDrawnAndRedrawnWhenTheKnowledgeChanges) {
+  auto api = openApi();
+  const std::string empty = api->graphSvg().value();
+  EXPECT_NE(empty.find("<svg"), std::string::npos);
+  const std::string id = api->presentValues(kRedApple).body["id"];
+  api->reward(id, {{"reward", "+"}});
+  const std::string one = api->graphSvg().value();
+  EXPECT_NE(one, empty);
+  EXPECT_EQ(api->graphSvg().value(), one);
+}
+
+}  // namespace
+}  // namespace hybridcat::server

@@ -1,0 +1,161 @@
+// hybridcat serve: the supervisor's web page and JSON API (docs/api.md) on one knowledge store.
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "cli_support.h"
+#include "commands.h"
+#include "hybridcat/server/folder_feeder.h"
+#include "hybridcat/server/http_server.h"
+#include "perception_flags.h"
+#include "store_flags.h"
+
+namespace hybridcat::cli {
+namespace {
+
+struct ServeOptions {
+  std::string kb;
+  StoreFlags store;
+  server::ServerOptions http;
+  std::string token_file;
+  std::size_t max_upload_mb = 20;
+  std::string watch;
+  double poll_seconds = 0.5;
+  int camera = -1;
+  double min_similarity = 0.5;
+  PerceptionFlags perception;
+};
+
+Result<std::string> readToken(const std::string& path) {
+  std::ifstream in(path);
+  std::string token;
+  if (!in || !std::getline(in, token))
+    return Error{ErrorCode::IoError, path + ": cannot read the token"};
+  while (!token.empty() && (token.back() == '\r' || token.back() == ' ')) token.pop_back();
+  if (token.empty()) return Error{ErrorCode::InvalidInput, path + ": the token is empty"};
+  return token;
+}
+
+// SIGINT and SIGTERM stop the server from a thread of their own (stop() is not safe in a
+// signal handler); the other threads never see them.
+class StopOnSignal {
+ public:
+  explicit StopOnSignal(server::HttpServer& server) {
+    sigemptyset(&signals_);
+    sigaddset(&signals_, SIGINT);
+    sigaddset(&signals_, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &signals_, nullptr);
+    waiter_ = std::thread([this, &server] {
+      int signal = 0;
+      sigwait(&signals_, &signal);
+      if (signal == SIGINT || signal == SIGTERM) server.stop();
+    });
+  }
+  ~StopOnSignal() {
+    pthread_kill(waiter_.native_handle(), SIGTERM);
+    waiter_.join();
+  }
+
+ private:
+  sigset_t signals_{};
+  std::thread waiter_;
+};
+
+int runServe(ServeOptions o) {
+  if (!o.token_file.empty()) {
+    auto token = readToken(o.token_file);
+    if (!token) return reportError(token.error());
+    o.http.token = *token;
+  }
+  o.http.max_upload_bytes = o.max_upload_mb << 20;
+  bool created = false;
+  auto session = session::Session::openOrCreate(
+      o.kb, [&] { return o.store.newStore(std::nullopt); }, !o.store.learner.overrides.empty(),
+      &created);
+  if (!session) return reportError(session.error());
+  if (created) std::cerr << "created " << o.kb << " for " << session->schema().describe() << '\n';
+  server::ApiOptions api_options;
+  api_options.graph_min_similarity = o.min_similarity;
+  auto api = server::SupervisorApi::create(
+      std::move(*session), [&o] { return o.perception.resolve(); }, api_options);
+  if (!api) return reportError(api.error());
+  if (o.camera >= 0) {
+    auto camera = session::CameraSource::open(o.camera);
+    if (!camera) return reportError(camera.error());
+    (*api)->attachCamera(std::make_unique<session::CameraSource>(std::move(*camera)));
+  }
+  auto http = server::HttpServer::bind(**api, o.http);
+  if (!http) return reportError(http.error());
+  StopOnSignal stop(**http);
+  std::optional<server::FolderFeeder> feeder;
+  if (!o.watch.empty()) {
+    const auto poll = std::chrono::milliseconds(static_cast<long>(o.poll_seconds * 1000));
+    auto folder = session::WatchedFolderSource::start(o.watch, poll);
+    if (!folder) return reportError(folder.error());
+    feeder.emplace(**api, std::move(*folder), poll, [](const std::string& message) {
+      std::cerr << "hybridcat: " << message << '\n';
+    });
+    std::cerr << "watching " << o.watch << " for new images\n";
+  }
+  std::cout << "serving " << o.kb << " at " << (*http)->url() << std::endl;
+  if (auto status = (*http)->run(); !status) return reportError(status.error());
+  std::cerr << "stopped; every answered step is stored in " << o.kb << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
+void addServeCommand(CLI::App& app, Runner& runner) {
+  auto o = std::make_shared<ServeOptions>();
+  auto* command = app.add_subcommand(
+      "serve",
+      "The supervisor in a browser and a JSON API for robots (docs/api.md): objects in, "
+      "decisions with their reasons out, rewards back, every step stored before it is "
+      "acknowledged");
+  command->add_option("--kb", o->kb, "the knowledge store (SQLite); created if missing")
+      ->required();
+  command
+      ->add_option("--bind", o->http.host,
+                   "the address to listen on; other than the loopback "
+                   "one it needs --token")
+      ->capture_default_str();
+  command->add_option("--port", o->http.port, "the port (0: any free one)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
+  auto* token = command->add_option("--token", o->http.token,
+                                    "a secret every request must carry (Authorization: Bearer, "
+                                    "or ?token= in the page's address)");
+  command->add_option("--token-file", o->token_file, "read the token from this file's first line")
+      ->check(CLI::ExistingFile)
+      ->excludes(token);
+  command->add_option("--max-upload-mb", o->max_upload_mb, "largest upload, in megabytes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
+  command->add_option("--watch", o->watch, "show every new image that appears in this folder")
+      ->check(CLI::ExistingDirectory);
+  command->add_option("--poll", o->poll_seconds, "seconds between looks into the --watch folder")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 60.0));
+  command->add_option("--camera", o->camera,
+                      "camera N (OpenCV index): the page's button takes a frame of it");
+  command
+      ->add_option("--min-similarity", o->min_similarity,
+                   "the graph's dashed edges join categories at least this similar")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  addStoreFlags(*command, o->store);
+  addPerceptionFlags(*command, o->perception);
+  command->footer(
+      "Open the printed address in a browser. Ctrl-C stops the server; a decision not yet "
+      "answered is dropped, every answered one is stored.");
+  command->callback([o, &runner] { runner = [o] { return runServe(*o); }; });
+}
+
+}  // namespace hybridcat::cli
