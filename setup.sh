@@ -80,6 +80,8 @@ echo "== benchmarks build and run once" >&2
 # Without the 10,000-category case: building its graph takes minutes and 8 GiB (docs/results.md).
 ./build/bench/learner_benchmark --benchmark_min_time=0.01 --benchmark_filter=-categories:10000 \
   >/dev/null
+./build/bench/store_benchmark --benchmark_min_time=0.01 --benchmark_filter=-categories:10000 \
+  >/dev/null
 ./build/bench/sort_benchmark --benchmark_min_time=0.01 >/dev/null
 ./build/bench/perception_benchmark --benchmark_min_time=0.01 >/dev/null
 

@@ -15,6 +15,7 @@ not acknowledged is shown again.
 
 import argparse
 import csv
+import http.client
 import json
 import sys
 import time
@@ -50,7 +51,8 @@ def call(base, token, method, path, body=None):
         except ValueError:
             message = ""
         raise Refused(error.code, message) from None
-    except (urllib.error.URLError, ConnectionError, TimeoutError) as error:
+    except (urllib.error.URLError, http.client.HTTPException, ConnectionError,
+            TimeoutError) as error:  # HTTPException: the answer was cut off
         raise ServerGone(str(error)) from None
 
 
@@ -116,7 +118,7 @@ def main():
             print(f"object {index} ({kind}): {action} by {decision['decision']['rule']}, "
                   f"{verdict}; stored episode {episode['id']}", flush=True)
     if not args.json:
-        print(f"{len(objects)} objects, {wrong} wrong actions")
+        print(f"{len(objects)} objects, {wrong} wrong action{'' if wrong == 1 else 's'}")
     return 0
 
 

@@ -80,7 +80,10 @@ hybridcat_add_test_suite(io_tests
   io/knowledge_dot_test.cpp
   io/knowledge_json_test.cpp
   io/knowledge_store_test.cpp
+  io/knowledge_tables_test.cpp
   io/stream_csv_test.cpp)
+find_package(SQLite3 REQUIRED)
+target_link_libraries(io_tests PRIVATE SQLite::SQLite3)
 
 if(HYBRIDCAT_BUILD_TOOLS)
   find_package(nlohmann_json CONFIG REQUIRED)

@@ -3,11 +3,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 
 #include "hybridcat/core/provenance.h"
 #include "hybridcat/io/knowledge_json.h"
+#include "knowledge_tables.h"
 #include "sqlite_database.h"
 
 namespace hybridcat::io {
@@ -20,10 +22,12 @@ using namespace knowledge;
 
 constexpr const char* kStoreFormat = "hybridcat-store";
 
-constexpr const char* kSchemaSql = R"sql(
+// Version 1 kept the knowledge as one JSON text in a table `knowledge`; version 2 keeps it in
+// the tables of knowledge_tables.h, written incrementally.
+constexpr const char* kMetaSql = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE knowledge (id INTEGER PRIMARY KEY CHECK (id = 1), step INTEGER NOT NULL,
-                        state TEXT NOT NULL);
+)sql";
+constexpr const char* kEpisodesSql = R"sql(
 CREATE TABLE episodes (id INTEGER PRIMARY KEY, time TEXT NOT NULL, source TEXT NOT NULL,
                        features TEXT NOT NULL, decision TEXT NOT NULL, performed TEXT NOT NULL,
                        reward TEXT NOT NULL, events TEXT NOT NULL, correct_action TEXT);
@@ -38,6 +42,22 @@ Error storeError(const std::string& path, const std::string& what) {
   return Error{ErrorCode::IoError, path + ": " + what};
 }
 
+// The categories of `state` by id, as the tables are kept.
+std::vector<const Category*> byId(const LearnerState& state) {
+  std::vector<const Category*> categories;
+  for (const Category& c : state.categories) categories.push_back(&c);
+  std::sort(categories.begin(), categories.end(),
+            [](const Category* a, const Category* b) { return a->id < b->id; });
+  return categories;
+}
+
+Status createTables(sqlite3* db, const std::string& what) {
+  for (const char* sql : {kMetaSql, detail::kKnowledgeTablesSql, kEpisodesSql}) {
+    if (auto s = execute(db, sql, what); !s) return s;
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 struct KnowledgeStore::Impl {
@@ -46,7 +66,10 @@ struct KnowledgeStore::Impl {
   LearnerState initial;
   LearnerState base;  // == initial until an import
   std::int64_t base_episode = 0;
-  LearnerState current;
+  // The current state as the tables hold it: everything but the categories, and the
+  // categories by id, so that a step compares and writes only those that changed.
+  LearnerState header;
+  std::vector<Category> categories;
 
   ~Impl() {
     if (db) sqlite3_close(db);
@@ -61,14 +84,104 @@ struct KnowledgeStore::Impl {
     return Ok{};
   }
 
+  LearnerState current() const {
+    LearnerState state = header;
+    state.categories = categories;
+    return state;
+  }
+
+  // A whole state (a new store, an import, an undo, a migration), inside a transaction.
   Status writeState(const LearnerState& state) {
-    Statement update(db, "INSERT OR REPLACE INTO knowledge (id, step, state) VALUES (1, ?, ?)");
-    update.bind(1, static_cast<std::int64_t>(state.step));
-    update.bind(2, knowledgeToJson(state).dump());
-    if (update.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(db));
+    LearnerState top = state;
+    top.categories.clear();
+    if (auto s = detail::writeLearnerRow(db, top, true, path); !s) return s;
+    const auto now = byId(state);
+    if (auto s = detail::syncCategories(db, top, categories, now, path); !s) return s;
+    header = std::move(top);
+    return Ok{};
+  }
+
+  // A version 1 store gets the tables of version 2 in one transaction: after a crash it is
+  // either still version 1 or wholly version 2.
+  Status migrateFromVersion1(const LearnerState& current) {
+    if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
+    auto failed = [&](const Error& error) {
+      detail::rollback(db);
+      categories.clear();
+      return Error{error.code, error.message + " (migrating the store to version " +
+                                   std::to_string(kVersion) + "; the file was left unchanged)"};
+    };
+    if (auto s = execute(db, detail::kKnowledgeTablesSql, path); !s) return failed(s.error());
+    if (auto s = writeState(current); !s) return failed(s.error());
+    if (auto s = execute(db, "DROP TABLE knowledge;", path); !s) return failed(s.error());
+    Statement version(db, "UPDATE meta SET value = ? WHERE key = 'version'");
+    version.bind(1, std::to_string(kVersion));
+    if (version.step() != SQLITE_DONE) return failed(storeError(path, sqlite3_errmsg(db)));
+    if (auto s = execute(db, "COMMIT;", path); !s) return failed(s.error());
+    return Ok{};
+  }
+
+  // After a failed transaction: the memory goes back to what the file holds.
+  void reload() {
+    if (auto read = detail::readKnowledgeTables(db, initial, path)) {
+      categories = std::move(read->categories);
+      read->categories.clear();
+      header = std::move(*read);
+    }
+  }
+
+  // A learner's state: only the categories that changed. After one step (`decision` then its
+  // reward) only the decision's category and those the reward's events name can have
+  // changed, unless the world changed (every category forgets); otherwise every category is
+  // compared with what is stored.
+  Status writeStep(const Learner& learner, const Decision* decision) {
+    LearnerState top = learner.stateWithoutCategories();
+    if (auto s = detail::writeLearnerRow(db, top, false, path); !s) return s;
+    const auto events = learner.lastEvents();
+    const bool one_step = decision && top.step == header.step + 1 &&
+                          std::none_of(events.begin(), events.end(), [](const Event& e) {
+                            return e.kind == Event::Kind::WorldChanged;
+                          });
+    if (one_step) {
+      std::vector<CategoryId> touched = {decision->category};
+      for (const Event& e : events) {
+        for (CategoryId id : {e.category, e.other}) {
+          if (id != kNoCategory) touched.push_back(id);
+        }
+      }
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+      if (auto s = detail::syncTouchedCategories(db, top, categories, touched, learner, path); !s) {
+        return s;
+      }
+    } else {
+      std::vector<const Category*> now;
+      for (CategoryId id : learner.categoryIds()) now.push_back(learner.findCategory(id));
+      if (auto s = detail::syncCategories(db, top, categories, now, path); !s) return s;
+    }
+    header = std::move(top);
     return Ok{};
   }
 };
+
+namespace {
+
+// Version 1 held the current state as one JSON text.
+Result<LearnerState> readVersion1(sqlite3* db, const std::string& path) {
+  Statement state(db, "SELECT step, state FROM knowledge WHERE id = 1");
+  if (!state.prepared() || state.step() != SQLITE_ROW) {
+    return Error{ErrorCode::InvalidInput, path + ": damaged: no knowledge"};
+  }
+  const std::int64_t step = state.integer(0);
+  auto current = parseKnowledge(state.text(1), path);
+  if (!current) return current.error();
+  if (static_cast<std::int64_t>(current->step) != step) {
+    return Error{ErrorCode::InvalidInput, path + ": damaged: the step counters disagree"};
+  }
+  return current;
+}
+
+}  // namespace
 
 KnowledgeStore::KnowledgeStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 KnowledgeStore::KnowledgeStore(KnowledgeStore&&) noexcept = default;
@@ -93,7 +206,7 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
     }
     if (auto s = impl.configure(); !s) return s.error();
     if (auto s = execute(impl.db, "BEGIN IMMEDIATE;", path); !s) return s.error();
-    if (auto s = execute(impl.db, kSchemaSql, path); !s) return s.error();
+    if (auto s = createTables(impl.db, path); !s) return s.error();
     const Provenance provenance = makeProvenance(kStoreFormat, kVersion);
     for (const auto& [key, value] : {std::pair<std::string, std::string>{"format", kStoreFormat},
                                      {"version", std::to_string(kVersion)},
@@ -175,31 +288,28 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
   } catch (const std::exception&) {
     return refuse("damaged: base episode '" + base_episode + "'");
   }
-  std::string state_text;
-  std::int64_t state_step = -1;
-  {
-    Statement state(impl->db, "SELECT step, state FROM knowledge WHERE id = 1");
-    if (!state.prepared() || state.step() != SQLITE_ROW) return refuse("damaged: no knowledge");
-    state_step = state.integer(0);
-    state_text = state.text(1);
-  }
-  auto current = parseKnowledge(state_text, path);
+  Result<LearnerState> current = file_version == 1
+                                     ? readVersion1(impl->db, path)
+                                     : detail::readKnowledgeTables(impl->db, *initial, path);
   if (!current) return refuse(current.error().message);
   if (auto learner = Learner::fromState(*current); !learner) {
     return refuse(learner.error().message);
   }
-  if (static_cast<std::int64_t>(current->step) != state_step) {
-    return refuse("damaged: the step counters disagree");
-  }
   impl->initial = std::move(*initial);
   impl->base = std::move(*base);
-  impl->current = std::move(*current);
   sqlite3_close(impl->db);
   impl->db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
     return storeError(path, std::string("cannot open for writing: ") + sqlite3_errmsg(impl->db));
   }
   if (auto s = impl->configure(); !s) return s.error();
+  if (file_version == 1) {
+    if (auto s = impl->migrateFromVersion1(*current); !s) return s.error();
+  } else {
+    impl->categories = std::move(current->categories);
+    current->categories.clear();
+    impl->header = std::move(*current);
+  }
   return KnowledgeStore(std::move(impl));
 }
 
@@ -207,18 +317,19 @@ const std::string& KnowledgeStore::path() const { return impl_->path; }
 const LearnerState& KnowledgeStore::initialState() const { return impl_->initial; }
 const LearnerState& KnowledgeStore::baseState() const { return impl_->base; }
 std::int64_t KnowledgeStore::baseEpisode() const { return impl_->base_episode; }
-LearnerState KnowledgeStore::currentState() const { return impl_->current; }
-Result<Learner> KnowledgeStore::learner() const { return Learner::fromState(impl_->current); }
+LearnerState KnowledgeStore::currentState() const { return impl_->current(); }
+Result<Learner> KnowledgeStore::learner() const { return Learner::fromState(impl_->current()); }
 
 Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
   Impl& m = *impl_;
-  LearnerState state = after.state();
+  const ActionSet& actions = m.initial.actions;
   if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s;
   auto rollback = [&](const std::string& what) {
     detail::rollback(m.db);
+    m.reload();
     return storeError(m.path, what);
   };
-  if (auto s = m.writeState(state); !s) return rollback(s.error().message);
+  if (auto s = m.writeStep(after, &episode.decision); !s) return rollback(s.error().message);
   if (episode.time.empty()) episode.time = utcNow();
   Statement insert(m.db,
                    "INSERT INTO episodes (time, source, features, decision, performed, reward, "
@@ -226,19 +337,18 @@ Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
   insert.bind(1, episode.time);
   insert.bind(2, episode.source);
   insert.bind(3, json(episode.features).dump());
-  insert.bind(4, decisionToJson(episode.decision, state.actions).dump());
-  insert.bind(5, state.actions.name(episode.performed));
+  insert.bind(4, decisionToJson(episode.decision, actions).dump());
+  insert.bind(5, actions.name(episode.performed));
   insert.bind(6, std::string(toString(episode.reward)));
   insert.bind(7, eventsToJson(episode.events).dump());
   if (episode.correct_action) {
-    insert.bind(8, state.actions.name(*episode.correct_action));
+    insert.bind(8, actions.name(*episode.correct_action));
   } else {
     insert.bindNull(8);
   }
   if (insert.step() != SQLITE_DONE) return rollback(sqlite3_errmsg(m.db));
   episode.id = sqlite3_last_insert_rowid(m.db);
   if (auto s = execute(m.db, "COMMIT;", m.path); !s) return rollback(s.error().message);
-  m.current = std::move(state);
   return Ok{};
 }
 
@@ -306,16 +416,16 @@ Result<Learner> KnowledgeStore::undoLast() {
   auto learner = Learner::fromState(m.base);
   if (!learner) return learner.error();
   if (auto replay = replayEpisodes(*learner, kept); !replay) return replay.error();
-  const LearnerState state = learner->state();
   if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s.error();
   Statement remove(m.db, "DELETE FROM episodes WHERE id = ?");
   remove.bind(1, all->back().id);
-  if (remove.step() != SQLITE_DONE || !m.writeState(state)) {
+  if (remove.step() != SQLITE_DONE || !m.writeStep(*learner, nullptr) ||
+      !execute(m.db, "COMMIT;", m.path)) {
+    const std::string why = sqlite3_errmsg(m.db);
     detail::rollback(m.db);
-    return storeError(m.path, sqlite3_errmsg(m.db));
+    m.reload();
+    return storeError(m.path, why);
   }
-  if (auto s = execute(m.db, "COMMIT;", m.path); !s) return s.error();
-  m.current = state;
   return learner;
 }
 
@@ -344,10 +454,14 @@ Status KnowledgeStore::replaceState(const LearnerState& state) {
   }
   if (auto s = m.writeState(state); !s) {
     detail::rollback(m.db);
+    m.reload();
     return s;
   }
-  if (auto s = execute(m.db, "COMMIT;", m.path); !s) return s;
-  m.current = state;
+  if (auto s = execute(m.db, "COMMIT;", m.path); !s) {
+    detail::rollback(m.db);
+    m.reload();
+    return s;
+  }
   m.base = state;
   m.base_episode = base_episode;
   return Ok{};

@@ -40,13 +40,18 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
 }  // namespace
 
 LearnerState Learner::state() const {
+  LearnerState s = stateWithoutCategories();
+  for (CategoryId id : categoryIds()) s.categories.push_back(*findCategory(id));
+  return s;
+}
+
+LearnerState Learner::stateWithoutCategories() const {
   const Impl& m = *impl_;
   LearnerState s{m.schema, m.actions, m.options, {}, m.step, m.next_id, {}, {}, {}, 0.0};
   s.weights.assign(m.weights.values().begin(), m.weights.values().end());
   std::ostringstream rng;
   rng << m.rng.engine();
   s.rng = rng.str();
-  for (CategoryId id : categoryIds()) s.categories.push_back(*findCategory(id));
   if (std::any_of(m.hypothesis_scores.begin(), m.hypothesis_scores.end(),
                   [](double score) { return score != 0.0; })) {
     s.hypothesis_scores = m.hypothesis_scores;

@@ -44,13 +44,15 @@ Result<std::string> readToken(const std::string& path) {
 }
 
 // SIGINT and SIGTERM stop the server from a thread of their own (stop() is not safe in a
-// signal handler); the other threads never see them.
+// signal handler); the other threads never see them. SIGUSR1 ends that thread when the server
+// stopped otherwise.
 class StopOnSignal {
  public:
   explicit StopOnSignal(server::HttpServer& server) {
     sigemptyset(&signals_);
     sigaddset(&signals_, SIGINT);
     sigaddset(&signals_, SIGTERM);
+    sigaddset(&signals_, SIGUSR1);
     pthread_sigmask(SIG_BLOCK, &signals_, nullptr);
     waiter_ = std::thread([this, &server] {
       int signal = 0;
@@ -59,7 +61,7 @@ class StopOnSignal {
     });
   }
   ~StopOnSignal() {
-    pthread_kill(waiter_.native_handle(), SIGTERM);
+    pthread_kill(waiter_.native_handle(), SIGUSR1);
     waiter_.join();
   }
 

@@ -35,7 +35,7 @@ struct Episode {
 /// or truncated, or comes from a newer version is refused with a message and left unchanged.
 class KnowledgeStore {
  public:
-  inline static constexpr int kVersion = 1;
+  inline static constexpr int kVersion = 2;
 
   /// Creates a new store holding `initial` (a fresh learner's state); refuses an existing file.
   static Result<KnowledgeStore> create(const std::string& path,
@@ -58,6 +58,9 @@ class KnowledgeStore {
   knowledge::LearnerState currentState() const;
 
   /// Stores the learner's new state and the episode in one transaction; fills episode.id.
+  /// When the learner made one step since the last one stored (episode.decision and its
+  /// reward), only the categories that step touched are compared and written, so the cost
+  /// does not grow with the graph; after anything else every category is compared.
   Status recordStep(const knowledge::Learner& after, Episode& episode);
 
   /// Takes back the last episode: rebuilds the learner from baseState() by replaying the

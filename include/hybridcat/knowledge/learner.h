@@ -57,6 +57,9 @@ class Learner {
 
   /// The learner's knowledge between steps. A decision awaiting its reward is not part of it.
   LearnerState state() const;
+  /// state() without its categories: the counters, weights, random engine and scores. With
+  /// categoryIds() and findCategory() a store can write only the categories that changed.
+  LearnerState stateWithoutCategories() const;
 
   Learner(const Learner& other);
   Learner& operator=(const Learner& other);

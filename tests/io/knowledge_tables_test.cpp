@@ -1,0 +1,246 @@
+// The store's knowledge as tables: what plain SQL sees, an exact round trip, and the migration
+// of version 1 stores, which held the knowledge as one JSON text.
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <filesystem>
+
+#include "hybridcat/core/rng.h"
+#include "hybridcat/io/knowledge_json.h"
+#include "hybridcat/io/knowledge_store.h"
+
+namespace hybridcat::io {
+namespace {
+
+using namespace knowledge;
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hybridcat_tables_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs `steps` steps of a sorting-like task on the learner.
+void learn(Learner& learner, int steps, std::uint64_t seed, KnowledgeStore* store = nullptr) {
+  Rng rng(seed);
+  for (int i = 0; i < steps; ++i) {
+    std::vector<double> values(6, 0.0);
+    values[rng.uniformIndex(4)] = 0.7 + 0.3 * rng.uniform01();
+    values[4 + rng.uniformIndex(2)] = 1.0;
+    const Decision d = learner.perceive(values).value();
+    const Reward reward =
+        d.action == (values[4] > 0 ? 1u : 0u) ? Reward::Positive : Reward::Negative;
+    ASSERT_TRUE(learner.reward(d, reward).ok());
+    if (store) {
+      Episode episode;
+      episode.source = "test";
+      episode.features = values;
+      episode.decision = d;
+      episode.performed = d.action;
+      episode.reward = reward;
+      ASSERT_TRUE(store->recordStep(learner, episode).ok());
+    }
+  }
+}
+
+// Runs a query that gives one number.
+double scalar(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* statement = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr), SQLITE_OK) << sql;
+  double value = -1;
+  if (sqlite3_step(statement) == SQLITE_ROW) value = sqlite3_column_double(statement, 0);
+  sqlite3_finalize(statement);
+  sqlite3_close(db);
+  return value;
+}
+
+Learner freshLearner() {
+  return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                         LearnerOptions::defaults(), 5)
+      .value();
+}
+
+TEST(KnowledgeTables, PlainSqlSeesTheCategoriesTheirIntervalsExperiencesAndWeights) {
+  const fs::path dir = scratch("sql");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  auto store = KnowledgeStore::create(path, learner.state()).value();
+  learn(learner, 40, 3, &store);
+
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM categories"),
+            static_cast<double>(learner.categoryCount()));
+  const CategoryId first = learner.categoryIds().front();
+  const Category& category = *learner.findCategory(first);
+  EXPECT_EQ(scalar(path, "SELECT objects FROM categories WHERE id = " + std::to_string(first)),
+            static_cast<double>(category.objects));
+  const Interval red = category.features[0][0].bounds[0];
+  const std::string where = " FROM intervals WHERE category = " + std::to_string(first) +
+                            " AND feature = 'color' AND vector = 0 AND characteristic = 'red'";
+  EXPECT_EQ(scalar(path, "SELECT lower" + where), red.lower);
+  EXPECT_EQ(scalar(path, "SELECT upper" + where), red.upper);
+  EXPECT_EQ(scalar(path, "SELECT value FROM weights WHERE attribute = 'experience'"),
+            learner.weights().back());
+  std::size_t experiences = 0;
+  for (CategoryId id : learner.categoryIds()) {
+    for (Experience e : learner.findCategory(id)->experiences) experiences += e != Experience::None;
+  }
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM experiences WHERE experience != 'none'"),
+            static_cast<double>(experiences));
+  EXPECT_EQ(scalar(path, "SELECT step FROM learner"), static_cast<double>(learner.step()));
+  EXPECT_EQ(scalar(path, "SELECT value FROM options WHERE name = 'theta_mc'"),
+            learner.options().theta_mc);
+  fs::remove_all(dir);
+}
+
+TEST(KnowledgeTables, AReopenedStoreHoldsExactlyTheLearnersState) {
+  const fs::path dir = scratch("exact");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 120, 11, &store);
+    EXPECT_EQ(store.currentState(), learner.state());
+  }
+  auto reopened = KnowledgeStore::open(path).value();
+  EXPECT_EQ(reopened.currentState(), learner.state());
+  fs::remove_all(dir);
+}
+
+// A store as version 1 wrote it: the same meta and episodes, the knowledge as JSON.
+void writeVersion1(const std::string& path, const LearnerState& initial, const LearnerState& now) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  const std::string sql =
+      "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+      "CREATE TABLE knowledge (id INTEGER PRIMARY KEY CHECK (id = 1), step INTEGER NOT NULL, "
+      "state TEXT NOT NULL);"
+      "CREATE TABLE episodes (id INTEGER PRIMARY KEY, time TEXT NOT NULL, source TEXT NOT NULL, "
+      "features TEXT NOT NULL, decision TEXT NOT NULL, performed TEXT NOT NULL, reward TEXT NOT "
+      "NULL, events TEXT NOT NULL, correct_action TEXT);";
+  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_stmt* insert = nullptr;
+  sqlite3_prepare_v2(db, "INSERT INTO meta (key, value) VALUES (?, ?)", -1, &insert, nullptr);
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"format", "hybridcat-store"},
+                                   {"version", "1"},
+                                   {"initial_state", knowledgeToJson(initial).dump()}}) {
+    sqlite3_bind_text(insert, 1, key.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(insert, 2, value.c_str(), -1, SQLITE_TRANSIENT);
+    ASSERT_EQ(sqlite3_step(insert), SQLITE_DONE);
+    sqlite3_reset(insert);
+  }
+  sqlite3_finalize(insert);
+  sqlite3_prepare_v2(db, "INSERT INTO knowledge (id, step, state) VALUES (1, ?, ?)", -1, &insert,
+                     nullptr);
+  sqlite3_bind_int64(insert, 1, static_cast<sqlite3_int64>(now.step));
+  const std::string text = knowledgeToJson(now).dump();
+  sqlite3_bind_text(insert, 2, text.c_str(), -1, SQLITE_TRANSIENT);
+  ASSERT_EQ(sqlite3_step(insert), SQLITE_DONE);
+  sqlite3_finalize(insert);
+  sqlite3_close(db);
+}
+
+TEST(KnowledgeTables, AVersion1StoreIsMigratedOnOpen) {
+  const fs::path dir = scratch("migrate");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  const LearnerState initial = learner.state();
+  learn(learner, 60, 17);
+  writeVersion1(path, initial, learner.state());
+
+  {
+    auto store = KnowledgeStore::open(path);
+    ASSERT_TRUE(store.ok()) << store.error().message;
+    EXPECT_EQ(store->currentState(), learner.state());
+    EXPECT_EQ(store->initialState(), initial);
+  }
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM sqlite_master WHERE name = 'knowledge'"), 0);
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM categories"),
+            static_cast<double>(learner.categoryCount()));
+  // Opened again, as version 2, and it goes on learning.
+  auto store = KnowledgeStore::open(path).value();
+  EXPECT_EQ(store.currentState(), learner.state());
+  learn(learner, 5, 18, &store);
+  EXPECT_EQ(KnowledgeStore::open(path).value().currentState(), learner.state());
+  fs::remove_all(dir);
+}
+
+TEST(KnowledgeTables, ADamagedTableIsRefusedAndLeftAlone) {
+  const fs::path dir = scratch("damaged");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 30, 5, &store);
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "DELETE FROM intervals WHERE characteristic = 'red'", nullptr, nullptr,
+                         nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  const double intervals = scalar(path, "SELECT COUNT(*) FROM intervals");
+  auto refused = KnowledgeStore::open(path);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("lacks intervals"), std::string::npos)
+      << refused.error().message;
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM intervals"), intervals);
+  fs::remove_all(dir);
+}
+
+// Options drawn so that splits, merges, relearning, world changes and restarts all happen.
+LearnerOptions drawnOptions(Rng& rng) {
+  LearnerOptions options =
+      rng.bernoulli(0.5) ? LearnerOptions::defaults() : LearnerOptions::relearning();
+  options.theta_mc = -0.2 + 1.2 * rng.uniform01();
+  options.rho_ra = rng.bernoulli(0.3) ? 0.2 : 0.0;
+  options.world_change_categories = static_cast<WorldChangeCategories>(rng.uniformIndex(2));
+  options.change_hazard = rng.bernoulli(0.5) ? 0.01 : 0.3;
+  options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
+  options.merge_evidence = static_cast<MergeEvidence>(rng.uniformIndex(4));
+  return options;
+}
+
+// A step writes only the categories it touched: after every step of random streams, under
+// random options and rewards that change their rule, the store holds the learner's state,
+// in memory and in the file.
+TEST(KnowledgeTables, StepsWrittenIncrementallyKeepTheWholeState) {
+  const fs::path dir = scratch("incremental");
+  Rng rng(99);
+  for (int run = 0; run < 12; ++run) {
+    const std::string path = (dir / ("kb" + std::to_string(run) + ".db")).string();
+    Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                      drawnOptions(rng), rng.uniformIndex(1000))
+                          .value();
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    std::size_t rule_shift = 0;
+    for (int step = 0; step < 150; ++step) {
+      if (step % 50 == 49) rule_shift = rng.uniformIndex(3);
+      std::vector<double> values(6, 0.0);
+      const std::size_t color = rng.uniformIndex(4);
+      values[color] = rng.bernoulli(0.5) ? 1.0 : 0.6 + 0.4 * rng.uniform01();
+      values[(color + 1) % 4] = 1.0 - values[color];
+      values[4 + rng.uniformIndex(2)] = 1.0;
+      Episode episode;
+      episode.source = "test";
+      episode.features = values;
+      episode.decision = learner.perceive(values).value();
+      episode.performed = episode.decision.action;
+      const ActionId right = (color + rule_shift + (values[4] > 0 ? 1 : 0)) % 3;
+      episode.reward = episode.performed == right ? Reward::Positive : Reward::Negative;
+      ASSERT_TRUE(learner.reward(episode.decision, episode.reward).ok());
+      ASSERT_TRUE(store.recordStep(learner, episode).ok());
+      ASSERT_EQ(store.currentState(), learner.state()) << "run " << run << ", step " << step;
+    }
+    EXPECT_EQ(KnowledgeStore::open(path).value().currentState(), learner.state()) << run;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hybridcat::io
