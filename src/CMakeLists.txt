@@ -61,7 +61,7 @@ hybridcat_add_module(vision DEPENDS imaging learning
 
 # File formats: the knowledge JSON, the SQLite knowledge store, stream and label CSV files.
 hybridcat_add_module(io DEPENDS knowledge
-  SOURCES io/graph_drawing.cpp io/knowledge_dot.cpp io/knowledge_json.cpp io/knowledge_store.cpp io/knowledge_tables.cpp io/labels_csv.cpp io/provenance_json.cpp
+  SOURCES io/graph_drawing.cpp io/knowledge_dot.cpp io/knowledge_json.cpp io/knowledge_store.cpp io/knowledge_tables.cpp io/labels_csv.cpp io/writer_lock.cpp io/provenance_json.cpp
           io/stream_csv.cpp
   PUBLIC_LIBS nlohmann_json::nlohmann_json
   PRIVATE_LIBS SQLite::SQLite3)

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <optional>
 
 #include "hybridcat/core/provenance.h"
 #include "hybridcat/io/knowledge_json.h"
 #include "knowledge_tables.h"
 #include "sqlite_database.h"
+#include "writer_lock.h"
 
 namespace hybridcat::io {
 namespace {
@@ -61,6 +63,8 @@ Status createTables(sqlite3* db, const std::string& what) {
 }  // namespace
 
 struct KnowledgeStore::Impl {
+  std::optional<detail::WriterLock> lock;  // released last, after the database is closed
+  bool read_only = false;
   std::string path;
   sqlite3* db = nullptr;
   LearnerState initial;
@@ -118,6 +122,23 @@ struct KnowledgeStore::Impl {
     version.bind(1, std::to_string(kVersion));
     if (version.step() != SQLITE_DONE) return failed(storeError(path, sqlite3_errmsg(db)));
     if (auto s = execute(db, "COMMIT;", path); !s) return failed(s.error());
+    return Ok{};
+  }
+
+  Status writable() const {
+    if (read_only) return Error{ErrorCode::InvalidArgument, path + ": opened for reading only"};
+    return Ok{};
+  }
+
+  // Inside a write transaction: the file still holds the state this store last wrote, so no
+  // other writer's step can be lost by writing over it.
+  Status unchangedByOthers() const {
+    Statement stored(db, "SELECT step FROM learner WHERE id = 1");
+    if (stored.step() != SQLITE_ROW ||
+        stored.integer(0) != static_cast<std::int64_t>(header.step)) {
+      return Error{ErrorCode::IoError,
+                   path + ": changed by another writer since it was opened; open it again"};
+    }
     return Ok{};
   }
 
@@ -232,10 +253,16 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
   return open(path);
 }
 
-Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
+Result<KnowledgeStore> KnowledgeStore::open(const std::string& path, StoreAccess access) {
   if (!fileExists(path)) return storeError(path, "no such file");
   auto impl = std::make_unique<Impl>();
   impl->path = path;
+  impl->read_only = access == StoreAccess::ReadOnly;
+  if (!impl->read_only) {
+    auto lock = detail::WriterLock::acquire(path);
+    if (!lock) return lock.error();
+    impl->lock.emplace(std::move(*lock));
+  }
   // Everything is checked through a read-only connection first, so a refused file is never
   // written to.
   if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
@@ -297,6 +324,13 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path) {
   }
   impl->initial = std::move(*initial);
   impl->base = std::move(*base);
+  if (impl->read_only) {
+    impl->categories = std::move(current->categories);
+    current->categories.clear();
+    impl->header = std::move(*current);
+    sqlite3_busy_timeout(impl->db, 5000);
+    return KnowledgeStore(std::move(impl));
+  }
   sqlite3_close(impl->db);
   impl->db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
@@ -322,8 +356,13 @@ Result<Learner> KnowledgeStore::learner() const { return Learner::fromState(impl
 
 Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
   Impl& m = *impl_;
+  if (auto s = m.writable(); !s) return s;
   const ActionSet& actions = m.initial.actions;
   if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s;
+  if (auto s = m.unchangedByOthers(); !s) {
+    detail::rollback(m.db);
+    return s;
+  }
   auto rollback = [&](const std::string& what) {
     detail::rollback(m.db);
     m.reload();
@@ -401,6 +440,7 @@ std::int64_t KnowledgeStore::episodeCount() const {
 
 Result<Learner> KnowledgeStore::undoLast() {
   Impl& m = *impl_;
+  if (auto s = m.writable(); !s) return s.error();
   auto all = episodes();
   if (!all) return all.error();
   std::vector<Episode> kept;
@@ -417,6 +457,10 @@ Result<Learner> KnowledgeStore::undoLast() {
   if (!learner) return learner.error();
   if (auto replay = replayEpisodes(*learner, kept); !replay) return replay.error();
   if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s.error();
+  if (auto s = m.unchangedByOthers(); !s) {
+    detail::rollback(m.db);
+    return s.error();
+  }
   Statement remove(m.db, "DELETE FROM episodes WHERE id = ?");
   remove.bind(1, all->back().id);
   if (remove.step() != SQLITE_DONE || !m.writeStep(*learner, nullptr) ||
@@ -431,6 +475,7 @@ Result<Learner> KnowledgeStore::undoLast() {
 
 Status KnowledgeStore::replaceState(const LearnerState& state) {
   Impl& m = *impl_;
+  if (auto s = m.writable(); !s) return s;
   if (auto learner = Learner::fromState(state); !learner) return learner.error();
   if (state.schema != m.initial.schema || state.actions != m.initial.actions) {
     return Error{ErrorCode::InvalidInput,
@@ -441,6 +486,10 @@ Status KnowledgeStore::replaceState(const LearnerState& state) {
     return last.step() == SQLITE_ROW ? last.integer(0) : std::int64_t{0};
   }();
   if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s;
+  if (auto s = m.unchangedByOthers(); !s) {
+    detail::rollback(m.db);
+    return s;
+  }
   for (const auto& [key, value] :
        {std::pair<std::string, std::string>{"base_state", knowledgeToJson(state).dump()},
         {"base_episode", std::to_string(base_episode)}}) {

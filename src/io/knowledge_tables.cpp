@@ -169,7 +169,11 @@ Status syncCategories(sqlite3* db,
       if (!same && !(writer.remove(category->id) && writer.insert(*category))) {
         return failed(db, what);
       }
-      next.push_back(same ? std::move(stored[old]) : *category);
+      if (same) {
+        next.push_back(std::move(stored[old]));
+      } else {
+        next.push_back(*category);
+      }
       ++old;
     } else {
       if (!writer.insert(*category)) return failed(db, what);

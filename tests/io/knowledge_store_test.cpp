@@ -1,6 +1,8 @@
 #include "hybridcat/io/knowledge_store.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -103,7 +105,7 @@ TEST(KnowledgeStore, UndoRestoresThePreviousState) {
   ASSERT_TRUE(undone.ok()) << undone.error().message;
   EXPECT_EQ(undone->state(), before_last);
   EXPECT_EQ(store.episodeCount(), 20);
-  EXPECT_EQ(KnowledgeStore::open(path)->currentState(), before_last);
+  EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly)->currentState(), before_last);
 }
 
 TEST(KnowledgeStore, UndoAndReplayStartFromAnImport) {
@@ -125,14 +127,73 @@ TEST(KnowledgeStore, UndoAndReplayStartFromAnImport) {
   learnAndStore(other, store, rng, 1);
   const LearnerState after_first = store.currentState();
   learnAndStore(other, store, rng, 1);
+  const LearnerState base = store.baseState();
+  { const KnowledgeStore closed = std::move(store); }
   auto reopened = KnowledgeStore::open(path).value();
-  EXPECT_EQ(reopened.baseState(), store.baseState());
+  EXPECT_EQ(reopened.baseState(), base);
   EXPECT_EQ(reopened.undoLast()->state(), after_first);
   EXPECT_TRUE(reopened.undoLast().ok());
   auto refused = reopened.undoLast();
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().message.find("since the import"), std::string::npos);
   EXPECT_EQ(reopened.currentState(), reopened.baseState());  // back at the imported knowledge
+}
+
+TEST(KnowledgeStore, OneWriterAtATimeAndReadersBesideIt) {
+  const fs::path dir = scratch("writer");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  Rng rng(4);
+  {
+    auto writer = KnowledgeStore::create(path, learner.state()).value();
+    EXPECT_TRUE(fs::exists(path + "-writer"));
+    const auto second = KnowledgeStore::open(path);
+    ASSERT_FALSE(second.ok());
+    EXPECT_NE(second.error().message.find("in use by process " + std::to_string(::getpid())),
+              std::string::npos)
+        << second.error().message;
+    auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly).value();
+    learnAndStore(learner, writer, rng, 3);
+    EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly)->episodeCount(), 3);
+    Episode episode;
+    EXPECT_FALSE(reader.recordStep(learner, episode).ok());
+    EXPECT_FALSE(reader.undoLast().ok());
+  }
+  EXPECT_FALSE(fs::exists(path + "-writer"));
+  EXPECT_TRUE(KnowledgeStore::open(path).ok());
+  fs::remove_all(dir);
+}
+
+TEST(KnowledgeStore, AWriterInAnotherProcessIsNamed) {
+  const fs::path dir = scratch("other_writer");
+  const std::string path = (dir / "kb.db").string();
+  { (void)KnowledgeStore::create(path, freshLearner().state()).value(); }
+  int ready[2], done[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(done), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    auto store = KnowledgeStore::open(path);
+    const char opened = store.ok() ? 'y' : 'n';
+    (void)!::write(ready[1], &opened, 1);
+    char go = 0;
+    (void)!::read(done[0], &go, 1);
+    ::_exit(0);
+  }
+  char opened = 0;
+  ASSERT_EQ(::read(ready[0], &opened, 1), 1);
+  ASSERT_EQ(opened, 'y');
+  const auto refused = KnowledgeStore::open(path);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("in use by process " + std::to_string(child)),
+            std::string::npos)
+      << refused.error().message;
+  (void)!::write(done[1], "x", 1);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+  EXPECT_TRUE(KnowledgeStore::open(path).ok());
+  for (int fd : {ready[0], ready[1], done[0], done[1]}) ::close(fd);
+  fs::remove_all(dir);
 }
 
 TEST(KnowledgeStore, RefusesToOverwriteAnExistingFile) {

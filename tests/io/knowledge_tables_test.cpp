@@ -153,6 +153,13 @@ TEST(KnowledgeTables, AVersion1StoreIsMigratedOnOpen) {
   writeVersion1(path, initial, learner.state());
 
   {
+    // A reader reads it as it is and leaves it so.
+    auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->currentState(), learner.state());
+    EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), 1);
+  }
+  {
     auto store = KnowledgeStore::open(path);
     ASSERT_TRUE(store.ok()) << store.error().message;
     EXPECT_EQ(store->currentState(), learner.state());
@@ -166,7 +173,8 @@ TEST(KnowledgeTables, AVersion1StoreIsMigratedOnOpen) {
   auto store = KnowledgeStore::open(path).value();
   EXPECT_EQ(store.currentState(), learner.state());
   learn(learner, 5, 18, &store);
-  EXPECT_EQ(KnowledgeStore::open(path).value().currentState(), learner.state());
+  EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly).value().currentState(),
+            learner.state());
   fs::remove_all(dir);
 }
 
@@ -237,7 +245,9 @@ TEST(KnowledgeTables, StepsWrittenIncrementallyKeepTheWholeState) {
       ASSERT_TRUE(store.recordStep(learner, episode).ok());
       ASSERT_EQ(store.currentState(), learner.state()) << "run " << run << ", step " << step;
     }
-    EXPECT_EQ(KnowledgeStore::open(path).value().currentState(), learner.state()) << run;
+    EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly).value().currentState(),
+              learner.state())
+        << run;
   }
   fs::remove_all(dir);
 }

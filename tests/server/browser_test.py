@@ -10,6 +10,7 @@ import unittest
 
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
+from selenium.common.exceptions import StaleElementReferenceException
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import WebDriverWait
 
@@ -47,8 +48,34 @@ class SupervisorPageTest(unittest.TestCase):
     def find(self, selector):
         return self.browser.find_element(By.CSS_SELECTOR, selector)
 
+    def enabled(self, selector):
+        """Whether the element is there and enabled, in one look (the page redraws it)."""
+        return self.browser.execute_script(
+            "const e = document.querySelector(arguments[0]); return e !== null && !e.disabled;",
+            selector)
+
+    def click(self, selector, browser=None):
+        """Clicks the element once it is enabled, again if the page redrew it meanwhile."""
+        browser = browser or self.browser
+        for _ in range(20):
+            WebDriverWait(browser, 20).until(lambda b: b.execute_script(
+                "const e = document.querySelector(arguments[0]);"
+                "return e !== null && !e.disabled;", selector))
+            try:
+                browser.find_element(By.CSS_SELECTOR, selector).click()
+                return
+            except StaleElementReferenceException:
+                continue
+        self.fail(f"{selector} kept being redrawn")
+
     def rows(self, browser=None):
         return (browser or self.browser).find_elements(By.CSS_SELECTOR, "#history tbody tr")
+
+    def newest_row(self):
+        """The text of the newest episode's row, in one look."""
+        return self.browser.execute_script(
+            "const r = document.querySelector('#history tbody tr');"
+            "return r === null ? '' : r.textContent;")
 
     def open_page(self, browser):
         browser.get(self.server.url)
@@ -75,23 +102,24 @@ class SupervisorPageTest(unittest.TestCase):
         self.shoot("supervisor_page.png")
 
         # Reward it with a click: stored, in the episodes, and the graph redrawn.
-        self.find('button[data-reward="+"]').click()
+        self.click('button[data-reward="+"]')
         self.wait.until(lambda b: len(self.rows()) == 1)
-        self.assertIn("positive", self.rows()[0].text)
+        self.assertIn("positive", self.newest_row())
         self.wait.until(lambda b: self.find("#graph").get_attribute("innerHTML") != graph_before)
         self.assertTrue(self.browser.find_elements(By.CSS_SELECTOR, "#graph svg g.node"))
         self.assertEqual(self.server.call("GET", "/api/state")["episodes"], 1)
 
         # Typed values, answered from the keyboard: '-' is wrong.
         self.find("#values").send_keys("0 1 0 0 0 1\n")
-        self.wait.until(lambda b: not self.find('button[data-reward="-"]').get_attribute("disabled"))
+        self.wait.until(lambda b: "typed" in self.find("#decision").text)
+        self.wait.until(lambda b: self.enabled('button[data-reward="-"]'))
         self.find("body").send_keys("-")
         self.wait.until(lambda b: len(self.rows()) == 2)
-        self.assertIn("negative", self.rows()[0].text)
+        self.assertIn("negative", self.newest_row())
         self.assertEqual(len(self.browser.find_elements(By.CSS_SELECTOR, "#weights polyline")), 3)
 
         # Undo takes the last step back, in the page and in the store.
-        self.find("#undo").click()
+        self.click("#undo")
         self.wait.until(lambda b: len(self.rows()) == 1)
         self.assertEqual(self.server.call("GET", "/api/state")["episodes"], 1)
 
@@ -112,7 +140,7 @@ class SupervisorPageTest(unittest.TestCase):
                     lambda b: "category 1 (new)" in b.find_element(By.ID, "decision").text)
             self.shoot("supervisor_phone.png", other)
             # One page answers; the other sees the episode, and its own answer is refused.
-            other.find_element(By.CSS_SELECTOR, 'button[data-reward="fruit-basket"]').click()
+            self.click('button[data-reward="fruit-basket"]', other)
             WebDriverWait(self.browser, 20).until(lambda b: len(self.rows(b)) == 1)
             with self.assertRaises(Exception):
                 self.server.call("POST", f"/api/objects/{decision['id']}/reward", {"reward": "+"})

@@ -52,6 +52,17 @@ class RobotClientTest(unittest.TestCase):
                 wrong = sum(d["action"] != d["correct_action"] for d in decisions)
                 self.assertEqual(wrong, expected["wrong_actions"])
 
+    def test_a_second_writer_is_refused_and_readers_read_beside_the_server(self):
+        with Serve(self.kb) as server:
+            decision = server.call("POST", "/api/objects", {"values": [1, 0, 0, 0, 1, 0]})
+            server.call("POST", f"/api/objects/{decision['id']}/reward", {"reward": "+"})
+            second = subprocess.run([HYBRIDCAT, "serve", "--kb", self.kb, "--port", "0"],
+                                    capture_output=True, text=True, timeout=60)
+            self.assertEqual(second.returncode, 4)
+            self.assertIn(f"in use by process {server.process.pid}", second.stderr)
+            shown = json.loads(run(HYBRIDCAT, "kb", "--kb", self.kb, "show", "--json"))
+            self.assertEqual(shown["episodes"], 1)
+
     def test_kill_9_loses_no_acknowledged_step(self):
         stream = self.stream("exact", 3)
         server = Serve(self.kb).start()

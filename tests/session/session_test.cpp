@@ -1,6 +1,7 @@
 #include "hybridcat/session/session.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -47,10 +48,16 @@ TEST_F(SessionTest, AStepIsCommittedBeforeItIsAcknowledged) {
   EXPECT_FALSE(session.pending().has_value());
   EXPECT_EQ(session.store().episodeCount(), 1);
 
-  // Another process opening the file sees the step, and the same learner.
-  auto reopened = Session::open(path_).value();
-  EXPECT_EQ(reopened.store().episodeCount(), 1);
-  EXPECT_EQ(reopened.learner().state(), session.learner().state());
+  // A reader beside the session sees the step, and the same learner; a second writer is
+  // refused, naming this process.
+  auto reader = io::KnowledgeStore::open(path_, io::StoreAccess::ReadOnly).value();
+  EXPECT_EQ(reader.episodeCount(), 1);
+  EXPECT_EQ(reader.learner().value().state(), session.learner().state());
+  const auto second = Session::open(path_);
+  ASSERT_FALSE(second.ok());
+  EXPECT_NE(second.error().message.find("in use by process " + std::to_string(::getpid())),
+            std::string::npos)
+      << second.error().message;
 }
 
 TEST_F(SessionTest, OneObjectAtATimeAndDiscardRestoresTheStoredLearner) {

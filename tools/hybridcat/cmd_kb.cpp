@@ -64,7 +64,7 @@ std::string vectorsText(const std::vector<IntervalVector>& vectors, std::int64_t
 }
 
 int show(const KbOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
   auto learner = store->learner();
   if (!learner) return reportError(learner.error());
@@ -112,7 +112,7 @@ int show(const KbOptions& o) {
 }
 
 int exportKnowledge(const KbOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
   nlohmann::json knowledge = io::knowledgeToJson(store->currentState());
   knowledge["provenance"] =
@@ -152,7 +152,7 @@ int importKnowledge(const KbOptions& o) {
 }
 
 int history(const KbOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
   auto episodes = store->episodes();
   if (!episodes) return reportError(episodes.error());
@@ -179,7 +179,7 @@ int history(const KbOptions& o) {
 }
 
 int graph(const KbOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
   auto learner = store->learner();
   if (!learner) return reportError(learner.error());

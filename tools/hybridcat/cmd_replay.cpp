@@ -25,7 +25,7 @@ struct ReplayOptions {
 };
 
 int runReplay(const ReplayOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
   auto episodes = store->episodes();
   if (!episodes) return reportError(episodes.error());

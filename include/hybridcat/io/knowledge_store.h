@@ -26,6 +26,9 @@ struct Episode {
   std::optional<ActionId> correct_action;  ///< when the input named it
 };
 
+/// How a store is opened: by its one writer, or by any number of readers beside it.
+enum class StoreAccess { ReadWrite, ReadOnly };
+
 /// A learner's knowledge in an SQLite file (docs/file_formats.md): its initial state, its
 /// current state and the log of every episode. Each learning step is one transaction with
 /// synchronous commits, so a crash or kill at any moment leaves the state before the step or
@@ -40,7 +43,12 @@ class KnowledgeStore {
   /// Creates a new store holding `initial` (a fresh learner's state); refuses an existing file.
   static Result<KnowledgeStore> create(const std::string& path,
                                        const knowledge::LearnerState& initial);
-  static Result<KnowledgeStore> open(const std::string& path);
+  /// Opens a store. Its writer holds the file's writer lock for as long as the store is open:
+  /// a second writer is refused at once, with the first one's process id. A reader takes no
+  /// lock, never writes (a version 1 store is read as it is, not migrated) and sees the
+  /// store as it was when opened; its recordStep(), undoLast() and replaceState() are refused.
+  static Result<KnowledgeStore> open(const std::string& path,
+                                     StoreAccess access = StoreAccess::ReadWrite);
 
   KnowledgeStore(KnowledgeStore&&) noexcept;
   KnowledgeStore& operator=(KnowledgeStore&&) noexcept;

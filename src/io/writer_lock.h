@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+
+#include "hybridcat/core/result.h"
+
+namespace hybridcat::io::detail {
+
+/// The one writer of a knowledge store: a lock on `<store>-writer`, a file that holds the
+/// writer's process id and goes away with the writer. A second writer is refused at once with
+/// the first one's process id; readers do not take it.
+class WriterLock {
+ public:
+  static Result<WriterLock> acquire(const std::string& store_path);
+
+  WriterLock(WriterLock&& other) noexcept;
+  WriterLock& operator=(WriterLock&&) = delete;
+  WriterLock(const WriterLock&) = delete;
+  ~WriterLock();
+
+ private:
+  WriterLock(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
+  std::string path_;
+  int fd_ = -1;
+};
+
+}  // namespace hybridcat::io::detail
