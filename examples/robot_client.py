@@ -9,8 +9,9 @@ as the stream's supervisor knows it. It prints each decision and, at the end, th
     hybridcat serve --kb lab.db --port 8080 &
     python3 examples/robot_client.py http://127.0.0.1:8080/ objects.csv
 
-With --retry it rides out a server that goes away and comes back: an object whose answer was
-not acknowledged is shown again.
+With --retry it rides out a server that goes away and comes back: each object is sent with a
+request id, so an object whose answer was lost on the way is shown again without being stored
+twice.
 """
 
 import argparse
@@ -70,15 +71,19 @@ def read_stream(path):
                        [float(row[i]) for i in features], row[correct])
 
 
-def sort_one(base, token, index, source, values, correct):
-    """Shows one object and answers it; returns (decision, stored episode)."""
+def sort_one(base, token, source, values, correct):
+    """Shows one object and answers it; returns (decision, stored episode). The object's source
+    is its request id: showing it again after a lost answer gets the stored episode."""
     pending = call(base, token, "GET", "/api/state")["pending"]
-    if pending is not None:  # left over from before a restart of this client
+    if pending is not None and pending["request_id"] != source:  # another client's, or stale
         call(base, token, "POST", f"/api/objects/{pending['id']}/discard")
-    decision = call(base, token, "POST", "/api/objects", {"values": values, "source": source})
-    answer = call(base, token, "POST", f"/api/objects/{decision['id']}/reward",
+    shown = call(base, token, "POST", "/api/objects",
+                 {"values": values, "source": source, "request_id": source})
+    if shown.get("already_stored"):
+        return shown["episode"]["decision"], shown["episode"]
+    answer = call(base, token, "POST", f"/api/objects/{shown['id']}/reward",
                   {"correct_action": correct})
-    return decision, answer["episode"]
+    return shown["decision"], answer["episode"]
 
 
 def main():
@@ -99,7 +104,7 @@ def main():
         deadline = time.monotonic() + args.retry
         while True:
             try:
-                decision, episode = sort_one(args.url, args.token, index, source, values, correct)
+                decision, episode = sort_one(args.url, args.token, source, values, correct)
                 break
             except (ServerGone, Refused) as error:
                 gone = isinstance(error, ServerGone) or error.status == 409
@@ -107,15 +112,15 @@ def main():
                     print(f"robot_client: object {index}: {error}", file=sys.stderr)
                     return 1
                 time.sleep(0.1)
-        action = decision["decision"]["action"]
+        action = decision["action"]
         wrong += action != correct
         if args.json:
             print(json.dumps({"object": index, "type": kind, "action": action,
-                              "rule": decision["decision"]["rule"], "correct_action": correct,
+                              "rule": decision["rule"], "correct_action": correct,
                               "episode": episode["id"]}), flush=True)
         else:
             verdict = "right" if action == correct else f"wrong, it was {correct}"
-            print(f"object {index} ({kind}): {action} by {decision['decision']['rule']}, "
+            print(f"object {index} ({kind}): {action} by {decision['rule']}, "
                   f"{verdict}; stored episode {episode['id']}", flush=True)
     if not args.json:
         print(f"{len(objects)} objects, {wrong} wrong action{'' if wrong == 1 else 's'}")

@@ -76,14 +76,16 @@ json weightsToJson(std::span<const double> weights, const Schema& schema) {
 }
 
 json episodeToJson(const Episode& e, const ActionSet& actions) {
-  return {{"id", e.id},
-          {"time", e.time},
-          {"source", e.source},
-          {"features", e.features},
-          {"decision", decisionToJson(e.decision, actions)},
-          {"performed", actions.name(e.performed)},
-          {"reward", std::string(toString(e.reward))},
-          {"events", eventsToJson(e.events)}};
+  json out = {{"id", e.id},
+              {"time", e.time},
+              {"source", e.source},
+              {"features", e.features},
+              {"decision", decisionToJson(e.decision, actions)},
+              {"performed", actions.name(e.performed)},
+              {"reward", std::string(toString(e.reward))},
+              {"events", eventsToJson(e.events)}};
+  if (!e.request_id.empty()) out["request_id"] = e.request_id;
+  return out;
 }
 
 json knowledgeDocument(const Learner& learner, std::int64_t episodes) {

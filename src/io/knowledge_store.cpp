@@ -32,7 +32,9 @@ CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 constexpr const char* kEpisodesSql = R"sql(
 CREATE TABLE episodes (id INTEGER PRIMARY KEY, time TEXT NOT NULL, source TEXT NOT NULL,
                        features TEXT NOT NULL, decision TEXT NOT NULL, performed TEXT NOT NULL,
-                       reward TEXT NOT NULL, events TEXT NOT NULL, correct_action TEXT);
+                       reward TEXT NOT NULL, events TEXT NOT NULL, correct_action TEXT,
+                       request_id TEXT);
+CREATE UNIQUE INDEX episodes_by_request ON episodes (request_id);
 )sql";
 
 bool fileExists(const std::string& path) {
@@ -65,6 +67,7 @@ Status createTables(sqlite3* db, const std::string& what) {
 struct KnowledgeStore::Impl {
   std::optional<detail::WriterLock> lock;  // released last, after the database is closed
   bool read_only = false;
+  int version = kVersion;  // of the file; a reader leaves a version 1 file as it is
   std::string path;
   sqlite3* db = nullptr;
   LearnerState initial;
@@ -116,12 +119,20 @@ struct KnowledgeStore::Impl {
                                    std::to_string(kVersion) + "; the file was left unchanged)"};
     };
     if (auto s = execute(db, detail::kKnowledgeTablesSql, path); !s) return failed(s.error());
+    if (auto s = execute(db,
+                         "ALTER TABLE episodes ADD COLUMN request_id TEXT;"
+                         "CREATE UNIQUE INDEX episodes_by_request ON episodes (request_id);",
+                         path);
+        !s) {
+      return failed(s.error());
+    }
     if (auto s = writeState(current); !s) return failed(s.error());
     if (auto s = execute(db, "DROP TABLE knowledge;", path); !s) return failed(s.error());
-    Statement version(db, "UPDATE meta SET value = ? WHERE key = 'version'");
-    version.bind(1, std::to_string(kVersion));
-    if (version.step() != SQLITE_DONE) return failed(storeError(path, sqlite3_errmsg(db)));
+    Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");
+    update.bind(1, std::to_string(kVersion));
+    if (update.step() != SQLITE_DONE) return failed(storeError(path, sqlite3_errmsg(db)));
     if (auto s = execute(db, "COMMIT;", path); !s) return failed(s.error());
+    version = kVersion;
     return Ok{};
   }
 
@@ -140,6 +151,58 @@ struct KnowledgeStore::Impl {
                    path + ": changed by another writer since it was opened; open it again"};
     }
     return Ok{};
+  }
+
+  // Episodes of `clause` (a WHERE or ORDER BY clause with at most one parameter, `argument`).
+  Result<std::vector<Episode>> selectEpisodes(const std::string& clause,
+                                              const std::string& argument) const {
+    const Impl& m = *this;
+    // A version 1 file, read as it is, has no request ids.
+    const std::string sql =
+        std::string(
+            "SELECT id, time, source, features, decision, performed, reward, events, "
+            "correct_action, ") +
+        (version < 2 ? "NULL" : "request_id") + " FROM episodes " + clause;
+    Statement select(m.db, sql.c_str());
+    if (!argument.empty()) select.bind(1, argument);
+    std::vector<Episode> out;
+    const ActionSet& actions = m.initial.actions;
+    int rc = 0;
+    while ((rc = select.step()) == SQLITE_ROW) {
+      Episode e;
+      e.id = select.integer(0);
+      e.time = select.text(1);
+      e.source = select.text(2);
+      const std::string where = m.path + ": episode " + std::to_string(e.id);
+      try {
+        e.features = json::parse(select.text(3)).get<std::vector<double>>();
+        auto decision = decisionFromJson(json::parse(select.text(4)), actions);
+        if (!decision)
+          return Error{ErrorCode::InvalidInput, where + ": " + decision.error().message};
+        e.decision = *decision;
+        auto events = eventsFromJson(json::parse(select.text(7)));
+        if (!events) return Error{ErrorCode::InvalidInput, where + ": " + events.error().message};
+        e.events = *events;
+      } catch (const json::exception& ex) {
+        return Error{ErrorCode::InvalidInput, where + ": " + ex.what()};
+      }
+      auto performed = actions.lookup(select.text(5));
+      if (!performed)
+        return Error{ErrorCode::InvalidInput, where + ": " + performed.error().message};
+      e.performed = *performed;
+      auto reward = parseReward(select.text(6));
+      if (!reward) return Error{ErrorCode::InvalidInput, where + ": " + reward.error().message};
+      e.reward = *reward;
+      if (!select.isNull(8)) {
+        auto correct = actions.lookup(select.text(8));
+        if (!correct) return Error{ErrorCode::InvalidInput, where + ": " + correct.error().message};
+        e.correct_action = *correct;
+      }
+      if (!select.isNull(9)) e.request_id = select.text(9);
+      out.push_back(std::move(e));
+    }
+    if (rc != SQLITE_DONE) return storeError(m.path, sqlite3_errmsg(m.db));
+    return out;
   }
 
   // After a failed transaction: the memory goes back to what the file holds.
@@ -324,6 +387,7 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path, StoreAccess
   }
   impl->initial = std::move(*initial);
   impl->base = std::move(*base);
+  impl->version = file_version;
   if (impl->read_only) {
     impl->categories = std::move(current->categories);
     current->categories.clear();
@@ -372,7 +436,7 @@ Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
   if (episode.time.empty()) episode.time = utcNow();
   Statement insert(m.db,
                    "INSERT INTO episodes (time, source, features, decision, performed, reward, "
-                   "events, correct_action) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+                   "events, correct_action, request_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
   insert.bind(1, episode.time);
   insert.bind(2, episode.source);
   insert.bind(3, json(episode.features).dump());
@@ -385,6 +449,11 @@ Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
   } else {
     insert.bindNull(8);
   }
+  if (episode.request_id.empty()) {
+    insert.bindNull(9);
+  } else {
+    insert.bind(9, episode.request_id);
+  }
   if (insert.step() != SQLITE_DONE) return rollback(sqlite3_errmsg(m.db));
   episode.id = sqlite3_last_insert_rowid(m.db);
   if (auto s = execute(m.db, "COMMIT;", m.path); !s) return rollback(s.error().message);
@@ -392,45 +461,16 @@ Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
 }
 
 Result<std::vector<Episode>> KnowledgeStore::episodes() const {
-  const Impl& m = *impl_;
-  Statement select(m.db,
-                   "SELECT id, time, source, features, decision, performed, reward, events, "
-                   "correct_action FROM episodes ORDER BY id");
-  std::vector<Episode> out;
-  const ActionSet& actions = m.initial.actions;
-  int rc = 0;
-  while ((rc = select.step()) == SQLITE_ROW) {
-    Episode e;
-    e.id = select.integer(0);
-    e.time = select.text(1);
-    e.source = select.text(2);
-    const std::string where = m.path + ": episode " + std::to_string(e.id);
-    try {
-      e.features = json::parse(select.text(3)).get<std::vector<double>>();
-      auto decision = decisionFromJson(json::parse(select.text(4)), actions);
-      if (!decision) return Error{ErrorCode::InvalidInput, where + ": " + decision.error().message};
-      e.decision = *decision;
-      auto events = eventsFromJson(json::parse(select.text(7)));
-      if (!events) return Error{ErrorCode::InvalidInput, where + ": " + events.error().message};
-      e.events = *events;
-    } catch (const json::exception& ex) {
-      return Error{ErrorCode::InvalidInput, where + ": " + ex.what()};
-    }
-    auto performed = actions.lookup(select.text(5));
-    if (!performed) return Error{ErrorCode::InvalidInput, where + ": " + performed.error().message};
-    e.performed = *performed;
-    auto reward = parseReward(select.text(6));
-    if (!reward) return Error{ErrorCode::InvalidInput, where + ": " + reward.error().message};
-    e.reward = *reward;
-    if (!select.isNull(8)) {
-      auto correct = actions.lookup(select.text(8));
-      if (!correct) return Error{ErrorCode::InvalidInput, where + ": " + correct.error().message};
-      e.correct_action = *correct;
-    }
-    out.push_back(std::move(e));
-  }
-  if (rc != SQLITE_DONE) return storeError(m.path, sqlite3_errmsg(m.db));
-  return out;
+  return impl_->selectEpisodes("ORDER BY id", {});
+}
+
+Result<std::optional<Episode>> KnowledgeStore::episodeForRequest(
+    const std::string& request_id) const {
+  if (impl_->version < 2) return std::optional<Episode>();
+  auto found = impl_->selectEpisodes("WHERE request_id = ?", request_id);
+  if (!found) return found.error();
+  if (found->empty()) return std::optional<Episode>();
+  return std::optional<Episode>(std::move(found->front()));
 }
 
 std::int64_t KnowledgeStore::episodeCount() const {

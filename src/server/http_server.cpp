@@ -163,7 +163,9 @@ void HttpServer::Impl::postObject(const httplib::Request& req, httplib::Response
   if (req.is_multipart_form_data()) {
     if (!req.has_file("image")) return sendError(res, 400, "the form has no \"image\" field");
     const httplib::MultipartFormData file = req.get_file_value("image");
-    return send(res, api->presentEncodedImage(file.content, uploadName(file.filename)));
+    const std::string request_id =
+        req.has_file("request_id") ? req.get_file_value("request_id").content : "";
+    return send(res, api->presentEncodedImage(file.content, uploadName(file.filename), request_id));
   }
   const std::string type = req.get_header_value("Content-Type");
   if (type.rfind("application/json", 0) == 0) {
@@ -173,7 +175,9 @@ void HttpServer::Impl::postObject(const httplib::Request& req, httplib::Response
   }
   if (type.rfind("image/", 0) == 0 || type.rfind("application/octet-stream", 0) == 0) {
     const std::string name = req.has_param("name") ? req.get_param_value("name") : "picture";
-    return send(res, api->presentEncodedImage(req.body, uploadName(name)));
+    const std::string request_id =
+        req.has_param("request_id") ? req.get_param_value("request_id") : "";
+    return send(res, api->presentEncodedImage(req.body, uploadName(name), request_id));
   }
   sendError(res, 415,
             "send feature values as application/json, or a picture as multipart/form-data "

@@ -1,5 +1,6 @@
 #include "hybridcat/server/supervisor_api.h"
 
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -93,6 +94,17 @@ Result<std::vector<double>> valuesByFeature(const json& features, const Schema& 
   return values;
 }
 
+// A sender's name for its request: printable, at most 128 characters.
+Status checkRequestId(const std::string& id) {
+  const bool printable = std::all_of(
+      id.begin(), id.end(), [](char c) { return static_cast<unsigned char>(c) >= 32 && c != 127; });
+  if (id.empty() || id.size() > 128 || !printable) {
+    return Error{ErrorCode::InvalidInput,
+                 "a request id is 1 to 128 printable characters, not '" + id.substr(0, 40) + "'"};
+  }
+  return Ok{};
+}
+
 Result<std::vector<double>> valuesOf(const json& body, const Schema& schema) {
   if (!body.is_object()) return Error{ErrorCode::InvalidInput, "the body must be a JSON object"};
   if (body.contains("features")) return valuesByFeature(body["features"], schema);
@@ -160,10 +172,24 @@ Reply SupervisorApi::presentValues(const json& body) {
     if (!body["source"].is_string()) return failure(400, "\"source\" must be a string");
     source = body["source"].get<std::string>();
   }
-  return present(std::move(*values), source, std::nullopt, std::nullopt);
+  std::string request_id;
+  if (body.contains("request_id")) {
+    if (!body["request_id"].is_string()) return failure(400, "\"request_id\" must be a string");
+    request_id = body["request_id"].get<std::string>();
+    if (auto status = checkRequestId(request_id); !status) return failure(status.error());
+    if (auto seen = seenBefore(request_id)) return *seen;
+  }
+  return present(std::move(*values), source, request_id, std::nullopt, std::nullopt);
 }
 
-Reply SupervisorApi::presentEncodedImage(std::string_view bytes, const std::string& name) {
+Reply SupervisorApi::presentEncodedImage(std::string_view bytes,
+                                         const std::string& name,
+                                         const std::string& request_id) {
+  if (!request_id.empty()) {
+    if (auto status = checkRequestId(request_id); !status) return failure(status.error());
+    std::lock_guard lock(mutex_);
+    if (auto seen = seenBefore(request_id)) return *seen;
+  }
   if (bytes.empty()) return failure(400, name + ": the upload is empty");
   const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U,
                        const_cast<char*>(bytes.data()));  // read only
@@ -175,13 +201,21 @@ Reply SupervisorApi::presentEncodedImage(std::string_view bytes, const std::stri
   }
   if (image.empty())
     return failure(415, name + ": not a picture (PNG, JPEG, ...) that can be read");
-  return presentImage(image, name);
+  return presentImage(image, name, request_id);
 }
 
-Reply SupervisorApi::presentImage(const cv::Mat& picture, const std::string& name) {
+Reply SupervisorApi::presentImage(const cv::Mat& picture,
+                                  const std::string& name,
+                                  const std::string& request_id) {
+  if (!request_id.empty()) {
+    if (auto status = checkRequestId(request_id); !status) return failure(status.error());
+  }
   auto image = vision::checkedColorImage(picture, name);
   if (!image) return failure(image.error());
   std::lock_guard lock(mutex_);
+  if (!request_id.empty()) {
+    if (auto seen = seenBefore(request_id)) return *seen;
+  }
   if (session_.pending()) {
     return failure(409, "decision " + pending_id_ + " is pending: answer or discard it first");
   }
@@ -197,17 +231,30 @@ Reply SupervisorApi::presentImage(const cv::Mat& picture, const std::string& nam
                  {"silhouette", encodePng(drawn.silhouette, options_.figure_width)},
                  {"quarters", encodePng(drawn.quarters, options_.figure_width)},
                  {"shape", encodePng(drawn.shape, options_.figure_width)}};
-  return present(percept->featureValues(), name, std::move(seen), std::move(figures));
+  return present(percept->featureValues(), name, request_id, std::move(seen), std::move(figures));
+}
+
+// A request of a name already seen: the pending decision it made, or the episode stored for it.
+std::optional<Reply> SupervisorApi::seenBefore(const std::string& request_id) const {
+  const auto& pending = session_.pending();
+  if (pending && pending->request_id == request_id) return Reply{200, pendingJson()};
+  auto stored = session_.store().episodeForRequest(request_id);
+  if (!stored) return failure(stored.error());
+  if (!*stored) return std::nullopt;
+  return Reply{
+      200,
+      {{"episode", io::episodeToJson(**stored, session_.actions())}, {"already_stored", true}}};
 }
 
 Reply SupervisorApi::present(std::vector<double> values,
                              const std::string& source,
+                             const std::string& request_id,
                              std::optional<json> percept,
                              std::optional<Figures> figures) {
   if (session_.pending()) {
     return failure(409, "decision " + pending_id_ + " is pending: answer or discard it first");
   }
-  auto pending = session_.present(values, source);
+  auto pending = session_.present(values, source, request_id);
   if (!pending) return failure(pending.error());
   pending_id_ = run_id_ + "-" + std::to_string(++decisions_);
   pending_percept_ = std::move(percept);
@@ -223,6 +270,7 @@ json SupervisorApi::pendingJson() const {
   if (!pending) return nullptr;
   json out = {{"id", pending_id_},
               {"source", pending->source},
+              {"request_id", pending->request_id},
               {"values", pending->values},
               {"decision", io::decisionToJson(pending->decision, session_.actions())},
               {"explanation", session::explainDecision(pending->decision, session_.actions())},

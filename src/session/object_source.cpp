@@ -37,6 +37,10 @@ Result<std::optional<SourceItem>> StreamSource::next() {
   item.source.append(object.type);
   item.values = object.values;
   item.correct_action = object.correct_action;
+  std::error_code ec;
+  const auto absolute = std::filesystem::absolute(name_, ec);
+  item.request_id = "stream:" + (ec ? name_ : absolute.lexically_normal().string()) + ":" +
+                    std::to_string(index_);
   return std::optional<SourceItem>(std::move(item));
 }
 

@@ -51,7 +51,9 @@ Result<Session> Session::openOrCreate(const std::string& path,
   return create(path, *fresh);
 }
 
-Result<PendingDecision> Session::present(std::span<const double> values, std::string source) {
+Result<PendingDecision> Session::present(std::span<const double> values,
+                                         std::string source,
+                                         std::string request_id) {
   State& s = *state_;
   if (s.pending) {
     return Error{ErrorCode::InvalidInput, "object " + std::to_string(s.learner.step()) + " (" +
@@ -61,7 +63,7 @@ Result<PendingDecision> Session::present(std::span<const double> values, std::st
   auto decision = s.learner.perceive(values);
   if (!decision) return decision.error();
   s.pending = PendingDecision{*decision, std::vector<double>(values.begin(), values.end()),
-                              std::move(source)};
+                              std::move(source), std::move(request_id)};
   return *s.pending;
 }
 
@@ -83,6 +85,7 @@ Result<io::Episode> Session::answer(const Feedback& feedback) {
   episode.reward = feedback.reward;
   episode.events.assign(s.learner.lastEvents().begin(), s.learner.lastEvents().end());
   episode.correct_action = feedback.correct_action;
+  episode.request_id = pending.request_id;
   if (auto status = s.store.recordStep(s.learner, episode); !status) {
     // The step did not happen: go back to what the store holds.
     if (auto stored = s.store.learner()) s.learner = std::move(*stored);

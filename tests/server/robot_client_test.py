@@ -63,7 +63,7 @@ class RobotClientTest(unittest.TestCase):
             shown = json.loads(run(HYBRIDCAT, "kb", "--kb", self.kb, "show", "--json"))
             self.assertEqual(shown["episodes"], 1)
 
-    def test_kill_9_loses_no_acknowledged_step(self):
+    def test_kill_9_loses_no_acknowledged_step_and_stores_none_twice(self):
         stream = self.stream("exact", 3)
         server = Serve(self.kb).start()
         client = subprocess.Popen(
@@ -95,6 +95,9 @@ class RobotClientTest(unittest.TestCase):
             episode = episodes[step["episode"]]
             self.assertEqual(episode["source"], f"{stream}:{step['object']}")
             self.assertEqual(episode["decision"]["action"], step["action"])
+        # Exactly once: every object one episode, in the stream's order.
+        self.assertEqual([e["source"] for e in sorted(episodes.values(), key=lambda e: e["id"])],
+                         [f"{stream}:{i}" for i in range(1, 101)])
 
 
 if __name__ == "__main__":

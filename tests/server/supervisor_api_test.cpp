@@ -86,6 +86,34 @@ TEST_F(SupervisorApiTest, ARewardIsTakenOnceAndOnlyForThePendingDecision) {
   EXPECT_EQ(api->state().body["episodes"], 1);
 }
 
+TEST_F(SupervisorApiTest, ARequestIdMakesShowingAnObjectExactlyOnce) {
+  json object = kRedApple;
+  object["request_id"] = "robot-7:object-1";
+  std::string id;
+  {
+    auto api = openApi();
+    const Reply shown = api->presentValues(object);
+    ASSERT_EQ(shown.status, 201);
+    id = shown.body["id"];
+    // Sent again while pending: the same decision, not a second one.
+    const Reply again = api->presentValues(object);
+    EXPECT_EQ(again.status, 200);
+    EXPECT_EQ(again.body["id"], id);
+    ASSERT_EQ(api->reward(id, {{"reward", "+"}}).status, 200);
+  }
+  // Sent again after its answer, even by a restarted server: the stored episode.
+  auto api = openApi();
+  const Reply stored = api->presentValues(object);
+  ASSERT_EQ(stored.status, 200) << stored.body.dump();
+  EXPECT_TRUE(stored.body["already_stored"].get<bool>());
+  EXPECT_EQ(stored.body["episode"]["id"], 1);
+  EXPECT_EQ(stored.body["episode"]["request_id"], "robot-7:object-1");
+  EXPECT_EQ(api->state().body["episodes"], 1);
+  EXPECT_TRUE(api->state().body["pending"].is_null());
+  object["request_id"] = std::string(200, 'x');
+  EXPECT_EQ(api->presentValues(object).status, 400);
+}
+
 TEST_F(SupervisorApiTest, DecisionIdsDifferAcrossRestarts) {
   std::string before;
   {

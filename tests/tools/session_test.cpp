@@ -159,4 +159,64 @@ TEST(Session, CrashSafetyUnderKill9) {
   EXPECT_GT(checked, 0u) << "no kill landed while the session was storing steps";
 }
 
+// A stream session killed at random moments and started again with the same command, each
+// time: it goes on after the last row it stored, so the store ends with every row once, in
+// order, and the knowledge of a run that was never killed.
+TEST(Session, ARestartedStreamSessionStoresEveryRowOnce) {
+  const auto dir = scratch("resume");
+  Rng rng(5);
+  eval::sorting::SortingScenarioOptions scenario;
+  scenario.objects = 400;
+  scenario.variant = eval::sorting::SortingVariant::Uncertain;
+  Rng objects_rng(3);
+  const auto objects = eval::sorting::makeSortingMultiset(scenario, objects_rng).value();
+  const auto csv = (dir / "objects.csv").string();
+  {
+    std::ofstream out(csv);
+    io::writeStreamCsv(out, eval::sorting::shuffled(objects, rng));
+  }
+  const auto whole = (dir / "whole.db").string();
+  ASSERT_EQ(runShell(std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + whole + " --stream " +
+                     csv + " > /dev/null"),
+            0);
+  const auto kb = (dir / "killed.db").string();
+  const auto out = (dir / "out.txt").string();
+  std::size_t kills = 0;
+  for (int run = 0; run < 40; ++run) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      FILE* f = std::freopen(out.c_str(), "w", stdout);
+      (void)f;
+      execl(HYBRIDCAT_CLI, HYBRIDCAT_CLI, "session", "--quiet", "--kb", kb.c_str(), "--stream",
+            csv.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    if (run < 20) {
+      for (int waited = 0; waited < 6000; ++waited) {
+        std::ifstream printed(out);
+        std::string first;
+        if (std::getline(printed, first) && first.rfind("stored episode", 0) == 0) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(rng.uniformIndex(30)));
+      kill(pid, SIGKILL);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    kills += WIFSIGNALED(status);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
+  }
+  EXPECT_GT(kills, 0u);
+  auto store = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value();
+  const auto episodes = store.episodes().value();
+  ASSERT_EQ(episodes.size(), objects.items.size());
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    EXPECT_EQ(episodes[i].request_id.substr(episodes[i].request_id.rfind(':') + 1),
+              std::to_string(i + 1));
+  }
+  EXPECT_EQ(store.currentState(),
+            io::KnowledgeStore::open(whole, io::StoreAccess::ReadOnly).value().currentState());
+}
+
 }  // namespace

@@ -54,8 +54,17 @@ class Supervisor {
   int step(const std::vector<double>& values,
            const std::string& source,
            const std::function<std::optional<std::string>()>& reward_line,
-           std::optional<ActionId> known_correct) {
-    auto pending = session_.present(values, source);
+           std::optional<ActionId> known_correct,
+           const std::string& request_id = {}) {
+    if (!request_id.empty()) {
+      auto stored = session_.store().episodeForRequest(request_id);
+      if (!stored) return reportError(stored.error());
+      if (*stored) {
+        ++already_stored_;
+        return kExitOk;
+      }
+    }
+    auto pending = session_.present(values, source, request_id);
     if (!pending) return reportError(pending.error());
     const Decision& decision = pending->decision;
     if (!quiet_) {
@@ -117,9 +126,12 @@ class Supervisor {
   }
 
   const session::Session& session() const { return session_; }
+  /// Objects skipped because an earlier run stored them.
+  std::size_t alreadyStored() const { return already_stored_; }
 
  private:
   session::Session session_;
+  std::size_t already_stored_ = 0;
   bool interactive_;
   bool quiet_;
 };
@@ -186,10 +198,15 @@ int runSession(const SessionOptions& o) {
       if (!item) return reportError(item.error());
       if (!*item) break;
       const auto& object = **item;
-      if (int rc = supervisor.step(object.values, object.source, {}, object.correct_action);
+      if (int rc = supervisor.step(object.values, object.source, {}, object.correct_action,
+                                   object.request_id);
           rc != kExitOk) {
         return rc;
       }
+    }
+    if (supervisor.alreadyStored() > 0 && !o.quiet) {
+      std::cerr << supervisor.alreadyStored() << " objects of " << o.stream
+                << " were stored by an earlier run and were skipped\n";
     }
     return kExitOk;
   }

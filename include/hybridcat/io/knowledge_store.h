@@ -24,6 +24,9 @@ struct Episode {
   knowledge::Reward reward = knowledge::Reward::Neutral;
   std::vector<knowledge::Event> events;    ///< of the reward
   std::optional<ActionId> correct_action;  ///< when the input named it
+  /// The request that showed the object, when its sender named one: a second request of
+  /// that name gets this episode instead of a second step (docs/api.md). Unique in a store.
+  std::string request_id;
 };
 
 /// How a store is opened: by its one writer, or by any number of readers beside it.
@@ -81,6 +84,8 @@ class KnowledgeStore {
   Status replaceState(const knowledge::LearnerState& state);
 
   Result<std::vector<Episode>> episodes() const;
+  /// The episode stored for request `request_id`, if any.
+  Result<std::optional<Episode>> episodeForRequest(const std::string& request_id) const;
   std::int64_t episodeCount() const;
 
  private:

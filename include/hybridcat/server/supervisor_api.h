@@ -46,13 +46,20 @@ class SupervisorApi {
 
   /// An object as feature values: {"values": [...]} in schema order, or {"features": {"color":
   /// [...], "shape": [...]}} by name; "source" (optional) names it in the episode log.
+  /// "request_id" (optional) makes showing it exactly-once: a request of a name already
+  /// answered gets the stored episode ({"episode": ..., "already_stored": true}), and one of
+  /// the pending decision's name gets that decision again.
   Reply presentValues(const nlohmann::json& body);
   /// An object as an encoded picture (any format OpenCV decodes) named `name`.
-  Reply presentEncodedImage(std::string_view bytes, const std::string& name);
+  Reply presentEncodedImage(std::string_view bytes,
+                            const std::string& name,
+                            const std::string& request_id = {});
   /// An object as a decoded picture (a watched folder's file, a camera frame).
-  Reply presentImage(const cv::Mat& image, const std::string& name);
+  Reply presentImage(const cv::Mat& image,
+                     const std::string& name,
+                     const std::string& request_id = {});
 
-  /// Lets takeFrame() take pictures from `camera` (a session::CameraSource).
+  /// Lets takeFrame() take pictures from `camera` (a session::CameraSource); before serving.
   void attachCamera(std::unique_ptr<session::ObjectSource> camera);
   /// Shows the newest frame of the attached camera as an object.
   Reply takeFrame();
@@ -93,8 +100,10 @@ class SupervisorApi {
                 session::ImagePerceiver::Factory perception,
                 ApiOptions options);
   Status loadWeightHistory();
+  std::optional<Reply> seenBefore(const std::string& request_id) const;
   Reply present(std::vector<double> values,
                 const std::string& source,
+                const std::string& request_id,
                 std::optional<nlohmann::json> percept,
                 std::optional<Figures> figures);
   nlohmann::json pendingJson() const;

@@ -29,6 +29,9 @@ struct SourceItem {
   Result<cv::Mat> image = cv::Mat();  ///< Kind::Image: the checked picture, or why it is unusable
   std::optional<ActionId> correct_action;  ///< when the source knows the right action
   std::string command;                     ///< Kind::Command: "undo", "show" or "help"
+  /// A name of this object that stays the same when the source is read again (a stream's
+  /// absolute path and row), so that a restarted session stores it once; empty when none.
+  std::string request_id;
 };
 
 /// Where objects come from. next() gives the next item, nothing when the source has ended,

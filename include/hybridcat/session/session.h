@@ -30,7 +30,8 @@ struct NewStore {
 struct PendingDecision {
   knowledge::Decision decision;
   std::vector<double> values;
-  std::string source;  ///< where the object came from: a file, "stdin:3", "stream.csv:7"
+  std::string source;      ///< where the object came from: a file, "stdin:3", "stream.csv:7"
+  std::string request_id;  ///< the request that showed it, when its sender named one
 };
 
 /// A supervisor session on one knowledge store (paper: the person beside the robot who rewards
@@ -59,7 +60,9 @@ class Session {
   /// Shows the learner an object: its decision with the explanation, pending until answer()
   /// or discard(). Refuses values the schema does not accept, and a second object while a
   /// decision is pending.
-  Result<PendingDecision> present(std::span<const double> values, std::string source);
+  Result<PendingDecision> present(std::span<const double> values,
+                                  std::string source,
+                                  std::string request_id = {});
 
   /// Learns the supervisor's answer to the pending decision and commits the step; returns the
   /// stored episode (its id, decision, reward and events).
