@@ -9,6 +9,24 @@ option(HYBRIDCAT_BUILD_EXAMPLES "Build the example programs" ON)
 option(HYBRIDCAT_WERROR "Treat compiler warnings as errors" OFF)
 option(HYBRIDCAT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# The Python module, on by default where pybind11 and Python's headers are found. Not with the
+# sanitizers: an instrumented extension needs their runtime loaded before the interpreter.
+set(_hybridcat_python_default OFF)
+if(NOT HYBRIDCAT_SANITIZE)
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_Development.Module_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+    if(pybind11_FOUND)
+      set(_hybridcat_python_default ON)
+    endif()
+  endif()
+endif()
+option(HYBRIDCAT_BUILD_PYTHON "Build the Python module (pybind11)" ${_hybridcat_python_default})
+if(HYBRIDCAT_BUILD_PYTHON)
+  # The static module libraries are linked into the extension, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -38,6 +56,10 @@ endif()
 
 if(HYBRIDCAT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(HYBRIDCAT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(HybridcatInstall)

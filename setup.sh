@@ -3,8 +3,9 @@
 # or its whole test suite. Run as root on a fresh machine, or as a user with the packages.
 #
 #   ./setup.sh main    build, then run the sorting scenario (the paper's main evaluation)
-#   ./setup.sh test    build, then run every test: release, ASan+UBSan, installed-package
-#                      consumer, the documents' transcripts, the source format and clang-tidy
+#   ./setup.sh test    build, then run every test: release (with the Python module's), ASan+UBSan,
+#                      installed-package consumer in C++ and Python, the documents' transcripts,
+#                      the source format and clang-tidy
 set -euo pipefail
 
 mode="${1:-main}"
@@ -19,9 +20,11 @@ cd "$(dirname "$0")"
 jobs="$(nproc)"
 
 packages=(cmake g++ make pkg-config libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-          libsqlite3-dev libopencv-dev libcpp-httplib-dev gnuplot-nox graphviz python3)
+          libsqlite3-dev libopencv-dev libcpp-httplib-dev gnuplot-nox graphviz python3
+          python3-dev pybind11-dev python3-numpy)
 if [[ "$mode" == test ]]; then
-  packages+=(clang-format clang-tidy chromium chromium-driver python3-selenium)
+  packages+=(clang-format clang-tidy chromium chromium-driver python3-selenium python3-pytest
+             python3-mypy python3-matplotlib)
 fi
 missing=()
 for package in "${packages[@]}"; do
@@ -49,7 +52,10 @@ build() {  # build <dir> <cmake args...>
 # Debian's Python, which has Debian's selenium, whatever else is first on the PATH.
 python=(-DPython3_EXECUTABLE=/usr/bin/python3)
 if [[ "$mode" == test ]]; then python+=(-DHYBRIDCAT_REQUIRE_BROWSER_TESTS=ON); fi
-build build -DCMAKE_BUILD_TYPE=Release "${python[@]}"
+release=(-DCMAKE_BUILD_TYPE=Release)
+# The tests need the Python module: without pybind11 the configure step fails instead of leaving it out.
+if [[ "$mode" == test ]]; then release+=(-DHYBRIDCAT_BUILD_PYTHON=ON); fi
+build build "${release[@]}" "${python[@]}"
 
 if [[ "$mode" == main ]]; then
   ./build/tools/hybridcat/hybridcat sort --variant exact
@@ -75,6 +81,12 @@ cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/instal
 cmake --build build/consumer -j "$jobs"
 ./build/consumer/consumer
 ./build/consumer/learner_only
+# The Python package where `cmake --install` put it, and its tests run against that copy.
+site="$(sed -n 's/^HYBRIDCAT_PYTHON_INSTALL_DIR:[A-Z]*=//p' build/CMakeCache.txt)"
+PYTHONPATH="$PWD/build/install/$site" /usr/bin/python3 -c \
+  "import hybridcat; assert hybridcat.__file__.startswith('$PWD/build/install/'); print('hybridcat', hybridcat.__version__, 'installed')"
+PYTHONPATH="$PWD/build/install/$site" PYTHONDONTWRITEBYTECODE=1 HYBRIDCAT_CLI="$PWD/build/tools/hybridcat/hybridcat" \
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests
 
 echo "== benchmarks build and run once" >&2
 # Without the 10,000-category case: building its graph takes minutes and 8 GiB (docs/results.md).
@@ -88,10 +100,10 @@ echo "== benchmarks build and run once" >&2
 echo "== source format" >&2
 git ls-files '*.h' '*.cpp' | xargs clang-format --dry-run --Werror
 
-echo "== clang-tidy (.clang-tidy) over the library and the tool" >&2
+echo "== clang-tidy (.clang-tidy) over the library, the tool and the Python module" >&2
 # -Wno-error: the compiler's own warnings are GCC's to report (with -Werror, above); clang-tidy
 # reports the checks of .clang-tidy.
-if ! run-clang-tidy -p build -j "$jobs" -quiet -extra-arg=-Wno-error "$PWD/(src|tools)/" \
+if ! run-clang-tidy -p build -j "$jobs" -quiet -extra-arg=-Wno-error "$PWD/(src|tools|python/src)/" \
   >build/clang-tidy.log 2>&1; then
   grep -E "(warning|error):" build/clang-tidy.log | sort -u >&2 || cat build/clang-tidy.log >&2
   exit 1

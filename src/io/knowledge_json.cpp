@@ -182,6 +182,12 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
     if (!options) return bad(options.error().message);
     LearnerState state{*schema, *actions, *options, {}, 0, 1, {}, {}, {}, 0.0};
     state.weights = j.at("weights").get<std::vector<double>>();
+    // nlohmann converts -5 to 2^64 - 5 for an unsigned target; a count is refused instead.
+    for (const char* count : {"step", "next_id"}) {
+      if (!j.at(count).is_number_unsigned()) {
+        return bad(std::string(count) + " is " + j.at(count).dump() + ", not a whole number >= 0");
+      }
+    }
     state.step = j.at("step").get<std::uint64_t>();
     state.next_id = j.at("next_id").get<CategoryId>();
     state.rng = j.at("rng").get<std::string>();

@@ -60,6 +60,17 @@ Result<PendingDecision> Session::present(std::span<const double> values,
                                               s.pending->source +
                                               ") still awaits its reward; answer or discard it"};
   }
+  if (!request_id.empty()) {
+    // The store keeps one episode per request id: the same object sent again is refused here
+    // rather than at the commit, after the supervisor has answered it.
+    auto stored = s.store.episodeForRequest(request_id);
+    if (!stored) return stored.error();
+    if (*stored) {
+      return Error{ErrorCode::InvalidInput,
+                   "request '" + request_id + "' was answered already (episode " +
+                       std::to_string((*stored)->id) + "); it is not learnt twice"};
+    }
+  }
   auto decision = s.learner.perceive(values);
   if (!decision) return decision.error();
   s.pending = PendingDecision{*decision, std::vector<double>(values.begin(), values.end()),

@@ -1,5 +1,6 @@
 #include "hybridcat/vision/perception.h"
 
+#include <filesystem>
 #include <future>
 #include <string>
 
@@ -57,6 +58,16 @@ Result<Perception> Perception::withShippedModels(const PerceptionOptions& option
   if (!color) return color.error();
   auto shape =
       learning::MlpClassifier::fromYaml(std::string(shippedShapeModel()), "shipped shape model");
+  if (!shape) return shape.error();
+  return paper(std::move(*color), std::move(*shape), options);
+}
+
+Result<Perception> Perception::fromModelDirectory(const std::string& directory,
+                                                  const PerceptionOptions& options) {
+  const std::filesystem::path path(directory);
+  auto color = learning::MlpClassifier::load((path / kColorModelFile).string());
+  if (!color) return color.error();
+  auto shape = learning::MlpClassifier::load((path / kShapeModelFile).string());
   if (!shape) return shape.error();
   return paper(std::move(*color), std::move(*shape), options);
 }

@@ -122,6 +122,18 @@ TEST(KnowledgeJson, RefusesNewerVersionsAndOtherFormats) {
   EXPECT_FALSE(parseKnowledge("{ not json", "x.json").ok());
 }
 
+TEST(KnowledgeJson, RefusesANegativeStepOrNextIdInsteadOfWrappingIt) {
+  for (const char* count : {"step", "next_id"}) {
+    auto json = knowledgeToJson(freshLearner().state());
+    json[count] = -5;
+    auto read = knowledgeFromJson(json);
+    ASSERT_FALSE(read.ok()) << count;
+    EXPECT_NE(read.error().message.find(std::string(count) + " is -5, not a whole number >= 0"),
+              std::string::npos)
+        << read.error().message;
+  }
+}
+
 TEST(KnowledgeJson, TheShowDocumentAddsWeightsByNameAndTheSimilarities) {
   Learner learner = freshLearner();
   for (const std::vector<double>& object :

@@ -84,6 +84,22 @@ TEST_F(SessionTest, BadValuesAreRefusedAndChangeNothing) {
   EXPECT_EQ(session.learner().state(), before);
 }
 
+TEST_F(SessionTest, AnObjectWhoseRequestWasAnsweredIsRefusedBeforeItIsLearnt) {
+  auto session = Session::create(path_, NewStore{}).value();
+  ASSERT_TRUE(session.present(kRedApple, "robot", "req-1").ok());
+  ASSERT_TRUE(session.answer({Reward::Positive, std::nullopt}).ok());
+  const auto after = session.learner().state();
+  const auto again = session.present(kRedApple, "robot", "req-1");
+  ASSERT_FALSE(again.ok());
+  EXPECT_EQ(again.error().code, ErrorCode::InvalidInput);
+  EXPECT_NE(again.error().message.find("request 'req-1' was answered already (episode 1)"),
+            std::string::npos)
+      << again.error().message;
+  EXPECT_FALSE(session.pending().has_value());
+  EXPECT_EQ(session.learner().state(), after);
+  EXPECT_TRUE(session.present(kRedApple, "robot", "req-2").ok());
+}
+
 TEST_F(SessionTest, UndoTakesBackTheLastStep) {
   auto session = Session::create(path_, NewStore{}).value();
   const auto fresh = session.learner().state();

@@ -49,19 +49,19 @@ int runTrainCommand(TrainOptions o) {
   auto trained = eval::perception::trainPerceptionModels(o.training, std::ref(progress));
   if (!trained) return reportError(trained.error());
   const std::filesystem::path directory(o.output);
-  if (auto saved = trained->color.save((directory / kColorModelFile).string()); !saved) {
+  if (auto saved = trained->color.save((directory / vision::kColorModelFile).string()); !saved) {
     return reportError(saved.error());
   }
-  if (auto saved = trained->shape.save((directory / kShapeModelFile).string()); !saved) {
+  if (auto saved = trained->shape.save((directory / vision::kShapeModelFile).string()); !saved) {
     return reportError(saved.error());
   }
   TextTable table({"model", "hidden nodes", "samples", "training accuracy", "file"});
   table.addRow({"color", std::to_string(trained->color.hiddenNodes()),
                 std::to_string(trained->samples), formatNumber(trained->color_training_accuracy, 4),
-                (directory / kColorModelFile).string()});
+                (directory / vision::kColorModelFile).string()});
   table.addRow({"shape", std::to_string(trained->shape.hiddenNodes()),
                 std::to_string(trained->samples), formatNumber(trained->shape_training_accuracy, 4),
-                (directory / kShapeModelFile).string()});
+                (directory / vision::kShapeModelFile).string()});
   table.print(std::cout);
   if (trained->skipped > 0) {
     std::cout << trained->skipped << " segmentations found no object and were left out\n";

@@ -1,7 +1,6 @@
 #include "perception_flags.h"
 
 #include <CLI/CLI.hpp>
-#include <filesystem>
 
 namespace hybridcat::cli {
 
@@ -22,12 +21,7 @@ Result<vision::Perception> PerceptionFlags::resolve() const {
   if (!resolved) return resolved.error();
   const vision::PerceptionOptions& options = *resolved;
   if (models.empty()) return vision::Perception::withShippedModels(options);
-  const std::filesystem::path directory(models);
-  auto color = learning::MlpClassifier::load((directory / kColorModelFile).string());
-  if (!color) return color.error();
-  auto shape = learning::MlpClassifier::load((directory / kShapeModelFile).string());
-  if (!shape) return shape.error();
-  return vision::Perception::paper(std::move(*color), std::move(*shape), options);
+  return vision::Perception::fromModelDirectory(models, options);
 }
 
 void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::string& when) {

@@ -53,8 +53,4 @@ CLI::Option* addPhotoWeightOption(CLI::App& command,
                                   std::size_t& weight,
                                   const std::string& when = "");
 
-/// The model files `hybridcat train` writes into a directory.
-inline constexpr const char* kColorModelFile = "color_mlp.yml";
-inline constexpr const char* kShapeModelFile = "shape_mlp.yml";
-
 }  // namespace hybridcat::cli

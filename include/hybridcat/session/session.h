@@ -58,8 +58,9 @@ class Session {
   ~Session();
 
   /// Shows the learner an object: its decision with the explanation, pending until answer()
-  /// or discard(). Refuses values the schema does not accept, and a second object while a
-  /// decision is pending.
+  /// or discard(). Refuses values the schema does not accept, a second object while a
+  /// decision is pending, and a request id the store already holds an episode for
+  /// (store().episodeForRequest() gives that episode).
   Result<PendingDecision> present(std::span<const double> values,
                                   std::string source,
                                   std::string request_id = {});

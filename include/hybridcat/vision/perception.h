@@ -14,6 +14,10 @@
 
 namespace hybridcat::vision {
 
+/// The model files of a directory of trained models (`hybridcat train`, `--models`).
+inline constexpr const char* kColorModelFile = "color_mlp.yml";
+inline constexpr const char* kShapeModelFile = "shape_mlp.yml";
+
 struct PerceptionOptions {
   SegmentationOptions segmentation;
   /// Run the feature channels concurrently for one frame (paper: the extractors "can be
@@ -56,6 +60,10 @@ class Perception {
                                   const PerceptionOptions& options = {});
   /// The paper's channels with the models shipped in the library (models/ in the source).
   static Result<Perception> withShippedModels(const PerceptionOptions& options = {});
+  /// The paper's channels with the models `hybridcat train` wrote into `directory`
+  /// (kColorModelFile and kShapeModelFile).
+  static Result<Perception> fromModelDirectory(const std::string& directory,
+                                               const PerceptionOptions& options = {});
 
   /// Perceives the one object of an 8-bit BGR `image`; `name` labels error messages.
   Result<Percept> perceive(const cv::Mat& image, std::string_view name = "image") const;

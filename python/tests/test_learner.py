@@ -1,0 +1,179 @@
+"""The learner and its options, through Python."""
+
+import copy
+import pickle
+
+import numpy as np
+import pytest
+
+import hybridcat
+
+RED_APPLE = {"color": [1, 0, 0, 0], "shape": [1, 0]}
+GREEN_APPLE = {"color": [0, 1, 0, 0], "shape": [1, 0]}
+RED_BLOCK = {"color": [1, 0, 0, 0], "shape": [0, 1]}
+
+
+def test_version_is_the_librarys():
+    major, minor, patch = hybridcat.__version__.split(".")
+    assert all(part.isdigit() for part in (major, minor, patch))
+
+
+def test_options_by_name():
+    options = hybridcat.LearnerOptions.preset("relearning")
+    assert options["theta_mc"] == 1.0
+    options["theta_mc"] = 0.5
+    options["merge_evidence"] = "similarity"
+    assert options["theta_mc"] == 0.5
+    assert options["merge_evidence"] == "similarity"
+    assert options != hybridcat.LearnerOptions.preset("relearning")
+    assert set(hybridcat.LearnerOptions.presets()) >= {"default", "reference", "relearning"}
+    assert hybridcat.LearnerOptions() == hybridcat.LearnerOptions.preset("default")
+    assert list(options) == hybridcat.LearnerOptions.names()
+    assert "theta_mc" in options and "nonsense" not in options
+    described = {p["name"]: p for p in hybridcat.LearnerOptions.parameters()}
+    assert described["theta_mc"]["numeric"] and described["theta_mc"]["max"] == 1.0
+    assert "similarity" in described["merge_evidence"]["choices"]
+
+
+def test_options_errors_are_the_librarys_and_change_nothing():
+    options = hybridcat.LearnerOptions()
+    with pytest.raises(hybridcat.InvalidArgumentError, match=r"theta_mc = 5 is outside \[-1, 1\]"):
+        options["theta_mc"] = 5
+    with pytest.raises(ValueError, match="merge_evidence: 'often' is not one of"):
+        options["merge_evidence"] = "often"
+    with pytest.raises(hybridcat.InvalidArgumentError, match="expected a number"):
+        options["theta_mc"] = "high"
+    with pytest.raises(hybridcat.Error) as raised:
+        options["no_such_option"] = 1
+    assert raised.value.code == "invalid-argument"
+    with pytest.raises(hybridcat.InvalidArgumentError):
+        hybridcat.LearnerOptions.preset("fastest")
+    with pytest.raises(hybridcat.InvalidArgumentError):
+        options.update({"theta_mc": 0.4, "delta_aw": -1})
+    assert options == hybridcat.LearnerOptions()
+
+
+def test_options_copy_and_pickle():
+    options = hybridcat.LearnerOptions({"theta_mc": 0.7, "analogy_rule": "most-similar-lender"})
+    assert pickle.loads(pickle.dumps(options)) == options
+    duplicate = copy.copy(options)
+    duplicate["theta_mc"] = 0.2
+    assert options["theta_mc"] == 0.7
+
+
+def test_one_step_decides_and_learns():
+    learner = hybridcat.Learner(seed=3)
+    decision = learner.perceive(RED_APPLE)
+    assert decision.step == 1 and decision.new_category and decision.rule == "untried"
+    assert decision.action in learner.actions
+    assert learner.pending == decision
+    events = learner.events
+    assert [e["kind"] for e in events] == ["created"]
+    summary = learner.reward("+")
+    assert summary["experience_changed"] and summary["object_category"] == decision.category
+    assert learner.pending is None
+    # The same object again fits its category, which now knows its action (rule 1).
+    again = learner.perceive(np.array([1.0, 0, 0, 0, 1, 0]))
+    assert again.category == decision.category and not again.new_category
+    assert again.rule == "own-experience" and again.action == decision.action
+    category = learner.category(decision.category)
+    assert category.objects == 2
+    assert category.experiences[decision.action] == "positive"
+    assert category.features["color"][0]["lower"] == [1.0, 0.0, 0.0, 0.0]
+    assert category.fits(RED_APPLE) and not category.fits(RED_BLOCK)
+
+
+def test_a_wrong_action_is_not_repeated_and_the_performed_action_is_learnt():
+    learner = hybridcat.Learner(seed=1)
+    first = learner.perceive(RED_APPLE)
+    learner.reward("-")
+    second = learner.perceive(RED_APPLE)
+    assert second.action != first.action
+    learner.reward(1, performed="fruit-basket")
+    third = learner.perceive(RED_APPLE)
+    assert third.action == "fruit-basket" and third.rule == "own-experience"
+
+
+def test_analogy_names_its_lender():
+    learner = hybridcat.Learner(seed=2)
+    learner.perceive(RED_APPLE)
+    learner.reward(-1, performed="toy-box")
+    learner.perceive(RED_APPLE)
+    learner.reward(True, performed="fruit-basket")
+    decision = learner.perceive(GREEN_APPLE)
+    assert decision.rule == "analogy"
+    assert decision.action == "fruit-basket"
+    assert decision.lender in learner.category_ids
+    assert decision.lender_similarity == pytest.approx(
+        learner.similarity(decision.category, decision.lender))
+
+
+def test_bad_input_raises_and_leaves_the_learner_unchanged():
+    learner = hybridcat.Learner()
+    learner.perceive(RED_APPLE)
+    learner.reward("+")
+    before = learner.state()
+    with pytest.raises(hybridcat.InvalidInputError, match="feature 'shape': expected 2 values"):
+        learner.perceive({"color": [1, 0, 0, 0], "shape": [1]})
+    with pytest.raises(hybridcat.InvalidInputError, match="unknown feature 'size'"):
+        learner.perceive({**RED_APPLE, "size": [1]})
+    with pytest.raises(hybridcat.InvalidInputError, match="feature 'color' is missing"):
+        learner.perceive({"shape": [1, 0]})
+    with pytest.raises(hybridcat.InvalidInputError, match="not a number"):
+        learner.perceive(["a", 0, 0, 0, 1, 0])
+    with pytest.raises(hybridcat.InvalidInputError):
+        learner.perceive([2.0, 0, 0, 0, 1, 0])
+    with pytest.raises(hybridcat.InvalidInputError, match="no decision awaits a reward"):
+        learner.reward("+")
+    assert learner.state() == before
+    learner.perceive(RED_APPLE)
+    with pytest.raises(hybridcat.InvalidArgumentError, match="a reward is 1, 0 or -1"):
+        learner.reward(0.5)
+    with pytest.raises(hybridcat.InvalidInputError, match="unknown action 'the-floor'"):
+        learner.reward("+", performed="the-floor")
+    assert learner.pending is not None
+
+
+def test_own_schema_and_actions():
+    learner = hybridcat.Learner(schema={"size": ["small", "large"]}, actions=["keep", "drop"],
+                                options="reference", seed=5)
+    assert learner.schema == {"size": ["small", "large"]}
+    assert learner.actions == ["keep", "drop"]
+    assert learner.options == hybridcat.LearnerOptions.preset("reference")
+    decision = learner.perceive({"size": [0.2, 0.8]})
+    assert decision.action in ("keep", "drop")
+    with pytest.raises(hybridcat.InvalidArgumentError):
+        hybridcat.Learner(actions=[])
+
+
+def test_state_round_trip_and_copies():
+    learner = hybridcat.Learner(seed=4)
+    for values, action in ((RED_APPLE, "fruit-basket"), (RED_BLOCK, "toy-box"),
+                           (GREEN_APPLE, "fruit-basket")):
+        decision = learner.perceive(values)
+        learner.reward(decision.action == action)
+    state = learner.state()
+    assert state["format"] == "hybridcat-knowledge"
+    restored = hybridcat.Learner.from_state(state)
+    assert restored.state() == state
+    assert restored.weights == learner.weights
+    twin = copy.deepcopy(learner)
+    assert twin.perceive(RED_BLOCK) == learner.perceive(RED_BLOCK)
+    damaged = dict(state, step=-5)
+    with pytest.raises(hybridcat.ParseError, match="step is -5, not a whole number >= 0"):
+        hybridcat.Learner.from_state(damaged)
+
+
+def test_similarities_as_numpy():
+    learner = hybridcat.Learner(options="relearning")
+    for values in (RED_APPLE, RED_BLOCK, GREEN_APPLE):
+        learner.perceive(values)
+        learner.reward("-")
+    matrix = learner.similarity_matrix()
+    ids = learner.category_ids
+    assert matrix.shape == (len(ids), len(ids))
+    assert np.allclose(np.diag(matrix), 1.0)
+    assert matrix[0, 1] == pytest.approx(learner.similarity(ids[0], ids[1]))
+    with pytest.raises(hybridcat.InvalidArgumentError, match="category 999 does not exist"):
+        learner.similarity(ids[0], 999)
+    assert sum(learner.weights.values()) == pytest.approx(3.0)
