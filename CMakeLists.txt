@@ -8,11 +8,12 @@ option(HYBRIDCAT_BUILD_TOOLS "Build the hybridcat command-line tool" ON)
 option(HYBRIDCAT_BUILD_EXAMPLES "Build the example programs" ON)
 option(HYBRIDCAT_WERROR "Treat compiler warnings as errors" OFF)
 option(HYBRIDCAT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HYBRIDCAT_FUZZ "Build the libFuzzer harnesses (clang), the library instrumented for them" OFF)
 
 # The Python module, on by default where pybind11 and Python's headers are found. Not with the
 # sanitizers: an instrumented extension needs their runtime loaded before the interpreter.
 set(_hybridcat_python_default OFF)
-if(NOT HYBRIDCAT_SANITIZE)
+if(NOT HYBRIDCAT_SANITIZE AND NOT HYBRIDCAT_FUZZ)
   find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
   if(Python3_Development.Module_FOUND)
     find_package(pybind11 CONFIG QUIET)
@@ -60,6 +61,10 @@ endif()
 
 if(HYBRIDCAT_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+
+if(HYBRIDCAT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(HybridcatInstall)

@@ -3,9 +3,9 @@
 # or its whole test suite. Run as root on a fresh machine, or as a user with the packages.
 #
 #   ./setup.sh main    build, then run the sorting scenario (the paper's main evaluation)
-#   ./setup.sh test    build, then run every test: release (with the Python module's), ASan+UBSan,
-#                      installed-package consumer in C++ and Python, the documents' transcripts,
-#                      the source format and clang-tidy
+#   ./setup.sh test    build, then run every test: release (with the Python module's), ASan+UBSan
+#                      (clang), the fuzzers for a bounded time, installed-package consumer in C++
+#                      and Python, the documents' transcripts, the source format and clang-tidy
 set -euo pipefail
 
 mode="${1:-main}"
@@ -23,8 +23,8 @@ packages=(cmake g++ make pkg-config libgtest-dev libbenchmark-dev libcli11-dev n
           libsqlite3-dev libopencv-dev libcpp-httplib-dev gnuplot-nox graphviz python3
           python3-dev pybind11-dev python3-numpy)
 if [[ "$mode" == test ]]; then
-  packages+=(clang-format clang-tidy chromium chromium-driver python3-selenium python3-pytest
-             python3-mypy python3-matplotlib)
+  packages+=(clang-format clang-tidy clang libclang-rt-14-dev chromium chromium-driver
+             python3-selenium python3-pytest python3-mypy python3-matplotlib)
 fi
 missing=()
 for package in "${packages[@]}"; do
@@ -65,14 +65,21 @@ fi
 echo "== tests (release)" >&2
 ctest --test-dir build --output-on-failure --timeout 600 -j "$jobs"
 
-echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)" >&2
-build build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYBRIDCAT_SANITIZE=ON \
-  -DHYBRIDCAT_BUILD_BENCHMARKS=OFF -DHYBRIDCAT_BUILD_EXAMPLES=OFF "${python[@]}"
+echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer, clang)" >&2
+# One clang build for the sanitized tests and the fuzzers (HYBRIDCAT_FUZZ adds libFuzzer's
+# coverage instrumentation to the sanitizers).
+build build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DHYBRIDCAT_SANITIZE=ON -DHYBRIDCAT_FUZZ=ON -DHYBRIDCAT_BUILD_BENCHMARKS=OFF \
+  -DHYBRIDCAT_BUILD_EXAMPLES=OFF "${python[@]}"
 # The architecture probes check include paths, not code, and the page's test checks the page:
-# the release run has done both.
+# the release run has done both. So has it the 210 stops and restarts of one stream session,
+# which under the sanitizers are three minutes of process start-up.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-sanitize --output-on-failure --timeout 900 -j "$jobs" \
-  -LE "architecture|browser"
+  -LE "architecture|browser" -E "ARestartedStreamSessionStoresEveryRowOnce"
+
+echo "== fuzzing (libFuzzer, ASan + UBSan): fuzz/ci_runs executions per harness" >&2
+fuzz/run.sh build-sanitize ci
 
 echo "== installed package consumer" >&2
 rm -rf build/install build/consumer

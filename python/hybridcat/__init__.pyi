@@ -160,7 +160,7 @@ class KnowledgeStore:
 
 class Session:
     @staticmethod
-    def open(path: _PathLike) -> Session: ...
+    def open(path: _PathLike, wait: float = 0.0) -> Session: ...
     @staticmethod
     def create(
         path: _PathLike,
@@ -176,6 +176,7 @@ class Session:
         actions: Sequence[str] | None = None,
         options: _OptionsLike | None = None,
         seed: int = 1,
+        wait: float = 0.0,
     ) -> Session: ...
     def present(self, values: _Values, source: str = "python", request_id: str = "") -> Decision: ...
     def answer(self, answer: _RewardLike | None = None, *, correct: str | None = None) -> dict[str, Any]: ...

@@ -63,6 +63,11 @@ py::list episodes(const KnowledgeStore& store) {
   return list;
 }
 
+std::chrono::milliseconds waitFor(double seconds) {
+  if (!(seconds >= 0.0)) raise({ErrorCode::InvalidArgument, "wait: seconds >= 0"});
+  return std::chrono::milliseconds(static_cast<std::int64_t>(seconds * 1000.0));
+}
+
 // A session that Python can close before the garbage collector gets to it: closing lets the
 // knowledge file's writer lock go.
 struct SessionHandle {
@@ -114,10 +119,19 @@ until close() (or the end of a with block) lets the file go.
 )")
       .def_static(
           "open",
-          [](const py::handle& path) {
-            return SessionHandle{valueOr(Session::open(pathText(path)))};
+          [](const py::handle& path, double wait) {
+            const std::string file = pathText(path);
+            const auto patience = waitFor(wait);
+            Result<Session> opened = Error{};
+            {
+              py::gil_scoped_release release;  // the wait may be long
+              opened = Session::open(file, patience);
+            }
+            return SessionHandle{valueOr(std::move(opened))};
           },
-          py::arg("path"), "Opens an existing knowledge file.")
+          py::arg("path"), py::arg("wait") = 0.0,
+          "Opens an existing knowledge file; waits up to `wait` seconds for another writer to "
+          "let it go.")
       .def_static(
           "create",
           [](const py::handle& path, const py::object& schema, const py::object& actions,
@@ -131,16 +145,16 @@ until close() (or the end of a with block) lets the file go.
       .def_static(
           "open_or_create",
           [](const py::handle& path, const py::object& schema, const py::object& actions,
-             const py::object& options, std::uint64_t seed) {
+             const py::object& options, std::uint64_t seed, double wait) {
             // Read before the file is touched, so that a bad argument creates nothing.
             const session::NewStore start =
                 newStore(schema, actions, options.is_none() ? py::str("default") : options, seed);
             return SessionHandle{valueOr(Session::openOrCreate(
                 pathText(path), [&start]() -> Result<session::NewStore> { return start; },
-                !options.is_none()))};
+                !options.is_none(), nullptr, waitFor(wait)))};
           },
           py::arg("path"), py::arg("schema") = py::none(), py::arg("actions") = py::none(),
-          py::arg("options") = py::none(), py::arg("seed") = 1,
+          py::arg("options") = py::none(), py::arg("seed") = 1, py::arg("wait") = 0.0,
           "Opens the file if it exists, else creates it from these (the defaults when options "
           "is None). An existing file keeps its options: giving options for one is refused.")
       .def(

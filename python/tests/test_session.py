@@ -111,3 +111,22 @@ def test_open_or_create_and_its_refusals(tmp_path):
         hybridcat.Session.create(path)
     with pytest.raises(hybridcat.IoError):
         hybridcat.Session.open(tmp_path / "missing.db")
+
+
+def test_a_second_writer_may_wait_for_the_first_to_close(tmp_path):
+    import threading
+    import time
+
+    path = tmp_path / "kb.db"
+    first = hybridcat.Session.create(path)
+    started = time.monotonic()
+    with pytest.raises(hybridcat.IoError, match="in use by process"):
+        hybridcat.Session.open(path, wait=0.2)
+    assert time.monotonic() - started >= 0.2
+    closer = threading.Timer(0.3, first.close)
+    closer.start()
+    with hybridcat.Session.open(path, wait=30) as second:  # waits without holding the GIL
+        assert second.episode_count == 0
+    closer.join()
+    with pytest.raises(hybridcat.InvalidArgumentError):
+        hybridcat.Session.open(path, wait=-1)

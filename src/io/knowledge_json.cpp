@@ -330,7 +330,7 @@ Result<LearnerState> parseKnowledge(const std::string& text, const std::string& 
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
     return Error{ErrorCode::ParseError, source + ": not valid JSON (" + e.what() + ")"};
   }
   auto state = knowledgeFromJson(j);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <optional>
 
 #include "hybridcat/core/provenance.h"
@@ -274,6 +275,8 @@ KnowledgeStore::~KnowledgeStore() = default;
 
 Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
                                               const LearnerState& initial) {
+  if (std::filesystem::is_directory(path))
+    return storeError(path, "is a folder, not a knowledge file");
   if (fileExists(path)) return storeError(path, "already exists; open it instead");
   auto check = Learner::fromState(initial);
   if (!check) return check.error();
@@ -316,13 +319,17 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
   return open(path);
 }
 
-Result<KnowledgeStore> KnowledgeStore::open(const std::string& path, StoreAccess access) {
+Result<KnowledgeStore> KnowledgeStore::open(const std::string& path,
+                                            StoreAccess access,
+                                            std::chrono::milliseconds wait) {
   if (!fileExists(path)) return storeError(path, "no such file");
+  if (std::filesystem::is_directory(path))
+    return storeError(path, "is a folder, not a knowledge file");
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->read_only = access == StoreAccess::ReadOnly;
   if (!impl->read_only) {
-    auto lock = detail::WriterLock::acquire(path);
+    auto lock = detail::WriterLock::acquire(path, wait);
     if (!lock) return lock.error();
     impl->lock.emplace(std::move(*lock));
   }

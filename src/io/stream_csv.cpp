@@ -21,12 +21,21 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
+// A field as spreadsheets write it may be quoted ("0.5"); the format's fields hold no commas,
+// so the quotes are only taken off.
+std::string_view unquote(std::string_view field) {
+  if (field.size() >= 2 && field.front() == '"' && field.back() == '"') {
+    return trim(field.substr(1, field.size() - 2));
+  }
+  return field;
+}
+
 std::vector<std::string> splitFields(std::string_view line) {
   std::vector<std::string> fields;
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    fields.emplace_back(trim(line.substr(start, comma - start)));
+    fields.emplace_back(unquote(trim(line.substr(start, comma - start))));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -59,6 +68,11 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
   bool have_header = false;
   while (std::getline(in, line)) {
     ++line_number;
+    // A spreadsheet's UTF-8 byte-order mark before the first line is not part of it.
+    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
+    if (line.find('\0') != std::string::npos) {
+      return parseError(source, line_number, "holds a NUL byte: not a text file");
+    }
     const std::string_view text = trim(line);
     if (text.empty()) continue;
     if (text.front() != '#') {
@@ -121,6 +135,9 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
   std::vector<std::size_t> row_lines;
   while (std::getline(in, line)) {
     ++line_number;
+    if (line.find('\0') != std::string::npos) {
+      return parseError(source, line_number, "holds a NUL byte: not a text file");
+    }
     const std::string_view text = trim(line);
     if (text.empty() || text.front() == '#') continue;
     rows.push_back(splitFields(text));

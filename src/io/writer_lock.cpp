@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <thread>
 #include <utility>
 
 namespace hybridcat::io::detail {
@@ -22,8 +23,10 @@ struct flock wholeFile(short type) {
 
 }  // namespace
 
-Result<WriterLock> WriterLock::acquire(const std::string& store_path) {
+Result<WriterLock> WriterLock::acquire(const std::string& store_path,
+                                       std::chrono::milliseconds wait) {
   const std::string path = store_path + "-writer";
+  const auto deadline = std::chrono::steady_clock::now() + wait;
   // The file is removed by the writer that leaves; one who opened it just before then holds
   // a lock on a file that is gone, so the lock counts only if the path still names it.
   for (int attempt = 0; attempt < 100; ++attempt) {
@@ -42,6 +45,11 @@ Result<WriterLock> WriterLock::acquire(const std::string& store_path) {
       const ssize_t length = ::pread(fd, text, sizeof text - 1, 0);
       ::close(fd);
       if (!held) continue;  // the holder left meanwhile: try again
+      if (std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        --attempt;  // waiting for the writer to leave is not a race lost
+        continue;
+      }
       std::string pid(text, length > 0 ? static_cast<std::size_t>(length) : 0);
       while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
       return Error{ErrorCode::IoError,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <string>
 
 #include "hybridcat/core/result.h"
@@ -8,10 +9,12 @@ namespace hybridcat::io::detail {
 
 /// The one writer of a knowledge store: a lock on `<store>-writer`, a file that holds the
 /// writer's process id and goes away with the writer. A second writer is refused at once with
-/// the first one's process id; readers do not take it.
+/// the first one's process id (after waiting up to `wait` for it to leave); readers do not
+/// take it.
 class WriterLock {
  public:
-  static Result<WriterLock> acquire(const std::string& store_path);
+  static Result<WriterLock> acquire(const std::string& store_path,
+                                    std::chrono::milliseconds wait = {});
 
   WriterLock(WriterLock&& other) noexcept;
   WriterLock& operator=(WriterLock&&) = delete;

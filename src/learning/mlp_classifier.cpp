@@ -34,7 +34,7 @@ cv::Ptr<cv::ml::ANN_MLP> makeNetwork(int inputs, int hidden, int outputs, const 
   network->setRpropDW0(0.1);
   network->setRpropDWPlus(1.2);
   network->setRpropDWMinus(0.5);
-  network->setRpropDWMin(FLT_EPSILON);
+  network->setRpropDWMin(static_cast<double>(FLT_EPSILON));
   network->setRpropDWMax(50.0);
   network->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS,
                                             o.max_iterations, o.epsilon));

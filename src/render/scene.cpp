@@ -71,9 +71,10 @@ cv::Point2d toObject(const SceneSpec& spec, double x, double y) {
 
 cv::Mat drawBackground(const SceneSpec& spec, cv::RNG& noise_rng) {
   const cv::Size size(spec.width, spec.height);
-  cv::Mat background(
-      size, CV_32FC3,
-      cv::Scalar(spec.background_bgr[0], spec.background_bgr[1], spec.background_bgr[2]));
+  cv::Mat background(size, CV_32FC3,
+                     cv::Scalar(static_cast<double>(spec.background_bgr[0]),
+                                static_cast<double>(spec.background_bgr[1]),
+                                static_cast<double>(spec.background_bgr[2])));
   cv::Mat pattern(size, CV_32F, cv::Scalar(1.0));
   switch (spec.background) {
     case Background::Plain:

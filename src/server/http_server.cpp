@@ -53,7 +53,7 @@ std::string uploadName(const std::string& filename) {
 Result<json> parseBody(const httplib::Request& req) {
   try {
     return json::parse(req.body);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
     return Error{ErrorCode::ParseError, std::string("the body is not JSON: ") + e.what()};
   }
 }

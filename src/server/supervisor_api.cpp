@@ -191,6 +191,13 @@ Reply SupervisorApi::presentEncodedImage(std::string_view bytes,
     if (auto seen = seenBefore(request_id)) return *seen;
   }
   if (bytes.empty()) return failure(400, name + ": the upload is empty");
+  if (auto checked = vision::checkEncodedImage(bytes.substr(0, 32), name); !checked) {
+    if (checked.error().code == ErrorCode::ParseError) {
+      return failure(415,
+                     name + ": not a picture (PNG, JPEG, BMP, TIFF, WebP, PNM) that can be read");
+    }
+    return failure(413, checked.error().message);  // a header declaring a gigantic picture
+  }
   const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U,
                        const_cast<char*>(bytes.data()));  // read only
   cv::Mat image;

@@ -16,8 +16,8 @@ Session::Session(Session&&) noexcept = default;
 Session& Session::operator=(Session&&) noexcept = default;
 Session::~Session() = default;
 
-Result<Session> Session::open(const std::string& path) {
-  auto store = io::KnowledgeStore::open(path);
+Result<Session> Session::open(const std::string& path, std::chrono::milliseconds wait) {
+  auto store = io::KnowledgeStore::open(path, io::StoreAccess::ReadWrite, wait);
   if (!store) return store.error();
   auto learner = store->learner();
   if (!learner) return learner.error();
@@ -35,7 +35,8 @@ Result<Session> Session::create(const std::string& path, const NewStore& start) 
 Result<Session> Session::openOrCreate(const std::string& path,
                                       const std::function<Result<NewStore>()>& start,
                                       bool options_given,
-                                      bool* created) {
+                                      bool* created,
+                                      std::chrono::milliseconds wait) {
   std::error_code ec;
   const bool exists = std::filesystem::exists(path, ec);
   if (created) *created = !exists;
@@ -44,7 +45,7 @@ Result<Session> Session::openOrCreate(const std::string& path,
       return Error{ErrorCode::InvalidArgument,
                    path + " exists: its options are fixed; use hybridcat replay to try others"};
     }
-    return open(path);
+    return open(path, wait);
   }
   auto fresh = start();
   if (!fresh) return fresh.error();

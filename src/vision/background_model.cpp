@@ -79,7 +79,7 @@ cv::Mat roughCandidates(const cv::Mat& lab,
 
   cv::Mat inside;
   cv::erode(candidates, inside, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
-  roughness.setTo(0.0f, ~inside);
+  roughness.setTo(0.0, ~inside);
   cv::medianBlur(roughness, roughness, 5);
   return (roughness > limit) & candidates;
 }
@@ -214,7 +214,7 @@ cv::Mat backgroundDistance(const cv::Mat& lab, const cv::Mat& bgr, const Distanc
   }
   if (texture_rule) {
     candidates &= ~roughCandidates(lab, candidates, samples, weights.shadow_texture);
-    distance.setTo(0.0f, candidates);
+    distance.setTo(0.0, candidates);
   }
   return distance;
 }

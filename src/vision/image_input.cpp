@@ -1,10 +1,16 @@
 #include "hybridcat/vision/image_input.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <set>
+#include <string_view>
+#include <utility>
 
 namespace hybridcat::vision {
 
@@ -44,6 +50,52 @@ Result<cv::Mat> checkedColorImage(const cv::Mat& image, std::string_view name) {
   return image;
 }
 
+namespace {
+
+std::uint32_t bigEndian32(std::string_view bytes, std::size_t at) {
+  std::uint32_t value = 0;
+  for (std::size_t i = 0; i < 4; ++i)
+    value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
+  return value;
+}
+
+std::int64_t littleEndian32(std::string_view bytes, std::size_t at) {
+  std::uint32_t value = 0;
+  for (std::size_t i = 4; i-- > 0;) value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
+  return static_cast<std::int32_t>(value);  // BMP heights are negative for top-down rows
+}
+
+bool startsWith(std::string_view bytes, std::string_view prefix) {
+  return bytes.substr(0, prefix.size()) == prefix;
+}
+
+}  // namespace
+
+Status checkEncodedImage(std::string_view head, std::string_view name) {
+  const std::string where = std::string(name) + ": ";
+  std::optional<std::pair<double, double>> declared;
+  if (startsWith(head, "\x89PNG\r\n\x1a\n")) {
+    if (head.size() >= 24) declared = {bigEndian32(head, 16), bigEndian32(head, 20)};
+  } else if (startsWith(head, "BM")) {
+    if (head.size() >= 26) {
+      declared = {static_cast<double>(std::abs(littleEndian32(head, 18))),
+                  static_cast<double>(std::abs(littleEndian32(head, 22)))};
+    }
+  } else if (!startsWith(head, "\xFF\xD8\xFF") && !startsWith(head, std::string_view("II*\0", 4)) &&
+             !startsWith(head, std::string_view("MM\0*", 4)) &&
+             !(head.size() >= 12 && startsWith(head, "RIFF") && head.substr(8, 4) == "WEBP") &&
+             !(head.size() >= 2 && head[0] == 'P' && head[1] >= '1' && head[1] <= '6')) {
+    return Error{ErrorCode::ParseError, where + "not a PNG, JPEG, BMP, TIFF, WebP or PNM image"};
+  }
+  if (declared && declared->first * declared->second > kMaxImagePixels) {
+    return Error{ErrorCode::InvalidInput,
+                 where + "declares " + std::to_string(static_cast<std::int64_t>(declared->first)) +
+                     "x" + std::to_string(static_cast<std::int64_t>(declared->second)) +
+                     " pixels, more than the 40 megapixels accepted; scale it down first"};
+  }
+  return Ok{};
+}
+
 Result<cv::Mat> loadColorImage(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -51,6 +103,13 @@ Result<cv::Mat> loadColorImage(const std::string& path) {
   }
   if (std::filesystem::file_size(path, ec) == 0) {
     return Error{ErrorCode::ParseError, path + ": file is empty, not an image"};
+  }
+  {
+    std::ifstream file(path, std::ios::binary);
+    std::string head(32, '\0');
+    file.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(file.gcount()));
+    if (auto checked = checkEncodedImage(head, path); !checked) return checked.error();
   }
   cv::Mat image;
   try {

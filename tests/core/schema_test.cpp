@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "hybridcat/core/action_set.h"
@@ -38,7 +39,7 @@ TEST(Schema, ValidateObjectNamesTheFault) {
   EXPECT_NE(status.error().message.find("3 values"), std::string::npos);
   EXPECT_NE(status.error().message.find("needs 6"), std::string::npos);
 
-  const std::vector<double> nan_object{1, 0, 0, 0, NAN, 0};
+  const std::vector<double> nan_object{1, 0, 0, 0, std::numeric_limits<double>::quiet_NaN(), 0};
   status = schema.validateObject(nan_object);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.error().message.find("shape_circular is NaN"), std::string::npos);
@@ -49,7 +50,7 @@ TEST(Schema, ValidateObjectNamesTheFault) {
   EXPECT_NE(status.error().message.find("color_yellow"), std::string::npos);
   EXPECT_NE(status.error().message.find("outside [0, 1]"), std::string::npos);
 
-  const std::vector<double> infinite{1, 0, 0, 0, INFINITY, 0};
+  const std::vector<double> infinite{1, 0, 0, 0, std::numeric_limits<double>::infinity(), 0};
   EXPECT_FALSE(schema.validateObject(infinite).ok());
 }
 

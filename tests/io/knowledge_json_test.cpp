@@ -122,6 +122,15 @@ TEST(KnowledgeJson, RefusesNewerVersionsAndOtherFormats) {
   EXPECT_FALSE(parseKnowledge("{ not json", "x.json").ok());
 }
 
+TEST(KnowledgeJson, ANumberTooLargeForADoubleIsAParseError) {
+  // Found by fuzz/fuzz_knowledge_json: nlohmann reports it as out_of_range, not parse_error.
+  auto read = parseKnowledge(R"({"format": "hybridcat-knowledge", "step": 4.5e8855})", "big.json");
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().code, ErrorCode::ParseError);
+  EXPECT_NE(read.error().message.find("big.json: not valid JSON"), std::string::npos)
+      << read.error().message;
+}
+
 TEST(KnowledgeJson, RefusesANegativeStepOrNextIdInsteadOfWrappingIt) {
   for (const char* count : {"step", "next_id"}) {
     auto json = knowledgeToJson(freshLearner().state());

@@ -4,9 +4,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <thread>
 
 #include "hybridcat/core/rng.h"
 #include "hybridcat/io/knowledge_json.h"
@@ -161,6 +164,31 @@ TEST(KnowledgeStore, OneWriterAtATimeAndReadersBesideIt) {
   }
   EXPECT_FALSE(fs::exists(path + "-writer"));
   EXPECT_TRUE(KnowledgeStore::open(path).ok());
+  fs::remove_all(dir);
+}
+
+TEST(KnowledgeStore, ASecondWriterMayWaitForTheFirstToLeave) {
+  const fs::path dir = scratch("wait");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  auto first =
+      std::make_unique<KnowledgeStore>(KnowledgeStore::create(path, learner.state()).value());
+  // Waiting less than the first writer stays: refused, and only after the wait.
+  auto started = std::chrono::steady_clock::now();
+  const auto impatient =
+      KnowledgeStore::open(path, StoreAccess::ReadWrite, std::chrono::milliseconds(150));
+  EXPECT_FALSE(impatient.ok());
+  EXPECT_GE(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(150));
+  // Waiting longer: it gets the file once the first lets it go.
+  std::thread leaving([&first] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    first.reset();
+  });
+  started = std::chrono::steady_clock::now();
+  auto patient = KnowledgeStore::open(path, StoreAccess::ReadWrite, std::chrono::seconds(30));
+  leaving.join();
+  ASSERT_TRUE(patient.ok()) << patient.error().message;
+  EXPECT_GE(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(250));
   fs::remove_all(dir);
 }
 

@@ -68,6 +68,18 @@ TEST(StreamCsv, ErrorsNameLineAndColumn) {
   expectError("x_p,correct_action\n1,\n", "column 2 (correct_action)");
 }
 
+TEST(StreamCsv, ASpreadsheetsByteOrderMarkAndQuotesAreTakenOff) {
+  auto stream = parse("\xEF\xBB\xBFx_p,x_q,correct_action\n\"0.25\",0.75,\"a\"\n");
+  ASSERT_TRUE(stream.ok()) << stream.error().message;
+  EXPECT_EQ(stream->items[0].values, (std::vector<double>{0.25, 0.75}));
+  EXPECT_EQ(stream->actions.names(), (std::vector<std::string>{"a"}));
+}
+
+TEST(StreamCsv, ANulByteIsNamedAsSuch) {
+  expectError(std::string("x_p,x_q,correct_action\n1,0\0,a\n", 30), "test.csv:2: holds a NUL byte");
+  expectError(std::string("x_p\0,correct_action\n", 20), "test.csv:1: holds a NUL byte");
+}
+
 TEST(StreamCsv, MissingFileIsAnIoError) {
   auto stream = readStreamCsvFile("/nonexistent/stream.csv");
   ASSERT_FALSE(stream.ok());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "hybridcat/knowledge/learner.h"
@@ -39,11 +40,11 @@ TEST(LearnerInput, RejectsMalformedObjectsWithoutChange) {
   Learner learner = trainedLearner();
   const LearnerSnapshot before = snapshot(learner);
   const std::vector<std::vector<double>> bad = {
-      {1, 0, 0, 0, 1},           // too short
-      {1, 0, 0, 0, 1, 0, 0},     // too long
-      {1, 0, NAN, 0, 1, 0},      // NaN
-      {1, 0, 0, 0, 1, -0.1},     // out of range
-      {1, 0, 0, 0, INFINITY, 0}  // infinite
+      {1, 0, 0, 0, 1},                                            // too short
+      {1, 0, 0, 0, 1, 0, 0},                                      // too long
+      {1, 0, std::numeric_limits<double>::quiet_NaN(), 0, 1, 0},  // NaN
+      {1, 0, 0, 0, 1, -0.1},                                      // out of range
+      {1, 0, 0, 0, std::numeric_limits<double>::infinity(), 0}    // infinite
   };
   for (const auto& object : bad) {
     auto decision = learner.perceive(object);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace hybridcat::knowledge {
 namespace {
@@ -51,7 +52,7 @@ TEST(LearnerOptions, ValidateNamesTheField) {
   EXPECT_NE(error->message.find("delta_aw"), std::string::npos);
 
   options = {};
-  options.rho_ra = NAN;
+  options.rho_ra = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(options.validate());
 }
 

@@ -17,7 +17,7 @@ TEST(StandardScaler, CentresAndScalesEveryColumnAndPassesConstantsThrough) {
   const cv::Mat scaled = scaler.transform(samples);
   double sum = 0, squares = 0;
   for (int r = 0; r < 4; ++r) {
-    const double v = scaled.at<float>(r, 0);
+    const double v = static_cast<double>(scaled.at<float>(r, 0));
     sum += v;
     squares += v * v;
     EXPECT_FLOAT_EQ(scaled.at<float>(r, 1), 0.0f);

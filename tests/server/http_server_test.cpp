@@ -102,6 +102,11 @@ TEST_F(HttpServerTest, BadRequestsGetAClearRefusalAndChangeNothing) {
   EXPECT_EQ(malformed->status, 400);
   EXPECT_NE(json::parse(malformed->body)["error"].get<std::string>().find("not JSON"),
             std::string::npos);
+  // A number beyond a double is refused like any other bad JSON, not a server error.
+  auto overflow =
+      client_->Post("/api/objects", R"({"values": [1e999, 0, 0, 0, 1, 0]})", "application/json");
+  EXPECT_EQ(overflow->status, 400);
+  EXPECT_NE(overflow->body.find("not JSON"), std::string::npos) << overflow->body;
   auto wrong_type = client_->Post("/api/objects", "hello", "text/plain");
   EXPECT_EQ(wrong_type->status, 415);
   for (const char* path : {"/../../etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/api/../kb.sqlite",

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <thread>
 
@@ -159,14 +160,16 @@ TEST(Session, CrashSafetyUnderKill9) {
   EXPECT_GT(checked, 0u) << "no kill landed while the session was storing steps";
 }
 
-// A stream session killed at random moments and started again with the same command, each
-// time: it goes on after the last row it stored, so the store ends with every row once, in
-// order, and the knowledge of a run that was never killed.
+// A stream session stopped at random moments and started again with the same command, each
+// time: killed (SIGKILL) it may have stored a step it had not yet acknowledged; interrupted
+// (SIGINT, SIGTERM) it finishes the step under way, so what it printed is what it stored, and
+// exits with 128 + the signal. Either way it goes on after the last row it stored, so the store
+// ends with every row once, in order, and the knowledge of a run that was never stopped.
 TEST(Session, ARestartedStreamSessionStoresEveryRowOnce) {
   const auto dir = scratch("resume");
   Rng rng(5);
   eval::sorting::SortingScenarioOptions scenario;
-  scenario.objects = 400;
+  scenario.objects = 3000;
   scenario.variant = eval::sorting::SortingVariant::Uncertain;
   Rng objects_rng(3);
   const auto objects = eval::sorting::makeSortingMultiset(scenario, objects_rng).value();
@@ -179,10 +182,25 @@ TEST(Session, ARestartedStreamSessionStoresEveryRowOnce) {
   ASSERT_EQ(runShell(std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + whole + " --stream " +
                      csv + " > /dev/null"),
             0);
-  const auto kb = (dir / "killed.db").string();
+  const auto kb = (dir / "stopped.db").string();
   const auto out = (dir / "out.txt").string();
-  std::size_t kills = 0;
-  for (int run = 0; run < 40; ++run) {
+  const auto acknowledgedLines = [&out] {
+    std::ifstream printed(out);
+    std::string line;
+    std::int64_t count = 0;
+    while (std::getline(printed, line)) count += line.rfind("stored episode", 0) == 0;
+    return count;
+  };
+  const auto storedEpisodes = [&kb]() -> std::int64_t {
+    if (!fs::exists(kb)) return 0;
+    return io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value().episodeCount();
+  };
+  // 100 kill -9s, 100 SIGINTs and 10 SIGTERMs, in turn; then one run to the end.
+  std::map<int, int> stopped_by;
+  for (int run = 0; run <= 210; ++run) {
+    const int signal = run == 210 ? 0 : run % 21 == 20 ? SIGTERM : run % 2 == 0 ? SIGKILL : SIGINT;
+    const std::int64_t before = storedEpisodes();
+    std::ofstream(out, std::ios::trunc).close();  // no line of the run before counts
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
@@ -192,22 +210,32 @@ TEST(Session, ARestartedStreamSessionStoresEveryRowOnce) {
             csv.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
-    if (run < 20) {
-      for (int waited = 0; waited < 6000; ++waited) {
-        std::ifstream printed(out);
-        std::string first;
-        if (std::getline(printed, first) && first.rfind("stored episode", 0) == 0) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (signal != 0) {
+      // After a random number of acknowledged steps, however fast this build is.
+      const std::int64_t steps = 1 + static_cast<std::int64_t>(rng.uniformIndex(10));
+      for (int waited = 0; waited < 20000 && acknowledgedLines() < steps; ++waited) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(rng.uniformIndex(30)));
-      kill(pid, SIGKILL);
+      kill(pid, signal);
     }
     int status = 0;
     waitpid(pid, &status, 0);
-    kills += WIFSIGNALED(status);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
+    const std::int64_t gained = storedEpisodes() - before;
+    if (signal == SIGKILL) {
+      ASSERT_TRUE(WIFSIGNALED(status)) << "run " << run;
+      EXPECT_GE(gained, acknowledgedLines()) << "run " << run;
+    } else if (signal != 0) {
+      ASSERT_TRUE(WIFEXITED(status)) << "run " << run;
+      EXPECT_EQ(WEXITSTATUS(status), 128 + signal) << "run " << run;
+      EXPECT_EQ(gained, acknowledgedLines()) << "run " << run;
+    } else {
+      ASSERT_TRUE(WIFEXITED(status));
+      EXPECT_EQ(WEXITSTATUS(status), 0);
+    }
+    ++stopped_by[signal];
   }
-  EXPECT_GT(kills, 0u);
+  EXPECT_EQ(stopped_by[SIGKILL], 100);
+  EXPECT_EQ(stopped_by[SIGINT], 100);
   auto store = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value();
   const auto episodes = store.episodes().value();
   ASSERT_EQ(episodes.size(), objects.items.size());

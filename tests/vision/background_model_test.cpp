@@ -51,9 +51,9 @@ TEST(BackgroundDistance, TheObjectIsFarAndTheUnevenTableIsNear) {
   const Scene s = scene(false);
   const cv::Mat distance = backgroundDistance(s.lab, s.bgr, DistanceWeights{});
   ASSERT_EQ(distance.size(), s.lab.size());
-  const double object = distance.at<float>(40, 60);
-  const double table_left = distance.at<float>(40, 10);
-  const double table_right = distance.at<float>(40, 110);
+  const auto object = static_cast<double>(distance.at<float>(40, 60));
+  const auto table_left = static_cast<double>(distance.at<float>(40, 10));
+  const auto table_right = static_cast<double>(distance.at<float>(40, 110));
   EXPECT_GT(object, 10 * std::max(table_left, table_right));
 }
 

@@ -73,6 +73,32 @@ TEST(LoadColorImage, NamesMissingEmptyCorruptAndTruncatedFiles) {
   EXPECT_EQ(from_truncated.error().code, ErrorCode::ParseError);
 }
 
+TEST(CheckEncodedImage, OnlyEverydayFormatsAndNoGiganticHeaders) {
+  EXPECT_TRUE(checkEncodedImage("\xFF\xD8\xFF\xE0", "a.jpg").ok());
+  EXPECT_TRUE(checkEncodedImage(std::string_view("II*\0", 4), "a.tif").ok());
+  EXPECT_TRUE(checkEncodedImage("P6\n64 64\n255\n", "a.ppm").ok());
+  // Found by fuzz/fuzz_perception: a 151-byte Radiance HDR header made OpenCV's decoder
+  // allocate gigabytes (fuzz/corpus/perception/radiance-out-of-memory.hdr).
+  const auto hdr = checkEncodedImage("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n", "a.hdr");
+  ASSERT_FALSE(hdr.ok());
+  EXPECT_EQ(hdr.error().code, ErrorCode::ParseError);
+  EXPECT_NE(hdr.error().message.find("a.hdr: not a PNG, JPEG, BMP, TIFF, WebP or PNM image"),
+            std::string::npos);
+  // A PNG whose header declares 40000 x 40000 pixels is refused before it is decoded.
+  const std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x9c\x40\0\0\x9c\x40\x08\x02", 26);
+  const auto huge = checkEncodedImage(png, "huge.png");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message.find("declares 40000x40000 pixels"), std::string::npos);
+  const auto file = scratch("huge.png");
+  std::ofstream(file, std::ios::binary) << png;
+  EXPECT_FALSE(loadColorImage(file.string()).ok());
+  std::vector<uchar> small;
+  cv::imencode(".png", cv::Mat(64, 48, CV_8UC3, cv::Scalar(10, 20, 30)), small);
+  EXPECT_TRUE(checkEncodedImage(std::string_view(reinterpret_cast<const char*>(small.data()), 32),
+                                "small.png")
+                  .ok());
+}
+
 TEST(LoadColorImage, RefusesGrayscaleAndSixteenBitFiles) {
   const auto gray = scratch("gray.png");
   cv::imwrite(gray.string(), cv::Mat(64, 64, CV_8UC1, cv::Scalar(100)));

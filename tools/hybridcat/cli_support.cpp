@@ -4,10 +4,40 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 
 namespace hybridcat::cli {
+
+std::optional<Error> missingPath(const std::string& path, std::string_view option, PathKind kind) {
+  if (path.empty()) return std::nullopt;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  const bool directory = kind == PathKind::Directory;
+  if (!std::filesystem::exists(status)) {
+    return Error{ErrorCode::IoError, std::string(option) + ": " + path + ": no such " +
+                                         (directory ? "folder" : "file")};
+  }
+  if (directory != std::filesystem::is_directory(status)) {
+    return Error{ErrorCode::IoError,
+                 std::string(option) + ": " + path + " is " +
+                     (directory ? "a file, not a folder" : "a folder, not a file")};
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> countBeyond(std::size_t count,
+                                 std::size_t limit,
+                                 std::string_view option,
+                                 std::string_view what,
+                                 std::string_view why) {
+  if (count <= limit) return std::nullopt;
+  return Error{ErrorCode::InvalidArgument, std::string(option) + " " + std::to_string(count) +
+                                               ": at most " + std::to_string(limit) + " " +
+                                               std::string(what) + " in one run, " +
+                                               std::string(why)};
+}
 
 int reportError(const Error& error) {
   std::cerr << "hybridcat: " << error.message << '\n';

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "hybridcat/core/error.h"
 #include "hybridcat/core/format.h"
@@ -20,6 +22,21 @@ enum ExitCode : int {
 
 /// Prints "hybridcat: <message>" to stderr and returns the exit code for the error.
 int reportError(const Error& error);
+
+/// What an option names on disk. A path that is not there is an input that cannot be read
+/// (exit 4, the README's), not a bad option: CLI11's ExistingFile check would exit 2.
+enum class PathKind { File, Directory };
+/// nullopt when `path` is empty (the option was not given) or names an existing `kind`;
+/// otherwise an IoError naming the option and the path.
+std::optional<Error> missingPath(const std::string& path, std::string_view option, PathKind kind);
+
+/// nullopt when `count` is at most `limit`; otherwise an error saying that `option` allows
+/// `limit` `what` in one run, and why (`why`: what each one keeps in memory, and what to do).
+std::optional<Error> countBeyond(std::size_t count,
+                                 std::size_t limit,
+                                 std::string_view option,
+                                 std::string_view what,
+                                 std::string_view why);
 
 /// Progress on stderr: "label: done/total", redrawn in place on a terminal, a line every 10%
 /// otherwise. Thread-safe.

@@ -122,13 +122,19 @@ int exportKnowledge(const KbOptions& o) {
     std::cout << text;
     return kExitOk;
   }
+  std::error_code ec;
+  if (std::filesystem::equivalent(o.output, o.kb, ec)) {
+    return reportError({ErrorCode::InvalidArgument,
+                        "-o " + o.output + " is the knowledge store itself; export elsewhere"});
+  }
   std::ofstream out(o.output);
   out << text;
-  if (!out) return reportError({ErrorCode::IoError, o.output + ": cannot write"});
+  if (!out.flush()) return reportError({ErrorCode::IoError, o.output + ": cannot write"});
   return kExitOk;
 }
 
 int importKnowledge(const KbOptions& o) {
+  if (auto missing = missingPath(o.input, "file", PathKind::File)) return reportError(*missing);
   std::ifstream in(o.input);
   if (!in) return reportError({ErrorCode::IoError, o.input + ": cannot open"});
   std::ostringstream text;
@@ -216,7 +222,7 @@ void addKbCommand(CLI::App& app, Runner& runner) {
   export_cmd->callback([o, &runner] { runner = [o] { return exportKnowledge(*o); }; });
   auto* import_cmd = kb->add_subcommand(
       "import", "load exported knowledge: a new store, or the current state of an existing one");
-  import_cmd->add_option("file", o->input, "a JSON export")->required()->check(CLI::ExistingFile);
+  import_cmd->add_option("file", o->input, "a JSON export")->required();
   import_cmd->callback([o, &runner] { runner = [o] { return importKnowledge(*o); }; });
   auto* history_cmd = kb->add_subcommand("history", "the episode log");
   history_cmd->add_flag("--json", o->json, "print JSON");

@@ -25,6 +25,7 @@ struct ReplayOptions {
 };
 
 int runReplay(const ReplayOptions& o) {
+  if (auto missing = missingPath(o.kb, "kb", PathKind::File)) return reportError(*missing);
   auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
   auto episodes = store->episodes();
@@ -90,9 +91,7 @@ void addReplayCommand(CLI::App& app, Runner& runner) {
       "replay",
       "Re-run a store's logged episodes into a fresh learner, optionally with other options, and "
       "report where its decisions differ");
-  command->add_option("kb", o->kb, "the knowledge store (SQLite)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  command->add_option("kb", o->kb, "the knowledge store (SQLite)")->required();
   command->add_option("--config", o->config,
                       "start from this configuration instead of the store's");
   command->add_option("--set", o->overrides, "override one option, name=value (repeatable)");

@@ -71,6 +71,12 @@ class StopOnSignal {
 };
 
 int runServe(ServeOptions o) {
+  if (auto missing = missingPath(o.token_file, "--token-file", PathKind::File)) {
+    return reportError(*missing);
+  }
+  if (auto missing = missingPath(o.watch, "--watch", PathKind::Directory)) {
+    return reportError(*missing);
+  }
   if (!o.token_file.empty()) {
     auto token = readToken(o.token_file);
     if (!token) return reportError(token.error());
@@ -80,7 +86,7 @@ int runServe(ServeOptions o) {
   bool created = false;
   auto session = session::Session::openOrCreate(
       o.kb, [&] { return o.store.newStore(std::nullopt); }, !o.store.learner.overrides.empty(),
-      &created);
+      &created, o.store.wait());
   if (!session) return reportError(session.error());
   if (created) std::cerr << "created " << o.kb << " for " << session->schema().describe() << '\n';
   server::ApiOptions api_options;
@@ -135,13 +141,11 @@ void addServeCommand(CLI::App& app, Runner& runner) {
                                     "a secret every request must carry (Authorization: Bearer, "
                                     "or ?token= in the page's address)");
   command->add_option("--token-file", o->token_file, "read the token from this file's first line")
-      ->check(CLI::ExistingFile)
       ->excludes(token);
   command->add_option("--max-upload-mb", o->max_upload_mb, "largest upload, in megabytes")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
-  command->add_option("--watch", o->watch, "show every new image that appears in this folder")
-      ->check(CLI::ExistingDirectory);
+  command->add_option("--watch", o->watch, "show every new image that appears in this folder");
   command->add_option("--poll", o->poll_seconds, "seconds between looks into the --watch folder")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 60.0));

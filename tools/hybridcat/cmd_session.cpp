@@ -2,16 +2,19 @@
 // camera, typed or piped feature vectors, or a CSV stream), the learner decides and explains, a
 // person (or a file) rewards, and every step is stored before it is acknowledged.
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <csignal>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "cli_support.h"
 #include "commands.h"
@@ -42,6 +45,30 @@ struct SessionOptions {
   std::size_t max_objects = 0;
   PerceptionFlags perception;
 };
+
+// SIGINT and SIGTERM end a session between steps: the step under way is finished and stored
+// (or, waiting for its reward, dropped), then the session stops with 128 + the signal. The
+// handler only notes the signal; without SA_RESTART a blocking read returns at once.
+volatile std::sig_atomic_t stop_signal = 0;
+
+void noteStopSignal(int signal) { stop_signal = signal; }
+
+void stopOnSignals() {
+  struct sigaction action {};
+  action.sa_handler = noteStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// The exit of a session stopped by a signal, once its last step is stored.
+int stopped(const session::Session& session) {
+  std::cerr << "hybridcat: stopped by " << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
+            << "; every answered step is stored (" << session.store().episodeCount()
+            << " episodes in " << session.store().path() << ")\n";
+  return 128 + stop_signal;
+}
 
 // Prints a session's steps; a line on stdout is an acknowledged, stored episode.
 class Supervisor {
@@ -79,6 +106,7 @@ class Supervisor {
       while (true) {
         if (interactive_) std::cerr << "  reward (+, -, 0, or the right action)? " << std::flush;
         const auto line = reward_line();
+        if (!line && stop_signal != 0) return stopped(session_);
         if (!line) {
           return reportError({ErrorCode::InvalidInput, "input ended before the reward of object " +
                                                            std::to_string(decision.step) +
@@ -171,6 +199,11 @@ Result<std::vector<SourcePtr>> objectSources(const SessionOptions& o,
 }
 
 int runSession(const SessionOptions& o) {
+  for (const auto& [path, option, kind] : {std::tuple{&o.stream, "--stream", PathKind::File},
+                                           std::tuple{&o.rewards, "--rewards", PathKind::File},
+                                           std::tuple{&o.watch, "--watch", PathKind::Directory}}) {
+    if (auto missing = missingPath(*path, option, kind)) return reportError(*missing);
+  }
   std::optional<ObjectStream> stream;
   if (!o.stream.empty()) {
     auto read = io::readStreamCsvFile(o.stream);
@@ -179,7 +212,8 @@ int runSession(const SessionOptions& o) {
   }
   bool created = false;
   auto opened = session::Session::openOrCreate(
-      o.kb, [&] { return o.store.newStore(stream); }, !o.store.learner.overrides.empty(), &created);
+      o.kb, [&] { return o.store.newStore(stream); }, !o.store.learner.overrides.empty(), &created,
+      o.store.wait());
   if (!opened) return reportError(opened.error());
   if (created && !o.quiet)
     std::cerr << "created " << o.kb << " for " << opened->schema().describe() << '\n';
@@ -189,11 +223,13 @@ int runSession(const SessionOptions& o) {
   }
   const bool interactive = isatty(STDIN_FILENO) != 0 && o.rewards.empty() && !stream;
   Supervisor supervisor(std::move(*opened), interactive, o.quiet);
+  stopOnSignals();
   const Schema schema = supervisor.session().schema();
 
   if (stream) {
     session::StreamSource source(std::move(*stream), o.stream);
     for (std::size_t i = 0; o.max_objects == 0 || i < o.max_objects; ++i) {
+      if (stop_signal != 0) return stopped(supervisor.session());
       auto item = source.next();
       if (!item) return reportError(item.error());
       if (!*item) break;
@@ -234,7 +270,9 @@ int runSession(const SessionOptions& o) {
   std::size_t objects = 0;
   std::size_t current = 0;
   while (current < sources->size() && (o.max_objects == 0 || objects < o.max_objects)) {
+    if (stop_signal != 0) return stopped(supervisor.session());
     auto item = (*sources)[current]->next();
+    if (stop_signal != 0) return stopped(supervisor.session());  // a read the signal broke off
     // Without a person at the terminal, an object that cannot be used ends the session, as it
     // would a script; the store is untouched either way.
     if (!item) {
@@ -281,20 +319,15 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
       "step stored in the knowledge file before it is acknowledged");
   command->add_option("--kb", o->kb, "the knowledge store (SQLite); created if missing")
       ->required();
-  command
-      ->add_option("--stream", o->stream,
-                   "take the objects from this CSV stream and the rewards from its "
-                   "correct_action column")
-      ->check(CLI::ExistingFile);
-  command
-      ->add_option("--rewards", o->rewards,
-                   "read the rewards from this file, one per object (objects from stdin)")
-      ->check(CLI::ExistingFile);
+  command->add_option("--stream", o->stream,
+                      "take the objects from this CSV stream and the rewards from its "
+                      "correct_action column");
+  command->add_option("--rewards", o->rewards,
+                      "read the rewards from this file, one per object (objects from stdin)");
   command->add_option("images", o->images,
                       "image files, perceived and shown one after another (rewards from stdin "
                       "or --rewards)");
-  command->add_option("--watch", o->watch, "take every new image that appears in this folder")
-      ->check(CLI::ExistingDirectory);
+  command->add_option("--watch", o->watch, "take every new image that appears in this folder");
   command->add_option("--poll", o->poll_seconds, "seconds between looks into the --watch folder")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 60.0));

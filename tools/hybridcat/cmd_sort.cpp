@@ -139,7 +139,18 @@ void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostre
   table.print(out);
 }
 
+// Every run's record (its steps, for --json and --trace) stays in memory until the summary is
+// taken (about 20 KB a run of 100 objects, measured with /usr/bin/time).
+constexpr std::size_t kMaxPermutations = 50'000;
+
 int runSort(const SortOptions& o) {
+  if (auto refused = countBeyond(o.permutations, kMaxPermutations, "--permutations", "orders",
+                                 "since every run's record is kept for the summary (about 20 KB "
+                                 "each); run several with other --seed values")) {
+    return reportError(*refused);
+  }
+  if (auto missing = missingPath(o.stream, "--stream", PathKind::File))
+    return reportError(*missing);
   auto learner = o.learner.resolve();
   if (!learner) return reportError(learner.error());
   auto variant = fromString<eval::sorting::SortingVariant>(o.variant);
@@ -299,7 +310,6 @@ void addSortCommand(CLI::App& app, Runner& runner) {
       ->add_option("--stream", o->stream,
                    "run on the objects of this CSV file (see docs/file_formats.md) instead; "
                    "one run in file order unless --permutations is given")
-      ->check(CLI::ExistingFile)
       ->excludes(redraw);
   addLearnerFlags(*command, o->learner);
   auto* json = command->add_flag("--json", o->json, "print the summary and every run as JSON");

@@ -59,7 +59,7 @@ int runStreamCommand(const StreamOptions& o) {
   std::ofstream out(o.output);
   out << provenance << '\n';
   if (out) io::writeStreamCsv(out, stream);
-  if (!out) return reportError({ErrorCode::IoError, o.output + ": cannot write"});
+  if (!out.flush()) return reportError({ErrorCode::IoError, o.output + ": cannot write"});
   return kExitOk;
 }
 

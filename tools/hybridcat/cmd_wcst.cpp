@@ -66,7 +66,16 @@ std::string configuration(const WcstOptions& o) {
   return text;
 }
 
+// Every test's score stays in memory until the percentiles are taken (about 4.5 KB a test,
+// measured with /usr/bin/time): 200,000 tests need about a gigabyte.
+constexpr std::size_t kMaxTests = 200'000;
+
 int runWcst(const WcstOptions& o) {
+  if (auto refused = countBeyond(o.seeds, kMaxTests, "--seeds", "tests",
+                                 "since every test's score is kept for the percentiles (about "
+                                 "4.5 KB each); run several with --first-seed")) {
+    return reportError(*refused);
+  }
   TestOptions options;
   auto protocol = Protocol::byName(o.protocol);
   if (!protocol) return reportError(protocol.error());

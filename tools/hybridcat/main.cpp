@@ -49,7 +49,14 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? hybridcat::cli::kExitOk : hybridcat::cli::kExitUsage;
   }
   try {
-    return runner ? runner() : hybridcat::cli::kExitUsage;
+    const int code = runner ? runner() : hybridcat::cli::kExitUsage;
+    // Output that never arrived (a full disk, a closed pipe, /dev/full) is a failed command,
+    // whatever the command itself managed.
+    if (!std::cout.flush() && code == hybridcat::cli::kExitOk) {
+      std::cerr << "hybridcat: standard output: cannot write (disk full, or the pipe closed)\n";
+      return hybridcat::cli::kExitIo;
+    }
+    return code;
   } catch (const std::exception& e) {
     std::cerr << "hybridcat: internal error: " << e.what() << '\n';
     return hybridcat::cli::kExitFailure;

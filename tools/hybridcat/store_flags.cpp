@@ -32,6 +32,12 @@ void addStoreFlags(CLI::App& command, StoreFlags& flags) {
       ->capture_default_str();
   command.add_option("--seed", flags.seed, "seed of a new store's learner")->capture_default_str();
   addLearnerFlags(command, flags.learner);
+  command
+      .add_option("--wait", flags.wait_seconds,
+                  "seconds to wait for another session or server writing to the store to stop "
+                  "(0: refuse at once, naming it)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
 }
 
 }  // namespace hybridcat::cli

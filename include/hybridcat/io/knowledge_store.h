@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -47,11 +48,13 @@ class KnowledgeStore {
   static Result<KnowledgeStore> create(const std::string& path,
                                        const knowledge::LearnerState& initial);
   /// Opens a store. Its writer holds the file's writer lock for as long as the store is open:
-  /// a second writer is refused at once, with the first one's process id. A reader takes no
+  /// a second writer is refused with the first one's process id, at once or after waiting up
+  /// to `wait` for the first to let the file go. A reader takes no
   /// lock, never writes (a version 1 store is read as it is, not migrated) and sees the
   /// store as it was when opened; its recordStep(), undoLast() and replaceState() are refused.
   static Result<KnowledgeStore> open(const std::string& path,
-                                     StoreAccess access = StoreAccess::ReadWrite);
+                                     StoreAccess access = StoreAccess::ReadWrite,
+                                     std::chrono::milliseconds wait = {});
 
   KnowledgeStore(KnowledgeStore&&) noexcept;
   KnowledgeStore& operator=(KnowledgeStore&&) noexcept;

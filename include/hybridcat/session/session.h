@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -41,8 +42,8 @@ struct PendingDecision {
 /// store holds it. Not thread-safe: one caller at a time.
 class Session {
  public:
-  /// Opens an existing store.
-  static Result<Session> open(const std::string& path);
+  /// Opens an existing store; waits up to `wait` for another writer to let it go.
+  static Result<Session> open(const std::string& path, std::chrono::milliseconds wait = {});
   /// Creates a store; refuses an existing file.
   static Result<Session> create(const std::string& path, const NewStore& start);
   /// Opens `path` if it exists, otherwise creates it from `start()` (called only then).
@@ -51,7 +52,8 @@ class Session {
   static Result<Session> openOrCreate(const std::string& path,
                                       const std::function<Result<NewStore>()>& start,
                                       bool options_given,
-                                      bool* created = nullptr);
+                                      bool* created = nullptr,
+                                      std::chrono::milliseconds wait = {});
 
   Session(Session&&) noexcept;
   Session& operator=(Session&&) noexcept;

@@ -23,6 +23,13 @@ Result<cv::Mat> checkedColorImage(const cv::Mat& image, std::string_view name);
 /// IoError, an undecodable one a ParseError.
 Result<cv::Mat> loadColorImage(const std::string& path);
 
+/// Checks an encoded image's first bytes before a decoder sees it: the format must be one a
+/// camera or a person hands over (PNG, JPEG, BMP, TIFF, WebP, PNM), and where the header says
+/// the size (PNG, BMP) it must be within kMaxImagePixels. A few bytes of another header (HDR,
+/// EXR, ...) can declare an image of gigabytes, which the decoder would allocate. `name`
+/// labels the error.
+Status checkEncodedImage(std::string_view head, std::string_view name);
+
 /// Whether the file name ends like a picture's (.png, .jpg, .jpeg, .bmp, .ppm, .pgm, .tif,
 /// .tiff, .webp; any case).
 bool hasImageExtension(const std::filesystem::path& path);

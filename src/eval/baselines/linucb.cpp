@@ -1,6 +1,7 @@
 #include "hybridcat/eval/baselines/linucb.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace hybridcat::eval::baselines {
@@ -18,7 +19,7 @@ LinUcb::LinUcb(std::size_t dimensions,
 
 ActionId LinUcb::choose(std::span<const double> x) {
   const std::size_t n = dimensions_;
-  double best = -INFINITY;
+  double best = -std::numeric_limits<double>::infinity();
   std::size_t ties = 0;
   ActionId chosen = 0;
   for (ActionId a = 0; a < arms_.size(); ++a) {

@@ -1,0 +1,23 @@
+// Opening a knowledge file (every command with --kb): a damaged or foreign SQLite file is
+// refused with an error, or read completely (its learner and every episode).
+
+#include <filesystem>
+
+#include "fuzz_input.h"
+#include "hybridcat/io/knowledge_store.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace hybridcat;
+  const std::string path = fuzz::writeInput(data, size, "kb.db");
+  {
+    auto store = io::KnowledgeStore::open(path, io::StoreAccess::ReadOnly);
+    if (store) {
+      (void)store->learner();
+      (void)store->episodes();
+    }
+  }
+  for (const char* suffix : {"-wal", "-shm", "-journal", "-writer"}) {
+    std::filesystem::remove(path + suffix);
+  }
+  return 0;
+}
