@@ -9,7 +9,7 @@
 #
 # Harnesses run side by side, as many as there are cores. `ci` is what ./setup.sh test runs:
 # each harness from seed 1 for the number of executions fuzz/ci_runs gives it (about 25 seconds
-# on the development machine), so that a run is the same on every machine that finishes it.
+# on the development machine), so that a slower machine does as much fuzzing, only slower.
 set -euo pipefail
 
 build="$(realpath "$1")"
