@@ -19,7 +19,7 @@ Learner::Impl::Impl(Schema schema_in,
       options(options_in),
       rng(seed),
       weights(schema.featureCount()),
-      cache(schema.featureCount() + 1),
+      cache(schema.featureCount() + 1, kSimilarityCacheBytes),
       pending_vectors(schema.featureCount(), 0),
       pending_values(schema.valueCount(), 0.0) {
   slot_of_id.push_back(kNoSlot);  // id 0 is kNoCategory
@@ -36,7 +36,7 @@ std::size_t Learner::Impl::slotOf(CategoryId id) const {
 
 double Learner::Impl::combined(std::size_t s, std::size_t t) const {
   if (s == t) return 1.0;
-  const auto values = cache.at(s, t);
+  const auto values = pairValues(s, t);
   double sum = 0.0;
   for (std::size_t a = 0; a < values.size(); ++a) sum += weights[a] * values[a];
   return sum / weights.total();
@@ -138,25 +138,53 @@ std::size_t Learner::Impl::createCategory(std::span<const double> values) {
 }
 
 void Learner::Impl::removeSlot(std::size_t slot) {
+  cache.drop(slot);
   slot_of_id[slots[slot].id] = kNoSlot;
   alive[slot] = 0;
   free_slots.push_back(slot);
 }
 
-void Learner::Impl::recomputeRow(std::size_t slot) {
-  const Category& a = slots[slot];
-  for (std::size_t t = 0; t < slots.size(); ++t) {
-    if (!alive[t] || t == slot) continue;
-    const Category& b = slots[t];
-    auto forward = cache.at(slot, t);
-    for (std::size_t f = 0; f < schema.featureCount(); ++f) {
-      forward[f] = featureSimilarity(a.features[f], a.objects, b.features[f], b.objects,
-                                     options.feature_similarity);
-    }
-    forward[schema.featureCount()] = experienceSimilarity(
-        a.experiences, b.experiences, options.shared_negative, options.distinct_positives);
-    std::copy(forward.begin(), forward.end(), cache.at(t, slot).begin());
+void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out) const {
+  const Category& a = slots[s];
+  const Category& b = slots[t];
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    out[f] = featureSimilarity(a.features[f], a.objects, b.features[f], b.objects,
+                               options.feature_similarity);
   }
+  out[schema.featureCount()] = experienceSimilarity(
+      a.experiences, b.experiences, options.shared_negative, options.distinct_positives);
+}
+
+std::span<const double> Learner::Impl::pairValues(std::size_t s, std::size_t t) const {
+  const std::size_t width = cache.attributes();
+  double* row = cache.find(s);
+  if (row == nullptr) {
+    row = cache.claim(s);
+    fillRow(s, row);
+  }
+  return {row + t * width, width};
+}
+
+void Learner::Impl::fillRow(std::size_t s, double* row) const {
+  const std::size_t width = cache.attributes();
+  for (std::size_t u = 0; u < slots.size(); ++u) {
+    if (alive[u] && u != s) computePair(s, u, row + u * width);
+  }
+}
+
+void Learner::Impl::recomputeRow(std::size_t slot) {
+  // Both measures are symmetric to the last bit, so each row holds what the other's would.
+  const std::size_t width = cache.attributes();
+  double* own = cache.find(slot);
+  if (own != nullptr) fillRow(slot, own);
+  cache.forEachRow([&](std::size_t owner, double* row) {
+    if (owner == slot || !alive[owner]) return;
+    if (own != nullptr) {
+      std::copy_n(own + owner * width, width, row + slot * width);
+    } else {
+      computePair(owner, slot, row + slot * width);
+    }
+  });
 }
 
 std::pair<std::size_t, double> Learner::Impl::mostSimilar(std::size_t slot) const {
@@ -421,7 +449,7 @@ std::vector<double> Learner::attributeSimilarities(CategoryId a, CategoryId b) c
   const std::size_t s = impl_->slotOf(a);
   const std::size_t t = impl_->slotOf(b);
   if (s == t) return std::vector<double>(impl_->attributeCount(), 1.0);
-  const auto values = impl_->cache.at(s, t);
+  const auto values = impl_->pairValues(s, t);
   return {values.begin(), values.end()};
 }
 

@@ -57,7 +57,7 @@ void Learner::Impl::scoreHypotheses(std::size_t slot, ActionId action, Experienc
     if (!alive[t] || t == slot) continue;
     const int theirs = witnessOutcome(t, action);
     if (theirs == 0) continue;
-    const auto values = cache.at(slot, t);
+    const auto values = pairValues(slot, t);
     const double objects = static_cast<double>(slots[t].objects);
     for (std::size_t h = 0; h < count; ++h) {
       double sum = 0.0;

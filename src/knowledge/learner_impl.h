@@ -16,6 +16,9 @@
 namespace hybridcat::knowledge {
 
 inline constexpr std::size_t kNoSlot = std::numeric_limits<std::size_t>::max();
+/// Memory for the rows of similarities (detail::SimilarityCache): every row is kept up to 2,048
+/// categories of up to three features, fewer beyond (512 of 10,000).
+inline constexpr std::size_t kSimilarityCacheBytes = std::size_t{256} << 20;
 
 /// The learner's state. Categories live in slots (reused after a merge or removal); ids map to
 /// slots through slot_of_id.
@@ -36,7 +39,8 @@ struct Learner::Impl {
   std::vector<char> alive;
   std::vector<std::size_t> free_slots;
   std::vector<std::size_t> slot_of_id;  // indexed by id; kNoSlot once gone
-  detail::SimilarityCache cache;
+  // Filled by const readers too: a learner is used by one thread at a time.
+  mutable detail::SimilarityCache cache;
 
   // --- what the next merge check must look at ---
   std::vector<std::size_t> dirty;
@@ -60,12 +64,21 @@ struct Learner::Impl {
   std::size_t slotOf(CategoryId id) const;
   std::size_t attributeCount() const { return weights.size(); }
   double combined(std::size_t s, std::size_t t) const;
+  /// The per-attribute similarities of slots s and t (s != t), from s's cached row or a row
+  /// computed now; valid until the cache next changes.
+  std::span<const double> pairValues(std::size_t s, std::size_t t) const;
+  /// Computes the per-attribute similarities of slots s and t into `out`.
+  void computePair(std::size_t s, std::size_t t, double* out) const;
+  /// Computes slot s's similarities to every living slot into `row`.
+  void fillRow(std::size_t s, double* row) const;
   void emit(const Event& event);
   void markDirty(std::size_t slot);
   std::size_t findFittingSlot(std::span<const double> values) const;
   void countObject(std::size_t slot, std::span<const double> values);
   std::size_t createCategory(std::span<const double> values);
   void removeSlot(std::size_t slot);
+  /// The category in `slot` changed (or is new): its row, when cached, and every cached row's
+  /// similarity to it are computed anew.
   void recomputeRow(std::size_t slot);
   std::pair<std::size_t, double> mostSimilar(std::size_t slot) const;
   void selectAction(std::size_t slot, Decision& decision);

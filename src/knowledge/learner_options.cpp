@@ -47,6 +47,10 @@ constexpr EnumNames<ChangeDetection, 2> kChangeDetectionNames{
 constexpr EnumNames<WorldChangeCategories, 2> kWorldChangeCategoriesNames{
     "world_change_categories",
     {{{WorldChangeCategories::Keep, "keep"}, {WorldChangeCategories::Restart, "restart"}}}};
+constexpr EnumNames<MergeCheck, 3> kMergeCheckNames{"merge_check",
+                                                    {{{MergeCheck::AllPairs, "all-pairs"},
+                                                      {MergeCheck::Touched, "touched"},
+                                                      {MergeCheck::Bounded, "bounded"}}}};
 constexpr EnumNames<WeightEvidence, 3> kWeightEvidenceNames{
     "weight_evidence",
     {{{WeightEvidence::PaperCases, "paper-cases"},
@@ -123,6 +127,7 @@ std::string groupOf(std::string_view name) {
       {"change_detection", "world changes"},
       {"change_hazard", "world changes"},
       {"world_change_categories", "world changes"},
+      {"merge_check", "merging"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -239,6 +244,11 @@ const std::vector<Accessor>& accessors() {
               1e-6, 0.5, &LearnerOptions::change_hazard),
       choice("world_change_categories", "what a world change does to the categories themselves",
              kWorldChangeCategoriesNames, &LearnerOptions::world_change_categories),
+      choice("merge_check",
+             "which pairs the merge check looks at after the weights moved: every pair, those "
+             "with a category the step touched, or every pair up to 129 categories and the "
+             "touched ones beyond",
+             kMergeCheckNames, &LearnerOptions::merge_check),
   };
   return table;
 }
@@ -279,6 +289,7 @@ const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection) { return kChange
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
+const EnumNames<MergeCheck, 3>& enumNames(MergeCheck) { return kMergeCheckNames; }
 const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity) {
   return kFeatureSimilarityNames;
 }
@@ -303,6 +314,7 @@ std::string_view toString(ChangeDetection value) { return kChangeDetectionNames.
 std::string_view toString(WorldChangeCategories value) {
   return kWorldChangeCategoriesNames.name(value);
 }
+std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
 std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
@@ -324,6 +336,7 @@ LearnerOptions LearnerOptions::reference() {
   options.theta_mn = 1.0;
   options.change_detection = ChangeDetection::Contradiction;
   options.world_change_categories = WorldChangeCategories::Keep;
+  options.merge_check = MergeCheck::AllPairs;
   return options;
 }
 

@@ -157,7 +157,7 @@ void Learner::Impl::weighWitnesses(std::size_t slot,
     if (theirs == Experience::None || theirs == Experience::Neutral) continue;
     if (theirs == Experience::Negative && received == Experience::Negative) continue;
     const bool agree = theirs == received;
-    const auto values = cache.at(slot, t);
+    const auto values = pairValues(slot, t);
     for (std::size_t f = 0; f < features; ++f) {
       // Agreeing categories lose what tells them apart; disagreeing ones what they share.
       if (agree ? values[f] > 0.0 : values[f] <= 0.0) continue;
@@ -279,7 +279,7 @@ void Learner::Impl::adaptWeights(std::size_t attribute,
 
 std::size_t Learner::Impl::mostResponsibleAttribute(std::size_t s, std::size_t t) const {
   // The attribute contributing most to the (weighted) similarity; the first on a tie.
-  const auto values = cache.at(s, t);
+  const auto values = pairValues(s, t);
   std::size_t best = 0;
   for (std::size_t a = 1; a < values.size(); ++a) {
     if (weights[a] * values[a] > weights[best] * values[best]) best = a;
@@ -289,12 +289,12 @@ std::size_t Learner::Impl::mostResponsibleAttribute(std::size_t s, std::size_t t
 
 std::size_t Learner::Impl::mostDifferentAttribute(std::size_t s, std::size_t t) const {
   // The attribute in which the two categories differ most: the lowest unweighted similarity.
-  const auto values = cache.at(s, t);
+  const auto values = pairValues(s, t);
   return static_cast<std::size_t>(std::min_element(values.begin(), values.end()) - values.begin());
 }
 
 double Learner::Impl::featureOnlySimilarity(std::size_t s, std::size_t t) const {
-  const auto values = cache.at(s, t);
+  const auto values = pairValues(s, t);
   double sum = 0.0, total = 0.0;
   for (std::size_t f = 0; f + 1 < values.size(); ++f) {
     sum += weights[f] * values[f];
@@ -340,7 +340,12 @@ bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
 
 std::pair<std::size_t, std::size_t> Learner::Impl::mergeCandidate() const {
   // Without a weight change only pairs touching a changed category can have crossed theta_mc,
-  // because every other pair was below it after the previous check.
+  // because every other pair was below it after the previous check. With merge_check =
+  // touched that is all it looks at, so a step costs the same whether the weights moved or not.
+  const bool every_pair =
+      weights_changed && (options.merge_check == MergeCheck::AllPairs ||
+                          (options.merge_check == MergeCheck::Bounded &&
+                           slots.size() - free_slots.size() <= kMergeCheckAllPairsUpTo));
   std::pair<std::size_t, std::size_t> best{kNoSlot, kNoSlot};
   double best_similarity = -std::numeric_limits<double>::infinity();
   auto consider = [&](std::size_t s, std::size_t t) {
@@ -359,7 +364,7 @@ std::pair<std::size_t, std::size_t> Learner::Impl::mergeCandidate() const {
       best_similarity = similarity;
     }
   };
-  if (weights_changed) {
+  if (every_pair) {
     for (std::size_t s = 0; s < slots.size(); ++s) {
       if (!alive[s]) continue;
       for (std::size_t t = s + 1; t < slots.size(); ++t) {
@@ -430,7 +435,7 @@ void Learner::Impl::runMergeLoop(RewardSummary& summary) {
     // With MergeAdaption::Differing only when the pair really differs in it.
     const std::size_t attribute = mostDifferentAttribute(keep, absorb);
     if (options.merge_adaption == MergeAdaption::Always ||
-        cache.at(keep, absorb)[attribute] <= 0.0) {
+        pairValues(keep, absorb)[attribute] <= 0.0) {
       adaptWeights(attribute, WeightCause::Merge, keep, absorb, summary);
     }
     mergeInto(keep, absorb);

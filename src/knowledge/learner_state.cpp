@@ -114,7 +114,7 @@ Result<Learner> Learner::fromState(LearnerState state) {
     m.alive.push_back(1);
     m.is_dirty.push_back(0);
   }
-  for (std::size_t s = 0; s < m.slots.size(); ++s) m.recomputeRow(s);
+  // The similarities are computed as steps read them (detail::SimilarityCache).
   return learner;
 }
 

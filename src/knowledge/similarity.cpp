@@ -34,6 +34,12 @@ double featureSimilarity(const std::vector<IntervalVector>& a,
                          std::int64_t objects_b,
                          FeatureSimilarity reading) {
   if (a.empty() || b.empty()) return 0.0;
+  if (reading != FeatureSimilarity::Expected && a.size() == 1 && b.size() == 1 &&
+      a[0].count == objects_a && b[0].count == objects_b) {
+    // One vector each, holding every object: P(c) = 1 on both sides, and the nearest-partner
+    // readings give 1 - Delta, to the last bit, at half the cost of the general path below.
+    return 1.0 - intervalDistance(a[0].bounds, b[0].bounds);
+  }
   const auto na = static_cast<double>(objects_a);
   const auto nb = static_cast<double>(objects_b);
   if (reading == FeatureSimilarity::Expected) {

@@ -2,52 +2,124 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <span>
+#include <cstdint>
 #include <vector>
 
 namespace hybridcat::knowledge::detail {
 
-/// Per-attribute similarities of every pair of category slots (attributes: the features, then
-/// experience). Weights are global and change often, so the unweighted values are kept and
-/// combined with the current weights on demand; only the rows of changed categories are
-/// recomputed. Capacity grows by doubling, so a step that creates no category allocates
-/// nothing here.
+/// Per-attribute similarities (the features, then experience) of a bounded number of category
+/// slots to every other slot: one row per cached slot. Weights are global and change often,
+/// so the unweighted values are kept and combined with the current weights on demand.
+///
+/// A step reads the rows of the few categories it touches. While every row fits in
+/// `budget_bytes`, every row is kept and none is computed twice, as with a matrix of every
+/// pair; beyond that the cache holds as many rows as fit (at least kMinRows), the least
+/// recently used giving way, so memory stays bounded where the matrix would grow with the
+/// square of the categories (8 GiB at 10,000). The owner fills a row it is given; the cache
+/// only keeps them.
 class SimilarityCache {
  public:
-  explicit SimilarityCache(std::size_t attributes) : attributes_(attributes) {}
+  static constexpr std::size_t kMinRows = 64;
 
-  std::size_t capacity() const { return capacity_; }
+  SimilarityCache(std::size_t attributes, std::size_t budget_bytes)
+      : attributes_(attributes), budget_bytes_(budget_bytes) {}
 
-  /// Makes room for slots [0, slots); keeps the values of existing slots.
+  std::size_t attributes() const { return attributes_; }
+
+  /// Makes room for slots [0, slots) in every row; keeps the values of existing slots.
+  /// Capacity grows by doubling, so a step that creates no category allocates nothing here.
   void reserve(std::size_t slots) {
     if (slots <= capacity_) return;
     std::size_t capacity = std::max<std::size_t>(capacity_ * 2, 16);
     while (capacity < slots) capacity *= 2;
-    std::vector<double> grown(capacity * capacity * attributes_, 0.0);
-    for (std::size_t s = 0; s < capacity_; ++s) {
-      std::copy_n(values_.begin() + static_cast<std::ptrdiff_t>(index(s, 0)),
-                  capacity_ * attributes_,
-                  grown.begin() + static_cast<std::ptrdiff_t>(s * capacity * attributes_));
-    }
-    values_ = std::move(grown);
     capacity_ = capacity;
+    max_rows_ = std::max(kMinRows, budget_bytes_ / (capacity_ * attributes_ * sizeof(double)));
+    row_of_slot_.resize(capacity_, kNone);
+    last_slot_ = kNoOwner;
+    if (rows_.size() > max_rows_) {
+      // Fewer, longer rows fit now; they are computed again as they are read.
+      rows_.clear();
+      spare_.clear();
+      std::fill(row_of_slot_.begin(), row_of_slot_.end(), kNone);
+      return;
+    }
+    for (Row& row : rows_) row.values.resize(capacity_ * attributes_, 0.0);
   }
 
-  std::span<double> at(std::size_t s, std::size_t t) {
-    return {values_.data() + index(s, t), attributes_};
+  /// The row of `slot`, or nullptr when it is not cached.
+  double* find(std::size_t slot) {
+    // Steps read one row many times in a row.
+    if (slot == last_slot_) return last_row_;
+    const std::uint32_t r = slot < row_of_slot_.size() ? row_of_slot_[slot] : kNone;
+    if (r == kNone) return nullptr;
+    rows_[r].last_used = ++clock_;
+    last_slot_ = slot;
+    last_row_ = rows_[r].values.data();
+    return last_row_;
   }
-  std::span<const double> at(std::size_t s, std::size_t t) const {
-    return {values_.data() + index(s, t), attributes_};
+
+  /// A row for `slot`, whose values the caller must fill: a row given up earlier, else a new
+  /// one, and in a full cache the least recently used.
+  double* claim(std::size_t slot) {
+    std::uint32_t r = kNone;
+    if (!spare_.empty()) {
+      r = spare_.back();
+      spare_.pop_back();
+    } else if (rows_.size() < max_rows_) {
+      r = static_cast<std::uint32_t>(rows_.size());
+      rows_.push_back({std::vector<double>(capacity_ * attributes_, 0.0), 0, 0});
+    } else {
+      r = 0;  // no spare row: every row has an owner
+      for (std::uint32_t i = 1; i < rows_.size(); ++i) {
+        if (rows_[i].last_used < rows_[r].last_used) r = i;
+      }
+      row_of_slot_[rows_[r].owner] = kNone;
+      if (rows_[r].owner == last_slot_) last_slot_ = kNoOwner;
+    }
+    rows_[r].owner = slot;
+    rows_[r].last_used = ++clock_;
+    row_of_slot_[slot] = r;
+    return rows_[r].values.data();
+  }
+
+  /// Forgets the row of `slot` (its category is gone); the storage is kept for the next claim,
+  /// so that steps which remove and create categories allocate nothing here.
+  void drop(std::size_t slot) {
+    if (slot >= row_of_slot_.size() || row_of_slot_[slot] == kNone) return;
+    const std::uint32_t r = row_of_slot_[slot];
+    row_of_slot_[slot] = kNone;
+    rows_[r].owner = kNoOwner;
+    spare_.push_back(r);
+    if (slot == last_slot_) last_slot_ = kNoOwner;
+  }
+
+  /// Calls f(owner slot, row) for every cached row.
+  template <typename F>
+  void forEachRow(F f) {
+    for (Row& row : rows_) {
+      if (row.owner != kNoOwner) f(row.owner, row.values.data());
+    }
   }
 
  private:
-  std::size_t index(std::size_t s, std::size_t t) const {
-    return (s * capacity_ + t) * attributes_;
-  }
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFU;
+  static constexpr std::size_t kNoOwner = static_cast<std::size_t>(-1);
+  struct Row {
+    std::vector<double> values;  // capacity_ x attributes_
+    std::size_t owner;
+    std::uint64_t last_used;
+  };
 
   std::size_t attributes_;
+  std::size_t budget_bytes_;
+  std::size_t max_rows_ = kMinRows;
   std::size_t capacity_ = 0;
-  std::vector<double> values_;
+  std::uint64_t clock_ = 0;
+  std::vector<Row> rows_;
+  std::vector<std::uint32_t> row_of_slot_;
+  std::vector<std::uint32_t> spare_;  // rows whose slot is gone
+  std::size_t last_slot_ = kNoOwner;  // the row find() gave last
+  double* last_row_ = nullptr;
 };
 
 }  // namespace hybridcat::knowledge::detail

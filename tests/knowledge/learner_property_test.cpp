@@ -64,6 +64,7 @@ LearnerOptions randomOptions(Rng& rng) {
   options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
   options.feature_similarity = static_cast<FeatureSimilarity>(rng.uniformIndex(3));
   options.analogy_rule = static_cast<AnalogyRule>(rng.uniformIndex(2));
+  options.merge_check = static_cast<MergeCheck>(rng.uniformIndex(3));
   return options;
 }
 
@@ -163,11 +164,18 @@ bool mayMerge(const Learner& learner, CategoryId i, CategoryId j) {
   return true;
 }
 
-// After a reward, the merge loop has run: no pair it may merge reaches theta_mc.
-void checkNoMergeLeft(const Learner& learner) {
+// After a reward, the merge loop has run: no pair it may merge reaches theta_mc. With
+// merge_check = touched (and bounded in a large graph) that holds for the pairs of a category
+// the step created or changed;
+// `home` is the object's category when the step touched it, else kNoCategory.
+void checkNoMergeLeft(const Learner& learner, CategoryId home) {
   const auto ids = learner.categoryIds();
+  const bool all_pairs = learner.options().merge_check == MergeCheck::AllPairs ||
+                         (learner.options().merge_check == MergeCheck::Bounded &&
+                          ids.size() <= kMergeCheckAllPairsUpTo);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     for (std::size_t j = i + 1; j < ids.size(); ++j) {
+      if (!all_pairs && ids[i] != home && ids[j] != home) continue;
       if (learner.similarity(ids[i], ids[j]) < learner.options().theta_mc) continue;
       ASSERT_FALSE(mayMerge(learner, ids[i], ids[j]))
           << "categories " << ids[i] << " and " << ids[j] << " should merge";
@@ -211,7 +219,9 @@ void runStream(const StreamSetup& setup, int steps, bool check, std::vector<Deci
       ASSERT_NE(home, nullptr);
       ASSERT_TRUE(fits(*home, learner.schema(), object));
       checkInvariants(learner, restarts ? held : learner.step());
-      checkNoMergeLeft(learner);
+      const bool touched =
+          decision.new_category || summary.experience_changed || summary.merges > 0;
+      checkNoMergeLeft(learner, touched ? summary.object_category : kNoCategory);
       if (::testing::Test::HasFatalFailure()) return;
     }
   }

@@ -56,6 +56,50 @@ TEST(LearnerState, RestoredLearnerContinuesIdentically) {
   }
 }
 
+// A graph of more categories than the learner keeps rows of similarities for: rows are given up
+// and computed again, and a restored learner, which starts with none, must still agree with the
+// original on every similarity and decision.
+TEST(LearnerState, GraphsBeyondTheCachedRowsContinueIdentically) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.theta_mc = 1.0;                                  // no merges: the graph grows
+  options.weight_evidence = WeightEvidence::EveryWitness;  // the weights move as well
+  Learner learner =
+      Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 5).value();
+  Rng inputs(9);
+  auto continuous = [&inputs] {
+    std::vector<double> v(6);
+    for (double& x : v) x = inputs.uniform01();
+    return v;
+  };
+  std::vector<std::vector<double>> seen;
+  while (learner.categoryCount() < 600 && seen.size() < 3000) {
+    seen.push_back(continuous());
+    const Decision d = learner.perceive(seen.back()).value();
+    const bool right = (seen.back()[0] > 0.5) == (d.action == 1);
+    ASSERT_TRUE(learner.reward(d, right ? Reward::Positive : Reward::Negative).ok());
+  }
+  ASSERT_GT(learner.categoryCount(), 300u);
+  Learner restored = Learner::fromState(learner.state()).value();
+  const auto ids = learner.categoryIds();
+  for (std::size_t i = 0; i < ids.size(); i += 7) {
+    for (std::size_t j = 0; j < ids.size(); j += 11) {
+      ASSERT_EQ(restored.similarity(ids[i], ids[j]), learner.similarity(ids[i], ids[j]));
+    }
+  }
+  // Objects seen before fit categories whose rows were given up long ago.
+  for (std::size_t k = 0; k < 400; ++k) {
+    const auto& object = seen[(k * 37) % seen.size()];
+    const Decision a = learner.perceive(object).value();
+    const Decision b = restored.perceive(object).value();
+    ASSERT_EQ(a, b) << k;
+    const Reward r = (a.action == 2) ? Reward::Positive : Reward::Negative;
+    ASSERT_TRUE(learner.reward(a, r).ok());
+    ASSERT_TRUE(restored.reward(b, r).ok());
+  }
+  EXPECT_EQ(snapshot(restored), snapshot(learner));
+  EXPECT_EQ(restored.state(), learner.state());
+}
+
 TEST(LearnerState, DamagedStatesAreRefused) {
   Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
                                     LearnerOptions::defaults(), 1)

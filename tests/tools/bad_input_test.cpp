@@ -14,6 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using hybridcat::test_support::CliOutput;
+using hybridcat::test_support::runCli;
 using hybridcat::test_support::runCliForErrors;
 
 fs::path scratch(const std::string& name) {
@@ -125,6 +126,18 @@ TEST(BadInput, CountsBeyondWhatMemoryHoldsAreRefusedWithTheReason) {
                 "is kept");
   expectRefusal("sort --permutations 100000000", 2,
                 "--permutations 100000000: at most 50000 orders in one run");
+}
+
+TEST(BadInput, SeedsBeyond64BitsAreRefusedNotClamped) {
+  // 2^64 would otherwise run as 2^64 - 1: another run than the one asked for.
+  expectRefusal("sort --seed 18446744073709551616", 2,
+                "--seed: '18446744073709551616' is beyond the largest 64-bit value");
+  expectRefusal("wcst --first-seed 99999999999999999999", 2,
+                "--first-seed: '99999999999999999999'");
+  expectRefusal("sort --seed -1", 2, "--seed: '-1' is not a whole number");
+  const CliOutput largest = runCli("sort --seed 18446744073709551615 --permutations 1");
+  EXPECT_EQ(largest.exit_code, 0) << largest.out;
+  EXPECT_NE(largest.out.find("seed 18446744073709551615"), std::string::npos) << largest.out;
 }
 
 }  // namespace

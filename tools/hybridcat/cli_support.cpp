@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -25,6 +27,22 @@ std::optional<Error> missingPath(const std::string& path, std::string_view optio
                      (directory ? "a file, not a folder" : "a folder, not a file")};
   }
   return std::nullopt;
+}
+
+const CLI::Validator& within64Bits() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [rest, status] = std::from_chars(text.data(), end, value);
+        if (status == std::errc::result_out_of_range) {
+          return "'" + text + "' is beyond the largest 64-bit value, 18446744073709551615";
+        }
+        if (status != std::errc() || rest != end) return "'" + text + "' is not a whole number";
+        return {};
+      },
+      "UINT64");
+  return validator;
 }
 
 std::optional<Error> countBeyond(std::size_t count,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -37,6 +38,10 @@ std::optional<Error> countBeyond(std::size_t count,
                                  std::string_view option,
                                  std::string_view what,
                                  std::string_view why);
+
+/// Checks that an integer option's text is a whole number within 64 bits: CLI11 itself would
+/// clamp 2^64 to 2^64 - 1 without a word, and a seed changed silently is another run.
+const CLI::Validator& within64Bits();
 
 /// Progress on stderr: "label: done/total", redrawn in place on a terminal, a line every 10%
 /// otherwise. Thread-safe.

@@ -357,6 +357,7 @@ void addPerceptionEvalCommand(CLI::App& app, Runner& runner) {
       ->capture_default_str()
       ->excludes(labels);
   command->add_option("--seed", o->seed, "seed of the held-out renders (without --labels)")
+      ->check(within64Bits())
       ->capture_default_str()
       ->excludes(labels);
   command->add_flag("--other", o->other, "include renders of unknown colors (without --labels)")

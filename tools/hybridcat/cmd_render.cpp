@@ -85,7 +85,9 @@ void addRenderCommand(CLI::App& app, Runner& runner) {
       "brown) under varied light, pose and background, with labels.csv for perception-eval");
   command->add_option("--out,-o", o->output, "directory to write")->required();
   command->add_option("--count,-n", o->count, "number of images")->capture_default_str();
-  command->add_option("--seed", o->seed, "seed of the scenes")->capture_default_str();
+  command->add_option("--seed", o->seed, "seed of the scenes")
+      ->check(within64Bits())
+      ->capture_default_str();
   command->add_option("--width", o->width, "image width in pixels")->capture_default_str();
   command->add_option("--height", o->height, "image height in pixels")->capture_default_str();
   command

@@ -89,6 +89,7 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
   command->add_option("--out,-o", o->output, "directory for color_mlp.yml and shape_mlp.yml")
       ->capture_default_str();
   command->add_option("--seed", o->training.seed, "seed of the training scenes")
+      ->check(within64Bits())
       ->capture_default_str();
   command->add_option("--scenes", o->training.scenes, "training scenes to render")
       ->capture_default_str()

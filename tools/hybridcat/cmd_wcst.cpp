@@ -196,6 +196,7 @@ void addWcstCommand(CLI::App& app, Runner& runner) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--first-seed", o->first_seed, "seed of the first test")
+      ->check(within64Bits())
       ->capture_default_str();
   command->add_option("--cap", o->cap,
                       "cards after which a test ends unfinished (default: 1000 for paper, 128 "

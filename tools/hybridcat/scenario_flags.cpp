@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli_support.h"
 #include "hybridcat/eval/sorting/task_family.h"
 
 namespace hybridcat::cli {
@@ -63,6 +64,7 @@ void addScenarioFlags(CLI::App& command, ScenarioFlags& flags) {
                   "task family (" + families + "; docs/results.md, \"Task families\")")
       ->capture_default_str();
   command.add_option("--seed", flags.seed, "seed of the objects, their orders and the learners")
+      ->check(within64Bits())
       ->capture_default_str();
   addPerceptionFlags(command, flags.perception, "images variant: ");
 }

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <tuple>
 
+#include "cli_support.h"
 #include "hybridcat/eval/builtin_tasks.h"
 
 namespace hybridcat::cli {
@@ -30,7 +31,9 @@ void addStoreFlags(CLI::App& command, StoreFlags& flags) {
                   "features and actions of a new store: sorting or wcst (a --stream "
                   "defines its own)")
       ->capture_default_str();
-  command.add_option("--seed", flags.seed, "seed of a new store's learner")->capture_default_str();
+  command.add_option("--seed", flags.seed, "seed of a new store's learner")
+      ->check(within64Bits())
+      ->capture_default_str();
   addLearnerFlags(command, flags.learner);
   command
       .add_option("--wait", flags.wait_seconds,

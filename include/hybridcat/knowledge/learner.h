@@ -38,10 +38,12 @@ namespace hybridcat::knowledge {
 /// Bad input (wrong length, NaN, values outside [0, 1], an unknown action, a stale decision)
 /// returns an Error and leaves the learner unchanged. The same seed and inputs give the same
 /// run. Similarities are cached per attribute and combined with the current weights, so a
-/// step recomputes only the rows of the categories it changed, and a step that changes no
-/// structure allocates no memory.
+/// step recomputes only the similarities of the categories it changed, and a step that changes
+/// no structure allocates no memory. Beyond a few thousand categories only the most recently
+/// read categories' similarities are kept (docs/algorithm.md, D39), so memory grows linearly.
 ///
-/// A Learner is a value: copying it copies the whole knowledge (useful for undo).
+/// A Learner is a value: copying it copies the whole knowledge (useful for undo). It is used by
+/// one thread at a time: even its const functions may fill the similarity cache.
 class Learner {
  public:
   /// Validates the options; `seed` drives every random choice.

@@ -90,6 +90,21 @@ enum class WorldChangeCategories {
             ///< grouped so they keep acting alike; the object starts the graph anew (D38)
 };
 
+/// Which pairs of categories the merge check looks at after a reward (paper: Reward Processing
+/// and Knowledge Generalization).
+enum class MergeCheck {
+  AllPairs,  ///< every pair, whenever the weights moved: "as long as object categories exist
+             ///< whose similarity is greater than or equal to theta_mc, these are merged"
+  Touched,   ///< only pairs with a category the step created or changed; a pair that a weight
+             ///< change alone lifted to theta_mc merges once one of them is touched (D39)
+  Bounded,   ///< all-pairs while the graph holds at most kMergeCheckAllPairsUpTo categories,
+             ///< touched beyond, so that a step's cost grows linearly with the categories
+};
+
+/// With merge_check = bounded: the largest graph whose every pair is checked after a weight
+/// change (its pairs cost at most 64 times its categories).
+inline constexpr std::size_t kMergeCheckAllPairsUpTo = 129;
+
 /// What a world change (see WorldChange) does to the feature weights.
 enum class WorldChangeWeights {
   Keep,      ///< they stay: the feature that decided the old rule keeps deciding analogies
@@ -175,6 +190,7 @@ const EnumNames<WorldChange, 2>& enumNames(WorldChange);
 const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights);
 const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
+const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<WeightEvidence, 3>& enumNames(WeightEvidence);
 const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity);
 const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule);
@@ -196,6 +212,7 @@ std::string_view toString(WeightEvidence value);
 std::string_view toString(WorldChangeWeights value);
 std::string_view toString(ChangeDetection value);
 std::string_view toString(WorldChangeCategories value);
+std::string_view toString(MergeCheck value);
 
 /// Everything that shapes a learner's behaviour: the paper's four parameters and the readings
 /// of the points the paper leaves open. Field defaults are hybridcat's defaults; see
@@ -245,6 +262,7 @@ struct LearnerOptions {
   /// (1 - change_hazard) / change_hazard; in (0, 0.5].
   double change_hazard = 0.01;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
+  MergeCheck merge_check = MergeCheck::Bounded;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();
