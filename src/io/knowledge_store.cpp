@@ -376,6 +376,16 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path,
                                              std::to_string(kVersion) +
                                              "); upgrade hybridcat. The file was left unchanged"};
   }
+  {
+    // The episode log is what replay, history and exactly-once steps stand on; a store that
+    // lost it is damaged even where the knowledge tables read.
+    Statement episodes(impl->db,
+                       "SELECT id, time, source, features, decision, performed, reward, events, "
+                       "correct_action FROM episodes LIMIT 0");
+    if (!episodes.prepared()) {
+      return refuse(std::string("damaged: no episode log (") + sqlite3_errmsg(impl->db) + ")");
+    }
+  }
   auto initial = parseKnowledge(initial_text, path + " (initial state)");
   if (!initial) return refuse(initial.error().message);
   auto base = base_text.empty() ? initial : parseKnowledge(base_text, path + " (imported state)");

@@ -1,6 +1,7 @@
 #include "hybridcat/io/knowledge_store.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -267,6 +268,30 @@ TEST(KnowledgeStore, DamagedTruncatedAndForeignFilesAreRefusedUntouched) {
       EXPECT_NE(store.error().message.find(path.string()), std::string::npos);
     }
     EXPECT_EQ(contents(path), data) << name << " was modified";
+  }
+}
+
+TEST(KnowledgeStore, AStoreWithoutItsEpisodeLogIsRefusedAsDamaged) {
+  const auto dir = scratch("no_episodes");
+  const std::string path = (dir / "kb.db").string();
+  {
+    Learner learner = freshLearner();
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    Rng rng(1);
+    learnAndStore(learner, store, rng, 5);
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "DROP TABLE episodes", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  const std::string bytes = contents(path);
+  for (const StoreAccess access : {StoreAccess::ReadOnly, StoreAccess::ReadWrite}) {
+    auto store = KnowledgeStore::open(path, access);
+    ASSERT_FALSE(store.ok());
+    EXPECT_EQ(store.error().code, ErrorCode::InvalidInput);
+    EXPECT_NE(store.error().message.find("damaged: no episode log"), std::string::npos)
+        << store.error().message;
+    EXPECT_EQ(contents(path), bytes);
   }
 }
 
