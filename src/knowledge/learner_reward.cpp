@@ -341,7 +341,8 @@ bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
 std::pair<std::size_t, std::size_t> Learner::Impl::mergeCandidate() const {
   // Without a weight change only pairs touching a changed category can have crossed theta_mc,
   // because every other pair was below it after the previous check. With merge_check =
-  // touched that is all it looks at, so a step costs the same whether the weights moved or not.
+  // touched, and bounded in a graph of more than kMergeCheckAllPairsUpTo categories, that is
+  // all it looks at, so a step costs the same whether the weights moved or not.
   const bool every_pair =
       weights_changed && (options.merge_check == MergeCheck::AllPairs ||
                           (options.merge_check == MergeCheck::Bounded &&
