@@ -88,7 +88,7 @@ target_link_libraries(io_tests PRIVATE SQLite::SQLite3)
 if(HYBRIDCAT_BUILD_TOOLS)
   find_package(nlohmann_json CONFIG REQUIRED)
   hybridcat_add_test_suite(cli_tests tools/bad_input_test.cpp tools/cli_test.cpp
-                           tools/perception_cli_test.cpp tools/session_images_test.cpp
+                           tools/exit_codes_test.cpp tools/perception_cli_test.cpp tools/session_images_test.cpp
                            tools/session_test.cpp)
   target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_tests PRIVATE HYBRIDCAT_CLI="$<TARGET_FILE:hybridcat_cli>"

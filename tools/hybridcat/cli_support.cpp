@@ -29,6 +29,13 @@ std::optional<Error> missingPath(const std::string& path, std::string_view optio
   return std::nullopt;
 }
 
+std::optional<Error> createOutputDirectory(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) return Error{ErrorCode::IoError, path + ": cannot create (" + ec.message() + ")"};
+  return std::nullopt;
+}
+
 const CLI::Validator& within64Bits() {
   static const CLI::Validator validator(
       [](std::string& text) -> std::string {

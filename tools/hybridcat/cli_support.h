@@ -31,6 +31,11 @@ enum class PathKind { File, Directory };
 /// otherwise an IoError naming the option and the path.
 std::optional<Error> missingPath(const std::string& path, std::string_view option, PathKind kind);
 
+/// Creates the folder a command writes into (and its parents); an IoError naming it when that
+/// fails. Commands call it before their work, so that a folder that cannot be made is said at
+/// once and not after a long run.
+std::optional<Error> createOutputDirectory(const std::string& path);
+
 /// nullopt when `count` is at most `limit`; otherwise an error saying that `option` allows
 /// `limit` `what` in one run, and why (`why`: what each one keeps in memory, and what to do).
 std::optional<Error> countBeyond(std::size_t count,

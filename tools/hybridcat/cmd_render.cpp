@@ -39,9 +39,7 @@ int runRenderCommand(const RenderOptions& o) {
   if (!palette) return reportError(palette.error());
   scene.palette = *palette;
   if (auto error = scene.validate()) return reportError(*error);
-  std::error_code ec;
-  std::filesystem::create_directories(o.output, ec);
-  if (ec) return reportError({ErrorCode::IoError, o.output + ": cannot create: " + ec.message()});
+  if (auto error = createOutputDirectory(o.output)) return reportError(*error);
   const std::filesystem::path directory(o.output);
   std::ofstream labels(directory / "labels.csv");
   labels << "file,color,shape,object,color_range,background,elongated" << (o.masks ? ",mask" : "")

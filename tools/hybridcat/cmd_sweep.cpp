@@ -76,6 +76,7 @@ int runSweepCommand(const SweepCommandOptions& o) {
   options.base.threads = o.threads;
   options.base.keep_steps = false;
 
+  if (auto error = createOutputDirectory(o.out)) return reportError(*error);
   Progress progress("sweep runs", !o.quiet);
   auto cells = eval::sorting::runSweep(
       options, [&progress](std::size_t d, std::size_t t) { progress(d, t); });

@@ -42,9 +42,7 @@ int runTrainCommand(TrainOptions o) {
     // The file's name only: where the set lies must not change the model files.
     o.training.photos_source = std::filesystem::path(o.photos).filename().string();
   }
-  std::error_code ec;
-  std::filesystem::create_directories(o.output, ec);
-  if (ec) return reportError({ErrorCode::IoError, o.output + ": cannot create: " + ec.message()});
+  if (auto error = createOutputDirectory(o.output)) return reportError(*error);
   Progress progress("render and extract", !o.quiet);
   auto trained = eval::perception::trainPerceptionModels(o.training, std::ref(progress));
   if (!trained) return reportError(trained.error());

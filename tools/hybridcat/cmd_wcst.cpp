@@ -92,6 +92,9 @@ int runWcst(const WcstOptions& o) {
   options.learner = *learner;
   options.keep_trials = false;
 
+  if (!o.plot.empty()) {
+    if (auto error = createOutputDirectory(o.plot)) return reportError(*error);
+  }
   Progress progress("wcst", !o.quiet && o.seeds >= 20);
   auto tests = runTests(options, o.first_seed, o.seeds, o.threads,
                         [&progress](std::size_t d, std::size_t t) { progress(d, t); });

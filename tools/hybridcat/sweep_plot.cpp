@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_support.h"
 #include "gnuplot.h"
 
 namespace hybridcat::cli {
@@ -24,9 +25,7 @@ Status writeSweepOutputs(const std::string& directory,
                          const std::vector<eval::sorting::SweepCell>& cells,
                          const Provenance& provenance) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec) return Error{ErrorCode::IoError, directory + ": cannot create (" + ec.message() + ")"};
+  if (auto error = createOutputDirectory(directory)) return *error;
   const fs::path dir(directory);
 
   {

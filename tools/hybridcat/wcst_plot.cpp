@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli_support.h"
 #include "gnuplot.h"
 
 namespace hybridcat::cli {
@@ -10,9 +11,7 @@ namespace hybridcat::cli {
 Status writeWcstPlots(const std::string& directory, const eval::wcst::TestRecord& test) {
   namespace fs = std::filesystem;
   using namespace eval::wcst;
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec) return Error{ErrorCode::IoError, directory + ": cannot create (" + ec.message() + ")"};
+  if (auto error = createOutputDirectory(directory)) return *error;
   const fs::path dir(directory);
   if (test.weights.empty() || test.weights.front().empty()) {
     return Error{ErrorCode::InvalidArgument, "plots need a learner test with its trials kept"};
