@@ -222,6 +222,49 @@ ActionId Learner::Impl::unclaimedAction(std::size_t slot, bool& found) {
 
 bool Learner::Impl::voteForAction(std::size_t slot, Decision& decision) {
   const Category& category = slots[slot];
+  tallyVotes(slot);
+  ActionId best = actions.size();
+  for (ActionId a = 0; a < actions.size(); ++a) {
+    if (category.experiences[a] == Experience::Negative || best_voter[a].second == kNoSlot) {
+      continue;
+    }
+    if (votes[a] > 0.0 && (best == actions.size() || votes[a] > votes[best])) best = a;
+  }
+  if (best == actions.size()) return false;
+  const std::size_t lender = best_voter[best].second;
+  decision.action = best;
+  decision.rule = SelectionRule::Analogy;
+  decision.analogy = slots[lender].id;
+  decision.analogy_similarity = combined(slot, lender);
+  return true;
+}
+
+ActionId Learner::Impl::bestVotedUntried(std::size_t slot, bool& found) {
+  // As unclaimed-first, an action no other category needs comes first; but among those (or
+  // among all, when every action is claimed) the votes still say which actions the categories
+  // alike to the object failed with, and the least failed (highest score) are taken.
+  const auto& experiences = slots[slot].experiences;
+  auto claimed = [&](ActionId a) {
+    for (std::size_t t = 0; t < slots.size(); ++t) {
+      if (alive[t] && t != slot && slots[t].experiences[a] == Experience::Positive) return true;
+    }
+    return false;
+  };
+  bool unclaimed_left = false;
+  for (ActionId a = 0; a < actions.size(); ++a) {
+    unclaimed_left |= experiences[a] != Experience::Negative && !claimed(a);
+  }
+  auto eligible = [&](ActionId a) {
+    return experiences[a] != Experience::Negative && !(unclaimed_left && claimed(a));
+  };
+  double best = -std::numeric_limits<double>::infinity();
+  for (ActionId a = 0; a < actions.size(); ++a) {
+    if (eligible(a)) best = std::max(best, votes[a]);
+  }
+  return uniformAction([&](ActionId a) { return eligible(a) && votes[a] == best; }, found);
+}
+
+void Learner::Impl::tallyVotes(std::size_t slot) {
   votes.assign(actions.size(), 0.0);
   best_voter.assign(actions.size(), {0.0, kNoSlot});
   for (std::size_t t = 0; t < slots.size(); ++t) {
@@ -244,20 +287,6 @@ bool Learner::Impl::voteForAction(std::size_t slot, Decision& decision) {
       }
     }
   }
-  ActionId best = actions.size();
-  for (ActionId a = 0; a < actions.size(); ++a) {
-    if (category.experiences[a] == Experience::Negative || best_voter[a].second == kNoSlot) {
-      continue;
-    }
-    if (votes[a] > 0.0 && (best == actions.size() || votes[a] > votes[best])) best = a;
-  }
-  if (best == actions.size()) return false;
-  const std::size_t lender = best_voter[best].second;
-  decision.action = best;
-  decision.rule = SelectionRule::Analogy;
-  decision.analogy = slots[lender].id;
-  decision.analogy_similarity = combined(slot, lender);
-  return true;
 }
 
 void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
@@ -313,6 +342,14 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
     }
   }
   // Rule 3: a random action that has not failed with this category.
+  if (options.untried_choice == UntriedChoice::LeastFailed) {
+    if (options.analogy_rule != AnalogyRule::EvidenceVote) tallyVotes(slot);
+    decision.action = bestVotedUntried(slot, found);
+    if (found) {
+      decision.rule = SelectionRule::Untried;
+      return;
+    }
+  }
   if (options.untried_choice == UntriedChoice::UnclaimedFirst) {
     decision.action = unclaimedAction(slot, found);
     if (found) {

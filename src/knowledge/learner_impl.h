@@ -86,6 +86,8 @@ struct Learner::Impl {
   ActionId unclaimedAction(std::size_t slot, bool& found);
   /// Rule 2 as analogy_rule = evidence-vote; false when no action scores above 0.
   bool voteForAction(std::size_t slot, Decision& decision);
+  void tallyVotes(std::size_t slot);
+  ActionId bestVotedUntried(std::size_t slot, bool& found);
   /// A uniformly drawn action among those `eligible` accepts; `found` is false when none is.
   template <typename Eligible>
   ActionId uniformAction(Eligible eligible, bool& found) {

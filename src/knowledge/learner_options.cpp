@@ -21,9 +21,11 @@ constexpr EnumNames<SharedNegative, 2> kSharedNegativeNames{
 constexpr EnumNames<DistinctPositives, 2> kDistinctPositivesNames{
     "distinct_positives",
     {{{DistinctPositives::Ignore, "ignore"}, {DistinctPositives::Disagreement, "disagreement"}}}};
-constexpr EnumNames<UntriedChoice, 2> kUntriedChoiceNames{
+constexpr EnumNames<UntriedChoice, 3> kUntriedChoiceNames{
     "untried_choice",
-    {{{UntriedChoice::Uniform, "uniform"}, {UntriedChoice::UnclaimedFirst, "unclaimed-first"}}}};
+    {{{UntriedChoice::Uniform, "uniform"},
+      {UntriedChoice::UnclaimedFirst, "unclaimed-first"},
+      {UntriedChoice::LeastFailed, "least-failed"}}}};
 constexpr EnumNames<MergeAdaption, 2> kMergeAdaptionNames{
     "merge_adaption",
     {{{MergeAdaption::Always, "always"}, {MergeAdaption::Differing, "differing"}}}};
@@ -51,6 +53,9 @@ constexpr EnumNames<MergeCheck, 3> kMergeCheckNames{"merge_check",
                                                     {{{MergeCheck::AllPairs, "all-pairs"},
                                                       {MergeCheck::Touched, "touched"},
                                                       {MergeCheck::Bounded, "bounded"}}}};
+constexpr EnumNames<MergeSpan, 2> kMergeSpanNames{
+    "merge_span",
+    {{{MergeSpan::AnyFeatures, "any-features"}, {MergeSpan::OneFeature, "one-feature"}}}};
 constexpr EnumNames<WeightEvidence, 3> kWeightEvidenceNames{
     "weight_evidence",
     {{{WeightEvidence::PaperCases, "paper-cases"},
@@ -128,6 +133,7 @@ std::string groupOf(std::string_view name) {
       {"change_hazard", "world changes"},
       {"world_change_categories", "world changes"},
       {"merge_check", "merging"},
+      {"merge_span", "merging"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -249,6 +255,10 @@ const std::vector<Accessor>& accessors() {
              "with a category the step touched, or every pair up to 129 categories and the "
              "touched ones beyond",
              kMergeCheckNames, &LearnerOptions::merge_check),
+      choice("merge_span",
+             "whether a pair that differs in two features or more may merge (merged, it would "
+             "admit every combination of their features)",
+             kMergeSpanNames, &LearnerOptions::merge_span),
   };
   return table;
 }
@@ -276,7 +286,7 @@ const EnumNames<SharedNegative, 2>& enumNames(SharedNegative) { return kSharedNe
 const EnumNames<DistinctPositives, 2>& enumNames(DistinctPositives) {
   return kDistinctPositivesNames;
 }
-const EnumNames<UntriedChoice, 2>& enumNames(UntriedChoice) { return kUntriedChoiceNames; }
+const EnumNames<UntriedChoice, 3>& enumNames(UntriedChoice) { return kUntriedChoiceNames; }
 const EnumNames<MergeAdaption, 2>& enumNames(MergeAdaption) { return kMergeAdaptionNames; }
 const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom) { return kAnalogyFromNames; }
 const EnumNames<Contradiction, 3>& enumNames(Contradiction) { return kContradictionNames; }
@@ -290,6 +300,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck) { return kMergeCheckNames; }
+const EnumNames<MergeSpan, 2>& enumNames(MergeSpan) { return kMergeSpanNames; }
 const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity) {
   return kFeatureSimilarityNames;
 }
@@ -315,6 +326,7 @@ std::string_view toString(WorldChangeCategories value) {
   return kWorldChangeCategoriesNames.name(value);
 }
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
+std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value); }
 std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
@@ -337,6 +349,7 @@ LearnerOptions LearnerOptions::reference() {
   options.change_detection = ChangeDetection::Contradiction;
   options.world_change_categories = WorldChangeCategories::Keep;
   options.merge_check = MergeCheck::AllPairs;
+  options.merge_span = MergeSpan::AnyFeatures;
   return options;
 }
 

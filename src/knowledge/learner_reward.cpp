@@ -313,6 +313,16 @@ bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
     b_positive |= b[action] == Experience::Positive;
     shared_positive |= a[action] == Experience::Positive && b[action] == Experience::Positive;
   }
+  if (options.merge_span == MergeSpan::OneFeature) {
+    // Merged, the category would hold every combination of its parts' vectors: a pair that
+    // differs in two features would admit objects that neither held.
+    const auto values = pairValues(s, t);
+    std::size_t differing = 0;
+    for (std::size_t f = 0; f + 1 < values.size(); ++f) {
+      if (values[f] <= 0.0) ++differing;
+    }
+    if (differing > 1) return false;
+  }
   switch (options.merge_evidence) {
     case MergeEvidence::Similarity:
       break;

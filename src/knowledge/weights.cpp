@@ -50,13 +50,16 @@ bool Weights::shareFeatures(std::span<const double> shares) {
     share_total += shares[i];
   }
   if (!(share_total > 0.0)) return false;
+  // A change below 1e-12 is rounding, and is not made: weights that move without being
+  // reported as moved would let pairs cross a threshold unchecked (the merge check looks at
+  // every pair only after a reported change).
   bool changed = false;
   for (std::size_t i = 0; i < features; ++i) {
-    const double value = feature_total * shares[i] / share_total;
-    changed |= std::abs(value - values_[i]) > 1e-12;
-    values_[i] = value;
+    changed |= std::abs(feature_total * shares[i] / share_total - values_[i]) > 1e-12;
   }
-  return changed;
+  if (!changed) return false;
+  for (std::size_t i = 0; i < features; ++i) values_[i] = feature_total * shares[i] / share_total;
+  return true;
 }
 
 bool Weights::assign(std::span<const double> values) {

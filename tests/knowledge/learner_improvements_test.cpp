@@ -74,6 +74,47 @@ TEST(UntriedChoice, UniformSometimesPicksAClaimedAction) {
   EXPECT_GT(claimed, 0);
 }
 
+// A reddish apple unlike every category but two red apples that failed with the toy box and
+// the bin: there is no analogy (nothing positive), and every action is unclaimed. Least-failed
+// takes the basket, which those alike to it did not rule out; unclaimed-first draws any.
+TEST(UntriedChoice, LeastFailedAvoidsWhatAlikeCategoriesFailedWith) {
+  const std::vector<double> reddish_apple{0.6, 0.4, 0.0, 0.0, 1.0, 0.0};
+  auto decide = [&](UntriedChoice choice, std::uint64_t seed) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.untried_choice = choice;
+    Learner learner = make(options, seed);
+    for (ActionId failed : {kToyBox, kRubbishBin}) {
+      Decision d = learner.perceive(kRedApple).value();
+      d.action = failed;
+      EXPECT_TRUE(learner.reward(d, Reward::Negative).ok());
+    }
+    return learner.perceive(reddish_apple).value();
+  };
+  int elsewhere = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Decision least_failed = decide(UntriedChoice::LeastFailed, seed);
+    EXPECT_TRUE(least_failed.new_category);
+    EXPECT_EQ(least_failed.rule, SelectionRule::Untried);
+    EXPECT_EQ(least_failed.action, kFruitBasket) << "seed " << seed;
+    elsewhere += decide(UntriedChoice::UnclaimedFirst, seed).action != kFruitBasket;
+  }
+  EXPECT_GT(elsewhere, 0);
+}
+
+// A red apple and a green block, both rewarded for the basket, differ in color and shape:
+// merged, the category would admit red blocks and green apples that neither held.
+TEST(MergeSpan, OneFeatureRefusesAPairThatDiffersInTwoFeatures) {
+  for (MergeSpan span : {MergeSpan::AnyFeatures, MergeSpan::OneFeature}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.merge_span = span;
+    options.theta_mc = -1.0;  // every pair reaches the threshold: only merge_span can refuse
+    Learner learner = make(options, 2);
+    teach(learner, kRedApple, kFruitBasket);
+    teach(learner, kGreenBlock, kFruitBasket);
+    EXPECT_EQ(learner.categoryCount(), span == MergeSpan::OneFeature ? 2u : 1u);
+  }
+}
+
 // Two near-identical red apples merge: under `differing` that says nothing about which
 // attribute matters and leaves the weights alone; `always` lowers one.
 TEST(MergeAdaption, NearIdenticalMergeKeepsWeightsUnderDiffering) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <vector>
@@ -65,6 +66,8 @@ LearnerOptions randomOptions(Rng& rng) {
   options.feature_similarity = static_cast<FeatureSimilarity>(rng.uniformIndex(3));
   options.analogy_rule = static_cast<AnalogyRule>(rng.uniformIndex(2));
   options.merge_check = static_cast<MergeCheck>(rng.uniformIndex(3));
+  options.untried_choice = static_cast<UntriedChoice>(rng.uniformIndex(3));
+  options.merge_span = static_cast<MergeSpan>(rng.uniformIndex(2));
   return options;
 }
 
@@ -122,8 +125,8 @@ void checkInvariants(const Learner& learner, std::uint64_t objects_counted) {
   }
 }
 
-// Whether the options let the pair merge apart from theta_mc (LearnerOptions::merge_conflict,
-// merge_evidence), computed here from the categories alone.
+// Whether the options let the pair merge apart from theta_mc (LearnerOptions::merge_span,
+// merge_conflict, merge_evidence), computed here from the categories alone.
 bool mayMerge(const Learner& learner, CategoryId i, CategoryId j) {
   const LearnerOptions& options = learner.options();
   const auto& a = learner.findCategory(i)->experiences;
@@ -134,6 +137,12 @@ bool mayMerge(const Learner& learner, CategoryId i, CategoryId j) {
     a_positive |= a[k] == Experience::Positive;
     b_positive |= b[k] == Experience::Positive;
     shared |= a[k] == Experience::Positive && b[k] == Experience::Positive;
+  }
+  if (options.merge_span == MergeSpan::OneFeature) {
+    const auto values = learner.attributeSimilarities(i, j);
+    const auto differing =
+        std::count_if(values.begin(), values.end() - 1, [](double value) { return value <= 0.0; });
+    if (differing > 1) return false;
   }
   if (options.merge_evidence == MergeEvidence::SharedPositive && !shared) {
     if (a_positive && b_positive) return false;

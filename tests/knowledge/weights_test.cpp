@@ -73,6 +73,18 @@ TEST(Weights, ShareFeaturesKeepsTheirSumAndTheExperienceWeight) {
   EXPECT_NEAR(weights[0], 1.875, 1e-12);
 }
 
+// A share that differs only by rounding is not written: the weights are exactly as before,
+// since a change that reports no change would let similarities move unchecked.
+TEST(Weights, ShareFeaturesWithinRoundingLeavesTheWeightsExactly) {
+  Weights weights(2);
+  const std::vector<double> almost_all{1.0, 1e-15};
+  EXPECT_TRUE(weights.shareFeatures(almost_all));
+  const std::vector<double> before(weights.values().begin(), weights.values().end());
+  const std::vector<double> all{1.0, 1e-17};
+  EXPECT_FALSE(weights.shareFeatures(all));
+  EXPECT_EQ(std::vector<double>(weights.values().begin(), weights.values().end()), before);
+}
+
 TEST(Weights, AssignChecksTheInvariant) {
   Weights weights(1);
   EXPECT_TRUE(weights.assign(std::vector<double>{0.5, 1.5}));

@@ -47,6 +47,11 @@ enum class UntriedChoice {
   UnclaimedFirst,  ///< uniformly among those no other category has a positive experience
                    ///< with, if any: an object unlike every known category (no analogy) is
                    ///< more likely to need an action no known category needs
+  LeastFailed,     ///< as unclaimed-first, but among the unclaimed actions (or among all,
+                   ///< when every action is claimed) those the categories alike to the object
+                   ///< failed with least: the evidence vote's highest score (D31). An object
+                   ///< too unlike the known categories for an analogy still shows which
+                   ///< actions they ruled out (D40)
 };
 
 /// What a positive reward against a kept negative (or the reverse) does.
@@ -99,6 +104,18 @@ enum class MergeCheck {
              ///< change alone lifted to theta_mc merges once one of them is touched (D39)
   Bounded,   ///< all-pairs while the graph holds at most kMergeCheckAllPairsUpTo categories,
              ///< touched beyond, so that a step's cost grows linearly with the categories
+};
+
+/// Which pairs may merge, by how many features they differ in (paper: Reward Processing and
+/// Knowledge Generalization). A category keeps, per feature, a set of interval vectors, and an
+/// object fits it when each of its features fits one of them, so a merged category admits every
+/// combination of its parts' vectors.
+enum class MergeSpan {
+  AnyFeatures,  ///< any pair that reaches theta_mc, as the paper says
+  OneFeature,   ///< not a pair that differs (per-feature similarity <= 0) in two features or
+                ///< more: merged, it would admit objects that neither held (a red apple and a
+                ///< green block merged admit red blocks), and a rule that crosses two features
+                ///< ("red and round") could no longer be kept apart (D41)
 };
 
 /// With merge_check = bounded: the largest graph whose every pair is checked after a weight
@@ -182,7 +199,7 @@ enum class AnalogyRule {
 const EnumNames<FitTieRule, 3>& enumNames(FitTieRule);
 const EnumNames<SharedNegative, 2>& enumNames(SharedNegative);
 const EnumNames<DistinctPositives, 2>& enumNames(DistinctPositives);
-const EnumNames<UntriedChoice, 2>& enumNames(UntriedChoice);
+const EnumNames<UntriedChoice, 3>& enumNames(UntriedChoice);
 const EnumNames<MergeAdaption, 2>& enumNames(MergeAdaption);
 const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom);
 const EnumNames<Contradiction, 3>& enumNames(Contradiction);
@@ -191,6 +208,7 @@ const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights);
 const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
+const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
 const EnumNames<WeightEvidence, 3>& enumNames(WeightEvidence);
 const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity);
 const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule);
@@ -213,6 +231,7 @@ std::string_view toString(WorldChangeWeights value);
 std::string_view toString(ChangeDetection value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(MergeCheck value);
+std::string_view toString(MergeSpan value);
 
 /// Everything that shapes a learner's behaviour: the paper's four parameters and the readings
 /// of the points the paper leaves open. Field defaults are hybridcat's defaults; see
@@ -239,7 +258,7 @@ struct LearnerOptions {
   SharedNegative shared_negative = SharedNegative::NoEvidence;
   DistinctPositives distinct_positives = DistinctPositives::Disagreement;
   MergeConflict merge_conflict = MergeConflict::RefuseDistinct;
-  UntriedChoice untried_choice = UntriedChoice::UnclaimedFirst;
+  UntriedChoice untried_choice = UntriedChoice::LeastFailed;
   MergeAdaption merge_adaption = MergeAdaption::Differing;
   AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
   Contradiction contradiction = Contradiction::OverwriteRepeated;
@@ -263,6 +282,7 @@ struct LearnerOptions {
   double change_hazard = 0.01;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   MergeCheck merge_check = MergeCheck::Bounded;
+  MergeSpan merge_span = MergeSpan::AnyFeatures;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();
