@@ -208,16 +208,22 @@ ActionId Learner::Impl::randomAction(std::size_t slot, bool avoid_negative, bool
       [&](ActionId a) { return !avoid_negative || experiences[a] != Experience::Negative; }, found);
 }
 
+bool Learner::Impl::claimedByOthers(std::size_t slot, ActionId action) const {
+  for (std::size_t t = 0; t < slots.size(); ++t) {
+    if (alive[t] && t != slot && slots[t].experiences[action] == Experience::Positive) {
+      return true;
+    }
+  }
+  return false;
+}
+
 ActionId Learner::Impl::unclaimedAction(std::size_t slot, bool& found) {
   const auto& experiences = slots[slot].experiences;
-  auto claimed = [&](ActionId a) {
-    for (std::size_t t = 0; t < slots.size(); ++t) {
-      if (alive[t] && t != slot && slots[t].experiences[a] == Experience::Positive) return true;
-    }
-    return false;
-  };
   return uniformAction(
-      [&](ActionId a) { return experiences[a] != Experience::Negative && !claimed(a); }, found);
+      [&](ActionId a) {
+        return experiences[a] != Experience::Negative && !claimedByOthers(slot, a);
+      },
+      found);
 }
 
 bool Learner::Impl::voteForAction(std::size_t slot, Decision& decision) {
@@ -244,12 +250,7 @@ ActionId Learner::Impl::bestVotedUntried(std::size_t slot, bool& found) {
   // among all, when every action is claimed) the votes still say which actions the categories
   // alike to the object failed with, and the least failed (highest score) are taken.
   const auto& experiences = slots[slot].experiences;
-  auto claimed = [&](ActionId a) {
-    for (std::size_t t = 0; t < slots.size(); ++t) {
-      if (alive[t] && t != slot && slots[t].experiences[a] == Experience::Positive) return true;
-    }
-    return false;
-  };
+  auto claimed = [&](ActionId a) { return claimedByOthers(slot, a); };
   bool unclaimed_left = false;
   for (ActionId a = 0; a < actions.size(); ++a) {
     unclaimed_left |= experiences[a] != Experience::Negative && !claimed(a);

@@ -86,8 +86,12 @@ struct Learner::Impl {
   ActionId unclaimedAction(std::size_t slot, bool& found);
   /// Rule 2 as analogy_rule = evidence-vote; false when no action scores above 0.
   bool voteForAction(std::size_t slot, Decision& decision);
+  /// The evidence vote's score per action (into `votes`) and its heaviest positive voters.
   void tallyVotes(std::size_t slot);
+  /// Rule 3 as untried_choice = least-failed; `found` is false when every action failed.
   ActionId bestVotedUntried(std::size_t slot, bool& found);
+  /// Whether a category other than `slot` has a positive experience with the action.
+  bool claimedByOthers(std::size_t slot, ActionId action) const;
   /// A uniformly drawn action among those `eligible` accepts; `found` is false when none is.
   template <typename Eligible>
   ActionId uniformAction(Eligible eligible, bool& found) {
