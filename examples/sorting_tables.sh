@@ -36,6 +36,7 @@ options=(
   "--config relearning"
   "--set feature_similarity=paper"
   "--set feature_similarity=expected"
+  "--set feature_similarity=expected-nearest"
   "--set analogy_rule=most-similar-lender"
   "--set merge_evidence=similarity"
   "--set merge_evidence=same-positives"

@@ -61,11 +61,12 @@ constexpr EnumNames<WeightEvidence, 3> kWeightEvidenceNames{
     {{{WeightEvidence::PaperCases, "paper-cases"},
       {WeightEvidence::EveryWitness, "every-witness"},
       {WeightEvidence::Hypotheses, "hypotheses"}}}};
-constexpr EnumNames<FeatureSimilarity, 3> kFeatureSimilarityNames{
+constexpr EnumNames<FeatureSimilarity, 4> kFeatureSimilarityNames{
     "feature_similarity",
     {{{FeatureSimilarity::Paper, "paper"},
       {FeatureSimilarity::ExpectedNearest, "expected-nearest"},
-      {FeatureSimilarity::Expected, "expected"}}}};
+      {FeatureSimilarity::Expected, "expected"},
+      {FeatureSimilarity::NearestSpread, "nearest-spread"}}}};
 constexpr EnumNames<AnalogyRule, 2> kAnalogyRuleNames{
     "analogy_rule",
     {{{AnalogyRule::MostSimilarLender, "most-similar-lender"},
@@ -301,7 +302,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
 }
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck) { return kMergeCheckNames; }
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan) { return kMergeSpanNames; }
-const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity) {
+const EnumNames<FeatureSimilarity, 4>& enumNames(FeatureSimilarity) {
   return kFeatureSimilarityNames;
 }
 const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule) { return kAnalogyRuleNames; }

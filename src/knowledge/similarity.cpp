@@ -1,6 +1,7 @@
 #include "hybridcat/knowledge/similarity.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace hybridcat::knowledge {
@@ -24,6 +25,30 @@ double directedSimilarity(const std::vector<IntervalVector>& from,
     sum += best;
   }
   return sum;
+}
+
+// The mean distance between two members' vectors, over 2: 0 for a category whose members share
+// one vector, 1 - 1/n for n equally likely vectors as far apart as percentages can be.
+double spread(const std::vector<IntervalVector>& vectors, double objects) {
+  double sum = 0.0;
+  for (std::size_t j = 0; j < vectors.size(); ++j) {
+    for (std::size_t k = j + 1; k < vectors.size(); ++k) {
+      sum += static_cast<double>(vectors[j].count) * static_cast<double>(vectors[k].count) *
+             intervalDistance(vectors[j].bounds, vectors[k].bounds);
+    }
+  }
+  return sum / (objects * objects);
+}
+
+double nearest(const std::vector<IntervalVector>& a,
+               double na,
+               const std::vector<IntervalVector>& b,
+               double nb,
+               FeatureSimilarity reading) {
+  if (a.size() < b.size()) return directedSimilarity(a, na, b, nb, reading);
+  if (b.size() < a.size()) return directedSimilarity(b, nb, a, na, reading);
+  return 0.5 *
+         (directedSimilarity(a, na, b, nb, reading) + directedSimilarity(b, nb, a, na, reading));
 }
 
 }  // namespace
@@ -56,10 +81,12 @@ double featureSimilarity(const std::vector<IntervalVector>& a,
     };
     return 0.5 * (pairs(a, b) + pairs(b, a)) / (na * nb);
   }
-  if (a.size() < b.size()) return directedSimilarity(a, na, b, nb, reading);
-  if (b.size() < a.size()) return directedSimilarity(b, nb, a, na, reading);
-  return 0.5 *
-         (directedSimilarity(a, na, b, nb, reading) + directedSimilarity(b, nb, a, na, reading));
+  if (reading == FeatureSimilarity::NearestSpread) {
+    // Symmetric to the last bit: the product of the two discounts does not depend on the order.
+    const double discount = std::sqrt((1.0 - spread(a, na)) * (1.0 - spread(b, nb)));
+    return nearest(a, na, b, nb, FeatureSimilarity::ExpectedNearest) * discount;
+  }
+  return nearest(a, na, b, nb, reading);
 }
 
 double experienceSimilarity(std::span<const Experience> a,

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "hybridcat/knowledge/learner.h"
@@ -53,12 +54,31 @@ TEST(FeatureSimilarityReadings, PaperDiscountsEveryVectorByBothProbabilities) {
   EXPECT_DOUBLE_EQ(featureSimilarity(red, 1, redAndGreen(), 4, FeatureSimilarity::Expected), 0.0);
 }
 
+// A category of red and green members says less about color than one of red members alone:
+// its spread (the mean distance between two members over 2) is 1/2, and a red object's nearest
+// partner counts sqrt(1 - 1/2). Two vectors that noise split apart keep nearly their full say.
+TEST(FeatureSimilarityReadings, NearestSpreadDiscountsWhatACategoryVariesIn) {
+  const std::vector<IntervalVector> red{IntervalVector::point(std::vector<double>{1, 0, 0, 0})};
+  EXPECT_DOUBLE_EQ(featureSimilarity(red, 1, redAndGreen(), 4, FeatureSimilarity::NearestSpread),
+                   std::sqrt(0.5));
+  auto reddish = IntervalVector::point(std::vector<double>{0.9, 0.1, 0, 0});
+  auto redder = IntervalVector::point(std::vector<double>{1, 0, 0, 0});
+  const std::vector<IntervalVector> noisy_red{reddish, redder};
+  // Members 0.2 apart: spread 0.05.
+  EXPECT_DOUBLE_EQ(featureSimilarity(red, 1, noisy_red, 2, FeatureSimilarity::NearestSpread),
+                   std::sqrt(0.95) *
+                       featureSimilarity(red, 1, noisy_red, 2, FeatureSimilarity::ExpectedNearest));
+  EXPECT_EQ(featureSimilarity(noisy_red, 2, redAndGreen(), 4, FeatureSimilarity::NearestSpread),
+            featureSimilarity(redAndGreen(), 4, noisy_red, 2, FeatureSimilarity::NearestSpread));
+}
+
 TEST(FeatureSimilarityReadings, AllReadingsAgreeOnSingleVectors) {
   const std::vector<IntervalVector> a{IntervalVector::point(std::vector<double>{0.7, 0.1, 0.2})};
   const std::vector<IntervalVector> b{IntervalVector::point(std::vector<double>{0.5, 0.3, 0.2})};
   const double paper = featureSimilarity(a, 1, b, 1, FeatureSimilarity::Paper);
   EXPECT_DOUBLE_EQ(featureSimilarity(a, 1, b, 1, FeatureSimilarity::ExpectedNearest), paper);
   EXPECT_DOUBLE_EQ(featureSimilarity(a, 1, b, 1, FeatureSimilarity::Expected), paper);
+  EXPECT_DOUBLE_EQ(featureSimilarity(a, 1, b, 1, FeatureSimilarity::NearestSpread), paper);
   EXPECT_NEAR(paper, 0.6, 1e-12);
 }
 

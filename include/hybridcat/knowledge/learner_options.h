@@ -168,6 +168,12 @@ enum class FeatureSimilarity {
                     ///< of one category is, on average, to a member of the other; a feature in
                     ///< which a category varies counts less, while vectors that noise split
                     ///< apart still count as alike
+  NearestSpread,    ///< expected-nearest, times sqrt((1 - spread_a) (1 - spread_b)), where a
+                    ///< category's spread in the feature is the mean distance between two of its
+                    ///< members' vectors over 2: a feature in which a category's members differ
+                    ///< (red and green apples) says less about it, as the paper's P(c_j) P(c_k)
+                    ///< says of n distinct vectors, while vectors a little apart (noise) keep
+                    ///< nearly their full say (D42)
 };
 
 /// What a merge needs besides theta_mc (paper: Reward Processing and Knowledge
@@ -210,7 +216,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
 const EnumNames<WeightEvidence, 3>& enumNames(WeightEvidence);
-const EnumNames<FeatureSimilarity, 3>& enumNames(FeatureSimilarity);
+const EnumNames<FeatureSimilarity, 4>& enumNames(FeatureSimilarity);
 const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule);
 const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence);
 const EnumNames<MergeConflict, 3>& enumNames(MergeConflict);
@@ -265,7 +271,7 @@ struct LearnerOptions {
   WorldChange world_change = WorldChange::ForgetAll;
   WorldChangeWeights world_change_weights = WorldChangeWeights::Equalize;
   WeightEvidence weight_evidence = WeightEvidence::PaperCases;
-  FeatureSimilarity feature_similarity = FeatureSimilarity::ExpectedNearest;
+  FeatureSimilarity feature_similarity = FeatureSimilarity::NearestSpread;
   AnalogyRule analogy_rule = AnalogyRule::EvidenceVote;
   /// With analogy_rule = evidence-vote: how sharply the vote favours the most similar
   /// categories (a vote weighs exp(similarity / analogy_tau)); > 0.
