@@ -15,7 +15,8 @@ namespace hybridcat::knowledge {
 /// where C_j is the smaller of the two sets of interval vectors. With sets of equal size the
 /// two directions can differ, so their mean is taken, which keeps the measure symmetric.
 /// `objects_*` are the categories' object counts (for P). In [-1, 1] for percentage vectors.
-/// FeatureSimilarity::ExpectedNearest drops P(c_k) from the product (docs/algorithm.md D31).
+/// FeatureSimilarity::ExpectedNearest drops P(c_k) from the product (docs/algorithm.md D30), and
+/// NearestSpread discounts that by how much each category's members differ (D42).
 double featureSimilarity(const std::vector<IntervalVector>& a,
                          std::int64_t objects_a,
                          const std::vector<IntervalVector>& b,
