@@ -1,5 +1,5 @@
 // The options by which hybridcat's default goes beyond the paper's text (docs/algorithm.md,
-// D20-D22), each against the literal reading.
+// D20-D22, D40, D41), each against the literal reading or the one it refines.
 
 #include <gtest/gtest.h>
 
