@@ -52,6 +52,7 @@ options=(
   "--set change_detection=contradiction"
   "--set world_change_categories=keep"
   "--set weight_evidence=hypotheses"
+  "--set volatility=ignore"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -95,6 +96,7 @@ changes=(
 # keeping the categories (docs/algorithm.md, D37 and D38).
 configs=("--config reference" "--config default"
   "--config default --set change_detection=contradiction --set world_change_categories=keep"
+  "--config default --set volatile_after=1"
   "--config relearning")
 for change in "${changes[@]}"; do
   for variant in exact uncertain "continuous --redraw"; do

@@ -154,6 +154,12 @@ value: copy.copy() copies the whole knowledge.)")
       .def_property_readonly("step", &Learner::step, "Objects perceived so far.")
       .def_property_readonly("category_count", &Learner::categoryCount)
       .def_property_readonly("options", &Learner::options, "A copy of the learner's options.")
+      .def_property_readonly("active_options", &Learner::activeOptions,
+                             "The options as the learner applies them now: once its world has "
+                             "changed volatile_after times (volatility = relearn), theta_mc, "
+                             "delta_aw, theta_wc and weight_evidence as `relearning` has them.")
+      .def_property_readonly("world_changes", &Learner::worldChanges,
+                             "World changes noticed so far.")
       .def_property_readonly("schema", [](const Learner& l) { return schemaToPython(l.schema()); })
       .def_property_readonly("actions", [](const Learner& l) { return l.actions().names(); })
       .def(

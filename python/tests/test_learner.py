@@ -146,6 +146,20 @@ def test_own_schema_and_actions():
         hybridcat.Learner(actions=[])
 
 
+def test_a_world_that_changed_twice_is_volatile():
+    learner = hybridcat.Learner(schema={"size": ["small", "large"]}, actions=["keep", "drop"],
+                                seed=5)
+    small = {"size": [1.0, 0.0]}
+    # The same object rewarded, then punished, then rewarded for one action: two world changes.
+    for reward in ("+", "-", "+"):
+        learner.perceive(small)
+        learner.reward(reward, performed="keep")
+    assert learner.world_changes == 2
+    assert learner.options["theta_mc"] == 0.3
+    assert learner.active_options["theta_mc"] == 1
+    assert learner.active_options["weight_evidence"] == "every-witness"
+
+
 def test_state_round_trip_and_copies():
     learner = hybridcat.Learner(seed=4)
     for values, action in ((RED_APPLE, "fruit-basket"), (RED_BLOCK, "toy-box"),

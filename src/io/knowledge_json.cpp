@@ -150,6 +150,7 @@ json knowledgeToJson(const LearnerState& state) {
   // Written only when there is some, so knowledge without them reads as before.
   if (!state.hypothesis_scores.empty()) out["hypothesis_scores"] = state.hypothesis_scores;
   if (state.change_evidence != 0.0) out["change_evidence"] = state.change_evidence;
+  if (state.world_changes != 0) out["world_changes"] = state.world_changes;
   return out;
 }
 
@@ -195,6 +196,12 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
       state.hypothesis_scores = found->get<std::vector<double>>();
     }
     state.change_evidence = j.value("change_evidence", 0.0);
+    if (const auto found = j.find("world_changes"); found != j.end()) {
+      if (!found->is_number_unsigned()) {
+        return bad("world_changes is " + found->dump() + ", not a whole number >= 0");
+      }
+      state.world_changes = found->get<std::uint64_t>();
+    }
     for (const json& jc : j.at("categories")) {
       Category c;
       c.id = jc.at("id").get<CategoryId>();

@@ -26,7 +26,8 @@ using namespace knowledge;
 constexpr const char* kStoreFormat = "hybridcat-store";
 
 // Version 1 kept the knowledge as one JSON text in a table `knowledge`; version 2 keeps it in
-// the tables of knowledge_tables.h, written incrementally.
+// the tables of knowledge_tables.h, written incrementally; version 3 adds the learner's count
+// of world changes.
 constexpr const char* kMetaSql = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 )sql";
@@ -137,6 +138,28 @@ struct KnowledgeStore::Impl {
     return Ok{};
   }
 
+  // A version 2 store gets the world-change count (0: a version 2 learner never counted) in
+  // one transaction.
+  Status migrateFromVersion2() {
+    if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
+    auto failed = [&](const Error& error) {
+      detail::rollback(db);
+      return Error{error.code, error.message + " (migrating the store to version " +
+                                   std::to_string(kVersion) + "; the file was left unchanged)"};
+    };
+    if (auto s = execute(
+            db, "ALTER TABLE learner ADD COLUMN world_changes INTEGER NOT NULL DEFAULT 0;", path);
+        !s) {
+      return failed(s.error());
+    }
+    Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");
+    update.bind(1, std::to_string(kVersion));
+    if (update.step() != SQLITE_DONE) return failed(storeError(path, sqlite3_errmsg(db)));
+    if (auto s = execute(db, "COMMIT;", path); !s) return failed(s.error());
+    version = kVersion;
+    return Ok{};
+  }
+
   Status writable() const {
     if (read_only) return Error{ErrorCode::InvalidArgument, path + ": opened for reading only"};
     return Ok{};
@@ -208,7 +231,7 @@ struct KnowledgeStore::Impl {
 
   // After a failed transaction: the memory goes back to what the file holds.
   void reload() {
-    if (auto read = detail::readKnowledgeTables(db, initial, path)) {
+    if (auto read = detail::readKnowledgeTables(db, initial, path, version)) {
       categories = std::move(read->categories);
       read->categories.clear();
       header = std::move(*read);
@@ -395,9 +418,9 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path,
   } catch (const std::exception&) {
     return refuse("damaged: base episode '" + base_episode + "'");
   }
-  Result<LearnerState> current = file_version == 1
-                                     ? readVersion1(impl->db, path)
-                                     : detail::readKnowledgeTables(impl->db, *initial, path);
+  Result<LearnerState> current =
+      file_version == 1 ? readVersion1(impl->db, path)
+                        : detail::readKnowledgeTables(impl->db, *initial, path, file_version);
   if (!current) return refuse(current.error().message);
   if (auto learner = Learner::fromState(*current); !learner) {
     return refuse(learner.error().message);
@@ -421,6 +444,9 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path,
   if (file_version == 1) {
     if (auto s = impl->migrateFromVersion1(*current); !s) return s.error();
   } else {
+    if (file_version == 2) {
+      if (auto s = impl->migrateFromVersion2(); !s) return s.error();
+    }
     impl->categories = std::move(current->categories);
     current->categories.clear();
     impl->header = std::move(*current);

@@ -43,9 +43,11 @@ Status syncTouchedCategories(sqlite3* db,
                              const std::string& what);
 
 /// Reads the state the tables hold; `header` gives the schema and actions. A table that does
-/// not hold a whole state is an InvalidInput naming what is wrong.
+/// not hold a whole state is an InvalidInput naming what is wrong. A version 2 store, read as
+/// it is, has no world_changes column (`store_version` says which).
 Result<knowledge::LearnerState> readKnowledgeTables(sqlite3* db,
                                                     const knowledge::LearnerState& header,
-                                                    const std::string& what);
+                                                    const std::string& what,
+                                                    int store_version);
 
 }  // namespace hybridcat::io::detail

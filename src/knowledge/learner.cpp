@@ -25,6 +25,22 @@ Learner::Impl::Impl(Schema schema_in,
   slot_of_id.push_back(kNoSlot);  // id 0 is kNoCategory
   events.reserve(64);
   initHypotheses();
+  updatePlasticity();
+}
+
+void Learner::Impl::updatePlasticity() {
+  plasticity = {options.theta_mc, options.delta_aw, options.theta_wc, options.weight_evidence};
+  const bool volatile_world = options.volatility == Volatility::Relearn &&
+                              static_cast<double>(world_changes) >= options.volatile_after;
+  if (!volatile_world) return;
+  // relearning()'s values; a learner already more plastic keeps its own.
+  const LearnerOptions relearning = LearnerOptions::relearning();
+  plasticity.theta_mc = relearning.theta_mc;
+  plasticity.delta_aw = std::max(options.delta_aw, relearning.delta_aw);
+  plasticity.theta_wc = std::min(options.theta_wc, relearning.theta_wc);
+  if (options.weight_evidence == WeightEvidence::PaperCases) {
+    plasticity.weight_evidence = relearning.weight_evidence;
+  }
 }
 
 std::size_t Learner::Impl::slotOf(CategoryId id) const {
@@ -131,6 +147,7 @@ std::size_t Learner::Impl::createCategory(std::span<const double> values) {
   slots[slot] = Category::fromObject(id, schema, actions.size(), values);
   alive[slot] = 1;
   slot_of_id.push_back(slot);
+  by_age.push_back(slot);  // the newest id
   std::fill(pending_vectors.begin(), pending_vectors.end(), 0);
   recomputeRow(slot);
   markDirty(slot);
@@ -142,6 +159,7 @@ void Learner::Impl::removeSlot(std::size_t slot) {
   slot_of_id[slots[slot].id] = kNoSlot;
   alive[slot] = 0;
   free_slots.push_back(slot);
+  by_age.erase(std::find(by_age.begin(), by_age.end(), slot));
 }
 
 void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out) const {
@@ -268,8 +286,8 @@ ActionId Learner::Impl::bestVotedUntried(std::size_t slot, bool& found) {
 void Learner::Impl::tallyVotes(std::size_t slot) {
   votes.assign(actions.size(), 0.0);
   best_voter.assign(actions.size(), {0.0, kNoSlot});
-  for (std::size_t t = 0; t < slots.size(); ++t) {
-    if (!alive[t] || t == slot) continue;
+  for (const std::size_t t : by_age) {
+    if (t == slot) continue;
     const double similarity = combined(slot, t);
     const bool votes_at_all =
         options.analogy_from == AnalogyFrom::Positive ? similarity > 0.0 : similarity >= 0.0;
@@ -454,6 +472,17 @@ void Learner::setEventListener(std::function<void(const Event&)> listener) {
 const Schema& Learner::schema() const { return impl_->schema; }
 const ActionSet& Learner::actions() const { return impl_->actions; }
 const LearnerOptions& Learner::options() const { return impl_->options; }
+
+LearnerOptions Learner::activeOptions() const {
+  LearnerOptions active = impl_->options;
+  active.theta_mc = impl_->plasticity.theta_mc;
+  active.delta_aw = impl_->plasticity.delta_aw;
+  active.theta_wc = impl_->plasticity.theta_wc;
+  active.weight_evidence = impl_->plasticity.weight_evidence;
+  return active;
+}
+
+std::uint64_t Learner::worldChanges() const { return impl_->world_changes; }
 std::uint64_t Learner::step() const { return impl_->step; }
 const Decision* Learner::pendingDecision() const {
   return impl_->has_pending ? &impl_->pending : nullptr;

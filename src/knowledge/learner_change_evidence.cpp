@@ -53,8 +53,8 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
     total += say;
     if (own == outcome) agree += say;
   }
-  for (std::size_t t = 0; t < slots.size(); ++t) {
-    if (!alive[t] || t == slot) continue;
+  for (const std::size_t t : by_age) {
+    if (t == slot) continue;
     const int theirs = witnessOutcome(t, action);
     if (theirs == 0) continue;
     const double say =

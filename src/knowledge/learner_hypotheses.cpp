@@ -53,8 +53,8 @@ void Learner::Impl::scoreHypotheses(std::size_t slot, ActionId action, Experienc
       if (own == outcome) witness_agree[h] += say;
     }
   }
-  for (std::size_t t = 0; t < slots.size(); ++t) {
-    if (!alive[t] || t == slot) continue;
+  for (const std::size_t t : by_age) {
+    if (t == slot) continue;
     const int theirs = witnessOutcome(t, action);
     if (theirs == 0) continue;
     const auto values = pairValues(slot, t);

@@ -30,8 +30,21 @@ struct Learner::Impl {
   ActionSet actions;
   LearnerOptions options;
 
+  /// The options a volatile world changes (volatility = relearn, docs/algorithm.md D43): read
+  /// these, not `options`, for the four of them.
+  struct Plasticity {
+    double theta_mc = 0.0;
+    double delta_aw = 0.0;
+    double theta_wc = 1.0;
+    WeightEvidence weight_evidence = WeightEvidence::PaperCases;
+  };
+  Plasticity plasticity;
+  /// Sets `plasticity` from the options and the world changes noticed so far.
+  void updatePlasticity();
+
   // --- knowledge ---
   Rng rng;
+  std::uint64_t world_changes = 0;  // noticed so far
   Weights weights;
   std::uint64_t step = 0;
   CategoryId next_id = 1;
@@ -39,6 +52,9 @@ struct Learner::Impl {
   std::vector<char> alive;
   std::vector<std::size_t> free_slots;
   std::vector<std::size_t> slot_of_id;  // indexed by id; kNoSlot once gone
+  // The live slots, oldest category first. Sums over the categories run in this order, so a
+  // restored learner, whose slots are laid out afresh, rounds them exactly as the original.
+  std::vector<std::size_t> by_age;
   // Filled by const readers too: a learner is used by one thread at a time.
   mutable detail::SimilarityCache cache;
 

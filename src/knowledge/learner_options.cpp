@@ -82,6 +82,8 @@ constexpr EnumNames<MergeConflict, 3> kMergeConflictNames{
     {{{MergeConflict::KeepLarger, "keep-larger"},
       {MergeConflict::Refuse, "refuse"},
       {MergeConflict::RefuseDistinct, "refuse-distinct"}}}};
+constexpr EnumNames<Volatility, 2> kVolatilityNames{
+    "volatility", {{{Volatility::Ignore, "ignore"}, {Volatility::Relearn, "relearn"}}}};
 
 // Shortest text that reads back as the same double.
 std::string formatNumber(double value) {
@@ -135,6 +137,8 @@ std::string groupOf(std::string_view name) {
       {"world_change_categories", "world changes"},
       {"merge_check", "merging"},
       {"merge_span", "merging"},
+      {"volatility", "world changes"},
+      {"volatile_after", "world changes"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -149,6 +153,8 @@ std::string actsOnlyWith(std::string_view name) {
       {"change_detection", "world_change=forget-all"},
       {"change_hazard", "change_detection=surprise"},
       {"world_change_categories", "world_change=forget-all"},
+      {"volatility", "world_change=forget-all"},
+      {"volatile_after", "volatility=relearn"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -260,6 +266,12 @@ const std::vector<Accessor>& accessors() {
              "whether a pair that differs in two features or more may merge (merged, it would "
              "admit every combination of their features)",
              kMergeSpanNames, &LearnerOptions::merge_span),
+      choice("volatility",
+             "whether a world that changed volatile_after times makes the learner act as "
+             "`relearning` (no merges, every witness steers the weights, failed analogies alarm)",
+             kVolatilityNames, &LearnerOptions::volatility),
+      numeric("volatile_after", "relearn: the noticed world changes that make a world volatile",
+              1.0, 1e9, &LearnerOptions::volatile_after),
   };
   return table;
 }
@@ -308,6 +320,7 @@ const EnumNames<FeatureSimilarity, 4>& enumNames(FeatureSimilarity) {
 const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule) { return kAnalogyRuleNames; }
 const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence) { return kMergeEvidenceNames; }
 const EnumNames<MergeConflict, 3>& enumNames(MergeConflict) { return kMergeConflictNames; }
+const EnumNames<Volatility, 2>& enumNames(Volatility) { return kVolatilityNames; }
 
 std::string_view toString(FitTieRule value) { return kFitTieNames.name(value); }
 std::string_view toString(FeatureSimilarity value) { return kFeatureSimilarityNames.name(value); }
@@ -328,6 +341,7 @@ std::string_view toString(WorldChangeCategories value) {
 }
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
 std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value); }
+std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
 std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
@@ -351,6 +365,7 @@ LearnerOptions LearnerOptions::reference() {
   options.world_change_categories = WorldChangeCategories::Keep;
   options.merge_check = MergeCheck::AllPairs;
   options.merge_span = MergeSpan::AnyFeatures;
+  options.volatility = Volatility::Ignore;
   return options;
 }
 
@@ -370,6 +385,9 @@ LearnerOptions LearnerOptions::relearning() {
   options.delta_aw = 0.3;
   options.theta_wc = 0.3;
   options.weight_evidence = WeightEvidence::EveryWitness;
+  // Already as plastic as a volatile world makes the default; without it, `--set delta_aw=0.05`
+  // and the like would take effect only until the second world change.
+  options.volatility = Volatility::Ignore;
   return options;
 }
 

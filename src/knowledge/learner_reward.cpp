@@ -16,7 +16,7 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   const Experience received = toExperience(reward);
   // Both read what the categories knew before this reward.
   const bool world_changed = detectsChange(slot, action, received);
-  if (!world_changed && options.weight_evidence == WeightEvidence::Hypotheses) {
+  if (!world_changed && plasticity.weight_evidence == WeightEvidence::Hypotheses) {
     scoreHypotheses(slot, action, received);
   }
   if (world_changed) {
@@ -80,7 +80,8 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     recomputeRow(slot);
     markDirty(slot);
   }
-  if (options.weight_evidence == WeightEvidence::EveryWitness && received != Experience::Neutral) {
+  if (plasticity.weight_evidence == WeightEvidence::EveryWitness &&
+      received != Experience::Neutral) {
     weighWitnesses(slot, action, received, summary);
   }
   const CategoryId object_id = slots[slot].id;
@@ -130,13 +131,15 @@ void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness
   // The hypotheses were scored on experiences that are gone, and the evidence is spent.
   std::fill(hypothesis_scores.begin(), hypothesis_scores.end(), 0.0);
   change_evidence = 0.0;
+  ++world_changes;
+  updatePlasticity();
   emit({Event::Kind::WorldChanged, step, object_id, witness_id});
 }
 
 std::size_t Learner::Impl::contradictedLender(const Decision& decision, Experience received) const {
-  if (options.world_change != WorldChange::ForgetAll || options.theta_wc >= 1.0) return kNoSlot;
+  if (options.world_change != WorldChange::ForgetAll || plasticity.theta_wc >= 1.0) return kNoSlot;
   if (decision.rule != SelectionRule::Analogy) return kNoSlot;
-  if (decision.analogy_similarity < options.theta_wc) return kNoSlot;
+  if (decision.analogy_similarity < plasticity.theta_wc) return kNoSlot;
   const std::size_t lender = slot_of_id[decision.analogy];
   if (lender == kNoSlot || !contradicts(slots[lender].experiences[decision.action], received)) {
     return kNoSlot;
@@ -151,8 +154,9 @@ void Learner::Impl::weighWitnesses(std::size_t slot,
   // Every category that tried the action testifies about which features matter. Two failures
   // say nothing (see SharedNegative::NoEvidence).
   const std::size_t features = schema.featureCount();
-  for (std::size_t t = 0; t < slots.size(); ++t) {
-    if (!alive[t] || t == slot) continue;
+  // Oldest first (by_age): each move depends on the weights the earlier ones left.
+  for (const std::size_t t : by_age) {
+    if (t == slot) continue;
     const Experience theirs = slots[t].experiences[action];
     if (theirs == Experience::None || theirs == Experience::Neutral) continue;
     if (theirs == Experience::Negative && received == Experience::Negative) continue;
@@ -161,7 +165,7 @@ void Learner::Impl::weighWitnesses(std::size_t slot,
     for (std::size_t f = 0; f < features; ++f) {
       // Agreeing categories lose what tells them apart; disagreeing ones what they share.
       if (agree ? values[f] > 0.0 : values[f] <= 0.0) continue;
-      const double moved = weights.decreaseAmongFeatures(f, options.delta_aw);
+      const double moved = weights.decreaseAmongFeatures(f, plasticity.delta_aw);
       if (moved <= 0.0) continue;
       weights_changed = true;
       ++summary.weight_adaptions;
@@ -265,8 +269,8 @@ void Learner::Impl::adaptWeights(std::size_t attribute,
                                  std::size_t t,
                                  RewardSummary& summary) {
   // The belief over hypotheses sets the feature weights; the paper's cases would fight it.
-  if (options.weight_evidence == WeightEvidence::Hypotheses) return;
-  const double moved = weights.decrease(attribute, options.delta_aw);
+  if (plasticity.weight_evidence == WeightEvidence::Hypotheses) return;
+  const double moved = weights.decrease(attribute, plasticity.delta_aw);
   if (moved <= 0.0) return;
   weights_changed = true;
   ++summary.weight_adaptions;
@@ -361,7 +365,7 @@ std::pair<std::size_t, std::size_t> Learner::Impl::mergeCandidate() const {
   double best_similarity = -std::numeric_limits<double>::infinity();
   auto consider = [&](std::size_t s, std::size_t t) {
     const double similarity = combined(s, t);
-    if (similarity < options.theta_mc) return;
+    if (similarity < plasticity.theta_mc) return;
     CategoryId lo = std::min(slots[s].id, slots[t].id);
     CategoryId hi = std::max(slots[s].id, slots[t].id);
     bool better = best.first == kNoSlot || similarity > best_similarity;

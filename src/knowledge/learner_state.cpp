@@ -57,6 +57,7 @@ LearnerState Learner::stateWithoutCategories() const {
     s.hypothesis_scores = m.hypothesis_scores;
   }
   s.change_evidence = m.change_evidence;
+  s.world_changes = m.world_changes;
   return s;
 }
 
@@ -104,12 +105,15 @@ Result<Learner> Learner::fromState(LearnerState state) {
     return damaged("the change evidence must be finite and >= 0");
   }
   m.change_evidence = state.change_evidence;
+  m.world_changes = state.world_changes;
+  m.updatePlasticity();
   m.step = state.step;
   m.next_id = state.next_id;
   m.slot_of_id.assign(state.next_id, kNoSlot);
   m.cache.reserve(state.categories.size());
   for (Category& category : state.categories) {
     m.slot_of_id[category.id] = m.slots.size();
+    m.by_age.push_back(m.slots.size());
     m.slots.push_back(std::move(category));
     m.alive.push_back(1);
     m.is_dirty.push_back(0);

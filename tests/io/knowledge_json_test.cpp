@@ -57,15 +57,18 @@ TEST(KnowledgeJson, ContradictionCountsAreWrittenOnlyWhenSet) {
   EXPECT_NE(refused.error().message.find("oven"), std::string::npos);
 }
 
-TEST(KnowledgeJson, ChangeEvidenceAndHypothesisScoresAreWrittenOnlyWhenSet) {
+TEST(KnowledgeJson, ChangeEvidenceHypothesisScoresAndWorldChangesAreWrittenOnlyWhenSet) {
   LearnerState state = freshLearner().state();
   const auto plain = knowledgeToJson(state);
   EXPECT_FALSE(plain.contains("change_evidence"));
   EXPECT_FALSE(plain.contains("hypothesis_scores"));
+  EXPECT_FALSE(plain.contains("world_changes"));
   state.change_evidence = 1.25;
   state.hypothesis_scores = {-3.5, -1.0, -0.25};
+  state.world_changes = 3;
   const auto scored = knowledgeToJson(state);
   EXPECT_EQ(scored.at("change_evidence"), 1.25);
+  EXPECT_EQ(scored.at("world_changes"), 3);
   EXPECT_EQ(scored.at("hypothesis_scores").size(), 3u);
   auto back = knowledgeFromJson(scored);
   ASSERT_TRUE(back.ok()) << back.error().message;
@@ -74,6 +77,13 @@ TEST(KnowledgeJson, ChangeEvidenceAndHypothesisScoresAreWrittenOnlyWhenSet) {
   ASSERT_TRUE(zero.ok());
   EXPECT_EQ(zero->change_evidence, 0.0);
   EXPECT_TRUE(zero->hypothesis_scores.empty());
+  EXPECT_EQ(zero->world_changes, 0u);
+  auto negative = scored;
+  negative["world_changes"] = -2;
+  const auto refused = knowledgeFromJson(negative);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("world_changes"), std::string::npos)
+      << refused.error().message;
 }
 
 TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {

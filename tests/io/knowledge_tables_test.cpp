@@ -1,5 +1,6 @@
 // The store's knowledge as tables: what plain SQL sees, an exact round trip, and the migration
-// of version 1 stores, which held the knowledge as one JSON text.
+// of version 1 stores, which held the knowledge as one JSON text, and of version 2 stores,
+// which did not count the world changes.
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -169,12 +170,45 @@ TEST(KnowledgeTables, AVersion1StoreIsMigratedOnOpen) {
   EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM sqlite_master WHERE name = 'knowledge'"), 0);
   EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM categories"),
             static_cast<double>(learner.categoryCount()));
-  // Opened again, as version 2, and it goes on learning.
+  // Opened again, as the present version, and it goes on learning.
   auto store = KnowledgeStore::open(path).value();
   EXPECT_EQ(store.currentState(), learner.state());
   learn(learner, 5, 18, &store);
   EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly).value().currentState(),
             learner.state());
+  fs::remove_all(dir);
+}
+
+// A learner whose world changed twice, as a version 2 store held it: without the count.
+TEST(KnowledgeTables, AVersion2StoreGetsTheWorldChangeCountOnOpen) {
+  const fs::path dir = scratch("migrate2");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 40, 21, &store);
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "ALTER TABLE learner DROP COLUMN world_changes;"
+                         "UPDATE meta SET value = '2' WHERE key = 'version';",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  LearnerState expected = learner.state();
+  expected.world_changes = 0;
+  {
+    auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->currentState(), expected);
+    EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), 2);
+  }
+  auto store = KnowledgeStore::open(path);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(store->currentState(), expected);
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  EXPECT_EQ(scalar(path, "SELECT world_changes FROM learner"), 0);
   fs::remove_all(dir);
 }
 

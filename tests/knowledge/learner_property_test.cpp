@@ -68,6 +68,8 @@ LearnerOptions randomOptions(Rng& rng) {
   options.merge_check = static_cast<MergeCheck>(rng.uniformIndex(3));
   options.untried_choice = static_cast<UntriedChoice>(rng.uniformIndex(3));
   options.merge_span = static_cast<MergeSpan>(rng.uniformIndex(2));
+  options.volatility = static_cast<Volatility>(rng.uniformIndex(2));
+  options.volatile_after = static_cast<double>(1 + rng.uniformIndex(3));
   return options;
 }
 
@@ -185,7 +187,7 @@ void checkNoMergeLeft(const Learner& learner, CategoryId home) {
   for (std::size_t i = 0; i < ids.size(); ++i) {
     for (std::size_t j = i + 1; j < ids.size(); ++j) {
       if (!all_pairs && ids[i] != home && ids[j] != home) continue;
-      if (learner.similarity(ids[i], ids[j]) < learner.options().theta_mc) continue;
+      if (learner.similarity(ids[i], ids[j]) < learner.activeOptions().theta_mc) continue;
       ASSERT_FALSE(mayMerge(learner, ids[i], ids[j]))
           << "categories " << ids[i] << " and " << ids[j] << " should merge";
     }

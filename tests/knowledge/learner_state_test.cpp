@@ -56,6 +56,31 @@ TEST(LearnerState, RestoredLearnerContinuesIdentically) {
   }
 }
 
+// Merges and restarts free slots that later categories reuse, so the original's slots are laid
+// out otherwise than a restored learner's, which takes them oldest first. Sums over the
+// categories (the votes of rule 2, the evidence of a change, the witnesses' weight moves) must
+// not depend on the layout: after every step both hold the same state, to the last bit.
+TEST(LearnerState, ARestoredLearnerRoundsItsSumsAsTheOriginal) {
+  for (const char* preset : {"default", "relearning"}) {
+    LearnerOptions options = LearnerOptions::preset(preset).value();
+    options.rho_ra = 0.1;
+    Learner learner =
+        Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 8)
+            .value();
+    Rng inputs(3);
+    feed(learner, inputs, 300);
+    ASSERT_GE(learner.worldChanges(), 2u) << preset;  // the default's world is volatile by now
+    Learner restored = Learner::fromState(learner.state()).value();
+    for (int step = 0; step < 200; ++step) {
+      Rng a = inputs, b = inputs;
+      feed(learner, a, 1);
+      feed(restored, b, 1);
+      inputs = a;
+      ASSERT_EQ(restored.state(), learner.state()) << preset << ", step " << step;
+    }
+  }
+}
+
 // A graph of more categories than the learner keeps rows of similarities for: rows are given up
 // and computed again, and a restored learner, which starts with none, must still agree with the
 // original on every similarity and decision.

@@ -1,7 +1,8 @@
 // What the learner makes of the categories' predictions (docs/algorithm.md, D36-D38): the
 // belief over which features decide (weight_evidence = hypotheses), the evidence that the
 // world changed (change_detection = surprise) and what a world change does to the categories
-// (world_change_categories).
+// (world_change_categories), and what a world that keeps changing makes of the options
+// (volatility).
 
 #include <gtest/gtest.h>
 
@@ -242,6 +243,65 @@ TEST(ChangeDetection, DamagedEvidenceIsRefused) {
   LearnerState negative = good;
   negative.change_evidence = -1.0;
   EXPECT_FALSE(Learner::fromState(negative).ok());
+}
+
+// Contradicts the red blocks' bin twice: two world changes, each on the very object (D23).
+void changeTheRedBlocksTwice(Learner& learner) {
+  act(learner, kRedBlock, kToyBox, Reward::Positive);
+  ASSERT_TRUE(act(learner, kRedBlock, kToyBox, Reward::Negative));
+  ASSERT_TRUE(act(learner, kRedBlock, kToyBox, Reward::Positive));
+}
+
+TEST(Volatility, ASecondWorldChangeMakesTheLearnerRelearn) {
+  for (const auto volatility : {Volatility::Ignore, Volatility::Relearn}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.volatility = volatility;
+    Learner learner = make(options);
+    changeTheRedBlocksTwice(learner);
+    EXPECT_EQ(learner.worldChanges(), 2u);
+    EXPECT_EQ(learner.state().world_changes, 2u);
+    const LearnerOptions active = learner.activeOptions();
+    // Two red apples a little apart, both rewarded in the basket: alike enough to merge at
+    // the default's theta_mc, but a volatile world keeps them apart.
+    act(learner, redApple(0), kFruitBasket, Reward::Positive);
+    act(learner, redApple(3), kFruitBasket, Reward::Positive);
+    if (volatility == Volatility::Ignore) {
+      EXPECT_EQ(active, options);
+      EXPECT_EQ(learner.categoryCount(), 2u);
+    } else {
+      const LearnerOptions relearning = LearnerOptions::relearning();
+      EXPECT_EQ(active.theta_mc, relearning.theta_mc);
+      EXPECT_EQ(active.delta_aw, relearning.delta_aw);
+      EXPECT_EQ(active.theta_wc, relearning.theta_wc);
+      EXPECT_EQ(active.weight_evidence, WeightEvidence::EveryWitness);
+      EXPECT_EQ(learner.options(), options);  // what was configured stays as it was
+      EXPECT_EQ(learner.categoryCount(), 3u);
+    }
+  }
+}
+
+TEST(Volatility, OneWorldChangeIsNotYetVolatile) {
+  Learner learner = make(LearnerOptions::defaults());
+  act(learner, kRedBlock, kToyBox, Reward::Positive);
+  ASSERT_TRUE(act(learner, kRedBlock, kToyBox, Reward::Negative));
+  EXPECT_EQ(learner.worldChanges(), 1u);
+  EXPECT_EQ(learner.activeOptions(), learner.options());
+}
+
+TEST(Volatility, TheCountSurvivesTheState) {
+  Learner learner = make(LearnerOptions::defaults());
+  changeTheRedBlocksTwice(learner);
+  Learner restored = Learner::fromState(learner.state()).value();
+  EXPECT_EQ(restored.worldChanges(), 2u);
+  EXPECT_EQ(restored.activeOptions(), learner.activeOptions());
+  for (int i = 0; i < 4; ++i) {
+    const Decision original = learner.perceive(redApple(i)).value();
+    const Decision copy = restored.perceive(redApple(i)).value();
+    EXPECT_EQ(original.action, copy.action);
+    ASSERT_TRUE(learner.reward(original, Reward::Positive).ok());
+    ASSERT_TRUE(restored.reward(copy, Reward::Positive).ok());
+    EXPECT_EQ(restored.state(), learner.state());
+  }
 }
 
 }  // namespace

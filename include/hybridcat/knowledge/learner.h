@@ -86,6 +86,12 @@ class Learner {
   const Schema& schema() const;
   const ActionSet& actions() const;
   const LearnerOptions& options() const;
+  /// The options as the learner applies them now: options(), except that once its world has
+  /// changed volatile_after times (volatility = relearn) theta_mc, delta_aw, theta_wc and
+  /// weight_evidence take relearning()'s values.
+  LearnerOptions activeOptions() const;
+  /// World changes noticed so far.
+  std::uint64_t worldChanges() const;
 
   /// Objects perceived so far.
   std::uint64_t step() const;

@@ -118,6 +118,18 @@ enum class MergeSpan {
                 ///< ("red and round") could no longer be kept apart (D41)
 };
 
+/// What the learner makes of a world whose rules have changed more than once (paper: Wisconsin
+/// Card Sorting Test; docs/algorithm.md, D43).
+enum class Volatility {
+  Ignore,   ///< nothing: its options stay as configured, however often the world changes
+  Relearn,  ///< once volatile_after world changes have been noticed, it acts as `relearning`
+            ///< does: no category merges (theta_mc = 1), every category that tried the
+            ///< rewarded action steers the weights (weight_evidence = every-witness) by at
+            ///< least 0.3 (delta_aw), and a failed analogy from a category at least 0.3 similar
+            ///< is a world change (theta_wc): rules that keep changing make a merge stale
+            ///< before it pays, and which feature decides must be learned anew each time
+};
+
 /// With merge_check = bounded: the largest graph whose every pair is checked after a weight
 /// change (its pairs cost at most 64 times its categories).
 inline constexpr std::size_t kMergeCheckAllPairsUpTo = 129;
@@ -220,6 +232,7 @@ const EnumNames<FeatureSimilarity, 4>& enumNames(FeatureSimilarity);
 const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule);
 const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence);
 const EnumNames<MergeConflict, 3>& enumNames(MergeConflict);
+const EnumNames<Volatility, 2>& enumNames(Volatility);
 std::string_view toString(FitTieRule value);
 std::string_view toString(AnalogyRule value);
 std::string_view toString(FeatureSimilarity value);
@@ -238,6 +251,7 @@ std::string_view toString(ChangeDetection value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
+std::string_view toString(Volatility value);
 
 /// Everything that shapes a learner's behaviour: the paper's four parameters and the readings
 /// of the points the paper leaves open. Field defaults are hybridcat's defaults; see
@@ -289,6 +303,10 @@ struct LearnerOptions {
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   MergeCheck merge_check = MergeCheck::Bounded;
   MergeSpan merge_span = MergeSpan::AnyFeatures;
+  Volatility volatility = Volatility::Relearn;
+  /// With volatility = relearn: how many noticed world changes make a world volatile. One
+  /// change may be a single rearrangement; a second shows rules that keep changing. >= 1.
+  double volatile_after = 2.0;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();
@@ -300,7 +318,8 @@ struct LearnerOptions {
   /// category at least 0.3 similar marks a world change (theta_wc = 0.3), and rule 2, the
   /// similarity and the merges read the paper (docs/algorithm.md, D26-D29); a world change
   /// is noticed and acted on as the default does (D37, D38). In a world that does not change
-  /// these cost accuracy.
+  /// these cost accuracy. The default acts so once its world has changed twice (volatility =
+  /// relearn); relearning itself ignores volatility, being as plastic from the start.
   static LearnerOptions relearning();
   /// "default", "reference" or "relearning"; an error lists the known names.
   static Result<LearnerOptions> preset(std::string_view name);

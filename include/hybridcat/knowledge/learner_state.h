@@ -30,6 +30,8 @@ struct LearnerState {
   std::vector<double> hypothesis_scores;
   /// The evidence, in log odds, that the world changed since the last change (surprise).
   double change_evidence = 0.0;
+  /// World changes noticed so far (volatility = relearn counts them).
+  std::uint64_t world_changes = 0;
 
   bool operator==(const LearnerState&) const = default;
 };
