@@ -345,6 +345,23 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
 Result<KnowledgeStore> KnowledgeStore::open(const std::string& path,
                                             StoreAccess access,
                                             std::chrono::milliseconds wait) {
+  // A read-only connection cannot remove the log files SQLite makes beside a file in WAL mode;
+  // those of a refused file go once its connection is closed, if this open made them and they
+  // hold nothing.
+  const bool had_log_files = fileExists(path + "-wal") || fileExists(path + "-shm");
+  auto opened = openChecked(path, access, wait);
+  std::error_code error;
+  if (!opened && !had_log_files && std::filesystem::file_size(path + "-wal", error) == 0 &&
+      !error) {
+    std::filesystem::remove(path + "-wal", error);
+    std::filesystem::remove(path + "-shm", error);
+  }
+  return opened;
+}
+
+Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
+                                                   StoreAccess access,
+                                                   std::chrono::milliseconds wait) {
   if (!fileExists(path)) return storeError(path, "no such file");
   if (std::filesystem::is_directory(path))
     return storeError(path, "is a folder, not a knowledge file");

@@ -74,6 +74,13 @@ Result<Learner> Learner::fromState(LearnerState state) {
   std::istringstream rng(state.rng);
   rng >> m.rng.engine();
   if (!rng) return damaged("the random engine state is unreadable");
+  // A step founds at most two categories (the object's, and one split or relearned off on its
+  // reward); the check also keeps a damaged next_id from sizing the id table (8 bytes per id).
+  if (state.next_id < 1 || (state.next_id - 1) / 2 > state.step) {
+    return damaged("next_id " + std::to_string(state.next_id) +
+                   " is more than two categories per " + "object perceived (step " +
+                   std::to_string(state.step) + ")");
+  }
   CategoryId previous = kNoCategory;
   for (const Category& category : state.categories) {
     if (category.id <= previous || category.id >= state.next_id) {

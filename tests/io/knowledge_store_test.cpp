@@ -262,12 +262,17 @@ TEST(KnowledgeStore, DamagedTruncatedAndForeignFilesAreRefusedUntouched) {
   for (const auto& [name, data] : cases) {
     const fs::path path = dir / name;
     std::ofstream(path, std::ios::binary) << data;
-    auto store = KnowledgeStore::open(path.string());
-    EXPECT_FALSE(store.ok()) << name;
-    if (!store.ok()) {
-      EXPECT_NE(store.error().message.find(path.string()), std::string::npos);
+    for (const auto access : {StoreAccess::ReadWrite, StoreAccess::ReadOnly}) {
+      auto store = KnowledgeStore::open(path.string(), access);
+      EXPECT_FALSE(store.ok()) << name;
+      if (!store.ok()) {
+        EXPECT_NE(store.error().message.find(path.string()), std::string::npos);
+      }
+      EXPECT_EQ(contents(path), data) << name << " was modified";
+      // Nothing is left beside it: the log files SQLite made for the refused file are gone.
+      EXPECT_FALSE(fs::exists(path.string() + "-wal")) << name;
+      EXPECT_FALSE(fs::exists(path.string() + "-shm")) << name;
     }
-    EXPECT_EQ(contents(path), data) << name << " was modified";
   }
 }
 

@@ -103,6 +103,8 @@ void checkInvariants(const Learner& learner, std::uint64_t objects_counted) {
     }
   }
   ASSERT_EQ(total, static_cast<std::int64_t>(objects_counted));
+  // What Learner::fromState() requires of a state: a step founds at most two categories.
+  ASSERT_LE(learner.stateWithoutCategories().next_id, 2 * learner.step() + 1);
 
   for (CategoryId a : ids) {
     for (CategoryId b : ids) {

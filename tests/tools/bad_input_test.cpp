@@ -62,6 +62,13 @@ TEST(BadInput, AMissingFileIsAnInputThatCannotBeReadNotABadOption) {
   expectRefusal("replay " + (dir / "none.db").string(), 4, "no such file");
 }
 
+TEST(BadInput, ACameraThatCannotOpenCreatesNoStore) {
+  const auto dir = scratch("camera");
+  expectRefusal("session --kb " + (dir / "kb.db").string() + " --camera 97", 4,
+                "camera 97: cannot open");
+  EXPECT_FALSE(fs::exists(dir / "kb.db"));
+}
+
 TEST(BadInput, AFolderNamedAsAKnowledgeFileIsSaidToBeOne) {
   const auto dir = scratch("folder");
   expectRefusal("kb --kb " + dir.string() + " show", 4, "is a folder, not a knowledge file");
@@ -117,6 +124,13 @@ TEST(BadInput, ImportsThatAreNotKnowledgeLeaveTheStoreUntouched) {
   write(dir / "huge.json", text.substr(0, at) + "\"step\": 1e999" + text.substr(end));
   expectRefusal("kb --kb " + kb.string() + " import " + (dir / "huge.json").string(), 3,
                 "not valid JSON");
+  // An id counter no run of this length can reach would size a table of 412 GB.
+  const auto id_at = text.find("\"next_id\": ");
+  ASSERT_NE(id_at, std::string::npos);
+  const auto id_end = text.find(',', id_at);
+  write(dir / "ids.json", text.substr(0, id_at) + "\"next_id\": 51539607552" + text.substr(id_end));
+  expectRefusal("kb --kb " + kb.string() + " import " + (dir / "ids.json").string(), 3,
+                "next_id 51539607552 is more than two categories per object perceived (step 3)");
   EXPECT_EQ(readBytes(kb), before);
 }
 

@@ -167,7 +167,8 @@ class Supervisor {
 using SourcePtr = std::unique_ptr<session::ObjectSource>;
 
 // The object sources the options name, in the order they are used: the image files, then a
-// watched folder or the typed lines (with a camera, an empty line takes a frame).
+// watched folder or the typed lines (with the camera, opened already, an empty line takes a
+// frame).
 Result<std::vector<SourcePtr>> objectSources(const SessionOptions& o,
                                              const Schema& schema,
                                              bool interactive,
@@ -181,11 +182,6 @@ Result<std::vector<SourcePtr>> objectSources(const SessionOptions& o,
     if (!o.quiet) std::cerr << "watching " << o.watch << " for new images\n";
     sources.push_back(std::make_unique<session::WatchedFolderSource>(std::move(*folder)));
     return sources;
-  }
-  if (o.camera >= 0) {
-    auto opened = session::CameraSource::open(o.camera);
-    if (!opened) return opened.error();
-    camera = std::move(*opened);
   }
   auto prompt = [interactive, with_camera = camera.has_value()] {
     if (interactive) {
@@ -209,6 +205,13 @@ int runSession(const SessionOptions& o) {
     auto read = io::readStreamCsvFile(o.stream);
     if (!read) return reportError(read.error());
     stream = std::move(*read);
+  }
+  // Before the store: a camera that cannot open must not leave a new, empty store behind.
+  std::optional<session::CameraSource> camera;
+  if (o.camera >= 0 && o.watch.empty() && !stream) {
+    auto device = session::CameraSource::open(o.camera);
+    if (!device) return reportError(device.error());
+    camera = std::move(*device);
   }
   bool created = false;
   auto opened = session::Session::openOrCreate(
@@ -263,7 +266,6 @@ int runSession(const SessionOptions& o) {
   const auto warn = [](const std::string& message) {
     std::cerr << "hybridcat: " << message << '\n';
   };
-  std::optional<session::CameraSource> camera;
   auto sources = objectSources(o, schema, interactive, camera);
   if (!sources) return reportError(sources.error());
 

@@ -94,6 +94,10 @@ class KnowledgeStore {
  private:
   struct Impl;
   explicit KnowledgeStore(std::unique_ptr<Impl> impl);
+  /// open() but for removing the log files a refused open made.
+  static Result<KnowledgeStore> openChecked(const std::string& path,
+                                            StoreAccess access,
+                                            std::chrono::milliseconds wait);
   std::unique_ptr<Impl> impl_;
 };
 
