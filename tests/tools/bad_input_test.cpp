@@ -64,8 +64,13 @@ TEST(BadInput, AMissingFileIsAnInputThatCannotBeReadNotABadOption) {
 
 TEST(BadInput, ACameraThatCannotOpenCreatesNoStore) {
   const auto dir = scratch("camera");
-  expectRefusal("session --kb " + (dir / "kb.db").string() + " --camera 97", 4,
-                "camera 97: cannot open");
+  // OpenCV's camera back ends (GStreamer, libusb) keep allocations for the life of the
+  // process, which the leak checker of a sanitized build would report as hybridcat's.
+  const CliOutput result = hybridcat::test_support::captureCommand(
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " + std::string(HYBRIDCAT_CLI) +
+      " session --kb " + (dir / "kb.db").string() + " --camera 97 2>&1 >/dev/null");
+  EXPECT_EQ(result.exit_code, 4) << result.out;
+  EXPECT_NE(result.out.find("camera 97: cannot open"), std::string::npos) << result.out;
   EXPECT_FALSE(fs::exists(dir / "kb.db"));
 }
 
