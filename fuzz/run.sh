@@ -46,18 +46,21 @@ failures=0
 printf '%-16s %8s %12s %10s %8s  %s\n' harness seconds executions coverage corpus result
 for name in "$@"; do
   log="$scratch/$name.log"
+  # A harness that failed before its first report has none of these lines: "?" then, and the
+  # failure is still shown below.
   runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
-  cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)"
-  secs="$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | awk '{print $5}' | tail -1)"
+  cov="$( (grep -o 'cov: [0-9]*' "$log" || true) | tail -1 | cut -d' ' -f2)"
+  secs="$( (grep -o 'Done [0-9]* runs in [0-9]* second' "$log" || true) | awk '{print $5}' | tail -1)"
   corpus="$(($(ls "$scratch/$name/found" | wc -l) + $(ls "$here/corpus/$name" | wc -l)))"
-  result="$(cat "$scratch/$name.result")"
+  result="$(cat "$scratch/$name.result" 2>/dev/null || echo failed)"
   printf '%-16s %8s %12s %10s %8s  %s\n' "$name" "${secs:-?}" "${runs:-?}" "${cov:-?}" "$corpus" \
     "$result"
   if [[ "$result" != ok ]]; then
     failures=$((failures + 1))
     mkdir -p "$here/../build-fuzz-crashes"
     cp "$scratch/$name/artifacts/"* "$here/../build-fuzz-crashes/" 2>/dev/null || true
-    grep -E "ERROR|SUMMARY|==[0-9]+==" "$log" | head -20 >&2 || tail -20 "$log" >&2
+    grep -E "libFuzzer|SUMMARY|==[0-9]+==" "$log" | head -20 >&2 || true
+    tail -20 "$log" >&2
   fi
 done
 if ((failures)); then
