@@ -15,6 +15,7 @@ add_subdirectory(architecture)
 
 hybridcat_add_test_suite(core_tests
   core/enum_names_test.cpp
+  core/enum_tables_test.cpp
   core/format_test.cpp
   core/provenance_test.cpp
   core/result_test.cpp

@@ -1,23 +1,22 @@
 #include "hybridcat/core/error.h"
 
-namespace hybridcat {
+#include "hybridcat/core/enum_names.h"
 
-std::string_view toString(ErrorCode code) {
-  switch (code) {
-    case ErrorCode::InvalidArgument:
-      return "invalid-argument";
-    case ErrorCode::InvalidInput:
-      return "invalid-input";
-    case ErrorCode::ParseError:
-      return "parse-error";
-    case ErrorCode::IoError:
-      return "io-error";
-    case ErrorCode::Unsupported:
-      return "unsupported";
-    case ErrorCode::NoObject:
-      return "no-object";
-  }
-  return "unknown";
-}
+namespace hybridcat {
+namespace {
+
+constexpr EnumNames<ErrorCode, 6> kErrorCodeNames{"error code",
+                                                  {{{ErrorCode::InvalidArgument, "invalid-argument"},
+                                                    {ErrorCode::InvalidInput, "invalid-input"},
+                                                    {ErrorCode::ParseError, "parse-error"},
+                                                    {ErrorCode::IoError, "io-error"},
+                                                    {ErrorCode::Unsupported, "unsupported"},
+                                                    {ErrorCode::NoObject, "no-object"}}}};
+
+}  // namespace
+
+const EnumNames<ErrorCode, 6>& enumNames(ErrorCode) { return kErrorCodeNames; }
+
+std::string_view toString(ErrorCode code) { return kErrorCodeNames.name(code); }
 
 }  // namespace hybridcat

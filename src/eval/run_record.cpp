@@ -5,21 +5,20 @@
 
 namespace hybridcat::eval {
 
-std::string_view toString(WrongCause cause) {
-  switch (cause) {
-    case WrongCause::FirstGuess:
-      return "first-guess";
-    case WrongCause::Retry:
-      return "retry";
-    case WrongCause::Analogy:
-      return "analogy";
-    case WrongCause::OwnExperience:
-      return "own-experience";
-    case WrongCause::Exploration:
-      return "exploration";
-  }
-  return "?";
-}
+namespace {
+
+constexpr EnumNames<WrongCause, kWrongCauseCount> kWrongCauseNames{
+    "wrong-action cause",
+    {{{WrongCause::FirstGuess, "first-guess"},
+      {WrongCause::Retry, "retry"},
+      {WrongCause::Analogy, "analogy"},
+      {WrongCause::OwnExperience, "own-experience"},
+      {WrongCause::Exploration, "exploration"}}}};
+
+}  // namespace
+
+const EnumNames<WrongCause, kWrongCauseCount>& enumNames(WrongCause) { return kWrongCauseNames; }
+std::string_view toString(WrongCause cause) { return kWrongCauseNames.name(cause); }
 
 WrongCause wrongCause(const knowledge::Decision& decision) {
   using knowledge::SelectionRule;

@@ -263,16 +263,9 @@ Result<Decision> decisionFromJson(const json& j, const ActionSet& actions) {
     auto action = actions.lookup(j.at("action").get<std::string>());
     if (!action) return bad(action.error().message);
     d.action = *action;
-    const std::string rule = j.at("rule").get<std::string>();
-    bool known = false;
-    for (auto r : {SelectionRule::OwnExperience, SelectionRule::Analogy, SelectionRule::Untried,
-                   SelectionRule::AllNegative, SelectionRule::Exploration}) {
-      if (toString(r) == rule) {
-        d.rule = r;
-        known = true;
-      }
-    }
-    if (!known) return bad("unknown selection rule '" + rule + "'");
+    auto rule = fromString<SelectionRule>(j.at("rule").get<std::string>());
+    if (!rule) return bad(rule.error().message);
+    d.rule = *rule;
     d.analogy = j.at("analogy").get<CategoryId>();
     d.analogy_similarity = j.at("analogy_similarity").get<double>();
     d.most_similar = j.at("most_similar").get<CategoryId>();

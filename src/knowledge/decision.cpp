@@ -1,57 +1,42 @@
 #include "hybridcat/knowledge/decision.h"
 
 namespace hybridcat::knowledge {
+namespace {
 
-std::string_view toString(SelectionRule rule) {
-  switch (rule) {
-    case SelectionRule::OwnExperience:
-      return "own-experience";
-    case SelectionRule::Analogy:
-      return "analogy";
-    case SelectionRule::Untried:
-      return "untried";
-    case SelectionRule::AllNegative:
-      return "all-negative";
-    case SelectionRule::Exploration:
-      return "exploration";
-  }
-  return "?";
-}
+constexpr EnumNames<SelectionRule, 5> kSelectionRuleNames{
+    "selection rule",
+    {{{SelectionRule::OwnExperience, "own-experience"},
+      {SelectionRule::Analogy, "analogy"},
+      {SelectionRule::Untried, "untried"},
+      {SelectionRule::AllNegative, "all-negative"},
+      {SelectionRule::Exploration, "exploration"}}}};
 
-std::string_view toString(WeightCause cause) {
-  switch (cause) {
-    case WeightCause::Merge:
-      return "merge";
-    case WeightCause::Split:
-      return "split";
-    case WeightCause::Contradiction:
-      return "contradiction";
-    case WeightCause::Witness:
-      return "witness";
-  }
-  return "?";
-}
+constexpr EnumNames<WeightCause, 4> kWeightCauseNames{
+    "weight cause",
+    {{{WeightCause::Merge, "merge"},
+      {WeightCause::Split, "split"},
+      {WeightCause::Contradiction, "contradiction"},
+      {WeightCause::Witness, "witness"}}}};
 
-std::string_view toString(Event::Kind kind) {
-  switch (kind) {
-    case Event::Kind::Created:
-      return "created";
-    case Event::Kind::Assigned:
-      return "assigned";
-    case Event::Kind::Split:
-      return "split";
-    case Event::Kind::Merged:
-      return "merged";
-    case Event::Kind::Removed:
-      return "removed";
-    case Event::Kind::WeightsAdapted:
-      return "weights-adapted";
-    case Event::Kind::WorldChanged:
-      return "world-changed";
-    case Event::Kind::Relearned:
-      return "relearned";
-  }
-  return "?";
-}
+constexpr EnumNames<Event::Kind, 8> kEventKindNames{
+    "event",
+    {{{Event::Kind::Created, "created"},
+      {Event::Kind::Assigned, "assigned"},
+      {Event::Kind::Split, "split"},
+      {Event::Kind::Merged, "merged"},
+      {Event::Kind::Removed, "removed"},
+      {Event::Kind::WeightsAdapted, "weights-adapted"},
+      {Event::Kind::WorldChanged, "world-changed"},
+      {Event::Kind::Relearned, "relearned"}}}};
+
+}  // namespace
+
+const EnumNames<SelectionRule, 5>& enumNames(SelectionRule) { return kSelectionRuleNames; }
+const EnumNames<WeightCause, 4>& enumNames(WeightCause) { return kWeightCauseNames; }
+const EnumNames<Event::Kind, 8>& enumNames(Event::Kind) { return kEventKindNames; }
+
+std::string_view toString(SelectionRule rule) { return kSelectionRuleNames.name(rule); }
+std::string_view toString(WeightCause cause) { return kWeightCauseNames.name(cause); }
+std::string_view toString(Event::Kind kind) { return kEventKindNames.name(kind); }
 
 }  // namespace hybridcat::knowledge

@@ -6,31 +6,25 @@
 
 namespace hybridcat::knowledge {
 
-std::string_view toString(Reward reward) {
-  switch (reward) {
-    case Reward::Positive:
-      return "positive";
-    case Reward::Negative:
-      return "negative";
-    case Reward::Neutral:
-      return "neutral";
-  }
-  return "?";
-}
+namespace {
 
-std::string_view toString(Experience experience) {
-  switch (experience) {
-    case Experience::None:
-      return "none";
-    case Experience::Positive:
-      return "positive";
-    case Experience::Negative:
-      return "negative";
-    case Experience::Neutral:
-      return "neutral";
-  }
-  return "?";
-}
+constexpr EnumNames<Reward, 3> kRewardNames{
+    "reward",
+    {{{Reward::Positive, "positive"}, {Reward::Negative, "negative"}, {Reward::Neutral, "neutral"}}}};
+
+constexpr EnumNames<Experience, 4> kExperienceNames{"experience",
+                                                    {{{Experience::None, "none"},
+                                                      {Experience::Positive, "positive"},
+                                                      {Experience::Negative, "negative"},
+                                                      {Experience::Neutral, "neutral"}}}};
+
+}  // namespace
+
+const EnumNames<Reward, 3>& enumNames(Reward) { return kRewardNames; }
+const EnumNames<Experience, 4>& enumNames(Experience) { return kExperienceNames; }
+
+std::string_view toString(Reward reward) { return kRewardNames.name(reward); }
+std::string_view toString(Experience experience) { return kExperienceNames.name(experience); }
 
 Result<Reward> parseReward(std::string_view word) {
   std::string w(word);

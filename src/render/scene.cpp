@@ -198,6 +198,18 @@ cv::Mat lightField(const SceneSpec& spec, double gradient) {
   return field;
 }
 
+constexpr EnumNames<ObjectKind, 4> kObjectKindNames{"object kind",
+                                                    {{{ObjectKind::Apple, "apple"},
+                                                      {ObjectKind::Ball, "ball"},
+                                                      {ObjectKind::Block, "block"},
+                                                      {ObjectKind::Box, "box"}}}};
+
+constexpr EnumNames<Background, 4> kBackgroundNames{"background",
+                                                    {{{Background::Plain, "plain"},
+                                                      {Background::Wood, "wood"},
+                                                      {Background::Cloth, "cloth"},
+                                                      {Background::Paper, "paper"}}}};
+
 cv::Vec3f randomBackgroundColor(Background background, Rng& rng) {
   switch (background) {
     case Background::Plain:
@@ -216,45 +228,15 @@ cv::Vec3f randomBackgroundColor(Background background, Rng& rng) {
 
 }  // namespace
 
-std::string_view toString(ObjectKind kind) {
-  switch (kind) {
-    case ObjectKind::Apple:
-      return "apple";
-    case ObjectKind::Ball:
-      return "ball";
-    case ObjectKind::Block:
-      return "block";
-    case ObjectKind::Box:
-      return "box";
-  }
-  return "unknown";
-}
-
-std::optional<ObjectKind> parseObjectKind(std::string_view name) {
-  for (ObjectKind kind :
-       {ObjectKind::Apple, ObjectKind::Ball, ObjectKind::Block, ObjectKind::Box}) {
-    if (name == toString(kind)) return kind;
-  }
-  return std::nullopt;
-}
+const EnumNames<ObjectKind, 4>& enumNames(ObjectKind) { return kObjectKindNames; }
+std::string_view toString(ObjectKind kind) { return kObjectKindNames.name(kind); }
 
 std::string_view shapeClassOf(ObjectKind kind) {
   return kind == ObjectKind::Apple || kind == ObjectKind::Ball ? "circular" : "rectangular";
 }
 
-std::string_view toString(Background background) {
-  switch (background) {
-    case Background::Plain:
-      return "plain";
-    case Background::Wood:
-      return "wood";
-    case Background::Cloth:
-      return "cloth";
-    case Background::Paper:
-      return "paper";
-  }
-  return "unknown";
-}
+const EnumNames<Background, 4>& enumNames(Background) { return kBackgroundNames; }
+std::string_view toString(Background background) { return kBackgroundNames.name(background); }
 
 std::optional<Error> SceneOptions::validate() const {
   if (width < 32 || height < 32 || width > 8192 || height > 8192) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -17,6 +18,10 @@ enum class ErrorCode {
 
 /// Stable lower-case name of an error code, e.g. "invalid-argument".
 std::string_view toString(ErrorCode code);
+template <typename Enum, std::size_t N>
+struct EnumNames;
+/// The names of the codes (core/enum_names.h, which includes this header).
+const EnumNames<ErrorCode, 6>& enumNames(ErrorCode);
 
 /// A failure on real input: what went wrong, in words a user can act on.
 struct Error {

@@ -23,6 +23,8 @@ enum class WrongCause : std::uint8_t {
 };
 inline constexpr std::size_t kWrongCauseCount = 5;
 std::string_view toString(WrongCause cause);
+/// The names of its values (core/enum_names.h): fromString<WrongCause>(name) parses one.
+const EnumNames<WrongCause, kWrongCauseCount>& enumNames(WrongCause);
 WrongCause wrongCause(const knowledge::Decision& decision);
 
 /// One learning step of a run.

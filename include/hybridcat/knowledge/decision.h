@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "hybridcat/core/action_set.h"
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/knowledge/category.h"
 
 namespace hybridcat::knowledge {
@@ -20,6 +21,8 @@ enum class SelectionRule : std::uint8_t {
 };
 
 std::string_view toString(SelectionRule rule);
+/// The names of its values (core/enum_names.h): fromString<SelectionRule>("analogy").
+const EnumNames<SelectionRule, 5>& enumNames(SelectionRule);
 
 /// What the learner decided for a perceived object, and why.
 struct Decision {
@@ -46,6 +49,7 @@ struct Decision {
 /// LearnerOptions::weight_evidence = every-witness).
 enum class WeightCause : std::uint8_t { Merge, Split, Contradiction, Witness };
 std::string_view toString(WeightCause cause);
+const EnumNames<WeightCause, 4>& enumNames(WeightCause);
 
 /// A structural change of the knowledge graph, reported so that harnesses and user interfaces
 /// can follow category membership without guessing.
@@ -78,6 +82,7 @@ struct Event {
 };
 
 std::string_view toString(Event::Kind kind);
+const EnumNames<Event::Kind, 8>& enumNames(Event::Kind);
 
 /// What a reward did to the knowledge.
 struct RewardSummary {

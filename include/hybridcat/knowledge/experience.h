@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/result.h"
 
 namespace hybridcat::knowledge {
@@ -15,6 +16,10 @@ enum class Experience : std::uint8_t { None, Positive, Negative, Neutral };
 
 std::string_view toString(Reward reward);
 std::string_view toString(Experience experience);
+/// The canonical names (core/enum_names.h); parseReward() and parseExperience() also take
+/// the synonyms a person types.
+const EnumNames<Reward, 3>& enumNames(Reward);
+const EnumNames<Experience, 4>& enumNames(Experience);
 
 /// Accepts "+", "positive", "pos", "good", "yes"; "-", "negative", "neg", "bad", "no";
 /// "0", "neutral", "none". Case-insensitive. Anything else is an error naming the word.

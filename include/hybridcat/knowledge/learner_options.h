@@ -257,52 +257,69 @@ std::string_view toString(Volatility value);
 /// of the points the paper leaves open. Field defaults are hybridcat's defaults; see
 /// reference() for the paper read literally.
 struct LearnerOptions {
+  // Exploration (paper: Action selection).
   /// rho_ra: probability of ignoring the selection rules and acting at random, in [0, 1].
   double rho_ra = 0.0;
-  /// delta_aw: how much one weight adaption moves, >= 0. Weights start at 1 and sum to the
-  /// number of attributes (features plus experience).
-  double delta_aw = 0.05;
-  /// theta_mc: two categories merge while their normalised similarity (equation 1 divided by
-  /// the sum of the weights, so in [-1, 1]) is at least this; in [-1, 1].
-  double theta_mc = 0.3;
+
+  // Categories: where an object goes, and when a category's vectors merge (paper: Knowledge
+  // Management Algorithm).
   /// theta_mf: two interval vectors of one feature merge during a category merge when their
   /// distance Delta is at most this; in [0, 2] for percentage vectors.
   double theta_mf = 0.3;
+  FitTieRule fit_tie = FitTieRule::Newest;
+
+  // Similarity of two categories (paper: equations 1 and 2).
+  FeatureSimilarity feature_similarity = FeatureSimilarity::NearestSpread;
+
+  // Action selection: rules 2 and 3 (paper: Action selection).
+  UntriedChoice untried_choice = UntriedChoice::LeastFailed;
+  AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
+  AnalogyRule analogy_rule = AnalogyRule::EvidenceVote;
+  /// With analogy_rule = evidence-vote: how sharply the vote favours the most similar
+  /// categories (a vote weighs exp(similarity / analogy_tau)); > 0.
+  double analogy_tau = 0.1;
+
+  // Merging: when two categories become one, and which pairs are checked (paper: Reward
+  // Processing and Knowledge Generalization).
+  /// theta_mc: two categories merge while their normalised similarity (equation 1 divided by
+  /// the sum of the weights, so in [-1, 1]) is at least this; in [-1, 1].
+  double theta_mc = 0.3;
+  SharedNegative shared_negative = SharedNegative::NoEvidence;
+  DistinctPositives distinct_positives = DistinctPositives::Disagreement;
+  MergeConflict merge_conflict = MergeConflict::RefuseDistinct;
+  MergeEvidence merge_evidence = MergeEvidence::SharedPositive;
+  /// With merge_evidence = shared-positive: a category without any positive experience (it
+  /// only failed) joins another when the weighted similarity of their features alone, without
+  /// experience, is at least this; 1 only when they look the same. In [-1, 1].
+  double theta_mn = 0.85;
+  MergeCheck merge_check = MergeCheck::Bounded;
+  MergeSpan merge_span = MergeSpan::AnyFeatures;
+
+  // Weights (paper: Dynamic Weight Adaption).
+  /// delta_aw: how much one weight adaption moves, >= 0. Weights start at 1 and sum to the
+  /// number of attributes (features plus experience).
+  double delta_aw = 0.05;
+  MergeAdaption merge_adaption = MergeAdaption::Differing;
+  WeightEvidence weight_evidence = WeightEvidence::PaperCases;
+
+  // World changes: a reward against the kept one, what marks the world as changed, and what a
+  // change does (docs/algorithm.md, D23-D29, D37, D38, D43). Every option after world_change
+  // acts only with world_change = forget-all (change_hazard also needs change_detection =
+  // surprise, volatile_after volatility = relearn); applyAssignments() refuses it otherwise.
+  Contradiction contradiction = Contradiction::OverwriteRepeated;
+  WorldChange world_change = WorldChange::ForgetAll;
   /// theta_wc: with world_change = forget-all, a reward that contradicts the experience rule 2
   /// borrowed (Decision::analogy) from a category at a normalised similarity of at least this
   /// also marks a world change (that category's experience was as good as the object's own);
   /// 1 leaves only the contradiction on the object itself. In [0, 1].
   double theta_wc = 1.0;
-
-  FitTieRule fit_tie = FitTieRule::Newest;
-  SharedNegative shared_negative = SharedNegative::NoEvidence;
-  DistinctPositives distinct_positives = DistinctPositives::Disagreement;
-  MergeConflict merge_conflict = MergeConflict::RefuseDistinct;
-  UntriedChoice untried_choice = UntriedChoice::LeastFailed;
-  MergeAdaption merge_adaption = MergeAdaption::Differing;
-  AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
-  Contradiction contradiction = Contradiction::OverwriteRepeated;
-  WorldChange world_change = WorldChange::ForgetAll;
   WorldChangeWeights world_change_weights = WorldChangeWeights::Equalize;
-  WeightEvidence weight_evidence = WeightEvidence::PaperCases;
-  FeatureSimilarity feature_similarity = FeatureSimilarity::NearestSpread;
-  AnalogyRule analogy_rule = AnalogyRule::EvidenceVote;
-  /// With analogy_rule = evidence-vote: how sharply the vote favours the most similar
-  /// categories (a vote weighs exp(similarity / analogy_tau)); > 0.
-  double analogy_tau = 0.1;
-  /// With merge_evidence = shared-positive: a category without any positive experience (it
-  /// only failed) joins another when the weighted similarity of their features alone, without
-  /// experience, is at least this; 1 only when they look the same. In [-1, 1].
-  double theta_mn = 0.85;
-  MergeEvidence merge_evidence = MergeEvidence::SharedPositive;
   ChangeDetection change_detection = ChangeDetection::Surprise;
   /// With change_detection = surprise: the probability, before any evidence, that the world
   /// changes at a given object. A change is believed once the evidence for it outweighs
   /// (1 - change_hazard) / change_hazard; in (0, 0.5].
   double change_hazard = 0.01;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
-  MergeCheck merge_check = MergeCheck::Bounded;
-  MergeSpan merge_span = MergeSpan::AnyFeatures;
   Volatility volatility = Volatility::Relearn;
   /// With volatility = relearn: how many noticed world changes make a world volatile. One
   /// change may be a single rearrangement; a second shows rules that keep changing. >= 1.

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/result.h"
 #include "hybridcat/core/rng.h"
 #include "hybridcat/render/color_classes.h"
@@ -17,13 +18,15 @@ enum class ObjectKind { Apple, Ball, Block, Box };
 
 /// "apple", "ball", "block", "box".
 std::string_view toString(ObjectKind kind);
-std::optional<ObjectKind> parseObjectKind(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<ObjectKind>(name) parses one.
+const EnumNames<ObjectKind, 4>& enumNames(ObjectKind);
 /// "circular" or "rectangular".
 std::string_view shapeClassOf(ObjectKind kind);
 
 /// The surface the object lies on.
 enum class Background { Plain, Wood, Cloth, Paper };
 std::string_view toString(Background background);
+const EnumNames<Background, 4>& enumNames(Background);
 
 /// How much a rendered scene varies. Every draw comes from the scene's Rng, so a seed gives
 /// the same image on every run.

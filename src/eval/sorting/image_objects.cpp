@@ -96,7 +96,7 @@ Result<ObjectStream> makeImageMultiset(const SortingScenarioOptions& options,
 std::size_t misperceivedCount(const ObjectStream& stream) {
   std::size_t wrong = 0;
   for (const StreamItem& item : stream.items) {
-    const auto type = parseSortingType(item.type);
+    const auto type = enumNames(SortingType{}).find(item.type);
     if (!type) continue;
     const std::vector<double> truth = exactFeatures(*type);
     for (std::size_t f = 0; f < stream.schema.featureCount(); ++f) {

@@ -10,8 +10,14 @@
 namespace hybridcat::eval::sorting {
 namespace {
 
-constexpr std::array<std::string_view, kSortingTypeCount> kTypeNames{
-    "red-apple", "green-apple", "brown-apple", "red-block", "green-block", "yellow-block"};
+constexpr EnumNames<SortingType, kSortingTypeCount> kTypeNames{
+    "object type",
+    {{{SortingType::RedApple, "red-apple"},
+      {SortingType::GreenApple, "green-apple"},
+      {SortingType::BrownApple, "brown-apple"},
+      {SortingType::RedBlock, "red-block"},
+      {SortingType::GreenBlock, "green-block"},
+      {SortingType::YellowBlock, "yellow-block"}}}};
 // Color index (red, green, yellow, brown) and shape index (circular, rectangular) per type.
 constexpr std::array<std::size_t, kSortingTypeCount> kColor{0, 1, 3, 0, 1, 2};
 constexpr std::array<std::size_t, kSortingTypeCount> kShape{0, 0, 0, 1, 1, 1};
@@ -22,14 +28,9 @@ std::size_t index(SortingType type) { return static_cast<std::size_t>(type); }
 
 }  // namespace
 
-std::string_view toString(SortingType type) { return kTypeNames[index(type)]; }
+const EnumNames<SortingType, kSortingTypeCount>& enumNames(SortingType) { return kTypeNames; }
 
-std::optional<SortingType> parseSortingType(std::string_view name) {
-  for (std::size_t i = 0; i < kSortingTypeCount; ++i) {
-    if (kTypeNames[i] == name) return static_cast<SortingType>(i);
-  }
-  return std::nullopt;
-}
+std::string_view toString(SortingType type) { return kTypeNames.name(type); }
 
 ActionId correctAction(SortingType type) {
   // ActionSet::sortingScenario(): toy-box 0, fruit-basket 1, rubbish-bin 2.

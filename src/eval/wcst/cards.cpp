@@ -7,20 +7,14 @@ constexpr std::array<std::string_view, 4> kColors{"red", "green", "yellow", "blu
 constexpr std::array<std::string_view, 4> kForms{"triangle", "star", "cross", "circle"};
 constexpr std::array<std::string_view, 4> kFormsPlural{"triangles", "stars", "crosses", "circles"};
 constexpr std::array<std::string_view, 4> kNumbers{"one", "two", "three", "four"};
+constexpr EnumNames<Dimension, kDimensionCount> kDimensionNames{
+    "dimension",
+    {{{Dimension::Color, "color"}, {Dimension::Form, "form"}, {Dimension::Number, "number"}}}};
 
 }  // namespace
 
-std::string_view toString(Dimension dimension) {
-  switch (dimension) {
-    case Dimension::Color:
-      return "color";
-    case Dimension::Form:
-      return "form";
-    case Dimension::Number:
-      return "number";
-  }
-  return "?";
-}
+const EnumNames<Dimension, kDimensionCount>& enumNames(Dimension) { return kDimensionNames; }
+std::string_view toString(Dimension dimension) { return kDimensionNames.name(dimension); }
 
 std::string describe(const Card& card) {
   const std::size_t n = card[Dimension::Number];

@@ -87,7 +87,7 @@ TEST(SortingScenario, ImagesVariantPerceivesRenderedObjects) {
   std::size_t right = 0;
   for (const StreamItem& item : multiset->items) {
     ASSERT_TRUE(multiset->schema.validateObject(item.values).ok());
-    const auto type = parseSortingType(item.type).value();
+    const auto type = fromString<SortingType>(item.type).value();
     const std::vector<double> exact = exactFeatures(type);
     // The perceived color and shape agree with the type's exact one-hot features.
     const auto top = [&](std::size_t from, std::size_t count) {

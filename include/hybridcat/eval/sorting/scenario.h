@@ -25,7 +25,8 @@ inline constexpr std::size_t kSortingTypeCount = 6;
 
 /// "red-apple", "green-apple", "brown-apple", "red-block", "green-block", "yellow-block".
 std::string_view toString(SortingType type);
-std::optional<SortingType> parseSortingType(std::string_view name);
+/// The names of its values (core/enum_names.h): fromString<SortingType>(name) parses one.
+const EnumNames<SortingType, kSortingTypeCount>& enumNames(SortingType);
 
 /// Green or red apples into the fruit basket, brown apples into the rubbish bin, blocks into
 /// the toy box (actions of ActionSet::sortingScenario()).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hybridcat/core/action_set.h"
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/rng.h"
 #include "hybridcat/core/schema.h"
 
@@ -17,6 +18,8 @@ namespace hybridcat::eval::wcst {
 enum class Dimension : std::uint8_t { Color, Form, Number };
 inline constexpr std::size_t kDimensionCount = 3;
 std::string_view toString(Dimension dimension);
+/// The names of its values (core/enum_names.h): fromString<Dimension>("form").
+const EnumNames<Dimension, kDimensionCount>& enumNames(Dimension);
 
 /// A response card: a color, a form and a number of symbols, each an index 0..3 into
 /// red/green/yellow/blue, triangle/star/cross/circle and one..four.
