@@ -29,7 +29,7 @@ def test_a_numpy_image_gives_what_the_command_line_gives_for_its_file(cli, perce
         from_path = perception.perceive(row["path"])
         assert from_array.to_dict() == from_path.to_dict()
         classified = json.loads(run_cli(cli, "classify", row["path"], "--json"))
-        entry = classified[0] if isinstance(classified, list) else classified
+        entry = classified["images"][0]
         for feature in ("color", "shape"):
             for name, share in from_path.percentages[feature].items():
                 assert share == pytest.approx(entry[feature][name], abs=1e-4)

@@ -27,7 +27,7 @@ def test_steps_are_stored_and_read_back_by_the_command_line(cli, tmp_path):
         learner = session.learner
     assert session.closed
     history = json.loads(run_cli(cli, "kb", "--kb", str(path), "history", "--json"))
-    episodes = history["episodes"] if isinstance(history, dict) else history
+    episodes = history["episodes"]
     assert [e["source"] for e in episodes] == ["camera:1", "python", "python"]
     store = hybridcat.KnowledgeStore.open(path)
     assert store.episodes() == hybridcat.Session.open(path).episodes()

@@ -1,5 +1,6 @@
 #include "hybridcat/io/knowledge_json.h"
 
+#include "hybridcat/io/provenance_json.h"
 #include "hybridcat/knowledge/weights.h"
 
 namespace hybridcat::io {
@@ -66,6 +67,13 @@ json parametersToJson() {
     out.push_back(std::move(entry));
   }
   return out;
+}
+
+json historyDocument(const std::vector<Episode>& episodes, const ActionSet& actions) {
+  json list = json::array();
+  for (const Episode& e : episodes) list.push_back(episodeToJson(e, actions));
+  return {{"provenance", provenanceToJson(makeProvenance(kHistoryFormat, kHistoryVersion))},
+          {"episodes", std::move(list)}};
 }
 
 json weightsToJson(std::span<const double> weights, const Schema& schema) {

@@ -183,5 +183,23 @@ TEST(KnowledgeJson, EveryParameterWithItsValueInEveryPreset) {
   EXPECT_TRUE(parameters[0]["reference"].is_number());
 }
 
+TEST(KnowledgeJson, TheHistoryDocumentNamesWhatMadeItAndListsEveryEpisodeInOrder) {
+  const ActionSet actions = ActionSet::sortingScenario();
+  std::vector<Episode> episodes(2);
+  episodes[0].id = 1;
+  episodes[0].source = "stream:1";
+  episodes[0].performed = 2;
+  episodes[0].reward = Reward::Negative;
+  episodes[1].id = 2;
+  episodes[1].source = "stream:2";
+  const auto document = historyDocument(episodes, actions);
+  EXPECT_EQ(document.at("provenance").at("format"), kHistoryFormat);
+  EXPECT_EQ(document.at("provenance").at("format_version"), kHistoryVersion);
+  ASSERT_EQ(document.at("episodes").size(), 2u);
+  EXPECT_EQ(document["episodes"][0], episodeToJson(episodes[0], actions));
+  EXPECT_EQ(document["episodes"][1]["source"], "stream:2");
+  EXPECT_TRUE(historyDocument({}, actions).at("episodes").empty());
+}
+
 }  // namespace
 }  // namespace hybridcat::io

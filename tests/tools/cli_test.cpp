@@ -270,7 +270,9 @@ TEST(Cli, KnowledgeStoreShowExportImportGraph) {
   EXPECT_GT(std::filesystem::file_size(dir / "graph.png"), 1000u);
 
   const Output history = run("kb --kb " + kb + " history --json");
-  EXPECT_EQ(nlohmann::json::parse(history.out).size(), 100u);
+  const auto history_json = nlohmann::json::parse(history.out);
+  EXPECT_EQ(history_json.at("episodes").size(), 100u);
+  EXPECT_EQ(history_json.at("provenance").at("format"), "hybridcat-history");
   const Output replay = run("replay " + kb + " --set theta_mc=0.5");
   EXPECT_EQ(replay.exit_code, 0);
   EXPECT_NE(replay.out.find("replayed 100 episodes"), std::string::npos);

@@ -32,7 +32,9 @@ TEST(PerceptionCli, ClassifyJsonHasOneEntryPerImageAndErrorsForBadOnes) {
                              (dir / "scene_00003.png").string();
   const Output result = run("classify --json " + images + " --debug " + (dir / "debug").string());
   EXPECT_NE(result.exit_code, 0);  // one image could not be read
-  const auto json = nlohmann::json::parse(result.out);
+  const auto document = nlohmann::json::parse(result.out);
+  EXPECT_EQ(document.at("provenance").at("format"), "hybridcat-classify");
+  const auto& json = document.at("images");
   ASSERT_EQ(json.size(), 3u);
   // Scene 0 is a red apple and scene 3 a red box (render cycles kinds, then colors).
   EXPECT_EQ(json[0]["file"], (dir / "scene_00000.png").string());
@@ -56,7 +58,7 @@ TEST(PerceptionCli, ClassifyAnImageWithoutAnObjectFails) {
   ppm.close();
   const Output result = run("classify --json " + (dir / "blank.ppm").string());
   EXPECT_EQ(result.exit_code, 3);
-  const auto json = nlohmann::json::parse(result.out);
+  const auto json = nlohmann::json::parse(result.out).at("images");
   ASSERT_EQ(json.size(), 1u);
   EXPECT_NE(json[0]["error"].get<std::string>().find("no object"), std::string::npos);
 }

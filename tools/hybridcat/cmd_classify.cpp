@@ -9,6 +9,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/io/provenance_json.h"
 #include "hybridcat/session/object_source.h"
 #include "hybridcat/vision/debug_figures.h"
 #include "hybridcat/vision/image_input.h"
@@ -73,7 +74,16 @@ int runClassifyCommand(const ClassifyOptions& o) {
                (*taken)->image);
     }
   }
-  if (o.json) std::cout << results.dump(2) << "\n";
+  if (o.json) {
+    const nlohmann::json document = {
+        {"provenance",
+         io::provenanceToJson(makeProvenance(
+             "hybridcat-classify", 1,
+             o.perception.mode + " segmentation" +
+                 (o.perception.models.empty() ? "" : ", models of " + o.perception.models)))},
+        {"images", std::move(results)}};
+    std::cout << document.dump(2) << "\n";
+  }
   return exit_code;
 }
 

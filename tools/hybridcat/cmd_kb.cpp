@@ -164,9 +164,7 @@ int history(const KbOptions& o) {
   if (!episodes) return reportError(episodes.error());
   const ActionSet& actions = store->initialState().actions;
   if (o.json) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& e : *episodes) out.push_back(io::episodeToJson(e, actions));
-    std::cout << out.dump(2) << '\n';
+    std::cout << io::historyDocument(*episodes, actions).dump(2) << '\n';
     return kExitOk;
   }
   TextTable table({"episode", "time", "source", "category", "rule", "action", "reward", "events"});

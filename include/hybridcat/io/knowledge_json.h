@@ -48,6 +48,14 @@ nlohmann::json parametersToJson();
 /// One logged episode as `hybridcat kb history --json` prints it.
 nlohmann::json episodeToJson(const Episode& episode, const ActionSet& actions);
 
+/// The name and version of the history document.
+inline constexpr const char* kHistoryFormat = "hybridcat-history";
+inline constexpr int kHistoryVersion = 1;
+
+/// What `hybridcat kb history --json` prints: {"provenance": ..., "episodes": [...]}, every
+/// episode as episodeToJson() writes it, oldest first.
+nlohmann::json historyDocument(const std::vector<Episode>& episodes, const ActionSet& actions);
+
 /// The learner's weights by attribute name: {"color": 1.0, "shape": 1.0, "experience": 1.0}.
 nlohmann::json weightsToJson(std::span<const double> weights, const Schema& schema);
 
