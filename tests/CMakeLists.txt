@@ -51,6 +51,7 @@ hybridcat_add_test_suite(eval_tests
   eval/sorting/rule_change_test.cpp
   eval/run_record_test.cpp
   eval/sorting/scenario_test.cpp
+  eval/sorting/summary_json_test.cpp
   eval/statistics_test.cpp
   eval/sorting/task_family_test.cpp
   eval/wcst/card_test_json_test.cpp

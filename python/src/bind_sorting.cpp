@@ -78,19 +78,7 @@ py::dict report(const sorting::SortExperimentResult& result,
                 const ObjectStream& multiset,
                 const sorting::SortExperimentOptions& experiment,
                 bool steps) {
-  nlohmann::json out;
-  out["seed"] = experiment.seed;
-  out["learner"] = io::optionsToJson(experiment.learner);
-  if (experiment.rule_change) {
-    out["rule_change"] = sorting::toString(*experiment.rule_change, multiset.actions);
-  }
-  out["summary"] = sorting::sortSummaryToJson(result.summary);
-  nlohmann::json runs = nlohmann::json::array();
-  for (const auto& run : result.runs) {
-    runs.push_back(eval::runRecordToJson(run, multiset.schema, multiset.actions, steps));
-  }
-  out["runs"] = runs;
-  return toPython(out);
+  return toPython(sorting::sortDocument(result, multiset, experiment, steps));
 }
 
 py::dict run(const std::string& variant,

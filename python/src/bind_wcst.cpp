@@ -39,21 +39,7 @@ py::dict run(std::size_t tests,
     records = wcst::runTests(setup, first_seed, tests, threads);
   }
   const auto done = valueOr(std::move(records));
-  const bool learner = setup.agent == wcst::AgentKind::Learner;
-  nlohmann::json out;
-  out["protocol"] = protocol;
-  out["agent"] = agent;
-  out["card_cap"] = setup.protocol.card_cap;
-  if (learner) {
-    out["learner"] = io::optionsToJson(setup.learner);
-    out["key_cards"] = key_cards;
-  }
-  out["summary"] = wcst::summaryToJson(wcst::summarise(done), learner);
-  if (per_test) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& test : done) list.push_back(wcst::testToJson(test));
-    out["tests"] = list;
-  }
+  const nlohmann::json out = wcst::cardTestDocument(setup, protocol, done, per_test);
   return toPython(out);
 }
 

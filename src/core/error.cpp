@@ -5,13 +5,14 @@
 namespace hybridcat {
 namespace {
 
-constexpr EnumNames<ErrorCode, 6> kErrorCodeNames{"error code",
-                                                  {{{ErrorCode::InvalidArgument, "invalid-argument"},
-                                                    {ErrorCode::InvalidInput, "invalid-input"},
-                                                    {ErrorCode::ParseError, "parse-error"},
-                                                    {ErrorCode::IoError, "io-error"},
-                                                    {ErrorCode::Unsupported, "unsupported"},
-                                                    {ErrorCode::NoObject, "no-object"}}}};
+constexpr EnumNames<ErrorCode, 6> kErrorCodeNames{
+    "error code",
+    {{{ErrorCode::InvalidArgument, "invalid-argument"},
+      {ErrorCode::InvalidInput, "invalid-input"},
+      {ErrorCode::ParseError, "parse-error"},
+      {ErrorCode::IoError, "io-error"},
+      {ErrorCode::Unsupported, "unsupported"},
+      {ErrorCode::NoObject, "no-object"}}}};
 
 }  // namespace
 

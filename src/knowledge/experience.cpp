@@ -8,9 +8,10 @@ namespace hybridcat::knowledge {
 
 namespace {
 
-constexpr EnumNames<Reward, 3> kRewardNames{
-    "reward",
-    {{{Reward::Positive, "positive"}, {Reward::Negative, "negative"}, {Reward::Neutral, "neutral"}}}};
+constexpr EnumNames<Reward, 3> kRewardNames{"reward",
+                                            {{{Reward::Positive, "positive"},
+                                              {Reward::Negative, "negative"},
+                                              {Reward::Neutral, "neutral"}}}};
 
 constexpr EnumNames<Experience, 4> kExperienceNames{"experience",
                                                     {{{Experience::None, "none"},

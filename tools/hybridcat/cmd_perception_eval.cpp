@@ -15,7 +15,6 @@
 #include "hybridcat/eval/perception/evaluation.h"
 #include "hybridcat/eval/perception/evaluation_json.h"
 #include "hybridcat/eval/perception/feature_neighbours.h"
-#include "hybridcat/eval/statistics.h"
 #include "hybridcat/io/provenance_json.h"
 #include "hybridcat/render/dataset.h"
 #include "perception_flags.h"
@@ -176,28 +175,12 @@ int runCrossValidation(const PerceptionEvalOptions& o, const std::vector<io::Lab
     std::cerr << "hybridcat: warning: " << left_out.message << "\n";
   }
   if (o.json) {
-    nlohmann::json out;
+    const eval::perception::EvaluatedImages images{o.perception.mode, o.labels, std::nullopt,
+                                                   o.palette};
+    nlohmann::json out =
+        eval::perception::crossValidationDocument(*result, options, images, rows.size());
     out["provenance"] = io::provenanceToJson(makeProvenance(
         "hybridcat-perception-eval", 1, o.perception.mode + " segmentation, cross-validated"));
-    out["images"] = rows.size();
-    out["mode"] = o.perception.mode;
-    out["source"] = o.labels;
-    out["palette"] = o.palette;
-    out["cross_validation"] = {{"folds", result->folds},
-                               {"groups", result->groups},
-                               {"photo_weight", o.photo_weight},
-                               {"training_scenes", o.training_scenes},
-                               {"color_inputs", o.color_inputs}};
-    out["color"] = eval::perception::confusionToJson(result->with_photos.color);
-    out["shape"] = eval::perception::confusionToJson(result->with_photos.shape);
-    out["renders_only"] = {{"color", eval::perception::confusionToJson(result->renders_only.color)},
-                           {"shape", eval::perception::confusionToJson(result->renders_only.shape)},
-                           {"answers", eval::perception::answersToJson(result->renders_only)}};
-    out["failed"] = result->with_photos.failures.size();
-    nlohmann::json failures = nlohmann::json::array();
-    for (const Error& e : result->with_photos.failures) failures.push_back(e.message);
-    out["failures"] = failures;
-    out["answers"] = eval::perception::answersToJson(result->with_photos);
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
@@ -262,48 +245,17 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
     if (!by_neighbours) return reportError(by_neighbours.error());
     neighbours = std::move(*by_neighbours);
   }
-  std::vector<double> iou = result.mask_iou;
-  // Share of images whose overlap reaches `bound`.
-  const auto share_at_least = [&](double bound) {
-    const auto n = std::count_if(iou.begin(), iou.end(), [bound](double v) { return v >= bound; });
-    return static_cast<double>(n) / static_cast<double>(iou.size());
-  };
+  const auto overlap = eval::perception::summariseMaskOverlap(result.mask_iou);
   if (o.json) {
-    nlohmann::json out;
-    out["provenance"] = io::provenanceToJson(
-        makeProvenance("hybridcat-perception-eval", 1, o.perception.mode + " segmentation",
-                       o.labels.empty() ? std::optional<std::uint64_t>(o.seed) : std::nullopt));
-    out["images"] = result.images;
-    out["mode"] = o.perception.mode;
-    out["source"] = o.labels.empty() ? "renders" : o.labels;
-    if (o.labels.empty()) {
-      out["seed"] = o.seed;
-      out["palette"] = o.palette;
-    }
-    out["color"] = eval::perception::confusionToJson(result.color);
-    out["shape"] = eval::perception::confusionToJson(result.shape);
-    nlohmann::json models;
-    for (const vision::FeatureChannel& channel : perception->channels()) {
-      models[channel.classifier.feature()] = channel.classifier.provenance();
-    }
-    out["models"] = models;
-    out["failed"] = result.failures.size();
-    out["competing"] = result.competing;
-    nlohmann::json failures = nlohmann::json::array();
-    for (const Error& e : result.failures) failures.push_back(e.message);
-    out["failures"] = failures;
-    if (!iou.empty()) {
-      out["mask_iou"] = {{"median", eval::quantile(iou, 0.5)},
-                         {"p10", eval::quantile(iou, 0.1)},
-                         {"at_least_0.9", share_at_least(0.9)}};
-    }
-    out["answers"] = eval::perception::answersToJson(result);
-    if (neighbours) {
-      out["neighbours"] = {{"k", o.neighbours},
-                           {"color", eval::perception::confusionToJson(neighbours->color)},
-                           {"shape", eval::perception::confusionToJson(neighbours->shape)},
-                           {"answers", eval::perception::answersToJson(*neighbours)}};
-    }
+    const bool renders = o.labels.empty();
+    const eval::perception::EvaluatedImages images{
+        o.perception.mode, renders ? "renders" : o.labels,
+        renders ? std::optional<std::uint64_t>(o.seed) : std::nullopt,
+        renders ? o.palette : std::string(), o.neighbours};
+    nlohmann::json out = eval::perception::evaluationDocument(result, *perception, images,
+                                                              neighbours ? &*neighbours : nullptr);
+    out["provenance"] = io::provenanceToJson(makeProvenance(
+        "hybridcat-perception-eval", 1, o.perception.mode + " segmentation", images.seed));
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
@@ -317,11 +269,11 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
               << (provenance.empty() ? "(its file does not say how it was trained)" : provenance)
               << "\n";
   }
-  if (!iou.empty()) {
+  if (overlap) {
     std::cout << "segmentation overlap with the true mask (IoU): median "
-              << formatNumber(eval::quantile(iou, 0.5), 3) << ", 10th percentile "
-              << formatNumber(eval::quantile(iou, 0.1), 3) << ", "
-              << formatNumber(100.0 * share_at_least(0.9), 1) << "% at least 0.9\n";
+              << formatNumber(overlap->median, 3) << ", 10th percentile "
+              << formatNumber(overlap->p10, 3) << ", "
+              << formatNumber(100.0 * overlap->share_at_least_0_9, 1) << "% at least 0.9\n";
   }
   std::cout << "\n";
   printTable(std::cout, "color", result.color);

@@ -237,18 +237,10 @@ int runSort(const SortOptions& o) {
   }
 
   if (o.json) {
-    nlohmann::json out;
+    nlohmann::json out = eval::sorting::sortDocument(*result, multiset, experiment, o.trace);
     out["provenance"] = io::provenanceToJson(
         makeProvenance("hybridcat-sort", 1, o.learner.describe(), o.scenario.seed));
     out["input"] = description;
-    out["seed"] = o.scenario.seed;
-    out["learner"] = io::optionsToJson(*learner);
-    out["summary"] = eval::sorting::sortSummaryToJson(result->summary);
-    nlohmann::json runs = nlohmann::json::array();
-    for (const auto& run : result->runs) {
-      runs.push_back(eval::runRecordToJson(run, multiset.schema, multiset.actions, o.trace));
-    }
-    out["runs"] = runs;
     std::cout << out.dump(2) << '\n';
     return kExitOk;
   }

@@ -120,20 +120,9 @@ int runWcst(const WcstOptions& o) {
   }
 
   if (o.json) {
-    nlohmann::json out;
+    nlohmann::json out = eval::wcst::cardTestDocument(options, o.protocol, *tests, true);
     out["provenance"] =
         io::provenanceToJson(makeProvenance("hybridcat-wcst", 1, configuration(o), o.first_seed));
-    out["protocol"] = o.protocol;
-    out["agent"] = o.agent;
-    out["card_cap"] = options.protocol.card_cap;
-    if (options.agent == AgentKind::Learner) {
-      out["learner"] = io::optionsToJson(*learner);
-      out["key_cards"] = o.key_cards;
-    }
-    out["summary"] = eval::wcst::summaryToJson(summary, options.agent == AgentKind::Learner);
-    nlohmann::json runs = nlohmann::json::array();
-    for (const TestRecord& test : *tests) runs.push_back(eval::wcst::testToJson(test));
-    out["tests"] = runs;
     std::cout << out.dump(2) << '\n';
     return kExitOk;
   }

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "../parallel_for.h"
+#include "hybridcat/eval/statistics.h"
 #include "hybridcat/render/dataset.h"
 #include "hybridcat/vision/image_input.h"
 
@@ -81,6 +82,14 @@ bool ImageAnswer::colorMisread(const ConfusionMatrix& known) const {
 
 bool ImageAnswer::shapeMisread(const ConfusionMatrix& known) const {
   return misread(shape, shape_answer, known);
+}
+
+std::optional<MaskOverlapSummary> summariseMaskOverlap(const std::vector<double>& mask_iou) {
+  if (mask_iou.empty()) return std::nullopt;
+  const auto good =
+      std::count_if(mask_iou.begin(), mask_iou.end(), [](double v) { return v >= 0.9; });
+  return MaskOverlapSummary{quantile(mask_iou, 0.5), quantile(mask_iou, 0.1),
+                            static_cast<double>(good) / static_cast<double>(mask_iou.size())};
 }
 
 double maskIou(const cv::Mat& a, const cv::Mat& b) {

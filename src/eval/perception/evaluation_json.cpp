@@ -4,6 +4,8 @@
 #include <map>
 #include <string>
 
+#include "hybridcat/vision/perception.h"
+
 namespace hybridcat::eval::perception {
 
 nlohmann::json confusionToJson(const ConfusionMatrix& m) {
@@ -41,6 +43,76 @@ nlohmann::json answersToJson(const PerceptionEvaluation& evaluation) {
     if (answer.mask_iou) entry["mask_iou"] = *answer.mask_iou;
     out.push_back(std::move(entry));
   }
+  return out;
+}
+
+namespace {
+
+nlohmann::json failureMessages(const std::vector<Error>& failures) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Error& e : failures) out.push_back(e.message);
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json evaluationDocument(const PerceptionEvaluation& evaluation,
+                                  const vision::Perception& perception,
+                                  const EvaluatedImages& images,
+                                  const PerceptionEvaluation* neighbours) {
+  nlohmann::json out;
+  out["images"] = evaluation.images;
+  out["mode"] = images.mode;
+  out["source"] = images.source;
+  if (images.seed) out["seed"] = *images.seed;
+  if (!images.palette.empty()) out["palette"] = images.palette;
+  out["color"] = confusionToJson(evaluation.color);
+  out["shape"] = confusionToJson(evaluation.shape);
+  nlohmann::json models;
+  for (const vision::FeatureChannel& channel : perception.channels()) {
+    models[channel.classifier.feature()] = channel.classifier.provenance();
+  }
+  out["models"] = models;
+  out["failed"] = evaluation.failures.size();
+  out["competing"] = evaluation.competing;
+  out["failures"] = failureMessages(evaluation.failures);
+  if (const auto overlap = summariseMaskOverlap(evaluation.mask_iou)) {
+    out["mask_iou"] = {{"median", overlap->median},
+                       {"p10", overlap->p10},
+                       {"at_least_0.9", overlap->share_at_least_0_9}};
+  }
+  out["answers"] = answersToJson(evaluation);
+  if (neighbours != nullptr) {
+    out["neighbours"] = {{"k", images.neighbours},
+                         {"color", confusionToJson(neighbours->color)},
+                         {"shape", confusionToJson(neighbours->shape)},
+                         {"answers", answersToJson(*neighbours)}};
+  }
+  return out;
+}
+
+nlohmann::json crossValidationDocument(const CrossValidation& result,
+                                       const CrossValidationOptions& options,
+                                       const EvaluatedImages& images,
+                                       std::size_t image_count) {
+  nlohmann::json out;
+  out["images"] = image_count;
+  out["mode"] = images.mode;
+  out["source"] = images.source;
+  out["palette"] = images.palette;
+  out["cross_validation"] = {{"folds", result.folds},
+                             {"groups", result.groups},
+                             {"photo_weight", options.training.photo_weight},
+                             {"training_scenes", options.training.scenes},
+                             {"color_inputs", vision::toString(options.training.color_inputs)}};
+  out["color"] = confusionToJson(result.with_photos.color);
+  out["shape"] = confusionToJson(result.with_photos.shape);
+  out["renders_only"] = {{"color", confusionToJson(result.renders_only.color)},
+                         {"shape", confusionToJson(result.renders_only.shape)},
+                         {"answers", answersToJson(result.renders_only)}};
+  out["failed"] = result.with_photos.failures.size();
+  out["failures"] = failureMessages(result.with_photos.failures);
+  out["answers"] = answersToJson(result.with_photos);
   return out;
 }
 

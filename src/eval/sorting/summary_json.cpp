@@ -1,6 +1,7 @@
 #include "hybridcat/eval/sorting/summary_json.h"
 
 #include "hybridcat/eval/records_json.h"
+#include "hybridcat/io/knowledge_json.h"
 
 namespace hybridcat::eval::sorting {
 
@@ -31,6 +32,25 @@ nlohmann::json sortSummaryToJson(const SortSummary& s) {
           percentilesToJson(s.baseline_objects_to_stable);
     }
   }
+  return out;
+}
+
+nlohmann::json sortDocument(const SortExperimentResult& result,
+                            const ObjectStream& multiset,
+                            const SortExperimentOptions& experiment,
+                            bool steps) {
+  nlohmann::json out;
+  out["seed"] = experiment.seed;
+  out["learner"] = io::optionsToJson(experiment.learner);
+  if (experiment.rule_change) {
+    out["rule_change"] = toString(*experiment.rule_change, multiset.actions);
+  }
+  out["summary"] = sortSummaryToJson(result.summary);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const RunRecord& run : result.runs) {
+    runs.push_back(runRecordToJson(run, multiset.schema, multiset.actions, steps));
+  }
+  out["runs"] = std::move(runs);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "hybridcat/eval/wcst/card_test_json.h"
 
 #include "hybridcat/eval/records_json.h"
+#include "hybridcat/io/knowledge_json.h"
 
 namespace hybridcat::eval::wcst {
 nlohmann::json testToJson(const TestRecord& test) {
@@ -55,6 +56,28 @@ void writeTestsCsv(const std::vector<TestRecord>& tests, std::ostream& out) {
     }
     out << '\n';
   }
+}
+
+nlohmann::json cardTestDocument(const TestOptions& setup,
+                                std::string_view protocol_name,
+                                const std::vector<TestRecord>& tests,
+                                bool per_test) {
+  const bool learner = setup.agent == AgentKind::Learner;
+  nlohmann::json out;
+  out["protocol"] = protocol_name;
+  out["agent"] = toString(setup.agent);
+  out["card_cap"] = setup.protocol.card_cap;
+  if (learner) {
+    out["learner"] = io::optionsToJson(setup.learner);
+    out["key_cards"] = toString(setup.key_cards);
+  }
+  out["summary"] = summaryToJson(summarise(tests), learner);
+  if (per_test) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const TestRecord& test : tests) list.push_back(testToJson(test));
+    out["tests"] = std::move(list);
+  }
+  return out;
 }
 
 }  // namespace hybridcat::eval::wcst

@@ -44,5 +44,27 @@ TEST(CardTestJson, TheSummaryHasEveryMeasure) {
   EXPECT_FALSE(summaryToJson(summary, false).contains("rule_weight_highest_fraction"));
 }
 
+TEST(CardTestJson, TheDocumentNamesTheSetupAndListsTheTestsWhenAsked) {
+  TestOptions options;
+  options.keep_trials = false;
+  options.key_cards = KeyCards::Hidden;
+  const auto tests = runTests(options, 1, 2, 1).value();
+  const auto document = cardTestDocument(options, "paper", tests, true);
+  EXPECT_EQ(document.at("protocol"), "paper");
+  EXPECT_EQ(document.at("agent"), "learner");
+  EXPECT_EQ(document.at("key_cards"), "hidden");
+  EXPECT_EQ(document.at("card_cap"), options.protocol.card_cap);
+  EXPECT_EQ(document.at("summary"), summaryToJson(summarise(tests), true));
+  ASSERT_EQ(document.at("tests").size(), 2u);
+  EXPECT_EQ(document["tests"][1], testToJson(tests[1]));
+  EXPECT_FALSE(cardTestDocument(options, "paper", tests, false).contains("tests"));
+
+  options.agent = AgentKind::Random;
+  const auto random = cardTestDocument(options, "paper", runTests(options, 1, 2, 1).value(), false);
+  EXPECT_EQ(random.at("agent"), "random");
+  EXPECT_FALSE(random.contains("learner"));
+  EXPECT_FALSE(random.contains("key_cards"));
+}
+
 }  // namespace
 }  // namespace hybridcat::eval::wcst

@@ -85,6 +85,15 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
                                         std::size_t threads = 0,
                                         const EvaluationProgress& progress = {});
 
+/// How well the segmentation found the true masks of the images that have one.
+struct MaskOverlapSummary {
+  double median = 0.0;
+  double p10 = 0.0;                 ///< 10th percentile
+  double share_at_least_0_9 = 0.0;  ///< images whose overlap is at least 0.9, in [0, 1]
+};
+/// The summary of mask_iou; nothing when no image had a true mask (photographs).
+std::optional<MaskOverlapSummary> summariseMaskOverlap(const std::vector<double>& mask_iou);
+
 /// Intersection over union of two CV_8U masks of equal size (1 for two empty masks).
 double maskIou(const cv::Mat& a, const cv::Mat& b);
 

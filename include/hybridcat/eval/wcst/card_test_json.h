@@ -15,6 +15,15 @@ nlohmann::json testToJson(const TestRecord& test);
 /// was the highest, which only the learner has.
 nlohmann::json summaryToJson(const WcstSummary& summary, bool learner);
 
+/// What `hybridcat wcst --json` prints and hybridcat.wcst.run() returns: the protocol (by the
+/// name it was chosen by), the agent, the card cap, the learner's options and key cards (for the
+/// learner), the summary of `tests`, and each test's scores when `per_test`. The tool adds its
+/// provenance.
+nlohmann::json cardTestDocument(const TestOptions& setup,
+                                std::string_view protocol_name,
+                                const std::vector<TestRecord>& tests,
+                                bool per_test);
+
 /// `hybridcat wcst --csv`: a header, then one line per test with testToJson()'s scores (seed
 /// first, true as 1, an unknown score empty). Writes nothing for no tests.
 void writeTestsCsv(const std::vector<TestRecord>& tests, std::ostream& out);
