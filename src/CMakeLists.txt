@@ -12,7 +12,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml videoio)
 # the action set, and the object stream.
 hybridcat_add_module(core
   SOURCES
-    core/action_set.cpp core/error.cpp core/format.cpp core/name_rules.cpp core/provenance.cpp
+    core/action_set.cpp core/content_hash.cpp core/error.cpp core/format.cpp core/name_rules.cpp core/provenance.cpp
     core/rng.cpp core/schema.cpp)
 target_include_directories(hybridcat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 

@@ -14,6 +14,7 @@ endfunction()
 add_subdirectory(architecture)
 
 hybridcat_add_test_suite(core_tests
+  core/content_hash_test.cpp
   core/enum_names_test.cpp
   core/enum_tables_test.cpp
   core/format_test.cpp

@@ -6,6 +6,7 @@
 #include <random>
 #include <utility>
 
+#include "hybridcat/core/content_hash.h"
 #include "hybridcat/core/format.h"
 #include "hybridcat/io/graph_drawing.h"
 #include "hybridcat/io/knowledge_dot.h"
@@ -208,7 +209,8 @@ Reply SupervisorApi::presentEncodedImage(std::string_view bytes,
   }
   if (image.empty())
     return failure(415, name + ": not a picture (PNG, JPEG, ...) that can be read");
-  return presentImage(image, name, request_id);
+  // The log names the upload by its bytes too: which picture an episode saw, whatever its name.
+  return presentImage(image, name + " (" + contentHash(bytes) + ")", request_id);
 }
 
 Reply SupervisorApi::presentImage(const cv::Mat& picture,

@@ -5,16 +5,25 @@
 #include <sstream>
 #include <thread>
 
+#include "hybridcat/core/content_hash.h"
 #include "hybridcat/vision/image_input.h"
 
 namespace hybridcat::session {
 namespace {
 
+// A picture file's item: its source names the path and the bytes' content hash, so that the
+// log says which photograph an episode saw even after the file was renamed or replaced.
 SourceItem imageItem(const std::string& path) {
   SourceItem item;
   item.kind = SourceItem::Kind::Image;
   item.source = path;
-  item.image = vision::loadColorImage(path);
+  auto bytes = vision::readEncodedImage(path);
+  if (!bytes) {
+    item.image = bytes.error();
+    return item;
+  }
+  item.source += " (" + contentHash(*bytes) + ")";
+  item.image = vision::decodeColorImage(*bytes, path);
   return item;
 }
 

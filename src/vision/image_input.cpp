@@ -96,32 +96,56 @@ Status checkEncodedImage(std::string_view head, std::string_view name) {
   return Ok{};
 }
 
-Result<cv::Mat> loadColorImage(const std::string& path) {
+Result<std::string> readEncodedImage(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     return Error{ErrorCode::IoError, path + ": no such image file"};
   }
-  if (std::filesystem::file_size(path, ec) == 0) {
-    return Error{ErrorCode::ParseError, path + ": file is empty, not an image"};
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return Error{ErrorCode::IoError, path + ": cannot read (" + ec.message() + ")"};
+  if (size == 0) return Error{ErrorCode::ParseError, path + ": file is empty, not an image"};
+  if (size > kMaxImageFileBytes) {
+    return Error{ErrorCode::ParseError,
+                 path + ": " + std::to_string(size >> 20) + " MB is beyond the " +
+                     std::to_string(kMaxImageFileBytes >> 20) + " MB a picture file may have"};
   }
-  {
-    std::ifstream file(path, std::ios::binary);
-    std::string head(32, '\0');
-    file.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(file.gcount()));
-    if (auto checked = checkEncodedImage(head, path); !checked) return checked.error();
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return Error{ErrorCode::IoError, path + ": cannot open"};
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  file.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (static_cast<std::uintmax_t>(file.gcount()) != size) {
+    return Error{ErrorCode::IoError, path + ": cannot read the whole file"};
   }
+  if (auto checked = checkEncodedImage(std::string_view(bytes).substr(0, 32), path); !checked) {
+    return checked.error();
+  }
+  return bytes;
+}
+
+Result<cv::Mat> decodeColorImage(std::string_view bytes, std::string_view name) {
+  const std::string label(name);
+  if (auto checked = checkEncodedImage(bytes.substr(0, 32), label); !checked) {
+    return checked.error();
+  }
+  // imdecode only reads the buffer; OpenCV's Mat header takes a non-const pointer.
+  const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
   cv::Mat image;
   try {
-    image = cv::imread(path, cv::IMREAD_UNCHANGED);
+    image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
-    return Error{ErrorCode::ParseError, path + ": cannot decode image (" + e.err + ")"};
+    return Error{ErrorCode::ParseError, label + ": cannot decode image (" + e.err + ")"};
   }
   if (image.empty()) {
     return Error{ErrorCode::ParseError,
-                 path + ": cannot decode image (corrupt, truncated or not an image format)"};
+                 label + ": cannot decode image (corrupt, truncated or not an image format)"};
   }
-  return checkedColorImage(image, path);
+  return checkedColorImage(image, label);
+}
+
+Result<cv::Mat> loadColorImage(const std::string& path) {
+  auto bytes = readEncodedImage(path);
+  if (!bytes) return bytes.error();
+  return decodeColorImage(*bytes, path);
 }
 
 bool hasImageExtension(const std::filesystem::path& path) {

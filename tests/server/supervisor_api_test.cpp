@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "hybridcat/core/content_hash.h"
 #include "hybridcat/vision/perception.h"
 
 namespace hybridcat::server {
@@ -239,6 +240,11 @@ TEST_F(SupervisorApiTest, APictureIsPerceivedAndItsFiguresKept) {
   }
   EXPECT_FALSE(api->figurePng(id, "../kb.sqlite").has_value());
   EXPECT_FALSE(api->figurePng("other", "photo").has_value());
+  // The stored episode names the picture by its bytes as well as by the name it came with.
+  const Reply answered = api->reward(id, {{"reward", "+"}});
+  ASSERT_EQ(answered.status, 200) << answered.body.dump();
+  EXPECT_EQ(answered.body["episode"]["source"],
+            "upload:apple.png (" + contentHash(std::string(png.begin(), png.end())) + ")");
 }
 
 TEST_F(SupervisorApiTest, WhatIsNotAPictureIsRefused) {

@@ -6,11 +6,13 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <thread>
 
 #include "cli_process.h"
+#include "hybridcat/core/content_hash.h"
 #include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/render/dataset.h"
 #include "hybridcat/vision/perception.h"
@@ -18,6 +20,13 @@
 namespace {
 
 using namespace hybridcat;
+
+// What the episode log names a picture by: its path and the content hash of its bytes.
+std::string pictureSource(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  return path.string() + " (" + contentHash(bytes) + ")";
+}
 namespace fs = std::filesystem;
 
 using hybridcat::test_support::runShell;
@@ -52,7 +61,8 @@ TEST(SessionImages, FilesAreStoredWithThePerceivedFeatures) {
   auto episodes = store->episodes();
   ASSERT_TRUE(episodes.ok());
   ASSERT_EQ(episodes->size(), 2u);
-  EXPECT_EQ((*episodes)[0].source, apple.string());
+  EXPECT_EQ((*episodes)[0].source, pictureSource(apple));
+  EXPECT_NE((*episodes)[0].source, (*episodes)[1].source);
   // The stored features are what perception sees in the file.
   auto perception = vision::Perception::withShippedModels();
   ASSERT_TRUE(perception.ok());
@@ -114,8 +124,8 @@ TEST(SessionImages, WatchedFolderTakesNewPicturesOnly) {
   auto episodes = store->episodes();
   ASSERT_TRUE(episodes.ok());
   ASSERT_EQ(episodes->size(), 2u);
-  EXPECT_EQ((*episodes)[0].source, (folder / "a.png").string());
-  EXPECT_EQ((*episodes)[1].source, (folder / "b.png").string());
+  EXPECT_EQ((*episodes)[0].source, pictureSource(folder / "a.png"));
+  EXPECT_EQ((*episodes)[1].source, pictureSource(folder / "b.png"));
 }
 
 }  // namespace

@@ -24,8 +24,10 @@ namespace hybridcat::session {
 struct SourceItem {
   enum class Kind { Values, Image, Command };
   Kind kind = Kind::Values;
-  std::string source;          ///< where it came from, for the episode log: a path, "stdin:4"
-  std::vector<double> values;  ///< Kind::Values
+  /// Where it came from, for the episode log: "stdin:4", a stream's "name:row type", a
+  /// picture's path and content hash ("photos/a.png (fnv1a-64:...)", core/content_hash.h).
+  std::string source;
+  std::vector<double> values;         ///< Kind::Values
   Result<cv::Mat> image = cv::Mat();  ///< Kind::Image: the checked picture, or why it is unusable
   std::optional<ActionId> correct_action;  ///< when the source knows the right action
   std::string command;                     ///< Kind::Command: "undo", "show" or "help"

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <string>
@@ -22,6 +23,18 @@ Result<cv::Mat> checkedColorImage(const cv::Mat& image, std::string_view name);
 /// Reads an image file (any format OpenCV decodes) and checks it as above. A missing file is an
 /// IoError, an undecodable one a ParseError.
 Result<cv::Mat> loadColorImage(const std::string& path);
+
+/// The largest picture file read, in bytes: a camera's or a person's photograph is far below.
+inline constexpr std::uintmax_t kMaxImageFileBytes = 256ULL << 20;
+
+/// An image file's bytes, read whole: a missing file is an IoError; an empty file, one beyond
+/// kMaxImageFileBytes or one whose first bytes fail checkEncodedImage() a ParseError (the
+/// latter keeps checkEncodedImage()'s code). loadColorImage() is this, then decodeColorImage().
+Result<std::string> readEncodedImage(const std::string& path);
+
+/// Decodes a picture's bytes and checks the image as checkedColorImage(); `name` labels the
+/// error (ParseError for bytes that are not a picture).
+Result<cv::Mat> decodeColorImage(std::string_view bytes, std::string_view name);
 
 /// Checks an encoded image's first bytes before a decoder sees it: the format must be one a
 /// camera or a person hands over (PNG, JPEG, BMP, TIFF, WebP, PNM), and where the header says

@@ -21,8 +21,8 @@ TEST(SortDocument, HoldsTheOptionsTheSummaryAndEveryRun) {
   EXPECT_EQ(document.at("learner"), io::optionsToJson(options.learner));
   EXPECT_EQ(document.at("summary"), sortSummaryToJson(result.summary));
   ASSERT_EQ(document.at("runs").size(), 3u);
-  EXPECT_EQ(document["runs"][2], runRecordToJson(result.runs[2], multiset.schema,
-                                                 multiset.actions, false));
+  EXPECT_EQ(document["runs"][2],
+            runRecordToJson(result.runs[2], multiset.schema, multiset.actions, false));
   EXPECT_FALSE(document["runs"][0].contains("trace"));
   EXPECT_FALSE(document.contains("rule_change"));
 
