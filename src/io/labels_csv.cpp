@@ -44,7 +44,16 @@ Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) return Error{ErrorCode::IoError, path + ": cannot open the labels file"};
   std::string line;
-  if (!std::getline(in, line)) return Error{ErrorCode::ParseError, path + ": the file is empty"};
+  std::size_t number = 0;
+  bool has_header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] != '#') {
+      has_header = true;
+      break;
+    }
+  }
+  if (!has_header) return Error{ErrorCode::ParseError, path + ": the file is empty"};
   const std::vector<std::string> header = splitCsv(line);
   auto column = [&](std::string_view name) -> std::optional<std::size_t> {
     for (std::size_t i = 0; i < header.size(); ++i) {
@@ -59,14 +68,14 @@ Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path) {
   const auto group = column("group");
   if (!file || !color || !shape) {
     return Error{ErrorCode::ParseError,
-                 path + ":1: the header must name the columns file, color and shape"};
+                 path + ":" + std::to_string(number) +
+                     ": the header must name the columns file, color and shape"};
   }
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   std::vector<LabelRow> rows;
-  std::size_t number = 1;
   while (std::getline(in, line)) {
     ++number;
-    if (line.empty() || line == "\r") continue;
+    if (line.empty() || line == "\r" || line[0] == '#') continue;
     const std::vector<std::string> fields = splitCsv(line);
     const std::size_t needed = std::max({*file, *color, *shape}) + 1;
     if (fields.size() < needed) {
@@ -87,6 +96,24 @@ Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path) {
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+Status writeRenderedLabelsCsv(std::ostream& out,
+                              const std::vector<RenderedLabelRow>& rows,
+                              bool with_masks,
+                              const Provenance& provenance,
+                              const std::string& name) {
+  out << provenanceComment(provenance) << '\n'
+      << "file,color,shape,object,color_range,background,elongated" << (with_masks ? ",mask" : "")
+      << '\n';
+  for (const RenderedLabelRow& row : rows) {
+    out << row.label.file << ',' << row.label.color << ',' << row.label.shape << ',' << row.object
+        << ',' << row.color_range << ',' << row.background << ',' << (row.elongated ? 1 : 0);
+    if (with_masks) out << ',' << row.label.mask;
+    out << '\n';
+  }
+  if (!out.flush()) return Error{ErrorCode::IoError, name + ": cannot write"};
+  return Ok{};
 }
 
 std::vector<std::size_t> objectOfRows(const std::vector<LabelRow>& rows) {

@@ -93,8 +93,11 @@ TEST(PerceptionCli, PerceptionEvalNamesTheImagesItMisread) {
   ASSERT_EQ(run("render -q -n 8 --width 320 --height 240 -o " + dir.string()).exit_code, 0);
   // Relabel the first image with a color it does not have.
   std::ifstream in(dir / "labels.csv");
+  std::string provenance;
   std::string header;
   std::string first;
+  std::getline(in, provenance);
+  EXPECT_EQ(provenance.rfind("# hybridcat ", 0), 0u) << provenance;
   std::getline(in, header);
   std::getline(in, first);
   std::stringstream rest;
@@ -109,7 +112,10 @@ TEST(PerceptionCli, PerceptionEvalNamesTheImagesItMisread) {
   fields[1] = wrong;
   std::string relabeled;
   for (std::size_t i = 0; i < fields.size(); ++i) relabeled += (i ? "," : "") + fields[i];
-  std::ofstream(dir / "labels.csv") << header << "\n" << relabeled << "\n" << rest.str();
+  std::ofstream(dir / "labels.csv") << provenance << "\n"
+                                    << header << "\n"
+                                    << relabeled << "\n"
+                                    << rest.str();
   const std::string labels = (dir / "labels.csv").string();
 
   const Output text = run("perception-eval -q --labels " + labels);
@@ -162,7 +168,9 @@ TEST(PerceptionCli, RenderTakesItsColorsFromThePaletteAskedFor) {
       0);
   std::ifstream labels(dir / "labels.csv");
   std::string line;
-  std::getline(labels, line);
+  std::getline(labels, line);  // provenance, naming the palette
+  EXPECT_NE(line.find("configuration palette survey"), std::string::npos) << line;
+  std::getline(labels, line);  // header
   int rows = 0;
   while (std::getline(labels, line)) {
     // file,color,shape,object,color_range,...: a survey name ends in the row's color.

@@ -11,6 +11,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "hybridcat/io/labels_csv.h"
 #include "hybridcat/render/dataset.h"
 #include "perception_flags.h"
 
@@ -41,33 +42,42 @@ int runRenderCommand(const RenderOptions& o) {
   if (auto error = scene.validate()) return reportError(*error);
   if (auto error = createOutputDirectory(o.output)) return reportError(*error);
   const std::filesystem::path directory(o.output);
-  std::ofstream labels(directory / "labels.csv");
-  labels << "file,color,shape,object,color_range,background,elongated" << (o.masks ? ",mask" : "")
-         << "\n";
+  std::vector<io::RenderedLabelRow> rows;
   Progress progress("render", !o.quiet);
   for (std::size_t i = 0; i < o.count; ++i) {
     const render::SceneSpec spec = render::datasetScene(o.seed, i, scene, o.other);
     const render::RenderedScene rendered = render::renderScene(spec);
     std::ostringstream stem;
     stem << "scene_" << std::setw(5) << std::setfill('0') << i;
-    const std::string file = stem.str() + ".png";
-    if (!cv::imwrite((directory / file).string(), rendered.image)) {
-      return reportError({ErrorCode::IoError, (directory / file).string() + ": cannot write"});
+    io::RenderedLabelRow row;
+    row.label.file = stem.str() + ".png";
+    if (!cv::imwrite((directory / row.label.file).string(), rendered.image)) {
+      return reportError(
+          {ErrorCode::IoError, (directory / row.label.file).string() + ": cannot write"});
     }
-    labels << file << ',' << render::toString(spec.color) << ',' << render::shapeClassOf(spec.kind)
-           << ',' << render::toString(spec.kind) << ',' << spec.color_range << ','
-           << render::toString(spec.background) << ',' << (spec.elongated ? 1 : 0);
+    row.label.color = render::toString(spec.color);
+    row.label.shape = render::shapeClassOf(spec.kind);
+    row.object = render::toString(spec.kind);
+    row.color_range = spec.color_range;
+    row.background = render::toString(spec.background);
+    row.elongated = spec.elongated;
     if (o.masks) {
-      const std::string mask = stem.str() + "_mask.png";
-      cv::imwrite((directory / mask).string(), rendered.mask);
-      labels << ',' << mask;
+      row.label.mask = stem.str() + "_mask.png";
+      if (!cv::imwrite((directory / row.label.mask).string(), rendered.mask)) {
+        return reportError(
+            {ErrorCode::IoError, (directory / row.label.mask).string() + ": cannot write"});
+      }
     }
-    labels << '\n';
+    rows.push_back(std::move(row));
     progress(i + 1, o.count);
   }
-  if (!labels.flush()) {
-    return reportError(
-        {ErrorCode::IoError, (directory / "labels.csv").string() + ": cannot write"});
+  const std::string labels_path = (directory / "labels.csv").string();
+  std::ofstream labels(labels_path);
+  const Provenance provenance =
+      makeProvenance("hybridcat-render-labels", 1, "palette " + o.palette, o.seed);
+  if (auto written = io::writeRenderedLabelsCsv(labels, rows, o.masks, provenance, labels_path);
+      !written) {
+    return reportError(written.error());
   }
   std::cout << "wrote " << o.count << " images and labels.csv to " << o.output << "\n";
   return kExitOk;

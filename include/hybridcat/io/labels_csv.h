@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
+#include "hybridcat/core/provenance.h"
 #include "hybridcat/core/result.h"
 
 namespace hybridcat::io {
@@ -22,8 +24,27 @@ struct LabelRow {
 };
 
 /// Reads a CSV labels file whose header names at least `file`, `color` and `shape`; other
-/// columns are ignored. Errors name the line.
+/// columns are ignored, and so are lines that start with '#' (the provenance line of a file
+/// `hybridcat render` wrote). Errors name the line.
 Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path);
+
+/// A rendered picture's row: its labels and what the render drew.
+struct RenderedLabelRow {
+  LabelRow label;      ///< file (relative to the labels file), color, shape and mask (or empty)
+  std::string object;  ///< apple, ball, block, box
+  std::string color_range;  ///< the palette entry its surface color was drawn from
+  std::string background;
+  bool elongated = false;
+};
+
+/// Writes the labels file of rendered pictures (`hybridcat render`): the provenance as a '#'
+/// line, the header file,color,shape,object,color_range,background,elongated (and mask when
+/// `with_masks`), then a row per picture. A failed write is an IoError naming `name`.
+Status writeRenderedLabelsCsv(std::ostream& out,
+                              const std::vector<RenderedLabelRow>& rows,
+                              bool with_masks,
+                              const Provenance& provenance,
+                              const std::string& name);
 
 /// The physical object of every row, numbered from 0 in order of first appearance: rows that
 /// share a group are one object, a row without a group is an object of its own.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "hybridcat/eval/perception/confusion_matrix.h"
@@ -90,6 +91,34 @@ TEST(ReadLabelsCsv, NamesTheMissingColumnAndTheShortLine) {
   auto short_line = io::readLabelsCsv(writeLabels("file,color,shape\na.png,red\n").string());
   ASSERT_FALSE(short_line.ok());
   EXPECT_NE(short_line.error().message.find(":2:"), std::string::npos);
+}
+
+TEST(ReadLabelsCsv, ReadsWhatRenderWritesAndSkipsItsProvenanceLine) {
+  std::vector<io::RenderedLabelRow> written(2);
+  written[0].label = {"scene_0.png", "red", "circular", "scene_0_mask.png", ""};
+  written[0].object = "apple";
+  written[0].color_range = "typical";
+  written[0].background = "wood";
+  written[1].label = {"scene_1.png", "brown", "rectangular", "scene_1_mask.png", ""};
+  written[1].object = "box";
+  written[1].elongated = true;
+  std::ostringstream out;
+  const Provenance provenance = makeProvenance("hybridcat-render-labels", 1, "palette ranges", 7);
+  ASSERT_TRUE(io::writeRenderedLabelsCsv(out, written, true, provenance, "labels.csv").ok());
+  EXPECT_EQ(out.str().rfind(provenanceComment(provenance) + "\nfile,color,shape,object,", 0), 0u);
+  const auto path = writeLabels(out.str() + "# a note of one's own\n");
+  auto rows = io::readLabelsCsv(path.string());
+  ASSERT_TRUE(rows.ok()) << rows.error().message;
+  ASSERT_EQ(rows->size(), 2u);
+  EXPECT_EQ((*rows)[1].file, (path.parent_path() / "scene_1.png").string());
+  EXPECT_EQ((*rows)[1].color, "brown");
+  EXPECT_EQ((*rows)[1].shape, "rectangular");
+  EXPECT_EQ((*rows)[0].mask, (path.parent_path() / "scene_0_mask.png").string());
+  // The header's line is still named in errors after a comment line.
+  auto no_shape =
+      io::readLabelsCsv(writeLabels("# made by hand\nfile,color\na.png,red\n").string());
+  ASSERT_FALSE(no_shape.ok());
+  EXPECT_NE(no_shape.error().message.find(":2:"), std::string::npos) << no_shape.error().message;
 }
 
 TEST(ObjectOfRows, RowsOfAGroupAreOneObjectAndARowWithoutOneIsItsOwn) {
