@@ -21,4 +21,37 @@ Percentiles percentiles(const std::vector<double>& values) {
   return {quantile(values, 0.5), quantile(values, 0.1), quantile(values, 0.9), values.size()};
 }
 
+void ValueCounts::add(double value) {
+  ++counts_[value];
+  ++total_;
+}
+
+double ValueCounts::orderStatistic(std::size_t index) const {
+  std::size_t seen = 0;
+  for (const auto& [value, times] : counts_) {
+    seen += times;
+    if (index < seen) return value;
+  }
+  return counts_.rbegin()->first;
+}
+
+double ValueCounts::quantile(double q) const {
+  // As quantile() above, on the sorted sample that the counts stand for.
+  if (total_ == 0) return 0.0;
+  const double position = q * static_cast<double>(total_ - 1);
+  const auto below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, total_ - 1);
+  const double fraction = position - static_cast<double>(below);
+  const double low = orderStatistic(below);
+  if (fraction == 0.0) return low;
+  const double high = orderStatistic(above);
+  if (low == high) return low;
+  if (std::isinf(high)) return high;
+  return low + fraction * (high - low);
+}
+
+Percentiles ValueCounts::percentiles() const {
+  return {quantile(0.5), quantile(0.1), quantile(0.9), total_};
+}
+
 }  // namespace hybridcat::eval

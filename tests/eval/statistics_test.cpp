@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "hybridcat/core/rng.h"
+
 namespace hybridcat::eval {
 namespace {
 
@@ -23,6 +25,27 @@ TEST(Quantile, InfiniteValuesSortLast) {
   const auto p = percentiles(values);
   EXPECT_EQ(p.count, 4u);
   EXPECT_EQ(p.p90, inf);
+}
+
+TEST(ValueCounts, GivesExactlyTheQuantilesOfTheSampleWrittenOut) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Rng rng(5);
+  for (std::size_t size : {1UL, 2UL, 3UL, 10UL, 57UL, 1000UL}) {
+    std::vector<double> sample;
+    ValueCounts counts;
+    for (std::size_t i = 0; i < size; ++i) {
+      // Few distinct values, some of them infinite: what run measures look like.
+      const double value = rng.bernoulli(0.1) ? inf : static_cast<double>(rng.uniformIndex(12));
+      sample.push_back(value);
+      counts.add(value);
+    }
+    EXPECT_EQ(counts.count(), size);
+    for (double q : {0.0, 0.1, 0.25, 0.5, 0.9, 1.0}) {
+      EXPECT_EQ(counts.quantile(q), quantile(sample, q)) << size << " values, q " << q;
+    }
+    EXPECT_EQ(counts.percentiles(), percentiles(sample));
+  }
+  EXPECT_EQ(ValueCounts{}.quantile(0.5), 0.0);
 }
 
 }  // namespace

@@ -103,7 +103,9 @@ TEST(ImageFilesSource, EveryFileInOrder) {
   const auto items = drain(source);
   ASSERT_EQ(items.size(), 2u);
   EXPECT_TRUE(items[0].image.ok());
+  EXPECT_EQ(items[0].source.rfind((dir / "b.png").string() + " (fnv1a-64:", 0), 0u);
   EXPECT_FALSE(items[1].image.ok());
+  EXPECT_EQ(items[1].source, (dir / "nothing.png").string());  // nothing read, nothing hashed
   std::filesystem::remove_all(dir);
 }
 
@@ -117,8 +119,11 @@ TEST(WatchedFolderSource, TakesNewPicturesOnlyOnceTheyStopGrowing) {
   auto first = source.next().value();
   auto second = source.next().value();
   ASSERT_TRUE(first && second);
-  EXPECT_EQ(std::filesystem::path(first->source).filename(), "a.png");
-  EXPECT_EQ(std::filesystem::path(second->source).filename(), "z.png");
+  // Each named by its path and its bytes' hash: the same picture under two names.
+  EXPECT_EQ(first->source.rfind((dir / "a.png").string() + " (fnv1a-64:", 0), 0u) << first->source;
+  EXPECT_EQ(second->source.rfind((dir / "z.png").string() + " (fnv1a-64:", 0), 0u);
+  EXPECT_EQ(first->source.substr(first->source.find('(')),
+            second->source.substr(second->source.find('(')));
   EXPECT_TRUE(first->image.ok());
   std::filesystem::remove_all(dir);
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <vector>
 
 namespace hybridcat::eval {
@@ -21,5 +22,23 @@ struct Percentiles {
 double quantile(std::vector<double> values, double q);
 
 Percentiles percentiles(const std::vector<double>& values);
+
+/// A sample kept as how often each value occurred: the measures of runs (wrong actions, cards,
+/// steps) take few distinct values, so a million runs need no more memory than fifty. Its
+/// quantiles are exactly quantile() of the sample written out.
+class ValueCounts {
+ public:
+  /// `value` may be infinite, not NaN.
+  void add(double value);
+  std::size_t count() const { return total_; }
+  double quantile(double q) const;
+  Percentiles percentiles() const;
+
+ private:
+  double orderStatistic(std::size_t index) const;  ///< the index-th smallest, from 0
+
+  std::map<double, std::size_t> counts_;
+  std::size_t total_ = 0;
+};
 
 }  // namespace hybridcat::eval
