@@ -140,11 +140,14 @@ TEST(BadInput, ImportsThatAreNotKnowledgeLeaveTheStoreUntouched) {
 }
 
 TEST(BadInput, CountsBeyondWhatMemoryHoldsAreRefusedWithTheReason) {
-  expectRefusal("wcst --seeds 100000000", 2,
-                "--seeds 100000000: at most 200000 tests in one run, since every test's score "
-                "is kept");
-  expectRefusal("sort --permutations 100000000", 2,
-                "--permutations 100000000: at most 50000 orders in one run");
+  // The tables summarise as they go; what lists every run or test keeps them.
+  expectRefusal("wcst --seeds 100000000 --json", 2,
+                "--seeds 100000000: at most 2000000 tests listed by --json or --csv in one run, "
+                "since each is kept");
+  expectRefusal("sort --permutations 100000000 --csv", 2,
+                "--permutations 100000000: at most 50000 orders listed by --json, --csv or "
+                "--runs, or drawn anew by --redraw, in one run");
+  expectRefusal("sort --permutations 100000000 --redraw", 2, "drawn anew by --redraw");
 }
 
 TEST(BadInput, SeedsBeyond64BitsAreRefusedNotClamped) {

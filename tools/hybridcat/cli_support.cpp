@@ -93,9 +93,12 @@ void Progress::operator()(std::size_t done, std::size_t total) {
     std::fprintf(stderr, "\r%s: %zu/%zu", label_.c_str(), done, total);
     if (done == total) std::fputc('\n', stderr);
   } else {
+    // A line every 10%, and at least every five seconds of a long run, so a log shows it alive.
     const std::size_t decile = done * 10 / total;
-    if (decile > last_decile_ || done == total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (decile > last_decile_ || done == total || now - last_line_ >= std::chrono::seconds(5)) {
       last_decile_ = decile;
+      last_line_ = now;
       std::fprintf(stderr, "%s: %zu/%zu\n", label_.c_str(), done, total);
     }
   }

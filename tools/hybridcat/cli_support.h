@@ -1,6 +1,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -48,8 +49,8 @@ std::optional<Error> countBeyond(std::size_t count,
 /// clamp 2^64 to 2^64 - 1 without a word, and a seed changed silently is another run.
 const CLI::Validator& within64Bits();
 
-/// Progress on stderr: "label: done/total", redrawn in place on a terminal, a line every 10%
-/// otherwise. Thread-safe.
+/// Progress on stderr: "label: done/total", redrawn in place on a terminal, otherwise a line
+/// every 10% and at least every five seconds. Thread-safe.
 class Progress {
  public:
   explicit Progress(std::string label, bool enabled = true);
@@ -60,6 +61,7 @@ class Progress {
   bool enabled_;
   bool terminal_;
   std::size_t last_decile_ = 0;
+  std::chrono::steady_clock::time_point last_line_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace hybridcat::cli

@@ -139,15 +139,32 @@ void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostre
   table.print(out);
 }
 
-// Every run's record (its steps, for --json and --trace) stays in memory until the summary is
-// taken (about 20 KB a run of 100 objects, measured with /usr/bin/time).
-constexpr std::size_t kMaxPermutations = 50'000;
+// The table summarises the runs as they end and keeps the first run's record alone; --json,
+// --csv and --runs list every run, whose records stay in memory until they are written, and
+// --redraw draws every order's objects before the runs. Measured with /usr/bin/time on runs of
+// 100 objects: about 1 KB a run for --csv, 10 KB for --json, 250 KB for --json --trace.
+constexpr std::size_t kMaxListedPermutations = 50'000;
+constexpr std::size_t kMaxTracedPermutations = 5'000;
 
 int runSort(const SortOptions& o) {
-  if (auto refused = countBeyond(o.permutations, kMaxPermutations, "--permutations", "orders",
-                                 "since every run's record is kept for the summary (about 20 KB "
-                                 "each); run several with other --seed values")) {
-    return reportError(*refused);
+  const bool listed = o.json || o.csv || o.runs;
+  if (o.json && o.trace) {
+    if (auto refused = countBeyond(o.permutations, kMaxTracedPermutations, "--permutations",
+                                   "orders listed with their steps by --json --trace",
+                                   "since each is kept until it is written (about 250 KB "
+                                   "each); run several with other --seed values")) {
+      return reportError(*refused);
+    }
+  }
+  if (listed || o.redraw) {
+    if (auto refused = countBeyond(o.permutations, kMaxListedPermutations, "--permutations",
+                                   "orders listed by --json, --csv or --runs, or drawn anew by "
+                                   "--redraw,",
+                                   "since each is kept (about 10 KB a run in JSON); the table "
+                                   "alone takes any number, or run several with other --seed "
+                                   "values")) {
+      return reportError(*refused);
+    }
   }
   if (auto missing = missingPath(o.stream, "--stream", PathKind::File))
     return reportError(*missing);
@@ -162,6 +179,10 @@ int runSort(const SortOptions& o) {
   experiment.learner = *learner;
   experiment.threads = o.threads;
   experiment.baseline = eval::baselines::LinUcbOptions{o.baseline_alpha};
+  // The table shows the first run's knowledge (and with --trace its steps); only --trace needs
+  // steps at all.
+  if (!listed) experiment.kept_runs = 1;
+  experiment.keep_steps = o.trace;
 
   ObjectStream multiset;
   std::string description;

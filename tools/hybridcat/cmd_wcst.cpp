@@ -66,14 +66,19 @@ std::string configuration(const WcstOptions& o) {
   return text;
 }
 
-// Every test's score stays in memory until the percentiles are taken (about 4.5 KB a test,
-// measured with /usr/bin/time): 200,000 tests need about a gigabyte.
-constexpr std::size_t kMaxTests = 200'000;
+// The table summarises the tests as they end; --json and --csv list every test, whose
+// records stay in memory until they are written (about 0.5 KB a test, measured with
+// /usr/bin/time): 2,000,000 tests need about a gigabyte.
+constexpr std::size_t kMaxListedTests = 2'000'000;
 
 int runWcst(const WcstOptions& o) {
-  if (auto refused = countBeyond(o.seeds, kMaxTests, "--seeds", "tests",
-                                 "since every test's score is kept for the percentiles (about "
-                                 "4.5 KB each); run several with --first-seed")) {
+  const bool listed = o.json || o.csv;
+  if (auto refused = listed ? countBeyond(o.seeds, kMaxListedTests, "--seeds",
+                                          "tests listed by --json or --csv",
+                                          "since each is kept until it is written (about 0.5 KB "
+                                          "each); the table alone takes any number, or run "
+                                          "several with --first-seed")
+                            : std::nullopt) {
     return reportError(*refused);
   }
   TestOptions options;
@@ -96,10 +101,12 @@ int runWcst(const WcstOptions& o) {
     if (auto error = createOutputDirectory(o.plot)) return reportError(*error);
   }
   Progress progress("wcst", !o.quiet && o.seeds >= 20);
-  auto tests = runTests(options, o.first_seed, o.seeds, o.threads,
-                        [&progress](std::size_t d, std::size_t t) { progress(d, t); });
-  if (!tests) return reportError(tests.error());
-  const WcstSummary summary = summarise(*tests);
+  auto run = eval::wcst::runAndSummariseTests(
+      options, o.first_seed, o.seeds, o.threads, listed ? o.seeds : 0,
+      [&progress](std::size_t d, std::size_t t) { progress(d, t); });
+  if (!run) return reportError(run.error());
+  const WcstSummary& summary = run->summary;
+  const std::vector<TestRecord>* tests = &run->tests;
 
   // The first test again with its trials, for the trace and the plots.
   std::optional<TestRecord> first;

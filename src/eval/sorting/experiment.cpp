@@ -11,60 +11,63 @@
 
 namespace hybridcat::eval::sorting {
 
-SortSummary summarise(const std::vector<RunRecord>& runs) {
-  std::vector<double> wrong, to_desired, lower, last_wrong, categories;
-  std::size_t reached = 0;
-  for (const RunRecord& run : runs) {
-    const RunMeasures& m = run.measures;
-    wrong.push_back(static_cast<double>(m.wrong_actions));
-    to_desired.push_back(m.steps_to_desired ? static_cast<double>(*m.steps_to_desired)
-                                            : std::numeric_limits<double>::infinity());
-    lower.push_back(static_cast<double>(m.lower_bound));
-    last_wrong.push_back(static_cast<double>(m.last_wrong_step));
-    categories.push_back(static_cast<double>(run.categories.size()));
-    reached += m.reached;
+void SortSummariser::add(const RunRecord& run) {
+  const RunMeasures& m = run.measures;
+  ++runs_;
+  reached_ += m.reached;
+  wrong_.add(static_cast<double>(m.wrong_actions));
+  to_desired_.add(m.steps_to_desired ? static_cast<double>(*m.steps_to_desired)
+                                     : std::numeric_limits<double>::infinity());
+  lower_.add(static_cast<double>(m.lower_bound));
+  last_wrong_.add(static_cast<double>(m.last_wrong_step));
+  categories_.add(static_cast<double>(run.categories.size()));
+  // Whole numbers: their sum in a double is exact, whatever the order the runs come in.
+  for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
+    wrong_by_cause_[c] += static_cast<double>(m.wrong_by_cause[c]);
   }
+  if (run.baseline) baseline_.add(static_cast<double>(run.baseline->wrong_actions));
+  if (run.change) {
+    before_.add(static_cast<double>(run.change->wrong_before));
+    after_.add(static_cast<double>(run.change->wrong_after));
+    stable_.add(static_cast<double>(run.change->objects_to_stable));
+  }
+  if (run.baseline_change) {
+    baseline_after_.add(static_cast<double>(run.baseline_change->wrong_after));
+    baseline_stable_.add(static_cast<double>(run.baseline_change->objects_to_stable));
+  }
+}
+
+SortSummary SortSummariser::summary() const {
   SortSummary summary;
-  summary.runs = runs.size();
-  summary.wrong_actions = percentiles(wrong);
-  summary.steps_to_desired = percentiles(to_desired);
-  summary.lower_bound = percentiles(lower);
-  summary.last_wrong_step = percentiles(last_wrong);
-  summary.final_categories = percentiles(categories);
-  for (const RunRecord& run : runs) {
-    for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
-      summary.mean_wrong_by_cause[c] += static_cast<double>(run.measures.wrong_by_cause[c]);
-    }
+  summary.runs = runs_;
+  summary.wrong_actions = wrong_.percentiles();
+  summary.steps_to_desired = to_desired_.percentiles();
+  summary.lower_bound = lower_.percentiles();
+  summary.last_wrong_step = last_wrong_.percentiles();
+  summary.final_categories = categories_.percentiles();
+  for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
+    summary.mean_wrong_by_cause[c] =
+        runs_ == 0 ? 0.0 : wrong_by_cause_[c] / static_cast<double>(runs_);
   }
-  for (double& mean : summary.mean_wrong_by_cause) {
-    mean = runs.empty() ? 0.0 : mean / static_cast<double>(runs.size());
+  if (baseline_.count() > 0) summary.baseline_wrong_actions = baseline_.percentiles();
+  if (before_.count() > 0) {
+    summary.wrong_before_change = before_.percentiles();
+    summary.wrong_after_change = after_.percentiles();
+    summary.objects_to_stable = stable_.percentiles();
   }
-  std::vector<double> baseline, before, after, stable, baseline_after, baseline_stable;
-  for (const RunRecord& run : runs) {
-    if (run.baseline) baseline.push_back(static_cast<double>(run.baseline->wrong_actions));
-    if (run.change) {
-      before.push_back(static_cast<double>(run.change->wrong_before));
-      after.push_back(static_cast<double>(run.change->wrong_after));
-      stable.push_back(static_cast<double>(run.change->objects_to_stable));
-    }
-    if (run.baseline_change) {
-      baseline_after.push_back(static_cast<double>(run.baseline_change->wrong_after));
-      baseline_stable.push_back(static_cast<double>(run.baseline_change->objects_to_stable));
-    }
-  }
-  if (!baseline.empty()) summary.baseline_wrong_actions = percentiles(baseline);
-  if (!before.empty()) {
-    summary.wrong_before_change = percentiles(before);
-    summary.wrong_after_change = percentiles(after);
-    summary.objects_to_stable = percentiles(stable);
-  }
-  if (!baseline_after.empty()) {
-    summary.baseline_wrong_after_change = percentiles(baseline_after);
-    summary.baseline_objects_to_stable = percentiles(baseline_stable);
+  if (baseline_after_.count() > 0) {
+    summary.baseline_wrong_after_change = baseline_after_.percentiles();
+    summary.baseline_objects_to_stable = baseline_stable_.percentiles();
   }
   summary.reached_fraction =
-      runs.empty() ? 0.0 : static_cast<double>(reached) / static_cast<double>(runs.size());
+      runs_ == 0 ? 0.0 : static_cast<double>(reached_) / static_cast<double>(runs_);
   return summary;
+}
+
+SortSummary summarise(const std::vector<RunRecord>& runs) {
+  SortSummariser summariser;
+  for (const RunRecord& run : runs) summariser.add(run);
+  return summariser.summary();
 }
 
 Rng multisetRng(std::uint64_t seed) {
@@ -140,27 +143,40 @@ Result<SortExperimentResult> runPermutations(const std::vector<ObjectStream>& mu
                                                  std::to_string(multisets.size())};
   }
   if (auto error = options.learner.validate()) return *error;
-  std::vector<std::optional<Result<RunRecord>>> results(options.permutations);
-  std::atomic<std::size_t> done{0};
-  detail::parallelFor(options.permutations, options.threads, [&](std::size_t i) {
-    const ObjectStream& multiset = multisets[multisets.size() == 1 ? 0 : i];
-    Rng order = orderRng(options.seed, i);
-    ObjectStream presented = shuffled(multiset, order);
-    if (options.rule_change) presented = withRuleChange(std::move(presented), *options.rule_change);
-    auto run = runOrder(presented, options, learnerSeed(options.seed, i));
-    if (run && !options.keep_steps) {
-      run->steps.clear();
-      run->steps.shrink_to_fit();
-    }
-    results[i] = std::move(run);
-    if (progress) progress(++done, options.permutations);
-  });
+  // The orders run in batches, each summarised as it ends, so that memory holds one batch and
+  // the kept records; a batch is large enough to keep every thread busy.
+  const std::size_t batch = std::min<std::size_t>(options.permutations, 4096);
+  std::vector<std::optional<Result<RunRecord>>> results(batch);
   SortExperimentResult result;
-  for (auto& run : results) {
-    if (!run->ok()) return run->error();
-    result.runs.push_back(std::move(**run));
+  SortSummariser summariser;
+  std::atomic<std::size_t> done{0};
+  for (std::size_t first = 0; first < options.permutations; first += batch) {
+    const std::size_t count = std::min(batch, options.permutations - first);
+    detail::parallelFor(count, options.threads, [&](std::size_t k) {
+      const std::size_t i = first + k;
+      const ObjectStream& multiset = multisets[multisets.size() == 1 ? 0 : i];
+      Rng order = orderRng(options.seed, i);
+      ObjectStream presented = shuffled(multiset, order);
+      if (options.rule_change) {
+        presented = withRuleChange(std::move(presented), *options.rule_change);
+      }
+      auto run = runOrder(presented, options, learnerSeed(options.seed, i));
+      if (run && (!options.keep_steps || i >= options.kept_runs)) {
+        run->steps.clear();
+        run->steps.shrink_to_fit();
+      }
+      results[k] = std::move(run);
+      if (progress) progress(++done, options.permutations);
+    });
+    for (std::size_t k = 0; k < count; ++k) {
+      Result<RunRecord>& run = *results[k];
+      if (!run.ok()) return run.error();
+      summariser.add(*run);
+      if (first + k < options.kept_runs) result.runs.push_back(std::move(*run));
+      results[k].reset();
+    }
   }
-  result.summary = summarise(result.runs);
+  result.summary = summariser.summary();
   return result;
 }
 

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <sstream>
 
 #include "../parallel_for.h"
@@ -64,9 +65,12 @@ Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
   }
   const std::size_t per_cell = options.base.permutations;
   const std::size_t jobs = cells.size() * per_cell;
-  // Every run of every cell is one job, so all cores stay busy to the end.
-  std::vector<RunRecord> runs(jobs);
-  std::vector<std::optional<Error>> errors(jobs);
+  // Every run of every cell is one job, so all cores stay busy to the end; each run is
+  // summarised into its cell as it ends, so memory does not grow with the runs.
+  std::vector<SortSummariser> summarisers(cells.size());
+  std::vector<std::mutex> cell_locks(cells.size());
+  std::mutex error_lock;
+  std::optional<Error> first_error;
   std::atomic<std::size_t> done{0};
   const std::size_t cells_per_variant = options.theta_mc.size() * options.delta_aw.size();
   detail::parallelFor(jobs, options.base.threads, [&](std::size_t job) {
@@ -79,34 +83,28 @@ Result<std::vector<SweepCell>> runSweep(const SweepOptions& options,
     auto run = runStream(shuffled(multisets[c / cells_per_variant], order), learner,
                          learnerSeed(options.base.seed, i));
     if (run) {
-      run->steps.clear();
-      runs[job] = std::move(*run);
+      const std::lock_guard lock(cell_locks[c]);
+      summarisers[c].add(*run);
     } else {
-      errors[job] = run.error();
+      const std::lock_guard lock(error_lock);
+      if (!first_error) first_error = run.error();
     }
     if (progress) progress(++done, jobs);
   });
-  for (const auto& error : errors) {
-    if (error) return *error;
-  }
-  for (std::size_t c = 0; c < cells.size(); ++c) {
-    std::vector<RunRecord> cell_runs(
-        std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>(c * per_cell)),
-        std::make_move_iterator(runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * per_cell)));
-    cells[c].summary = summarise(cell_runs);
-  }
+  if (first_error) return *first_error;
+  for (std::size_t c = 0; c < cells.size(); ++c) cells[c].summary = summarisers[c].summary();
   // The baseline depends on no cell: one run per order and variant, on the cells' own orders.
   if (options.base.baseline) {
     for (std::size_t v = 0; v < multisets.size(); ++v) {
-      std::vector<double> wrong;
+      ValueCounts wrong;
       for (std::size_t i = 0; i < per_cell; ++i) {
         Rng order = orderRng(options.base.seed, i);
         auto run = baselines::runLinUcb(shuffled(multisets[v], order), *options.base.baseline,
                                         learnerSeed(options.base.seed, i));
         if (!run) return run.error();
-        wrong.push_back(static_cast<double>(run->wrong_actions));
+        wrong.add(static_cast<double>(run->wrong_actions));
       }
-      const Percentiles baseline = percentiles(wrong);
+      const Percentiles baseline = wrong.percentiles();
       for (std::size_t c = v * cells_per_variant; c < (v + 1) * cells_per_variant; ++c) {
         cells[c].summary.baseline_wrong_actions = baseline;
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <optional>
 
 #include "../parallel_for.h"
@@ -50,45 +51,85 @@ Result<TestRecord> runTest(const TestOptions& options, std::uint64_t seed) {
   return record;
 }
 
-WcstSummary summarise(const std::vector<TestRecord>& tests) {
+void WcstSummariser::add(const TestRecord& test) {
+  const Score& s = test.score;
+  ++tests_;
+  completed_ += s.completed;
+  rule_changes_ += test.rule_changes;
+  rule_weight_highest_ += test.rule_weight_highest;
+  cards_.add(static_cast<double>(s.cards));
+  errors_.add(static_cast<double>(s.errors));
+  perseverative_responses_.add(static_cast<double>(s.perseverative_responses));
+  perseverative_errors_.add(static_cast<double>(s.perseverative_errors));
+  nonperseverative_errors_.add(static_cast<double>(s.nonperseverative_errors));
+  simple_perseverative_errors_.add(static_cast<double>(s.simple_perseverative_errors));
+  categories_completed_.add(static_cast<double>(s.categories_completed));
+  trials_to_first_category_.add(s.trials_to_first_category
+                                    ? static_cast<double>(*s.trials_to_first_category)
+                                    : std::numeric_limits<double>::infinity());
+  failures_to_maintain_set_.add(static_cast<double>(s.failures_to_maintain_set));
+  final_categories_.add(static_cast<double>(test.final_categories));
+}
+
+WcstSummary WcstSummariser::summary() const {
   WcstSummary summary;
-  summary.tests = tests.size();
-  auto collect = [&](auto field) {
-    std::vector<double> values;
-    for (const TestRecord& test : tests) values.push_back(static_cast<double>(field(test)));
-    return percentiles(values);
-  };
-  summary.cards = collect([](const TestRecord& t) { return t.score.cards; });
-  summary.errors = collect([](const TestRecord& t) { return t.score.errors; });
-  summary.perseverative_responses =
-      collect([](const TestRecord& t) { return t.score.perseverative_responses; });
-  summary.perseverative_errors =
-      collect([](const TestRecord& t) { return t.score.perseverative_errors; });
-  summary.nonperseverative_errors =
-      collect([](const TestRecord& t) { return t.score.nonperseverative_errors; });
-  summary.simple_perseverative_errors =
-      collect([](const TestRecord& t) { return t.score.simple_perseverative_errors; });
-  summary.categories_completed =
-      collect([](const TestRecord& t) { return t.score.categories_completed; });
-  summary.trials_to_first_category = collect([](const TestRecord& t) {
-    return t.score.trials_to_first_category ? static_cast<double>(*t.score.trials_to_first_category)
-                                            : std::numeric_limits<double>::infinity();
-  });
-  summary.failures_to_maintain_set =
-      collect([](const TestRecord& t) { return t.score.failures_to_maintain_set; });
-  summary.final_categories = collect([](const TestRecord& t) { return t.final_categories; });
-  std::size_t completed = 0;
-  for (const TestRecord& test : tests) completed += test.score.completed;
-  std::size_t changes = 0, highest = 0;
-  for (const TestRecord& test : tests) {
-    changes += test.rule_changes;
-    highest += test.rule_weight_highest;
-  }
+  summary.tests = tests_;
+  summary.cards = cards_.percentiles();
+  summary.errors = errors_.percentiles();
+  summary.perseverative_responses = perseverative_responses_.percentiles();
+  summary.perseverative_errors = perseverative_errors_.percentiles();
+  summary.nonperseverative_errors = nonperseverative_errors_.percentiles();
+  summary.simple_perseverative_errors = simple_perseverative_errors_.percentiles();
+  summary.categories_completed = categories_completed_.percentiles();
+  summary.trials_to_first_category = trials_to_first_category_.percentiles();
+  summary.failures_to_maintain_set = failures_to_maintain_set_.percentiles();
+  summary.final_categories = final_categories_.percentiles();
   summary.rule_weight_highest_fraction =
-      changes == 0 ? 0.0 : static_cast<double>(highest) / static_cast<double>(changes);
+      rule_changes_ == 0
+          ? 0.0
+          : static_cast<double>(rule_weight_highest_) / static_cast<double>(rule_changes_);
   summary.completed_fraction =
-      tests.empty() ? 0.0 : static_cast<double>(completed) / static_cast<double>(tests.size());
+      tests_ == 0 ? 0.0 : static_cast<double>(completed_) / static_cast<double>(tests_);
   return summary;
+}
+
+WcstSummary summarise(const std::vector<TestRecord>& tests) {
+  WcstSummariser summariser;
+  for (const TestRecord& test : tests) summariser.add(test);
+  return summariser.summary();
+}
+
+Result<SummarisedTests> runAndSummariseTests(const TestOptions& options,
+                                             std::uint64_t first_seed,
+                                             std::size_t count,
+                                             std::size_t threads,
+                                             std::size_t kept,
+                                             const ProgressCallback& progress) {
+  if (count == 0) return Error{ErrorCode::InvalidArgument, "seeds must be at least 1"};
+  if (auto error = options.protocol.validate()) return *error;
+  if (auto error = options.learner.validate()) return *error;
+  // Batches large enough to keep every thread busy, each summarised as it ends.
+  const std::size_t batch = std::min<std::size_t>(count, 4096);
+  std::vector<std::optional<Result<TestRecord>>> results(batch);
+  SummarisedTests out;
+  WcstSummariser summariser;
+  std::atomic<std::size_t> done{0};
+  for (std::size_t first = 0; first < count; first += batch) {
+    const std::size_t size = std::min(batch, count - first);
+    detail::parallelFor(size, threads, [&](std::size_t k) {
+      results[k] = runTest(options, first_seed + first + k);
+      if (progress) progress(++done, count);
+    });
+    for (std::size_t k = 0; k < size; ++k) {
+      Result<TestRecord>& test = *results[k];
+      if (!test.ok()) return test.error();
+      summariser.add(*test);
+      if (first + k < kept) out.tests.push_back(std::move(*test));
+      results[k].reset();
+    }
+  }
+  out.summary = summariser.summary();
+  return out;
 }
 
 Result<std::vector<TestRecord>> runTests(const TestOptions& options,
@@ -96,21 +137,9 @@ Result<std::vector<TestRecord>> runTests(const TestOptions& options,
                                          std::size_t count,
                                          std::size_t threads,
                                          const ProgressCallback& progress) {
-  if (count == 0) return Error{ErrorCode::InvalidArgument, "seeds must be at least 1"};
-  if (auto error = options.protocol.validate()) return *error;
-  if (auto error = options.learner.validate()) return *error;
-  std::vector<std::optional<Result<TestRecord>>> results(count);
-  std::atomic<std::size_t> done{0};
-  detail::parallelFor(count, threads, [&](std::size_t i) {
-    results[i] = runTest(options, first_seed + i);
-    if (progress) progress(++done, count);
-  });
-  std::vector<TestRecord> tests;
-  for (auto& result : results) {
-    if (!result->ok()) return result->error();
-    tests.push_back(std::move(**result));
-  }
-  return tests;
+  auto run = runAndSummariseTests(options, first_seed, count, threads, count, progress);
+  if (!run) return run.error();
+  return std::move(run->tests);
 }
 
 std::span<const SummaryMeasure> summaryMeasures() {

@@ -72,5 +72,32 @@ TEST(SortExperiment, RejectsBadOptions) {
   EXPECT_FALSE(runSortExperiment(options).ok());
 }
 
+TEST(SortExperiment, KeepingOneRecordSummarisesEveryRunTheSame) {
+  // More orders than one batch of runPermutations, on a small multiset to stay quick.
+  SortExperimentOptions options;
+  options.scenario.variant = SortingVariant::Uncertain;
+  options.scenario.objects = 12;
+  options.permutations = 4100;
+  const auto all = runSortExperiment(options).value();
+  options.kept_runs = 1;
+  const auto one = runSortExperiment(options).value();
+  ASSERT_EQ(all.runs.size(), 4100u);
+  ASSERT_EQ(one.runs.size(), 1u);
+  EXPECT_EQ(one.runs[0].measures.wrong_actions, all.runs[0].measures.wrong_actions);
+  EXPECT_EQ(one.runs[0].steps.size(), all.runs[0].steps.size());
+  EXPECT_EQ(one.summary.runs, 4100u);
+  EXPECT_EQ(one.summary.wrong_actions, all.summary.wrong_actions);
+  EXPECT_EQ(one.summary.steps_to_desired, all.summary.steps_to_desired);
+  EXPECT_EQ(one.summary.final_categories, all.summary.final_categories);
+  EXPECT_EQ(one.summary.baseline_wrong_actions, all.summary.baseline_wrong_actions);
+  EXPECT_EQ(one.summary.mean_wrong_by_cause, all.summary.mean_wrong_by_cause);
+  EXPECT_EQ(one.summary.reached_fraction, all.summary.reached_fraction);
+  // And the summary of the records is what was summarised as they came.
+  const SortSummary again = summarise(all.runs);
+  EXPECT_EQ(again.wrong_actions, all.summary.wrong_actions);
+  EXPECT_EQ(again.lower_bound, all.summary.lower_bound);
+  EXPECT_EQ(again.last_wrong_step, all.summary.last_wrong_step);
+}
+
 }  // namespace
 }  // namespace hybridcat::eval::sorting

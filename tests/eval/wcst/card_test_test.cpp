@@ -279,5 +279,23 @@ TEST(WcstTests, RelearningNeedsFarFewerCardsThanTheDefault) {
   EXPECT_LT(relearning.cards.median * 1.5, unseen_keys.cards.median);
 }
 
+TEST(CardTest, TheSummaryOfTestsAsTheyEndIsTheSummaryOfTheirRecords) {
+  TestOptions options;
+  options.keep_trials = false;
+  options.agent = AgentKind::Random;  // quick: a batch and a half of tests
+  options.protocol.card_cap = 64;
+  const auto records = runTests(options, 1, 6000, 0).value();
+  const auto summarised = runAndSummariseTests(options, 1, 6000, 0, 2).value();
+  ASSERT_EQ(summarised.tests.size(), 2u);
+  EXPECT_EQ(summarised.tests[1].seed, records[1].seed);
+  const WcstSummary expected = summarise(records);
+  EXPECT_EQ(summarised.summary.tests, 6000u);
+  for (const SummaryMeasure& m : summaryMeasures()) {
+    EXPECT_EQ(summarised.summary.*(m.field), expected.*(m.field)) << m.name;
+  }
+  EXPECT_EQ(summarised.summary.completed_fraction, expected.completed_fraction);
+  EXPECT_EQ(runAndSummariseTests(options, 1, 10, 0, 0).value().tests.size(), 0u);
+}
+
 }  // namespace
 }  // namespace hybridcat::eval::wcst

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "hybridcat/core/object_stream.h"
@@ -40,6 +41,22 @@ struct SortSummary {
 
 SortSummary summarise(const std::vector<RunRecord>& runs);
 
+/// summarise() as the runs come, in memory that does not grow with their number: each measure
+/// kept as counts of its values (ValueCounts), so the summary of a million runs is exactly the
+/// one summarise() gives for their records.
+class SortSummariser {
+ public:
+  void add(const RunRecord& run);
+  SortSummary summary() const;
+
+ private:
+  std::size_t runs_ = 0;
+  std::size_t reached_ = 0;
+  ValueCounts wrong_, to_desired_, lower_, last_wrong_, categories_;
+  ValueCounts baseline_, before_, after_, stable_, baseline_after_, baseline_stable_;
+  std::array<double, kWrongCauseCount> wrong_by_cause_{};
+};
+
 /// One fixed multiset of objects shown in several random orders.
 struct SortExperimentOptions {
   SortingScenarioOptions scenario;
@@ -52,6 +69,9 @@ struct SortExperimentOptions {
   std::size_t threads = 0;
   /// Keep every run's step records (for --json runs and plots); off saves memory in sweeps.
   bool keep_steps = true;
+  /// How many runs' records the result keeps (the first ones); the summary covers every run
+  /// whatever this is, so a long experiment needs memory for these alone.
+  std::size_t kept_runs = std::numeric_limits<std::size_t>::max();
   /// Draw the objects anew for every order (uncertain features: new noise; images: new
   /// pictures), as a robot sees each object anew; off, every order presents one multiset.
   bool redraw_objects = false;
@@ -69,7 +89,7 @@ Result<RunRecord> runOrder(const ObjectStream& order,
                            std::uint64_t learner_seed);
 
 struct SortExperimentResult {
-  std::vector<RunRecord> runs;  ///< in permutation order
+  std::vector<RunRecord> runs;  ///< in permutation order, the first kept_runs of them
   SortSummary summary;
 };
 

@@ -53,6 +53,20 @@ struct WcstSummary {
 };
 WcstSummary summarise(const std::vector<TestRecord>& tests);
 
+/// summarise() as the tests come, in memory that does not grow with their number (each score
+/// kept as counts of its values); its summary is exactly summarise()'s of the same tests.
+class WcstSummariser {
+ public:
+  void add(const TestRecord& test);
+  WcstSummary summary() const;
+
+ private:
+  std::size_t tests_ = 0, completed_ = 0, rule_changes_ = 0, rule_weight_highest_ = 0;
+  ValueCounts cards_, errors_, perseverative_responses_, perseverative_errors_,
+      nonperseverative_errors_, simple_perseverative_errors_, categories_completed_,
+      trials_to_first_category_, failures_to_maintain_set_, final_categories_;
+};
+
 /// A measure of WcstSummary and its name in tables, JSON and CSV ("perseverative_errors").
 struct SummaryMeasure {
   const char* name;
@@ -68,5 +82,18 @@ Result<std::vector<TestRecord>> runTests(const TestOptions& options,
                                          std::size_t count,
                                          std::size_t threads,
                                          const ProgressCallback& progress = {});
+
+/// The summary of `count` tests as runTests() would run them, and the records of the first
+/// `kept`: memory holds a batch of tests and those records, however many tests run.
+struct SummarisedTests {
+  WcstSummary summary;
+  std::vector<TestRecord> tests;  ///< the first `kept`, in seed order
+};
+Result<SummarisedTests> runAndSummariseTests(const TestOptions& options,
+                                             std::uint64_t first_seed,
+                                             std::size_t count,
+                                             std::size_t threads,
+                                             std::size_t kept,
+                                             const ProgressCallback& progress = {});
 
 }  // namespace hybridcat::eval::wcst
