@@ -7,6 +7,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <optional>
 
 #include "hybridcat/core/provenance.h"
@@ -180,6 +181,20 @@ struct KnowledgeStore::Impl {
   // Episodes of `clause` (a WHERE or ORDER BY clause with at most one parameter, `argument`).
   Result<std::vector<Episode>> selectEpisodes(const std::string& clause,
                                               const std::string& argument) const {
+    std::vector<Episode> out;
+    auto status = visitEpisodes(clause, argument, [&out](Episode&& e) -> Status {
+      out.push_back(std::move(e));
+      return Ok{};
+    });
+    if (!status) return status.error();
+    return out;
+  }
+
+  // Reads the selected episodes one at a time and hands each to `visit`, which may stop the
+  // reading with an error of its own.
+  Status visitEpisodes(const std::string& clause,
+                       const std::string& argument,
+                       const std::function<Status(Episode&&)>& visit) const {
     const Impl& m = *this;
     // A version 1 file, read as it is, has no request ids.
     const std::string sql =
@@ -189,7 +204,6 @@ struct KnowledgeStore::Impl {
         (version < 2 ? "NULL" : "request_id") + " FROM episodes " + clause;
     Statement select(m.db, sql.c_str());
     if (!argument.empty()) select.bind(1, argument);
-    std::vector<Episode> out;
     const ActionSet& actions = m.initial.actions;
     int rc = 0;
     while ((rc = select.step()) == SQLITE_ROW) {
@@ -223,10 +237,10 @@ struct KnowledgeStore::Impl {
         e.correct_action = *correct;
       }
       if (!select.isNull(9)) e.request_id = select.text(9);
-      out.push_back(std::move(e));
+      if (auto visited = visit(std::move(e)); !visited) return visited;
     }
     if (rc != SQLITE_DONE) return storeError(m.path, sqlite3_errmsg(m.db));
-    return out;
+    return Ok{};
   }
 
   // After a failed transaction: the memory goes back to what the file holds.
@@ -524,6 +538,12 @@ Result<std::vector<Episode>> KnowledgeStore::episodes() const {
   return impl_->selectEpisodes("ORDER BY id", {});
 }
 
+Status KnowledgeStore::forEachEpisode(std::int64_t after,
+                                      const std::function<Status(const Episode&)>& visit) const {
+  return impl_->visitEpisodes("WHERE id > " + std::to_string(after) + " ORDER BY id", {},
+                              [&visit](Episode&& e) { return visit(e); });
+}
+
 Result<std::optional<Episode>> KnowledgeStore::episodeForRequest(
     const std::string& request_id) const {
   if (impl_->version < 2) return std::optional<Episode>();
@@ -616,22 +636,28 @@ Status KnowledgeStore::replaceState(const LearnerState& state) {
   return Ok{};
 }
 
+Result<Decision> replayEpisode(Learner& learner, const Episode& episode) {
+  auto decision = learner.perceive(episode.features);
+  if (!decision) {
+    return Error{decision.error().code,
+                 "episode " + std::to_string(episode.id) + ": " + decision.error().message};
+  }
+  Decision performed = *decision;
+  performed.action = episode.performed;
+  if (auto summary = learner.reward(performed, episode.reward); !summary) {
+    return Error{summary.error().code,
+                 "episode " + std::to_string(episode.id) + ": " + summary.error().message};
+  }
+  return decision;
+}
+
 Result<std::vector<Decision>> replayEpisodes(Learner& learner,
                                              const std::vector<Episode>& episodes) {
   std::vector<Decision> decisions;
   for (const Episode& episode : episodes) {
-    auto decision = learner.perceive(episode.features);
-    if (!decision) {
-      return Error{decision.error().code,
-                   "episode " + std::to_string(episode.id) + ": " + decision.error().message};
-    }
+    auto decision = replayEpisode(learner, episode);
+    if (!decision) return decision.error();
     decisions.push_back(*decision);
-    Decision performed = *decision;
-    performed.action = episode.performed;
-    if (auto summary = learner.reward(performed, episode.reward); !summary) {
-      return Error{summary.error().code,
-                   "episode " + std::to_string(episode.id) + ": " + summary.error().message};
-    }
   }
   return decisions;
 }

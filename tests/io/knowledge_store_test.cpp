@@ -96,6 +96,44 @@ TEST(KnowledgeStore, RoundTripAfterALongRunContinuesIdentically) {
   EXPECT_EQ(replayed.state(), reopened->currentState());
 }
 
+TEST(KnowledgeStore, EpisodesAreReadOneAtATimeInOrderAndAVisitorMayStop) {
+  const auto dir = scratch("each");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  auto store = KnowledgeStore::create(path, learner.state());
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  Rng rng(4);
+  learnAndStore(learner, *store, rng, 30);
+  const auto all = store->episodes().value();
+  std::vector<std::int64_t> seen;
+  Learner replayed = Learner::fromState(store->initialState()).value();
+  ASSERT_TRUE(store
+                  ->forEachEpisode(0,
+                                   [&](const Episode& e) -> Status {
+                                     seen.push_back(e.id);
+                                     EXPECT_EQ(e.features, all[seen.size() - 1].features);
+                                     auto d = replayEpisode(replayed, e);
+                                     if (!d) return d.error();
+                                     EXPECT_EQ(*d, e.decision);  // the learner is deterministic
+                                     return Ok{};
+                                   })
+                  .ok());
+  ASSERT_EQ(seen.size(), 30u);
+  EXPECT_EQ(seen.front(), 1);
+  EXPECT_EQ(seen.back(), 30);
+  EXPECT_EQ(replayed.state(), store->currentState());
+
+  std::vector<std::int64_t> after;
+  const Status stopped = store->forEachEpisode(25, [&](const Episode& e) -> Status {
+    after.push_back(e.id);
+    if (e.id == 27) return Error{ErrorCode::InvalidInput, "stop at 27"};
+    return Ok{};
+  });
+  ASSERT_FALSE(stopped.ok());
+  EXPECT_EQ(stopped.error().message, "stop at 27");
+  EXPECT_EQ(after, (std::vector<std::int64_t>{26, 27}));
+}
+
 TEST(KnowledgeStore, UndoRestoresThePreviousState) {
   const auto dir = scratch("undo");
   const std::string path = (dir / "kb.db").string();

@@ -28,14 +28,8 @@ int runReplay(const ReplayOptions& o) {
   if (auto missing = missingPath(o.kb, "kb", PathKind::File)) return reportError(*missing);
   auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
-  auto episodes = store->episodes();
-  if (!episodes) return reportError(episodes.error());
   // Episodes up to an import were learnt by other knowledge; replay what followed it.
   LearnerState initial = store->baseState();
-  const std::int64_t base = store->baseEpisode();
-  episodes->erase(std::remove_if(episodes->begin(), episodes->end(),
-                                 [base](const io::Episode& e) { return e.id <= base; }),
-                  episodes->end());
   if (!o.config.empty()) {
     auto preset = LearnerOptions::preset(o.config);
     if (!preset) return reportError(preset.error());
@@ -46,26 +40,30 @@ int runReplay(const ReplayOptions& o) {
   }
   auto learner = Learner::fromState(initial);
   if (!learner) return reportError(learner.error());
-  auto decisions = io::replayEpisodes(*learner, *episodes);
-  if (!decisions) return reportError(decisions.error());
 
-  std::size_t differ = 0, would_be_wrong = 0, would_be_right = 0;
+  // One episode at a time, so a long log needs no more memory than a short one.
+  std::size_t replayed = 0, differ = 0, would_be_wrong = 0, would_be_right = 0;
   TextTable table({"episode", "logged action", "replayed action", "replayed rule", "correct"});
-  for (std::size_t i = 0; i < episodes->size(); ++i) {
-    const io::Episode& e = (*episodes)[i];
-    const Decision& d = (*decisions)[i];
-    if (d.action == e.decision.action) continue;
+  auto replay = [&](const io::Episode& e) -> Status {
+    auto d = io::replayEpisode(*learner, e);
+    if (!d) return d.error();
+    ++replayed;
+    if (d->action == e.decision.action) return Ok{};
     ++differ;
     std::string correct = "?";
     if (e.correct_action) {
       correct = learner->actions().name(*e.correct_action);
-      would_be_right += d.action == *e.correct_action;
-      would_be_wrong += d.action != *e.correct_action;
+      would_be_right += d->action == *e.correct_action;
+      would_be_wrong += d->action != *e.correct_action;
     }
     table.addRow({std::to_string(e.id), learner->actions().name(e.decision.action),
-                  learner->actions().name(d.action), std::string(toString(d.rule)), correct});
+                  learner->actions().name(d->action), std::string(toString(d->rule)), correct});
+    return Ok{};
+  };
+  if (auto status = store->forEachEpisode(store->baseEpisode(), replay); !status) {
+    return reportError(status.error());
   }
-  std::cout << "replayed " << episodes->size() << " episodes of " << o.kb << " with "
+  std::cout << "replayed " << replayed << " episodes of " << o.kb << " with "
             << describeOptions(initial.options) << "\n(each episode performs the logged action "
             << "and gets the logged reward, so the knowledge follows the log)\n";
   std::cout << differ << " decisions differ from the log";

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -87,6 +88,10 @@ class KnowledgeStore {
   Status replaceState(const knowledge::LearnerState& state);
 
   Result<std::vector<Episode>> episodes() const;
+  /// Every episode after episode `after` (0: all), oldest first, read one at a time: memory
+  /// does not grow with the log. An error `visit` returns stops the reading and is returned.
+  Status forEachEpisode(std::int64_t after,
+                        const std::function<Status(const Episode&)>& visit) const;
   /// The episode stored for request `request_id`, if any.
   Result<std::optional<Episode>> episodeForRequest(const std::string& request_id) const;
   std::int64_t episodeCount() const;
@@ -101,8 +106,11 @@ class KnowledgeStore {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Feeds logged episodes into a learner as they happened: perceive the features, perform the
-/// logged action, give the logged reward. Returns the decisions the learner made itself.
+/// Feeds one logged episode into a learner as it happened: perceive the features, perform the
+/// logged action, give the logged reward. Returns the decision the learner made itself.
+Result<knowledge::Decision> replayEpisode(knowledge::Learner& learner, const Episode& episode);
+
+/// replayEpisode() for each episode in turn; the decisions the learner made itself.
 Result<std::vector<knowledge::Decision>> replayEpisodes(knowledge::Learner& learner,
                                                         const std::vector<Episode>& episodes);
 
