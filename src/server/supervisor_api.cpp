@@ -192,7 +192,7 @@ Reply SupervisorApi::presentEncodedImage(std::string_view bytes,
     if (auto seen = seenBefore(request_id)) return *seen;
   }
   if (bytes.empty()) return failure(400, name + ": the upload is empty");
-  if (auto checked = vision::checkEncodedImage(bytes.substr(0, 32), name); !checked) {
+  if (auto checked = vision::checkEncodedImage(bytes, name); !checked) {
     if (checked.error().code == ErrorCode::ParseError) {
       return failure(415,
                      name + ": not a picture (PNG, JPEG, BMP, TIFF, WebP, PNM) that can be read");

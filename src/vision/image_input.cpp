@@ -1,6 +1,7 @@
 #include "hybridcat/vision/image_input.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -69,22 +70,101 @@ bool startsWith(std::string_view bytes, std::string_view prefix) {
   return bytes.substr(0, prefix.size()) == prefix;
 }
 
+std::uint32_t bigEndian16(std::string_view bytes, std::size_t at) {
+  return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at])) << 8 |
+         static_cast<unsigned char>(bytes[at + 1]);
+}
+
+std::uint32_t littleEndian(std::string_view bytes, std::size_t at, std::size_t width) {
+  std::uint32_t value = 0;
+  for (std::size_t i = width; i-- > 0;)
+    value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
+  return value;
+}
+
+using Size = std::pair<double, double>;
+
+// A JPEG's size is in its start-of-frame segment, after any number of others: walk the
+// segments (each FF, a marker and a big-endian length) until one says it.
+std::optional<Size> jpegSize(std::string_view bytes) {
+  std::size_t at = 2;
+  while (at + 9 < bytes.size() && static_cast<unsigned char>(bytes[at]) == 0xFF) {
+    const auto marker = static_cast<unsigned char>(bytes[at + 1]);
+    if (marker == 0xFF) {  // fill byte
+      ++at;
+      continue;
+    }
+    // SOF0 to SOF15, but for DHT (C4), JPG (C8) and DAC (CC), which share the range.
+    if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+      return Size{bigEndian16(bytes, at + 7), bigEndian16(bytes, at + 5)};
+    }
+    if (marker == 0xD9 || marker == 0xDA) return std::nullopt;  // the scan: no frame header
+    at += 2 + bigEndian16(bytes, at + 2);
+  }
+  return std::nullopt;
+}
+
+// A PNM's header: magic, then width and height as text, with '#' comments between.
+std::optional<Size> pnmSize(std::string_view bytes) {
+  std::size_t at = 2;
+  double numbers[2] = {0, 0};
+  for (double& number : numbers) {
+    while (at < bytes.size() &&
+           (std::isspace(static_cast<unsigned char>(bytes[at])) || bytes[at] == '#')) {
+      if (bytes[at] == '#') {
+        while (at < bytes.size() && bytes[at] != '\n') ++at;
+      } else {
+        ++at;
+      }
+    }
+    if (at >= bytes.size() || !std::isdigit(static_cast<unsigned char>(bytes[at]))) {
+      return std::nullopt;
+    }
+    while (at < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[at]))) {
+      number = number * 10 + (bytes[at++] - '0');
+    }
+  }
+  return Size{numbers[0], numbers[1]};
+}
+
+// A WebP's size: the canvas of an extended file (VP8X, 24 bits each, minus one), or the
+// frame of a lossless (VP8L, 14 bits each, minus one) or lossy (VP8, 14 bits each) one.
+std::optional<Size> webpSize(std::string_view bytes) {
+  if (bytes.size() < 30) return std::nullopt;
+  const std::string_view chunk = bytes.substr(12, 4);
+  if (chunk == "VP8X") {
+    return Size{littleEndian(bytes, 24, 3) + 1.0, littleEndian(bytes, 27, 3) + 1.0};
+  }
+  if (chunk == "VP8L") {
+    const std::uint32_t bits = littleEndian(bytes, 21, 4);
+    return Size{(bits & 0x3FFF) + 1.0, ((bits >> 14) & 0x3FFF) + 1.0};
+  }
+  if (chunk == "VP8 ") {
+    return Size{littleEndian(bytes, 26, 2) & 0x3FFF, littleEndian(bytes, 28, 2) & 0x3FFF};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
-Status checkEncodedImage(std::string_view head, std::string_view name) {
+Status checkEncodedImage(std::string_view bytes, std::string_view name) {
   const std::string where = std::string(name) + ": ";
-  std::optional<std::pair<double, double>> declared;
-  if (startsWith(head, "\x89PNG\r\n\x1a\n")) {
-    if (head.size() >= 24) declared = {bigEndian32(head, 16), bigEndian32(head, 20)};
-  } else if (startsWith(head, "BM")) {
-    if (head.size() >= 26) {
-      declared = {static_cast<double>(std::abs(littleEndian32(head, 18))),
-                  static_cast<double>(std::abs(littleEndian32(head, 22)))};
+  std::optional<Size> declared;
+  if (startsWith(bytes, "\xFF\xD8\xFF")) {
+    declared = jpegSize(bytes);
+  } else if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '6') {
+    declared = pnmSize(bytes);
+  } else if (bytes.size() >= 12 && startsWith(bytes, "RIFF") && bytes.substr(8, 4) == "WEBP") {
+    declared = webpSize(bytes);
+  } else if (startsWith(bytes, "\x89PNG\r\n\x1a\n")) {
+    if (bytes.size() >= 24) declared = {bigEndian32(bytes, 16), bigEndian32(bytes, 20)};
+  } else if (startsWith(bytes, "BM")) {
+    if (bytes.size() >= 26) {
+      declared = {static_cast<double>(std::abs(littleEndian32(bytes, 18))),
+                  static_cast<double>(std::abs(littleEndian32(bytes, 22)))};
     }
-  } else if (!startsWith(head, "\xFF\xD8\xFF") && !startsWith(head, std::string_view("II*\0", 4)) &&
-             !startsWith(head, std::string_view("MM\0*", 4)) &&
-             !(head.size() >= 12 && startsWith(head, "RIFF") && head.substr(8, 4) == "WEBP") &&
-             !(head.size() >= 2 && head[0] == 'P' && head[1] >= '1' && head[1] <= '6')) {
+  } else if (!startsWith(bytes, std::string_view("II*\0", 4)) &&
+             !startsWith(bytes, std::string_view("MM\0*", 4))) {
     return Error{ErrorCode::ParseError, where + "not a PNG, JPEG, BMP, TIFF, WebP or PNM image"};
   }
   if (declared && declared->first * declared->second > kMaxImagePixels) {
@@ -116,7 +196,7 @@ Result<std::string> readEncodedImage(const std::string& path) {
   if (static_cast<std::uintmax_t>(file.gcount()) != size) {
     return Error{ErrorCode::IoError, path + ": cannot read the whole file"};
   }
-  if (auto checked = checkEncodedImage(std::string_view(bytes).substr(0, 32), path); !checked) {
+  if (auto checked = checkEncodedImage(bytes, path); !checked) {
     return checked.error();
   }
   return bytes;
@@ -124,7 +204,7 @@ Result<std::string> readEncodedImage(const std::string& path) {
 
 Result<cv::Mat> decodeColorImage(std::string_view bytes, std::string_view name) {
   const std::string label(name);
-  if (auto checked = checkEncodedImage(bytes.substr(0, 32), label); !checked) {
+  if (auto checked = checkEncodedImage(bytes, label); !checked) {
     return checked.error();
   }
   // imdecode only reads the buffer; OpenCV's Mat header takes a non-const pointer.

@@ -99,6 +99,37 @@ TEST(CheckEncodedImage, OnlyEverydayFormatsAndNoGiganticHeaders) {
                   .ok());
 }
 
+TEST(CheckEncodedImage, JpegPnmAndWebpHeadersAreReadForTheirSizeToo) {
+  // Everyday pictures pass, whole: their sizes are read and are small.
+  const cv::Mat picture(48, 64, CV_8UC3, cv::Scalar(10, 20, 30));
+  for (const char* format : {".jpg", ".ppm", ".webp"}) {
+    std::vector<uchar> encoded;
+    ASSERT_TRUE(cv::imencode(format, picture, encoded)) << format;
+    const std::string bytes(encoded.begin(), encoded.end());
+    EXPECT_TRUE(checkEncodedImage(bytes, format).ok()) << format;
+    EXPECT_TRUE(decodeColorImage(bytes, format).ok()) << format;
+  }
+  // A JPEG whose frame header, after an APP0 segment, declares 65000 x 65000 pixels.
+  const std::string jpeg(
+      "\xFF\xD8\xFF\xE0\x00\x10JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00"
+      "\xFF\xC0\x00\x11\x08\xFD\xE8\xFD\xE8\x03\x01\x22\x00",
+      33);
+  const auto huge_jpeg = checkEncodedImage(jpeg, "huge.jpg");
+  ASSERT_FALSE(huge_jpeg.ok());
+  EXPECT_NE(huge_jpeg.error().message.find("declares 65000x65000 pixels"), std::string::npos);
+  const auto huge_pnm = checkEncodedImage("P6\n# a comment\n70000 70000\n255\n", "huge.ppm");
+  ASSERT_FALSE(huge_pnm.ok());
+  EXPECT_NE(huge_pnm.error().message.find("declares 70000x70000"), std::string::npos);
+  // An extended WebP whose canvas is 16384 x 16384 (each stored minus one, in 24 bits).
+  const std::string webp(
+      "RIFF\x20\x00\x00\x00WEBPVP8X\x0a\x00\x00\x00\x00\x00\x00\x00"
+      "\xff\x3f\x00\xff\x3f\x00",
+      30);
+  const auto huge_webp = checkEncodedImage(webp, "huge.webp");
+  ASSERT_FALSE(huge_webp.ok());
+  EXPECT_NE(huge_webp.error().message.find("declares 16384x16384"), std::string::npos);
+}
+
 TEST(LoadColorImage, RefusesGrayscaleAndSixteenBitFiles) {
   const auto gray = scratch("gray.png");
   cv::imwrite(gray.string(), cv::Mat(64, 64, CV_8UC1, cv::Scalar(100)));

@@ -36,12 +36,13 @@ Result<std::string> readEncodedImage(const std::string& path);
 /// error (ParseError for bytes that are not a picture).
 Result<cv::Mat> decodeColorImage(std::string_view bytes, std::string_view name);
 
-/// Checks an encoded image's first bytes before a decoder sees it: the format must be one a
-/// camera or a person hands over (PNG, JPEG, BMP, TIFF, WebP, PNM), and where the header says
-/// the size (PNG, BMP) it must be within kMaxImagePixels. A few bytes of another header (HDR,
-/// EXR, ...) can declare an image of gigabytes, which the decoder would allocate. `name`
-/// labels the error.
-Status checkEncodedImage(std::string_view head, std::string_view name);
+/// Checks an encoded image before a decoder sees it: the format must be one a camera or a
+/// person hands over (PNG, JPEG, BMP, TIFF, WebP, PNM), and where its header says the size
+/// (PNG, BMP, JPEG's frame header, PNM, WebP) it must be within kMaxImagePixels. A few bytes of
+/// a header can declare an image of gigabytes, which the decoder would allocate. `bytes` is the
+/// whole file or at least its header (a JPEG's frame header may follow kilobytes of others);
+/// `name` labels the error.
+Status checkEncodedImage(std::string_view bytes, std::string_view name);
 
 /// Whether the file name ends like a picture's (.png, .jpg, .jpeg, .bmp, .ppm, .pgm, .tif,
 /// .tiff, .webp; any case).
