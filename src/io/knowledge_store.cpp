@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <functional>
@@ -47,6 +49,30 @@ bool fileExists(const std::string& path) {
 
 Error storeError(const std::string& path, const std::string& what) {
   return Error{ErrorCode::IoError, path + ": " + what};
+}
+
+// Whether the folder that holds `path` takes new files: SQLite keeps its lock and log files
+// beside a store, and a read-only medium (a share mounted read-only, a copied disk) takes none.
+bool folderWritable(const std::string& path) {
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  return ::access(folder.c_str(), W_OK) == 0;
+}
+
+// The URI of a store SQLite opens as immutable: nothing, not even a lock, is written beside it.
+std::string immutableUri(const std::string& path) {
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '?' || c == '#' || c == '%') {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      const auto byte = static_cast<unsigned char>(c);
+      uri.append("%").push_back(kHex[byte >> 4]);
+      uri.push_back(kHex[byte & 0xF]);
+    } else {
+      uri.push_back(c);
+    }
+  }
+  return uri + "?immutable=1";
 }
 
 // The categories of `state` by id, as the tables are kept.
@@ -382,14 +408,35 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->read_only = access == StoreAccess::ReadOnly;
+  const bool writable_folder = folderWritable(path);
   if (!impl->read_only) {
+    if (!writable_folder) {
+      return storeError(path, std::string("its folder cannot be written (") + std::strerror(errno) +
+                                  "), so nothing can be learnt into it; it can still be read "
+                                  "(kb show, history, graph, export, replay)");
+    }
     auto lock = detail::WriterLock::acquire(path, wait);
     if (!lock) return lock.error();
     impl->lock.emplace(std::move(*lock));
   }
   // Everything is checked through a read-only connection first, so a refused file is never
-  // written to.
-  if (sqlite3_open_v2(path.c_str(), &impl->db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+  // written to. In a folder that takes no files, SQLite could not make the shared-memory file a
+  // reader of a WAL-mode file needs: the file is read as immutable, which nothing can change
+  // there, unless a writer that stopped short left steps in its log that only a writable
+  // folder can bring in.
+  std::string name = path;
+  int flags = SQLITE_OPEN_READONLY;
+  if (!writable_folder) {
+    std::error_code ec;
+    if (std::filesystem::file_size(path + "-wal", ec) > 0 && !ec) {
+      return storeError(path, "its last steps are still in " + path +
+                                  "-wal, which a folder that cannot be written cannot bring in; "
+                                  "copy the folder somewhere writable and open it there");
+    }
+    name = immutableUri(path);
+    flags |= SQLITE_OPEN_URI;
+  }
+  if (sqlite3_open_v2(name.c_str(), &impl->db, flags, nullptr) != SQLITE_OK) {
     return storeError(path, std::string("cannot open: ") + sqlite3_errmsg(impl->db));
   }
   auto refuse = [&](const std::string& why) {

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -132,6 +134,86 @@ TEST(KnowledgeStore, EpisodesAreReadOneAtATimeInOrderAndAVisitorMayStop) {
   ASSERT_FALSE(stopped.ok());
   EXPECT_EQ(stopped.error().message, "stop at 27");
   EXPECT_EQ(after, (std::vector<std::int64_t>{26, 27}));
+}
+
+// A view of `folder` that takes no new files, for as long as it lives: the folder itself made
+// read-only where permissions bind (not for root), else a read-only bind mount of it where the
+// test may mount (root in a container); `path` is empty when neither is possible here.
+class ReadOnlyFolder {
+ public:
+  explicit ReadOnlyFolder(const fs::path& folder) : folder_(folder) {
+    ::chmod(folder.c_str(), 0555);
+    if (::access(folder.c_str(), W_OK) != 0) {
+      path_ = folder;
+      return;
+    }
+    ::chmod(folder.c_str(), 0755);
+    const fs::path view = folder.string() + "_read_only";
+    fs::create_directories(view);
+    const std::string mount = "mount --bind '" + folder.string() + "' '" + view.string() +
+                              "' 2>/dev/null && mount -o remount,ro,bind '" + view.string() +
+                              "' 2>/dev/null";
+    if (std::system(mount.c_str()) == 0 && ::access(view.c_str(), W_OK) != 0) {
+      path_ = view;
+      mounted_ = true;
+    } else {
+      std::system(("umount '" + view.string() + "' 2>/dev/null").c_str());
+    }
+  }
+  ~ReadOnlyFolder() {
+    if (mounted_) std::system(("umount '" + path_.string() + "'").c_str());
+    ::chmod(folder_.c_str(), 0755);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path folder_;
+  fs::path path_;
+  bool mounted_ = false;
+};
+
+TEST(KnowledgeStore, AStoreInAFolderThatCannotBeWrittenIsReadButNotLearntInto) {
+  const auto dir = scratch("read_only_folder");
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create((dir / "kb.db").string(), learner.state());
+    ASSERT_TRUE(store.ok()) << store.error().message;
+    Rng rng(3);
+    learnAndStore(learner, *store, rng, 20);
+  }
+  const std::string bytes = contents(dir / "kb.db");
+  ReadOnlyFolder folder(dir);
+  if (folder.path().empty()) GTEST_SKIP() << "no read-only folder can be made here";
+  const std::string path = (folder.path() / "kb.db").string();
+
+  auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
+  ASSERT_TRUE(reader.ok()) << reader.error().message;
+  EXPECT_EQ(reader->currentState(), learner.state());
+  EXPECT_EQ(reader->episodes().value().size(), 20u);
+
+  auto writer = KnowledgeStore::open(path);
+  ASSERT_FALSE(writer.ok());
+  EXPECT_EQ(writer.error().code, ErrorCode::IoError);
+  EXPECT_NE(writer.error().message.find("its folder cannot be written"), std::string::npos)
+      << writer.error().message;
+  EXPECT_EQ(contents(folder.path() / "kb.db"), bytes);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(folder.path())) ++files;
+  EXPECT_EQ(files, 1u);  // no lock, no log, no shared memory beside it
+}
+
+TEST(KnowledgeStore, StepsLeftInTheLogOfAReadOnlyFolderAreNamedNotHidden) {
+  const auto dir = scratch("read_only_log");
+  Learner learner = freshLearner();
+  ASSERT_TRUE(KnowledgeStore::create((dir / "kb.db").string(), learner.state()).ok());
+  std::ofstream(dir / "kb.db-wal") << "steps a writer committed and did not bring in";
+  ReadOnlyFolder folder(dir);
+  if (folder.path().empty()) GTEST_SKIP() << "no read-only folder can be made here";
+  auto reader = KnowledgeStore::open((folder.path() / "kb.db").string(), StoreAccess::ReadOnly);
+  ASSERT_FALSE(reader.ok());
+  EXPECT_NE(reader.error().message.find("kb.db-wal, which a folder that cannot be written"),
+            std::string::npos)
+      << reader.error().message;
 }
 
 TEST(KnowledgeStore, UndoRestoresThePreviousState) {
