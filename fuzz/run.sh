@@ -5,6 +5,7 @@
 # the input that caused it in build-fuzz-crashes/ (docs/reliability.md: each becomes a test).
 #
 #   fuzz/run.sh <fuzz build dir> <seconds per harness> [harness...]
+#   fuzz/run.sh <fuzz build dir> runs:<executions per harness> [harness...]
 #   fuzz/run.sh <fuzz build dir> ci [harness...]
 #
 # Harnesses run side by side, as many as there are cores. `ci` is what ./setup.sh test runs:
@@ -16,7 +17,9 @@ build="$(realpath "$1")"
 seconds="$2"
 shift 2
 seed=0  # 0: libFuzzer picks one
+runs_each=-1  # -1: as many as the time allows
 if [[ "$seconds" == ci ]]; then seconds=120 seed=1; fi
+if [[ "$seconds" == runs:* ]]; then runs_each="${seconds#runs:}" seconds=0; fi  # 0: no time limit
 here="$(cd "$(dirname "$0")" && pwd)"
 if (($# == 0)); then
   set -- $(cd "$here/corpus" && ls)
@@ -27,7 +30,7 @@ trap 'rm -rf "$scratch"' EXIT
 run_one() {  # run_one <name>: one harness, its log in scratch/<name>.log
   local name="$1" dir="$scratch/$1"
   mkdir -p "$dir/found" "$dir/artifacts"
-  local runs=-1
+  local runs="$runs_each"
   if ((seed)); then runs="$(awk -v n="$name" '$1 == n { print $2 }' "$here/ci_runs")"; fi
   if "$build/fuzz/fuzz_$name" -max_total_time="$seconds" -runs="${runs:--1}" -seed="$seed" \
     -print_final_stats=1 -timeout=20 \
@@ -39,7 +42,7 @@ run_one() {  # run_one <name>: one harness, its log in scratch/<name>.log
   fi
 }
 export -f run_one
-export build seconds seed here scratch
+export build seconds seed runs_each here scratch
 printf '%s\n' "$@" | xargs -P "$(nproc)" -I{} bash -c 'run_one {}'
 
 failures=0
