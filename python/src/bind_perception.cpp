@@ -145,7 +145,7 @@ void bindPerception(py::module_& module) {
       .def(
           "to_dict",
           [](const PerceptView& v) { return toPython(vision::perceptToJson(v.percept, v.schema)); },
-          "As `hybridcat classify --json` writes it.");
+          "As `hybridcat classify --json` writes one picture (an entry of its images).");
 
   py::class_<Perception, std::shared_ptr<Perception>>(module, "Perception", R"(
 The subsymbolic half (paper: Feature extraction): the object is segmented, and per feature an
