@@ -101,7 +101,8 @@ reading by default, beside a session that writes it.)")
           py::arg("path"), py::arg("read_only") = true)
       .def_property_readonly("path", &KnowledgeStore::path)
       .def_property_readonly("episode_count", &KnowledgeStore::episodeCount)
-      .def("episodes", &episodes, "Every stored episode, oldest first, as `hybridcat kb history --json` lists them.")
+      .def("episodes", &episodes,
+           "Every stored episode, oldest first, as `hybridcat kb history --json` lists them.")
       .def(
           "learner", [](const KnowledgeStore& s) { return valueOr(s.learner()); },
           "The learner as the file holds it (a copy).")
