@@ -121,7 +121,9 @@ std::optional<Size> pnmSize(std::string_view bytes) {
       return std::nullopt;
     }
     while (at < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[at]))) {
-      number = number * 10 + (bytes[at++] - '0');
+      // Held below 10^12, which is refused all the same, so that a thousand digits stay a
+      // number that the message can print.
+      number = std::min(number * 10 + (bytes[at++] - '0'), 1e12);
     }
   }
   return Size{numbers[0], numbers[1]};

@@ -120,6 +120,7 @@ TEST(CheckEncodedImage, JpegPnmAndWebpHeadersAreReadForTheirSizeToo) {
   const auto huge_pnm = checkEncodedImage("P6\n# a comment\n70000 70000\n255\n", "huge.ppm");
   ASSERT_FALSE(huge_pnm.ok());
   EXPECT_NE(huge_pnm.error().message.find("declares 70000x70000"), std::string::npos);
+  EXPECT_FALSE(checkEncodedImage("P6\n" + std::string(400, '9') + " 1\n255\n", "x.ppm").ok());
   // An extended WebP whose canvas is 16384 x 16384 (each stored minus one, in 24 bits).
   const std::string webp(
       "RIFF\x20\x00\x00\x00WEBPVP8X\x0a\x00\x00\x00\x00\x00\x00\x00"
