@@ -1,5 +1,11 @@
 #include "hybridcat/io/knowledge_json.h"
 
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+#include <type_traits>
+
 #include "hybridcat/io/provenance_json.h"
 #include "hybridcat/knowledge/weights.h"
 
@@ -11,6 +17,43 @@ using namespace knowledge;
 
 Error bad(const std::string& what) {
   return Error{ErrorCode::ParseError, "knowledge file: " + what};
+}
+
+// A field that must hold a whole number but holds another number, or one beyond its type.
+struct NotAWholeNumber : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The whole number in `value`, as Int. nlohmann's get<Int>() converts any number, and a
+// float beyond Int (a "version" of 2e31, read as a float) is undefined behaviour.
+template <typename Int>
+Int wholeNumber(const json& value, std::string_view name) {
+  const auto refuse = [&] {
+    return NotAWholeNumber(std::string(name) + ": " + value.dump() +
+                           " is not a whole number from " +
+                           std::to_string(std::numeric_limits<Int>::min()) + " to " +
+                           std::to_string(std::numeric_limits<Int>::max()));
+  };
+  if (value.is_number_unsigned()) {
+    const auto number = value.get<std::uint64_t>();
+    if (number > static_cast<std::uint64_t>(std::numeric_limits<Int>::max())) throw refuse();
+    return static_cast<Int>(number);
+  }
+  if (!value.is_number_integer()) {
+    if (!value.is_number()) return value.get<Int>();  // nlohmann's type error names it
+    throw refuse();
+  }
+  const auto number = value.get<std::int64_t>();
+  if (number < 0 && !std::is_signed_v<Int>) throw refuse();
+  if constexpr (std::is_signed_v<Int>) {
+    if (number < static_cast<std::int64_t>(std::numeric_limits<Int>::min()) ||
+        number > static_cast<std::int64_t>(std::numeric_limits<Int>::max())) {
+      throw refuse();
+    }
+  } else {
+    if (static_cast<std::uint64_t>(number) > std::numeric_limits<Int>::max()) throw refuse();
+  }
+  return static_cast<Int>(number);
 }
 
 }  // namespace
@@ -168,7 +211,7 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
       return Error{ErrorCode::Unsupported, "not a hybridcat knowledge file (format is not '" +
                                                std::string(kKnowledgeFormat) + "')"};
     }
-    const int version = j.at("version").get<int>();
+    const int version = wholeNumber<int>(j.at("version"), "version");
     if (version > kKnowledgeVersion) {
       return Error{ErrorCode::Unsupported, "knowledge file version " + std::to_string(version) +
                                                " is newer than this hybridcat reads (" +
@@ -197,8 +240,8 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
         return bad(std::string(count) + " is " + j.at(count).dump() + ", not a whole number >= 0");
       }
     }
-    state.step = j.at("step").get<std::uint64_t>();
-    state.next_id = j.at("next_id").get<CategoryId>();
+    state.step = wholeNumber<std::uint64_t>(j.at("step"), "step");
+    state.next_id = wholeNumber<CategoryId>(j.at("next_id"), "next_id");
     state.rng = j.at("rng").get<std::string>();
     if (const auto found = j.find("hypothesis_scores"); found != j.end()) {
       state.hypothesis_scores = found->get<std::vector<double>>();
@@ -208,17 +251,17 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
       if (!found->is_number_unsigned()) {
         return bad("world_changes is " + found->dump() + ", not a whole number >= 0");
       }
-      state.world_changes = found->get<std::uint64_t>();
+      state.world_changes = wholeNumber<std::uint64_t>(*found, "world_changes");
     }
     for (const json& jc : j.at("categories")) {
       Category c;
-      c.id = jc.at("id").get<CategoryId>();
-      c.objects = jc.at("objects").get<std::int64_t>();
+      c.id = wholeNumber<CategoryId>(jc.at("id"), "id");
+      c.objects = wholeNumber<std::int64_t>(jc.at("objects"), "objects");
       for (const json& jf : jc.at("features")) {
         std::vector<IntervalVector> vectors;
         for (const json& jv : jf) {
           IntervalVector v;
-          v.count = jv.at("count").get<std::int64_t>();
+          v.count = wholeNumber<std::int64_t>(jv.at("count"), "count");
           for (const json& ji : jv.at("intervals")) {
             v.bounds.push_back({ji.at(0).get<double>(), ji.at(1).get<double>()});
           }
@@ -239,13 +282,15 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
         for (const auto& [action, value] : found->items()) {
           auto a = state.actions.lookup(action);
           if (!a) return bad("category " + std::to_string(c.id) + ": " + a.error().message);
-          c.contradictions[*a] = value.get<std::uint32_t>();
+          c.contradictions[*a] = wholeNumber<std::uint32_t>(value, "contradictions");
         }
       }
       state.categories.push_back(std::move(c));
     }
     return state;
   } catch (const json::exception& e) {
+    return bad(e.what());
+  } catch (const NotAWholeNumber& e) {
     return bad(e.what());
   }
 }
@@ -265,8 +310,8 @@ json decisionToJson(const Decision& d, const ActionSet& actions) {
 Result<Decision> decisionFromJson(const json& j, const ActionSet& actions) {
   try {
     Decision d;
-    d.step = j.at("step").get<std::uint64_t>();
-    d.category = j.at("category").get<CategoryId>();
+    d.step = wholeNumber<std::uint64_t>(j.at("step"), "step");
+    d.category = wholeNumber<CategoryId>(j.at("category"), "category");
     d.new_category = j.at("new_category").get<bool>();
     auto action = actions.lookup(j.at("action").get<std::string>());
     if (!action) return bad(action.error().message);
@@ -274,12 +319,14 @@ Result<Decision> decisionFromJson(const json& j, const ActionSet& actions) {
     auto rule = fromString<SelectionRule>(j.at("rule").get<std::string>());
     if (!rule) return bad(rule.error().message);
     d.rule = *rule;
-    d.analogy = j.at("analogy").get<CategoryId>();
+    d.analogy = wholeNumber<CategoryId>(j.at("analogy"), "analogy");
     d.analogy_similarity = j.at("analogy_similarity").get<double>();
-    d.most_similar = j.at("most_similar").get<CategoryId>();
+    d.most_similar = wholeNumber<CategoryId>(j.at("most_similar"), "most_similar");
     d.most_similar_similarity = j.at("most_similar_similarity").get<double>();
     return d;
   } catch (const json::exception& e) {
+    return bad(std::string("decision: ") + e.what());
+  } catch (const NotAWholeNumber& e) {
     return bad(std::string("decision: ") + e.what());
   }
 }
@@ -315,7 +362,7 @@ Result<std::vector<Event>> eventsFromJson(const json& j) {
         }
       }
       if (!known) return bad("unknown event '" + kind + "'");
-      e.category = je.at("category").get<CategoryId>();
+      e.category = wholeNumber<CategoryId>(je.at("category"), "category");
       e.other = je.value("other", kNoCategory);
       if (e.kind == Event::Kind::WeightsAdapted) {
         const std::string cause = je.at("cause").get<std::string>();
@@ -323,13 +370,15 @@ Result<std::vector<Event>> eventsFromJson(const json& j) {
                        WeightCause::Witness}) {
           if (toString(c) == cause) e.cause = c;
         }
-        e.attribute = je.at("attribute").get<std::size_t>();
+        e.attribute = wholeNumber<std::size_t>(je.at("attribute"), "attribute");
         e.amount = je.at("amount").get<double>();
       }
       events.push_back(e);
     }
     return events;
   } catch (const json::exception& e) {
+    return bad(std::string("events: ") + e.what());
+  } catch (const NotAWholeNumber& e) {
     return bad(std::string("events: ") + e.what());
   }
 }

@@ -141,6 +141,28 @@ TEST(KnowledgeJson, ANumberTooLargeForADoubleIsAParseError) {
       << read.error().message;
 }
 
+TEST(KnowledgeJson, AWholeNumberFieldRefusesAFloatOrANumberBeyondItsType) {
+  // Found by fuzz/fuzz_knowledge_json in a ten-million-execution run: a "version" of
+  // 22222222222222222222222222222222 is read as a float, and converting it to an int was
+  // undefined behaviour (fuzz/corpus/knowledge_json/version-beyond-int.json).
+  auto json = knowledgeToJson(freshLearner().state());
+  json["version"] = 2.2222222222222222e31;
+  auto read = knowledgeFromJson(json);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().code, ErrorCode::ParseError);
+  EXPECT_NE(read.error().message.find("version: 2.222222222222222"), std::string::npos)
+      << read.error().message;
+  EXPECT_NE(read.error().message.find("is not a whole number from -2147483648 to 2147483647"),
+            std::string::npos);
+  json = knowledgeToJson(freshLearner().state());
+  json["version"] = 4294967296;  // a whole number, beyond an int
+  EXPECT_FALSE(knowledgeFromJson(json).ok());
+  json = knowledgeToJson(freshLearner().state());
+  json["step"] = 1.5;
+  EXPECT_FALSE(knowledgeFromJson(json).ok());
+  EXPECT_TRUE(knowledgeFromJson(knowledgeToJson(freshLearner().state())).ok());
+}
+
 TEST(KnowledgeJson, RefusesANegativeStepOrNextIdInsteadOfWrappingIt) {
   for (const char* count : {"step", "next_id"}) {
     auto json = knowledgeToJson(freshLearner().state());
