@@ -106,7 +106,7 @@ int runWcst(const WcstOptions& o) {
       [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   if (!run) return reportError(run.error());
   const WcstSummary& summary = run->summary;
-  const std::vector<TestRecord>* tests = &run->tests;
+  const std::vector<TestRecord>& tests = run->tests;  // all with --json or --csv, else none
 
   // The first test again with its trials, for the trace and the plots.
   std::optional<TestRecord> first;
@@ -127,7 +127,7 @@ int runWcst(const WcstOptions& o) {
   }
 
   if (o.json) {
-    nlohmann::json out = eval::wcst::cardTestDocument(options, o.protocol, *tests, true);
+    nlohmann::json out = eval::wcst::cardTestDocument(options, o.protocol, tests, true);
     out["provenance"] =
         io::provenanceToJson(makeProvenance("hybridcat-wcst", 1, configuration(o), o.first_seed));
     std::cout << out.dump(2) << '\n';
@@ -137,7 +137,7 @@ int runWcst(const WcstOptions& o) {
     std::cout << provenanceComment(
                      makeProvenance("hybridcat-wcst-tests", 1, configuration(o), o.first_seed))
               << '\n';
-    eval::wcst::writeTestsCsv(*tests, std::cout);
+    eval::wcst::writeTestsCsv(tests, std::cout);
     return kExitOk;
   }
   std::cout << "hybridcat wcst: protocol " << o.protocol << " (" << options.protocol.run_length
