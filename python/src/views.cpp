@@ -109,12 +109,20 @@ void bindViews(py::module_& module) {
                              "characteristic and how many objects each holds.")
       .def_property_readonly("experiences", &categoryExperiences,
                              "Per action: 'positive', 'negative', 'neutral' or 'none'.")
+      .def_property_readonly(
+          "joints",
+          [](const CategoryView& v) { return toPython(io::jointsToJson(v.category.joints)); },
+          "With fit_test = joint-first: the combinations of its vectors its objects showed, "
+          "each {'count': n, 'vectors': [one index into features per feature]}; empty for the "
+          "paper's fit test.")
       .def(
           "fits",
           [](const CategoryView& v, const py::handle& values) {
             return knowledge::fits(v.category, v.schema, objectValues(values, v.schema));
           },
-          py::arg("values"), "Whether an object's values lie in one interval vector per feature.")
+          py::arg("values"),
+          "Whether an object's values lie in one interval vector per feature (in one joint's "
+          "vectors, when it has joints).")
       .def("__repr__", [](const CategoryView& v) {
         return "Category(id=" + std::to_string(v.category.id) +
                ", objects=" + std::to_string(v.category.objects) + ")";

@@ -81,6 +81,12 @@ def test_one_step_decides_and_learns():
     assert category.experiences[decision.action] == "positive"
     assert category.features["color"][0]["lower"] == [1.0, 0.0, 0.0, 0.0]
     assert category.fits(RED_APPLE) and not category.fits(RED_BLOCK)
+    # The default remembers which vectors went together (fit_test = joint-first).
+    assert category.joints == [{"count": 2, "vectors": [0, 0]}]
+    reference = hybridcat.Learner(options="reference", seed=1)
+    reference.perceive(RED_APPLE)
+    reference.reward("+")
+    assert reference.categories[0].joints == []
 
 
 def test_a_wrong_action_is_not_repeated_and_the_performed_action_is_learnt():

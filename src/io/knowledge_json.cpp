@@ -155,6 +155,34 @@ json knowledgeDocument(const Learner& learner, std::int64_t episodes) {
   return out;
 }
 
+json jointsToJson(const std::vector<JointVector>& joints) {
+  json out = json::array();
+  for (const JointVector& joint : joints) {
+    out.push_back({{"count", joint.count}, {"vectors", joint.vectors}});
+  }
+  return out;
+}
+
+Result<std::vector<JointVector>> jointsFromJson(const json& j) {
+  try {
+    if (!j.is_array()) return Error{ErrorCode::ParseError, "joints: not a list"};
+    std::vector<JointVector> joints;
+    for (const json& entry : j) {
+      JointVector joint;
+      joint.count = wholeNumber<std::int64_t>(entry.at("count"), "joint count");
+      for (const json& index : entry.at("vectors")) {
+        joint.vectors.push_back(wholeNumber<std::uint32_t>(index, "joint vector"));
+      }
+      joints.push_back(std::move(joint));
+    }
+    return joints;
+  } catch (const json::exception& e) {
+    return Error{ErrorCode::ParseError, std::string("joints: ") + e.what()};
+  } catch (const NotAWholeNumber& e) {
+    return Error{ErrorCode::ParseError, std::string("joints: ") + e.what()};
+  }
+}
+
 json knowledgeToJson(const LearnerState& state) {
   json features = json::array();
   for (const Feature& f : state.schema.features()) {
@@ -186,6 +214,7 @@ json knowledgeToJson(const LearnerState& state) {
     }
     // Written only when some count is set, so knowledge without them reads as before.
     if (!contradictions.empty()) category["contradictions"] = contradictions;
+    if (!c.joints.empty()) category["joints"] = jointsToJson(c.joints);
     categories.push_back(std::move(category));
   }
   json out = {{"format", kKnowledgeFormat},
@@ -284,6 +313,11 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
           if (!a) return bad("category " + std::to_string(c.id) + ": " + a.error().message);
           c.contradictions[*a] = wholeNumber<std::uint32_t>(value, "contradictions");
         }
+      }
+      if (const auto found = jc.find("joints"); found != jc.end()) {
+        auto joints = jointsFromJson(*found);
+        if (!joints) return bad("category " + std::to_string(c.id) + ": " + joints.error().message);
+        c.joints = std::move(*joints);
       }
       state.categories.push_back(std::move(c));
     }

@@ -30,7 +30,7 @@ constexpr const char* kStoreFormat = "hybridcat-store";
 
 // Version 1 kept the knowledge as one JSON text in a table `knowledge`; version 2 keeps it in
 // the tables of knowledge_tables.h, written incrementally; version 3 adds the learner's count
-// of world changes.
+// of world changes, version 4 the categories' joints.
 constexpr const char* kMetaSql = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 )sql";
@@ -165,20 +165,22 @@ struct KnowledgeStore::Impl {
     return Ok{};
   }
 
-  // A version 2 store gets the world-change count (0: a version 2 learner never counted) in
-  // one transaction.
-  Status migrateFromVersion2() {
+  // A version 2 store gets the world-change count (0: a version 2 learner never counted), a
+  // version 2 or 3 store the categories' joints (none: the paper's fit test, which their
+  // learners used), in one transaction.
+  Status migrateColumns(int from_version) {
     if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
     auto failed = [&](const Error& error) {
       detail::rollback(db);
       return Error{error.code, error.message + " (migrating the store to version " +
                                    std::to_string(kVersion) + "; the file was left unchanged)"};
     };
-    if (auto s = execute(
-            db, "ALTER TABLE learner ADD COLUMN world_changes INTEGER NOT NULL DEFAULT 0;", path);
-        !s) {
-      return failed(s.error());
-    }
+    std::string sql;
+    if (from_version < 3)
+      sql += "ALTER TABLE learner ADD COLUMN world_changes INTEGER NOT NULL DEFAULT 0;";
+    if (from_version < 4)
+      sql += "ALTER TABLE categories ADD COLUMN joints TEXT NOT NULL DEFAULT '[]';";
+    if (auto s = execute(db, sql.c_str(), path); !s) return failed(s.error());
     Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");
     update.bind(1, std::to_string(kVersion));
     if (update.step() != SQLITE_DONE) return failed(storeError(path, sqlite3_errmsg(db)));
@@ -522,8 +524,8 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
   if (file_version == 1) {
     if (auto s = impl->migrateFromVersion1(*current); !s) return s.error();
   } else {
-    if (file_version == 2) {
-      if (auto s = impl->migrateFromVersion2(); !s) return s.error();
+    if (file_version < kVersion) {
+      if (auto s = impl->migrateColumns(file_version); !s) return s.error();
     }
     impl->categories = std::move(current->categories);
     current->categories.clear();

@@ -30,7 +30,7 @@ struct CategoryWriter {
   Statement remove_vectors{db, "DELETE FROM interval_vectors WHERE category = ?"};
   Statement remove_intervals{db, "DELETE FROM intervals WHERE category = ?"};
   Statement remove_experiences{db, "DELETE FROM experiences WHERE category = ?"};
-  Statement insert_category{db, "INSERT INTO categories (id, objects) VALUES (?, ?)"};
+  Statement insert_category{db, "INSERT INTO categories (id, objects, joints) VALUES (?, ?, ?)"};
   Statement insert_vector{
       db, "INSERT INTO interval_vectors (category, feature, vector, count) VALUES (?, ?, ?, ?)"};
   Statement insert_interval{db,
@@ -60,6 +60,7 @@ struct CategoryWriter {
     const auto id = static_cast<std::int64_t>(c.id);
     insert_category.bind(1, id);
     insert_category.bind(2, c.objects);
+    insert_category.bind(3, jointsToJson(c.joints).dump());
     if (!run(insert_category)) return false;
     for (std::size_t f = 0; f < c.features.size(); ++f) {
       const Feature& feature = header.schema.feature(f);
@@ -104,7 +105,8 @@ CREATE TABLE learner (id INTEGER PRIMARY KEY CHECK (id = 1), step INTEGER NOT NU
 CREATE TABLE options (name TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE weights (position INTEGER PRIMARY KEY, attribute TEXT NOT NULL UNIQUE,
                       value REAL NOT NULL);
-CREATE TABLE categories (id INTEGER PRIMARY KEY, objects INTEGER NOT NULL);
+CREATE TABLE categories (id INTEGER PRIMARY KEY, objects INTEGER NOT NULL,
+                         joints TEXT NOT NULL DEFAULT '[]');
 CREATE TABLE interval_vectors (category INTEGER NOT NULL, feature TEXT NOT NULL,
                                vector INTEGER NOT NULL, count INTEGER NOT NULL,
                                PRIMARY KEY (category, feature, vector)) WITHOUT ROWID;
@@ -259,11 +261,21 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
   const Schema& schema = state.schema;
   std::map<CategoryId, Category> categories;
   {
-    Statement select(db, "SELECT id, objects FROM categories ORDER BY id");
+    const std::string sql = std::string("SELECT id, objects, ") +
+                            (store_version < 4 ? "'[]'" : "joints") +
+                            " FROM categories ORDER BY id";
+    Statement select(db, sql.c_str());
     while (select.step() == SQLITE_ROW) {
       Category c;
       c.id = static_cast<CategoryId>(select.integer(0));
       c.objects = select.integer(1);
+      const json joints = json::parse(select.text(2), nullptr, false);
+      auto parsed = jointsFromJson(joints);
+      if (joints.is_discarded() || !parsed) {
+        return damaged(
+            what, "the joints of category " + std::to_string(c.id) + " are not a list of joints");
+      }
+      c.joints = std::move(*parsed);
       c.features.resize(schema.featureCount());
       c.experiences.assign(state.actions.size(), Experience::None);
       c.contradictions.assign(state.actions.size(), 0);

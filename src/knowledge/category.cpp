@@ -1,5 +1,7 @@
 #include "hybridcat/knowledge/category.h"
 
+#include <algorithm>
+
 namespace hybridcat::knowledge {
 
 Category Category::fromObject(CategoryId id,
@@ -45,14 +47,45 @@ std::optional<std::size_t> findContainingVector(const std::vector<IntervalVector
   return best;
 }
 
-bool fits(const Category& category, const Schema& schema, std::span<const double> values) {
-  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
-    if (!findContainingVector(category.features[f],
-                              values.subspan(schema.offset(f), schema.width(f)))) {
-      return false;
+std::optional<double> fittingVectors(const Category& category,
+                                     const Schema& schema,
+                                     std::span<const double> values,
+                                     std::span<std::uint32_t> vectors,
+                                     bool any_combination) {
+  const std::size_t feature_count = schema.featureCount();
+  auto part = [&](std::size_t f) { return values.subspan(schema.offset(f), schema.width(f)); };
+  double width = 0.0;
+  if (category.joints.empty() || any_combination) {
+    for (std::size_t f = 0; f < feature_count; ++f) {
+      const auto v = findContainingVector(category.features[f], part(f));
+      if (!v) return std::nullopt;
+      vectors[f] = static_cast<std::uint32_t>(*v);
+      width += category.features[f][*v].width();
+    }
+    return width;
+  }
+  const JointVector* best = nullptr;
+  for (const JointVector& joint : category.joints) {
+    double joint_width = 0.0;
+    bool contains = true;
+    for (std::size_t f = 0; f < feature_count && contains; ++f) {
+      const IntervalVector& vector = category.features[f][joint.vectors[f]];
+      contains = vector.contains(part(f));
+      joint_width += vector.width();
+    }
+    if (contains && (best == nullptr || joint_width < width)) {
+      best = &joint;
+      width = joint_width;
     }
   }
-  return true;
+  if (best == nullptr) return std::nullopt;
+  std::copy(best->vectors.begin(), best->vectors.end(), vectors.begin());
+  return width;
+}
+
+bool fits(const Category& category, const Schema& schema, std::span<const double> values) {
+  std::vector<std::uint32_t> vectors(schema.featureCount());
+  return fittingVectors(category, schema, values, vectors).has_value();
 }
 
 }  // namespace hybridcat::knowledge

@@ -21,6 +21,7 @@ Learner::Impl::Impl(Schema schema_in,
       weights(schema.featureCount()),
       cache(schema.featureCount() + 1, kSimilarityCacheBytes),
       pending_vectors(schema.featureCount(), 0),
+      fit_vectors(schema.featureCount(), 0),
       pending_values(schema.valueCount(), 0.0) {
   slot_of_id.push_back(kNoSlot);  // id 0 is kNoCategory
   events.reserve(64);
@@ -71,23 +72,21 @@ void Learner::Impl::markDirty(std::size_t slot) {
 }
 
 std::size_t Learner::Impl::findFittingSlot(std::span<const double> values) const {
+  const std::size_t jointly = findFittingSlot(values, false);
+  if (jointly != kNoSlot || options.fit_test != FitTest::JointFirst) return jointly;
+  return findFittingSlot(values, true);
+}
+
+std::size_t Learner::Impl::findFittingSlot(std::span<const double> values,
+                                           bool any_combination) const {
   std::size_t best = kNoSlot;
   double best_width = 0.0;
   for (std::size_t s = 0; s < slots.size(); ++s) {
     if (!alive[s]) continue;
     const Category& category = slots[s];
-    double width = 0.0;
-    bool fit = true;
-    for (std::size_t f = 0; f < schema.featureCount() && fit; ++f) {
-      const auto v = findContainingVector(category.features[f],
-                                          values.subspan(schema.offset(f), schema.width(f)));
-      if (v) {
-        width += category.features[f][*v].width();
-      } else {
-        fit = false;
-      }
-    }
+    const auto fit = fittingVectors(category, schema, values, fit_vectors, any_combination);
     if (!fit) continue;
+    const double width = *fit;
     bool better = best == kNoSlot;
     if (!better) {
       const Category& incumbent = slots[best];
@@ -118,17 +117,32 @@ void Learner::Impl::countObject(std::size_t slot, std::span<const double> values
   // row need not be recomputed.
   bool probabilities_change = false;
   for (const auto& vectors : category.features) probabilities_change |= vectors.size() > 1;
+  if (!fittingVectors(category, schema, values, fit_vectors)) {
+    // joint-first found no category that admits the object jointly: it shows the category a
+    // new combination.
+    fittingVectors(category, schema, values, fit_vectors, true);
+    category.joints.push_back({fit_vectors, 0});
+  }
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
-    const auto v = findContainingVector(category.features[f],
-                                        values.subspan(schema.offset(f), schema.width(f)));
-    ++category.features[f][*v].count;
-    pending_vectors[f] = *v;
+    ++category.features[f][fit_vectors[f]].count;
+    pending_vectors[f] = fit_vectors[f];
+  }
+  for (JointVector& joint : category.joints) {
+    if (joint.vectors == fit_vectors) ++joint.count;
   }
   ++category.objects;
   if (probabilities_change) {
     recomputeRow(slot);
     markDirty(slot);
   }
+}
+
+Category Learner::Impl::categoryOf(CategoryId id, std::span<const double> values) const {
+  Category category = Category::fromObject(id, schema, actions.size(), values);
+  if (options.fit_test != FitTest::PerFeature) {
+    category.joints.push_back({std::vector<std::uint32_t>(schema.featureCount(), 0), 1});
+  }
+  return category;
 }
 
 std::size_t Learner::Impl::createCategory(std::span<const double> values) {
@@ -144,7 +158,7 @@ std::size_t Learner::Impl::createCategory(std::span<const double> values) {
     is_dirty.push_back(0);
     cache.reserve(slots.size());
   }
-  slots[slot] = Category::fromObject(id, schema, actions.size(), values);
+  slots[slot] = categoryOf(id, values);
   alive[slot] = 1;
   slot_of_id.push_back(slot);
   by_age.push_back(slot);  // the newest id
@@ -273,9 +287,24 @@ ActionId Learner::Impl::bestVotedUntried(std::size_t slot, bool& found) {
   for (ActionId a = 0; a < actions.size(); ++a) {
     unclaimed_left |= experiences[a] != Experience::Negative && !claimed(a);
   }
-  auto eligible = [&](ActionId a) {
-    return experiences[a] != Experience::Negative && !(unclaimed_left && claimed(a));
-  };
+  auto untried = [&](ActionId a) { return experiences[a] != Experience::Negative; };
+  if (options.untried_choice == UntriedChoice::EvidenceFirst) {
+    // The failures of alike categories first; the guess for an unlike object among the equally
+    // failed only.
+    double best = -std::numeric_limits<double>::infinity();
+    for (ActionId a = 0; a < actions.size(); ++a) {
+      if (untried(a)) best = std::max(best, votes[a]);
+    }
+    auto least_failed = [&](ActionId a) { return untried(a) && votes[a] == best; };
+    bool unclaimed_among_them = false;
+    for (ActionId a = 0; a < actions.size(); ++a) {
+      unclaimed_among_them |= least_failed(a) && !claimed(a);
+    }
+    return uniformAction(
+        [&](ActionId a) { return least_failed(a) && !(unclaimed_among_them && claimed(a)); },
+        found);
+  }
+  auto eligible = [&](ActionId a) { return untried(a) && !(unclaimed_left && claimed(a)); };
   double best = -std::numeric_limits<double>::infinity();
   for (ActionId a = 0; a < actions.size(); ++a) {
     if (eligible(a)) best = std::max(best, votes[a]);
@@ -361,7 +390,8 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
     }
   }
   // Rule 3: a random action that has not failed with this category.
-  if (options.untried_choice == UntriedChoice::LeastFailed) {
+  if (options.untried_choice == UntriedChoice::LeastFailed ||
+      options.untried_choice == UntriedChoice::EvidenceFirst) {
     if (options.analogy_rule != AnalogyRule::EvidenceVote) tallyVotes(slot);
     decision.action = bestVotedUntried(slot, found);
     if (found) {

@@ -67,6 +67,8 @@ struct Learner::Impl {
   bool has_pending = false;
   Decision pending;
   std::vector<std::size_t> pending_vectors;  // per feature: vector the object was counted in
+  // Scratch for the fit test, so that a step allocates nothing.
+  mutable std::vector<std::uint32_t> fit_vectors;
   std::vector<double> pending_values;
 
   // --- reporting and scratch space ---
@@ -90,8 +92,11 @@ struct Learner::Impl {
   void emit(const Event& event);
   void markDirty(std::size_t slot);
   std::size_t findFittingSlot(std::span<const double> values) const;
+  std::size_t findFittingSlot(std::span<const double> values, bool any_combination) const;
   void countObject(std::size_t slot, std::span<const double> values);
   std::size_t createCategory(std::span<const double> values);
+  // A category of the one object, with its joint where fit_test = joint.
+  Category categoryOf(CategoryId id, std::span<const double> values) const;
   void removeSlot(std::size_t slot);
   /// The category in `slot` changed (or is new): its row, when cached, and every cached row's
   /// similarity to it are computed anew.
@@ -159,6 +164,11 @@ struct Learner::Impl {
                       Experience received,
                       RewardSummary& summary);
   std::size_t splitObjectOff(std::size_t slot, ActionId action, Reward reward);
+  // Takes `count` objects that showed `vectors` (one index per feature) out of the category:
+  // from those vectors, from their joint, and the vectors and joints left empty.
+  void takeObjects(Category& category,
+                   std::span<const std::size_t> vectors,
+                   std::int64_t count) const;
   /// Contradiction::OverwriteRepeated: the part of `slot` held by the object's vectors moves
   /// to a new category that has only the received experience (or, when that part is all of
   /// it, the category itself relearns); returns the slot now holding the object.
@@ -178,7 +188,7 @@ struct Learner::Impl {
   double featureOnlySimilarity(std::size_t s, std::size_t t) const;
   std::pair<std::size_t, std::size_t> mergeCandidate() const;
   void mergeInto(std::size_t keep, std::size_t absorb);
-  void mergeFeatureVectors(std::vector<IntervalVector>& vectors) const;
+  std::vector<std::uint32_t> mergeFeatureVectors(std::vector<IntervalVector>& vectors) const;
   void runMergeLoop(RewardSummary& summary);
 };
 

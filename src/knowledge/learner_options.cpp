@@ -21,11 +21,12 @@ constexpr EnumNames<SharedNegative, 2> kSharedNegativeNames{
 constexpr EnumNames<DistinctPositives, 2> kDistinctPositivesNames{
     "distinct_positives",
     {{{DistinctPositives::Ignore, "ignore"}, {DistinctPositives::Disagreement, "disagreement"}}}};
-constexpr EnumNames<UntriedChoice, 3> kUntriedChoiceNames{
+constexpr EnumNames<UntriedChoice, 4> kUntriedChoiceNames{
     "untried_choice",
     {{{UntriedChoice::Uniform, "uniform"},
       {UntriedChoice::UnclaimedFirst, "unclaimed-first"},
-      {UntriedChoice::LeastFailed, "least-failed"}}}};
+      {UntriedChoice::LeastFailed, "least-failed"},
+      {UntriedChoice::EvidenceFirst, "evidence-first"}}}};
 constexpr EnumNames<MergeAdaption, 2> kMergeAdaptionNames{
     "merge_adaption",
     {{{MergeAdaption::Always, "always"}, {MergeAdaption::Differing, "differing"}}}};
@@ -53,6 +54,10 @@ constexpr EnumNames<MergeCheck, 3> kMergeCheckNames{"merge_check",
                                                     {{{MergeCheck::AllPairs, "all-pairs"},
                                                       {MergeCheck::Touched, "touched"},
                                                       {MergeCheck::Bounded, "bounded"}}}};
+constexpr EnumNames<FitTest, 3> kFitTestNames{"fit_test",
+                                              {{{FitTest::PerFeature, "per-feature"},
+                                                {FitTest::Joint, "joint"},
+                                                {FitTest::JointFirst, "joint-first"}}}};
 constexpr EnumNames<MergeSpan, 2> kMergeSpanNames{
     "merge_span",
     {{{MergeSpan::AnyFeatures, "any-features"}, {MergeSpan::OneFeature, "one-feature"}}}};
@@ -117,6 +122,7 @@ std::string groupOf(std::string_view name) {
       {"theta_mf", "categories"},
       {"theta_wc", "world changes"},
       {"fit_tie", "categories"},
+      {"fit_test", "categories"},
       {"shared_negative", "merging"},
       {"distinct_positives", "merging"},
       {"merge_conflict", "merging"},
@@ -215,6 +221,10 @@ const std::vector<Accessor>& accessors() {
               0.0, 1.0, &LearnerOptions::theta_wc),
       choice("fit_tie", "which category gets an object that fits several", kFitTieNames,
              &LearnerOptions::fit_tie),
+      choice("fit_test",
+             "which objects a category admits: any combination of its vectors per feature, or "
+             "only the combinations its objects showed together",
+             kFitTestNames, &LearnerOptions::fit_test),
       choice("shared_negative", "how a failure both categories share counts in sigma_e",
              kSharedNegativeNames, &LearnerOptions::shared_negative),
       choice("distinct_positives", "whether positives on different actions count as -1",
@@ -299,7 +309,7 @@ const EnumNames<SharedNegative, 2>& enumNames(SharedNegative) { return kSharedNe
 const EnumNames<DistinctPositives, 2>& enumNames(DistinctPositives) {
   return kDistinctPositivesNames;
 }
-const EnumNames<UntriedChoice, 3>& enumNames(UntriedChoice) { return kUntriedChoiceNames; }
+const EnumNames<UntriedChoice, 4>& enumNames(UntriedChoice) { return kUntriedChoiceNames; }
 const EnumNames<MergeAdaption, 2>& enumNames(MergeAdaption) { return kMergeAdaptionNames; }
 const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom) { return kAnalogyFromNames; }
 const EnumNames<Contradiction, 3>& enumNames(Contradiction) { return kContradictionNames; }
@@ -314,6 +324,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
 }
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck) { return kMergeCheckNames; }
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan) { return kMergeSpanNames; }
+const EnumNames<FitTest, 3>& enumNames(FitTest) { return kFitTestNames; }
 const EnumNames<FeatureSimilarity, 4>& enumNames(FeatureSimilarity) {
   return kFeatureSimilarityNames;
 }
@@ -341,6 +352,7 @@ std::string_view toString(WorldChangeCategories value) {
 }
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
 std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value); }
+std::string_view toString(FitTest value) { return kFitTestNames.name(value); }
 std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
 std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
@@ -365,6 +377,7 @@ LearnerOptions LearnerOptions::reference() {
   options.world_change_categories = WorldChangeCategories::Keep;
   options.merge_check = MergeCheck::AllPairs;
   options.merge_span = MergeSpan::AnyFeatures;
+  options.fit_test = FitTest::PerFeature;
   options.volatility = Volatility::Ignore;
   return options;
 }

@@ -120,7 +120,7 @@ void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness
   if (restart) {
     // The object's category starts again from the object alone (its id stays, so the pending
     // decision still names it).
-    slots[slot] = Category::fromObject(object_id, schema, actions.size(), pending_values);
+    slots[slot] = categoryOf(object_id, pending_values);
     std::fill(pending_vectors.begin(), pending_vectors.end(), 0);
     recomputeRow(slot);
     markDirty(slot);
@@ -188,6 +188,12 @@ std::size_t Learner::Impl::relearnPartOf(std::size_t slot,
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
     part = std::min(part, slots[slot].features[f][pending_vectors[f]].count);
   }
+  // With joints the part is exact: the objects that showed the object's combination.
+  for (const JointVector& joint : slots[slot].joints) {
+    if (std::equal(joint.vectors.begin(), joint.vectors.end(), pending_vectors.begin())) {
+      part = joint.count;
+    }
+  }
   const CategoryId from_id = slots[slot].id;
   std::fill(slots[slot].contradictions.begin(), slots[slot].contradictions.end(), 0u);
   if (part == slots[slot].objects) {
@@ -203,14 +209,11 @@ std::size_t Learner::Impl::relearnPartOf(std::size_t slot,
   Category& whole = slots[slot];
   Category& piece = slots[created];
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
-    auto& vectors = whole.features[f];
-    const std::size_t v = object_vectors[f];
-    piece.features[f] = {vectors[v]};
+    piece.features[f] = {whole.features[f][object_vectors[f]]};
     piece.features[f].front().count = part;
-    vectors[v].count -= part;
-    if (vectors[v].count == 0) vectors.erase(vectors.begin() + static_cast<std::ptrdiff_t>(v));
   }
-  whole.objects -= part;
+  for (JointVector& joint : piece.joints) joint.count = part;
+  takeObjects(whole, object_vectors, part);
   piece.objects = part;
   piece.experiences[action] = received;
   recomputeRow(slot);
@@ -221,6 +224,29 @@ std::size_t Learner::Impl::relearnPartOf(std::size_t slot,
   emit({Event::Kind::Split, step, piece.id, from_id});
   emit({Event::Kind::Relearned, step, piece.id});
   return created;
+}
+
+void Learner::Impl::takeObjects(Category& category,
+                                std::span<const std::size_t> vectors,
+                                std::int64_t count) const {
+  for (JointVector& joint : category.joints) {
+    if (std::equal(joint.vectors.begin(), joint.vectors.end(), vectors.begin())) {
+      joint.count -= count;
+    }
+  }
+  std::erase_if(category.joints, [](const JointVector& joint) { return joint.count <= 0; });
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    auto& feature = category.features[f];
+    const std::size_t v = vectors[f];
+    feature[v].count -= count;
+    if (feature[v].count > 0) continue;
+    feature.erase(feature.begin() + static_cast<std::ptrdiff_t>(v));
+    // No joint names the vector any more; the later ones move down.
+    for (JointVector& joint : category.joints) {
+      if (joint.vectors[f] > v) --joint.vectors[f];
+    }
+  }
+  category.objects -= count;
 }
 
 bool Learner::Impl::holdsOnlyPending(std::size_t slot) const {
@@ -240,12 +266,7 @@ std::size_t Learner::Impl::splitObjectOff(std::size_t slot, ActionId action, Rew
   const CategoryId from_id = slots[slot].id;
   {
     Category& category = slots[slot];
-    for (std::size_t f = 0; f < schema.featureCount(); ++f) {
-      auto& vectors = category.features[f];
-      const std::size_t v = pending_vectors[f];
-      if (--vectors[v].count == 0) vectors.erase(vectors.begin() + static_cast<std::ptrdiff_t>(v));
-    }
-    --category.objects;
+    takeObjects(category, pending_vectors, 1);
   }
   const bool emptied = slots[slot].objects == 0;
   if (!emptied) {
@@ -397,7 +418,11 @@ std::pair<std::size_t, std::size_t> Learner::Impl::mergeCandidate() const {
   return best;
 }
 
-void Learner::Impl::mergeFeatureVectors(std::vector<IntervalVector>& vectors) const {
+std::vector<std::uint32_t> Learner::Impl::mergeFeatureVectors(
+    std::vector<IntervalVector>& vectors) const {
+  // Where each vector ends up, for the joints that name it.
+  std::vector<std::uint32_t> where(vectors.size());
+  for (std::size_t i = 0; i < where.size(); ++i) where[i] = static_cast<std::uint32_t>(i);
   // Closest pair first, while one is within theta_mf.
   while (vectors.size() > 1) {
     std::size_t best_p = 0, best_q = 0;
@@ -415,16 +440,50 @@ void Learner::Impl::mergeFeatureVectors(std::vector<IntervalVector>& vectors) co
     if (best_distance > options.theta_mf) break;
     vectors[best_p].absorb(vectors[best_q]);
     vectors.erase(vectors.begin() + static_cast<std::ptrdiff_t>(best_q));
+    for (std::uint32_t& w : where) {
+      if (w == best_q) {
+        w = static_cast<std::uint32_t>(best_p);
+      } else if (w > best_q) {
+        --w;
+      }
+    }
   }
+  return where;
 }
 
 void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
   Category& kept = slots[keep];
   const Category& gone = slots[absorb];
+  // A category restored without joints leaves the merged one without them.
+  const bool joints_known = !kept.joints.empty() && !gone.joints.empty();
+  std::vector<JointVector> joints = kept.joints;
+  if (joints_known) {
+    for (JointVector joint : gone.joints) {
+      for (std::size_t f = 0; f < joint.vectors.size(); ++f) {
+        joint.vectors[f] += static_cast<std::uint32_t>(kept.features[f].size());
+      }
+      joints.push_back(std::move(joint));
+    }
+  }
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
     kept.features[f].insert(kept.features[f].end(), gone.features[f].begin(),
                             gone.features[f].end());
-    mergeFeatureVectors(kept.features[f]);
+    const std::vector<std::uint32_t> where = mergeFeatureVectors(kept.features[f]);
+    for (JointVector& joint : joints) joint.vectors[f] = where[joint.vectors[f]];
+  }
+  kept.joints.clear();
+  if (joints_known) {
+    // Vectors that merged may make two joints one.
+    for (JointVector& joint : joints) {
+      const auto same =
+          std::find_if(kept.joints.begin(), kept.joints.end(),
+                       [&](const JointVector& j) { return j.vectors == joint.vectors; });
+      if (same == kept.joints.end()) {
+        kept.joints.push_back(std::move(joint));
+      } else {
+        same->count += joint.count;
+      }
+    }
   }
   const bool gone_is_larger = gone.objects > kept.objects;
   for (std::size_t a = 0; a < kept.experiences.size(); ++a) {

@@ -34,6 +34,31 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
     }
     if (counted != c.objects) return "counts do not add up to its objects";
   }
+  if (c.joints.empty()) return {};
+  // The joints split the objects among combinations of the vectors: each vector holds exactly
+  // the objects of the joints that name it.
+  std::vector<std::vector<std::int64_t>> named(c.features.size());
+  for (std::size_t f = 0; f < c.features.size(); ++f) named[f].assign(c.features[f].size(), 0);
+  std::int64_t joined = 0;
+  for (std::size_t k = 0; k < c.joints.size(); ++k) {
+    const JointVector& joint = c.joints[k];
+    if (joint.vectors.size() != c.features.size()) return "has a joint of the wrong length";
+    if (joint.count <= 0) return "has a joint with no objects";
+    for (std::size_t other = 0; other < k; ++other) {
+      if (c.joints[other].vectors == joint.vectors) return "has a joint twice";
+    }
+    for (std::size_t f = 0; f < c.features.size(); ++f) {
+      if (joint.vectors[f] >= c.features[f].size()) return "has a joint of no known vector";
+      named[f][joint.vectors[f]] += joint.count;
+    }
+    joined += joint.count;
+  }
+  if (joined != c.objects) return "joint counts do not add up to its objects";
+  for (std::size_t f = 0; f < c.features.size(); ++f) {
+    for (std::size_t v = 0; v < c.features[f].size(); ++v) {
+      if (named[f][v] != c.features[f][v].count) return "joint counts do not match its vectors";
+    }
+  }
   return {};
 }
 

@@ -63,13 +63,14 @@ TEST(EnumTables, LearnerOptions) {
   expectOneNameEach<SharedNegative>(2);
   expectOneNameEach<DistinctPositives>(2);
   expectOneNameEach<MergeConflict>(3);
-  expectOneNameEach<UntriedChoice>(3);
+  expectOneNameEach<UntriedChoice>(4);
   expectOneNameEach<Contradiction>(3);
   expectOneNameEach<WorldChange>(2);
   expectOneNameEach<ChangeDetection>(2);
   expectOneNameEach<WorldChangeCategories>(2);
   expectOneNameEach<MergeCheck>(3);
   expectOneNameEach<MergeSpan>(2);
+  expectOneNameEach<FitTest>(3);
   expectOneNameEach<Volatility>(2);
   expectOneNameEach<WorldChangeWeights>(2);
   expectOneNameEach<WeightEvidence>(3);

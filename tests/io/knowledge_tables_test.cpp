@@ -192,12 +192,14 @@ TEST(KnowledgeTables, AVersion2StoreGetsTheWorldChangeCountOnOpen) {
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(db,
                          "ALTER TABLE learner DROP COLUMN world_changes;"
+                         "ALTER TABLE categories DROP COLUMN joints;"
                          "UPDATE meta SET value = '2' WHERE key = 'version';",
                          nullptr, nullptr, nullptr),
             SQLITE_OK);
   sqlite3_close(db);
   LearnerState expected = learner.state();
   expected.world_changes = 0;
+  for (Category& c : expected.categories) c.joints.clear();
   {
     auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
     ASSERT_TRUE(reader.ok()) << reader.error().message;
@@ -209,6 +211,42 @@ TEST(KnowledgeTables, AVersion2StoreGetsTheWorldChangeCountOnOpen) {
   EXPECT_EQ(store->currentState(), expected);
   EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
   EXPECT_EQ(scalar(path, "SELECT world_changes FROM learner"), 0);
+  fs::remove_all(dir);
+}
+
+// A learner of the joint fit test, as a version 3 store held it: without its joints, so its
+// categories admit what the paper's fit test admits.
+TEST(KnowledgeTables, AVersion3StoreGetsTheJointsColumnOnOpen) {
+  const fs::path dir = scratch("migrate3");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 40, 23, &store);
+  }
+  ASSERT_FALSE(learner.state().categories.front().joints.empty());
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "ALTER TABLE categories DROP COLUMN joints;"
+                         "UPDATE meta SET value = '3' WHERE key = 'version';",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  LearnerState expected = learner.state();
+  for (Category& c : expected.categories) c.joints.clear();
+  {
+    auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->currentState(), expected);
+    EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), 3);
+  }
+  auto store = KnowledgeStore::open(path);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(store->currentState(), expected);
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM categories WHERE joints = '[]'"),
+            static_cast<double>(expected.categories.size()));
   fs::remove_all(dir);
 }
 

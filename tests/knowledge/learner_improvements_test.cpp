@@ -1,5 +1,5 @@
 // The options by which hybridcat's default goes beyond the paper's text (docs/algorithm.md,
-// D20-D22, D40, D41), each against the literal reading or the one it refines.
+// D20-D22, D40, D41, D44), each against the literal reading or the one it refines.
 
 #include <gtest/gtest.h>
 
@@ -99,6 +99,33 @@ TEST(UntriedChoice, LeastFailedAvoidsWhatAlikeCategoriesFailedWith) {
     elsewhere += decide(UntriedChoice::UnclaimedFirst, seed).action != kFruitBasket;
   }
   EXPECT_GT(elsewhere, 0);
+}
+
+// The bin and the toy box failed with a red block, and no category claims them; the basket is
+// claimed by a green apple, unlike a red block in both features. Least-failed keeps the
+// unclaimed actions first and sends a reddish block to one of the two that failed; evidence-first
+// takes the basket, which nothing alike ruled out (D44).
+TEST(UntriedChoice, EvidenceFirstWeighsFailuresBeforeTheUnclaimed) {
+  const std::vector<double> reddish_block{0.9, 0.1, 0.0, 0.0, 0.0, 1.0};
+  auto decide = [&](UntriedChoice choice, std::uint64_t seed) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.untried_choice = choice;
+    Learner learner = make(options, seed);
+    teach(learner, kGreenApple, kFruitBasket);
+    for (ActionId failed : {kToyBox, kRubbishBin}) {
+      Decision d = learner.perceive(kRedBlock).value();
+      d.action = failed;
+      EXPECT_TRUE(learner.reward(d, Reward::Negative).ok());
+    }
+    return learner.perceive(reddish_block).value();
+  };
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Decision evidence_first = decide(UntriedChoice::EvidenceFirst, seed);
+    EXPECT_TRUE(evidence_first.new_category);
+    EXPECT_EQ(evidence_first.rule, SelectionRule::Untried);
+    EXPECT_EQ(evidence_first.action, kFruitBasket) << "seed " << seed;
+    EXPECT_NE(decide(UntriedChoice::LeastFailed, seed).action, kFruitBasket) << "seed " << seed;
+  }
 }
 
 // A red apple and a green block, both rewarded for the basket, differ in color and shape:

@@ -31,6 +31,13 @@ Result<knowledge::LearnerOptions> optionsFromJson(const nlohmann::json& json,
 
 nlohmann::json knowledgeToJson(const knowledge::LearnerState& state);
 
+/// A category's joints (fit_test = joint-first): [{"count": 3, "vectors": [0, 1]}, ...], the
+/// vectors numbered per feature from 0. The knowledge file and the store write them alike.
+nlohmann::json jointsToJson(const std::vector<knowledge::JointVector>& joints);
+/// Reads jointsToJson()'s encoding; a malformed entry is a ParseError naming it. Whether the
+/// joints fit their category is Learner::fromState()'s check.
+Result<std::vector<knowledge::JointVector>> jointsFromJson(const nlohmann::json& json);
+
 /// Reads a state; an unknown format, a newer version or a malformed field is an error naming
 /// the field. The state is not yet checked against itself: Learner::fromState() does that.
 Result<knowledge::LearnerState> knowledgeFromJson(const nlohmann::json& json);

@@ -17,6 +17,15 @@ namespace hybridcat::knowledge {
 using CategoryId = std::uint64_t;
 inline constexpr CategoryId kNoCategory = 0;
 
+/// A combination of interval vectors that objects of a category showed together: per feature
+/// the index of its vector in Category::features, and how many of the objects showed it.
+struct JointVector {
+  std::vector<std::uint32_t> vectors;
+  std::int64_t count = 0;
+
+  bool operator==(const JointVector&) const = default;
+};
+
 /// An object category of the knowledge graph (paper: Knowledge Representation): per feature a
 /// set of interval vectors with occurrence counts, the number of objects it holds, and per
 /// action the experience made with it.
@@ -31,8 +40,12 @@ struct Category {
   /// contradictions[a] counts the rewards with action a that contradicted experiences[a]
   /// since it was last confirmed (Contradiction::OverwriteRepeated); 0 for the paper's readings.
   std::vector<std::uint32_t> contradictions;
+  /// With fit_test = joint (docs/algorithm.md, D45) the combinations of vectors its objects
+  /// showed, whose counts sum to objects; an object then fits only one of them. Empty for the
+  /// paper's reading, where any vector of each feature may go with any of the others.
+  std::vector<JointVector> joints;
 
-  /// A category holding one object, with no experience yet.
+  /// A category holding one object, with no experience yet (and no joints).
   static Category fromObject(CategoryId id,
                              const Schema& schema,
                              std::size_t action_count,
@@ -53,8 +66,19 @@ struct Category {
 std::optional<std::size_t> findContainingVector(const std::vector<IntervalVector>& vectors,
                                                 std::span<const double> values);
 
-/// The paper's fit test: an object fits a category when, for every feature, one of the
-/// category's interval vectors contains all of the object's values of that feature.
+/// Whether the object fits the category, and which of its vectors it fits: one index per
+/// feature into `vectors` (of the schema's feature count), and the sum of their widths returned.
+/// The paper's test: for every feature, one of the category's interval vectors contains all of
+/// the object's values of that feature (the narrowest, the earliest on a tie). A category with
+/// joints admits only their combinations: the joint whose vectors contain the object, the
+/// narrowest in all. `any_combination` applies the paper's test to a category with joints too.
+std::optional<double> fittingVectors(const Category& category,
+                                     const Schema& schema,
+                                     std::span<const double> values,
+                                     std::span<std::uint32_t> vectors,
+                                     bool any_combination = false);
+
+/// Whether the object fits the category (fittingVectors finds vectors for it).
 bool fits(const Category& category, const Schema& schema, std::span<const double> values);
 
 }  // namespace hybridcat::knowledge

@@ -52,6 +52,9 @@ enum class UntriedChoice {
                    ///< failed with least: the evidence vote's highest score (D31). An object
                    ///< too unlike the known categories for an analogy still shows which
                    ///< actions they ruled out (D40)
+  EvidenceFirst,   ///< the least failed among all those actions, an unclaimed one only among
+                   ///< the equally failed: what alike categories failed with outweighs the
+                   ///< guess that an unlike object needs an action no one needs (D44)
 };
 
 /// What a positive reward against a kept negative (or the reverse) does.
@@ -116,6 +119,18 @@ enum class MergeSpan {
                 ///< more: merged, it would admit objects that neither held (a red apple and a
                 ///< green block merged admit red blocks), and a rule that crosses two features
                 ///< ("red and round") could no longer be kept apart (D41)
+};
+
+/// Which objects a category admits (paper: Knowledge Management Algorithm).
+enum class FitTest {
+  PerFeature,  ///< those whose every feature lies in one of its vectors of that feature, as
+               ///< the paper says: a merged category admits every combination of its parts'
+               ///< vectors
+  Joint,       ///< those that fit one combination of vectors its objects showed together: a
+               ///< red apple and a green block merged admit neither a red block nor a green
+               ///< apple, so a rule that crosses two features can be kept (D45)
+  JointFirst,  ///< joint where any category admits the object so; where none does, the
+               ///< paper's test, and the category learns the object's combination (D45)
 };
 
 /// What the learner makes of a world whose rules have changed more than once (paper: Wisconsin
@@ -217,7 +232,7 @@ enum class AnalogyRule {
 const EnumNames<FitTieRule, 3>& enumNames(FitTieRule);
 const EnumNames<SharedNegative, 2>& enumNames(SharedNegative);
 const EnumNames<DistinctPositives, 2>& enumNames(DistinctPositives);
-const EnumNames<UntriedChoice, 3>& enumNames(UntriedChoice);
+const EnumNames<UntriedChoice, 4>& enumNames(UntriedChoice);
 const EnumNames<MergeAdaption, 2>& enumNames(MergeAdaption);
 const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom);
 const EnumNames<Contradiction, 3>& enumNames(Contradiction);
@@ -227,6 +242,7 @@ const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
+const EnumNames<FitTest, 3>& enumNames(FitTest);
 const EnumNames<WeightEvidence, 3>& enumNames(WeightEvidence);
 const EnumNames<FeatureSimilarity, 4>& enumNames(FeatureSimilarity);
 const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule);
@@ -251,6 +267,7 @@ std::string_view toString(ChangeDetection value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
+std::string_view toString(FitTest value);
 std::string_view toString(Volatility value);
 
 /// Everything that shapes a learner's behaviour: the paper's four parameters and the readings
@@ -267,6 +284,7 @@ struct LearnerOptions {
   /// distance Delta is at most this; in [0, 2] for percentage vectors.
   double theta_mf = 0.3;
   FitTieRule fit_tie = FitTieRule::Newest;
+  FitTest fit_test = FitTest::JointFirst;
 
   // Similarity of two categories (paper: equations 1 and 2).
   FeatureSimilarity feature_similarity = FeatureSimilarity::NearestSpread;
