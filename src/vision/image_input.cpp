@@ -147,6 +147,36 @@ std::optional<Size> webpSize(std::string_view bytes) {
   return std::nullopt;
 }
 
+// A TIFF's size: the ImageWidth (256) and ImageLength (257) entries of its first image file
+// directory, a SHORT or LONG each, in the byte order its header names ("II" little, "MM" big).
+std::optional<Size> tiffSize(std::string_view bytes) {
+  if (bytes.size() < 8) return std::nullopt;
+  const bool little = bytes[0] == 'I';
+  auto number = [&](std::size_t at, std::size_t width) -> std::uint32_t {
+    std::uint32_t value = 0;
+    for (std::size_t i = 0; i < width; ++i) {
+      const auto byte = static_cast<unsigned char>(bytes[little ? at + width - 1 - i : at + i]);
+      value = value << 8 | byte;
+    }
+    return value;
+  };
+  const std::size_t directory = number(4, 4);
+  if (directory > bytes.size() || bytes.size() - directory < 2) return std::nullopt;
+  const std::size_t entries = number(directory, 2);
+  std::optional<double> width, height;
+  for (std::size_t e = 0; e < entries; ++e) {
+    const std::size_t at = directory + 2 + 12 * e;
+    if (at + 12 > bytes.size()) break;
+    const std::uint32_t tag = number(at, 2);
+    const std::uint32_t type = number(at + 2, 2);
+    if ((tag != 256 && tag != 257) || (type != 3 && type != 4)) continue;
+    const double value = type == 3 ? number(at + 8, 2) : number(at + 8, 4);
+    (tag == 256 ? width : height) = value;
+  }
+  if (!width || !height) return std::nullopt;
+  return Size{*width, *height};
+}
+
 }  // namespace
 
 Status checkEncodedImage(std::string_view bytes, std::string_view name) {
@@ -165,8 +195,10 @@ Status checkEncodedImage(std::string_view bytes, std::string_view name) {
       declared = {static_cast<double>(std::abs(littleEndian32(bytes, 18))),
                   static_cast<double>(std::abs(littleEndian32(bytes, 22)))};
     }
-  } else if (!startsWith(bytes, std::string_view("II*\0", 4)) &&
-             !startsWith(bytes, std::string_view("MM\0*", 4))) {
+  } else if (startsWith(bytes, std::string_view("II*\0", 4)) ||
+             startsWith(bytes, std::string_view("MM\0*", 4))) {
+    declared = tiffSize(bytes);
+  } else {
     return Error{ErrorCode::ParseError, where + "not a PNG, JPEG, BMP, TIFF, WebP or PNM image"};
   }
   if (declared && declared->first * declared->second > kMaxImagePixels) {

@@ -240,6 +240,13 @@ TEST(Cli, KnowledgeStoreShowExportImportGraph) {
   EXPECT_EQ(json["categories"].size(), 3u);  // the finished scenario's desired categories
   EXPECT_TRUE(json["weights"].contains("color"));
   EXPECT_EQ(json["provenance"]["format"], "hybridcat-knowledge");
+  // The table says which vectors went together: the basket's category holds red and green
+  // apples, two colors with one shape.
+  const Output table = run("kb --kb " + kb + " show");
+  ASSERT_EQ(table.exit_code, 0);
+  EXPECT_NE(table.out.find("together"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("1+1 "), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("2+1 "), std::string::npos) << table.out;
 
   // export -> import into a new store -> export gives the same text, but for when it was made.
   const std::string exported = (dir / "export.json").string();

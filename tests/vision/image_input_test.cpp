@@ -99,10 +99,10 @@ TEST(CheckEncodedImage, OnlyEverydayFormatsAndNoGiganticHeaders) {
                   .ok());
 }
 
-TEST(CheckEncodedImage, JpegPnmAndWebpHeadersAreReadForTheirSizeToo) {
+TEST(CheckEncodedImage, JpegPnmWebpAndTiffHeadersAreReadForTheirSizeToo) {
   // Everyday pictures pass, whole: their sizes are read and are small.
   const cv::Mat picture(48, 64, CV_8UC3, cv::Scalar(10, 20, 30));
-  for (const char* format : {".jpg", ".ppm", ".webp"}) {
+  for (const char* format : {".jpg", ".ppm", ".webp", ".tiff"}) {
     std::vector<uchar> encoded;
     ASSERT_TRUE(cv::imencode(format, picture, encoded)) << format;
     const std::string bytes(encoded.begin(), encoded.end());
@@ -129,6 +129,26 @@ TEST(CheckEncodedImage, JpegPnmAndWebpHeadersAreReadForTheirSizeToo) {
   const auto huge_webp = checkEncodedImage(webp, "huge.webp");
   ASSERT_FALSE(huge_webp.ok());
   EXPECT_NE(huge_webp.error().message.find("declares 16384x16384"), std::string::npos);
+  // TIFFs of either byte order whose first directory declares a width of 70000 (a LONG) and a
+  // height of 60000 (a SHORT).
+  const std::string tiff_little(
+      "II*\x00\x08\x00\x00\x00\x02\x00"
+      "\x00\x01\x04\x00\x01\x00\x00\x00\x70\x11\x01\x00"
+      "\x01\x01\x03\x00\x01\x00\x00\x00\x60\xEA\x00\x00",
+      34);
+  const std::string tiff_big(
+      "MM\x00*\x00\x00\x00\x08\x00\x02"
+      "\x01\x00\x00\x04\x00\x00\x00\x01\x00\x01\x11\x70"
+      "\x01\x01\x00\x03\x00\x00\x00\x01\xEA\x60\x00\x00",
+      34);
+  for (const std::string& tiff : {tiff_little, tiff_big}) {
+    const auto huge_tiff = checkEncodedImage(tiff, "huge.tif");
+    ASSERT_FALSE(huge_tiff.ok());
+    EXPECT_NE(huge_tiff.error().message.find("declares 70000x60000"), std::string::npos)
+        << huge_tiff.error().message;
+  }
+  // A directory beyond the file's end says no size: decoding refuses it.
+  EXPECT_TRUE(checkEncodedImage(std::string("II*\x00\xFF\xFF\x00\x00", 8), "cut.tif").ok());
 }
 
 TEST(LoadColorImage, RefusesGrayscaleAndSixteenBitFiles) {

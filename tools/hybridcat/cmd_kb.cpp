@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -63,6 +64,22 @@ std::string vectorsText(const std::vector<IntervalVector>& vectors, std::int64_t
   return text;
 }
 
+// Which vectors went together (fit_test = joint-first): per joint the position of each
+// feature's vector in the columns before, and its objects.
+std::string jointsText(const Category& c) {
+  if (c.joints.size() < 2) return "-";
+  std::string text;
+  for (const JointVector& joint : c.joints) {
+    if (!text.empty()) text += " | ";
+    for (std::size_t f = 0; f < joint.vectors.size(); ++f) {
+      if (f > 0) text += '+';
+      text += std::to_string(joint.vectors[f] + 1);
+    }
+    text += ' ' + std::to_string(joint.count);
+  }
+  return text;
+}
+
 int show(const KbOptions& o) {
   auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
@@ -85,16 +102,26 @@ int show(const KbOptions& o) {
   std::cout << "\n\n";
   std::vector<std::string> header{"category", "objects"};
   for (const auto& f : learner->schema().features()) header.push_back(f.name);
+  // Shown where some category holds objects whose vectors went together in more than one way.
+  const bool together = std::any_of(ids.begin(), ids.end(), [&](CategoryId id) {
+    return learner->findCategory(id)->joints.size() > 1;
+  });
+  if (together) header.emplace_back("together");
   header.emplace_back("experiences");
   TextTable categories(header);
   for (CategoryId id : ids) {
     const Category& c = *learner->findCategory(id);
     std::vector<std::string> row{std::to_string(id), std::to_string(c.objects)};
     for (const auto& vectors : c.features) row.push_back(vectorsText(vectors, c.objects));
+    if (together) row.push_back(jointsText(c));
     row.push_back(experienceText(c, learner->actions()));
     categories.addRow(row);
   }
   categories.print(std::cout);
+  if (together) {
+    std::cout << "together: the vectors its objects showed together, by their place in each "
+                 "feature's column, and how many\n";
+  }
   if (ids.size() > 1) {
     std::cout << "\nsimilarities (normalised equation 1):\n";
     std::vector<std::string> sim_header{""};
