@@ -95,7 +95,7 @@ struct Learner::Impl {
   std::size_t findFittingSlot(std::span<const double> values, bool any_combination) const;
   void countObject(std::size_t slot, std::span<const double> values);
   std::size_t createCategory(std::span<const double> values);
-  // A category of the one object, with its joint where fit_test = joint.
+  // A category of the one object, with its joint where fit_test keeps joints.
   Category categoryOf(CategoryId id, std::span<const double> values) const;
   void removeSlot(std::size_t slot);
   /// The category in `slot` changed (or is new): its row, when cached, and every cached row's

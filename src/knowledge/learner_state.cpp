@@ -116,6 +116,11 @@ Result<Learner> Learner::fromState(LearnerState state) {
       return damaged("category " + std::to_string(category.id) + " " + problem);
     }
   }
+  // Knowledge learnt with joints, restored with the paper's fit test (`replay --config
+  // reference` after an import): that test keeps none, and with them it would be stricter.
+  if (state.options.fit_test == FitTest::PerFeature) {
+    for (Category& category : state.categories) category.joints.clear();
+  }
   std::int64_t objects = 0;
   for (const Category& category : state.categories) objects += category.objects;
   if (static_cast<std::uint64_t>(objects) > state.step) {

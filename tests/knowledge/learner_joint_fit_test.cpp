@@ -105,5 +105,15 @@ TEST(FitTest, InconsistentJointsAreRefusedByName) {
   EXPECT_FALSE(Learner::fromState(state).ok());
 }
 
+// Knowledge with joints restored under the paper's fit test (a replay with other options)
+// drops them, and its categories admit what that test admits.
+TEST(FitTest, PerFeatureRestoresJointKnowledgeWithoutTheJoints) {
+  LearnerState state = conjunctionState(FitTest::JointFirst);
+  state.options.fit_test = FitTest::PerFeature;
+  Learner learner = Learner::fromState(state).value();
+  EXPECT_TRUE(learner.findCategory(2)->joints.empty());
+  EXPECT_EQ(learner.perceive(kRedBlock).value().category, 2u);
+}
+
 }  // namespace
 }  // namespace hybridcat::knowledge

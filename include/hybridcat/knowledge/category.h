@@ -40,9 +40,10 @@ struct Category {
   /// contradictions[a] counts the rewards with action a that contradicted experiences[a]
   /// since it was last confirmed (Contradiction::OverwriteRepeated); 0 for the paper's readings.
   std::vector<std::uint32_t> contradictions;
-  /// With fit_test = joint (docs/algorithm.md, D45) the combinations of vectors its objects
-  /// showed, whose counts sum to objects; an object then fits only one of them. Empty for the
-  /// paper's reading, where any vector of each feature may go with any of the others.
+  /// With fit_test = joint or joint-first (docs/algorithm.md, D45) the combinations of vectors
+  /// its objects showed, whose counts sum to objects; an object then fits only one of them (or,
+  /// with joint-first, any where no category holds its combination). Empty for the paper's
+  /// reading, where any vector of each feature may go with any of the others.
   std::vector<JointVector> joints;
 
   /// A category holding one object, with no experience yet (and no joints).
