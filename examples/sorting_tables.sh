@@ -53,6 +53,7 @@ options=(
   "--set world_change_categories=keep"
   "--set weight_evidence=hypotheses"
   "--set volatility=ignore"
+  "--set change_attention=weights"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -97,6 +98,7 @@ changes=(
 configs=("--config reference" "--config default"
   "--config default --set change_detection=contradiction --set world_change_categories=keep"
   "--config default --set volatile_after=1"
+  "--config default --set change_attention=weights"
   "--config relearning")
 for change in "${changes[@]}"; do
   for variant in exact uncertain "continuous --redraw"; do

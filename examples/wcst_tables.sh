@@ -39,6 +39,8 @@ rows=(
   "--config default --set volatility=ignore"
   "--config default --set volatility=ignore --key-cards hidden"
   "--config default --set volatile_after=1"
+  "--config default --set change_attention=weights"
+  "--config default --set change_attention=weights --key-cards hidden"
   "--config reference"
   "--config reference --key-cards hidden"
   "--agent ideal"

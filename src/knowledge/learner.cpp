@@ -19,7 +19,8 @@ Learner::Impl::Impl(Schema schema_in,
       options(options_in),
       rng(seed),
       weights(schema.featureCount()),
-      cache(schema.featureCount() + 1, kSimilarityCacheBytes),
+      cached_kernels(scoresHypotheses(options) ? hypothesisCount(schema.featureCount()) : 0),
+      cache(schema.featureCount() + 1 + cached_kernels, kSimilarityCacheBytes),
       pending_vectors(schema.featureCount(), 0),
       fit_vectors(schema.featureCount(), 0),
       pending_values(schema.valueCount(), 0.0) {
@@ -185,6 +186,23 @@ void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out) const
   }
   out[schema.featureCount()] = experienceSimilarity(
       a.experiences, b.experiences, options.shared_negative, options.distinct_positives);
+  // Each hypothesis's witness kernel of its mean similarity. The kernel of a mean is the
+  // geometric mean of the kernels, so a set of two features needs no exponential of its own:
+  // its features' sets come before it (initHypotheses()).
+  double* kernels = out + schema.featureCount() + 1;
+  for (std::size_t h = 0; h < cached_kernels; ++h) {
+    const auto& members = hypothesis_members[h];
+    if (members.size() == 1) {
+      kernels[h] = witnessKernel(out[members[0]]);
+    } else if (members.size() == 2) {
+      kernels[h] = std::sqrt(kernels[single_hypothesis[members[0]]] *
+                             kernels[single_hypothesis[members[1]]]);
+    } else {
+      double sum = 0.0;
+      for (std::size_t f : members) sum += out[f];
+      kernels[h] = witnessKernel(sum / static_cast<double>(members.size()));
+    }
+  }
 }
 
 std::span<const double> Learner::Impl::pairValues(std::size_t s, std::size_t t) const {
@@ -194,7 +212,11 @@ std::span<const double> Learner::Impl::pairValues(std::size_t s, std::size_t t) 
     row = cache.claim(s);
     fillRow(s, row);
   }
-  return {row + t * width, width};
+  return {row + t * width, schema.featureCount() + 1};
+}
+
+std::span<const double> Learner::Impl::pairKernels(std::size_t s, std::size_t t) const {
+  return {pairValues(s, t).data() + schema.featureCount() + 1, cached_kernels};
 }
 
 void Learner::Impl::fillRow(std::size_t s, double* row) const {

@@ -1,5 +1,5 @@
-// change_detection = surprise (docs/algorithm.md, D37): the evidence that the world changed,
-// from how confidently the categories alike to an object predicted its reward wrongly.
+// change_detection = surprise (docs/algorithm.md, D37, D46): the evidence that the world
+// changed, from how confidently the categories alike to an object predicted its reward wrongly.
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +44,10 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
   }
   if (received != Experience::Positive && received != Experience::Negative) return false;
   const int outcome = received == Experience::Positive ? 1 : -1;
+  if (options.change_attention == ChangeAttention::Hypotheses) {
+    // Each set of features predicts through the categories alike in it (witnessHypotheses()).
+    return believesChange(hypothesesPrediction());
+  }
   // Every category with something to say about the action predicts the reward, saying as much
   // as it holds objects and as it is alike to the object in the learner's weighted features;
   // the object's own category is alike in everything and holds the object besides.
@@ -62,10 +66,14 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
     total += say;
     if (theirs == outcome) agree += say;
   }
+  return believesChange(predictionOf(agree, total));
+}
+
+bool Learner::Impl::believesChange(double prediction) {
   // Had the world changed, the witnesses' experiences would say nothing and either reward
   // would be as likely as without witnesses. The cumulative sum of the log likelihood ratio,
   // restarted where it falls below 0, is the evidence that it changed since.
-  change_evidence = std::max(0.0, change_evidence + std::log(0.5 / predictionOf(agree, total)));
+  change_evidence = std::max(0.0, change_evidence + std::log(0.5 / prediction));
   const double hazard = options.change_hazard;
   return change_evidence > std::log((1.0 - hazard) / hazard);
 }

@@ -1,6 +1,7 @@
-// weight_evidence = hypotheses (docs/algorithm.md, D36): the feature weights as the belief
-// over which features decide the action, each set of features scored by how well the
-// categories alike in it predicted every reward.
+// Hypotheses about which features decide the action, each set of features scored by how well
+// the categories alike in it predicted every reward: with weight_evidence = hypotheses
+// (docs/algorithm.md, D36) the feature weights are the belief over them; with change_attention
+// = hypotheses (D46) the change evidence weighs the reward by their mixed prediction.
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,10 @@ namespace {
 constexpr std::size_t kAllSubsetsUpTo = 6;
 
 }  // namespace
+
+std::size_t Learner::Impl::hypothesisCount(std::size_t features) {
+  return features <= kAllSubsetsUpTo ? (std::size_t{1} << features) - 1 : 2 * features + 1;
+}
 
 void Learner::Impl::initHypotheses() {
   const std::size_t features = schema.featureCount();
@@ -31,17 +36,25 @@ void Learner::Impl::initHypotheses() {
     hypothesis_masks.push_back(~std::uint64_t{0});
   }
   hypothesis_members.assign(hypothesis_masks.size(), {});
+  single_hypothesis.assign(features, 0);
   for (std::size_t h = 0; h < hypothesis_masks.size(); ++h) {
     for (std::size_t f = 0; f < features; ++f) {
       if ((hypothesis_masks[h] >> f) & 1U) hypothesis_members[h].push_back(f);
     }
+    if (hypothesis_members[h].size() == 1) single_hypothesis[hypothesis_members[h][0]] = h;
   }
   hypothesis_scores.assign(hypothesis_masks.size(), 0.0);
 }
 
-void Learner::Impl::scoreHypotheses(std::size_t slot, ActionId action, Experience received) {
-  if (received != Experience::Positive && received != Experience::Negative) return;
-  const int outcome = received == Experience::Positive ? 1 : -1;
+bool Learner::Impl::scoresHypotheses(const LearnerOptions& chosen) {
+  // A volatile world changes weight_evidence only from paper-cases (updatePlasticity()).
+  return chosen.weight_evidence == WeightEvidence::Hypotheses ||
+         (chosen.world_change == WorldChange::ForgetAll &&
+          chosen.change_detection == ChangeDetection::Surprise &&
+          chosen.change_attention == ChangeAttention::Hypotheses);
+}
+
+void Learner::Impl::witnessHypotheses(std::size_t slot, ActionId action, int outcome) {
   const std::size_t count = hypothesis_masks.size();
   witness_agree.assign(count, 0.0);
   witness_total.assign(count, 0.0);
@@ -57,24 +70,39 @@ void Learner::Impl::scoreHypotheses(std::size_t slot, ActionId action, Experienc
     if (t == slot) continue;
     const int theirs = witnessOutcome(t, action);
     if (theirs == 0) continue;
-    const auto values = pairValues(slot, t);
+    // Each hypothesis's kernel of the pair is kept with its similarities (computePair()).
+    const auto kernels = pairKernels(slot, t);
     const double objects = static_cast<double>(slots[t].objects);
     for (std::size_t h = 0; h < count; ++h) {
-      double sum = 0.0;
-      for (std::size_t f : hypothesis_members[h]) sum += values[f];
-      const double mean = sum / static_cast<double>(hypothesis_members[h].size());
-      const double say = objects * witnessKernel(mean);
+      const double say = objects * kernels[h];
       witness_total[h] += say;
       if (theirs == outcome) witness_agree[h] += say;
     }
   }
-  for (std::size_t h = 0; h < count; ++h) {
+}
+
+double Learner::Impl::hypothesesPrediction() const {
+  // The posterior predictive: each set's prediction, weighed by its likelihood of the rewards
+  // so far (the prior over the sets uniform).
+  const double best = *std::max_element(hypothesis_scores.begin(), hypothesis_scores.end());
+  double mixture = 0.0, belief = 0.0;
+  for (std::size_t h = 0; h < hypothesis_scores.size(); ++h) {
+    const double posterior = std::exp(hypothesis_scores[h] - best);
+    mixture += posterior * predictionOf(witness_agree[h], witness_total[h]);
+    belief += posterior;
+  }
+  return mixture / belief;
+}
+
+void Learner::Impl::scoreHypotheses() {
+  for (std::size_t h = 0; h < hypothesis_scores.size(); ++h) {
     hypothesis_scores[h] += std::log(predictionOf(witness_agree[h], witness_total[h]));
   }
+  if (plasticity.weight_evidence != WeightEvidence::Hypotheses) return;
   // A feature's share of the feature weights is the belief that it is among those deciding.
   const double best = *std::max_element(hypothesis_scores.begin(), hypothesis_scores.end());
   feature_belief.assign(schema.featureCount(), 0.0);
-  for (std::size_t h = 0; h < count; ++h) {
+  for (std::size_t h = 0; h < hypothesis_scores.size(); ++h) {
     const double belief = std::exp(hypothesis_scores[h] - best);
     for (std::size_t f : hypothesis_members[h]) feature_belief[f] += belief;
   }

@@ -17,7 +17,8 @@ namespace hybridcat::knowledge {
 
 inline constexpr std::size_t kNoSlot = std::numeric_limits<std::size_t>::max();
 /// Memory for the rows of similarities (detail::SimilarityCache): every row is kept up to 2,048
-/// categories of up to three features, fewer beyond (512 of 10,000).
+/// categories of up to three features, fewer beyond (512 of 10,000); where the hypotheses are
+/// scored, whose seven kernels per pair the rows keep too, up to 1,489 (186 of 10,000).
 inline constexpr std::size_t kSimilarityCacheBytes = std::size_t{256} << 20;
 
 /// The learner's state. Categories live in slots (reused after a merge or removal); ids map to
@@ -55,7 +56,10 @@ struct Learner::Impl {
   // The live slots, oldest category first. Sums over the categories run in this order, so a
   // restored learner, whose slots are laid out afresh, rounds them exactly as the original.
   std::vector<std::size_t> by_age;
-  // Filled by const readers too: a learner is used by one thread at a time.
+  // Per pair the attributes' similarities and, where the hypotheses are scored, the witness
+  // kernel of each hypothesis after them. Filled by const readers too: a learner is used by one
+  // thread at a time.
+  std::size_t cached_kernels = 0;  // the hypotheses where they are scored, else 0
   mutable detail::SimilarityCache cache;
 
   // --- what the next merge check must look at ---
@@ -85,6 +89,9 @@ struct Learner::Impl {
   /// The per-attribute similarities of slots s and t (s != t), from s's cached row or a row
   /// computed now; valid until the cache next changes.
   std::span<const double> pairValues(std::size_t s, std::size_t t) const;
+  /// Where the hypotheses are scored: per hypothesis, witnessKernel() of the mean similarity of
+  /// slots s and t in its features, cached with pairValues().
+  std::span<const double> pairKernels(std::size_t s, std::size_t t) const;
   /// Computes the per-attribute similarities of slots s and t into `out`.
   void computePair(std::size_t s, std::size_t t, double* out) const;
   /// Computes slot s's similarities to every living slot into `row`.
@@ -137,16 +144,33 @@ struct Learner::Impl {
   /// +1 or -1: what `t`'s experience says about `action`; 0 when it says nothing.
   int witnessOutcome(std::size_t t, ActionId action) const;
   /// Weighs the reward as evidence of a world change; true once the evidence suffices.
+  /// With change_attention = hypotheses it reads witnessHypotheses()'s figures of the reward.
   bool detectsChange(std::size_t slot, ActionId action, Experience received);
+  /// Adds a reward that the witnesses gave `prediction` to the change evidence; true once the
+  /// evidence suffices.
+  bool believesChange(double prediction);
 
-  // learner_hypotheses.cpp: weight_evidence = hypotheses
+  // learner_hypotheses.cpp: weight_evidence = hypotheses, change_attention = hypotheses
   std::vector<std::uint64_t> hypothesis_masks;               // the features each one says decide
   std::vector<std::vector<std::size_t>> hypothesis_members;  // the same, as feature indices
-  std::vector<double> hypothesis_scores;  // each one's log-likelihood of the rewards
-  std::vector<double> witness_agree, witness_total, feature_belief;  // scratch
+  std::vector<std::size_t> single_hypothesis;  // per feature, the hypothesis of it alone
+  std::vector<double> hypothesis_scores;       // each one's log-likelihood of the rewards
+  // Per hypothesis, the say of the witnesses that agree with the reward and of them all
+  // (witnessHypotheses() fills them for the reward under way); scratch besides.
+  std::vector<double> witness_agree, witness_total, feature_belief;
   void initHypotheses();
-  /// Scores every hypothesis by the reward and shares the feature weights by the belief.
-  void scoreHypotheses(std::size_t slot, ActionId action, Experience received);
+  /// How many hypotheses a learner of `features` features weighs.
+  static std::size_t hypothesisCount(std::size_t features);
+  /// Whether the rewards score the hypotheses (either option reads them).
+  static bool scoresHypotheses(const LearnerOptions& chosen);
+  /// What the categories say about an `outcome` (+1, -1) of `action` for the object in `slot`,
+  /// under each hypothesis: witness_agree and witness_total.
+  void witnessHypotheses(std::size_t slot, ActionId action, int outcome);
+  /// The probability of the witnessed outcome, mixed over the hypotheses by their scores.
+  double hypothesesPrediction() const;
+  /// Adds the witnessed reward to every hypothesis's score and, with weight_evidence =
+  /// hypotheses, shares the feature weights by the belief.
+  void scoreHypotheses();
 
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, Reward reward);

@@ -47,6 +47,9 @@ constexpr EnumNames<WorldChangeWeights, 2> kWorldChangeWeightsNames{
 constexpr EnumNames<ChangeDetection, 2> kChangeDetectionNames{
     "change_detection",
     {{{ChangeDetection::Contradiction, "contradiction"}, {ChangeDetection::Surprise, "surprise"}}}};
+constexpr EnumNames<ChangeAttention, 2> kChangeAttentionNames{
+    "change_attention",
+    {{{ChangeAttention::Weights, "weights"}, {ChangeAttention::Hypotheses, "hypotheses"}}}};
 constexpr EnumNames<WorldChangeCategories, 2> kWorldChangeCategoriesNames{
     "world_change_categories",
     {{{WorldChangeCategories::Keep, "keep"}, {WorldChangeCategories::Restart, "restart"}}}};
@@ -140,6 +143,7 @@ std::string groupOf(std::string_view name) {
       {"merge_evidence", "merging"},
       {"change_detection", "world changes"},
       {"change_hazard", "world changes"},
+      {"change_attention", "world changes"},
       {"world_change_categories", "world changes"},
       {"merge_check", "merging"},
       {"merge_span", "merging"},
@@ -158,6 +162,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"theta_mn", "merge_evidence=shared-positive"},
       {"change_detection", "world_change=forget-all"},
       {"change_hazard", "change_detection=surprise"},
+      {"change_attention", "change_detection=surprise"},
       {"world_change_categories", "world_change=forget-all"},
       {"volatility", "world_change=forget-all"},
       {"volatile_after", "volatility=relearn"},
@@ -265,6 +270,10 @@ const std::vector<Accessor>& accessors() {
               "surprise: the prior probability of a world change at any one object, which sets "
               "the odds its evidence must reach",
               1e-6, 0.5, &LearnerOptions::change_hazard),
+      choice("change_attention",
+             "surprise: in which features a category must be alike to an object to predict its "
+             "reward: the weighted ones, or each set of features by how well it predicted so far",
+             kChangeAttentionNames, &LearnerOptions::change_attention),
       choice("world_change_categories", "what a world change does to the categories themselves",
              kWorldChangeCategoriesNames, &LearnerOptions::world_change_categories),
       choice("merge_check",
@@ -319,6 +328,7 @@ const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights) {
 }
 const EnumNames<WeightEvidence, 3>& enumNames(WeightEvidence) { return kWeightEvidenceNames; }
 const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection) { return kChangeDetectionNames; }
+const EnumNames<ChangeAttention, 2>& enumNames(ChangeAttention) { return kChangeAttentionNames; }
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
@@ -347,6 +357,7 @@ std::string_view toString(Contradiction value) { return kContradictionNames.name
 std::string_view toString(WorldChange value) { return kWorldChangeNames.name(value); }
 std::string_view toString(WeightEvidence value) { return kWeightEvidenceNames.name(value); }
 std::string_view toString(ChangeDetection value) { return kChangeDetectionNames.name(value); }
+std::string_view toString(ChangeAttention value) { return kChangeAttentionNames.name(value); }
 std::string_view toString(WorldChangeCategories value) {
   return kWorldChangeCategoriesNames.name(value);
 }
@@ -374,6 +385,7 @@ LearnerOptions LearnerOptions::reference() {
   options.merge_evidence = MergeEvidence::Similarity;
   options.theta_mn = 1.0;
   options.change_detection = ChangeDetection::Contradiction;
+  options.change_attention = ChangeAttention::Weights;
   options.world_change_categories = WorldChangeCategories::Keep;
   options.merge_check = MergeCheck::AllPairs;
   options.merge_span = MergeSpan::AnyFeatures;

@@ -15,10 +15,12 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   const Experience stored = slots[slot].experiences[action];
   const Experience received = toExperience(reward);
   // Both read what the categories knew before this reward.
+  const bool scored = scoresHypotheses(options) &&
+                      (received == Experience::Positive || received == Experience::Negative);
+  if (scored) witnessHypotheses(slot, action, received == Experience::Positive ? 1 : -1);
   const bool world_changed = detectsChange(slot, action, received);
-  if (!world_changed && plasticity.weight_evidence == WeightEvidence::Hypotheses) {
-    scoreHypotheses(slot, action, received);
-  }
+  // After a change the scores start again (forgetOtherExperiences()), this reward unscored.
+  if (!world_changed && scored) scoreHypotheses();
   if (world_changed) {
     // The categories most alike to the object were confidently wrong: what every category
     // learned is stale, and this object's reward is the first thing known of the new rule.

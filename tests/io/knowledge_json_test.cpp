@@ -90,10 +90,12 @@ TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
   auto json = knowledgeToJson(freshLearner().state());
   json["options"].erase("feature_similarity");
   json["options"].erase("merge_evidence");
+  json["options"].erase("change_attention");  // as in every file written before it existed
   auto back = knowledgeFromJson(json);
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(back->options.feature_similarity, FeatureSimilarity::Paper);
   EXPECT_EQ(back->options.merge_evidence, MergeEvidence::Similarity);
+  EXPECT_EQ(back->options.change_attention, ChangeAttention::Weights);
 }
 
 TEST(KnowledgeJson, OptionsAreNumbersAndNamesAndVersionOneStringsStillRead) {

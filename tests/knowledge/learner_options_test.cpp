@@ -80,7 +80,7 @@ TEST(Parameters, BadValuesLeaveOptionsUnchanged) {
 
 TEST(Parameters, RegistryListsEveryOption) {
   const auto& parameters = learnerParameters();
-  ASSERT_EQ(parameters.size(), 29u);
+  ASSERT_EQ(parameters.size(), 30u);
   EXPECT_EQ(parameters[0].name, "rho_ra");
   for (const auto& p : parameters) {
     EXPECT_TRUE(getParameter(LearnerOptions{}, p.name).ok()) << p.name;
@@ -105,6 +105,13 @@ TEST(Parameters, WorldChangeOptionsActOnlyWhereAChangeForgets) {
   EXPECT_NE(refused.error().message.find("change_detection=surprise"), std::string::npos);
   EXPECT_FALSE(applyAssignments(defaults, {"change_hazard=0"}).ok());
   EXPECT_FALSE(applyAssignments(defaults, {"change_hazard=0.6"}).ok());
+  EXPECT_FALSE(
+      applyAssignments(defaults, {"change_detection=contradiction", "change_attention=weights"})
+          .ok());
+  EXPECT_EQ(defaults.change_attention, ChangeAttention::Hypotheses);
+  ASSERT_TRUE(applyAssignments(defaults, {"change_attention=weights"}).ok());
+  EXPECT_EQ(defaults.change_attention, ChangeAttention::Weights);
+  EXPECT_FALSE(applyAssignments(defaults, {"change_attention=features"}).ok());
 }
 
 TEST(LearnerOptions, ReferenceNoticesChangesOnlyByContradiction) {

@@ -55,6 +55,7 @@ LearnerOptions randomOptions(Rng& rng) {
   options.weight_evidence = static_cast<WeightEvidence>(rng.uniformIndex(3));
   options.change_detection = static_cast<ChangeDetection>(rng.uniformIndex(2));
   options.change_hazard = rng.bernoulli(0.5) ? 0.01 : 0.49 * rng.uniform01() + 1e-3;
+  options.change_attention = static_cast<ChangeAttention>(rng.uniformIndex(2));
   options.world_change_categories = static_cast<WorldChangeCategories>(rng.uniformIndex(2));
   options.theta_wc = rng.bernoulli(0.5) ? 1.0 : rng.uniform01();
   options.world_change_weights =

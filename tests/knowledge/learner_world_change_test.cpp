@@ -1,7 +1,7 @@
-// What the learner makes of the categories' predictions (docs/algorithm.md, D36-D38): the
+// What the learner makes of the categories' predictions (docs/algorithm.md, D36-D38, D46): the
 // belief over which features decide (weight_evidence = hypotheses), the evidence that the
-// world changed (change_detection = surprise) and what a world change does to the categories
-// (world_change_categories), and what a world that keeps changing makes of the options
+// world changed (change_detection = surprise, change_attention) and what a world change does to the
+// categories (world_change_categories), and what a world that keeps changing makes of the options
 // (volatility).
 
 #include <gtest/gtest.h>
@@ -139,6 +139,59 @@ TEST(ChangeDetection, SurpriseNoticesWhatAlikeCategoriesPredictedWrongly) {
       EXPECT_FALSE(changed);  // each category splits its misfit off (D34 relearns it later)
     }
   }
+}
+
+// Cards of four colors, four forms and four numbers, sorted into four piles by color; then the
+// rule turns to form, as in the card sorting test. No two cards alike in more than the one
+// feature that decides have been seen, so in the weighted features (which the paper's cases
+// barely move) every category is alike to a new card in a third at most and says almost
+// nothing about its reward. Scored by how well each set of features predicted the rewards,
+// color alone has predicted every one, and the categories of the card's color predict its
+// pile as surely as its own category would (docs/algorithm.md, D46).
+TEST(ChangeDetection, HypothesesHearTheCategoriesAlikeInTheDecidingFeature) {
+  const Schema cards = Schema::create({{"color", {"red", "green", "yellow", "blue"}},
+                                       {"form", {"triangle", "star", "cross", "circle"}},
+                                       {"number", {"one", "two", "three", "four"}}})
+                           .value();
+  const ActionSet piles = ActionSet::create({"pile-1", "pile-2", "pile-3", "pile-4"}).value();
+  auto card = [](std::size_t color, std::size_t form, std::size_t number) {
+    std::vector<double> values(12, 0.0);
+    values[color] = values[4 + form] = values[8 + number] = 1.0;
+    return values;
+  };
+  std::array<int, 2> failures{};
+  for (const auto attention : {ChangeAttention::Weights, ChangeAttention::Hypotheses}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.change_attention = attention;
+    options.theta_mc = 1.0;  // no merges: every card keeps a category of its own
+    Learner learner = Learner::create(cards, piles, options, 7).value();
+    // Each color with each form twice, each time with another number.
+    for (std::size_t i = 0; i < 32; ++i) {
+      const std::size_t color = i % 4, form = (i / 4 + color) % 4;
+      const std::size_t number = (i / 4 + 2 * color + 1 + i / 16) % 4;
+      Decision d = learner.perceive(card(color, form, number)).value();
+      d.action = color;
+      ASSERT_TRUE(learner.reward(d, Reward::Positive).ok());
+    }
+    // Now form decides: a card sorted by its color fails.
+    int& failed = failures[attention == ChangeAttention::Hypotheses];
+    bool changed = false;
+    for (std::size_t i = 0; i < 8 && !changed; ++i) {
+      // Its color and form were seen together before, with other numbers.
+      const std::size_t color = i % 4, form = (color + 1 + i / 4) % 4,
+                        number = (2 * color + i / 4) % 4;
+      Decision d = learner.perceive(card(color, form, number)).value();
+      d.action = color;
+      ASSERT_TRUE(learner.reward(d, Reward::Negative).ok());
+      ++failed;
+      changed = countEvents(learner, Event::Kind::WorldChanged) > 0;
+    }
+    if (attention == ChangeAttention::Hypotheses) {
+      EXPECT_TRUE(changed);
+    }
+  }
+  EXPECT_LE(failures[1], 3);
+  EXPECT_GT(failures[0], failures[1] + 2);
 }
 
 TEST(ChangeDetection, ConfirmedPredictionsRaiseNoAlarm) {

@@ -91,6 +91,17 @@ enum class ChangeDetection {
                   ///< world changed (docs/algorithm.md, D37)
 };
 
+/// With change_detection = surprise: how alike a witness is to the object when it predicts the
+/// object's reward (docs/algorithm.md, D46).
+enum class ChangeAttention {
+  Weights,     ///< in the learner's weighted features (D37): a witness alike to the object in
+               ///< only the one feature that decides says almost nothing until the slow
+               ///< weights have learned that it decides
+  Hypotheses,  ///< in each set of features that might decide, each set predicting as well as it
+               ///< predicted the rewards so far (the posterior mixture over the sets, scored as
+               ///< weight_evidence = hypotheses scores them); the weights stay the paper's
+};
+
 /// What a world change (see WorldChange) does to the categories themselves.
 enum class WorldChangeCategories {
   Keep,     ///< they stay, without their experiences: how they grouped the objects remains
@@ -239,6 +250,7 @@ const EnumNames<Contradiction, 3>& enumNames(Contradiction);
 const EnumNames<WorldChange, 2>& enumNames(WorldChange);
 const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights);
 const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection);
+const EnumNames<ChangeAttention, 2>& enumNames(ChangeAttention);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
@@ -264,6 +276,7 @@ std::string_view toString(MergeConflict value);
 std::string_view toString(WeightEvidence value);
 std::string_view toString(WorldChangeWeights value);
 std::string_view toString(ChangeDetection value);
+std::string_view toString(ChangeAttention value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
@@ -322,8 +335,9 @@ struct LearnerOptions {
 
   // World changes: a reward against the kept one, what marks the world as changed, and what a
   // change does (docs/algorithm.md, D23-D29, D37, D38, D43). Every option after world_change
-  // acts only with world_change = forget-all (change_hazard also needs change_detection =
-  // surprise, volatile_after volatility = relearn); applyAssignments() refuses it otherwise.
+  // acts only with world_change = forget-all (change_hazard and change_attention also need
+  // change_detection = surprise, volatile_after volatility = relearn); applyAssignments() refuses
+  // it otherwise.
   Contradiction contradiction = Contradiction::OverwriteRepeated;
   WorldChange world_change = WorldChange::ForgetAll;
   /// theta_wc: with world_change = forget-all, a reward that contradicts the experience rule 2
@@ -337,6 +351,7 @@ struct LearnerOptions {
   /// changes at a given object. A change is believed once the evidence for it outweighs
   /// (1 - change_hazard) / change_hazard; in (0, 0.5].
   double change_hazard = 0.01;
+  ChangeAttention change_attention = ChangeAttention::Hypotheses;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   Volatility volatility = Volatility::Relearn;
   /// With volatility = relearn: how many noticed world changes make a world volatile. One

@@ -270,7 +270,7 @@ TEST(WcstTests, RelearningNeedsFarFewerCardsThanTheDefault) {
   options.key_cards = KeyCards::Hidden;
   const WcstSummary plain = summarise(runTests(options, 1, 40, 0).value());
   EXPECT_EQ(relearning.completed_fraction, 1.0);
-  EXPECT_LT(relearning.cards.median * 3.0, plain.cards.median);
+  EXPECT_LT(relearning.cards.median * 2.5, plain.cards.median);
   EXPECT_LT(relearning.perseverative_errors.median * 2.0, plain.perseverative_errors.median);
 
   // The key cards are what lets the weights decide the pile of an unseen card.
