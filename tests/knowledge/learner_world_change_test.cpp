@@ -142,12 +142,12 @@ TEST(ChangeDetection, SurpriseNoticesWhatAlikeCategoriesPredictedWrongly) {
 }
 
 // Cards of four colors, four forms and four numbers, sorted into four piles by color; then the
-// rule turns to form, as in the card sorting test. No two cards alike in more than the one
-// feature that decides have been seen, so in the weighted features (which the paper's cases
-// barely move) every category is alike to a new card in a third at most and says almost
-// nothing about its reward. Scored by how well each set of features predicted the rewards,
-// color alone has predicted every one, and the categories of the card's color predict its
-// pile as surely as its own category would (docs/algorithm.md, D46).
+// rule turns to form, as in the card sorting test. No card is shown twice, so in the weighted
+// features (which the paper's cases barely move) a category is alike to a new card in two of
+// its three features at most and says about a thirtieth of what its objects would of themselves.
+// Scored by how well each set of features predicted the rewards, color alone has predicted
+// every one, and the categories of the card's color predict its pile in full
+// (docs/algorithm.md, D46).
 TEST(ChangeDetection, HypothesesHearTheCategoriesAlikeInTheDecidingFeature) {
   const Schema cards = Schema::create({{"color", {"red", "green", "yellow", "blue"}},
                                        {"form", {"triangle", "star", "cross", "circle"}},
