@@ -98,18 +98,28 @@ py::dict run(const std::string& variant,
   setup.scenario = scenario(variant, objects, family, frequencies, perception);
   setup.redraw_objects = redraw;
   setup.keep_steps = steps;
-  Result<std::vector<ObjectStream>> made = Error{};
+  // Order 0's multiset names the rule change's types and is reported; redrawn orders draw
+  // theirs as they run.
+  Result<ObjectStream> first = Error{};
   {
     py::gil_scoped_release release;
-    made = sorting::makeExperimentMultisets(setup);
+    first = sorting::drawMultiset(setup, 0, threads);
   }
-  const auto multisets = valueOr(std::move(made));
-  const ObjectStream& multiset = multisets.front();
+  const ObjectStream multiset = valueOr(std::move(first));
   setup.rule_change = ruleChange(rule_change, multiset);
   Result<sorting::SortExperimentResult> result = Error{};
   {
     py::gil_scoped_release release;
-    result = sorting::runPermutations(multisets, setup);
+    if (redraw) {
+      result = sorting::runPermutations(
+          [&](std::size_t order) -> Result<ObjectStream> {
+            if (order == 0) return multiset;
+            return sorting::drawMultiset(setup, order, 1);
+          },
+          setup);
+    } else {
+      result = sorting::runPermutations(multiset, setup);
+    }
   }
   return report(valueOr(std::move(result)), multiset, setup, steps);
 }

@@ -146,8 +146,7 @@ TEST(BadInput, CountsBeyondWhatMemoryHoldsAreRefusedWithTheReason) {
                 "since each is kept");
   expectRefusal("sort --permutations 100000000 --csv", 2,
                 "--permutations 100000000: at most 50000 orders listed by --json, --csv or "
-                "--runs, or drawn anew by --redraw, in one run");
-  expectRefusal("sort --permutations 100000000 --redraw", 2, "drawn anew by --redraw");
+                "--runs in one run");
 }
 
 TEST(BadInput, SeedsBeyond64BitsAreRefusedNotClamped) {

@@ -2,6 +2,7 @@
 // the proposed framework"), or a stream of objects from a CSV file.
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <iostream>
 #include <memory>
 
@@ -139,9 +140,9 @@ void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostre
   table.print(out);
 }
 
-// The table summarises the runs as they end and keeps the first run's record alone; --json,
-// --csv and --runs list every run, whose records stay in memory until they are written, and
-// --redraw draws every order's objects before the runs. Measured with /usr/bin/time on runs of
+// The table summarises the runs as they end and keeps the first run's record alone (--redraw
+// draws each order's objects as it runs); --json, --csv and --runs list every run, whose records
+// stay in memory until they are written. Measured with /usr/bin/time on runs of
 // 100 objects: about 1 KB a run for --csv, 10 KB for --json, 250 KB for --json --trace.
 constexpr std::size_t kMaxListedPermutations = 50'000;
 constexpr std::size_t kMaxTracedPermutations = 5'000;
@@ -156,10 +157,9 @@ int runSort(const SortOptions& o) {
       return reportError(*refused);
     }
   }
-  if (listed || o.redraw) {
+  if (listed) {
     if (auto refused = countBeyond(o.permutations, kMaxListedPermutations, "--permutations",
-                                   "orders listed by --json, --csv or --runs, or drawn anew by "
-                                   "--redraw,",
+                                   "orders listed by --json, --csv or --runs",
                                    "since each is kept (about 10 KB a run in JSON); the table "
                                    "alone takes any number, or run several with other --seed "
                                    "values")) {
@@ -221,12 +221,11 @@ int runSort(const SortOptions& o) {
     if (!scenario) return reportError(scenario.error());
     experiment.scenario = *scenario;
     experiment.redraw_objects = o.redraw;
-    const bool slow = *variant == eval::sorting::SortingVariant::Images && o.redraw;
-    Progress drawing("draw objects", !o.quiet && slow);
-    auto made = eval::sorting::makeExperimentMultisets(
-        experiment, [&drawing](std::size_t d, std::size_t t) { drawing(d, t); });
-    if (!made) return reportError(made.error());
-    multiset = made->front();
+    // Order 0's multiset names the rule change's types and describes the experiment; redrawn
+    // orders draw theirs as they run.
+    auto first = eval::sorting::drawMultiset(experiment, 0, o.threads);
+    if (!first) return reportError(first.error());
+    multiset = std::move(*first);
     auto change = o.rule_change.resolve(multiset);
     if (!change) return reportError(change.error());
     experiment.rule_change = *change;
@@ -234,12 +233,25 @@ int runSort(const SortOptions& o) {
                   "variant " + o.variant + ", " + describeMultiset(multiset) + " in " +
                   std::to_string(o.permutations) + " random orders";
     if (o.redraw) description += ", drawn anew for every order";
-    if (*variant == eval::sorting::SortingVariant::Images) {
-      std::size_t misread = 0;
-      for (const ObjectStream& drawn : *made) misread += eval::sorting::misperceivedCount(drawn);
+    const bool images = *variant == eval::sorting::SortingVariant::Images;
+    std::atomic<std::size_t> misread = images ? eval::sorting::misperceivedCount(multiset) : 0;
+    auto on_progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
+    if (o.redraw) {
+      result = eval::sorting::runPermutations(
+          [&](std::size_t order) -> Result<ObjectStream> {
+            if (order == 0) return multiset;
+            auto drawn = eval::sorting::drawMultiset(experiment, order, 1);
+            if (drawn && images) misread += eval::sorting::misperceivedCount(*drawn);
+            return drawn;
+          },
+          experiment, on_progress);
+    } else {
+      result = eval::sorting::runPermutations(multiset, experiment, on_progress);
+    }
+    if (images) {
       description +=
-          "; perception misread the color or shape of " + std::to_string(misread) +
-          (o.redraw ? " of the " + std::to_string(made->size() * scenario->objects) + " pictures"
+          "; perception misread the color or shape of " + std::to_string(misread.load()) +
+          (o.redraw ? " of the " + std::to_string(o.permutations * scenario->objects) + " pictures"
                     : " of them");
       const PerceptionFlags& perception = o.scenario.perception;
       if (!perception.models.empty()) description += ", with the models of " + perception.models;
@@ -247,8 +259,6 @@ int runSort(const SortOptions& o) {
         description += ", " + perception.mode + " segmentation";
       }
     }
-    result = eval::sorting::runPermutations(
-        *made, experiment, [&progress](std::size_t d, std::size_t t) { progress(d, t); });
   }
   if (!result) return reportError(result.error());
   if (experiment.rule_change) {

@@ -82,25 +82,14 @@ Rng redrawnMultisetRng(std::uint64_t seed, std::size_t run) {
   return Rng(Rng::derive(Rng::derive(seed, std::numeric_limits<std::uint64_t>::max() / 2), run));
 }
 
-Result<std::vector<ObjectStream>> makeExperimentMultisets(const SortExperimentOptions& options,
-                                                          const ProgressCallback& progress) {
-  if (options.permutations == 0) {
-    return Error{ErrorCode::InvalidArgument, "permutations must be at least 1"};
-  }
-  const std::size_t count = options.redraw_objects ? options.permutations : 1;
-  std::vector<ObjectStream> multisets;
-  for (std::size_t i = 0; i < count; ++i) {
-    Rng rng =
-        options.redraw_objects ? redrawnMultisetRng(options.seed, i) : multisetRng(options.seed);
-    // Pictures are rendered and perceived on the experiment's threads too.
-    auto multiset = options.scenario.variant == SortingVariant::Images
-                        ? makeImageMultiset(options.scenario, rng, options.threads)
-                        : makeSortingMultiset(options.scenario, rng);
-    if (!multiset) return multiset.error();
-    multisets.push_back(std::move(*multiset));
-    if (progress) progress(i + 1, count);
-  }
-  return multisets;
+Result<ObjectStream> drawMultiset(const SortExperimentOptions& options,
+                                  std::size_t order,
+                                  std::size_t threads) {
+  Rng rng =
+      options.redraw_objects ? redrawnMultisetRng(options.seed, order) : multisetRng(options.seed);
+  return options.scenario.variant == SortingVariant::Images
+             ? makeImageMultiset(options.scenario, rng, threads)
+             : makeSortingMultiset(options.scenario, rng);
 }
 
 Result<RunRecord> runOrder(const ObjectStream& order,
@@ -128,19 +117,16 @@ Result<RunRecord> runOrder(const ObjectStream& order,
 Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
                                              const SortExperimentOptions& options,
                                              const ProgressCallback& progress) {
-  return runPermutations(std::vector<ObjectStream>{multiset}, options, progress);
+  // A copy per order costs little beside the run that learns it.
+  return runPermutations([&multiset](std::size_t) -> Result<ObjectStream> { return multiset; },
+                         options, progress);
 }
 
-Result<SortExperimentResult> runPermutations(const std::vector<ObjectStream>& multisets,
+Result<SortExperimentResult> runPermutations(const MultisetSource& source,
                                              const SortExperimentOptions& options,
                                              const ProgressCallback& progress) {
   if (options.permutations == 0) {
     return Error{ErrorCode::InvalidArgument, "permutations must be at least 1"};
-  }
-  if (multisets.size() != 1 && multisets.size() != options.permutations) {
-    return Error{ErrorCode::InvalidArgument, "need one multiset or one per order (" +
-                                                 std::to_string(options.permutations) + "), got " +
-                                                 std::to_string(multisets.size())};
   }
   if (auto error = options.learner.validate()) return *error;
   // The orders run in batches, each summarised as it ends, so that memory holds one batch and
@@ -154,9 +140,14 @@ Result<SortExperimentResult> runPermutations(const std::vector<ObjectStream>& mu
     const std::size_t count = std::min(batch, options.permutations - first);
     detail::parallelFor(count, options.threads, [&](std::size_t k) {
       const std::size_t i = first + k;
-      const ObjectStream& multiset = multisets[multisets.size() == 1 ? 0 : i];
+      auto multiset = source(i);
+      if (!multiset) {
+        results[k] = Result<RunRecord>(multiset.error());
+        if (progress) progress(++done, options.permutations);
+        return;
+      }
       Rng order = orderRng(options.seed, i);
-      ObjectStream presented = shuffled(multiset, order);
+      ObjectStream presented = shuffled(*multiset, order);
       if (options.rule_change) {
         presented = withRuleChange(std::move(presented), *options.rule_change);
       }
@@ -182,9 +173,18 @@ Result<SortExperimentResult> runPermutations(const std::vector<ObjectStream>& mu
 
 Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& options,
                                                const ProgressCallback& progress) {
-  auto multisets = makeExperimentMultisets(options);
-  if (!multisets) return multisets.error();
-  return runPermutations(*multisets, options, progress);
+  if (options.permutations == 0) {
+    return Error{ErrorCode::InvalidArgument, "permutations must be at least 1"};
+  }
+  if (options.redraw_objects) {
+    // Each order draws its own on its thread, so pictures render one thread each.
+    return runPermutations(
+        [&options](std::size_t order) { return drawMultiset(options, order, 1); }, options,
+        progress);
+  }
+  auto multiset = drawMultiset(options, 0, options.threads);
+  if (!multiset) return multiset.error();
+  return runPermutations(*multiset, options, progress);
 }
 
 }  // namespace hybridcat::eval::sorting

@@ -30,19 +30,22 @@ TEST(SortExperiment, RedrawnObjectsGiveEveryOrderItsOwnMultiset) {
   options.scenario.variant = SortingVariant::Uncertain;
   options.permutations = 6;
   options.seed = 3;
-  const auto fixed = makeExperimentMultisets(options).value();
-  ASSERT_EQ(fixed.size(), 1u);
+  const auto fixed = drawMultiset(options, 0).value();
   Rng rng = multisetRng(options.seed);
-  EXPECT_EQ(fixed[0].items, makeSortingMultiset(options.scenario, rng).value().items);
+  EXPECT_EQ(fixed.items, makeSortingMultiset(options.scenario, rng).value().items);
+  // Without redrawing every order presents that one multiset.
+  EXPECT_EQ(drawMultiset(options, 5).value().items, fixed.items);
 
   options.redraw_objects = true;
-  const auto drawn = makeExperimentMultisets(options).value();
-  ASSERT_EQ(drawn.size(), 6u);
-  for (std::size_t i = 0; i < drawn.size(); ++i) {
+  std::vector<ObjectStream> drawn;
+  for (std::size_t i = 0; i < options.permutations; ++i) {
+    drawn.push_back(drawMultiset(options, i).value());
+    Rng own = redrawnMultisetRng(options.seed, i);
+    EXPECT_EQ(drawn[i].items, makeSortingMultiset(options.scenario, own).value().items);
     // The same types in the same counts, with noise of their own.
-    ASSERT_EQ(drawn[i].items.size(), fixed[0].items.size());
+    ASSERT_EQ(drawn[i].items.size(), fixed.items.size());
     for (std::size_t k = 0; k < drawn[i].items.size(); ++k) {
-      EXPECT_EQ(drawn[i].items[k].type, fixed[0].items[k].type);
+      EXPECT_EQ(drawn[i].items[k].type, fixed.items[k].type);
     }
     if (i > 0) {
       EXPECT_NE(drawn[i].items, drawn[i - 1].items);
@@ -59,8 +62,15 @@ TEST(SortExperiment, RedrawnObjectsGiveEveryOrderItsOwnMultiset) {
     EXPECT_EQ(result.runs[i].measures.wrong_actions, alone.measures.wrong_actions);
     EXPECT_EQ(result.runs[i].weights, alone.weights);
   }
-  // A multiset count that is neither one nor one per order is refused.
-  EXPECT_FALSE(runPermutations(std::vector<ObjectStream>(2, drawn[0]), options).ok());
+  // A source's refusal is the experiment's.
+  const auto refused = runPermutations(
+      [&](std::size_t order) -> Result<ObjectStream> {
+        if (order == 4) return Error{ErrorCode::InvalidInput, "order 4 has no objects"};
+        return drawn[order];
+      },
+      options);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message, "order 4 has no objects");
 }
 
 TEST(SortExperiment, RejectsBadOptions) {

@@ -14,7 +14,7 @@ TEST(SortDocument, HoldsTheOptionsTheSummaryAndEveryRun) {
   options.permutations = 3;
   options.seed = 7;
   options.learner.theta_mc = 0.5;
-  const auto multiset = makeExperimentMultisets(options).value().front();
+  const auto multiset = drawMultiset(options, 0).value();
   const auto result = runPermutations(multiset, options).value();
   const auto document = sortDocument(result, multiset, options, false);
   EXPECT_EQ(document.at("seed"), 7);
@@ -34,7 +34,7 @@ TEST(SortDocument, NamesTheRuleChange) {
   SortExperimentOptions options;
   options.permutations = 2;
   options.scenario.objects = 40;
-  const auto multiset = makeExperimentMultisets(options).value().front();
+  const auto multiset = drawMultiset(options, 0).value();
   options.rule_change = parseRuleChange("20:brown-apple=fruit-basket", multiset).value();
   const auto result = runPermutations(multiset, options).value();
   const auto document = sortDocument(result, multiset, options, false);

@@ -103,12 +103,19 @@ std::uint64_t learnerSeed(std::uint64_t seed, std::size_t run);
 /// The random stream of the multiset that order `run` presents when objects are redrawn.
 Rng redrawnMultisetRng(std::uint64_t seed, std::size_t run);
 
-/// The multisets an experiment presents: one for every order (from multisetRng()), or with
-/// `redraw_objects` one per order (from redrawnMultisetRng()). `progress` counts multisets.
-Result<std::vector<ObjectStream>> makeExperimentMultisets(const SortExperimentOptions& options,
-                                                          const ProgressCallback& progress = {});
+/// The multiset that order `order` (0-based) presents: the experiment's one multiset (from
+/// multisetRng()), or with `redraw_objects` the order's own (from redrawnMultisetRng()).
+/// Pictures are rendered and perceived on `threads` threads (0: every core).
+Result<ObjectStream> drawMultiset(const SortExperimentOptions& options,
+                                  std::size_t order,
+                                  std::size_t threads = 0);
 
-/// Builds the multisets of `options.scenario` and runs the permutations.
+/// Gives each order its multiset, called with the order's index (0-based) when that order
+/// runs; the experiment's threads call it at once, so it must be safe to call concurrently.
+using MultisetSource = std::function<Result<ObjectStream>(std::size_t order)>;
+
+/// Builds the multisets of `options.scenario` and runs the permutations. Redrawn objects are
+/// drawn as their orders run, so memory holds one batch of multisets whatever the count.
 Result<SortExperimentResult> runSortExperiment(const SortExperimentOptions& options,
                                                const ProgressCallback& progress = {});
 
@@ -119,9 +126,8 @@ Result<SortExperimentResult> runPermutations(const ObjectStream& multiset,
                                              const SortExperimentOptions& options,
                                              const ProgressCallback& progress = {});
 
-/// The same, order i presenting multisets[i] (or multisets[0] to every order when it holds
-/// one): the form makeExperimentMultisets() returns.
-Result<SortExperimentResult> runPermutations(const std::vector<ObjectStream>& multisets,
+/// The same, order i presenting source(i).
+Result<SortExperimentResult> runPermutations(const MultisetSource& source,
                                              const SortExperimentOptions& options,
                                              const ProgressCallback& progress = {});
 
