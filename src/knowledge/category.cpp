@@ -66,14 +66,16 @@ std::optional<double> fittingVectors(const Category& category,
   }
   const JointVector* best = nullptr;
   for (const JointVector& joint : category.joints) {
-    double joint_width = 0.0;
     bool contains = true;
     for (std::size_t f = 0; f < feature_count && contains; ++f) {
-      const IntervalVector& vector = category.features[f][joint.vectors[f]];
-      contains = vector.contains(part(f));
-      joint_width += vector.width();
+      contains = category.features[f][joint.vectors[f]].contains(part(f));
     }
-    if (contains && (best == nullptr || joint_width < width)) {
+    if (!contains) continue;  // most joints of most categories: their widths are not needed
+    double joint_width = 0.0;
+    for (std::size_t f = 0; f < feature_count; ++f) {
+      joint_width += category.features[f][joint.vectors[f]].width();
+    }
+    if (best == nullptr || joint_width < width) {
       best = &joint;
       width = joint_width;
     }

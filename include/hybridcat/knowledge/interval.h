@@ -1,10 +1,15 @@
 #pragma once
 
+#include <algorithm>
+#include <cassert>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 namespace hybridcat::knowledge {
+
+// The fit test and the similarities call the small functions below per category and
+// characteristic, so they are defined here, where the compiler can inline them into its loops.
 
 /// A closed interval [lower, upper] of one characteristic's values.
 struct Interval {
@@ -14,7 +19,9 @@ struct Interval {
   bool contains(double value) const { return lower <= value && value <= upper; }
   double width() const { return upper - lower; }
   /// The shortest distance between the two intervals; 0 when they overlap or touch.
-  double gap(const Interval& other) const;
+  double gap(const Interval& other) const {
+    return std::max(0.0, std::max(lower, other.lower) - std::min(upper, other.upper));
+  }
 
   bool operator==(const Interval&) const = default;
 };
@@ -29,9 +36,19 @@ struct IntervalVector {
   static IntervalVector point(std::span<const double> values);
 
   /// True when every value lies inside its characteristic's interval.
-  bool contains(std::span<const double> values) const;
+  bool contains(std::span<const double> values) const {
+    assert(values.size() == bounds.size());
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+      if (!bounds[i].contains(values[i])) return false;
+    }
+    return true;
+  }
   /// Sum of the interval widths: smaller is more specific.
-  double width() const;
+  double width() const {
+    double sum = 0.0;
+    for (const Interval& interval : bounds) sum += interval.width();
+    return sum;
+  }
   /// Widens every interval to cover `other`'s and adds its count.
   void absorb(const IntervalVector& other);
 
@@ -41,6 +58,11 @@ struct IntervalVector {
 /// Delta of equation 2: the sum over characteristics of the shortest distance between the two
 /// intervals. Both vectors must have the same length. For vectors of percentages summing to 1
 /// it lies in [0, 2].
-double intervalDistance(std::span<const Interval> a, std::span<const Interval> b);
+inline double intervalDistance(std::span<const Interval> a, std::span<const Interval> b) {
+  assert(a.size() == b.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += a[i].gap(b[i]);
+  return sum;
+}
 
 }  // namespace hybridcat::knowledge
