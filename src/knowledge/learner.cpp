@@ -20,7 +20,7 @@ Learner::Impl::Impl(Schema schema_in,
       rng(seed),
       weights(schema.featureCount()),
       cached_kernels(scoresHypotheses(options) ? hypothesisCount(schema.featureCount()) : 0),
-      cache(schema.featureCount() + 1 + cached_kernels, kSimilarityCacheBytes),
+      cache(schema.featureCount() + 1, cached_kernels, kSimilarityCacheBytes),
       pending_vectors(schema.featureCount(), 0),
       fit_vectors(schema.featureCount(), 0),
       pending_values(schema.valueCount(), 0.0) {
@@ -177,7 +177,7 @@ void Learner::Impl::removeSlot(std::size_t slot) {
   by_age.erase(std::find(by_age.begin(), by_age.end(), slot));
 }
 
-void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out) const {
+void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out, double* kernels) const {
   const Category& a = slots[s];
   const Category& b = slots[t];
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
@@ -189,7 +189,6 @@ void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out) const
   // Each hypothesis's witness kernel of its mean similarity. The kernel of a mean is the
   // geometric mean of the kernels, so a set of two features needs no exponential of its own:
   // its features' sets come before it (initHypotheses()).
-  double* kernels = out + schema.featureCount() + 1;
   for (std::size_t h = 0; h < cached_kernels; ++h) {
     const auto& members = hypothesis_members[h];
     if (members.size() == 1) {
@@ -205,38 +204,40 @@ void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out) const
   }
 }
 
-std::span<const double> Learner::Impl::pairValues(std::size_t s, std::size_t t) const {
-  const std::size_t width = cache.attributes();
+double* Learner::Impl::cachedRow(std::size_t s) const {
   double* row = cache.find(s);
   if (row == nullptr) {
     row = cache.claim(s);
     fillRow(s, row);
   }
-  return {row + t * width, schema.featureCount() + 1};
+  return row;
+}
+
+std::span<const double> Learner::Impl::pairValues(std::size_t s, std::size_t t) const {
+  return {cache.values(cachedRow(s), t), schema.featureCount() + 1};
 }
 
 std::span<const double> Learner::Impl::pairKernels(std::size_t s, std::size_t t) const {
-  return {pairValues(s, t).data() + schema.featureCount() + 1, cached_kernels};
+  return {cache.derived(cachedRow(s), t), cached_kernels};
 }
 
 void Learner::Impl::fillRow(std::size_t s, double* row) const {
-  const std::size_t width = cache.attributes();
   for (std::size_t u = 0; u < slots.size(); ++u) {
-    if (alive[u] && u != s) computePair(s, u, row + u * width);
+    if (alive[u] && u != s) computePair(s, u, cache.values(row, u), cache.derived(row, u));
   }
 }
 
 void Learner::Impl::recomputeRow(std::size_t slot) {
   // Both measures are symmetric to the last bit, so each row holds what the other's would.
-  const std::size_t width = cache.attributes();
   double* own = cache.find(slot);
   if (own != nullptr) fillRow(slot, own);
   cache.forEachRow([&](std::size_t owner, double* row) {
     if (owner == slot || !alive[owner]) return;
     if (own != nullptr) {
-      std::copy_n(own + owner * width, width, row + slot * width);
+      std::copy_n(cache.values(own, owner), cache.attributes(), cache.values(row, slot));
+      std::copy_n(cache.derived(own, owner), cache.derived(), cache.derived(row, slot));
     } else {
-      computePair(owner, slot, row + slot * width);
+      computePair(owner, slot, cache.values(row, slot), cache.derived(row, slot));
     }
   });
 }

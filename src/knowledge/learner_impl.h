@@ -92,8 +92,11 @@ struct Learner::Impl {
   /// Where the hypotheses are scored: per hypothesis, witnessKernel() of the mean similarity of
   /// slots s and t in its features, cached with pairValues().
   std::span<const double> pairKernels(std::size_t s, std::size_t t) const;
-  /// Computes the per-attribute similarities of slots s and t into `out`.
-  void computePair(std::size_t s, std::size_t t, double* out) const;
+  /// Computes the per-attribute similarities of slots s and t into `out`, and the hypotheses'
+  /// kernels of the pair into `kernels`.
+  void computePair(std::size_t s, std::size_t t, double* out, double* kernels) const;
+  /// Slot s's row of the cache, filled now if it was not cached.
+  double* cachedRow(std::size_t s) const;
   /// Computes slot s's similarities to every living slot into `row`.
   void fillRow(std::size_t s, double* row) const;
   void emit(const Event& event);

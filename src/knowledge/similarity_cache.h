@@ -9,7 +9,11 @@ namespace hybridcat::knowledge::detail {
 
 /// Per-attribute similarities (the features, then experience) of a bounded number of category
 /// slots to every other slot: one row per cached slot. Weights are global and change often,
-/// so the unweighted values are kept and combined with the current weights on demand.
+/// so the unweighted values are kept and combined with the current weights on demand. Each pair
+/// may also keep a number of derived values (the hypotheses' kernels of D46); a row holds every
+/// pair's similarities first and their derived values after them, so that the scans that read
+/// only the similarities (the most similar category, the votes) read memory no wider than they
+/// need.
 ///
 /// A step reads the rows of the few categories it touches. While every row fits in
 /// `budget_bytes`, every row is kept and none is computed twice, as with a matrix of every
@@ -21,10 +25,17 @@ class SimilarityCache {
  public:
   static constexpr std::size_t kMinRows = 64;
 
-  SimilarityCache(std::size_t attributes, std::size_t budget_bytes)
-      : attributes_(attributes), budget_bytes_(budget_bytes) {}
+  SimilarityCache(std::size_t attributes, std::size_t derived, std::size_t budget_bytes)
+      : attributes_(attributes), derived_(derived), budget_bytes_(budget_bytes) {}
 
   std::size_t attributes() const { return attributes_; }
+  std::size_t derived() const { return derived_; }
+  /// Where a row keeps the similarities of its slot to slot t.
+  double* values(double* row, std::size_t t) const { return row + t * attributes_; }
+  /// Where a row keeps the derived values of its slot and slot t.
+  double* derived(double* row, std::size_t t) const {
+    return row + capacity_ * attributes_ + t * derived_;
+  }
 
   /// Makes room for slots [0, slots) in every row; keeps the values of existing slots.
   /// Capacity grows by doubling, so a step that creates no category allocates nothing here.
@@ -32,8 +43,9 @@ class SimilarityCache {
     if (slots <= capacity_) return;
     std::size_t capacity = std::max<std::size_t>(capacity_ * 2, 16);
     while (capacity < slots) capacity *= 2;
+    const std::size_t old_capacity = capacity_;
     capacity_ = capacity;
-    max_rows_ = std::max(kMinRows, budget_bytes_ / (capacity_ * attributes_ * sizeof(double)));
+    max_rows_ = std::max(kMinRows, budget_bytes_ / (capacity_ * pairWidth() * sizeof(double)));
     row_of_slot_.resize(capacity_, kNone);
     last_slot_ = kNoOwner;
     if (rows_.size() > max_rows_) {
@@ -43,7 +55,15 @@ class SimilarityCache {
       std::fill(row_of_slot_.begin(), row_of_slot_.end(), kNone);
       return;
     }
-    for (Row& row : rows_) row.values.resize(capacity_ * attributes_, 0.0);
+    for (Row& row : rows_) {
+      row.values.resize(capacity_ * pairWidth(), 0.0);
+      // The derived values move up behind the longer run of similarities.
+      const auto from = row.values.begin() + static_cast<std::ptrdiff_t>(old_capacity * attributes_);
+      const auto count = static_cast<std::ptrdiff_t>(old_capacity * derived_);
+      std::copy_backward(from, from + count,
+                         row.values.begin() +
+                             static_cast<std::ptrdiff_t>(capacity_ * attributes_) + count);
+    }
   }
 
   /// The row of `slot`, or nullptr when it is not cached.
@@ -67,7 +87,7 @@ class SimilarityCache {
       spare_.pop_back();
     } else if (rows_.size() < max_rows_) {
       r = static_cast<std::uint32_t>(rows_.size());
-      rows_.push_back({std::vector<double>(capacity_ * attributes_, 0.0), 0, 0});
+      rows_.push_back({std::vector<double>(capacity_ * pairWidth(), 0.0), 0, 0});
     } else {
       r = 0;  // no spare row: every row has an owner
       for (std::uint32_t i = 1; i < rows_.size(); ++i) {
@@ -104,13 +124,16 @@ class SimilarityCache {
  private:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFU;
   static constexpr std::size_t kNoOwner = static_cast<std::size_t>(-1);
+  std::size_t pairWidth() const { return attributes_ + derived_; }
+
   struct Row {
-    std::vector<double> values;  // capacity_ x attributes_
+    std::vector<double> values;  // capacity_ x attributes_, then capacity_ x derived_
     std::size_t owner;
     std::uint64_t last_used;
   };
 
   std::size_t attributes_;
+  std::size_t derived_;
   std::size_t budget_bytes_;
   std::size_t max_rows_ = kMinRows;
   std::size_t capacity_ = 0;
