@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -83,7 +84,7 @@ std::size_t Learner::Impl::findFittingSlot(std::span<const double> values,
   std::size_t best = kNoSlot;
   double best_width = 0.0;
   for (std::size_t s = 0; s < slots.size(); ++s) {
-    if (!alive[s]) continue;
+    if (!alive[s] || outsideFitBox(s, values)) continue;
     const Category& category = slots[s];
     const auto fit = fittingVectors(category, schema, values, fit_vectors, any_combination);
     if (!fit) continue;
@@ -110,6 +111,37 @@ std::size_t Learner::Impl::findFittingSlot(std::span<const double> values,
     }
   }
   return best;
+}
+
+void Learner::Impl::updateFitBox(std::size_t slot) {
+  const std::size_t width = schema.valueCount();
+  if (fit_boxes.size() < slots.size() * 2 * width) fit_boxes.resize(slots.size() * 2 * width);
+  double* lower = fit_boxes.data() + slot * 2 * width;
+  double* upper = lower + width;
+  const Category& category = slots[slot];
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    const std::size_t offset = schema.offset(f);
+    for (std::size_t c = 0; c < schema.width(f); ++c) {
+      double low = std::numeric_limits<double>::infinity();
+      double high = -std::numeric_limits<double>::infinity();
+      for (const IntervalVector& vector : category.features[f]) {
+        low = std::min(low, vector.bounds[c].lower);
+        high = std::max(high, vector.bounds[c].upper);
+      }
+      lower[offset + c] = low;
+      upper[offset + c] = high;
+    }
+  }
+}
+
+bool Learner::Impl::outsideFitBox(std::size_t slot, std::span<const double> values) const {
+  const std::size_t width = values.size();
+  const double* lower = fit_boxes.data() + slot * 2 * width;
+  const double* upper = lower + width;
+  for (std::size_t i = 0; i < width; ++i) {
+    if (values[i] < lower[i] || values[i] > upper[i]) return true;
+  }
+  return false;
 }
 
 void Learner::Impl::countObject(std::size_t slot, std::span<const double> values) {
@@ -228,6 +260,7 @@ void Learner::Impl::fillRow(std::size_t s, double* row) const {
 }
 
 void Learner::Impl::recomputeRow(std::size_t slot) {
+  updateFitBox(slot);
   // Both measures are symmetric to the last bit, so each row holds what the other's would.
   double* own = cache.find(slot);
   if (own != nullptr) fillRow(slot, own);

@@ -73,6 +73,10 @@ struct Learner::Impl {
   std::vector<std::size_t> pending_vectors;  // per feature: vector the object was counted in
   // Scratch for the fit test, so that a step allocates nothing.
   mutable std::vector<std::uint32_t> fit_vectors;
+  /// Per slot, the smallest box that holds every interval vector of its category: the lower
+  /// bounds of every characteristic, then the upper ones. An object outside it fits none of the
+  /// category's vectors, which the fit test sees in one contiguous read (updateFitBox()).
+  std::vector<double> fit_boxes;
   std::vector<double> pending_values;
 
   // --- reporting and scratch space ---
@@ -102,6 +106,10 @@ struct Learner::Impl {
   void emit(const Event& event);
   void markDirty(std::size_t slot);
   std::size_t findFittingSlot(std::span<const double> values) const;
+  /// Recomputes slot's fit box from its category; whatever changes a category's vectors
+  /// recomputes its similarities too, and so calls this through recomputeRow().
+  void updateFitBox(std::size_t slot);
+  bool outsideFitBox(std::size_t slot, std::span<const double> values) const;
   std::size_t findFittingSlot(std::span<const double> values, bool any_combination) const;
   void countObject(std::size_t slot, std::span<const double> values);
   std::size_t createCategory(std::span<const double> values);

@@ -212,10 +212,23 @@ void runStream(const StreamSetup& setup, int steps, bool check, std::vector<Deci
   for (int step = 0; step < steps; ++step) {
     const int type = static_cast<int>(stream.uniformIndex(6));
     const auto object = drawObject(stream, type, setup.uncertain);
+    // Whether a known category admits the object, by the fit test alone: the learner then
+    // takes one of them rather than founding a category (its fit boxes only skip the others).
+    bool admitted = false;
+    if (check) {
+      std::vector<std::uint32_t> vectors(learner.schema().featureCount());
+      const bool any_combination = setup.options.fit_test == FitTest::JointFirst;
+      for (const CategoryId id : learner.categoryIds()) {
+        admitted |= fittingVectors(*learner.findCategory(id), learner.schema(), object, vectors,
+                                   any_combination)
+                        .has_value();
+      }
+    }
     const Decision decision = learner.perceive(object).value();
     decisions.push_back(decision);
     if (check) {
       ASSERT_TRUE(fits(*learner.findCategory(decision.category), learner.schema(), object));
+      ASSERT_EQ(decision.new_category, !admitted);
     }
     Reward reward = Reward::Neutral;
     if (setup.consistent_rewards) {
