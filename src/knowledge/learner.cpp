@@ -115,11 +115,19 @@ std::size_t Learner::Impl::findFittingSlot(std::span<const double> values,
 
 void Learner::Impl::updateFitBox(std::size_t slot) {
   const std::size_t width = schema.valueCount();
-  if (fit_boxes.size() < slots.size() * 2 * width) fit_boxes.resize(slots.size() * 2 * width);
+  const std::size_t features = schema.featureCount();
+  if (fit_boxes.size() < slots.size() * 2 * width) {
+    fit_boxes.resize(slots.size() * 2 * width);
+    single_vector.resize(slots.size() * features);
+  }
   double* lower = fit_boxes.data() + slot * 2 * width;
   double* upper = lower + width;
   const Category& category = slots[slot];
-  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+  for (std::size_t f = 0; f < features; ++f) {
+    // As featureSimilarity() takes its shortcut: one vector that holds every object.
+    const auto& vectors = category.features[f];
+    single_vector[slot * features + f] =
+        vectors.size() == 1 && vectors[0].count == category.objects;
     const std::size_t offset = schema.offset(f);
     for (std::size_t c = 0; c < schema.width(f); ++c) {
       double low = std::numeric_limits<double>::infinity();
@@ -212,7 +220,23 @@ void Learner::Impl::removeSlot(std::size_t slot) {
 void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out, double* kernels) const {
   const Category& a = slots[s];
   const Category& b = slots[t];
-  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+  const std::size_t features = schema.featureCount();
+  const std::size_t width = schema.valueCount();
+  const bool boxes_suffice = options.feature_similarity != FeatureSimilarity::Expected;
+  for (std::size_t f = 0; f < features; ++f) {
+    if (boxes_suffice && single_vector[s * features + f] && single_vector[t * features + f]) {
+      // 1 - Delta of the two vectors, summed in featureSimilarity()'s order, so the value is
+      // the same to the last bit, from memory the fit test reads anyway.
+      const double* lower_a = fit_boxes.data() + s * 2 * width;
+      const double* lower_b = fit_boxes.data() + t * 2 * width;
+      double distance = 0.0;
+      for (std::size_t c = schema.offset(f), end = c + schema.width(f); c < end; ++c) {
+        const Interval x{lower_a[c], lower_a[width + c]}, y{lower_b[c], lower_b[width + c]};
+        distance += x.gap(y);
+      }
+      out[f] = 1.0 - distance;
+      continue;
+    }
     out[f] = featureSimilarity(a.features[f], a.objects, b.features[f], b.objects,
                                options.feature_similarity);
   }

@@ -77,6 +77,9 @@ struct Learner::Impl {
   /// bounds of every characteristic, then the upper ones. An object outside it fits none of the
   /// category's vectors, which the fit test sees in one contiguous read (updateFitBox()).
   std::vector<double> fit_boxes;
+  /// Per slot and feature, 1 where the category has a single vector there: its box is then
+  /// that vector, and computePair() reads the feature's similarity from the boxes.
+  std::vector<char> single_vector;
   std::vector<double> pending_values;
 
   // --- reporting and scratch space ---
