@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hybridcat;
-  const std::string path = fuzz::writeInput(data, size, "kb.db");
+  const fuzz::InputFile file(data, size, "kb.db");
+  const std::string& path = file.path();
   {
     auto store = io::KnowledgeStore::open(path, io::StoreAccess::ReadOnly);
     if (store) {

@@ -4,8 +4,8 @@
 #include "hybridcat/io/labels_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = hybridcat::fuzz::writeInput(data, size, "labels.csv");
-  auto rows = hybridcat::io::readLabelsCsv(path);
+  const hybridcat::fuzz::InputFile file(data, size, "labels.csv");
+  auto rows = hybridcat::io::readLabelsCsv(file.path());
   if (rows) (void)hybridcat::io::objectOfRows(*rows);
   return 0;
 }

@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   // Through the file reader that classify and session use: any format OpenCV decodes, any
   // depth and channel count, then the library's checks.
-  auto image = vision::loadColorImage(fuzz::writeInput(data, size, "image"));
+  const fuzz::InputFile file(data, size, "image");
+  auto image = vision::loadColorImage(file.path());
   if (!image) return 0;
   auto percept = perception.perceive(*image, "fuzz image");
   if (!percept) return 0;
