@@ -58,11 +58,12 @@ class SimilarityCache {
     for (Row& row : rows_) {
       row.values.resize(capacity_ * pairWidth(), 0.0);
       // The derived values move up behind the longer run of similarities.
-      const auto from = row.values.begin() + static_cast<std::ptrdiff_t>(old_capacity * attributes_);
+      const auto from =
+          row.values.begin() + static_cast<std::ptrdiff_t>(old_capacity * attributes_);
       const auto count = static_cast<std::ptrdiff_t>(old_capacity * derived_);
-      std::copy_backward(from, from + count,
-                         row.values.begin() +
-                             static_cast<std::ptrdiff_t>(capacity_ * attributes_) + count);
+      const auto to = row.values.begin() + static_cast<std::ptrdiff_t>(capacity_ * attributes_);
+      std::copy_backward(from, from + count, to + count);
+      std::fill(from, to, 0.0);  // the new slots' similarities, as a new row has them
     }
   }
 
