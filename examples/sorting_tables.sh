@@ -54,6 +54,8 @@ options=(
   "--set weight_evidence=hypotheses"
   "--set volatility=ignore"
   "--set change_attention=weights"
+  "--set change_alternative=even-odds"
+  "--set untried_ties=uniform"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do

@@ -389,7 +389,23 @@ ActionId Learner::Impl::bestVotedUntried(std::size_t slot, bool& found) {
   for (ActionId a = 0; a < actions.size(); ++a) {
     if (eligible(a)) best = std::max(best, votes[a]);
   }
-  return uniformAction([&](ActionId a) { return eligible(a) && votes[a] == best; }, found);
+  auto least_failed = [&](ActionId a) { return eligible(a) && votes[a] == best; };
+  if (options.untried_ties == UntriedTies::Hypotheses && !unclaimed_left &&
+      scoresHypotheses(options)) {
+    // Every action is someone's, so the object is likelier one of a kind some category knows
+    // than a new one: the categories alike to it in some set of features, each set heard as
+    // well as it predicted so far, say which action it likely needs (D48).
+    tie_predictions.assign(actions.size(), 0.0);
+    double top = 0.0;
+    for (ActionId a = 0; a < actions.size(); ++a) {
+      if (!least_failed(a)) continue;
+      tie_predictions[a] = hypothesesPositive(slot, a);
+      top = std::max(top, tie_predictions[a]);
+    }
+    return uniformAction([&](ActionId a) { return least_failed(a) && tie_predictions[a] == top; },
+                         found);
+  }
+  return uniformAction(least_failed, found);
 }
 
 void Learner::Impl::tallyVotes(std::size_t slot) {

@@ -46,7 +46,7 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
   const int outcome = received == Experience::Positive ? 1 : -1;
   if (options.change_attention == ChangeAttention::Hypotheses) {
     // Each set of features predicts through the categories alike in it (witnessHypotheses()).
-    return believesChange(hypothesesPrediction());
+    return believesChange(hypothesesPrediction(), outcome);
   }
   // Every category with something to say about the action predicts the reward, saying as much
   // as it holds objects and as it is alike to the object in the learner's weighted features;
@@ -66,14 +66,22 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
     total += say;
     if (theirs == outcome) agree += say;
   }
-  return believesChange(predictionOf(agree, total));
+  return believesChange(predictionOf(agree, total), outcome);
 }
 
-bool Learner::Impl::believesChange(double prediction) {
-  // Had the world changed, the witnesses' experiences would say nothing and either reward
-  // would be as likely as without witnesses. The cumulative sum of the log likelihood ratio,
-  // restarted where it falls below 0, is the evidence that it changed since.
-  change_evidence = std::max(0.0, change_evidence + std::log(0.5 / prediction));
+bool Learner::Impl::believesChange(double prediction, int outcome) {
+  // Had the world changed, the witnesses' experiences would say nothing (D37). What the reward
+  // would then be: either as likely, or, as the witnesses read experiences (witnessOutcome()),
+  // positive for one action of all, any as likely (D47). The cumulative sum of the log
+  // likelihood ratio, restarted where it falls below 0, is the evidence that it changed since.
+  double changed = 0.5;
+  if (options.change_alternative == ChangeAlternative::OneRightAction) {
+    // With a single action every reward is positive in any world: it tells none apart.
+    if (actions.size() < 2) return false;
+    const double positive = 1.0 / static_cast<double>(actions.size());
+    changed = outcome > 0 ? positive : 1.0 - positive;
+  }
+  change_evidence = std::max(0.0, change_evidence + std::log(changed / prediction));
   const double hazard = options.change_hazard;
   return change_evidence > std::log((1.0 - hazard) / hazard);
 }

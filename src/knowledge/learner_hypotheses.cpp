@@ -1,7 +1,8 @@
 // Hypotheses about which features decide the action, each set of features scored by how well
 // the categories alike in it predicted every reward: with weight_evidence = hypotheses
 // (docs/algorithm.md, D36) the feature weights are the belief over them; with change_attention
-// = hypotheses (D46) the change evidence weighs the reward by their mixed prediction.
+// = hypotheses (D46) the change evidence weighs the reward by their mixed prediction; with
+// untried_ties = hypotheses (D48) rule 3 breaks its ties by it.
 
 #include <algorithm>
 #include <cmath>
@@ -51,7 +52,9 @@ bool Learner::Impl::scoresHypotheses(const LearnerOptions& chosen) {
   return chosen.weight_evidence == WeightEvidence::Hypotheses ||
          (chosen.world_change == WorldChange::ForgetAll &&
           chosen.change_detection == ChangeDetection::Surprise &&
-          chosen.change_attention == ChangeAttention::Hypotheses);
+          chosen.change_attention == ChangeAttention::Hypotheses) ||
+         (chosen.untried_choice == UntriedChoice::LeastFailed &&
+          chosen.untried_ties == UntriedTies::Hypotheses);
 }
 
 void Learner::Impl::witnessHypotheses(std::size_t slot, ActionId action, int outcome) {
@@ -92,6 +95,11 @@ double Learner::Impl::hypothesesPrediction() const {
     belief += posterior;
   }
   return mixture / belief;
+}
+
+double Learner::Impl::hypothesesPositive(std::size_t slot, ActionId action) {
+  witnessHypotheses(slot, action, 1);
+  return hypothesesPrediction();
 }
 
 void Learner::Impl::scoreHypotheses() {

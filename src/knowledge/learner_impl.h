@@ -86,7 +86,8 @@ struct Learner::Impl {
   std::vector<Event> events;
   std::function<void(const Event&)> listener;
   std::vector<std::pair<double, std::size_t>> ranking;
-  std::vector<double> votes;                               // evidence-vote: score per action
+  std::vector<double> votes;            // evidence-vote: score per action
+  std::vector<double> tie_predictions;  // untried_ties = hypotheses: per tied action
   std::vector<std::pair<double, std::size_t>> best_voter;  // per action: heaviest positive vote
 
   // learner.cpp: perception and action selection
@@ -160,9 +161,9 @@ struct Learner::Impl {
   /// Weighs the reward as evidence of a world change; true once the evidence suffices.
   /// With change_attention = hypotheses it reads witnessHypotheses()'s figures of the reward.
   bool detectsChange(std::size_t slot, ActionId action, Experience received);
-  /// Adds a reward that the witnesses gave `prediction` to the change evidence; true once the
-  /// evidence suffices.
-  bool believesChange(double prediction);
+  /// Adds a reward of `outcome` (+1, -1) that the witnesses gave `prediction` to the change
+  /// evidence; true once the evidence suffices.
+  bool believesChange(double prediction, int outcome);
 
   // learner_hypotheses.cpp: weight_evidence = hypotheses, change_attention = hypotheses
   std::vector<std::uint64_t> hypothesis_masks;               // the features each one says decide
@@ -182,6 +183,8 @@ struct Learner::Impl {
   void witnessHypotheses(std::size_t slot, ActionId action, int outcome);
   /// The probability of the witnessed outcome, mixed over the hypotheses by their scores.
   double hypothesesPrediction() const;
+  /// The same for a positive reward of `action` for the object in `slot` (untried_ties).
+  double hypothesesPositive(std::size_t slot, ActionId action);
   /// Adds the witnessed reward to every hypothesis's score and, with weight_evidence =
   /// hypotheses, shares the feature weights by the belief.
   void scoreHypotheses();

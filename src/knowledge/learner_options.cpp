@@ -27,6 +27,8 @@ constexpr EnumNames<UntriedChoice, 4> kUntriedChoiceNames{
       {UntriedChoice::UnclaimedFirst, "unclaimed-first"},
       {UntriedChoice::LeastFailed, "least-failed"},
       {UntriedChoice::EvidenceFirst, "evidence-first"}}}};
+constexpr EnumNames<UntriedTies, 2> kUntriedTiesNames{
+    "untried_ties", {{{UntriedTies::Uniform, "uniform"}, {UntriedTies::Hypotheses, "hypotheses"}}}};
 constexpr EnumNames<MergeAdaption, 2> kMergeAdaptionNames{
     "merge_adaption",
     {{{MergeAdaption::Always, "always"}, {MergeAdaption::Differing, "differing"}}}};
@@ -50,6 +52,10 @@ constexpr EnumNames<ChangeDetection, 2> kChangeDetectionNames{
 constexpr EnumNames<ChangeAttention, 2> kChangeAttentionNames{
     "change_attention",
     {{{ChangeAttention::Weights, "weights"}, {ChangeAttention::Hypotheses, "hypotheses"}}}};
+constexpr EnumNames<ChangeAlternative, 2> kChangeAlternativeNames{
+    "change_alternative",
+    {{{ChangeAlternative::EvenOdds, "even-odds"},
+      {ChangeAlternative::OneRightAction, "one-right-action"}}}};
 constexpr EnumNames<WorldChangeCategories, 2> kWorldChangeCategoriesNames{
     "world_change_categories",
     {{{WorldChangeCategories::Keep, "keep"}, {WorldChangeCategories::Restart, "restart"}}}};
@@ -149,6 +155,8 @@ std::string groupOf(std::string_view name) {
       {"merge_span", "merging"},
       {"volatility", "world changes"},
       {"volatile_after", "world changes"},
+      {"untried_ties", "action selection"},
+      {"change_alternative", "world changes"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -166,6 +174,8 @@ std::string actsOnlyWith(std::string_view name) {
       {"world_change_categories", "world_change=forget-all"},
       {"volatility", "world_change=forget-all"},
       {"volatile_after", "volatility=relearn"},
+      {"untried_ties", "untried_choice=least-failed"},
+      {"change_alternative", "change_detection=surprise"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -291,6 +301,14 @@ const std::vector<Accessor>& accessors() {
              kVolatilityNames, &LearnerOptions::volatility),
       numeric("volatile_after", "relearn: the noticed world changes that make a world volatile",
               1.0, 1e9, &LearnerOptions::volatile_after),
+      choice("untried_ties",
+             "least-failed: how rule 3 chooses among equally failed actions once every action "
+             "is claimed: uniformly, or by the hypotheses' probability of a positive reward",
+             kUntriedTiesNames, &LearnerOptions::untried_ties),
+      choice("change_alternative",
+             "surprise: what a reward would be had the world changed: either as likely, or "
+             "positive for one action in all",
+             kChangeAlternativeNames, &LearnerOptions::change_alternative),
   };
   return table;
 }
@@ -319,6 +337,7 @@ const EnumNames<DistinctPositives, 2>& enumNames(DistinctPositives) {
   return kDistinctPositivesNames;
 }
 const EnumNames<UntriedChoice, 4>& enumNames(UntriedChoice) { return kUntriedChoiceNames; }
+const EnumNames<UntriedTies, 2>& enumNames(UntriedTies) { return kUntriedTiesNames; }
 const EnumNames<MergeAdaption, 2>& enumNames(MergeAdaption) { return kMergeAdaptionNames; }
 const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom) { return kAnalogyFromNames; }
 const EnumNames<Contradiction, 3>& enumNames(Contradiction) { return kContradictionNames; }
@@ -329,6 +348,9 @@ const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights) {
 const EnumNames<WeightEvidence, 3>& enumNames(WeightEvidence) { return kWeightEvidenceNames; }
 const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection) { return kChangeDetectionNames; }
 const EnumNames<ChangeAttention, 2>& enumNames(ChangeAttention) { return kChangeAttentionNames; }
+const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative) {
+  return kChangeAlternativeNames;
+}
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
@@ -351,6 +373,7 @@ std::string_view toString(SharedNegative value) { return kSharedNegativeNames.na
 std::string_view toString(DistinctPositives value) { return kDistinctPositivesNames.name(value); }
 std::string_view toString(MergeConflict value) { return kMergeConflictNames.name(value); }
 std::string_view toString(UntriedChoice value) { return kUntriedChoiceNames.name(value); }
+std::string_view toString(UntriedTies value) { return kUntriedTiesNames.name(value); }
 std::string_view toString(MergeAdaption value) { return kMergeAdaptionNames.name(value); }
 std::string_view toString(AnalogyFrom value) { return kAnalogyFromNames.name(value); }
 std::string_view toString(Contradiction value) { return kContradictionNames.name(value); }
@@ -358,6 +381,7 @@ std::string_view toString(WorldChange value) { return kWorldChangeNames.name(val
 std::string_view toString(WeightEvidence value) { return kWeightEvidenceNames.name(value); }
 std::string_view toString(ChangeDetection value) { return kChangeDetectionNames.name(value); }
 std::string_view toString(ChangeAttention value) { return kChangeAttentionNames.name(value); }
+std::string_view toString(ChangeAlternative value) { return kChangeAlternativeNames.name(value); }
 std::string_view toString(WorldChangeCategories value) {
   return kWorldChangeCategoriesNames.name(value);
 }
@@ -386,6 +410,8 @@ LearnerOptions LearnerOptions::reference() {
   options.theta_mn = 1.0;
   options.change_detection = ChangeDetection::Contradiction;
   options.change_attention = ChangeAttention::Weights;
+  options.change_alternative = ChangeAlternative::EvenOdds;
+  options.untried_ties = UntriedTies::Uniform;
   options.world_change_categories = WorldChangeCategories::Keep;
   options.merge_check = MergeCheck::AllPairs;
   options.merge_span = MergeSpan::AnyFeatures;

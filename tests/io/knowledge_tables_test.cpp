@@ -282,6 +282,7 @@ LearnerOptions drawnOptions(Rng& rng) {
   options.world_change_categories = static_cast<WorldChangeCategories>(rng.uniformIndex(2));
   options.change_hazard = rng.bernoulli(0.5) ? 0.01 : 0.3;
   options.change_attention = static_cast<ChangeAttention>(rng.uniformIndex(2));
+  options.untried_ties = static_cast<UntriedTies>(rng.uniformIndex(2));
   options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
   options.merge_evidence = static_cast<MergeEvidence>(rng.uniformIndex(4));
   return options;

@@ -1,10 +1,11 @@
 // The options by which hybridcat's default goes beyond the paper's text (docs/algorithm.md,
-// D20-D22, D40, D41, D44), each against the literal reading or the one it refines.
+// D20-D22, D40, D41, D44, D48), each against the literal reading or the one it refines.
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
+#include "card_objects.h"
 #include "hybridcat/knowledge/learner.h"
 #include "sorting_objects.h"
 
@@ -126,6 +127,54 @@ TEST(UntriedChoice, EvidenceFirstWeighsFailuresBeforeTheUnclaimed) {
     EXPECT_EQ(evidence_first.action, kFruitBasket) << "seed " << seed;
     EXPECT_NE(decide(UntriedChoice::LeastFailed, seed).action, kFruitBasket) << "seed " << seed;
   }
+}
+
+// The card-sorting world with its key cards shown: every pile is claimed, and a card that
+// shares one feature with each of three key cards is too unlike any for an analogy (-0.25).
+// A uniform tie sends it anywhere, the fourth pile included, which nothing it shares names.
+// With the hypotheses (D48), each feature heard alone names a pile for it, and the fourth
+// pile, which each of them rules out, is never taken; once color has predicted the rewards of
+// a few cards, the card goes to the pile of its color.
+TEST(UntriedTies, HypothesesSendAnUnlikeCardWhereAFeatureItSharesPoints) {
+  auto keyCards = [](LearnerOptions options, std::uint64_t seed) {
+    Learner learner = Learner::create(cardSchema(), cardPiles(), options, seed).value();
+    for (std::size_t pile = 0; pile < 4; ++pile) {
+      Decision d = learner.perceive(card(pile, pile, pile)).value();
+      d.action = pile;
+      EXPECT_TRUE(learner.reward(d, Reward::Positive).ok());
+    }
+    return learner;
+  };
+  const std::vector<double> probe = card(0, 1, 2);  // key card 1's color, 2's form, 3's number
+  int fourth_pile_when_uniform = 0, by_color_when_uniform = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    for (const auto ties : {UntriedTies::Uniform, UntriedTies::Hypotheses}) {
+      LearnerOptions options = LearnerOptions::defaults();
+      options.untried_ties = ties;
+      options.theta_mc = 1.0;  // no merges
+      Learner learner = keyCards(options, seed);
+      const Decision first = learner.perceive(probe).value();
+      EXPECT_EQ(first.rule, SelectionRule::Untried);
+      // Cards sorted by color, of four symbols, that share at most one feature with the probe.
+      for (std::size_t i = 0; i < 12; ++i) {
+        const std::size_t color = i % 4, form = (i / 4 + color + 2) % 4;
+        Decision d = learner.perceive(card(color, form, 3)).value();
+        d.action = color;
+        ASSERT_TRUE(learner.reward(d, Reward::Positive).ok());
+      }
+      const Decision later = learner.perceive(probe).value();
+      EXPECT_EQ(later.rule, SelectionRule::Untried) << "seed " << seed;
+      if (ties == UntriedTies::Hypotheses) {
+        EXPECT_NE(first.action, 3u) << "seed " << seed;
+        EXPECT_EQ(later.action, 0u) << "seed " << seed;
+      } else {
+        fourth_pile_when_uniform += first.action == 3;
+        by_color_when_uniform += later.action == 0;
+      }
+    }
+  }
+  EXPECT_GT(fourth_pile_when_uniform, 0);
+  EXPECT_LT(by_color_when_uniform, 30);
 }
 
 // A red apple and a green block, both rewarded for the basket, differ in color and shape:

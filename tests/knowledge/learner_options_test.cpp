@@ -80,7 +80,7 @@ TEST(Parameters, BadValuesLeaveOptionsUnchanged) {
 
 TEST(Parameters, RegistryListsEveryOption) {
   const auto& parameters = learnerParameters();
-  ASSERT_EQ(parameters.size(), 30u);
+  ASSERT_EQ(parameters.size(), 32u);
   EXPECT_EQ(parameters[0].name, "rho_ra");
   for (const auto& p : parameters) {
     EXPECT_TRUE(getParameter(LearnerOptions{}, p.name).ok()) << p.name;
@@ -109,6 +109,11 @@ TEST(Parameters, WorldChangeOptionsActOnlyWhereAChangeForgets) {
       applyAssignments(defaults, {"change_detection=contradiction", "change_attention=weights"})
           .ok());
   EXPECT_EQ(defaults.change_attention, ChangeAttention::Hypotheses);
+  EXPECT_FALSE(
+      applyAssignments(defaults, {"change_detection=contradiction", "change_alternative=even-odds"})
+          .ok());
+  EXPECT_FALSE(
+      applyAssignments(defaults, {"untried_choice=unclaimed-first", "untried_ties=uniform"}).ok());
   ASSERT_TRUE(applyAssignments(defaults, {"change_attention=weights"}).ok());
   EXPECT_EQ(defaults.change_attention, ChangeAttention::Weights);
   EXPECT_FALSE(applyAssignments(defaults, {"change_attention=features"}).ok());

@@ -68,6 +68,8 @@ LearnerOptions randomOptions(Rng& rng) {
   options.analogy_rule = static_cast<AnalogyRule>(rng.uniformIndex(2));
   options.merge_check = static_cast<MergeCheck>(rng.uniformIndex(3));
   options.untried_choice = static_cast<UntriedChoice>(rng.uniformIndex(3));
+  options.untried_ties = static_cast<UntriedTies>(rng.uniformIndex(2));
+  options.change_alternative = static_cast<ChangeAlternative>(rng.uniformIndex(2));
   options.merge_span = static_cast<MergeSpan>(rng.uniformIndex(2));
   options.volatility = static_cast<Volatility>(rng.uniformIndex(2));
   options.volatile_after = static_cast<double>(1 + rng.uniformIndex(3));

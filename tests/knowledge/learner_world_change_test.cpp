@@ -9,6 +9,7 @@
 #include <array>
 #include <vector>
 
+#include "card_objects.h"
 #include "hybridcat/knowledge/learner.h"
 #include "sorting_objects.h"
 
@@ -149,22 +150,12 @@ TEST(ChangeDetection, SurpriseNoticesWhatAlikeCategoriesPredictedWrongly) {
 // every one, and the categories of the card's color predict its pile in full
 // (docs/algorithm.md, D46).
 TEST(ChangeDetection, HypothesesHearTheCategoriesAlikeInTheDecidingFeature) {
-  const Schema cards = Schema::create({{"color", {"red", "green", "yellow", "blue"}},
-                                       {"form", {"triangle", "star", "cross", "circle"}},
-                                       {"number", {"one", "two", "three", "four"}}})
-                           .value();
-  const ActionSet piles = ActionSet::create({"pile-1", "pile-2", "pile-3", "pile-4"}).value();
-  auto card = [](std::size_t color, std::size_t form, std::size_t number) {
-    std::vector<double> values(12, 0.0);
-    values[color] = values[4 + form] = values[8 + number] = 1.0;
-    return values;
-  };
   std::array<int, 2> failures{};
   for (const auto attention : {ChangeAttention::Weights, ChangeAttention::Hypotheses}) {
     LearnerOptions options = LearnerOptions::defaults();
     options.change_attention = attention;
     options.theta_mc = 1.0;  // no merges: every card keeps a category of its own
-    Learner learner = Learner::create(cards, piles, options, 7).value();
+    Learner learner = Learner::create(cardSchema(), cardPiles(), options, 7).value();
     // Each color with each form twice, each time with another number.
     for (std::size_t i = 0; i < 32; ++i) {
       const std::size_t color = i % 4, form = (i / 4 + color) % 4;
@@ -194,6 +185,47 @@ TEST(ChangeDetection, HypothesesHearTheCategoriesAlikeInTheDecidingFeature) {
   EXPECT_GT(failures[0], failures[1] + 2);
 }
 
+// After 32 cards sorted by color, form decides. The learner, unsure, tries piles the cards'
+// colors do not name, and their failures are what the color rule foretold. Had the rule
+// changed they would have been as likely: three piles in four are wrong for a card in any
+// world. Weighed against either reward as likely (even-odds), each such failure counts against
+// a change and hides it; weighed against one right pile (D47), it barely counts.
+TEST(ChangeDetection, AFailureTheOldRuleForetoldDoesNotHideAChange) {
+  std::array<int, 2> rewards_to_notice{};
+  for (const auto alternative : {ChangeAlternative::EvenOdds, ChangeAlternative::OneRightAction}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.change_alternative = alternative;
+    options.theta_mc = 1.0;  // no merges: every card keeps a category of its own
+    Learner learner = Learner::create(cardSchema(), cardPiles(), options, 7).value();
+    for (std::size_t i = 0; i < 32; ++i) {
+      const std::size_t color = i % 4, form = (i / 4 + color) % 4;
+      const std::size_t number = (i / 4 + 2 * color + 1 + i / 16) % 4;
+      Decision d = learner.perceive(card(color, form, number)).value();
+      d.action = color;
+      ASSERT_TRUE(learner.reward(d, Reward::Positive).ok());
+    }
+    ASSERT_EQ(learner.state().change_evidence, 0.0);
+    int& rewards = rewards_to_notice[alternative == ChangeAlternative::OneRightAction];
+    bool changed = false;
+    for (std::size_t i = 0; i < 12 && !changed; ++i) {
+      const std::size_t color = i % 4, form = (color + 1 + i / 4) % 4,
+                        number = (2 * color + i / 4) % 4;
+      Decision d = learner.perceive(card(color, form, number)).value();
+      // Every other card goes to its color's pile, the others to a pile neither its color
+      // nor its form names; both fail.
+      const bool by_color = i % 2 == 0;
+      d.action = by_color ? color : (color + 2) % 4 == form ? (color + 3) % 4 : (color + 2) % 4;
+      ASSERT_TRUE(learner.reward(d, Reward::Negative).ok());
+      ++rewards;
+      changed = countEvents(learner, Event::Kind::WorldChanged) > 0;
+    }
+    if (alternative == ChangeAlternative::OneRightAction) {
+      EXPECT_TRUE(changed);
+    }
+  }
+  EXPECT_LT(rewards_to_notice[1], rewards_to_notice[0]);
+}
+
 TEST(ChangeDetection, ConfirmedPredictionsRaiseNoAlarm) {
   const Learner trained = trainedApplesAndBlocks(LearnerOptions::defaults());
   Learner learner = trained;
@@ -208,6 +240,7 @@ TEST(ChangeDetection, ConfirmedPredictionsRaiseNoAlarm) {
 TEST(ChangeDetection, ContradictionReadingKeepsNoEvidence) {
   LearnerOptions options = LearnerOptions::defaults();
   options.change_detection = ChangeDetection::Contradiction;
+  options.untried_ties = UntriedTies::Uniform;  // which scores the hypotheses too
   const Learner learner = trainedApplesAndBlocks(options);
   const LearnerState state = learner.state();
   EXPECT_TRUE(state.hypothesis_scores.empty());

@@ -57,6 +57,16 @@ enum class UntriedChoice {
                    ///< guess that an unlike object needs an action no one needs (D44)
 };
 
+/// With untried_choice = least-failed: how rule 3 chooses among equally failed actions once
+/// every action is claimed by some category (docs/algorithm.md, D48).
+enum class UntriedTies {
+  Uniform,     ///< uniformly
+  Hypotheses,  ///< those to which the hypotheses about which features decide (D36, scored as
+               ///< D46 scores them) give the highest probability of a positive reward, mixed
+               ///< over the hypotheses by their scores: the categories alike to the object in
+               ///< some set of features still say where it goes when none is alike in all
+};
+
 /// What a positive reward against a kept negative (or the reverse) does.
 enum class Contradiction {
   Split,               ///< split the object off into a new category, as the paper says
@@ -100,6 +110,15 @@ enum class ChangeAttention {
   Hypotheses,  ///< in each set of features that might decide, each set predicting as well as it
                ///< predicted the rewards so far (the posterior mixture over the sets, scored as
                ///< weight_evidence = hypotheses scores them); the weights stay the paper's
+};
+
+/// With change_detection = surprise: what the reward would have been had the world changed,
+/// against which the witnesses' prediction is weighed (docs/algorithm.md, D47).
+enum class ChangeAlternative {
+  EvenOdds,        ///< either reward as likely (D37)
+  OneRightAction,  ///< one action right for the object, any of them as likely: a positive
+                   ///< reward 1 / |actions|, a negative one the rest, so that a guess's failure
+                   ///< which the old rule foresaw does not count as evidence against a change
 };
 
 /// What a world change (see WorldChange) does to the categories themselves.
@@ -244,6 +263,7 @@ const EnumNames<FitTieRule, 3>& enumNames(FitTieRule);
 const EnumNames<SharedNegative, 2>& enumNames(SharedNegative);
 const EnumNames<DistinctPositives, 2>& enumNames(DistinctPositives);
 const EnumNames<UntriedChoice, 4>& enumNames(UntriedChoice);
+const EnumNames<UntriedTies, 2>& enumNames(UntriedTies);
 const EnumNames<MergeAdaption, 2>& enumNames(MergeAdaption);
 const EnumNames<AnalogyFrom, 2>& enumNames(AnalogyFrom);
 const EnumNames<Contradiction, 3>& enumNames(Contradiction);
@@ -251,6 +271,7 @@ const EnumNames<WorldChange, 2>& enumNames(WorldChange);
 const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights);
 const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection);
 const EnumNames<ChangeAttention, 2>& enumNames(ChangeAttention);
+const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
@@ -270,6 +291,7 @@ std::string_view toString(AnalogyFrom value);
 std::string_view toString(Contradiction value);
 std::string_view toString(WorldChange value);
 std::string_view toString(UntriedChoice value);
+std::string_view toString(UntriedTies value);
 std::string_view toString(SharedNegative value);
 std::string_view toString(DistinctPositives value);
 std::string_view toString(MergeConflict value);
@@ -277,6 +299,7 @@ std::string_view toString(WeightEvidence value);
 std::string_view toString(WorldChangeWeights value);
 std::string_view toString(ChangeDetection value);
 std::string_view toString(ChangeAttention value);
+std::string_view toString(ChangeAlternative value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
@@ -304,6 +327,7 @@ struct LearnerOptions {
 
   // Action selection: rules 2 and 3 (paper: Action selection).
   UntriedChoice untried_choice = UntriedChoice::LeastFailed;
+  UntriedTies untried_ties = UntriedTies::Hypotheses;
   AnalogyFrom analogy_from = AnalogyFrom::NonNegative;
   AnalogyRule analogy_rule = AnalogyRule::EvidenceVote;
   /// With analogy_rule = evidence-vote: how sharply the vote favours the most similar
@@ -334,10 +358,10 @@ struct LearnerOptions {
   WeightEvidence weight_evidence = WeightEvidence::PaperCases;
 
   // World changes: a reward against the kept one, what marks the world as changed, and what a
-  // change does (docs/algorithm.md, D23-D29, D37, D38, D43). Every option after world_change
-  // acts only with world_change = forget-all (change_hazard and change_attention also need
-  // change_detection = surprise, volatile_after volatility = relearn); applyAssignments() refuses
-  // it otherwise.
+  // change does (docs/algorithm.md, D23-D29, D37, D38, D43, D47). Every option after
+  // world_change acts only with world_change = forget-all (change_hazard, change_attention and
+  // change_alternative also need change_detection = surprise, volatile_after volatility =
+  // relearn); applyAssignments() refuses it otherwise.
   Contradiction contradiction = Contradiction::OverwriteRepeated;
   WorldChange world_change = WorldChange::ForgetAll;
   /// theta_wc: with world_change = forget-all, a reward that contradicts the experience rule 2
@@ -352,6 +376,7 @@ struct LearnerOptions {
   /// (1 - change_hazard) / change_hazard; in (0, 0.5].
   double change_hazard = 0.01;
   ChangeAttention change_attention = ChangeAttention::Hypotheses;
+  ChangeAlternative change_alternative = ChangeAlternative::OneRightAction;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   Volatility volatility = Volatility::Relearn;
   /// With volatility = relearn: how many noticed world changes make a world volatile. One
