@@ -165,7 +165,7 @@ struct Learner::Impl {
   /// evidence; true once the evidence suffices.
   bool believesChange(double prediction, int outcome);
 
-  // learner_hypotheses.cpp: weight_evidence = hypotheses, change_attention = hypotheses
+  // learner_hypotheses.cpp: weight_evidence, change_attention and untried_ties = hypotheses
   std::vector<std::uint64_t> hypothesis_masks;               // the features each one says decide
   std::vector<std::vector<std::size_t>> hypothesis_members;  // the same, as feature indices
   std::vector<std::size_t> single_hypothesis;  // per feature, the hypothesis of it alone

@@ -91,11 +91,15 @@ TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
   json["options"].erase("feature_similarity");
   json["options"].erase("merge_evidence");
   json["options"].erase("change_attention");  // as in every file written before it existed
+  json["options"].erase("change_alternative");
+  json["options"].erase("untried_ties");
   auto back = knowledgeFromJson(json);
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(back->options.feature_similarity, FeatureSimilarity::Paper);
   EXPECT_EQ(back->options.merge_evidence, MergeEvidence::Similarity);
   EXPECT_EQ(back->options.change_attention, ChangeAttention::Weights);
+  EXPECT_EQ(back->options.change_alternative, ChangeAlternative::EvenOdds);
+  EXPECT_EQ(back->options.untried_ties, UntriedTies::Uniform);
 }
 
 TEST(KnowledgeJson, OptionsAreNumbersAndNamesAndVersionOneStringsStillRead) {
