@@ -184,7 +184,10 @@ Status checkEncodedImage(std::string_view bytes, std::string_view name) {
   std::optional<Size> declared;
   if (startsWith(bytes, "\xFF\xD8\xFF")) {
     declared = jpegSize(bytes);
-  } else if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '6') {
+  } else if (bytes.size() >= 3 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '6' &&
+             std::isspace(static_cast<unsigned char>(bytes[2]))) {
+    // White space after the magic, as OpenCV's PNM reader asks: bytes it declines go on to
+    // the other decoders it has, DICOM's among them, which trusts what it reads.
     declared = pnmSize(bytes);
   } else if (bytes.size() >= 12 && startsWith(bytes, "RIFF") && bytes.substr(8, 4) == "WEBP") {
     declared = webpSize(bytes);

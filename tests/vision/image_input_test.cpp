@@ -84,6 +84,16 @@ TEST(CheckEncodedImage, OnlyEverydayFormatsAndNoGiganticHeaders) {
   EXPECT_EQ(hdr.error().code, ErrorCode::ParseError);
   EXPECT_NE(hdr.error().message.find("a.hdr: not a PNG, JPEG, BMP, TIFF, WebP or PNM image"),
             std::string::npos);
+  // Found by fuzz/fuzz_perception: "P3" without white space after it is no PNM to OpenCV, whose
+  // DICOM reader then took the bytes for its signature at offset 128 and aborted in an assertion
+  // (fuzz/corpus/perception/pnm-magic-then-dicom.bin).
+  std::string dicom = "P36666666" + std::string(119, '\xff') + "DICM";
+  const auto not_pnm = checkEncodedImage(dicom, "a.pnm");
+  ASSERT_FALSE(not_pnm.ok());
+  EXPECT_EQ(not_pnm.error().code, ErrorCode::ParseError);
+  const auto dicom_file = scratch("dicom.pnm");
+  std::ofstream(dicom_file, std::ios::binary) << dicom;
+  EXPECT_FALSE(loadColorImage(dicom_file.string()).ok());
   // A PNG whose header declares 40000 x 40000 pixels is refused before it is decoded.
   const std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x9c\x40\0\0\x9c\x40\x08\x02", 26);
   const auto huge = checkEncodedImage(png, "huge.png");
