@@ -181,6 +181,11 @@ std::optional<Size> tiffSize(std::string_view bytes) {
 
 Status checkEncodedImage(std::string_view bytes, std::string_view name) {
   const std::string where = std::string(name) + ": ";
+  // OpenCV hands bytes that the reader of their format declines to its other readers; DICOM's
+  // (GDCM) takes any with its signature at offset 128 and aborts on what it cannot parse.
+  if (bytes.size() >= 132 && bytes.substr(128, 4) == "DICM") {
+    return Error{ErrorCode::ParseError, where + "not a PNG, JPEG, BMP, TIFF, WebP or PNM image"};
+  }
   std::optional<Size> declared;
   if (startsWith(bytes, "\xFF\xD8\xFF")) {
     declared = jpegSize(bytes);

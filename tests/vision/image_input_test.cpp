@@ -94,6 +94,10 @@ TEST(CheckEncodedImage, OnlyEverydayFormatsAndNoGiganticHeaders) {
   const auto dicom_file = scratch("dicom.pnm");
   std::ofstream(dicom_file, std::ios::binary) << dicom;
   EXPECT_FALSE(loadColorImage(dicom_file.string()).ok());
+  // The same signature after a WebP's RIFF header, which OpenCV's WebP reader declines
+  // (fuzz/corpus/perception/webp-header-then-dicom.bin).
+  std::string webp = std::string("RIFF\x10\0\0\0WEBPVP8X", 16) + std::string(112, '\xff') + "DICM";
+  EXPECT_FALSE(checkEncodedImage(webp, "a.webp").ok());
   // A PNG whose header declares 40000 x 40000 pixels is refused before it is decoded.
   const std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x9c\x40\0\0\x9c\x40\x08\x02", 26);
   const auto huge = checkEncodedImage(png, "huge.png");
