@@ -56,6 +56,8 @@ options=(
   "--set change_attention=weights"
   "--set change_alternative=even-odds"
   "--set untried_ties=uniform"
+  "--set witness_prior=even"
+  "--set volatile_hazard=0"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do

@@ -231,6 +231,7 @@ json knowledgeToJson(const LearnerState& state) {
   if (!state.hypothesis_scores.empty()) out["hypothesis_scores"] = state.hypothesis_scores;
   if (state.change_evidence != 0.0) out["change_evidence"] = state.change_evidence;
   if (state.world_changes != 0) out["world_changes"] = state.world_changes;
+  if (state.volatility_evidence != 0.0) out["volatility_evidence"] = state.volatility_evidence;
   return out;
 }
 
@@ -276,6 +277,7 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
       state.hypothesis_scores = found->get<std::vector<double>>();
     }
     state.change_evidence = j.value("change_evidence", 0.0);
+    state.volatility_evidence = j.value("volatility_evidence", 0.0);
     if (const auto found = j.find("world_changes"); found != j.end()) {
       if (!found->is_number_unsigned()) {
         return bad("world_changes is " + found->dump() + ", not a whole number >= 0");

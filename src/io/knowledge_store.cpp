@@ -30,7 +30,8 @@ constexpr const char* kStoreFormat = "hybridcat-store";
 
 // Version 1 kept the knowledge as one JSON text in a table `knowledge`; version 2 keeps it in
 // the tables of knowledge_tables.h, written incrementally; version 3 adds the learner's count
-// of world changes, version 4 the categories' joints.
+// of world changes, version 4 the categories' joints, version 5 the learner's evidence of a
+// volatile world.
 constexpr const char* kMetaSql = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 )sql";
@@ -167,7 +168,8 @@ struct KnowledgeStore::Impl {
 
   // A version 2 store gets the world-change count (0: a version 2 learner never counted), a
   // version 2 or 3 store the categories' joints (none: the paper's fit test, which their
-  // learners used), in one transaction.
+  // learners used), one of version 4 or before the volatility evidence (0: its learner did not
+  // weigh it), in one transaction.
   Status migrateColumns(int from_version) {
     if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
     auto failed = [&](const Error& error) {
@@ -180,6 +182,8 @@ struct KnowledgeStore::Impl {
       sql += "ALTER TABLE learner ADD COLUMN world_changes INTEGER NOT NULL DEFAULT 0;";
     if (from_version < 4)
       sql += "ALTER TABLE categories ADD COLUMN joints TEXT NOT NULL DEFAULT '[]';";
+    if (from_version < 5)
+      sql += "ALTER TABLE learner ADD COLUMN volatility_evidence REAL NOT NULL DEFAULT 0;";
     if (auto s = execute(db, sql.c_str(), path); !s) return failed(s.error());
     Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");
     update.bind(1, std::to_string(kVersion));

@@ -101,7 +101,8 @@ const char* const kKnowledgeTablesSql = R"sql(
 CREATE TABLE learner (id INTEGER PRIMARY KEY CHECK (id = 1), step INTEGER NOT NULL,
                       next_id INTEGER NOT NULL, rng TEXT NOT NULL,
                       hypothesis_scores TEXT NOT NULL, change_evidence REAL NOT NULL,
-                      world_changes INTEGER NOT NULL DEFAULT 0);
+                      world_changes INTEGER NOT NULL DEFAULT 0,
+                      volatility_evidence REAL NOT NULL DEFAULT 0);
 CREATE TABLE options (name TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE weights (position INTEGER PRIMARY KEY, attribute TEXT NOT NULL UNIQUE,
                       value REAL NOT NULL);
@@ -124,13 +125,15 @@ Status writeLearnerRow(sqlite3* db,
                        const std::string& what) {
   Statement learner(db,
                     "INSERT OR REPLACE INTO learner (id, step, next_id, rng, hypothesis_scores, "
-                    "change_evidence, world_changes) VALUES (1, ?, ?, ?, ?, ?, ?)");
+                    "change_evidence, world_changes, volatility_evidence) "
+                    "VALUES (1, ?, ?, ?, ?, ?, ?, ?)");
   learner.bind(1, static_cast<std::int64_t>(state.step));
   learner.bind(2, static_cast<std::int64_t>(state.next_id));
   learner.bind(3, state.rng);
   learner.bind(4, json(state.hypothesis_scores).dump());
   learner.bindReal(5, state.change_evidence);
   learner.bind(6, static_cast<std::int64_t>(state.world_changes));
+  learner.bindReal(7, state.volatility_evidence);
   if (learner.step() != SQLITE_DONE) return failed(db, what);
   const auto names = weightNames(state.schema);
   Statement weight(db,
@@ -226,7 +229,8 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
   {
     const std::string sql =
         std::string("SELECT step, next_id, rng, hypothesis_scores, change_evidence, ") +
-        (store_version < 3 ? "0" : "world_changes") + " FROM learner WHERE id = 1";
+        (store_version < 3 ? "0" : "world_changes") + ", " +
+        (store_version < 5 ? "0.0" : "volatility_evidence") + " FROM learner WHERE id = 1";
     Statement learner(db, sql.c_str());
     if (!learner.prepared() || learner.step() != SQLITE_ROW) {
       return damaged(what, "no learner row");
@@ -244,6 +248,7 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
     }
     state.change_evidence = learner.real(4);
     state.world_changes = static_cast<std::uint64_t>(learner.integer(5));
+    state.volatility_evidence = learner.real(6);
   }
   {
     json options = json::object();

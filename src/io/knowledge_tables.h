@@ -44,7 +44,8 @@ Status syncTouchedCategories(sqlite3* db,
 
 /// Reads the state the tables hold; `header` gives the schema and actions. A table that does
 /// not hold a whole state is an InvalidInput naming what is wrong. A version 2 store, read as
-/// it is, has no world_changes column (`store_version` says which).
+/// it is, has no world_changes column, one of version 4 or before no volatility_evidence
+/// (`store_version` says which).
 Result<knowledge::LearnerState> readKnowledgeTables(sqlite3* db,
                                                     const knowledge::LearnerState& header,
                                                     const std::string& what,

@@ -29,12 +29,22 @@ Learner::Impl::Impl(Schema schema_in,
   events.reserve(64);
   initHypotheses();
   updatePlasticity();
+  // The learner's two readings of its supervisor: one who changes the rules at an object with
+  // probability change_hazard, one who does with volatile_hazard (D50). Every object that
+  // passes without a noticed change favours the first, every noticed change the second.
+  const double stable = options.change_hazard, changing = options.volatile_hazard;
+  weighs_volatility = options.volatility == Volatility::Relearn && changing > stable;
+  if (weighs_volatility) {
+    volatility_per_object = std::log((1.0 - changing) / (1.0 - stable));
+    volatility_per_change = std::log(changing / stable);
+  }
 }
 
 void Learner::Impl::updatePlasticity() {
   plasticity = {options.theta_mc, options.delta_aw, options.theta_wc, options.weight_evidence};
-  const bool volatile_world = options.volatility == Volatility::Relearn &&
-                              static_cast<double>(world_changes) >= options.volatile_after;
+  const bool volatile_world =
+      options.volatility == Volatility::Relearn &&
+      (static_cast<double>(world_changes) >= options.volatile_after || volatility_evidence > 0.0);
   if (!volatile_world) return;
   // relearning()'s values; a learner already more plastic keeps its own.
   const LearnerOptions relearning = LearnerOptions::relearning();
@@ -44,6 +54,12 @@ void Learner::Impl::updatePlasticity() {
   if (options.weight_evidence == WeightEvidence::PaperCases) {
     plasticity.weight_evidence = relearning.weight_evidence;
   }
+}
+
+void Learner::Impl::weighVolatility(bool changed) {
+  // Once the changes have shown a volatile world, it stays one, as after volatile_after.
+  if (!weighs_volatility || volatility_evidence > 0.0) return;
+  volatility_evidence += changed ? volatility_per_change : volatility_per_object;
 }
 
 std::size_t Learner::Impl::slotOf(CategoryId id) const {

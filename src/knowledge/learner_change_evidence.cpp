@@ -20,9 +20,23 @@ double Learner::Impl::witnessKernel(double similarity) {
   return std::exp((similarity - 1.0) / kWitnessTau);
 }
 
-double Learner::Impl::predictionOf(double agree, double total) {
-  // A half count on either outcome: with no witness, either reward is as likely.
-  return (agree + 0.5) / (total + 1.0);
+double Learner::Impl::predictionOf(double agree, double total, int outcome) const {
+  // One count, shared between the outcomes: with no witness, the reward is as likely as
+  // witness_prior says, and with `alternative` as likely as in a changed world (D49).
+  const double prior =
+      options.witness_prior == WitnessPrior::Alternative ? changedWorldChance(outcome) : 0.5;
+  return (agree + prior) / (total + 1.0);
+}
+
+double Learner::Impl::changedWorldChance(int outcome) const {
+  // Either as likely, or, as the witnesses read experiences (witnessOutcome()), positive for
+  // one action of all, any as likely (D47). A single action is right in any world; a
+  // negative reward of it is then as unforeseen as in the even reading.
+  if (options.change_alternative != ChangeAlternative::OneRightAction || actions.size() < 2) {
+    return 0.5;
+  }
+  const double positive = 1.0 / static_cast<double>(actions.size());
+  return outcome > 0 ? positive : 1.0 - positive;
 }
 
 int Learner::Impl::witnessOutcome(std::size_t t, ActionId action) const {
@@ -66,21 +80,18 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
     total += say;
     if (theirs == outcome) agree += say;
   }
-  return believesChange(predictionOf(agree, total), outcome);
+  return believesChange(predictionOf(agree, total, outcome), outcome);
 }
 
 bool Learner::Impl::believesChange(double prediction, int outcome) {
-  // Had the world changed, the witnesses' experiences would say nothing (D37). What the reward
-  // would then be: either as likely, or, as the witnesses read experiences (witnessOutcome()),
-  // positive for one action of all, any as likely (D47). The cumulative sum of the log
-  // likelihood ratio, restarted where it falls below 0, is the evidence that it changed since.
-  double changed = 0.5;
-  if (options.change_alternative == ChangeAlternative::OneRightAction) {
-    // With a single action every reward is positive in any world: it tells none apart.
-    if (actions.size() < 2) return false;
-    const double positive = 1.0 / static_cast<double>(actions.size());
-    changed = outcome > 0 ? positive : 1.0 - positive;
+  // Had the world changed, the witnesses' experiences would say nothing (D37), and the reward
+  // would be as changedWorldChance() says. The cumulative sum of the log likelihood ratio,
+  // restarted where it falls below 0, is the evidence that it changed since.
+  // With a single action every reward is positive in any world: it tells none apart.
+  if (options.change_alternative == ChangeAlternative::OneRightAction && actions.size() < 2) {
+    return false;
   }
+  const double changed = changedWorldChance(outcome);
   change_evidence = std::max(0.0, change_evidence + std::log(changed / prediction));
   const double hazard = options.change_hazard;
   return change_evidence > std::log((1.0 - hazard) / hazard);

@@ -46,6 +46,13 @@ struct Learner::Impl {
   // --- knowledge ---
   Rng rng;
   std::uint64_t world_changes = 0;  // noticed so far
+  /// With volatile_hazard: the log odds of a volatile world against a stable one (D50), frozen
+  /// once above 0.
+  double volatility_evidence = 0.0;
+  /// Weighs one more object, or with `changed` a noticed change, into volatility_evidence.
+  void weighVolatility(bool changed);
+  bool weighs_volatility = false;  // volatility = relearn, volatile_hazard > change_hazard
+  double volatility_per_object = 0.0, volatility_per_change = 0.0;  // log likelihood ratios
   Weights weights;
   std::uint64_t step = 0;
   CategoryId next_id = 1;
@@ -154,8 +161,11 @@ struct Learner::Impl {
   double change_evidence = 0.0;  // log odds that the world changed since the last change
   /// How much a witness at this similarity to the object says, in (0, 1].
   static double witnessKernel(double similarity);
-  /// The probability of an outcome that witnesses saying `agree` of `total` give it.
-  static double predictionOf(double agree, double total);
+  /// The probability of an `outcome` (+1, -1) that witnesses saying `agree` of `total` give it,
+  /// from a half count on the outcome as witness_prior says.
+  double predictionOf(double agree, double total, int outcome) const;
+  /// The probability of an `outcome` (+1, -1) had the world changed (change_alternative).
+  double changedWorldChance(int outcome) const;
   /// +1 or -1: what `t`'s experience says about `action`; 0 when it says nothing.
   int witnessOutcome(std::size_t t, ActionId action) const;
   /// Weighs the reward as evidence of a world change; true once the evidence suffices.
@@ -173,6 +183,7 @@ struct Learner::Impl {
   // Per hypothesis, the say of the witnesses that agree with the reward and of them all
   // (witnessHypotheses() fills them for the reward under way); scratch besides.
   std::vector<double> witness_agree, witness_total, feature_belief;
+  int witnessed_outcome = 1;  // the outcome witness_agree agrees with
   void initHypotheses();
   /// How many hypotheses a learner of `features` features weighs.
   static std::size_t hypothesisCount(std::size_t features);

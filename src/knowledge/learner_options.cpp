@@ -52,6 +52,8 @@ constexpr EnumNames<ChangeDetection, 2> kChangeDetectionNames{
 constexpr EnumNames<ChangeAttention, 2> kChangeAttentionNames{
     "change_attention",
     {{{ChangeAttention::Weights, "weights"}, {ChangeAttention::Hypotheses, "hypotheses"}}}};
+constexpr EnumNames<WitnessPrior, 2> kWitnessPriorNames{
+    "witness_prior", {{{WitnessPrior::Even, "even"}, {WitnessPrior::Alternative, "alternative"}}}};
 constexpr EnumNames<ChangeAlternative, 2> kChangeAlternativeNames{
     "change_alternative",
     {{{ChangeAlternative::EvenOdds, "even-odds"},
@@ -157,6 +159,8 @@ std::string groupOf(std::string_view name) {
       {"volatile_after", "world changes"},
       {"untried_ties", "action selection"},
       {"change_alternative", "world changes"},
+      {"witness_prior", "world changes"},
+      {"volatile_hazard", "world changes"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -176,6 +180,8 @@ std::string actsOnlyWith(std::string_view name) {
       {"volatile_after", "volatility=relearn"},
       {"untried_ties", "untried_choice=least-failed"},
       {"change_alternative", "change_detection=surprise"},
+      {"witness_prior", "change_detection=surprise"},
+      {"volatile_hazard", "volatility=relearn"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -309,6 +315,14 @@ const std::vector<Accessor>& accessors() {
              "surprise: what a reward would be had the world changed: either as likely, or "
              "positive for one action in all",
              kChangeAlternativeNames, &LearnerOptions::change_alternative),
+      choice("witness_prior",
+             "surprise: what the witnesses predict before any has a say: either reward as "
+             "likely, or as a changed world would make it (so that no witness, no evidence)",
+             kWitnessPriorNames, &LearnerOptions::witness_prior),
+      numeric("volatile_hazard",
+              "relearn: the chance of a change per object in a world whose rules keep "
+              "changing, weighed against change_hazard by the changes noticed (0: off)",
+              0.0, 0.5, &LearnerOptions::volatile_hazard),
   };
   return table;
 }
@@ -351,6 +365,7 @@ const EnumNames<ChangeAttention, 2>& enumNames(ChangeAttention) { return kChange
 const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative) {
   return kChangeAlternativeNames;
 }
+const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior) { return kWitnessPriorNames; }
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
@@ -382,6 +397,7 @@ std::string_view toString(WeightEvidence value) { return kWeightEvidenceNames.na
 std::string_view toString(ChangeDetection value) { return kChangeDetectionNames.name(value); }
 std::string_view toString(ChangeAttention value) { return kChangeAttentionNames.name(value); }
 std::string_view toString(ChangeAlternative value) { return kChangeAlternativeNames.name(value); }
+std::string_view toString(WitnessPrior value) { return kWitnessPriorNames.name(value); }
 std::string_view toString(WorldChangeCategories value) {
   return kWorldChangeCategoriesNames.name(value);
 }
@@ -411,6 +427,8 @@ LearnerOptions LearnerOptions::reference() {
   options.change_detection = ChangeDetection::Contradiction;
   options.change_attention = ChangeAttention::Weights;
   options.change_alternative = ChangeAlternative::EvenOdds;
+  options.witness_prior = WitnessPrior::Even;
+  options.volatile_hazard = 0.0;
   options.untried_ties = UntriedTies::Uniform;
   options.world_change_categories = WorldChangeCategories::Keep;
   options.merge_check = MergeCheck::AllPairs;

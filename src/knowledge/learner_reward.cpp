@@ -18,6 +18,7 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   const bool scored = scoresHypotheses(options) &&
                       (received == Experience::Positive || received == Experience::Negative);
   if (scored) witnessHypotheses(slot, action, received == Experience::Positive ? 1 : -1);
+  weighVolatility(false);  // the object; a change it shows weighs in forgetOtherExperiences()
   const bool world_changed = detectsChange(slot, action, received);
   // After a change the scores start again (forgetOtherExperiences()), this reward unscored.
   if (!world_changed && scored) scoreHypotheses();
@@ -134,6 +135,7 @@ void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness
   std::fill(hypothesis_scores.begin(), hypothesis_scores.end(), 0.0);
   change_evidence = 0.0;
   ++world_changes;
+  weighVolatility(true);
   updatePlasticity();
   emit({Event::Kind::WorldChanged, step, object_id, witness_id});
 }

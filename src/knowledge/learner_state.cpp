@@ -83,6 +83,7 @@ LearnerState Learner::stateWithoutCategories() const {
   }
   s.change_evidence = m.change_evidence;
   s.world_changes = m.world_changes;
+  s.volatility_evidence = m.volatility_evidence;
   return s;
 }
 
@@ -142,7 +143,11 @@ Result<Learner> Learner::fromState(LearnerState state) {
     return damaged("the change evidence must be finite and >= 0");
   }
   m.change_evidence = state.change_evidence;
+  if (!std::isfinite(state.volatility_evidence)) {
+    return damaged("the volatility evidence must be finite");
+  }
   m.world_changes = state.world_changes;
+  m.volatility_evidence = state.volatility_evidence;
   m.updatePlasticity();
   m.step = state.step;
   m.next_id = state.next_id;

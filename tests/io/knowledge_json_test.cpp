@@ -63,12 +63,15 @@ TEST(KnowledgeJson, ChangeEvidenceHypothesisScoresAndWorldChangesAreWrittenOnlyW
   EXPECT_FALSE(plain.contains("change_evidence"));
   EXPECT_FALSE(plain.contains("hypothesis_scores"));
   EXPECT_FALSE(plain.contains("world_changes"));
+  EXPECT_FALSE(plain.contains("volatility_evidence"));
   state.change_evidence = 1.25;
   state.hypothesis_scores = {-3.5, -1.0, -0.25};
   state.world_changes = 3;
+  state.volatility_evidence = -0.75;
   const auto scored = knowledgeToJson(state);
   EXPECT_EQ(scored.at("change_evidence"), 1.25);
   EXPECT_EQ(scored.at("world_changes"), 3);
+  EXPECT_EQ(scored.at("volatility_evidence"), -0.75);
   EXPECT_EQ(scored.at("hypothesis_scores").size(), 3u);
   auto back = knowledgeFromJson(scored);
   ASSERT_TRUE(back.ok()) << back.error().message;
@@ -78,6 +81,7 @@ TEST(KnowledgeJson, ChangeEvidenceHypothesisScoresAndWorldChangesAreWrittenOnlyW
   EXPECT_EQ(zero->change_evidence, 0.0);
   EXPECT_TRUE(zero->hypothesis_scores.empty());
   EXPECT_EQ(zero->world_changes, 0u);
+  EXPECT_EQ(zero->volatility_evidence, 0.0);
   auto negative = scored;
   negative["world_changes"] = -2;
   const auto refused = knowledgeFromJson(negative);
@@ -93,6 +97,8 @@ TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
   json["options"].erase("change_attention");  // as in every file written before it existed
   json["options"].erase("change_alternative");
   json["options"].erase("untried_ties");
+  json["options"].erase("witness_prior");
+  json["options"].erase("volatile_hazard");
   auto back = knowledgeFromJson(json);
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(back->options.feature_similarity, FeatureSimilarity::Paper);
@@ -100,6 +106,8 @@ TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
   EXPECT_EQ(back->options.change_attention, ChangeAttention::Weights);
   EXPECT_EQ(back->options.change_alternative, ChangeAlternative::EvenOdds);
   EXPECT_EQ(back->options.untried_ties, UntriedTies::Uniform);
+  EXPECT_EQ(back->options.witness_prior, WitnessPrior::Even);
+  EXPECT_EQ(back->options.volatile_hazard, 0.0);
 }
 
 TEST(KnowledgeJson, OptionsAreNumbersAndNamesAndVersionOneStringsStillRead) {

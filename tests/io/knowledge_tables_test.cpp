@@ -192,6 +192,7 @@ TEST(KnowledgeTables, AVersion2StoreGetsTheWorldChangeCountOnOpen) {
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(db,
                          "ALTER TABLE learner DROP COLUMN world_changes;"
+                         "ALTER TABLE learner DROP COLUMN volatility_evidence;"
                          "ALTER TABLE categories DROP COLUMN joints;"
                          "UPDATE meta SET value = '2' WHERE key = 'version';",
                          nullptr, nullptr, nullptr),
@@ -199,6 +200,7 @@ TEST(KnowledgeTables, AVersion2StoreGetsTheWorldChangeCountOnOpen) {
   sqlite3_close(db);
   LearnerState expected = learner.state();
   expected.world_changes = 0;
+  expected.volatility_evidence = 0.0;
   for (Category& c : expected.categories) c.joints.clear();
   {
     auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
@@ -229,11 +231,13 @@ TEST(KnowledgeTables, AVersion3StoreGetsTheJointsColumnOnOpen) {
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(db,
                          "ALTER TABLE categories DROP COLUMN joints;"
+                         "ALTER TABLE learner DROP COLUMN volatility_evidence;"
                          "UPDATE meta SET value = '3' WHERE key = 'version';",
                          nullptr, nullptr, nullptr),
             SQLITE_OK);
   sqlite3_close(db);
   LearnerState expected = learner.state();
+  expected.volatility_evidence = 0.0;
   for (Category& c : expected.categories) c.joints.clear();
   {
     auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
@@ -247,6 +251,41 @@ TEST(KnowledgeTables, AVersion3StoreGetsTheJointsColumnOnOpen) {
   EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
   EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM categories WHERE joints = '[]'"),
             static_cast<double>(expected.categories.size()));
+  fs::remove_all(dir);
+}
+
+// A learner that weighs how volatile its world is, as a version 4 store held it: without the
+// evidence, which it then weighs again from 0 (its prior odds).
+TEST(KnowledgeTables, AVersion4StoreGetsTheVolatilityEvidenceOnOpen) {
+  const fs::path dir = scratch("migrate4");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 40, 23, &store);
+  }
+  ASSERT_NE(learner.state().volatility_evidence, 0.0);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "ALTER TABLE learner DROP COLUMN volatility_evidence;"
+                         "UPDATE meta SET value = '4' WHERE key = 'version';",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  LearnerState expected = learner.state();
+  expected.volatility_evidence = 0.0;
+  {
+    auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->currentState(), expected);
+    EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), 4);
+  }
+  auto store = KnowledgeStore::open(path);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(store->currentState(), expected);
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  EXPECT_EQ(scalar(path, "SELECT volatility_evidence FROM learner"), 0.0);
   fs::remove_all(dir);
 }
 

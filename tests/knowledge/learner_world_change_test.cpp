@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "card_objects.h"
@@ -226,6 +227,47 @@ TEST(ChangeDetection, AFailureTheOldRuleForetoldDoesNotHideAChange) {
   EXPECT_LT(rewards_to_notice[1], rewards_to_notice[0]);
 }
 
+// Five bins, and objects that fail in one bin after another before any is rewarded: no
+// category has anything to say about where they go. With the witnesses' half count even (D37)
+// each failure is likelier as a changed world's (4 in 5) than as the witnesses' (1 in 2), and
+// the tenth of them is taken for a change of the rules that nobody has yet been taught. With
+// the half count as a changed world's (D49), no witness is no evidence.
+TEST(ChangeDetection, FailuresThatNoCategoryForetoldAreNoEvidence) {
+  const ActionSet bins =
+      ActionSet::create({"fruit-basket", "rubbish-bin", "red-box", "green-box", "yellow-box"})
+          .value();
+  struct Try {
+    SortingObject object;
+    ActionId bin;
+  };
+  // The first ten objects and bins of one five-actions stream in which the default noticed a
+  // change that had not happened.
+  const std::array<Try, 10> tries{{{kBrownApple, 3},
+                                   {kRedApple, 2},
+                                   {kRedBlock, 3},
+                                   {kBrownApple, 0},
+                                   {kRedBlock, 0},
+                                   {kRedBlock, 4},
+                                   {kGreenApple, 1},
+                                   {kGreenBlock, 2},
+                                   {kBrownApple, 4},
+                                   {kRedBlock, 1}}};
+  for (const auto prior : {WitnessPrior::Even, WitnessPrior::Alternative}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.witness_prior = prior;
+    Learner learner = Learner::create(Schema::sortingScenario(), bins, options, 7).value();
+    for (const Try& t : tries) {
+      Decision d = learner.perceive(t.object).value();
+      d.action = t.bin;
+      ASSERT_TRUE(learner.reward(d, Reward::Negative).ok());
+    }
+    EXPECT_EQ(learner.worldChanges(), prior == WitnessPrior::Even ? 1u : 0u);
+    if (prior == WitnessPrior::Alternative) {
+      EXPECT_EQ(learner.state().change_evidence, 0.0);
+    }
+  }
+}
+
 TEST(ChangeDetection, ConfirmedPredictionsRaiseNoAlarm) {
   const Learner trained = trainedApplesAndBlocks(LearnerOptions::defaults());
   Learner learner = trained;
@@ -366,11 +408,42 @@ TEST(Volatility, ASecondWorldChangeMakesTheLearnerRelearn) {
   }
 }
 
-TEST(Volatility, OneWorldChangeIsNotYetVolatile) {
+// D50: a change noticed at the second object shows a supervisor who changes the rules often;
+// without volatile_hazard only the count of volatile_after decides, and one change is not
+// enough.
+TEST(Volatility, AChangeSoonAfterTheStartShowsAVolatileWorld) {
+  for (const double volatile_hazard : {0.0, 0.05}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.volatile_hazard = volatile_hazard;
+    Learner learner = make(options);
+    act(learner, kRedBlock, kToyBox, Reward::Positive);
+    ASSERT_TRUE(act(learner, kRedBlock, kToyBox, Reward::Negative));
+    EXPECT_EQ(learner.worldChanges(), 1u);
+    if (volatile_hazard == 0.0) {
+      EXPECT_EQ(learner.activeOptions(), learner.options());
+      EXPECT_EQ(learner.state().volatility_evidence, 0.0);
+      continue;
+    }
+    // Two objects that favour a stable world a little, one change that favours a volatile one.
+    const double evidence = 2.0 * std::log(0.95 / 0.99) + std::log(0.05 / 0.01);
+    EXPECT_NEAR(learner.state().volatility_evidence, evidence, 1e-12);
+    EXPECT_EQ(learner.activeOptions().theta_mc, LearnerOptions::relearning().theta_mc);
+    // A volatile world stays one, however long its rules then hold.
+    for (int i = 0; i < 100; ++i) act(learner, kRedBlock, kToyBox, Reward::Positive);
+    EXPECT_EQ(learner.activeOptions().theta_mc, LearnerOptions::relearning().theta_mc);
+    EXPECT_NEAR(learner.state().volatility_evidence, evidence, 1e-12);
+  }
+}
+
+// One rearrangement after a long stable run: the objects before it outweigh the change.
+TEST(Volatility, OneChangeAfterALongStableRunIsNotYetVolatile) {
   Learner learner = make(LearnerOptions::defaults());
-  act(learner, kRedBlock, kToyBox, Reward::Positive);
-  ASSERT_TRUE(act(learner, kRedBlock, kToyBox, Reward::Negative));
-  EXPECT_EQ(learner.worldChanges(), 1u);
+  for (int i = 0; i < 60; ++i) act(learner, kRedBlock, kToyBox, Reward::Positive);
+  for (int i = 0; i < 10 && learner.worldChanges() == 0; ++i) {
+    act(learner, kRedBlock, kToyBox, Reward::Negative);
+  }
+  ASSERT_EQ(learner.worldChanges(), 1u);
+  EXPECT_LT(learner.state().volatility_evidence, 0.0);
   EXPECT_EQ(learner.activeOptions(), learner.options());
 }
 

@@ -38,7 +38,8 @@ struct WcstOptions {
 };
 
 void printTrace(const TestRecord& test, std::ostream& out) {
-  TextTable table({"card", "shown", "rule", "pile", "correct", "perseverative", "weights"});
+  TextTable table(
+      {"card", "shown", "rule", "pile", "correct", "perseverative", "change noticed", "weights"});
   for (std::size_t t = 0; t < test.trials.size(); ++t) {
     const Trial& trial = test.trials[t];
     std::string weights;
@@ -50,7 +51,8 @@ void printTrace(const TestRecord& test, std::ostream& out) {
     }
     table.addRow({std::to_string(t + 1), describe(trial.card), std::string(toString(trial.rule)),
                   std::to_string(trial.pile + 1), trial.correct ? "yes" : "no",
-                  test.score.perseverative[t] ? "yes" : "", weights});
+                  test.score.perseverative[t] ? "yes" : "",
+                  t < test.noticed_change.size() && test.noticed_change[t] ? "yes" : "", weights});
   }
   table.print(out);
 }

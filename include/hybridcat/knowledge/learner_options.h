@@ -121,6 +121,15 @@ enum class ChangeAlternative {
                    ///< which the old rule foresaw does not count as evidence against a change
 };
 
+/// With change_detection = surprise: what the witnesses predict before any of them has said
+/// anything, the half count their prediction starts from (docs/algorithm.md, D49).
+enum class WitnessPrior {
+  Even,         ///< either reward as likely (D37): with change_alternative = one-right-action
+                ///< every failure that no category foretold then counts as evidence of a change
+  Alternative,  ///< as change_alternative takes a changed world to make it: where no category
+                ///< has anything to say, the reward is as likely either way, and no evidence
+};
+
 /// What a world change (see WorldChange) does to the categories themselves.
 enum class WorldChangeCategories {
   Keep,     ///< they stay, without their experiences: how they grouped the objects remains
@@ -272,6 +281,7 @@ const EnumNames<WorldChangeWeights, 2>& enumNames(WorldChangeWeights);
 const EnumNames<ChangeDetection, 2>& enumNames(ChangeDetection);
 const EnumNames<ChangeAttention, 2>& enumNames(ChangeAttention);
 const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative);
+const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
@@ -300,6 +310,7 @@ std::string_view toString(WorldChangeWeights value);
 std::string_view toString(ChangeDetection value);
 std::string_view toString(ChangeAttention value);
 std::string_view toString(ChangeAlternative value);
+std::string_view toString(WitnessPrior value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
@@ -360,8 +371,9 @@ struct LearnerOptions {
   // World changes: a reward against the kept one, what marks the world as changed, and what a
   // change does (docs/algorithm.md, D23-D29, D37, D38, D43, D47). Every option after
   // world_change acts only with world_change = forget-all (change_hazard, change_attention and
-  // change_alternative also need change_detection = surprise, volatile_after volatility =
-  // relearn); applyAssignments() refuses it otherwise.
+  // change_alternative and witness_prior also need change_detection = surprise,
+  // volatile_after and volatile_hazard volatility = relearn); applyAssignments() refuses it
+  // otherwise.
   Contradiction contradiction = Contradiction::OverwriteRepeated;
   WorldChange world_change = WorldChange::ForgetAll;
   /// theta_wc: with world_change = forget-all, a reward that contradicts the experience rule 2
@@ -377,11 +389,18 @@ struct LearnerOptions {
   double change_hazard = 0.01;
   ChangeAttention change_attention = ChangeAttention::Hypotheses;
   ChangeAlternative change_alternative = ChangeAlternative::OneRightAction;
+  WitnessPrior witness_prior = WitnessPrior::Alternative;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   Volatility volatility = Volatility::Relearn;
   /// With volatility = relearn: how many noticed world changes make a world volatile. One
   /// change may be a single rearrangement; a second shows rules that keep changing. >= 1.
   double volatile_after = 2.0;
+  /// With volatility = relearn: the probability of a change per object in a world whose rules
+  /// keep changing. Each noticed change weighs log(volatile_hazard / change_hazard) for such a
+  /// world, each object log((1 - volatile_hazard) / (1 - change_hazard)) against it, and once
+  /// the sum exceeds 0 the world is volatile, as after volatile_after changes (D50). 0, or any
+  /// value not above change_hazard, leaves volatile_after alone to decide. In [0, 0.5].
+  double volatile_hazard = 0.05;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();

@@ -32,6 +32,9 @@ struct LearnerState {
   double change_evidence = 0.0;
   /// World changes noticed so far (volatility = relearn counts them).
   std::uint64_t world_changes = 0;
+  /// The log odds of a world whose rules keep changing against a stable one (volatile_hazard);
+  /// above 0 the world is volatile.
+  double volatility_evidence = 0.0;
 
   bool operator==(const LearnerState&) const = default;
 };

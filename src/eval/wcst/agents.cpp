@@ -34,13 +34,15 @@ class LearnerAgent : public Agent {
     auto summary = learner_.reward(
         decision_, correct ? knowledge::Reward::Positive : knowledge::Reward::Negative);
     if (!summary) return summary.error();
-    if (key_cards_ == KeyCards::Shown && worldChanged()) return showKeyCards();
+    noticed_change_ = worldChanged();
+    if (key_cards_ == KeyCards::Shown && noticed_change_) return showKeyCards();
     return Ok{};
   }
   std::vector<double> weights() const override {
     return {learner_.weights().begin(), learner_.weights().end()};
   }
   std::size_t categories() const override { return learner_.categoryCount(); }
+  bool noticedChange() const override { return noticed_change_; }
 
  private:
   bool worldChanged() const {
@@ -62,6 +64,7 @@ class LearnerAgent : public Agent {
 
   knowledge::Learner learner_;
   KeyCards key_cards_;
+  bool noticed_change_ = false;
   knowledge::Decision decision_;
 };
 

@@ -39,7 +39,10 @@ Result<TestRecord> runTest(const TestOptions& options, std::uint64_t seed) {
           *highest == weights[rule] &&
           std::count(weights.begin(), weights.begin() + kDimensionCount, *highest) == 1;
     }
-    if (options.keep_trials) record.weights.push_back(weights);
+    if (options.keep_trials) {
+      record.weights.push_back(weights);
+      record.noticed_change.push_back((*agent)->noticedChange() ? 1 : 0);
+    }
   }
   record.score = scoreTest(trials, options.protocol.run_length, options.protocol.categories);
   record.final_categories = (*agent)->categories();

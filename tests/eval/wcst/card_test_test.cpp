@@ -258,6 +258,24 @@ TEST(WcstTests, RelearningColorWeightIsHighestWhenTheFirstRuleIsComplete) {
   EXPECT_GT(at_change[0], at_change[2]);  // and above number
 }
 
+// The trace's "change noticed": one mark per card, none before the first rule change (the
+// rule is what the learner first learns), at least one after it, and none from an agent that
+// has no notion of a change.
+TEST(WcstTests, TheRecordMarksTheCardsAtWhichTheLearnerNoticedAChange) {
+  TestOptions options;
+  options.learner = knowledge::LearnerOptions::relearning();
+  const auto record = runTest(options, 3).value();
+  ASSERT_EQ(record.noticed_change.size(), record.trials.size());
+  const auto first = static_cast<std::ptrdiff_t>(record.score.trials_to_first_category.value());
+  const auto rule_change = record.noticed_change.begin() + first;
+  EXPECT_EQ(std::count(record.noticed_change.begin(), rule_change, 1), 0);
+  EXPECT_GT(std::count(rule_change, record.noticed_change.end(), 1), 0);
+  options.agent = AgentKind::Random;
+  const auto random = runTest(options, 3).value();
+  EXPECT_EQ(std::count(random.noticed_change.begin(), random.noticed_change.end(), 1), 0);
+  EXPECT_EQ(random.noticed_change.size(), random.trials.size());
+}
+
 // What the relearning configuration buys on the paper protocol, each piece measured against
 // the default with only identical cards merging (docs/results.md has the 1000-test figures).
 TEST(WcstTests, RelearningNeedsFarFewerCardsThanTheDefault) {

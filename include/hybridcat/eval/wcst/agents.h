@@ -26,6 +26,9 @@ class Agent {
   virtual std::vector<double> weights() const { return {}; }
   /// Categories the agent's knowledge holds; 0 for agents without categories.
   virtual std::size_t categories() const { return 0; }
+  /// Whether the last feedback made the agent conclude that the rule changed (the learner's
+  /// world change, docs/algorithm.md D25 and D37); false for agents that do not say.
+  virtual bool noticedChange() const { return false; }
 };
 
 enum class AgentKind {

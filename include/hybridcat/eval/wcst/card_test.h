@@ -30,6 +30,8 @@ struct TestRecord {
   std::vector<Trial> trials;
   /// Weights after each card (learner only): color, form, number, experience.
   std::vector<std::vector<double>> weights;
+  /// Per card (learner only): 1 when its feedback made the learner notice a world change.
+  std::vector<std::uint8_t> noticed_change;
   std::size_t final_categories = 0;
   /// Rule changes, and how many found the completed category's feature with the highest of
   /// the three feature weights (learner only; the paper's observation, chance is 1/3).
