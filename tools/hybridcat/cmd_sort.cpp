@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -187,7 +188,9 @@ int runSort(const SortOptions& o) {
   ObjectStream multiset;
   std::string description;
   Result<eval::sorting::SortExperimentResult> result = Error{ErrorCode::InvalidArgument, ""};
-  Progress progress("sort", !o.quiet && o.permutations >= 20);
+  // Rendering and perceiving pictures makes even a few orders of the images variant slow.
+  const bool images_variant = *variant == eval::sorting::SortingVariant::Images;
+  Progress progress("sort", !o.quiet && (o.permutations >= 20 || images_variant));
   if (!o.stream.empty()) {
     auto stream = io::readStreamCsvFile(o.stream);
     if (!stream) return reportError(stream.error());
@@ -223,6 +226,9 @@ int runSort(const SortOptions& o) {
     experiment.redraw_objects = o.redraw;
     // Order 0's multiset names the rule change's types and describes the experiment; redrawn
     // orders draw theirs as they run.
+    if (images_variant && !o.quiet) {
+      std::fprintf(stderr, "sort: rendering and perceiving %zu pictures\n", scenario->objects);
+    }
     auto first = eval::sorting::drawMultiset(experiment, 0, o.threads);
     if (!first) return reportError(first.error());
     multiset = std::move(*first);
@@ -233,22 +239,22 @@ int runSort(const SortOptions& o) {
                   "variant " + o.variant + ", " + describeMultiset(multiset) + " in " +
                   std::to_string(o.permutations) + " random orders";
     if (o.redraw) description += ", drawn anew for every order";
-    const bool images = *variant == eval::sorting::SortingVariant::Images;
-    std::atomic<std::size_t> misread = images ? eval::sorting::misperceivedCount(multiset) : 0;
+    std::atomic<std::size_t> misread =
+        images_variant ? eval::sorting::misperceivedCount(multiset) : 0;
     auto on_progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
     if (o.redraw) {
       result = eval::sorting::runPermutations(
           [&](std::size_t order) -> Result<ObjectStream> {
             if (order == 0) return multiset;
             auto drawn = eval::sorting::drawMultiset(experiment, order, 1);
-            if (drawn && images) misread += eval::sorting::misperceivedCount(*drawn);
+            if (drawn && images_variant) misread += eval::sorting::misperceivedCount(*drawn);
             return drawn;
           },
           experiment, on_progress);
     } else {
       result = eval::sorting::runPermutations(multiset, experiment, on_progress);
     }
-    if (images) {
+    if (images_variant) {
       description +=
           "; perception misread the color or shape of " + std::to_string(misread.load()) +
           (o.redraw ? " of the " + std::to_string(o.permutations * scenario->objects) + " pictures"

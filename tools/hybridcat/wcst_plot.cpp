@@ -18,11 +18,13 @@ Status writeWcstPlots(const std::string& directory, const eval::wcst::TestRecord
   }
   {
     std::ofstream weights(dir / "wcst_weights.dat");
-    weights << "# card color form number experience rule correct\n";
+    weights << "# card color form number experience rule correct change_noticed\n";
     for (std::size_t t = 0; t < test.trials.size(); ++t) {
       weights << t + 1;
       for (double w : test.weights[t]) weights << ' ' << w;
-      weights << ' ' << toString(test.trials[t].rule) << ' ' << test.trials[t].correct << '\n';
+      const bool noticed = t < test.noticed_change.size() && test.noticed_change[t];
+      weights << ' ' << toString(test.trials[t].rule) << ' ' << test.trials[t].correct << ' '
+              << noticed << '\n';
     }
     std::ofstream changes(dir / "wcst_rule_changes.dat");
     changes << "# card after which the rule changed, the new rule\n";
@@ -58,6 +60,15 @@ Status writeWcstPlots(const std::string& directory, const eval::wcst::TestRecord
                 ", graph 1 nohead dt 2 lc rgb 'gray40'\n";
     }
   }
+  // The learner's side of the same story: the cards whose feedback made it conclude that the
+  // rule had changed, a little after the examiner's change when it is quick.
+  for (std::size_t t = 0; t < test.noticed_change.size(); ++t) {
+    if (test.noticed_change[t]) {
+      const std::string card = std::to_string(t + 1);
+      arrows += "set arrow from " + card + ", graph 0 to " + card +
+                ", graph 1 nohead lw 1.5 lc rgb 'red'\n";
+    }
+  }
   std::ofstream script(dir / "wcst.gp");
   script << "# Renders the card sorting figures; run from this directory.\n"
          << "set grid\nset key outside right top\n";
@@ -65,7 +76,8 @@ Status writeWcstPlots(const std::string& directory, const eval::wcst::TestRecord
     script << "set terminal " << terminal << "\n"
            << "set output 'wcst_weights." << extension << "'\n"
            << "set title 'similarity weights over one test (seed " << test.seed
-           << "); dashed: rule changes, labelled with the new rule'\n"
+           << "); dashed: rule changes, labelled with the new rule; red: the learner noticed "
+           << "one'\n"
            << "set xlabel 'card'\nset ylabel 'weight'\nset yrange [0:*]\n"
            << "unset arrow\nunset label\n"
            << arrows << "plot 'wcst_weights.dat' using 1:2 with lines lw 2 title 'color', \\\n"
@@ -73,7 +85,8 @@ Status writeWcstPlots(const std::string& directory, const eval::wcst::TestRecord
            << "     '' using 1:4 with lines lw 2 title 'number', \\\n"
            << "     '' using 1:5 with lines lw 2 dt 3 title 'experience', \\\n"
            << "     'wcst_rule_changes.dat' using 1:(0):2 with labels rotate by 90 left "
-           << "offset 0.5,0.5 font ',8' notitle\n"
+           << "offset 0.5,0.5 font ',8' notitle, \\\n"
+           << "     NaN with lines lw 1.5 lc rgb 'red' title 'change noticed'\n"
            << "set output 'wcst_errors." << extension << "'\n"
            << "set title 'errors per category (seed " << test.seed << ")'\n"
            << "set xlabel 'category (its rule)'\nset ylabel 'errors'\nset yrange [0:*]\n"
