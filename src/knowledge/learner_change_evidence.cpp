@@ -20,12 +20,14 @@ double Learner::Impl::witnessKernel(double similarity) {
   return std::exp((similarity - 1.0) / kWitnessTau);
 }
 
-double Learner::Impl::predictionOf(double agree, double total, int outcome) const {
+double Learner::Impl::predictionOf(double agree, double total, double prior) {
+  return (agree + prior) / (total + 1.0);
+}
+
+double Learner::Impl::witnessPrior(int outcome) const {
   // One count, shared between the outcomes: with no witness, the reward is as likely as
   // witness_prior says, and with `alternative` as likely as in a changed world (D49).
-  const double prior =
-      options.witness_prior == WitnessPrior::Alternative ? changedWorldChance(outcome) : 0.5;
-  return (agree + prior) / (total + 1.0);
+  return options.witness_prior == WitnessPrior::Alternative ? changedWorldChance(outcome) : 0.5;
 }
 
 double Learner::Impl::changedWorldChance(int outcome) const {
@@ -80,7 +82,7 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
     total += say;
     if (theirs == outcome) agree += say;
   }
-  return believesChange(predictionOf(agree, total, outcome), outcome);
+  return believesChange(predictionOf(agree, total, witnessPrior(outcome)), outcome);
 }
 
 bool Learner::Impl::believesChange(double prediction, int outcome) {

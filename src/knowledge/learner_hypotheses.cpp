@@ -61,7 +61,7 @@ void Learner::Impl::witnessHypotheses(std::size_t slot, ActionId action, int out
   const std::size_t count = hypothesis_masks.size();
   witness_agree.assign(count, 0.0);
   witness_total.assign(count, 0.0);
-  witnessed_outcome = outcome;
+  witnessed_prior = witnessPrior(outcome);
   // The object's own category is alike in every set of features.
   if (const int own = witnessOutcome(slot, action); own != 0) {
     const double say = static_cast<double>(slots[slot].objects - 1);
@@ -92,7 +92,7 @@ double Learner::Impl::hypothesesPrediction() const {
   double mixture = 0.0, belief = 0.0;
   for (std::size_t h = 0; h < hypothesis_scores.size(); ++h) {
     const double posterior = std::exp(hypothesis_scores[h] - best);
-    mixture += posterior * predictionOf(witness_agree[h], witness_total[h], witnessed_outcome);
+    mixture += posterior * predictionOf(witness_agree[h], witness_total[h], witnessed_prior);
     belief += posterior;
   }
   return mixture / belief;
@@ -106,7 +106,7 @@ double Learner::Impl::hypothesesPositive(std::size_t slot, ActionId action) {
 void Learner::Impl::scoreHypotheses() {
   for (std::size_t h = 0; h < hypothesis_scores.size(); ++h) {
     hypothesis_scores[h] +=
-        std::log(predictionOf(witness_agree[h], witness_total[h], witnessed_outcome));
+        std::log(predictionOf(witness_agree[h], witness_total[h], witnessed_prior));
   }
   if (plasticity.weight_evidence != WeightEvidence::Hypotheses) return;
   // A feature's share of the feature weights is the belief that it is among those deciding.

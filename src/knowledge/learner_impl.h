@@ -161,9 +161,11 @@ struct Learner::Impl {
   double change_evidence = 0.0;  // log odds that the world changed since the last change
   /// How much a witness at this similarity to the object says, in (0, 1].
   static double witnessKernel(double similarity);
-  /// The probability of an `outcome` (+1, -1) that witnesses saying `agree` of `total` give it,
-  /// from a half count on the outcome as witness_prior says.
-  double predictionOf(double agree, double total, int outcome) const;
+  /// The probability of an outcome that witnesses saying `agree` of `total` give it, from the
+  /// count `prior` on it (witnessPrior()).
+  static double predictionOf(double agree, double total, double prior);
+  /// What the witnesses' count starts from for an `outcome` (+1, -1), as witness_prior says.
+  double witnessPrior(int outcome) const;
   /// The probability of an `outcome` (+1, -1) had the world changed (change_alternative).
   double changedWorldChance(int outcome) const;
   /// +1 or -1: what `t`'s experience says about `action`; 0 when it says nothing.
@@ -183,7 +185,7 @@ struct Learner::Impl {
   // Per hypothesis, the say of the witnesses that agree with the reward and of them all
   // (witnessHypotheses() fills them for the reward under way); scratch besides.
   std::vector<double> witness_agree, witness_total, feature_belief;
-  int witnessed_outcome = 1;  // the outcome witness_agree agrees with
+  double witnessed_prior = 0.5;  // witnessPrior() of the outcome witness_agree agrees with
   void initHypotheses();
   /// How many hypotheses a learner of `features` features weighs.
   static std::size_t hypothesisCount(std::size_t features);
