@@ -276,6 +276,11 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
     if (const auto found = j.find("hypothesis_scores"); found != j.end()) {
       state.hypothesis_scores = found->get<std::vector<double>>();
     }
+    for (const char* evidence : {"change_evidence", "volatility_evidence"}) {
+      if (const auto found = j.find(evidence); found != j.end() && !found->is_number()) {
+        return bad(std::string(evidence) + " is " + found->dump() + ", not a number");
+      }
+    }
     state.change_evidence = j.value("change_evidence", 0.0);
     state.volatility_evidence = j.value("volatility_evidence", 0.0);
     if (const auto found = j.find("world_changes"); found != j.end()) {

@@ -88,6 +88,15 @@ TEST(KnowledgeJson, ChangeEvidenceHypothesisScoresAndWorldChangesAreWrittenOnlyW
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().message.find("world_changes"), std::string::npos)
       << refused.error().message;
+  for (const char* evidence : {"change_evidence", "volatility_evidence"}) {
+    auto text = scored;
+    text[evidence] = "high";
+    const auto named = knowledgeFromJson(text);
+    ASSERT_FALSE(named.ok()) << evidence;
+    EXPECT_NE(named.error().message.find(std::string(evidence) + " is \"high\", not a number"),
+              std::string::npos)
+        << named.error().message;
+  }
 }
 
 TEST(KnowledgeJson, OptionsAFileDoesNotNameKeepTheirReferenceValues) {
