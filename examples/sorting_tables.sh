@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Prints the sorting tables of docs/results.md (each option measured, the continuous variant,
-# the task families, the other frequencies, the rule changes), every row from one
+# the task families, the other frequencies, an inconsistent supervisor, the rule changes), every row from one
 # `hybridcat sort` run with the flags shown in it. Takes a few minutes on two cores.
 #
 #   examples/sorting_tables.sh [path/to/hybridcat]
@@ -83,6 +83,16 @@ for family in sorting sizes five-actions conjunction late-type; do
     for config in reference default; do
       # shellcheck disable=SC2086
       row --family "$family" --variant $variant --config "$config"
+    done
+  done
+done
+
+header "An inconsistent supervisor: a share of rewards flipped at random (wrong actions against the true map):"
+for rate in 0.05 0.1 0.2; do
+  for variant in exact uncertain "continuous --redraw"; do
+    for config in reference default relearning; do
+      # shellcheck disable=SC2086
+      row --flip-rewards "$rate" --variant $variant --config "$config"
     done
   done
 done

@@ -73,6 +73,7 @@ hybridcat_add_module(eval DEPENDS io render vision
     eval/builtin_tasks.cpp
     eval/membership.cpp
     eval/records_json.cpp
+    eval/reward_noise.cpp
     eval/run_record.cpp
     eval/statistics.cpp
     eval/stream_run.cpp

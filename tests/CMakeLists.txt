@@ -41,6 +41,7 @@ hybridcat_add_test_suite(knowledge_tests
 
 hybridcat_add_test_suite(eval_tests
   eval/records_json_test.cpp
+  eval/reward_noise_test.cpp
   eval/stream_run_test.cpp
   eval/sorting/experiment_test.cpp
   eval/sorting/sweep_test.cpp

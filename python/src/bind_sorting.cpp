@@ -9,6 +9,7 @@
 #include "bindings.h"
 #include "hybridcat/core/enum_names.h"
 #include "hybridcat/eval/records_json.h"
+#include "hybridcat/eval/reward_noise.h"
 #include "hybridcat/eval/sorting/experiment.h"
 #include "hybridcat/eval/sorting/rule_change.h"
 #include "hybridcat/eval/sorting/scenario.h"
@@ -63,13 +64,16 @@ sorting::SortExperimentOptions experiment(const py::object& options,
                                           std::uint64_t seed,
                                           std::size_t permutations,
                                           double baseline_alpha,
+                                          double flip_rewards,
                                           std::size_t threads) {
+  if (auto error = eval::checkFlipRate(flip_rewards, "flip_rewards")) raise(*error);
   sorting::SortExperimentOptions experiment;
   experiment.learner = optionsFrom(options);
   experiment.seed = seed;
   experiment.permutations = permutations;
   experiment.threads = threads;
   experiment.baseline = eval::baselines::LinUcbOptions{baseline_alpha};
+  experiment.reward_flip_rate = flip_rewards;
   return experiment;
 }
 
@@ -90,11 +94,12 @@ py::dict run(const std::string& variant,
              const py::object& options,
              bool redraw,
              const py::object& rule_change,
+             double flip_rewards,
              double baseline_alpha,
              std::size_t threads,
              bool steps,
              const py::object& perception) {
-  auto setup = experiment(options, seed, permutations, baseline_alpha, threads);
+  auto setup = experiment(options, seed, permutations, baseline_alpha, flip_rewards, threads);
   setup.scenario = scenario(variant, objects, family, frequencies, perception);
   setup.redraw_objects = redraw;
   setup.keep_steps = steps;
@@ -129,6 +134,7 @@ py::dict runStream(const py::handle& path,
                    std::uint64_t seed,
                    const py::object& permutations,
                    const py::object& rule_change,
+                   double flip_rewards,
                    double baseline_alpha,
                    std::size_t threads,
                    bool steps) {
@@ -138,7 +144,7 @@ py::dict runStream(const py::handle& path,
     raise({ErrorCode::InvalidInput, file + ": the stream holds no objects"});
   auto setup =
       experiment(options, seed, permutations.is_none() ? 1 : permutations.cast<std::size_t>(),
-                 baseline_alpha, threads);
+                 baseline_alpha, flip_rewards, threads);
   setup.keep_steps = steps;
   setup.rule_change = ruleChange(rule_change, stream);
   Result<sorting::SortExperimentResult> result = Error{};
@@ -220,15 +226,17 @@ void bindSorting(py::module_& module) {
              py::arg("permutations") = 50, py::arg("seed") = 1, py::arg("family") = "sorting",
              py::arg("frequencies") = py::none(), py::arg("options") = "default",
              py::arg("redraw") = false, py::arg("rule_change") = py::none(),
-             py::arg("baseline_alpha") = 0.25, py::arg("threads") = 0, py::arg("steps") = false,
-             py::arg("perception") = py::none(),
+             py::arg("flip_rewards") = 0.0, py::arg("baseline_alpha") = 0.25,
+             py::arg("threads") = 0, py::arg("steps") = false, py::arg("perception") = py::none(),
              "Runs the sorting scenario as `hybridcat sort` does and returns what `sort --json` "
              "prints: the options, the summary (beside the LinUCB baseline on the same orders) "
-             "and every run. variant: exact, uncertain, continuous or images.");
+             "and every run. variant: exact, uncertain, continuous or images; flip_rewards: the "
+             "share of rewards given the wrong way round (`sort --flip-rewards`).");
   module.def("run_stream", &runStream, py::arg("path"), py::kw_only(),
              py::arg("options") = "default", py::arg("seed") = 1,
              py::arg("permutations") = py::none(), py::arg("rule_change") = py::none(),
-             py::arg("baseline_alpha") = 0.25, py::arg("threads") = 0, py::arg("steps") = false,
+             py::arg("flip_rewards") = 0.0, py::arg("baseline_alpha") = 0.25,
+             py::arg("threads") = 0, py::arg("steps") = false,
              "Runs a stream CSV file as `hybridcat sort --stream` does: once in the file's order, "
              "or in `permutations` random orders.");
   module.def("make_stream", &makeStream, py::arg("variant") = "exact", py::kw_only(),

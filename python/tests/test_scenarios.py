@@ -70,6 +70,19 @@ def test_sorting_run_gives_the_summary_and_runs_of_sort_json(cli):
     assert "wrong_before" in from_python["summary"]["rule_change"]
 
 
+def test_flipped_rewards_are_the_ones_sort_flips(cli):
+    flags = ["--permutations", "4", "--seed", "5", "--flip-rewards", "0.1"]
+    from_cli = json.loads(run_cli(cli, "sort", *flags, "--json", "--trace", "--quiet"))
+    from_python = hybridcat.sorting.run(permutations=4, seed=5, flip_rewards=0.1, steps=True)
+    assert from_python["runs"] == from_cli["runs"]
+    assert from_python["reward_flip_rate"] == 0.1
+    flipped = [step for run in from_python["runs"] for step in run["trace"]
+               if step.get("reward_flipped")]
+    assert 0 < len(flipped) < 100
+    with pytest.raises(hybridcat.InvalidArgumentError, match="flip_rewards"):
+        hybridcat.sorting.run(flip_rewards=1.5)
+
+
 def test_families_variants_and_their_errors():
     assert {"exact", "uncertain", "continuous", "images"} <= set(hybridcat.sorting.variants())
     families = hybridcat.sorting.families()

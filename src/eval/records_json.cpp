@@ -80,6 +80,8 @@ nlohmann::json runRecordToJson(const RunRecord& run,
                        {"wrong", step.wrong},
                        {"desired", step.desired},
                        {"categories", step.categories}};
+      // Only an inconsistent supervisor flips rewards; other traces stay as they were.
+      if (step.reward_flipped) s["reward_flipped"] = true;
       if (step.decision.analogy != knowledge::kNoCategory) {
         s["analogy"] = step.decision.analogy;
         s["analogy_similarity"] = step.decision.analogy_similarity;

@@ -11,7 +11,13 @@ using namespace knowledge;
 
 Result<RunRecord> runStream(const ObjectStream& stream,
                             const LearnerOptions& options,
-                            std::uint64_t seed) {
+                            std::uint64_t seed,
+                            std::span<const char> flipped) {
+  if (!flipped.empty() && flipped.size() != stream.items.size()) {
+    return Error{ErrorCode::InvalidArgument, "run: " + std::to_string(flipped.size()) +
+                                                 " reward flags for " +
+                                                 std::to_string(stream.items.size()) + " objects"};
+  }
   auto created = Learner::create(stream.schema, stream.actions, options, seed);
   if (!created) return created.error();
   Learner& learner = *created;
@@ -37,7 +43,8 @@ Result<RunRecord> runStream(const ObjectStream& stream,
                    "object " + std::to_string(i + 1) + ": " + decision.error().message};
     }
     const bool wrong = decision->action != item.correct_action;
-    auto summary = learner.reward(*decision, wrong ? Reward::Negative : Reward::Positive);
+    const bool flip = !flipped.empty() && flipped[i] != 0;
+    auto summary = learner.reward(*decision, wrong != flip ? Reward::Negative : Reward::Positive);
     if (!summary) return summary.error();
 
     StepRecord step;
@@ -46,6 +53,7 @@ Result<RunRecord> runStream(const ObjectStream& stream,
     step.decision = *decision;
     step.correct_action = item.correct_action;
     step.wrong = wrong;
+    step.reward_flipped = flip;
     step.desired = tracker.desiredPartition();
     step.categories = learner.categoryCount();
     record.steps.push_back(std::move(step));

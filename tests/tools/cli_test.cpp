@@ -81,6 +81,35 @@ TEST(Cli, RuleChangeInAStreamFileIsTheSameAsInSort) {
   EXPECT_NE(csv.out.find(",objects_to_stable,"), std::string::npos);
 }
 
+TEST(Cli, FlippedRewardsAreTracedAndCountedAgainstTheTrueMap) {
+  const Output result = run("sort --flip-rewards 0.2 --permutations 3 --json --trace --quiet");
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["reward_flip_rate"].get<double>(), 0.2);
+  EXPECT_NE(json["input"].get<std::string>().find("20% of rewards flipped"), std::string::npos);
+  int flipped = 0, steps = 0;
+  for (const auto& run : json["runs"]) {
+    int wrong = 0;
+    for (const auto& step : run["trace"]) {
+      ++steps;
+      flipped += step.value("reward_flipped", false);
+      // Wrong against the true map, whatever the supervisor said.
+      EXPECT_EQ(step["wrong"].get<bool>(), step["action"] != step["correct_action"]);
+      wrong += step["wrong"].get<bool>();
+    }
+    EXPECT_EQ(run["wrong_actions"].get<int>(), wrong);
+  }
+  EXPECT_GT(flipped, steps / 10);
+  EXPECT_LT(flipped, steps * 3 / 10);
+  const Output table = run("sort --flip-rewards 0.2 --permutations 1 --trace --quiet");
+  EXPECT_NE(table.out.find("(flipped)"), std::string::npos);
+  const Output honest = run("sort --permutations 3 --json --quiet");
+  EXPECT_FALSE(nlohmann::json::parse(honest.out).contains("reward_flip_rate"));
+  const Output bad = runForErrors("sort --flip-rewards 1.5 --quiet");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.out.find("--flip-rewards"), std::string::npos);
+}
+
 TEST(Cli, BadRuleChangesAndFamiliesAreNamed) {
   const Output unknown_type = runForErrors("sort --rule-change 5:blue-apple=toy-box --quiet");
   EXPECT_EQ(unknown_type.exit_code, 2);

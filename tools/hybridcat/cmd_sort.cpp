@@ -30,6 +30,7 @@ struct SortOptions {
   ScenarioFlags scenario;
   RuleChangeFlag rule_change;
   double baseline_alpha = 0.25;
+  double flip_rewards = 0.0;
   LearnerFlags learner;
   std::size_t permutations = 50;
   bool redraw = false;
@@ -135,8 +136,9 @@ void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostre
     table.addRow({std::to_string(step.step), step.type,
                   std::to_string(d.category) + (d.new_category ? " new" : ""),
                   std::string(knowledge::toString(d.rule)), actions.name(d.action),
-                  step.wrong ? "-" : "+", similar, std::to_string(step.categories),
-                  step.desired ? "yes" : ""});
+                  std::string(step.wrong != step.reward_flipped ? "-" : "+") +
+                      (step.reward_flipped ? " (flipped)" : ""),
+                  similar, std::to_string(step.categories), step.desired ? "yes" : ""});
   }
   table.print(out);
 }
@@ -180,6 +182,7 @@ int runSort(const SortOptions& o) {
   experiment.learner = *learner;
   experiment.threads = o.threads;
   experiment.baseline = eval::baselines::LinUcbOptions{o.baseline_alpha};
+  experiment.reward_flip_rate = o.flip_rewards;
   // The table shows the first run's knowledge (and with --trace its steps); only --trace needs
   // steps at all.
   if (!listed) experiment.kept_runs = 1;
@@ -272,6 +275,9 @@ int runSort(const SortOptions& o) {
     change.replace(change.find(':'), 1, ": ");
     description += ", rules changing at object " + change;
   }
+  if (o.flip_rewards > 0.0) {
+    description += ", " + formatNumber(100.0 * o.flip_rewards, 1) + "% of rewards flipped";
+  }
 
   if (o.json) {
     nlohmann::json out = eval::sorting::sortDocument(*result, multiset, experiment, o.trace);
@@ -324,6 +330,13 @@ void addSortCommand(CLI::App& app, Runner& runner) {
                    "confidence width of the LinUCB baseline run on the same orders")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--flip-rewards", o->flip_rewards,
+                   "share of rewards an inconsistent supervisor gives the wrong way round, at "
+                   "random steps (the same for the learner and the baseline); wrong actions "
+                   "are counted against the true map")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   o->permutations_option =
       command->add_option("--permutations", o->permutations, "random orders of the objects")
           ->capture_default_str()

@@ -33,9 +33,10 @@ struct StepRecord {
   std::string type;
   knowledge::Decision decision;
   ActionId correct_action = 0;
-  bool wrong = false;          ///< the action was not the correct one (rewarded negatively)
-  bool desired = false;        ///< after the step, the objects so far form the desired partition
-  std::size_t categories = 0;  ///< categories after the step
+  bool wrong = false;           ///< not the correct action (rewarded negatively unless flipped)
+  bool reward_flipped = false;  ///< the supervisor gave the other reward (flippedRewards())
+  bool desired = false;         ///< after the step, the objects so far form the desired partition
+  std::size_t categories = 0;   ///< categories after the step
 };
 
 /// A category at the end of a run, with what it holds.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "hybridcat/core/object_stream.h"
 #include "hybridcat/core/result.h"
@@ -11,9 +12,12 @@ namespace hybridcat::eval {
 
 /// Runs a fresh learner over a stream: each object is perceived, its action rewarded positive
 /// when it is the item's correct action and negative otherwise, and the learner's events are
-/// followed to measure when the desired categories form. `seed` seeds the learner.
+/// followed to measure when the desired categories form. `seed` seeds the learner. Where
+/// `flipped` (one flag per object, or empty) holds 1, the supervisor gives the other reward
+/// (flippedRewards()); wrong actions are still those against each item's correct action.
 Result<RunRecord> runStream(const ObjectStream& stream,
                             const knowledge::LearnerOptions& options,
-                            std::uint64_t seed);
+                            std::uint64_t seed,
+                            std::span<const char> flipped = {});
 
 }  // namespace hybridcat::eval

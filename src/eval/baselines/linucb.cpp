@@ -69,7 +69,13 @@ void LinUcb::update(std::span<const double> x, ActionId action, double reward) {
 Result<RunMeasures> runLinUcb(const ObjectStream& stream,
                               const LinUcbOptions& options,
                               std::uint64_t seed,
-                              std::vector<char>* wrong_at_step) {
+                              std::vector<char>* wrong_at_step,
+                              std::span<const char> flipped) {
+  if (!flipped.empty() && flipped.size() != stream.items.size()) {
+    return Error{ErrorCode::InvalidArgument, "linucb: " + std::to_string(flipped.size()) +
+                                                 " reward flags for " +
+                                                 std::to_string(stream.items.size()) + " objects"};
+  }
   if (!(options.alpha >= 0.0) || !std::isfinite(options.alpha)) {
     return Error{ErrorCode::InvalidArgument, "linucb: alpha must be a finite number >= 0"};
   }
@@ -88,7 +94,8 @@ Result<RunMeasures> runLinUcb(const ObjectStream& stream,
     }
     const ActionId action = bandit.choose(item.values);
     const bool wrong = action != item.correct_action;
-    bandit.update(item.values, action, wrong ? -1.0 : 1.0);
+    const bool flip = !flipped.empty() && flipped[i] != 0;
+    bandit.update(item.values, action, wrong != flip ? -1.0 : 1.0);
     ++measures.steps;
     if (wrong) {
       ++measures.wrong_actions;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "../parallel_for.h"
+#include "hybridcat/eval/reward_noise.h"
 #include "hybridcat/eval/sorting/image_objects.h"
 #include "hybridcat/eval/stream_run.h"
 
@@ -78,6 +79,10 @@ std::uint64_t learnerSeed(std::uint64_t seed, std::size_t run) {
   return Rng::derive(seed, 2 * run + 1);
 }
 
+std::uint64_t flipSeed(std::uint64_t learner_seed) {
+  return Rng::derive(learner_seed, std::numeric_limits<std::uint64_t>::max() / 3);
+}
+
 Rng redrawnMultisetRng(std::uint64_t seed, std::size_t run) {
   return Rng(Rng::derive(Rng::derive(seed, std::numeric_limits<std::uint64_t>::max() / 2), run));
 }
@@ -95,7 +100,11 @@ Result<ObjectStream> drawMultiset(const SortExperimentOptions& options,
 Result<RunRecord> runOrder(const ObjectStream& order,
                            const SortExperimentOptions& options,
                            std::uint64_t learner_seed) {
-  auto run = runStream(order, options.learner, learner_seed);
+  if (auto error = checkFlipRate(options.reward_flip_rate, "reward flip rate")) return *error;
+  const std::vector<char> flipped =
+      flippedRewards(options.reward_flip_rate > 0.0 ? order.items.size() : 0,
+                     options.reward_flip_rate, flipSeed(learner_seed));
+  auto run = runStream(order, options.learner, learner_seed, flipped);
   if (!run) return run;
   if (options.rule_change) {
     std::vector<char> wrong;
@@ -104,7 +113,7 @@ Result<RunRecord> runOrder(const ObjectStream& order,
   }
   if (options.baseline) {
     std::vector<char> wrong;
-    auto baseline = baselines::runLinUcb(order, *options.baseline, learner_seed, &wrong);
+    auto baseline = baselines::runLinUcb(order, *options.baseline, learner_seed, &wrong, flipped);
     if (!baseline) return baseline.error();
     run->baseline = *baseline;
     if (options.rule_change) {

@@ -45,6 +45,7 @@ nlohmann::json sortDocument(const SortExperimentResult& result,
   if (experiment.rule_change) {
     out["rule_change"] = toString(*experiment.rule_change, multiset.actions);
   }
+  if (experiment.reward_flip_rate > 0.0) out["reward_flip_rate"] = experiment.reward_flip_rate;
   out["summary"] = sortSummaryToJson(result.summary);
   nlohmann::json runs = nlohmann::json::array();
   for (const RunRecord& run : result.runs) {

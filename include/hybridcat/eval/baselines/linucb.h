@@ -45,10 +45,12 @@ class LinUcb {
 
 /// Runs a fresh LinUCB over a stream, rewarding as runStream() does, and returns its wrong
 /// actions, the step of the last one and the steps; the category measures stay empty, as it
-/// forms no categories. `seed` draws the ties; `wrong_at_step`, if given, gets one flag per step.
+/// forms no categories. `seed` draws the ties; `wrong_at_step`, if given, gets one flag per step;
+/// `flipped` flips rewards as in runStream().
 Result<RunMeasures> runLinUcb(const ObjectStream& stream,
                               const LinUcbOptions& options,
                               std::uint64_t seed,
-                              std::vector<char>* wrong_at_step = nullptr);
+                              std::vector<char>* wrong_at_step = nullptr,
+                              std::span<const char> flipped = {});
 
 }  // namespace hybridcat::eval::baselines

@@ -77,13 +77,18 @@ struct SortExperimentOptions {
   bool redraw_objects = false;
   /// The supervisor's rules change partway through every order.
   std::optional<RuleChange> rule_change;
+  /// The share of rewards an inconsistent supervisor flips, in [0, 1]: each step's reward is
+  /// the other one with this probability, the same steps for the learner and the baseline
+  /// (flipRng()); wrong actions are counted against the true map.
+  double reward_flip_rate = 0.0;
   /// Also run the LinUCB baseline on every order, with these options.
   std::optional<baselines::LinUcbOptions> baseline = baselines::LinUcbOptions{};
 };
 
 /// One run of an experiment on a presented order: runStream() with `learner_seed`, the
-/// baseline on the same order when asked (the same seed draws its ties), and the measures
-/// around a rule change when the options have one (the order must already carry it).
+/// baseline on the same order when asked (the same seed draws its ties), both with the same
+/// flipped rewards when the options flip some, and the measures around a rule change when the
+/// options have one (the order must already carry it).
 Result<RunRecord> runOrder(const ObjectStream& order,
                            const SortExperimentOptions& options,
                            std::uint64_t learner_seed);
@@ -99,6 +104,8 @@ struct SortExperimentResult {
 Rng multisetRng(std::uint64_t seed);
 Rng orderRng(std::uint64_t seed, std::size_t run);
 std::uint64_t learnerSeed(std::uint64_t seed, std::size_t run);
+/// The seed of the flipped rewards of the run whose learner has `learner_seed`.
+std::uint64_t flipSeed(std::uint64_t learner_seed);
 
 /// The random stream of the multiset that order `run` presents when objects are redrawn.
 Rng redrawnMultisetRng(std::uint64_t seed, std::size_t run);
