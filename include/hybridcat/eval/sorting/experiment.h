@@ -79,7 +79,7 @@ struct SortExperimentOptions {
   std::optional<RuleChange> rule_change;
   /// The share of rewards an inconsistent supervisor flips, in [0, 1]: each step's reward is
   /// the other one with this probability, the same steps for the learner and the baseline
-  /// (flipRng()); wrong actions are counted against the true map.
+  /// (flipSeed()); wrong actions are counted against the true map.
   double reward_flip_rate = 0.0;
   /// Also run the LinUCB baseline on every order, with these options.
   std::optional<baselines::LinUcbOptions> baseline = baselines::LinUcbOptions{};
