@@ -1,11 +1,13 @@
 #include "hybridcat/io/knowledge_store.h"
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -50,6 +52,37 @@ bool fileExists(const std::string& path) {
 
 Error storeError(const std::string& path, const std::string& what) {
   return Error{ErrorCode::IoError, path + ": " + what};
+}
+
+// What a creation of `path` builds under before linking it into place: a name of this
+// process's own, so that two processes creating one file at once never write into each other's.
+constexpr const char* kBuildingMark = ".creating-";
+
+std::string buildingName(const std::string& path) {
+  return path + kBuildingMark + std::to_string(::getpid());
+}
+
+// Removes what a creation of `path` by a process that no longer runs left behind (a crash
+// between building and linking): its file and SQLite's log files beside it.
+void removeAbandonedBuilds(const std::string& path) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder =
+      target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  const std::string prefix = target.filename().string() + kBuildingMark;
+  std::error_code error;
+  std::vector<std::filesystem::path> abandoned;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t digits = rest.find_first_not_of("0123456789");
+    if (digits == 0) continue;
+    const long pid = std::strtol(rest.substr(0, digits).c_str(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      abandoned.push_back(entry.path());
+    }
+  }
+  for (const auto& file : abandoned) std::filesystem::remove(file, error);
 }
 
 // Whether the folder that holds `path` takes new files: SQLite keeps its lock and log files
@@ -351,7 +384,8 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
   if (!check) return check.error();
   // The store is built under a temporary name and linked into place only when complete, so a
   // crash while creating leaves either no store or a whole one.
-  const std::string building = path + ".creating";
+  removeAbandonedBuilds(path);
+  const std::string building = buildingName(path);
   for (const char* suffix : {"", "-wal", "-shm"}) ::unlink((building + suffix).c_str());
   {
     Impl impl;

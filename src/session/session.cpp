@@ -32,6 +32,15 @@ Result<Session> Session::create(const std::string& path, const NewStore& start) 
   return Session(std::make_unique<State>(State{std::move(*store), std::move(*learner), {}}));
 }
 
+namespace {
+
+Error fixedOptions(const std::string& path) {
+  return Error{ErrorCode::InvalidArgument,
+               path + " exists: its options are fixed; use hybridcat replay to try others"};
+}
+
+}  // namespace
+
 Result<Session> Session::openOrCreate(const std::string& path,
                                       const std::function<Result<NewStore>()>& start,
                                       bool options_given,
@@ -41,15 +50,18 @@ Result<Session> Session::openOrCreate(const std::string& path,
   const bool exists = std::filesystem::exists(path, ec);
   if (created) *created = !exists;
   if (exists) {
-    if (options_given) {
-      return Error{ErrorCode::InvalidArgument,
-                   path + " exists: its options are fixed; use hybridcat replay to try others"};
-    }
+    if (options_given) return fixedOptions(path);
     return open(path, wait);
   }
   auto fresh = start();
   if (!fresh) return fresh.error();
-  return create(path, *fresh);
+  auto made = create(path, *fresh);
+  if (made || !std::filesystem::exists(path, ec)) return made;
+  // Another process created the file meanwhile: it is an existing store now, opened as one
+  // (and so refused, naming that process, while it writes).
+  if (created) *created = false;
+  if (options_given) return fixedOptions(path);
+  return open(path, wait);
 }
 
 Result<PendingDecision> Session::present(std::span<const double> values,

@@ -345,6 +345,29 @@ TEST(KnowledgeStore, AWriterInAnotherProcessIsNamed) {
   fs::remove_all(dir);
 }
 
+// A creation builds the file under a name of its own process and links it into place; what a
+// crashed creation left is removed by the next one, what a running one builds is not.
+TEST(KnowledgeStore, WhatACrashedCreationLeftIsRemovedAndARunningOneIsLeftAlone) {
+  const fs::path dir = scratch("abandoned");
+  const std::string path = (dir / "kb.db").string();
+  const pid_t gone = ::fork();
+  ASSERT_GE(gone, 0);
+  if (gone == 0) ::_exit(0);
+  ASSERT_EQ(::waitpid(gone, nullptr, 0), gone);
+  const std::string abandoned = path + ".creating-" + std::to_string(gone);
+  const std::string running = path + ".creating-" + std::to_string(::getppid());
+  for (const std::string& file : {abandoned, abandoned + "-wal", running}) {
+    std::ofstream(file) << "half a store";
+  }
+  ASSERT_TRUE(KnowledgeStore::create(path, freshLearner().state()).ok());
+  EXPECT_FALSE(fs::exists(abandoned));
+  EXPECT_FALSE(fs::exists(abandoned + "-wal"));
+  EXPECT_TRUE(fs::exists(running));
+  EXPECT_FALSE(fs::exists(path + ".creating-" + std::to_string(::getpid())));
+  EXPECT_TRUE(KnowledgeStore::open(path, StoreAccess::ReadOnly).ok());
+  fs::remove_all(dir);
+}
+
 TEST(KnowledgeStore, RefusesToOverwriteAnExistingFile) {
   const auto dir = scratch("exists");
   const std::string path = (dir / "kb.db").string();

@@ -247,4 +247,88 @@ TEST(Session, ARestartedStreamSessionStoresEveryRowOnce) {
             io::KnowledgeStore::open(whole, io::StoreAccess::ReadOnly).value().currentState());
 }
 
+// Two sessions on one file, started together 40 times, on a new file and on one that holds part
+// of the stream: whichever comes second is refused at once, naming the first (or, if the first
+// has already finished, goes on after its last row), and the file ends with every row once, in
+// order, and the state of one session run alone.
+TEST(Session, TwoSessionsStartedTogetherNeverLoseOrRepeatAStep) {
+  const auto dir = scratch("race");
+  eval::sorting::SortingScenarioOptions scenario;
+  scenario.objects = 30;
+  scenario.variant = eval::sorting::SortingVariant::Uncertain;
+  Rng objects_rng(8);
+  const auto objects = eval::sorting::makeSortingMultiset(scenario, objects_rng).value();
+  const auto csv = (dir / "objects.csv").string();
+  {
+    std::ofstream out(csv);
+    io::writeStreamCsv(out, objects);
+  }
+  const auto alone = (dir / "alone.db").string();
+  ASSERT_EQ(runShell(std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + alone + " --stream " +
+                     csv + " > /dev/null"),
+            0);
+  const auto expected = io::KnowledgeStore::open(alone, io::StoreAccess::ReadOnly).value();
+
+  struct Started {
+    pid_t pid;
+    std::string err;
+  };
+  const auto start = [&](const std::string& kb, const std::string& err) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      FILE* out = std::freopen("/dev/null", "w", stdout);
+      FILE* errors = std::freopen(err.c_str(), "w", stderr);
+      (void)out;
+      (void)errors;
+      execl(HYBRIDCAT_CLI, HYBRIDCAT_CLI, "session", "--quiet", "--kb", kb.c_str(), "--stream",
+            csv.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return Started{pid, err};
+  };
+  int refused = 0;
+  for (int round = 0; round < 40; ++round) {
+    const auto kb = (dir / ("race" + std::to_string(round) + ".db")).string();
+    if (round % 2 == 1) {  // a file that holds the first half of the stream already
+      ASSERT_EQ(runShell(std::string(HYBRIDCAT_CLI) + " session --quiet --max-objects 15 --kb " +
+                         kb + " --stream " + csv + " > /dev/null"),
+                0);
+    }
+    std::array<Started, 2> sessions{start(kb, (dir / "a.err").string()),
+                                    start(kb, (dir / "b.err").string())};
+    std::array<int, 2> codes{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      ASSERT_GT(sessions[i].pid, 0);
+      int status = 0;
+      ASSERT_EQ(waitpid(sessions[i].pid, &status, 0), sessions[i].pid);
+      ASSERT_TRUE(WIFEXITED(status)) << "round " << round;
+      codes[i] = WEXITSTATUS(status);
+    }
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::size_t other = 1 - i;
+      if (codes[i] == 0) continue;
+      ++refused;
+      std::ifstream in(sessions[i].err);
+      const std::string err((std::istreambuf_iterator<char>(in)), {});
+      EXPECT_EQ(codes[i], 4) << "round " << round << ": " << err;
+      EXPECT_EQ(codes[other], 0) << "round " << round;
+      EXPECT_NE(err.find("in use by process " + std::to_string(sessions[other].pid)),
+                std::string::npos)
+          << "round " << round << ": " << err;
+    }
+    auto store = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value();
+    const auto episodes = store.episodes().value();
+    ASSERT_EQ(episodes.size(), objects.items.size()) << "round " << round;
+    for (std::size_t i = 0; i < episodes.size(); ++i) {
+      EXPECT_EQ(episodes[i].request_id.substr(episodes[i].request_id.rfind(':') + 1),
+                std::to_string(i + 1))
+          << "round " << round;
+    }
+    EXPECT_EQ(store.currentState(), expected.currentState()) << "round " << round;
+  }
+  // Started together, the second is refused far more often than it finds the first finished.
+  EXPECT_GT(refused, 0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
