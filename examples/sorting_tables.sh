@@ -58,6 +58,7 @@ options=(
   "--set untried_ties=uniform"
   "--set witness_prior=even"
   "--set volatile_hazard=0"
+  "--set lapses=believe"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -80,9 +81,9 @@ done
 header "Task families (docs/results.md, \"Task families\"):"
 for family in sorting sizes five-actions conjunction late-type; do
   for variant in exact uncertain "continuous --redraw"; do
-    for config in reference default; do
+    for config in reference default "default --set lapses=believe"; do
       # shellcheck disable=SC2086
-      row --family "$family" --variant $variant --config "$config"
+      row --family "$family" --variant $variant --config $config
     done
   done
 done
@@ -90,9 +91,9 @@ done
 header "An inconsistent supervisor: a share of rewards flipped at random (wrong actions against the true map):"
 for rate in 0.05 0.1 0.2; do
   for variant in exact uncertain "continuous --redraw"; do
-    for config in reference default relearning; do
+    for config in reference default "default --set lapses=believe" relearning; do
       # shellcheck disable=SC2086
-      row --flip-rewards "$rate" --variant $variant --config "$config"
+      row --flip-rewards "$rate" --variant $variant --config $config
     done
   done
 done
@@ -109,7 +110,7 @@ changes=(
 )
 # The previous default is the default with a world change marked only by contradictions and
 # keeping the categories (docs/algorithm.md, D37 and D38).
-configs=("--config reference" "--config default"
+configs=("--config reference" "--config default" "--config default --set lapses=believe"
   "--config default --set change_detection=contradiction --set world_change_categories=keep"
   "--config default --set volatile_after=1"
   "--config default --set change_attention=weights"

@@ -47,6 +47,8 @@ rows=(
   "--config default --set witness_prior=even"
   "--config default --set volatile_hazard=0"
   "--config default --set volatile_hazard=0 --key-cards hidden"
+  "--config default --set lapses=believe"
+  "--config default --set lapses=believe --key-cards hidden"
   "--config relearning --set witness_prior=even"
   "--config reference"
   "--config reference --key-cards hidden"

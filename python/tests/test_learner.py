@@ -153,8 +153,9 @@ def test_own_schema_and_actions():
 
 
 def test_a_world_that_changed_twice_is_volatile():
+    # Every reward believed: a single contradiction is news (lapses=doubt would doubt it).
     learner = hybridcat.Learner(schema={"size": ["small", "large"]}, actions=["keep", "drop"],
-                                seed=5)
+                                options=hybridcat.LearnerOptions({"lapses": "believe"}), seed=5)
     small = {"size": [1.0, 0.0]}
     # The same object rewarded, then punished, then rewarded for one action: two world changes.
     for reward in ("+", "-", "+"):
@@ -164,6 +165,24 @@ def test_a_world_that_changed_twice_is_volatile():
     assert learner.options["theta_mc"] == 0.3
     assert learner.active_options["theta_mc"] == 1
     assert learner.active_options["weight_evidence"] == "every-witness"
+
+
+def test_a_lapse_is_doubted_and_then_shown_to_be_one():
+    learner = hybridcat.Learner(schema={"size": ["small", "large"]}, actions=["keep", "drop"],
+                                seed=5)
+    small = {"size": [1.0, 0.0]}
+    for _ in range(3):
+        learner.perceive(small)
+        learner.reward("+", performed="keep")
+    learner.perceive(small)
+    summary = learner.reward("-", performed="keep")
+    assert summary["doubted"] and not summary["experience_changed"]
+    assert [event["kind"] for event in learner.events] == ["doubted"]
+    assert learner.category(summary["object_category"]).experiences["keep"] == "positive"
+    learner.perceive(small)
+    assert not learner.reward("+", performed="keep")["doubted"]
+    assert learner.state()["lapses_seen"] == 1
+    assert learner.world_changes == 0
 
 
 def test_state_round_trip_and_copies():

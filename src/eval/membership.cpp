@@ -43,6 +43,7 @@ void MembershipTracker::apply(const Event& event) {
     case Event::Kind::WeightsAdapted:
     case Event::Kind::WorldChanged:
     case Event::Kind::Relearned:
+    case Event::Kind::Doubted:
       break;
   }
 }

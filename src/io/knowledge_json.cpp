@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <type_traits>
@@ -54,6 +55,35 @@ Int wholeNumber(const json& value, std::string_view name) {
     if (static_cast<std::uint64_t>(number) > std::numeric_limits<Int>::max()) throw refuse();
   }
   return static_cast<Int>(number);
+}
+
+// Per-action counts as {action: count}, the zero ones left out.
+template <typename Count>
+json actionCounts(const std::vector<Count>& counts, const ActionSet& actions) {
+  json out = json::object();
+  for (std::size_t a = 0; a < counts.size(); ++a) {
+    if (counts[a] != 0) out[actions.name(a)] = counts[a];
+  }
+  return out;
+}
+
+// Reads actionCounts() back into `counts` (one per action, zero unless named); an error names
+// the category and the field.
+template <typename Count>
+std::optional<Error> readActionCounts(const json& category,
+                                      const char* field,
+                                      CategoryId id,
+                                      const ActionSet& actions,
+                                      std::vector<Count>& counts) {
+  counts.assign(actions.size(), 0);
+  const auto found = category.find(field);
+  if (found == category.end()) return std::nullopt;
+  for (const auto& [action, value] : found->items()) {
+    auto a = actions.lookup(action);
+    if (!a) return bad("category " + std::to_string(id) + ": " + a.error().message);
+    counts[*a] = wholeNumber<Count>(value, field);
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -158,7 +188,10 @@ json knowledgeDocument(const Learner& learner, std::int64_t episodes) {
 json jointsToJson(const std::vector<JointVector>& joints) {
   json out = json::array();
   for (const JointVector& joint : joints) {
-    out.push_back({{"count", joint.count}, {"vectors", joint.vectors}});
+    json entry = {{"count", joint.count}, {"vectors", joint.vectors}};
+    // In the actions' order; written only once some reward agreed (lapses = doubt).
+    if (!joint.agreed.empty()) entry["agreed"] = joint.agreed;
+    out.push_back(std::move(entry));
   }
   return out;
 }
@@ -172,6 +205,11 @@ Result<std::vector<JointVector>> jointsFromJson(const json& j) {
       joint.count = wholeNumber<std::int64_t>(entry.at("count"), "joint count");
       for (const json& index : entry.at("vectors")) {
         joint.vectors.push_back(wholeNumber<std::uint32_t>(index, "joint vector"));
+      }
+      if (const auto agreed = entry.find("agreed"); agreed != entry.end()) {
+        for (const json& count : *agreed) {
+          joint.agreed.push_back(wholeNumber<std::uint32_t>(count, "joint agreement count"));
+        }
       }
       joints.push_back(std::move(joint));
     }
@@ -208,12 +246,16 @@ json knowledgeToJson(const LearnerState& state) {
     }
     json category = {
         {"id", c.id}, {"objects", c.objects}, {"features", cf}, {"experiences", experiences}};
-    json contradictions = json::object();
-    for (std::size_t a = 0; a < c.contradictions.size(); ++a) {
-      if (c.contradictions[a] != 0) contradictions[state.actions.name(a)] = c.contradictions[a];
-    }
     // Written only when some count is set, so knowledge without them reads as before.
-    if (!contradictions.empty()) category["contradictions"] = contradictions;
+    if (json counts = actionCounts(c.contradictions, state.actions); !counts.empty()) {
+      category["contradictions"] = std::move(counts);
+    }
+    if (json counts = actionCounts(c.confirmations, state.actions); !counts.empty()) {
+      category["confirmations"] = std::move(counts);
+    }
+    if (json marks = actionCounts(c.doubted, state.actions); !marks.empty()) {
+      category["doubted"] = std::move(marks);
+    }
     if (!c.joints.empty()) category["joints"] = jointsToJson(c.joints);
     categories.push_back(std::move(category));
   }
@@ -232,6 +274,8 @@ json knowledgeToJson(const LearnerState& state) {
   if (state.change_evidence != 0.0) out["change_evidence"] = state.change_evidence;
   if (state.world_changes != 0) out["world_changes"] = state.world_changes;
   if (state.volatility_evidence != 0.0) out["volatility_evidence"] = state.volatility_evidence;
+  if (state.rewards_heard != 0) out["rewards_heard"] = state.rewards_heard;
+  if (state.lapses_seen != 0) out["lapses_seen"] = state.lapses_seen;
   return out;
 }
 
@@ -283,11 +327,15 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
     }
     state.change_evidence = j.value("change_evidence", 0.0);
     state.volatility_evidence = j.value("volatility_evidence", 0.0);
-    if (const auto found = j.find("world_changes"); found != j.end()) {
+    for (auto [name, field] : {std::pair{"world_changes", &LearnerState::world_changes},
+                               std::pair{"rewards_heard", &LearnerState::rewards_heard},
+                               std::pair{"lapses_seen", &LearnerState::lapses_seen}}) {
+      const auto found = j.find(name);
+      if (found == j.end()) continue;
       if (!found->is_number_unsigned()) {
-        return bad("world_changes is " + found->dump() + ", not a whole number >= 0");
+        return bad(std::string(name) + " is " + found->dump() + ", not a whole number >= 0");
       }
-      state.world_changes = wholeNumber<std::uint64_t>(*found, "world_changes");
+      state.*field = wholeNumber<std::uint64_t>(*found, name);
     }
     for (const json& jc : j.at("categories")) {
       Category c;
@@ -313,13 +361,11 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
         if (!e) return bad("category " + std::to_string(c.id) + ": " + e.error().message);
         c.experiences[*a] = *e;
       }
-      c.contradictions.assign(state.actions.size(), 0);
-      if (const auto found = jc.find("contradictions"); found != jc.end()) {
-        for (const auto& [action, value] : found->items()) {
-          auto a = state.actions.lookup(action);
-          if (!a) return bad("category " + std::to_string(c.id) + ": " + a.error().message);
-          c.contradictions[*a] = wholeNumber<std::uint32_t>(value, "contradictions");
-        }
+      for (auto error :
+           {readActionCounts(jc, "contradictions", c.id, state.actions, c.contradictions),
+            readActionCounts(jc, "confirmations", c.id, state.actions, c.confirmations),
+            readActionCounts(jc, "doubted", c.id, state.actions, c.doubted)}) {
+        if (error) return *error;
       }
       if (const auto found = jc.find("joints"); found != jc.end()) {
         auto joints = jointsFromJson(*found);
@@ -396,7 +442,7 @@ Result<std::vector<Event>> eventsFromJson(const json& j) {
       bool known = false;
       for (auto k : {Event::Kind::Created, Event::Kind::Assigned, Event::Kind::Split,
                      Event::Kind::Merged, Event::Kind::Removed, Event::Kind::WeightsAdapted,
-                     Event::Kind::WorldChanged, Event::Kind::Relearned}) {
+                     Event::Kind::WorldChanged, Event::Kind::Relearned, Event::Kind::Doubted}) {
         if (toString(k) == kind) {
           e.kind = k;
           known = true;

@@ -202,7 +202,8 @@ struct KnowledgeStore::Impl {
   // A version 2 store gets the world-change count (0: a version 2 learner never counted), a
   // version 2 or 3 store the categories' joints (none: the paper's fit test, which their
   // learners used), one of version 4 or before the volatility evidence (0: its learner did not
-  // weigh it), in one transaction.
+  // weigh it), one of version 5 or before the lapse counts and the experiences' confirmations
+  // and doubts (0: its learner believed every reward), in one transaction.
   Status migrateColumns(int from_version) {
     if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
     auto failed = [&](const Error& error) {
@@ -217,6 +218,13 @@ struct KnowledgeStore::Impl {
       sql += "ALTER TABLE categories ADD COLUMN joints TEXT NOT NULL DEFAULT '[]';";
     if (from_version < 5)
       sql += "ALTER TABLE learner ADD COLUMN volatility_evidence REAL NOT NULL DEFAULT 0;";
+    if (from_version < 6) {
+      sql +=
+          "ALTER TABLE learner ADD COLUMN rewards_heard INTEGER NOT NULL DEFAULT 0;"
+          "ALTER TABLE learner ADD COLUMN lapses_seen INTEGER NOT NULL DEFAULT 0;"
+          "ALTER TABLE experiences ADD COLUMN confirmations INTEGER NOT NULL DEFAULT 0;"
+          "ALTER TABLE experiences ADD COLUMN doubted INTEGER NOT NULL DEFAULT 0;";
+    }
     if (auto s = execute(db, sql.c_str(), path); !s) return failed(s.error());
     Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");
     update.bind(1, std::to_string(kVersion));

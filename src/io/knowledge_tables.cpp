@@ -38,8 +38,8 @@ struct CategoryWriter {
                             "lower, upper) VALUES (?, ?, ?, ?, ?, ?)"};
   Statement insert_experience{
       db,
-      "INSERT INTO experiences (category, action, experience, contradictions) VALUES (?, ?, ?, "
-      "?)"};
+      "INSERT INTO experiences (category, action, experience, contradictions, confirmations, "
+      "doubted) VALUES (?, ?, ?, ?, ?, ?)"};
 
   static bool run(Statement& statement) {
     const bool done = statement.step() == SQLITE_DONE;
@@ -83,12 +83,22 @@ struct CategoryWriter {
       }
     }
     for (std::size_t a = 0; a < c.experiences.size(); ++a) {
-      const std::uint32_t contradictions = a < c.contradictions.size() ? c.contradictions[a] : 0;
-      if (c.experiences[a] == Experience::None && contradictions == 0) continue;
+      const auto count = [a](const auto& counts) -> std::int64_t {
+        return a < counts.size() ? static_cast<std::int64_t>(counts[a]) : 0;
+      };
+      const std::int64_t contradictions = count(c.contradictions);
+      const std::int64_t confirmations = count(c.confirmations);
+      const std::int64_t doubted = count(c.doubted);
+      if (c.experiences[a] == Experience::None && contradictions == 0 && confirmations == 0 &&
+          doubted == 0) {
+        continue;
+      }
       insert_experience.bind(1, id);
       insert_experience.bind(2, header.actions.name(a));
       insert_experience.bind(3, std::string(toString(c.experiences[a])));
-      insert_experience.bind(4, static_cast<std::int64_t>(contradictions));
+      insert_experience.bind(4, contradictions);
+      insert_experience.bind(5, confirmations);
+      insert_experience.bind(6, doubted);
       if (!run(insert_experience)) return false;
     }
     return true;
@@ -102,7 +112,9 @@ CREATE TABLE learner (id INTEGER PRIMARY KEY CHECK (id = 1), step INTEGER NOT NU
                       next_id INTEGER NOT NULL, rng TEXT NOT NULL,
                       hypothesis_scores TEXT NOT NULL, change_evidence REAL NOT NULL,
                       world_changes INTEGER NOT NULL DEFAULT 0,
-                      volatility_evidence REAL NOT NULL DEFAULT 0);
+                      volatility_evidence REAL NOT NULL DEFAULT 0,
+                      rewards_heard INTEGER NOT NULL DEFAULT 0,
+                      lapses_seen INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE options (name TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE weights (position INTEGER PRIMARY KEY, attribute TEXT NOT NULL UNIQUE,
                       value REAL NOT NULL);
@@ -116,6 +128,8 @@ CREATE TABLE intervals (category INTEGER NOT NULL, feature TEXT NOT NULL, vector
                         PRIMARY KEY (category, feature, vector, characteristic)) WITHOUT ROWID;
 CREATE TABLE experiences (category INTEGER NOT NULL, action TEXT NOT NULL,
                           experience TEXT NOT NULL, contradictions INTEGER NOT NULL,
+                          confirmations INTEGER NOT NULL DEFAULT 0,
+                          doubted INTEGER NOT NULL DEFAULT 0,
                           PRIMARY KEY (category, action)) WITHOUT ROWID;
 )sql";
 
@@ -125,8 +139,8 @@ Status writeLearnerRow(sqlite3* db,
                        const std::string& what) {
   Statement learner(db,
                     "INSERT OR REPLACE INTO learner (id, step, next_id, rng, hypothesis_scores, "
-                    "change_evidence, world_changes, volatility_evidence) "
-                    "VALUES (1, ?, ?, ?, ?, ?, ?, ?)");
+                    "change_evidence, world_changes, volatility_evidence, rewards_heard, "
+                    "lapses_seen) VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   learner.bind(1, static_cast<std::int64_t>(state.step));
   learner.bind(2, static_cast<std::int64_t>(state.next_id));
   learner.bind(3, state.rng);
@@ -134,6 +148,8 @@ Status writeLearnerRow(sqlite3* db,
   learner.bindReal(5, state.change_evidence);
   learner.bind(6, static_cast<std::int64_t>(state.world_changes));
   learner.bindReal(7, state.volatility_evidence);
+  learner.bind(8, static_cast<std::int64_t>(state.rewards_heard));
+  learner.bind(9, static_cast<std::int64_t>(state.lapses_seen));
   if (learner.step() != SQLITE_DONE) return failed(db, what);
   const auto names = weightNames(state.schema);
   Statement weight(db,
@@ -230,12 +246,14 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
     const std::string sql =
         std::string("SELECT step, next_id, rng, hypothesis_scores, change_evidence, ") +
         (store_version < 3 ? "0" : "world_changes") + ", " +
-        (store_version < 5 ? "0.0" : "volatility_evidence") + " FROM learner WHERE id = 1";
+        (store_version < 5 ? "0.0" : "volatility_evidence") + ", " +
+        (store_version < 6 ? "0, 0" : "rewards_heard, lapses_seen") + " FROM learner WHERE id = 1";
     Statement learner(db, sql.c_str());
     if (!learner.prepared() || learner.step() != SQLITE_ROW) {
       return damaged(what, "no learner row");
     }
-    if (learner.integer(0) < 0 || learner.integer(1) < 1 || learner.integer(5) < 0) {
+    if (learner.integer(0) < 0 || learner.integer(1) < 1 || learner.integer(5) < 0 ||
+        learner.integer(7) < 0 || learner.integer(8) < 0) {
       return damaged(what, "negative step counters");
     }
     state.step = static_cast<std::uint64_t>(learner.integer(0));
@@ -249,6 +267,8 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
     state.change_evidence = learner.real(4);
     state.world_changes = static_cast<std::uint64_t>(learner.integer(5));
     state.volatility_evidence = learner.real(6);
+    state.rewards_heard = static_cast<std::uint64_t>(learner.integer(7));
+    state.lapses_seen = static_cast<std::uint64_t>(learner.integer(8));
   }
   {
     json options = json::object();
@@ -284,6 +304,8 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
       c.features.resize(schema.featureCount());
       c.experiences.assign(state.actions.size(), Experience::None);
       c.contradictions.assign(state.actions.size(), 0);
+      c.confirmations.assign(state.actions.size(), 0);
+      c.doubted.assign(state.actions.size(), 0);
       categories.emplace(c.id, std::move(c));
     }
   }
@@ -335,16 +357,22 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
     }
   }
   {
-    Statement select(db, "SELECT category, action, experience, contradictions FROM experiences");
+    const std::string sql = std::string("SELECT category, action, experience, contradictions, ") +
+                            (store_version < 6 ? "0, 0" : "confirmations, doubted") +
+                            " FROM experiences";
+    Statement select(db, sql.c_str());
     while (select.step() == SQLITE_ROW) {
       Category* c = category(select.integer(0));
       auto action = state.actions.lookup(select.text(1));
       auto experience = parseExperience(select.text(2));
-      if (!c || !action || !experience || select.integer(3) < 0) {
+      if (!c || !action || !experience || select.integer(3) < 0 || select.integer(4) < 0 ||
+          select.integer(5) < 0 || select.integer(5) > 1) {
         return damaged(what, "an experience of no known category, action or kind");
       }
       c->experiences[*action] = *experience;
       c->contradictions[*action] = static_cast<std::uint32_t>(select.integer(3));
+      c->confirmations[*action] = static_cast<std::uint32_t>(select.integer(4));
+      c->doubted[*action] = static_cast<std::uint8_t>(select.integer(5));
     }
   }
   for (auto& [id, c] : categories) {

@@ -18,6 +18,8 @@ Category Category::fromObject(CategoryId id,
   }
   category.experiences.assign(action_count, Experience::None);
   category.contradictions.assign(action_count, 0);
+  category.confirmations.assign(action_count, 0);
+  category.doubted.assign(action_count, 0);
   return category;
 }
 

@@ -18,7 +18,7 @@ constexpr EnumNames<WeightCause, 4> kWeightCauseNames{
       {WeightCause::Contradiction, "contradiction"},
       {WeightCause::Witness, "witness"}}}};
 
-constexpr EnumNames<Event::Kind, 8> kEventKindNames{
+constexpr EnumNames<Event::Kind, 9> kEventKindNames{
     "event",
     {{{Event::Kind::Created, "created"},
       {Event::Kind::Assigned, "assigned"},
@@ -27,13 +27,14 @@ constexpr EnumNames<Event::Kind, 8> kEventKindNames{
       {Event::Kind::Removed, "removed"},
       {Event::Kind::WeightsAdapted, "weights-adapted"},
       {Event::Kind::WorldChanged, "world-changed"},
-      {Event::Kind::Relearned, "relearned"}}}};
+      {Event::Kind::Relearned, "relearned"},
+      {Event::Kind::Doubted, "doubted"}}}};
 
 }  // namespace
 
 const EnumNames<SelectionRule, 5>& enumNames(SelectionRule) { return kSelectionRuleNames; }
 const EnumNames<WeightCause, 4>& enumNames(WeightCause) { return kWeightCauseNames; }
-const EnumNames<Event::Kind, 8>& enumNames(Event::Kind) { return kEventKindNames; }
+const EnumNames<Event::Kind, 9>& enumNames(Event::Kind) { return kEventKindNames; }
 
 std::string_view toString(SelectionRule rule) { return kSelectionRuleNames.name(rule); }
 std::string_view toString(WeightCause cause) { return kWeightCauseNames.name(cause); }

@@ -178,7 +178,7 @@ void Learner::Impl::countObject(std::size_t slot, std::span<const double> values
     // joint-first found no category that admits the object jointly: it shows the category a
     // new combination.
     fittingVectors(category, schema, values, fit_vectors, true);
-    category.joints.push_back({fit_vectors, 0});
+    category.joints.push_back({fit_vectors, 0, {}});
   }
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
     ++category.features[f][fit_vectors[f]].count;
@@ -197,7 +197,7 @@ void Learner::Impl::countObject(std::size_t slot, std::span<const double> values
 Category Learner::Impl::categoryOf(CategoryId id, std::span<const double> values) const {
   Category category = Category::fromObject(id, schema, actions.size(), values);
   if (options.fit_test != FitTest::PerFeature) {
-    category.joints.push_back({std::vector<std::uint32_t>(schema.featureCount(), 0), 1});
+    category.joints.push_back({std::vector<std::uint32_t>(schema.featureCount(), 0), 1, {}});
   }
   return category;
 }
@@ -521,7 +521,8 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
   decision.action = randomAction(slot, true, found);
   decision.rule = SelectionRule::Untried;
   if (!found) {
-    decision.action = randomAction(slot, false, found);
+    decision.action = options.lapses == Lapses::Doubt ? leastFailedAction(slot, found)
+                                                      : randomAction(slot, false, found);
     decision.rule = SelectionRule::AllNegative;
   }
 }

@@ -93,6 +93,12 @@ bool Learner::Impl::believesChange(double prediction, int outcome) {
   if (options.change_alternative == ChangeAlternative::OneRightAction && actions.size() < 2) {
     return false;
   }
+  if (options.lapses == Lapses::Doubt) {
+    // A supervisor who errs at the lapse rate seen so far gives any reward with at least that
+    // chance, however sure the witnesses are.
+    const double lapse = lapseRate();
+    prediction = (1.0 - lapse) * prediction + lapse * (1.0 - prediction);
+  }
   const double changed = changedWorldChance(outcome);
   change_evidence = std::max(0.0, change_evidence + std::log(changed / prediction));
   const double hazard = options.change_hazard;

@@ -46,6 +46,12 @@ struct Learner::Impl {
   // --- knowledge ---
   Rng rng;
   std::uint64_t world_changes = 0;  // noticed so far
+  // With lapses = doubt (D51): positive and negative rewards heard, and doubted ones that the
+  // next reward of their category and action showed to be lapses.
+  std::uint64_t rewards_heard = 0;
+  std::uint64_t lapses_seen = 0;
+  /// The share of the rewards heard that were lapses, as far as the learner has seen.
+  double lapseRate() const;
   /// With volatile_hazard: the log odds of a volatile world against a stable one (D50), frozen
   /// once above 0.
   double volatility_evidence = 0.0;
@@ -201,6 +207,23 @@ struct Learner::Impl {
   /// Adds the witnessed reward to every hypothesis's score and, with weight_evidence =
   /// hypotheses, shares the feature weights by the belief.
   void scoreHypotheses();
+
+  // learner_lapses.cpp: lapses = doubt (D51)
+  /// The joint of `slot` that the pending object was counted in, or nullptr.
+  JointVector* objectJoint(std::size_t slot);
+  /// Settles a doubt the category holds about `action` (a lapse when `received` agrees with
+  /// the experience), then whether `received` is to be doubted itself.
+  bool doubtsReward(std::size_t slot, ActionId action, Experience received);
+  /// Counts `received` as a confirmation of the category's experience when it is the kept one
+  /// (a new experience starts the count at 1), for the category and the object's joint.
+  void recordAgreement(std::size_t slot,
+                       ActionId action,
+                       Experience received,
+                       const RewardSummary& summary);
+  /// A category whose experiences were forgotten: no confirmation or doubt of them is left.
+  static void forgetAgreement(Category& category);
+  /// With every action failed, one of those whose failure was confirmed least often.
+  ActionId leastFailedAction(std::size_t slot, bool& found);
 
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, Reward reward);

@@ -40,6 +40,8 @@ constexpr EnumNames<Contradiction, 3> kContradictionNames{
     {{{Contradiction::Split, "split"},
       {Contradiction::OverwriteIdentical, "overwrite-identical"},
       {Contradiction::OverwriteRepeated, "overwrite-repeated"}}}};
+constexpr EnumNames<Lapses, 2> kLapsesNames{
+    "lapses", {{{Lapses::Believe, "believe"}, {Lapses::Doubt, "doubt"}}}};
 constexpr EnumNames<WorldChange, 2> kWorldChangeNames{
     "world_change",
     {{{WorldChange::KeepOthers, "keep-others"}, {WorldChange::ForgetAll, "forget-all"}}}};
@@ -140,6 +142,7 @@ std::string groupOf(std::string_view name) {
       {"untried_choice", "action selection"},
       {"merge_adaption", "weights"},
       {"contradiction", "world changes"},
+      {"lapses", "world changes"},
       {"world_change", "world changes"},
       {"world_change_weights", "world changes"},
       {"weight_evidence", "weights"},
@@ -258,6 +261,8 @@ const std::vector<Accessor>& accessors() {
              &LearnerOptions::merge_adaption),
       choice("contradiction", "what a reward contradicting the kept one does", kContradictionNames,
              &LearnerOptions::contradiction),
+      choice("lapses", "whether a reward against a confirmed experience may be a lapse",
+             kLapsesNames, &LearnerOptions::lapses),
       choice("world_change", "what the other categories do when the world changed",
              kWorldChangeNames, &LearnerOptions::world_change),
       choice("world_change_weights", "what a world change does to the feature weights",
@@ -405,6 +410,7 @@ std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value
 std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value); }
 std::string_view toString(FitTest value) { return kFitTestNames.name(value); }
 std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
+std::string_view toString(Lapses value) { return kLapsesNames.name(value); }
 std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
@@ -417,6 +423,7 @@ LearnerOptions LearnerOptions::reference() {
   options.merge_adaption = MergeAdaption::Always;
   options.analogy_from = AnalogyFrom::Positive;
   options.contradiction = Contradiction::Split;
+  options.lapses = Lapses::Believe;
   options.world_change = WorldChange::KeepOthers;
   options.weight_evidence = WeightEvidence::PaperCases;
   options.world_change_weights = WorldChangeWeights::Keep;
@@ -446,6 +453,8 @@ LearnerOptions LearnerOptions::relearning() {
   // per category (docs/algorithm.md).
   options.merge_conflict = MergeConflict::Refuse;
   options.contradiction = Contradiction::OverwriteIdentical;
+  // A world of changing rules: every contradiction is news.
+  options.lapses = Lapses::Believe;
   options.feature_similarity = FeatureSimilarity::Paper;
   options.analogy_rule = AnalogyRule::MostSimilarLender;
   options.merge_evidence = MergeEvidence::Similarity;

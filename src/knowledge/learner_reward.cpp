@@ -14,12 +14,24 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   const ActionId action = decision.action;
   const Experience stored = slots[slot].experiences[action];
   const Experience received = toExperience(reward);
+  const bool signed_reward = received == Experience::Positive || received == Experience::Negative;
+  const bool weighs_lapses = options.lapses == Lapses::Doubt && signed_reward;
+  if (weighs_lapses) ++rewards_heard;
+  const bool doubted = weighs_lapses && doubtsReward(slot, action, received);
   // Both read what the categories knew before this reward.
-  const bool scored = scoresHypotheses(options) &&
-                      (received == Experience::Positive || received == Experience::Negative);
+  const bool scored = scoresHypotheses(options) && signed_reward;
   if (scored) witnessHypotheses(slot, action, received == Experience::Positive ? 1 : -1);
   weighVolatility(false);  // the object; a change it shows weighs in forgetOtherExperiences()
+  // A doubted reward still speaks to the change detector: at a change of the rules the
+  // doubts of several categories add up, where lapses stay isolated.
   const bool world_changed = detectsChange(slot, action, received);
+  if (doubted && !world_changed) {
+    slots[slot].doubted[action] = 1;
+    summary.doubted = true;
+    summary.object_category = slots[slot].id;
+    emit({Event::Kind::Doubted, step, slots[slot].id});
+    return summary;
+  }
   // After a change the scores start again (forgetOtherExperiences()), this reward unscored.
   if (!world_changed && scored) scoreHypotheses();
   if (world_changed) {
@@ -28,6 +40,7 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     forgetOtherExperiences(slot, slot);
     auto& own = slots[slot].experiences;
     std::fill(own.begin(), own.end(), Experience::None);
+    forgetAgreement(slots[slot]);
     own[action] = received;
     summary.experience_changed = true;
   } else if (stored == Experience::None) {
@@ -44,16 +57,22 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
       forgetOtherExperiences(slot, lender);
       auto& own = slots[slot].experiences;
       std::fill(own.begin(), own.end(), Experience::None);
+      forgetAgreement(slots[slot]);
     }
     slots[slot].experiences[action] = received;
     summary.experience_changed = true;
   } else if (contradicts(stored, received) && options.contradiction != Contradiction::Split &&
              holdsOnlyPending(slot)) {
     // The world changed, so everything else known about this object is stale as well, and
-    // with world_change = forget-all so is what every other category learned.
-    forgetOtherExperiences(slot, slot);
+    // with world_change = forget-all so is what every other category learned. Where lapses
+    // are doubted, an experience that only the reward which set it stood for may have been the
+    // lapse: the object relearns, and the change detector decides about the world.
+    const bool once_rewarded =
+        options.lapses == Lapses::Doubt && slots[slot].confirmations[action] < 2;
+    if (!once_rewarded) forgetOtherExperiences(slot, slot);
     auto& experiences = slots[slot].experiences;
     std::fill(experiences.begin(), experiences.end(), Experience::None);
+    forgetAgreement(slots[slot]);
     experiences[action] = received;
     summary.experience_changed = true;
   } else if (contradicts(stored, received) &&
@@ -79,6 +98,7 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
   }
   // Same reward, or a neutral one against a kept reward: nothing to learn.
 
+  if (weighs_lapses) recordAgreement(slot, action, received, summary);
   if (summary.experience_changed) {
     recomputeRow(slot);
     markDirty(slot);
@@ -117,6 +137,7 @@ void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness
       continue;
     }
     std::fill(other.begin(), other.end(), Experience::None);
+    forgetAgreement(slots[t]);
     recomputeRow(t);
     markDirty(t);
   }
@@ -458,6 +479,25 @@ std::vector<std::uint32_t> Learner::Impl::mergeFeatureVectors(
 void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
   Category& kept = slots[keep];
   const Category& gone = slots[absorb];
+  const bool gone_is_larger = gone.objects > kept.objects;
+  for (std::size_t a = 0; a < kept.experiences.size(); ++a) {
+    Experience& mine = kept.experiences[a];
+    const Experience theirs = gone.experiences[a];
+    const bool mine_is_empty =
+        mine == Experience::None || (mine == Experience::Neutral && theirs != Experience::None);
+    if (mine_is_empty || (contradicts(mine, theirs) && gone_is_larger)) {
+      mine = theirs;
+      // What confirmed the experience it had is no agreement with the one it takes.
+      kept.confirmations[a] = gone.confirmations[a];
+      kept.doubted[a] = gone.doubted[a];
+      for (JointVector& joint : kept.joints) {
+        if (a < joint.agreed.size()) joint.agreed[a] = 0;
+      }
+    } else if (mine == theirs) {
+      kept.confirmations[a] += gone.confirmations[a];
+      kept.doubted[a] = std::max(kept.doubted[a], gone.doubted[a]);
+    }
+  }
   // A category restored without joints leaves the merged one without them.
   const bool joints_known = !kept.joints.empty() && !gone.joints.empty();
   std::vector<JointVector> joints = kept.joints;
@@ -465,6 +505,9 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
     for (JointVector joint : gone.joints) {
       for (std::size_t f = 0; f < joint.vectors.size(); ++f) {
         joint.vectors[f] += static_cast<std::uint32_t>(kept.features[f].size());
+      }
+      for (std::size_t a = 0; a < joint.agreed.size(); ++a) {
+        if (kept.experiences[a] != gone.experiences[a]) joint.agreed[a] = 0;
       }
       joints.push_back(std::move(joint));
     }
@@ -486,16 +529,10 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
         kept.joints.push_back(std::move(joint));
       } else {
         same->count += joint.count;
+        if (same->agreed.size() < joint.agreed.size()) same->agreed.resize(joint.agreed.size(), 0);
+        for (std::size_t a = 0; a < joint.agreed.size(); ++a) same->agreed[a] += joint.agreed[a];
       }
     }
-  }
-  const bool gone_is_larger = gone.objects > kept.objects;
-  for (std::size_t a = 0; a < kept.experiences.size(); ++a) {
-    Experience& mine = kept.experiences[a];
-    const Experience theirs = gone.experiences[a];
-    const bool mine_is_empty =
-        mine == Experience::None || (mine == Experience::Neutral && theirs != Experience::None);
-    if (mine_is_empty || (contradicts(mine, theirs) && gone_is_larger)) mine = theirs;
   }
   kept.objects += gone.objects;
   const CategoryId gone_id = gone.id;

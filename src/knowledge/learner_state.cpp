@@ -19,6 +19,18 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
   if (c.features.size() != schema.featureCount()) return "has the wrong number of features";
   if (c.experiences.size() != actions) return "has the wrong number of experiences";
   if (c.contradictions.size() != actions) return "has the wrong number of contradiction counts";
+  // Empty: none (fromState() fills them in), as knowledge written without lapses has it.
+  if (!c.confirmations.empty() && c.confirmations.size() != actions) {
+    return "has the wrong number of confirmation counts";
+  }
+  if (!c.doubted.empty() && c.doubted.size() != actions) return "has the wrong number of doubts";
+  for (std::size_t a = 0; a < c.doubted.size(); ++a) {
+    if (c.doubted[a] > 1) return "has a doubt other than 0 or 1";
+    if (c.doubted[a] == 1 && c.experiences[a] != Experience::Positive &&
+        c.experiences[a] != Experience::Negative) {
+      return "doubts a reward against no experience";
+    }
+  }
   for (std::size_t f = 0; f < c.features.size(); ++f) {
     if (c.features[f].empty()) return "has no vector for feature " + schema.feature(f).name;
     std::int64_t counted = 0;
@@ -44,6 +56,9 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
     const JointVector& joint = c.joints[k];
     if (joint.vectors.size() != c.features.size()) return "has a joint of the wrong length";
     if (joint.count <= 0) return "has a joint with no objects";
+    if (!joint.agreed.empty() && joint.agreed.size() != actions) {
+      return "has a joint with the wrong number of agreement counts";
+    }
     for (std::size_t other = 0; other < k; ++other) {
       if (c.joints[other].vectors == joint.vectors) return "has a joint twice";
     }
@@ -84,6 +99,8 @@ LearnerState Learner::stateWithoutCategories() const {
   s.change_evidence = m.change_evidence;
   s.world_changes = m.world_changes;
   s.volatility_evidence = m.volatility_evidence;
+  s.rewards_heard = m.rewards_heard;
+  s.lapses_seen = m.lapses_seen;
   return s;
 }
 
@@ -148,12 +165,19 @@ Result<Learner> Learner::fromState(LearnerState state) {
   }
   m.world_changes = state.world_changes;
   m.volatility_evidence = state.volatility_evidence;
+  if (state.lapses_seen > state.rewards_heard) {
+    return damaged("more lapses seen than rewards heard");
+  }
+  m.rewards_heard = state.rewards_heard;
+  m.lapses_seen = state.lapses_seen;
   m.updatePlasticity();
   m.step = state.step;
   m.next_id = state.next_id;
   m.slot_of_id.assign(state.next_id, kNoSlot);
   m.cache.reserve(state.categories.size());
   for (Category& category : state.categories) {
+    category.confirmations.resize(m.actions.size(), 0);
+    category.doubted.resize(m.actions.size(), 0);
     m.slot_of_id[category.id] = m.slots.size();
     m.by_age.push_back(m.slots.size());
     m.slots.push_back(std::move(category));

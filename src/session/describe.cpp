@@ -74,6 +74,9 @@ std::string describeEvents(std::span<const knowledge::Event> events) {
       case Kind::Relearned:
         text = "contradicted again: " + id(e.category) + " relearns";
         break;
+      case Kind::Doubted:
+        text = "held as a possible lapse: " + id(e.category) + " keeps its experience";
+        break;
       default:
         continue;
     }

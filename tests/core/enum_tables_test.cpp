@@ -52,7 +52,7 @@ TEST(EnumTables, CoreAndKnowledge) {
   expectOneNameEach<ErrorCode>(6);
   expectOneNameEach<knowledge::SelectionRule>(5);
   expectOneNameEach<knowledge::WeightCause>(4);
-  expectOneNameEach<knowledge::Event::Kind>(8);
+  expectOneNameEach<knowledge::Event::Kind>(9);
   expectOneNameEach<knowledge::Reward>(3);
   expectOneNameEach<knowledge::Experience>(4);
 }

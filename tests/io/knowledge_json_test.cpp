@@ -57,6 +57,52 @@ TEST(KnowledgeJson, ContradictionCountsAreWrittenOnlyWhenSet) {
   EXPECT_NE(refused.error().message.find("oven"), std::string::npos);
 }
 
+// lapses = doubt (D51): the confirmations, a pending doubt, the joints' agreements and the
+// learner's counts of rewards and lapses go through a file, and damaged ones are refused.
+TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
+  Learner learner = freshLearner();
+  const std::vector<double> red_apple{1, 0, 0, 0, 1, 0};
+  for (const Reward reward : {Reward::Positive, Reward::Positive, Reward::Positive,
+                              Reward::Negative, Reward::Positive, Reward::Negative}) {
+    Decision d = learner.perceive(red_apple).value();
+    d.action = 1;
+    ASSERT_TRUE(learner.reward(d, reward).ok());
+  }
+  const LearnerState state = learner.state();
+  ASSERT_EQ(state.lapses_seen, 1u);
+  ASSERT_EQ(state.categories.front().doubted[1], 1u);
+  const nlohmann::json j = knowledgeToJson(state);
+  const nlohmann::json& category = j.at("categories").at(0);
+  EXPECT_EQ(category.at("confirmations").at("fruit-basket"), 4);
+  EXPECT_EQ(category.at("doubted").at("fruit-basket"), 1);
+  EXPECT_EQ(category.at("joints").at(0).at("agreed"), (std::vector<int>{0, 3, 0}));
+  EXPECT_EQ(j.at("rewards_heard"), 6);
+  EXPECT_EQ(j.at("lapses_seen"), 1);
+  auto back = knowledgeFromJson(j);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, state);
+  EXPECT_TRUE(Learner::fromState(*back).ok());
+  // A believing learner's file has none of them.
+  const nlohmann::json plain =
+      knowledgeToJson(Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                      LearnerOptions::reference(), 1)
+                          .value()
+                          .state());
+  EXPECT_FALSE(plain.contains("rewards_heard"));
+  auto negative = j;
+  negative["lapses_seen"] = -1;
+  const auto refused = knowledgeFromJson(negative);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("lapses_seen"), std::string::npos);
+  auto twice = j;
+  twice["categories"][0]["doubted"]["fruit-basket"] = 2;
+  auto damaged = knowledgeFromJson(twice);
+  ASSERT_TRUE(damaged.ok());  // a sound file; the learner refuses the knowledge in it
+  const auto not_restored = Learner::fromState(*damaged);
+  ASSERT_FALSE(not_restored.ok());
+  EXPECT_NE(not_restored.error().message.find("doubt"), std::string::npos);
+}
+
 TEST(KnowledgeJson, ChangeEvidenceHypothesisScoresAndWorldChangesAreWrittenOnlyWhenSet) {
   LearnerState state = freshLearner().state();
   const auto plain = knowledgeToJson(state);

@@ -179,6 +179,45 @@ TEST(KnowledgeTables, AVersion1StoreIsMigratedOnOpen) {
   fs::remove_all(dir);
 }
 
+// Drops what stores after `version` added, and sets the version, so that the file is as a
+// store of that version held the knowledge.
+void makeVersion(const std::string& path, int version) {
+  std::string sql;
+  if (version < 6) {
+    sql +=
+        "ALTER TABLE learner DROP COLUMN rewards_heard;"
+        "ALTER TABLE learner DROP COLUMN lapses_seen;"
+        "ALTER TABLE experiences DROP COLUMN confirmations;"
+        "ALTER TABLE experiences DROP COLUMN doubted;";
+  }
+  if (version < 5) sql += "ALTER TABLE learner DROP COLUMN volatility_evidence;";
+  if (version < 4) sql += "ALTER TABLE categories DROP COLUMN joints;";
+  if (version < 3) sql += "ALTER TABLE learner DROP COLUMN world_changes;";
+  sql += "UPDATE meta SET value = '" + std::to_string(version) + "' WHERE key = 'version';";
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+}
+
+// The state as a store of `version` holds it: what it had no column for is 0 or none.
+LearnerState asVersion(LearnerState state, int version) {
+  if (version < 6) {
+    state.rewards_heard = 0;
+    state.lapses_seen = 0;
+    for (Category& c : state.categories) {
+      std::fill(c.confirmations.begin(), c.confirmations.end(), 0u);
+      std::fill(c.doubted.begin(), c.doubted.end(), std::uint8_t{0});
+    }
+  }
+  if (version < 5) state.volatility_evidence = 0.0;
+  if (version < 4) {
+    for (Category& c : state.categories) c.joints.clear();
+  }
+  if (version < 3) state.world_changes = 0;
+  return state;
+}
+
 // A learner whose world changed twice, as a version 2 store held it: without the count.
 TEST(KnowledgeTables, AVersion2StoreGetsTheWorldChangeCountOnOpen) {
   const fs::path dir = scratch("migrate2");
@@ -188,20 +227,8 @@ TEST(KnowledgeTables, AVersion2StoreGetsTheWorldChangeCountOnOpen) {
     auto store = KnowledgeStore::create(path, learner.state()).value();
     learn(learner, 40, 21, &store);
   }
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db,
-                         "ALTER TABLE learner DROP COLUMN world_changes;"
-                         "ALTER TABLE learner DROP COLUMN volatility_evidence;"
-                         "ALTER TABLE categories DROP COLUMN joints;"
-                         "UPDATE meta SET value = '2' WHERE key = 'version';",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
-  LearnerState expected = learner.state();
-  expected.world_changes = 0;
-  expected.volatility_evidence = 0.0;
-  for (Category& c : expected.categories) c.joints.clear();
+  makeVersion(path, 2);
+  const LearnerState expected = asVersion(learner.state(), 2);
   {
     auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
     ASSERT_TRUE(reader.ok()) << reader.error().message;
@@ -227,18 +254,8 @@ TEST(KnowledgeTables, AVersion3StoreGetsTheJointsColumnOnOpen) {
     learn(learner, 40, 23, &store);
   }
   ASSERT_FALSE(learner.state().categories.front().joints.empty());
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db,
-                         "ALTER TABLE categories DROP COLUMN joints;"
-                         "ALTER TABLE learner DROP COLUMN volatility_evidence;"
-                         "UPDATE meta SET value = '3' WHERE key = 'version';",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
-  LearnerState expected = learner.state();
-  expected.volatility_evidence = 0.0;
-  for (Category& c : expected.categories) c.joints.clear();
+  makeVersion(path, 3);
+  const LearnerState expected = asVersion(learner.state(), 3);
   {
     auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
     ASSERT_TRUE(reader.ok()) << reader.error().message;
@@ -265,16 +282,8 @@ TEST(KnowledgeTables, AVersion4StoreGetsTheVolatilityEvidenceOnOpen) {
     learn(learner, 40, 23, &store);
   }
   ASSERT_NE(learner.state().volatility_evidence, 0.0);
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db,
-                         "ALTER TABLE learner DROP COLUMN volatility_evidence;"
-                         "UPDATE meta SET value = '4' WHERE key = 'version';",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
-  LearnerState expected = learner.state();
-  expected.volatility_evidence = 0.0;
+  makeVersion(path, 4);
+  const LearnerState expected = asVersion(learner.state(), 4);
   {
     auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
     ASSERT_TRUE(reader.ok()) << reader.error().message;
@@ -286,6 +295,39 @@ TEST(KnowledgeTables, AVersion4StoreGetsTheVolatilityEvidenceOnOpen) {
   EXPECT_EQ(store->currentState(), expected);
   EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
   EXPECT_EQ(scalar(path, "SELECT volatility_evidence FROM learner"), 0.0);
+  fs::remove_all(dir);
+}
+
+// A learner that doubts lapses, as a version 5 store held it: without its counts of rewards,
+// lapses and confirmations, which it then counts again from 0, believing until it sees lapses.
+TEST(KnowledgeTables, AVersion5StoreGetsTheLapseCountsOnOpen) {
+  const fs::path dir = scratch("migrate5");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 40, 23, &store);
+  }
+  ASSERT_NE(learner.state().rewards_heard, 0u);
+  makeVersion(path, 5);
+  const LearnerState expected = asVersion(learner.state(), 5);
+  ASSERT_NE(expected, learner.state());
+  {
+    auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->currentState(), expected);
+    EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), 5);
+  }
+  auto store = KnowledgeStore::open(path);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(store->currentState(), expected);
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  EXPECT_EQ(scalar(path, "SELECT SUM(confirmations) FROM experiences"), 0.0);
+  // The migrated store keeps what the learner counts from now on.
+  Learner resumed = Learner::fromState(store->currentState()).value();
+  learn(resumed, 10, 29, &*store);
+  EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly)->currentState(), resumed.state());
+  EXPECT_GT(scalar(path, "SELECT rewards_heard FROM learner"), 0.0);
   fs::remove_all(dir);
 }
 

@@ -179,6 +179,7 @@ TEST(AnalogyRule, EvidenceVoteCountsFailuresAgainstAnAction) {
 // Red and green apples in one category; then the supervisor wants green apples elsewhere.
 TEST(RepeatedContradiction, OverwriteRepeatedMovesTheObjectsVectorsOut) {
   LearnerOptions options = LearnerOptions::defaults();
+  options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
   options.contradiction = Contradiction::OverwriteRepeated;
   options.fit_tie = FitTieRule::MostObjects;  // the merged category keeps getting apples
   Learner learner = make(options);
@@ -210,6 +211,7 @@ TEST(RepeatedContradiction, OverwriteRepeatedMovesTheObjectsVectorsOut) {
 
 TEST(RepeatedContradiction, AConfirmationInBetweenMeansAMisfitNotANewWish) {
   LearnerOptions options = LearnerOptions::defaults();
+  options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
   options.contradiction = Contradiction::OverwriteRepeated;
   options.fit_tie = FitTieRule::MostObjects;
   Learner learner = make(options);
@@ -231,6 +233,7 @@ TEST(RepeatedContradiction, AConfirmationInBetweenMeansAMisfitNotANewWish) {
 
 TEST(RepeatedContradiction, CountsSurviveTheLearnersState) {
   LearnerOptions options = LearnerOptions::defaults();
+  options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
   options.fit_tie = FitTieRule::MostObjects;
   Learner learner = make(options);
   for (int i = 0; i < 3; ++i) {

@@ -264,7 +264,8 @@ TEST(Contradiction, OverwriteIdenticalStillSplitsMixedCategories) {
 TEST(WorldChange, ForgetAllClearsEveryCategorysExperience) {
   for (WorldChange mode : {WorldChange::ForgetAll, WorldChange::KeepOthers}) {
     LearnerOptions options = LearnerOptions::defaults();
-    options.theta_mc = 1.0;  // keep the two objects in categories of their own
+    options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
+    options.theta_mc = 1.0;            // keep the two objects in categories of their own
     options.world_change = mode;
     Learner learner = make(options, 2);
     teach(learner, kRedApple, kFruitBasket);
@@ -325,6 +326,7 @@ TEST(WeightEvidence, EveryWitnessMovesWeightBetweenFeatures) {
 TEST(WorldChangeWeights, EqualizeResetsTheFeatureWeightsOnly) {
   for (WorldChangeWeights mode : {WorldChangeWeights::Equalize, WorldChangeWeights::Keep}) {
     LearnerOptions options = LearnerOptions::defaults();
+    options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
     options.theta_mc = 1.0;
     options.delta_aw = 0.1;
     options.weight_evidence = WeightEvidence::EveryWitness;

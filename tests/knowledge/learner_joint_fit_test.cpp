@@ -35,8 +35,8 @@ LearnerState conjunctionState(FitTest fit_test) {
   mixed.experiences[kFruitBasket] = Experience::Positive;
   mixed.contradictions.assign(3, 0);
   if (fit_test != FitTest::PerFeature) {
-    red_blocks.joints = {{{0, 0}, 1}};
-    mixed.joints = {{{0, 0}, 1}, {{1, 1}, 1}};
+    red_blocks.joints = {{{0, 0}, 1, {}}};
+    mixed.joints = {{{0, 0}, 1, {}}, {{1, 1}, 1, {}}};
   }
   state.categories = {red_blocks, mixed};
   state.next_id = 3;
@@ -69,7 +69,8 @@ TEST(FitTest, JointFirstFallsBackToThePapersTestAndLearnsTheCombination) {
   ASSERT_TRUE(learner.reward(green_apple, Reward::Positive).ok());
   const Category& mixed = *learner.findCategory(2);
   ASSERT_EQ(mixed.joints.size(), 3u);
-  EXPECT_EQ(mixed.joints.back(), (JointVector{{1, 0}, 1}));
+  EXPECT_EQ(mixed.joints.back().vectors, (std::vector<std::uint32_t>{1, 0}));
+  EXPECT_EQ(mixed.joints.back().count, 1);
   EXPECT_EQ(mixed.objects, 3);
   // The state with the new joint is sound and restores to the same learner.
   EXPECT_EQ(Learner::fromState(learner.state()).value().state(), learner.state());
@@ -91,17 +92,17 @@ TEST(FitTest, ASplitTakesTheObjectOutOfItsJoint) {
   ASSERT_TRUE(learner.reward(green_block, Reward::Negative).ok());
   const Category& mixed = *learner.findCategory(2);
   EXPECT_EQ(mixed.objects, 2);
-  EXPECT_EQ(mixed.joints, (std::vector<JointVector>{{{0, 0}, 1}, {{1, 1}, 1}}));
+  EXPECT_EQ(mixed.joints, (std::vector<JointVector>{{{0, 0}, 1, {}}, {{1, 1}, 1, {}}}));
   EXPECT_EQ(Learner::fromState(learner.state()).value().state(), learner.state());
 }
 
 TEST(FitTest, InconsistentJointsAreRefusedByName) {
   LearnerState state = conjunctionState(FitTest::JointFirst);
-  state.categories[1].joints = {{{0, 0}, 2}};
+  state.categories[1].joints = {{{0, 0}, 2, {}}};
   const auto learner = Learner::fromState(state);
   ASSERT_FALSE(learner.ok());
   EXPECT_NE(learner.error().message.find("joint"), std::string::npos) << learner.error().message;
-  state.categories[1].joints = {{{0, 2}, 1}, {{1, 1}, 1}};
+  state.categories[1].joints = {{{0, 2}, 1, {}}, {{1, 1}, 1, {}}};
   EXPECT_FALSE(Learner::fromState(state).ok());
 }
 

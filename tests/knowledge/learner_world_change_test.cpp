@@ -65,6 +65,7 @@ Learner trainedApplesAndBlocks(LearnerOptions options) {
 TEST(WorldChangeCategories, RestartLeavesTheObjectAlone) {
   for (const auto categories : {WorldChangeCategories::Keep, WorldChangeCategories::Restart}) {
     LearnerOptions options = LearnerOptions::defaults();
+    options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
     options.world_change_categories = categories;
     Learner learner = make(options);
     act(learner, kRedApple, kFruitBasket, Reward::Positive);
@@ -373,6 +374,13 @@ TEST(ChangeDetection, DamagedEvidenceIsRefused) {
   EXPECT_FALSE(Learner::fromState(negative).ok());
 }
 
+// The defaults with every reward believed: a single contradiction is news (D51 doubts it).
+LearnerOptions believing() {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.lapses = Lapses::Believe;
+  return options;
+}
+
 // Contradicts the red blocks' bin twice: two world changes, each on the very object (D23).
 void changeTheRedBlocksTwice(Learner& learner) {
   act(learner, kRedBlock, kToyBox, Reward::Positive);
@@ -383,6 +391,7 @@ void changeTheRedBlocksTwice(Learner& learner) {
 TEST(Volatility, ASecondWorldChangeMakesTheLearnerRelearn) {
   for (const auto volatility : {Volatility::Ignore, Volatility::Relearn}) {
     LearnerOptions options = LearnerOptions::defaults();
+    options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
     options.volatility = volatility;
     Learner learner = make(options);
     changeTheRedBlocksTwice(learner);
@@ -414,6 +423,7 @@ TEST(Volatility, ASecondWorldChangeMakesTheLearnerRelearn) {
 TEST(Volatility, AChangeSoonAfterTheStartShowsAVolatileWorld) {
   for (const double volatile_hazard : {0.0, 0.05}) {
     LearnerOptions options = LearnerOptions::defaults();
+    options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
     options.volatile_hazard = volatile_hazard;
     Learner learner = make(options);
     act(learner, kRedBlock, kToyBox, Reward::Positive);
@@ -448,7 +458,7 @@ TEST(Volatility, OneChangeAfterALongStableRunIsNotYetVolatile) {
 }
 
 TEST(Volatility, TheCountSurvivesTheState) {
-  Learner learner = make(LearnerOptions::defaults());
+  Learner learner = make(believing());
   changeTheRedBlocksTwice(learner);
   Learner restored = Learner::fromState(learner.state()).value();
   EXPECT_EQ(restored.worldChanges(), 2u);

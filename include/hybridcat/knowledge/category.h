@@ -22,6 +22,11 @@ inline constexpr CategoryId kNoCategory = 0;
 struct JointVector {
   std::vector<std::uint32_t> vectors;
   std::int64_t count = 0;
+  /// With lapses = doubt: per action, how many rewards of the combination's objects agreed
+  /// with the category's experience (empty until one did). A reward against an experience is
+  /// doubted only where the object's own combination confirmed it, so that an object unlike
+  /// those that did is split off at once, as the paper does.
+  std::vector<std::uint32_t> agreed;
 
   bool operator==(const JointVector&) const = default;
 };
@@ -40,6 +45,11 @@ struct Category {
   /// contradictions[a] counts the rewards with action a that contradicted experiences[a]
   /// since it was last confirmed (Contradiction::OverwriteRepeated); 0 for the paper's readings.
   std::vector<std::uint32_t> contradictions;
+  /// With lapses = doubt (docs/algorithm.md, D51): confirmations[a] counts the rewards that
+  /// agreed with experiences[a] since it was set, the one that set it included; doubted[a] is
+  /// 1 while a reward against it is held as a possible lapse. All 0 with lapses = believe.
+  std::vector<std::uint32_t> confirmations;
+  std::vector<std::uint8_t> doubted;
   /// With fit_test = joint or joint-first (docs/algorithm.md, D45) the combinations of vectors
   /// its objects showed, whose counts sum to objects; an object then fits only one of them (or,
   /// with joint-first, any where no category holds its combination). Empty for the paper's

@@ -69,6 +69,9 @@ struct Event {
     Relearned,       ///< `category` was contradicted again before any confirmation and
                      ///< replaced its experiences by the new reward
                      ///< (Contradiction::OverwriteRepeated).
+    Doubted,         ///< A reward against `category`'s confirmed experience with the action
+                     ///< was held as a possible lapse (LearnerOptions::lapses = doubt): it
+                     ///< changed nothing, and the next reward of that action decides.
   };
   Kind kind = Kind::Created;
   std::uint64_t step = 0;
@@ -82,7 +85,7 @@ struct Event {
 };
 
 std::string_view toString(Event::Kind kind);
-const EnumNames<Event::Kind, 8>& enumNames(Event::Kind);
+const EnumNames<Event::Kind, 9>& enumNames(Event::Kind);
 
 /// What a reward did to the knowledge.
 struct RewardSummary {
@@ -90,6 +93,8 @@ struct RewardSummary {
   bool split = false;               ///< The object was split off into a new category.
   std::size_t merges = 0;           ///< Category merges that followed.
   std::size_t weight_adaptions = 0;
+  /// The reward was held as a possible lapse (Event::Kind::Doubted) and changed nothing.
+  bool doubted = false;
   /// Where the rewarded object is now (after any split and merges).
   CategoryId object_category = kNoCategory;
 

@@ -81,6 +81,18 @@ enum class Contradiction {
                        ///< reward) instead of splitting again; the other categories keep theirs
 };
 
+/// Whether a supervisor's reward may be a lapse (docs/algorithm.md, D51).
+enum class Lapses {
+  Believe,  ///< every reward is what the supervisor wants, as the paper takes it
+  Doubt,    ///< a reward against an experience that the object's own part of its category has
+            ///< confirmed is held for one more reward of that category and action: confirmed
+            ///< again, it was a lapse and changes nothing; contradicted again, it counts. The
+            ///< lapses seen so far temper how surprising a reward is (change_detection =
+            ///< surprise), a once-rewarded identical object contradicted is relearned without
+            ///< declaring the world changed, and with every action failed the least often
+            ///< failed is retried
+};
+
 /// What the other categories make of a world change: a contradiction on a category that holds
 /// nothing but the very object (Contradiction::OverwriteIdentical), i.e. the supervisor now
 /// wants another action for exactly what was rewarded before.
@@ -299,6 +311,7 @@ std::string_view toString(MergeEvidence value);
 std::string_view toString(MergeAdaption value);
 std::string_view toString(AnalogyFrom value);
 std::string_view toString(Contradiction value);
+std::string_view toString(Lapses value);
 std::string_view toString(WorldChange value);
 std::string_view toString(UntriedChoice value);
 std::string_view toString(UntriedTies value);
@@ -375,6 +388,7 @@ struct LearnerOptions {
   // volatile_after and volatile_hazard volatility = relearn); applyAssignments() refuses it
   // otherwise.
   Contradiction contradiction = Contradiction::OverwriteRepeated;
+  Lapses lapses = Lapses::Doubt;
   WorldChange world_change = WorldChange::ForgetAll;
   /// theta_wc: with world_change = forget-all, a reward that contradicts the experience rule 2
   /// borrowed (Decision::analogy) from a category at a normalised similarity of at least this

@@ -35,6 +35,10 @@ struct LearnerState {
   /// The log odds of a world whose rules keep changing against a stable one (volatile_hazard);
   /// above 0 the world is volatile.
   double volatility_evidence = 0.0;
+  /// With lapses = doubt: the positive and negative rewards heard, and how many of those that
+  /// were doubted the next reward showed to be lapses (their ratio is the lapse rate, D51).
+  std::uint64_t rewards_heard = 0;
+  std::uint64_t lapses_seen = 0;
 
   bool operator==(const LearnerState&) const = default;
 };

@@ -1,0 +1,78 @@
+// lapses = doubt (docs/algorithm.md, D51): a supervisor who now and then gives the wrong
+// reward. A reward against an experience the object's own kind confirmed is held until the
+// next reward of that category and action tells a lapse from a change.
+
+#include <algorithm>
+
+#include "learner_impl.h"
+
+namespace hybridcat::knowledge {
+
+double Learner::Impl::lapseRate() const {
+  return static_cast<double>(lapses_seen) / (static_cast<double>(rewards_heard) + 1.0);
+}
+
+JointVector* Learner::Impl::objectJoint(std::size_t slot) {
+  for (JointVector& joint : slots[slot].joints) {
+    if (std::equal(joint.vectors.begin(), joint.vectors.end(), pending_vectors.begin())) {
+      return &joint;
+    }
+  }
+  return nullptr;
+}
+
+bool Learner::Impl::doubtsReward(std::size_t slot, ActionId action, Experience received) {
+  Category& category = slots[slot];
+  const Experience stored = category.experiences[action];
+  if (category.doubted[action] != 0) {
+    // The reward after a doubted one decides: the same as the experience, the doubted one was a
+    // lapse; against it as well, this one counts as any contradiction does.
+    category.doubted[action] = 0;
+    if (received == stored) ++lapses_seen;
+    return false;
+  }
+  if (!contradicts(stored, received) || category.confirmations[action] < 2) return false;
+  // Objects of another kind than those that confirmed the experience may simply not belong:
+  // the paper's split is the answer to those. Without joints the object's kind is known only
+  // when the category holds nothing else.
+  if (category.joints.empty()) return holdsOnlyPending(slot);
+  const JointVector* joint = objectJoint(slot);
+  return joint != nullptr && action < joint->agreed.size() && joint->agreed[action] > 0;
+}
+
+void Learner::Impl::recordAgreement(std::size_t slot,
+                                    ActionId action,
+                                    Experience received,
+                                    const RewardSummary& summary) {
+  Category& category = slots[slot];
+  if (category.experiences[action] != received) return;
+  if (summary.experience_changed || summary.split) {
+    // A new experience: what agreed with the old one says nothing about it.
+    category.confirmations[action] = 1;
+    for (JointVector& joint : category.joints) {
+      if (action < joint.agreed.size()) joint.agreed[action] = 0;
+    }
+    return;
+  }
+  ++category.confirmations[action];
+  if (JointVector* joint = objectJoint(slot)) {
+    joint->agreed.resize(actions.size(), 0);
+    ++joint->agreed[action];
+  }
+}
+
+void Learner::Impl::forgetAgreement(Category& category) {
+  std::fill(category.confirmations.begin(), category.confirmations.end(), 0u);
+  std::fill(category.doubted.begin(), category.doubted.end(), std::uint8_t{0});
+  for (JointVector& joint : category.joints) joint.agreed.clear();
+}
+
+ActionId Learner::Impl::leastFailedAction(std::size_t slot, bool& found) {
+  // Every action failed: the one whose failure was confirmed least often is the likeliest to
+  // have failed by a lapse.
+  const auto& confirmed = slots[slot].confirmations;
+  const std::uint32_t least = *std::min_element(confirmed.begin(), confirmed.end());
+  return uniformAction([&](ActionId a) { return confirmed[a] == least; }, found);
+}
+
+}  // namespace hybridcat::knowledge
