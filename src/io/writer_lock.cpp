@@ -21,6 +21,20 @@ struct flock wholeFile(short type) {
   return lock;
 }
 
+// The process id the holder of the lock on `fd` wrote into the file. A holder writes it just
+// after taking the lock, so a file found empty is read again for a little while.
+std::string holderPid(int fd) {
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    char text[32] = {};
+    const ssize_t length = ::pread(fd, text, sizeof text - 1, 0);
+    std::string pid(text, length > 0 ? static_cast<std::size_t>(length) : 0);
+    while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+    if (!pid.empty()) return pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<WriterLock> WriterLock::acquire(const std::string& store_path,
@@ -41,17 +55,18 @@ Result<WriterLock> WriterLock::acquire(const std::string& store_path,
     if (::fcntl(fd, F_OFD_SETLK, &lock) != 0) {
       struct flock holder = wholeFile(F_WRLCK);
       const bool held = ::fcntl(fd, F_OFD_GETLK, &holder) == 0 && holder.l_type != F_UNLCK;
-      char text[32] = {};
-      const ssize_t length = ::pread(fd, text, sizeof text - 1, 0);
-      ::close(fd);
-      if (!held) continue;  // the holder left meanwhile: try again
+      if (!held) {
+        ::close(fd);
+        continue;  // the holder left meanwhile: try again
+      }
       if (std::chrono::steady_clock::now() < deadline) {
+        ::close(fd);
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         --attempt;  // waiting for the writer to leave is not a race lost
         continue;
       }
-      std::string pid(text, length > 0 ? static_cast<std::size_t>(length) : 0);
-      while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+      const std::string pid = holderPid(fd);
+      ::close(fd);
       return Error{ErrorCode::IoError,
                    store_path + ": in use by " +
                        (pid.empty() ? std::string("another writer") : "process " + pid) +

@@ -1,5 +1,6 @@
 #include "hybridcat/io/knowledge_store.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/stat.h>
@@ -334,6 +335,49 @@ TEST(KnowledgeStore, AWriterInAnotherProcessIsNamed) {
   ASSERT_EQ(::read(ready[0], &opened, 1), 1);
   ASSERT_EQ(opened, 'y');
   const auto refused = KnowledgeStore::open(path);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("in use by process " + std::to_string(child)),
+            std::string::npos)
+      << refused.error().message;
+  (void)!::write(done[1], "x", 1);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+  EXPECT_TRUE(KnowledgeStore::open(path).ok());
+  for (int fd : {ready[0], ready[1], done[0], done[1]}) ::close(fd);
+  fs::remove_all(dir);
+}
+
+// A writer writes its process id into the lock file just after taking the lock; one refused in
+// between still learns whom to stop. The child here holds the lock as a writer does and writes
+// its id a moment later.
+TEST(KnowledgeStore, AWriterThatHasJustTakenTheLockIsNamedToo) {
+  const fs::path dir = scratch("fresh_writer");
+  const std::string path = (dir / "kb.db").string();
+  { (void)KnowledgeStore::create(path, freshLearner().state()).value(); }
+  int ready[2], done[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(done), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int fd = ::open((path + "-writer").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    struct flock lock {};
+    lock.l_type = F_WRLCK;
+    lock.l_whence = SEEK_SET;
+    const char locked = fd >= 0 && ::fcntl(fd, F_OFD_SETLK, &lock) == 0 ? 'y' : 'n';
+    (void)!::write(ready[1], &locked, 1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    (void)!::write(fd, pid.data(), pid.size());
+    char go = 0;
+    (void)!::read(done[0], &go, 1);
+    ::unlink((path + "-writer").c_str());
+    ::_exit(0);
+  }
+  char locked = 0;
+  ASSERT_EQ(::read(ready[0], &locked, 1), 1);
+  ASSERT_EQ(locked, 'y');
+  const auto refused =
+      KnowledgeStore::open(path, StoreAccess::ReadWrite, std::chrono::milliseconds(0));
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().message.find("in use by process " + std::to_string(child)),
             std::string::npos)
