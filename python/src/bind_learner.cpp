@@ -24,6 +24,7 @@ py::dict rewardSummary(const knowledge::RewardSummary& summary) {
   dict["merges"] = summary.merges;
   dict["weight_adaptions"] = summary.weight_adaptions;
   dict["doubted"] = summary.doubted;
+  dict["faded"] = summary.faded;
   dict["object_category"] = categoryId(summary.object_category);
   return dict;
 }
@@ -132,7 +133,7 @@ value: copy.copy() copies the whole knowledge.)")
             return toPython(io::eventsToJson({events.begin(), events.end()}));
           },
           "The structural events of the latest perceive() or reward(): created, assigned, "
-          "split, merged, removed, weights-adapted, world-changed, relearned, doubted.")
+          "split, merged, removed, weights-adapted, world-changed, relearned, doubted, faded.")
       .def_property_readonly("categories", &categories, "The categories, oldest first.")
       .def(
           "category",

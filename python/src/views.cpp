@@ -115,6 +115,21 @@ void bindViews(py::module_& module) {
           "With fit_test = joint-first: the combinations of its vectors its objects showed, "
           "each {'count': n, 'vectors': [one index into features per feature]}; empty for the "
           "paper's fit test.")
+      .def_property_readonly(
+          "last_seen",
+          [](const CategoryView& v) -> py::object {
+            if (v.category.last_seen == 0) return py::none();
+            return py::cast(v.category.last_seen);
+          },
+          "With decay = unseen: the step of the latest object counted in it (None without "
+          "decay); a category unseen for longer than its objects make likely fades.")
+      .def_property_readonly(
+          "first_seen",
+          [](const CategoryView& v) -> py::object {
+            if (v.category.last_seen == 0) return py::none();
+            return py::cast(v.category.first_seen);
+          },
+          "With decay = unseen: the step of its first object (None without decay).")
       .def(
           "fits",
           [](const CategoryView& v, const py::handle& values) {

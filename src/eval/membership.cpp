@@ -1,15 +1,16 @@
 #include "hybridcat/eval/membership.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 namespace hybridcat::eval {
 
 using knowledge::Event;
 
-void MembershipTracker::present(std::uint64_t step, std::size_t desired_class) {
+void MembershipTracker::present(std::uint64_t step, std::size_t desired_class, bool count) {
   current_step_ = step;
-  class_of_step_[step] = desired_class;
+  if (count) class_of_step_[step] = desired_class;
 }
 
 void MembershipTracker::apply(const Event& event) {
@@ -44,6 +45,7 @@ void MembershipTracker::apply(const Event& event) {
     case Event::Kind::WorldChanged:
     case Event::Kind::Relearned:
     case Event::Kind::Doubted:
+    case Event::Kind::Faded:  // the Removed event that follows takes its members
       break;
   }
 }
@@ -51,12 +53,14 @@ void MembershipTracker::apply(const Event& event) {
 bool MembershipTracker::desiredPartition() const {
   std::set<std::size_t> classes_seen;
   for (const auto& [category, steps] : members_) {
-    if (steps.empty()) continue;
-    const std::size_t cls = class_of_step_.at(steps.front());
+    std::optional<std::size_t> cls;
     for (std::uint64_t step : steps) {
-      if (class_of_step_.at(step) != cls) return false;  // a mixed category
+      const auto counted = class_of_step_.find(step);
+      if (counted == class_of_step_.end()) continue;
+      if (cls && counted->second != *cls) return false;  // a mixed category
+      cls = counted->second;
     }
-    if (!classes_seen.insert(cls).second) return false;  // a class spread over two categories
+    if (cls && !classes_seen.insert(*cls).second) return false;  // a class in two categories
   }
   return true;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "hybridcat/eval/membership.h"
+#include "hybridcat/eval/sorting/scenario.h"
 #include "hybridcat/knowledge/learner.h"
 
 namespace hybridcat::eval {
@@ -36,7 +37,7 @@ Result<RunRecord> runStream(const ObjectStream& stream,
       return Error{ErrorCode::InvalidInput,
                    "object " + std::to_string(i + 1) + ": correct action out of range"};
     }
-    tracker.present(learner.step() + 1, item.correct_action);
+    tracker.present(learner.step() + 1, item.correct_action, !sorting::isMiscolored(item.type));
     auto decision = learner.perceive(item.values);
     if (!decision) {
       return Error{decision.error().code,

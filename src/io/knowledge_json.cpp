@@ -257,6 +257,10 @@ json knowledgeToJson(const LearnerState& state) {
       category["doubted"] = std::move(marks);
     }
     if (!c.joints.empty()) category["joints"] = jointsToJson(c.joints);
+    if (c.last_seen != 0) {
+      category["first_seen"] = c.first_seen;
+      category["last_seen"] = c.last_seen;
+    }
     categories.push_back(std::move(category));
   }
   json out = {{"format", kKnowledgeFormat},
@@ -372,6 +376,8 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
         if (!joints) return bad("category " + std::to_string(c.id) + ": " + joints.error().message);
         c.joints = std::move(*joints);
       }
+      c.first_seen = wholeNumber<std::uint64_t>(jc.value("first_seen", json(0)), "first_seen");
+      c.last_seen = wholeNumber<std::uint64_t>(jc.value("last_seen", json(0)), "last_seen");
       state.categories.push_back(std::move(c));
     }
     return state;
@@ -428,6 +434,7 @@ json eventsToJson(const std::vector<Event>& events) {
       j["attribute"] = e.attribute;
       j["amount"] = e.amount;
     }
+    if (e.kind == Event::Kind::Faded) j["objects"] = static_cast<std::int64_t>(e.amount);
     out.push_back(j);
   }
   return out;
@@ -440,9 +447,10 @@ Result<std::vector<Event>> eventsFromJson(const json& j) {
       Event e;
       const std::string kind = je.at("kind").get<std::string>();
       bool known = false;
-      for (auto k : {Event::Kind::Created, Event::Kind::Assigned, Event::Kind::Split,
-                     Event::Kind::Merged, Event::Kind::Removed, Event::Kind::WeightsAdapted,
-                     Event::Kind::WorldChanged, Event::Kind::Relearned, Event::Kind::Doubted}) {
+      for (auto k :
+           {Event::Kind::Created, Event::Kind::Assigned, Event::Kind::Split, Event::Kind::Merged,
+            Event::Kind::Removed, Event::Kind::WeightsAdapted, Event::Kind::WorldChanged,
+            Event::Kind::Relearned, Event::Kind::Doubted, Event::Kind::Faded}) {
         if (toString(k) == kind) {
           e.kind = k;
           known = true;
@@ -459,6 +467,9 @@ Result<std::vector<Event>> eventsFromJson(const json& j) {
         }
         e.attribute = wholeNumber<std::size_t>(je.at("attribute"), "attribute");
         e.amount = je.at("amount").get<double>();
+      }
+      if (e.kind == Event::Kind::Faded) {
+        e.amount = static_cast<double>(wholeNumber<std::int64_t>(je.at("objects"), "objects"));
       }
       events.push_back(e);
     }

@@ -203,7 +203,9 @@ struct KnowledgeStore::Impl {
   // version 2 or 3 store the categories' joints (none: the paper's fit test, which their
   // learners used), one of version 4 or before the volatility evidence (0: its learner did not
   // weigh it), one of version 5 or before the lapse counts and the experiences' confirmations
-  // and doubts (0: its learner believed every reward), in one transaction.
+  // and doubts (0: its learner believed every reward), one of version 6 or before the steps at
+  // which each category was first and last seen (0: unknown; a learner that decays counts
+  // them as seen when it is restored), in one transaction.
   Status migrateColumns(int from_version) {
     if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
     auto failed = [&](const Error& error) {
@@ -224,6 +226,11 @@ struct KnowledgeStore::Impl {
           "ALTER TABLE learner ADD COLUMN lapses_seen INTEGER NOT NULL DEFAULT 0;"
           "ALTER TABLE experiences ADD COLUMN confirmations INTEGER NOT NULL DEFAULT 0;"
           "ALTER TABLE experiences ADD COLUMN doubted INTEGER NOT NULL DEFAULT 0;";
+    }
+    if (from_version < 7) {
+      sql +=
+          "ALTER TABLE categories ADD COLUMN first_seen INTEGER NOT NULL DEFAULT 0;"
+          "ALTER TABLE categories ADD COLUMN last_seen INTEGER NOT NULL DEFAULT 0;";
     }
     if (auto s = execute(db, sql.c_str(), path); !s) return failed(s.error());
     Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");

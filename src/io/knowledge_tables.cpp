@@ -30,7 +30,9 @@ struct CategoryWriter {
   Statement remove_vectors{db, "DELETE FROM interval_vectors WHERE category = ?"};
   Statement remove_intervals{db, "DELETE FROM intervals WHERE category = ?"};
   Statement remove_experiences{db, "DELETE FROM experiences WHERE category = ?"};
-  Statement insert_category{db, "INSERT INTO categories (id, objects, joints) VALUES (?, ?, ?)"};
+  Statement insert_category{db,
+                            "INSERT INTO categories (id, objects, joints, first_seen, last_seen) "
+                            "VALUES (?, ?, ?, ?, ?)"};
   Statement insert_vector{
       db, "INSERT INTO interval_vectors (category, feature, vector, count) VALUES (?, ?, ?, ?)"};
   Statement insert_interval{db,
@@ -61,6 +63,8 @@ struct CategoryWriter {
     insert_category.bind(1, id);
     insert_category.bind(2, c.objects);
     insert_category.bind(3, jointsToJson(c.joints).dump());
+    insert_category.bind(4, static_cast<std::int64_t>(c.first_seen));
+    insert_category.bind(5, static_cast<std::int64_t>(c.last_seen));
     if (!run(insert_category)) return false;
     for (std::size_t f = 0; f < c.features.size(); ++f) {
       const Feature& feature = header.schema.feature(f);
@@ -119,7 +123,9 @@ CREATE TABLE options (name TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE weights (position INTEGER PRIMARY KEY, attribute TEXT NOT NULL UNIQUE,
                       value REAL NOT NULL);
 CREATE TABLE categories (id INTEGER PRIMARY KEY, objects INTEGER NOT NULL,
-                         joints TEXT NOT NULL DEFAULT '[]');
+                         joints TEXT NOT NULL DEFAULT '[]',
+                         first_seen INTEGER NOT NULL DEFAULT 0,
+                         last_seen INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE interval_vectors (category INTEGER NOT NULL, feature TEXT NOT NULL,
                                vector INTEGER NOT NULL, count INTEGER NOT NULL,
                                PRIMARY KEY (category, feature, vector)) WITHOUT ROWID;
@@ -286,9 +292,9 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
   const Schema& schema = state.schema;
   std::map<CategoryId, Category> categories;
   {
-    const std::string sql = std::string("SELECT id, objects, ") +
-                            (store_version < 4 ? "'[]'" : "joints") +
-                            " FROM categories ORDER BY id";
+    const std::string sql =
+        std::string("SELECT id, objects, ") + (store_version < 4 ? "'[]'" : "joints") + ", " +
+        (store_version < 7 ? "0, 0" : "first_seen, last_seen") + " FROM categories ORDER BY id";
     Statement select(db, sql.c_str());
     while (select.step() == SQLITE_ROW) {
       Category c;
@@ -301,6 +307,8 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
             what, "the joints of category " + std::to_string(c.id) + " are not a list of joints");
       }
       c.joints = std::move(*parsed);
+      c.first_seen = static_cast<std::uint64_t>(select.integer(3));
+      c.last_seen = static_cast<std::uint64_t>(select.integer(4));
       c.features.resize(schema.featureCount());
       c.experiences.assign(state.actions.size(), Experience::None);
       c.contradictions.assign(state.actions.size(), 0);

@@ -18,7 +18,7 @@ constexpr EnumNames<WeightCause, 4> kWeightCauseNames{
       {WeightCause::Contradiction, "contradiction"},
       {WeightCause::Witness, "witness"}}}};
 
-constexpr EnumNames<Event::Kind, 9> kEventKindNames{
+constexpr EnumNames<Event::Kind, 10> kEventKindNames{
     "event",
     {{{Event::Kind::Created, "created"},
       {Event::Kind::Assigned, "assigned"},
@@ -28,13 +28,14 @@ constexpr EnumNames<Event::Kind, 9> kEventKindNames{
       {Event::Kind::WeightsAdapted, "weights-adapted"},
       {Event::Kind::WorldChanged, "world-changed"},
       {Event::Kind::Relearned, "relearned"},
-      {Event::Kind::Doubted, "doubted"}}}};
+      {Event::Kind::Doubted, "doubted"},
+      {Event::Kind::Faded, "faded"}}}};
 
 }  // namespace
 
 const EnumNames<SelectionRule, 5>& enumNames(SelectionRule) { return kSelectionRuleNames; }
 const EnumNames<WeightCause, 4>& enumNames(WeightCause) { return kWeightCauseNames; }
-const EnumNames<Event::Kind, 9>& enumNames(Event::Kind) { return kEventKindNames; }
+const EnumNames<Event::Kind, 10>& enumNames(Event::Kind) { return kEventKindNames; }
 
 std::string_view toString(SelectionRule rule) { return kSelectionRuleNames.name(rule); }
 std::string_view toString(WeightCause cause) { return kWeightCauseNames.name(cause); }

@@ -188,6 +188,7 @@ void Learner::Impl::countObject(std::size_t slot, std::span<const double> values
     if (joint.vectors == fit_vectors) ++joint.count;
   }
   ++category.objects;
+  noteSeen(category);
   if (probabilities_change) {
     recomputeRow(slot);
     markDirty(slot);
@@ -199,6 +200,7 @@ Category Learner::Impl::categoryOf(CategoryId id, std::span<const double> values
   if (options.fit_test != FitTest::PerFeature) {
     category.joints.push_back({std::vector<std::uint32_t>(schema.featureCount(), 0), 1, {}});
   }
+  noteSeen(category);
   return category;
 }
 
@@ -603,7 +605,11 @@ Result<RewardSummary> Learner::reward(const Decision& decision, Reward reward) {
   }
   m.events.clear();
   m.has_pending = false;
-  return m.applyReward(decision, reward);
+  RewardSummary summary = m.applyReward(decision, reward);
+  // After the reward, so that its events (which a store writes and its history keeps) hold
+  // the categories that fade; the object's own category, just seen, never does.
+  summary.faded = m.fadeUnseen();
+  return summary;
 }
 
 std::span<const Event> Learner::lastEvents() const { return impl_->events; }

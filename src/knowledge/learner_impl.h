@@ -225,6 +225,16 @@ struct Learner::Impl {
   /// With every action failed, one of those whose failure was confirmed least often.
   ActionId leastFailedAction(std::size_t slot, bool& found);
 
+  // learner_decay.cpp: decay = unseen (D52)
+  /// Marks `category` as seen at this step (its first object too, where it had none).
+  void noteSeen(Category& category) const;
+  /// Whether `category` has been unseen for longer than its own rate of objects makes likely,
+  /// its first object counting as one gap of `prior_gap` steps.
+  bool unseenTooLong(const Category& category, double prior_gap) const;
+  /// Removes every category unseen too long, with a Faded and a Removed event each; returns
+  /// how many.
+  std::size_t fadeUnseen();
+
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, Reward reward);
   bool holdsOnlyPending(std::size_t slot) const;

@@ -100,6 +100,8 @@ constexpr EnumNames<MergeConflict, 3> kMergeConflictNames{
     {{{MergeConflict::KeepLarger, "keep-larger"},
       {MergeConflict::Refuse, "refuse"},
       {MergeConflict::RefuseDistinct, "refuse-distinct"}}}};
+constexpr EnumNames<Decay, 2> kDecayNames{"decay",
+                                          {{{Decay::Off, "off"}, {Decay::Unseen, "unseen"}}}};
 constexpr EnumNames<Volatility, 2> kVolatilityNames{
     "volatility", {{{Volatility::Ignore, "ignore"}, {Volatility::Relearn, "relearn"}}}};
 
@@ -164,6 +166,8 @@ std::string groupOf(std::string_view name) {
       {"change_alternative", "world changes"},
       {"witness_prior", "world changes"},
       {"volatile_hazard", "world changes"},
+      {"decay", "forgetting"},
+      {"decay_risk", "forgetting"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -185,6 +189,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"change_alternative", "change_detection=surprise"},
       {"witness_prior", "change_detection=surprise"},
       {"volatile_hazard", "volatility=relearn"},
+      {"decay_risk", "decay=unseen"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -328,6 +333,14 @@ const std::vector<Accessor>& accessors() {
               "relearn: the chance of a change per object in a world whose rules keep "
               "changing, weighed against change_hazard by the changes noticed (0: off)",
               0.0, 0.5, &LearnerOptions::volatile_hazard),
+      choice("decay",
+             "whether a category unseen for longer than its own rate of objects makes likely "
+             "is removed",
+             kDecayNames, &LearnerOptions::decay),
+      numeric("decay_risk",
+              "unseen: the chance, for a category recurring at its own rate, of a silence as "
+              "long as the one that removes it",
+              1e-12, 0.5, &LearnerOptions::decay_risk),
   };
   return table;
 }
@@ -384,6 +397,7 @@ const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule) { return kAnalogyRuleNam
 const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence) { return kMergeEvidenceNames; }
 const EnumNames<MergeConflict, 3>& enumNames(MergeConflict) { return kMergeConflictNames; }
 const EnumNames<Volatility, 2>& enumNames(Volatility) { return kVolatilityNames; }
+const EnumNames<Decay, 2>& enumNames(Decay) { return kDecayNames; }
 
 std::string_view toString(FitTieRule value) { return kFitTieNames.name(value); }
 std::string_view toString(FeatureSimilarity value) { return kFeatureSimilarityNames.name(value); }
@@ -411,6 +425,7 @@ std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value);
 std::string_view toString(FitTest value) { return kFitTestNames.name(value); }
 std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
 std::string_view toString(Lapses value) { return kLapsesNames.name(value); }
+std::string_view toString(Decay value) { return kDecayNames.name(value); }
 std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
@@ -424,6 +439,7 @@ LearnerOptions LearnerOptions::reference() {
   options.analogy_from = AnalogyFrom::Positive;
   options.contradiction = Contradiction::Split;
   options.lapses = Lapses::Believe;
+  options.decay = Decay::Off;
   options.world_change = WorldChange::KeepOthers;
   options.weight_evidence = WeightEvidence::PaperCases;
   options.world_change_weights = WorldChangeWeights::Keep;

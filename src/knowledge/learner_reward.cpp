@@ -240,6 +240,8 @@ std::size_t Learner::Impl::relearnPartOf(std::size_t slot,
   for (JointVector& joint : piece.joints) joint.count = part;
   takeObjects(whole, object_vectors, part);
   piece.objects = part;
+  // The part's objects came as early as the whole's (decay reads the span).
+  if (whole.first_seen != 0) piece.first_seen = whole.first_seen;
   piece.experiences[action] = received;
   recomputeRow(slot);
   markDirty(slot);
@@ -535,6 +537,11 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
     }
   }
   kept.objects += gone.objects;
+  if (gone.first_seen != 0) {
+    kept.first_seen =
+        kept.first_seen == 0 ? gone.first_seen : std::min(kept.first_seen, gone.first_seen);
+  }
+  kept.last_seen = std::max(kept.last_seen, gone.last_seen);
   const CategoryId gone_id = gone.id;
   removeSlot(absorb);
   recomputeRow(keep);

@@ -133,6 +133,19 @@ Result<Learner> Learner::fromState(LearnerState state) {
     if (auto problem = categoryProblem(category, m.schema, m.actions.size()); !problem.empty()) {
       return damaged("category " + std::to_string(category.id) + " " + problem);
     }
+    if (category.first_seen > category.last_seen || category.last_seen > state.step) {
+      return damaged("category " + std::to_string(category.id) +
+                     " was first seen after its latest object, or after the latest step");
+    }
+  }
+  // Knowledge from before decay, or learnt without it: its categories count as seen now, so
+  // that each is given its full time.
+  if (state.options.decay != Decay::Off) {
+    for (Category& category : state.categories) {
+      if (category.last_seen != 0) continue;
+      category.first_seen = state.step;
+      category.last_seen = state.step;
+    }
   }
   // Knowledge learnt with joints, restored with the paper's fit test (`replay --config
   // reference` after an import): that test keeps none, and with them it would be stricter.

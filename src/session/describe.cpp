@@ -49,9 +49,11 @@ std::string describeEvents(std::span<const knowledge::Event> events) {
         events.begin(), events.end(), [](const auto& e) { return e.kind == Kind::Removed; }));
   }
   std::string out;
+  knowledge::CategoryId faded = knowledge::kNoCategory;
   for (const knowledge::Event& e : events) {
     std::string text;
     if (e.kind == Kind::Removed && removed_by_change > 0) continue;
+    if (e.kind == Kind::Removed && e.category == faded) continue;  // said by "faded"
     switch (e.kind) {
       case Kind::Split:
         text = "split off into " + id(e.category) + " from " + id(e.other);
@@ -76,6 +78,12 @@ std::string describeEvents(std::span<const knowledge::Event> events) {
         break;
       case Kind::Doubted:
         text = "held as a possible lapse: " + id(e.category) + " keeps its experience";
+        break;
+      case Kind::Faded:
+        faded = e.category;
+        text = "faded: " + id(e.category) + " unseen too long, forgotten with its " +
+               std::to_string(static_cast<std::int64_t>(e.amount)) +
+               (e.amount == 1.0 ? " object" : " objects");
         break;
       default:
         continue;

@@ -52,7 +52,7 @@ TEST(EnumTables, CoreAndKnowledge) {
   expectOneNameEach<ErrorCode>(6);
   expectOneNameEach<knowledge::SelectionRule>(5);
   expectOneNameEach<knowledge::WeightCause>(4);
-  expectOneNameEach<knowledge::Event::Kind>(9);
+  expectOneNameEach<knowledge::Event::Kind>(10);
   expectOneNameEach<knowledge::Reward>(3);
   expectOneNameEach<knowledge::Experience>(4);
 }
@@ -72,6 +72,7 @@ TEST(EnumTables, LearnerOptions) {
   expectOneNameEach<MergeSpan>(2);
   expectOneNameEach<FitTest>(3);
   expectOneNameEach<Volatility>(2);
+  expectOneNameEach<Decay>(2);
   expectOneNameEach<WorldChangeWeights>(2);
   expectOneNameEach<WeightEvidence>(3);
   expectOneNameEach<AnalogyFrom>(2);

@@ -183,6 +183,11 @@ TEST(KnowledgeTables, AVersion1StoreIsMigratedOnOpen) {
 // store of that version held the knowledge.
 void makeVersion(const std::string& path, int version) {
   std::string sql;
+  if (version < 7) {
+    sql +=
+        "ALTER TABLE categories DROP COLUMN first_seen;"
+        "ALTER TABLE categories DROP COLUMN last_seen;";
+  }
   if (version < 6) {
     sql +=
         "ALTER TABLE learner DROP COLUMN rewards_heard;"
@@ -202,6 +207,9 @@ void makeVersion(const std::string& path, int version) {
 
 // The state as a store of `version` holds it: what it had no column for is 0 or none.
 LearnerState asVersion(LearnerState state, int version) {
+  if (version < 7) {
+    for (Category& c : state.categories) c.first_seen = c.last_seen = 0;
+  }
   if (version < 6) {
     state.rewards_heard = 0;
     state.lapses_seen = 0;
@@ -331,6 +339,36 @@ TEST(KnowledgeTables, AVersion5StoreGetsTheLapseCountsOnOpen) {
   fs::remove_all(dir);
 }
 
+// A learner that decays, as a version 6 store held it: without the steps its categories were
+// seen at, which it then counts from the step it is restored at.
+TEST(KnowledgeTables, AVersion6StoreGetsTheSeenStepsOnOpen) {
+  const fs::path dir = scratch("migrate6");
+  const std::string path = (dir / "kb.db").string();
+  LearnerOptions decaying = freshLearner().options();
+  decaying.decay = Decay::Unseen;
+  Learner learner =
+      Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), decaying, 7).value();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 40, 31, &store);
+  }
+  makeVersion(path, 6);
+  const LearnerState expected = asVersion(learner.state(), 6);
+  ASSERT_NE(expected, learner.state());
+  auto store = KnowledgeStore::open(path);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(store->currentState(), expected);
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  Learner resumed = Learner::fromState(store->currentState()).value();
+  for (CategoryId id : resumed.categoryIds()) {
+    EXPECT_EQ(resumed.findCategory(id)->last_seen, resumed.step()) << id;
+  }
+  learn(resumed, 10, 37, &*store);
+  EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly)->currentState(), resumed.state());
+  EXPECT_GT(scalar(path, "SELECT MAX(last_seen) FROM categories"), 40.0);
+  fs::remove_all(dir);
+}
+
 TEST(KnowledgeTables, ADamagedTableIsRefusedAndLeftAlone) {
   const fs::path dir = scratch("damaged");
   const std::string path = (dir / "kb.db").string();
@@ -366,6 +404,9 @@ LearnerOptions drawnOptions(Rng& rng) {
   options.untried_ties = static_cast<UntriedTies>(rng.uniformIndex(2));
   options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
   options.merge_evidence = static_cast<MergeEvidence>(rng.uniformIndex(4));
+  // Categories that fade within 150 steps: the store must delete them.
+  options.decay = static_cast<Decay>(rng.uniformIndex(2));
+  options.decay_risk = 0.01;
   return options;
 }
 

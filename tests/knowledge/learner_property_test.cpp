@@ -73,6 +73,7 @@ LearnerOptions randomOptions(Rng& rng) {
   options.merge_span = static_cast<MergeSpan>(rng.uniformIndex(2));
   options.volatility = static_cast<Volatility>(rng.uniformIndex(2));
   options.volatile_after = static_cast<double>(1 + rng.uniformIndex(3));
+  options.decay = static_cast<Decay>(rng.uniformIndex(2));
   return options;
 }
 
@@ -242,12 +243,14 @@ void runStream(const StreamSetup& setup, int steps, bool check, std::vector<Deci
     ++held;
     for (const Event& event : learner.lastEvents()) {
       if (event.kind == Event::Kind::WorldChanged && restarts) held = 1;
+      // A faded category forgets its objects.
+      if (event.kind == Event::Kind::Faded) held -= static_cast<std::uint64_t>(event.amount);
     }
     if (check) {
       const Category* home = learner.findCategory(summary.object_category);
       ASSERT_NE(home, nullptr);
       ASSERT_TRUE(fits(*home, learner.schema(), object));
-      checkInvariants(learner, restarts ? held : learner.step());
+      checkInvariants(learner, held);
       const bool touched =
           decision.new_category || summary.experience_changed || summary.merges > 0;
       checkNoMergeLeft(learner, touched ? summary.object_category : kNoCategory);

@@ -67,6 +67,9 @@ void printSummary(const eval::sorting::SortSummary& s, std::ostream& out) {
   row("lower bound", s.lower_bound);
   row("step of last wrong action", s.last_wrong_step);
   row("final categories", s.final_categories);
+  if (s.miscolored_categories.count > 0) {
+    row("categories of miscolored objects alone", s.miscolored_categories);
+  }
   if (s.wrong_after_change.count > 0) {
     row("wrong actions before the rule change", s.wrong_before_change);
     row("wrong actions after it", s.wrong_after_change);

@@ -38,6 +38,7 @@ Result<eval::sorting::SortingScenarioOptions> ScenarioFlags::resolve(
                  "red-block, green-block, yellow-block), got " +
                      std::to_string(i)};
   }
+  options.miscolor = miscolor;
   if (auto error = options.validate()) return *error;
   // Loaded for every variant: sweep resolves the scenario once for all its variants.
   auto perceiving = perception.resolve();
@@ -63,6 +64,13 @@ void addScenarioFlags(CLI::App& command, ScenarioFlags& flags) {
       .add_option("--family", flags.family,
                   "task family (" + families + "; docs/results.md, \"Task families\")")
       ->capture_default_str();
+  command
+      .add_option("--miscolor", flags.miscolor,
+                  "share of objects perception sees in a wrong color (their true color's value "
+                  "swapped with another's; the supervisor still rewards the true action); not "
+                  "for the images variant")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   command.add_option("--seed", flags.seed, "seed of the objects, their orders and the learners")
       ->check(within64Bits())
       ->capture_default_str();

@@ -21,6 +21,7 @@ struct ScenarioFlags {
   std::string frequencies = "1,1,1,1,1,1";
   std::uint64_t seed = 1;
   std::string family = "sorting";
+  double miscolor = 0.0;
   /// How the Images variant perceives its rendered objects.
   PerceptionFlags perception;
 

@@ -15,8 +15,10 @@ namespace hybridcat::eval {
 class MembershipTracker {
  public:
   /// Registers the object of the current step with its desired class (any small integer;
-  /// for streams, the correct action). Call before the step's events.
-  void present(std::uint64_t step, std::size_t desired_class);
+  /// for streams, the correct action). Call before the step's events. An object that does not
+  /// `count` (one perception saw in a wrong color) is followed but left out of the partition:
+  /// no category of what it was seen as is wrong for holding it.
+  void present(std::uint64_t step, std::size_t desired_class, bool count = true);
 
   /// Applies one event of the learner (Created, Assigned, Split, Merged, Removed).
   void apply(const knowledge::Event& event);
@@ -35,7 +37,7 @@ class MembershipTracker {
 
  private:
   std::map<knowledge::CategoryId, std::vector<std::uint64_t>> members_;
-  std::map<std::uint64_t, std::size_t> class_of_step_;
+  std::map<std::uint64_t, std::size_t> class_of_step_;  // of the steps that count
   std::map<std::uint64_t, knowledge::CategoryId> category_of_step_;
   std::uint64_t current_step_ = 0;
 };

@@ -93,6 +93,9 @@ struct RunRecord {
   std::optional<ChangeMeasures> baseline_change;
   std::vector<FinalCategory> categories;
   std::vector<double> weights;
+  /// When the stream holds miscolored objects (sorting::isMiscolored()): the final categories
+  /// that hold nothing else.
+  std::optional<std::size_t> miscolored_categories;
 };
 
 /// Computes the measures from per-step records (desired flags, wrong flags) and the desired

@@ -15,6 +15,8 @@ namespace hybridcat::eval {
 /// followed to measure when the desired categories form. `seed` seeds the learner. Where
 /// `flipped` (one flag per object, or empty) holds 1, the supervisor gives the other reward
 /// (flippedRewards()); wrong actions are still those against each item's correct action.
+/// Objects seen in a wrong color (sorting::isMiscolored()) are left out of the desired
+/// partition: whatever category they went to, it is not wrong for the colour they showed.
 Result<RunRecord> runStream(const ObjectStream& stream,
                             const knowledge::LearnerOptions& options,
                             std::uint64_t seed,

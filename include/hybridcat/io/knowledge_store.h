@@ -43,7 +43,7 @@ enum class StoreAccess { ReadWrite, ReadOnly };
 /// or truncated, or comes from a newer version is refused with a message and left unchanged.
 class KnowledgeStore {
  public:
-  inline static constexpr int kVersion = 6;
+  inline static constexpr int kVersion = 7;
 
   /// Creates a new store holding `initial` (a fresh learner's state); refuses an existing file.
   static Result<KnowledgeStore> create(const std::string& path,

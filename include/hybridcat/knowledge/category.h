@@ -55,6 +55,10 @@ struct Category {
   /// with joint-first, any where no category holds its combination). Empty for the paper's
   /// reading, where any vector of each feature may go with any of the others.
   std::vector<JointVector> joints;
+  /// With decay = unseen (docs/algorithm.md, D52): the steps of the first and of the latest
+  /// object counted in the category (after a merge, of either category). 0 with decay = off.
+  std::uint64_t first_seen = 0;
+  std::uint64_t last_seen = 0;
 
   /// A category holding one object, with no experience yet (and no joints).
   static Category fromObject(CategoryId id,

@@ -59,7 +59,8 @@ struct Event {
     Assigned,        ///< The perceived object fitted `category` and was counted in it.
     Split,           ///< The perceived object left `other` and founded `category`.
     Merged,          ///< `other` was merged into `category` and no longer exists.
-    Removed,         ///< `category` lost its last object (by a split) and no longer exists.
+    Removed,         ///< `category` lost its last object (by a split) or faded, and no longer
+                     ///< exists.
     WeightsAdapted,  ///< `attribute` lost `amount` (the others gained it), for `cause`;
                      ///< `category` and `other` are the pair that caused it.
     WorldChanged,    ///< A reward showed the world changed (LearnerOptions::world_change =
@@ -72,6 +73,9 @@ struct Event {
     Doubted,         ///< A reward against `category`'s confirmed experience with the action
                      ///< was held as a possible lapse (LearnerOptions::lapses = doubt): it
                      ///< changed nothing, and the next reward of that action decides.
+    Faded,           ///< `category`, unseen for longer than its objects so far make likely
+                     ///< (LearnerOptions::decay = unseen), is forgotten with its `amount`
+                     ///< objects and its experiences; a Removed event follows.
   };
   Kind kind = Kind::Created;
   std::uint64_t step = 0;
@@ -85,7 +89,7 @@ struct Event {
 };
 
 std::string_view toString(Event::Kind kind);
-const EnumNames<Event::Kind, 9>& enumNames(Event::Kind);
+const EnumNames<Event::Kind, 10>& enumNames(Event::Kind);
 
 /// What a reward did to the knowledge.
 struct RewardSummary {
@@ -95,6 +99,8 @@ struct RewardSummary {
   std::size_t weight_adaptions = 0;
   /// The reward was held as a possible lapse (Event::Kind::Doubted) and changed nothing.
   bool doubted = false;
+  /// Categories forgotten after the reward, unseen too long (Event::Kind::Faded).
+  std::size_t faded = 0;
   /// Where the rewarded object is now (after any split and merges).
   CategoryId object_category = kNoCategory;
 

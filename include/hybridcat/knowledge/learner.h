@@ -32,8 +32,10 @@ namespace hybridcat::knowledge {
 /// similarities current and selects an action. reward() records the experience, splits the
 /// object off on a contradicting reward (under the default `contradiction` option a category
 /// holding only that very object has its experience replaced instead), adapts the weights and
-/// merges categories while any pair reaches theta_mc. Only the latest decision can be rewarded;
-/// perceiving again forgoes the reward of the previous one (the object stays counted).
+/// merges categories while any pair reaches theta_mc; with decay = unseen it then forgets the
+/// categories unseen for longer than their own objects make likely. Only the latest decision
+/// can be rewarded; perceiving again forgoes the reward of the previous one (the object stays
+/// counted).
 ///
 /// Bad input (wrong length, NaN, values outside [0, 1], an unknown action, a stale decision)
 /// returns an Error and leaves the learner unchanged. The same seed and inputs give the same

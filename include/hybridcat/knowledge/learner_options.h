@@ -93,6 +93,13 @@ enum class Lapses {
             ///< failed is retried
 };
 
+/// Whether categories that are no longer seen fade (docs/algorithm.md, D52).
+enum class Decay {
+  Off,     ///< a category stays for ever, as in the paper
+  Unseen,  ///< a category unseen for longer than its own rate of objects makes likely (at the
+           ///< odds decay_risk) is removed with its experiences
+};
+
 /// What the other categories make of a world change: a contradiction on a category that holds
 /// nothing but the very object (Contradiction::OverwriteIdentical), i.e. the supervisor now
 /// wants another action for exactly what was rewarded before.
@@ -304,6 +311,7 @@ const EnumNames<AnalogyRule, 2>& enumNames(AnalogyRule);
 const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence);
 const EnumNames<MergeConflict, 3>& enumNames(MergeConflict);
 const EnumNames<Volatility, 2>& enumNames(Volatility);
+const EnumNames<Decay, 2>& enumNames(Decay);
 std::string_view toString(FitTieRule value);
 std::string_view toString(AnalogyRule value);
 std::string_view toString(FeatureSimilarity value);
@@ -312,6 +320,7 @@ std::string_view toString(MergeAdaption value);
 std::string_view toString(AnalogyFrom value);
 std::string_view toString(Contradiction value);
 std::string_view toString(Lapses value);
+std::string_view toString(Decay value);
 std::string_view toString(WorldChange value);
 std::string_view toString(UntriedChoice value);
 std::string_view toString(UntriedTies value);
@@ -415,6 +424,12 @@ struct LearnerOptions {
   /// the sum exceeds 0 the world is volatile, as after volatile_after changes (D50). 0, or any
   /// value not above change_hazard, leaves volatile_after alone to decide. In [0, 0.5].
   double volatile_hazard = 0.05;
+
+  // Forgetting (paper: Conclusion, "decay of erroneous single-occurrence categories").
+  Decay decay = Decay::Off;
+  /// With decay = unseen: the chance, for a category that recurs at the rate its objects so far
+  /// show, of a silence as long as the one that removes it; in (0, 0.5].
+  double decay_risk = 1e-5;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();

@@ -1,5 +1,6 @@
 #include "hybridcat/eval/sorting/experiment.h"
 
+#include <algorithm>
 #include <atomic>
 #include <limits>
 #include <optional>
@@ -22,6 +23,7 @@ void SortSummariser::add(const RunRecord& run) {
   lower_.add(static_cast<double>(m.lower_bound));
   last_wrong_.add(static_cast<double>(m.last_wrong_step));
   categories_.add(static_cast<double>(run.categories.size()));
+  if (run.miscolored_categories) miscolored_.add(static_cast<double>(*run.miscolored_categories));
   // Whole numbers: their sum in a double is exact, whatever the order the runs come in.
   for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
     wrong_by_cause_[c] += static_cast<double>(m.wrong_by_cause[c]);
@@ -46,6 +48,7 @@ SortSummary SortSummariser::summary() const {
   summary.lower_bound = lower_.percentiles();
   summary.last_wrong_step = last_wrong_.percentiles();
   summary.final_categories = categories_.percentiles();
+  if (miscolored_.count() > 0) summary.miscolored_categories = miscolored_.percentiles();
   for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
     summary.mean_wrong_by_cause[c] =
         runs_ == 0 ? 0.0 : wrong_by_cause_[c] / static_cast<double>(runs_);
@@ -106,6 +109,14 @@ Result<RunRecord> runOrder(const ObjectStream& order,
                      options.reward_flip_rate, flipSeed(learner_seed));
   auto run = runStream(order, options.learner, learner_seed, flipped);
   if (!run) return run;
+  if (std::any_of(order.items.begin(), order.items.end(),
+                  [](const StreamItem& item) { return isMiscolored(item.type); })) {
+    run->miscolored_categories = static_cast<std::size_t>(
+        std::count_if(run->categories.begin(), run->categories.end(), [](const auto& category) {
+          return std::all_of(category.members.begin(), category.members.end(),
+                             [](const auto& member) { return isMiscolored(member.first); });
+        }));
+  }
   if (options.rule_change) {
     std::vector<char> wrong;
     for (const StepRecord& step : run->steps) wrong.push_back(step.wrong ? 1 : 0);

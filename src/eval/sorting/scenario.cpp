@@ -94,6 +94,13 @@ std::optional<Error> SortingScenarioOptions::validate() const {
     sum += f;
   }
   if (sum <= 0.0) return Error{ErrorCode::InvalidArgument, "type frequencies are all 0"};
+  if (!(miscolor >= 0.0 && miscolor <= 1.0)) {
+    return Error{ErrorCode::InvalidArgument, "the share of miscolored objects must be in [0, 1]"};
+  }
+  if (miscolor > 0.0 && variant == SortingVariant::Images) {
+    return Error{ErrorCode::InvalidArgument,
+                 "miscolored objects: the images variant's perception misreads by itself"};
+  }
   if (family != "sorting") {
     if (auto found = findTaskFamily(family); !found) return found.error();
     if (variant == SortingVariant::Images) {
@@ -125,8 +132,34 @@ std::vector<SortingType> multisetTypes(const SortingScenarioOptions& options) {
   return types;
 }
 
-Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
-  if (auto error = options.validate()) return *error;
+namespace {
+constexpr std::string_view kSeenAs = "-seen-";
+}  // namespace
+
+bool isMiscolored(std::string_view type) { return type.find(kSeenAs) != std::string_view::npos; }
+
+ObjectStream miscolored(const ObjectStream& stream, double share, Rng& rng) {
+  const auto color = stream.schema.findFeature("color");
+  if (!color || share <= 0.0) return stream;
+  const std::size_t offset = stream.schema.offset(*color);
+  const std::size_t width = stream.schema.width(*color);
+  const auto& names = stream.schema.feature(*color).characteristics;
+  ObjectStream out = stream;
+  for (StreamItem& item : out.items) {
+    if (rng.uniform01() >= share) continue;
+    double* values = item.values.data() + offset;
+    const std::size_t truth =
+        static_cast<std::size_t>(std::max_element(values, values + width) - values);
+    std::size_t wrong = rng.uniformIndex(width - 1);
+    if (wrong >= truth) ++wrong;
+    std::swap(values[truth], values[wrong]);
+    item.type += std::string(kSeenAs) + names.at(wrong);
+  }
+  return out;
+}
+
+namespace {
+Result<ObjectStream> drawSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
   if (options.family != "sorting") {
     const auto noise = options.variant == SortingVariant::Exact       ? FeatureNoise::Exact
                        : options.variant == SortingVariant::Uncertain ? FeatureNoise::Grid
@@ -144,6 +177,15 @@ Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, 
                                                                  : continuousFeatures(type, rng);
     stream.items.push_back(std::move(item));
   }
+  return stream;
+}
+}  // namespace
+
+Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
+  if (auto error = options.validate()) return *error;
+  auto stream = drawSortingMultiset(options, rng);
+  // Drawn after the values, so a stream without miscolored objects is the one drawn before.
+  if (stream && options.miscolor > 0.0) return miscolored(*stream, options.miscolor, rng);
   return stream;
 }
 

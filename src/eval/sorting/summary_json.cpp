@@ -18,6 +18,9 @@ nlohmann::json sortSummaryToJson(const SortSummary& s) {
                         {"last_wrong_step", percentilesToJson(s.last_wrong_step)},
                         {"final_categories", percentilesToJson(s.final_categories)},
                         {"reached_fraction", s.reached_fraction}};
+  if (s.miscolored_categories.count > 0) {
+    out["miscolored_categories"] = percentilesToJson(s.miscolored_categories);
+  }
   if (s.baseline_wrong_actions.count > 0) {
     out["baseline_linucb_wrong_actions"] = percentilesToJson(s.baseline_wrong_actions);
   }
@@ -46,6 +49,7 @@ nlohmann::json sortDocument(const SortExperimentResult& result,
     out["rule_change"] = toString(*experiment.rule_change, multiset.actions);
   }
   if (experiment.reward_flip_rate > 0.0) out["reward_flip_rate"] = experiment.reward_flip_rate;
+  if (experiment.scenario.miscolor > 0.0) out["miscolor"] = experiment.scenario.miscolor;
   out["summary"] = sortSummaryToJson(result.summary);
   nlohmann::json runs = nlohmann::json::array();
   for (const RunRecord& run : result.runs) {

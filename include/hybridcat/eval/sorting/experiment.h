@@ -28,6 +28,8 @@ struct SortSummary {
   Percentiles lower_bound;
   Percentiles last_wrong_step;
   Percentiles final_categories;
+  /// With miscolored objects (count 0 otherwise): final categories holding nothing else.
+  Percentiles miscolored_categories;
   double reached_fraction = 0.0;
   /// Mean wrong actions per run by cause (index: WrongCause).
   std::array<double, kWrongCauseCount> mean_wrong_by_cause{};
@@ -52,7 +54,7 @@ class SortSummariser {
  private:
   std::size_t runs_ = 0;
   std::size_t reached_ = 0;
-  ValueCounts wrong_, to_desired_, lower_, last_wrong_, categories_;
+  ValueCounts wrong_, to_desired_, lower_, last_wrong_, categories_, miscolored_;
   ValueCounts baseline_, before_, after_, stable_, baseline_after_, baseline_stable_;
   std::array<double, kWrongCauseCount> wrong_by_cause_{};
 };

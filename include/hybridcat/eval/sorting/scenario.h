@@ -73,6 +73,10 @@ struct SortingScenarioOptions {
   /// The Images variant's perception, which sees the rendered objects (e.g. with models of
   /// `hybridcat train --photos` or `--color-inputs abl`); empty: the shipped models.
   std::shared_ptr<const vision::Perception> perception;
+  /// The share of objects, in [0, 1], that perception gives the wrong color (miscolored()):
+  /// a stream of a few misperceived objects, as the images variant has by itself. Not for the
+  /// images variant, nor for a family without a feature "color".
+  double miscolor = 0.0;
 
   std::optional<Error> validate() const;
 };
@@ -87,6 +91,16 @@ std::vector<SortingType> multisetTypes(const SortingScenarioOptions& options);
 /// the Images variant's scenes (see makeImageMultiset()) are drawn from `rng` once, so every
 /// permutation presents the same feature vectors.
 Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng);
+
+/// The stream with each object, with probability `share`, seen in a wrong color: the values of
+/// its feature "color" at its true characteristic (the largest) and at another one drawn
+/// uniformly are swapped, so its noise stays as drawn while its color is wrong. The supervisor
+/// still rewards the object's true action. Its type becomes "TYPE-seen-COLOR"
+/// (isMiscolored()). A stream without a feature "color" is returned unchanged.
+ObjectStream miscolored(const ObjectStream& stream, double share, Rng& rng);
+
+/// Whether a stream's type names an object miscolored() gave a wrong color.
+bool isMiscolored(std::string_view type);
 
 /// The same items in a uniformly random order (Fisher-Yates with Rng). Items with a
 /// first_position are then moved, in their drawn order, each to a uniformly drawn place no
