@@ -19,8 +19,14 @@ using namespace hybridcat::knowledge;
 // world 1: the default with weight_evidence = every-witness, so that the categories that tried
 // the action move the weights at every reward; world 2: the relearning preset, which does that
 // with delta_aw = 0.3; world 3: relearning with merge_check = all-pairs, which checks every
-// pair after every weight change (docs/algorithm.md, D39).
+// pair after every weight change (docs/algorithm.md, D39); world 4: the default without decay
+// (decay = off), beside world 0 what asking every category whether it faded costs (D52).
 LearnerOptions worldOptions(std::int64_t world) {
+  if (world == 4) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.decay = Decay::Off;
+    return options;
+  }
   if (world >= 2) {
     LearnerOptions options = LearnerOptions::relearning();
     if (world == 3) options.merge_check = MergeCheck::AllPairs;
@@ -33,7 +39,7 @@ LearnerOptions worldOptions(std::int64_t world) {
 
 const char* worldName(std::int64_t world) {
   static const char* const kNames[] = {"default", "default, weights moving", "relearning",
-                                       "relearning, all pairs"};
+                                       "relearning, all pairs", "default, decay off"};
   return kNames[world];
 }
 
@@ -63,7 +69,7 @@ void BM_SteadyStateStep(benchmark::State& state) {
   state.SetLabel(worldName(state.range(1)));
 }
 BENCHMARK(BM_SteadyStateStep)
-    ->ArgsProduct({{10, 100, 1000, 10000}, {0, 1, 2}})
+    ->ArgsProduct({{10, 100, 1000, 10000}, {0, 1, 2, 4}})
     ->ArgNames({"categories", "world"})
     ->Unit(benchmark::kMicrosecond);
 // Checking every pair grows with their square: 10,000 categories would take seconds a step.

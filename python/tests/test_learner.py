@@ -185,6 +185,36 @@ def test_a_lapse_is_doubted_and_then_shown_to_be_one():
     assert learner.world_changes == 0
 
 
+def test_a_category_seen_once_fades_when_unseen_for_long():
+    learner = hybridcat.Learner(schema={"size": ["small", "large"]}, actions=["keep", "drop"],
+                                seed=5)
+    small, large, odd = {"size": [1.0, 0.0]}, {"size": [0.0, 1.0]}, {"size": [0.5, 0.5]}
+    learner.perceive(odd)
+    learner.reward("-", performed="drop")
+    lone = learner.category_ids[0]
+    assert learner.category(lone).last_seen == 1
+    faded = []
+    for step in range(200):
+        learner.perceive(small if step % 2 else large)
+        summary = learner.reward("+", performed="keep" if step % 2 else "drop")
+        if summary["faded"]:
+            faded = [event for event in learner.events if event["kind"] == "faded"]
+            break
+    assert faded == [{"kind": "faded", "category": lone, "objects": 1}]
+    assert lone not in learner.category_ids
+    # Without decay it stays.
+    options = hybridcat.LearnerOptions.preset("default")
+    options["decay"] = "off"
+    keeper = hybridcat.Learner(schema={"size": ["small", "large"]}, actions=["keep", "drop"],
+                               options=options, seed=5)
+    keeper.perceive(odd)
+    keeper.reward("-", performed="drop")
+    for step in range(200):
+        keeper.perceive(small if step % 2 else large)
+        assert keeper.reward("+", performed="keep" if step % 2 else "drop")["faded"] == 0
+    assert keeper.category(lone).last_seen is None
+
+
 def test_state_round_trip_and_copies():
     learner = hybridcat.Learner(seed=4)
     for values, action in ((RED_APPLE, "fruit-basket"), (RED_BLOCK, "toy-box"),

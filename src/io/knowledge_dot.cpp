@@ -1,5 +1,6 @@
 #include "hybridcat/io/knowledge_dot.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "hybridcat/core/format.h"
@@ -24,7 +25,9 @@ std::string escape(const std::string& text) {
 
 }  // namespace
 
-std::string knowledgeDot(const knowledge::Learner& learner, double min_similarity) {
+std::string knowledgeDot(const knowledge::Learner& learner,
+                         double min_similarity,
+                         std::span<const FadedCategory> faded) {
   using namespace knowledge;
   std::ostringstream dot;
   dot << "graph knowledge {\n"
@@ -80,6 +83,20 @@ std::string knowledgeDot(const knowledge::Learner& learner, double min_similarit
       dot << "  s" << ids[i] << " -- s" << ids[j] << " [style=dashed, color=\"steelblue\", "
           << "constraint=false, label=\"" << formatNumber(s, 2) << "\"];\n";
     }
+  }
+  if (!faded.empty()) {
+    const std::size_t drawn = std::min(faded.size(), kFadedDrawn);
+    dot << "  subgraph cluster_faded {\n    label=\"forgotten, unseen too long: " << faded.size()
+        << (faded.size() == 1 ? " category" : " categories")
+        << (drawn < faded.size() ? ", the latest " + std::to_string(drawn) + " drawn" : "")
+        << "\";\n    style=dashed; color=\"gray60\"; fontcolor=\"gray40\";\n";
+    for (const FadedCategory& gone : faded.subspan(faded.size() - drawn)) {
+      dot << "    faded" << gone.id << "_" << gone.step
+          << " [shape=circle, style=dashed, color=\"gray60\", fontcolor=\"gray40\", label=\"s"
+          << gone.id << "\\n"
+          << gone.objects << " obj.\\nfaded at " << gone.step << "\"];\n";
+    }
+    dot << "  }\n";
   }
   dot << "}\n";
   return dot.str();

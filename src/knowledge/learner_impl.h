@@ -229,8 +229,8 @@ struct Learner::Impl {
   /// Marks `category` as seen at this step (its first object too, where it had none).
   void noteSeen(Category& category) const;
   /// Whether `category` has been unseen for longer than its own rate of objects makes likely,
-  /// its first object counting as one gap of `prior_gap` steps.
-  bool unseenTooLong(const Category& category, double prior_gap) const;
+  /// its first object counting as one gap of `prior_gap` steps, at log odds `allowed`.
+  bool unseenTooLong(const Category& category, double prior_gap, double allowed) const;
   /// Removes every category unseen too long, with a Faded and a Removed event each; returns
   /// how many.
   std::size_t fadeUnseen();

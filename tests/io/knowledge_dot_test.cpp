@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace hybridcat::io {
 namespace {
@@ -41,6 +42,21 @@ TEST(KnowledgeDot, ANodePerCategoryItsFeaturesAndItsExperience) {
   // The two are far apart: no similarity edge at a threshold of 1, one at -1.
   EXPECT_EQ(count(dot, "style=dashed"), 0u);
   EXPECT_EQ(count(knowledgeDot(learner, -1.0), "style=dashed"), 1u);
+}
+
+TEST(KnowledgeDot, FadedCategoriesAreDrawnApartTheLatestOnes) {
+  const Learner learner = twoCategories();
+  EXPECT_EQ(knowledgeDot(learner, 1.0).find("cluster_faded"), std::string::npos);
+  std::vector<FadedCategory> faded;
+  for (std::uint64_t k = 1; k <= kFadedDrawn + 3; ++k) faded.push_back({100 + k, 1, 10 * k});
+  const std::string dot = knowledgeDot(learner, 1.0, faded);
+  EXPECT_EQ(count(dot, "subgraph cluster_faded"), 1u);
+  EXPECT_NE(dot.find("15 categories, the latest 12 drawn"), std::string::npos);
+  EXPECT_EQ(count(dot, "faded at "), kFadedDrawn);
+  EXPECT_EQ(dot.find("label=\"s101\\n"), std::string::npos);  // among the oldest, not drawn
+  EXPECT_NE(dot.find("label=\"s115\\n1 obj.\\nfaded at 150\""), std::string::npos);
+  // The live categories are drawn as before.
+  EXPECT_EQ(count(dot, "shape=doublecircle"), 2u);
 }
 
 }  // namespace

@@ -177,6 +177,11 @@ TEST(Describe, DecisionFeaturesAndEvents) {
   const std::vector<knowledge::Event> forget{{Kind::WorldChanged, 9, 3, 3}};
   EXPECT_EQ(describeEvents(forget), "; the world changed: experiences forgotten");
   EXPECT_EQ(describeEvents(std::vector<knowledge::Event>{{Kind::Removed, 4, 7}}), "; removed 7");
+  // A faded category is said once, with the objects it held; its removal goes without saying.
+  knowledge::Event faded{Kind::Faded, 40, 6};
+  faded.amount = 2;
+  EXPECT_EQ(describeEvents(std::vector<knowledge::Event>{merged, faded, {Kind::Removed, 40, 6}}),
+            "; merged 5 into 2, faded: 6 unseen too long, forgotten with its 2 objects");
 }
 
 }  // namespace

@@ -219,7 +219,17 @@ int graph(const KbOptions& o) {
   if (extension != ".svg" && extension != ".png" && extension != ".dot") {
     return reportError({ErrorCode::InvalidArgument, "-o must end in .svg, .png or .dot"});
   }
-  const std::string dot = io::knowledgeDot(*learner, o.min_similarity);
+  // The categories the log shows fading, drawn apart: what decay forgot.
+  std::vector<io::FadedCategory> faded;
+  const Status read = store->forEachEpisode(0, [&faded](const io::Episode& episode) -> Status {
+    for (const Event& event : episode.events) {
+      if (event.kind != Event::Kind::Faded) continue;
+      faded.push_back({event.category, static_cast<std::int64_t>(event.amount), event.step});
+    }
+    return Ok{};
+  });
+  if (!read) return reportError(read.error());
+  const std::string dot = io::knowledgeDot(*learner, o.min_similarity, faded);
   auto drawing =
       extension == ".dot" ? Result<std::string>(dot) : io::drawDot(dot, extension.substr(1));
   if (!drawing) return reportError(drawing.error());

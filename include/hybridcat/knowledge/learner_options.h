@@ -426,7 +426,7 @@ struct LearnerOptions {
   double volatile_hazard = 0.05;
 
   // Forgetting (paper: Conclusion, "decay of erroneous single-occurrence categories").
-  Decay decay = Decay::Off;
+  Decay decay = Decay::Unseen;
   /// With decay = unseen: the chance, for a category that recurs at the rate its objects so far
   /// show, of a silence as long as the one that removes it; in (0, 0.5].
   double decay_risk = 1e-5;
