@@ -28,11 +28,13 @@ sorting::SortingScenarioOptions scenario(const std::string& variant,
                                          std::size_t objects,
                                          const std::string& family,
                                          const py::object& frequencies,
+                                         double miscolor,
                                          const py::object& perception) {
   sorting::SortingScenarioOptions options;
   options.variant = valueOr(fromString<sorting::SortingVariant>(variant));
   options.objects = objects;
   options.family = family;
+  options.miscolor = miscolor;
   if (!frequencies.is_none()) {
     const auto given = frequencies.cast<std::vector<double>>();
     if (given.size() != sorting::kSortingTypeCount) {
@@ -91,6 +93,7 @@ py::dict run(const std::string& variant,
              std::uint64_t seed,
              const std::string& family,
              const py::object& frequencies,
+             double miscolor,
              const py::object& options,
              bool redraw,
              const py::object& rule_change,
@@ -100,7 +103,7 @@ py::dict run(const std::string& variant,
              bool steps,
              const py::object& perception) {
   auto setup = experiment(options, seed, permutations, baseline_alpha, flip_rewards, threads);
-  setup.scenario = scenario(variant, objects, family, frequencies, perception);
+  setup.scenario = scenario(variant, objects, family, frequencies, miscolor, perception);
   setup.redraw_objects = redraw;
   setup.keep_steps = steps;
   // Order 0's multiset names the rule change's types and is reported; redrawn orders draw
@@ -176,11 +179,12 @@ py::dict makeStream(const std::string& variant,
                     std::uint64_t seed,
                     const std::string& family,
                     const py::object& frequencies,
+                    double miscolor,
                     std::size_t order,
                     bool redraw,
                     const py::object& rule_change,
                     const py::object& perception) {
-  const auto options = scenario(variant, objects, family, frequencies, perception);
+  const auto options = scenario(variant, objects, family, frequencies, miscolor, perception);
   if (redraw && order == 0) {
     raise({ErrorCode::InvalidArgument,
            "redraw: objects are drawn per order, so name one with order"});
@@ -224,14 +228,15 @@ py::dict makeStream(const std::string& variant,
 void bindSorting(py::module_& module) {
   module.def("run", &run, py::arg("variant") = "exact", py::kw_only(), py::arg("objects") = 100,
              py::arg("permutations") = 50, py::arg("seed") = 1, py::arg("family") = "sorting",
-             py::arg("frequencies") = py::none(), py::arg("options") = "default",
-             py::arg("redraw") = false, py::arg("rule_change") = py::none(),
+             py::arg("frequencies") = py::none(), py::arg("miscolor") = 0.0,
+             py::arg("options") = "default", py::arg("redraw") = false, py::arg("rule_change") = py::none(),
              py::arg("flip_rewards") = 0.0, py::arg("baseline_alpha") = 0.25,
              py::arg("threads") = 0, py::arg("steps") = false, py::arg("perception") = py::none(),
              "Runs the sorting scenario as `hybridcat sort` does and returns what `sort --json` "
              "prints: the options, the summary (beside the LinUCB baseline on the same orders) "
              "and every run. variant: exact, uncertain, continuous or images; flip_rewards: the "
-             "share of rewards given the wrong way round (`sort --flip-rewards`).");
+             "share of rewards given the wrong way round (`sort --flip-rewards`); miscolor: the "
+             "share of objects seen in a wrong color (`sort --miscolor`).");
   module.def("run_stream", &runStream, py::arg("path"), py::kw_only(),
              py::arg("options") = "default", py::arg("seed") = 1,
              py::arg("permutations") = py::none(), py::arg("rule_change") = py::none(),
@@ -241,7 +246,8 @@ void bindSorting(py::module_& module) {
              "or in `permutations` random orders.");
   module.def("make_stream", &makeStream, py::arg("variant") = "exact", py::kw_only(),
              py::arg("objects") = 100, py::arg("seed") = 1, py::arg("family") = "sorting",
-             py::arg("frequencies") = py::none(), py::arg("order") = 1, py::arg("redraw") = false,
+             py::arg("frequencies") = py::none(), py::arg("miscolor") = 0.0, py::arg("order") = 1,
+             py::arg("redraw") = false,
              py::arg("rule_change") = py::none(), py::arg("perception") = py::none(),
              "The objects of order `order` of an experiment (0: the multiset unshuffled), as "
              "`hybridcat stream --permutation ORDER` writes them: values (objects x values), "

@@ -83,6 +83,26 @@ def test_flipped_rewards_are_the_ones_sort_flips(cli):
         hybridcat.sorting.run(flip_rewards=1.5)
 
 
+def test_miscolored_objects_are_the_ones_sort_miscolors(cli):
+    flags = ["--variant", "continuous", "--objects", "300", "--permutations", "3", "--seed", "2",
+             "--miscolor", "0.05"]
+    from_cli = json.loads(run_cli(cli, "sort", *flags, "--json", "--quiet"))
+    from_python = hybridcat.sorting.run("continuous", objects=300, permutations=3, seed=2,
+                                        miscolor=0.05)
+    assert from_python["summary"] == from_cli["summary"]
+    assert from_python["miscolor"] == 0.05
+    assert "miscolored_categories" in from_python["summary"]
+    stream = hybridcat.sorting.make_stream("continuous", objects=300, seed=2, miscolor=0.05)
+    seen_wrong = [t for t in stream["types"] if "-seen-" in t]
+    assert 0 < len(seen_wrong) < 60
+    # Seen in a wrong color (its red no longer the largest), rewarded for the true action.
+    apple = next(i for i, t in enumerate(stream["types"]) if t.startswith("red-apple-seen-"))
+    assert stream["correct_actions"][apple] == "fruit-basket"
+    assert stream["values"][apple][0] < max(stream["values"][apple][:4])
+    with pytest.raises(hybridcat.InvalidArgumentError, match="miscolored"):
+        hybridcat.sorting.run("images", miscolor=0.1)
+
+
 def test_families_variants_and_their_errors():
     assert {"exact", "uncertain", "continuous", "images"} <= set(hybridcat.sorting.variants())
     families = hybridcat.sorting.families()
