@@ -229,9 +229,10 @@ void bindSorting(py::module_& module) {
   module.def("run", &run, py::arg("variant") = "exact", py::kw_only(), py::arg("objects") = 100,
              py::arg("permutations") = 50, py::arg("seed") = 1, py::arg("family") = "sorting",
              py::arg("frequencies") = py::none(), py::arg("miscolor") = 0.0,
-             py::arg("options") = "default", py::arg("redraw") = false, py::arg("rule_change") = py::none(),
-             py::arg("flip_rewards") = 0.0, py::arg("baseline_alpha") = 0.25,
-             py::arg("threads") = 0, py::arg("steps") = false, py::arg("perception") = py::none(),
+             py::arg("options") = "default", py::arg("redraw") = false,
+             py::arg("rule_change") = py::none(), py::arg("flip_rewards") = 0.0,
+             py::arg("baseline_alpha") = 0.25, py::arg("threads") = 0, py::arg("steps") = false,
+             py::arg("perception") = py::none(),
              "Runs the sorting scenario as `hybridcat sort` does and returns what `sort --json` "
              "prints: the options, the summary (beside the LinUCB baseline on the same orders) "
              "and every run. variant: exact, uncertain, continuous or images; flip_rewards: the "
@@ -247,8 +248,8 @@ void bindSorting(py::module_& module) {
   module.def("make_stream", &makeStream, py::arg("variant") = "exact", py::kw_only(),
              py::arg("objects") = 100, py::arg("seed") = 1, py::arg("family") = "sorting",
              py::arg("frequencies") = py::none(), py::arg("miscolor") = 0.0, py::arg("order") = 1,
-             py::arg("redraw") = false,
-             py::arg("rule_change") = py::none(), py::arg("perception") = py::none(),
+             py::arg("redraw") = false, py::arg("rule_change") = py::none(),
+             py::arg("perception") = py::none(),
              "The objects of order `order` of an experiment (0: the multiset unshuffled), as "
              "`hybridcat stream --permutation ORDER` writes them: values (objects x values), "
              "types, correct_actions, schema and actions.");
