@@ -161,7 +161,16 @@ Status SupervisorApi::loadWeightHistory() {
         {{"episode", episode.id},
          {"weights", io::weightsToJson(learner->weights(), session_.schema())}});
   }
+  for (const io::Episode& episode : *episodes) noteFaded(episode);
   return Ok{};
+}
+
+void SupervisorApi::noteFaded(const io::Episode& episode) {
+  for (const knowledge::Event& event : episode.events) {
+    if (event.kind != knowledge::Event::Kind::Faded) continue;
+    faded_.push_back(
+        {episode.id, {event.category, static_cast<std::int64_t>(event.amount), event.step}});
+  }
 }
 
 Reply SupervisorApi::presentValues(const json& body) {
@@ -344,6 +353,7 @@ Reply SupervisorApi::reward(const std::string& id, const json& body) {
   }
   const json weights = io::weightsToJson(session_.learner().weights(), session_.schema());
   weight_history_.push_back({{"episode", episode->id}, {"weights", weights}});
+  noteFaded(*episode);
   pending_id_.clear();
   publish("episode");
   idle_.notify_all();
@@ -382,6 +392,7 @@ Reply SupervisorApi::undo() {
          weight_history_.back()["episode"].get<std::int64_t>() > *remaining) {
     weight_history_.pop_back();
   }
+  while (!faded_.empty() && faded_.back().first > *remaining) faded_.pop_back();
   publish("undo");
   idle_.notify_all();
   return {200, {{"episodes", *remaining}}};
@@ -422,8 +433,10 @@ Reply SupervisorApi::history() const {
 Result<std::string> SupervisorApi::graphSvg() {
   std::lock_guard lock(mutex_);
   if (graph_version_ != version_) {
-    auto drawn =
-        io::drawDot(io::knowledgeDot(session_.learner(), options_.graph_min_similarity), "svg");
+    std::vector<io::FadedCategory> faded;
+    for (const auto& [episode, gone] : faded_) faded.push_back(gone);
+    auto drawn = io::drawDot(
+        io::knowledgeDot(session_.learner(), options_.graph_min_similarity, faded), "svg");
     if (!drawn) return drawn.error();
     graph_svg_ = std::move(*drawn);
     graph_version_ = version_;

@@ -416,6 +416,7 @@ LearnerOptions drawnOptions(Rng& rng) {
 TEST(KnowledgeTables, StepsWrittenIncrementallyKeepTheWholeState) {
   const fs::path dir = scratch("incremental");
   Rng rng(99);
+  std::size_t faded = 0;  // categories the store had to delete because they faded
   for (int run = 0; run < 12; ++run) {
     const std::string path = (dir / ("kb" + std::to_string(run) + ".db")).string();
     Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
@@ -437,7 +438,7 @@ TEST(KnowledgeTables, StepsWrittenIncrementallyKeepTheWholeState) {
       episode.performed = episode.decision.action;
       const ActionId right = (color + rule_shift + (values[4] > 0 ? 1 : 0)) % 3;
       episode.reward = episode.performed == right ? Reward::Positive : Reward::Negative;
-      ASSERT_TRUE(learner.reward(episode.decision, episode.reward).ok());
+      faded += learner.reward(episode.decision, episode.reward).value().faded;
       ASSERT_TRUE(store.recordStep(learner, episode).ok());
       ASSERT_EQ(store.currentState(), learner.state()) << "run " << run << ", step " << step;
     }
@@ -445,6 +446,7 @@ TEST(KnowledgeTables, StepsWrittenIncrementallyKeepTheWholeState) {
               learner.state())
         << run;
   }
+  EXPECT_GT(faded, 0u) << "no run let a category fade";
   fs::remove_all(dir);
 }
 

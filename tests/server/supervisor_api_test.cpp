@@ -268,5 +268,35 @@ TEST_F(SupervisorApiTest, TheGraphIsDrawnAndRedrawnWhenTheKnowledgeChanges) {
   EXPECT_EQ(api->graphSvg().value(), one);
 }
 
+TEST_F(SupervisorApiTest, TheGraphShowsWhatFadedAndForgetsItOnUndo) {
+  const std::string forgotten = "forgotten, unseen too long: 1 category";
+  {
+    auto api = openApi();
+    // A red apple seen brownish once, then only red apples and yellow blocks: it fades (D52).
+    const json odd = {{"values", {0.4, 0.05, 0.05, 0.5, 0.7, 0.3}}};
+    std::string id = api->presentValues(odd).body["id"];
+    ASSERT_EQ(api->reward(id, {{"correct_action", "fruit-basket"}}).status, 200);
+    bool faded = false;
+    for (int i = 0; i < 200 && !faded; ++i) {
+      const bool apple = i % 2 == 0;
+      const json object = apple ? kRedApple : json{{"values", {0, 0, 1, 0, 0, 1}}};
+      id = api->presentValues(object).body["id"];
+      const Reply answered =
+          api->reward(id, {{"correct_action", apple ? "fruit-basket" : "toy-box"}});
+      ASSERT_EQ(answered.status, 200);
+      for (const json& event : answered.body["episode"]["events"]) {
+        faded |= event["kind"] == "faded";
+      }
+    }
+    ASSERT_TRUE(faded);
+    EXPECT_NE(api->graphSvg().value().find(forgotten), std::string::npos);
+  }
+  // Rebuilt from the log by a new server; gone again once the step that faded it is undone.
+  auto api = openApi();
+  EXPECT_NE(api->graphSvg().value().find(forgotten), std::string::npos);
+  ASSERT_EQ(api->undo().status, 200);
+  EXPECT_EQ(api->graphSvg().value().find(forgotten), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hybridcat::server

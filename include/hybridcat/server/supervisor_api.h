@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hybridcat/io/knowledge_dot.h"
 #include "hybridcat/server/event_hub.h"
 #include "hybridcat/session/image_perceiver.h"
 #include "hybridcat/session/object_source.h"
@@ -100,6 +101,8 @@ class SupervisorApi {
                 session::ImagePerceiver::Factory perception,
                 ApiOptions options);
   Status loadWeightHistory();
+  /// Keeps the categories `episode` let fade, for the graph.
+  void noteFaded(const io::Episode& episode);
   std::optional<Reply> seenBefore(const std::string& request_id) const;
   Reply present(std::vector<double> values,
                 const std::string& source,
@@ -122,7 +125,9 @@ class SupervisorApi {
   std::optional<nlohmann::json> pending_percept_;
   std::optional<Figures> figures_;
   std::vector<nlohmann::json> weight_history_;  ///< {"episode": id, "weights": {...}}
-  std::uint64_t version_ = 0;                   ///< bumped by every change of the knowledge
+  /// The categories the log shows fading, with the episode that did it, oldest first.
+  std::vector<std::pair<std::int64_t, io::FadedCategory>> faded_;
+  std::uint64_t version_ = 0;  ///< bumped by every change of the knowledge
   std::uint64_t graph_version_ = ~std::uint64_t{0};
   std::string graph_svg_;
   EventHub events_;
