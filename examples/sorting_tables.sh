@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Prints the sorting tables of docs/results.md (each option measured, the continuous variant,
-# the task families, the other frequencies, an inconsistent supervisor, the rule changes), every row from one
+# the task families, the other frequencies, an inconsistent supervisor, graded rewards, the rule
+# changes), every row from one
 # `hybridcat sort` run with the flags shown in it. Takes a few minutes on two cores.
 #
 #   examples/sorting_tables.sh [path/to/hybridcat]
@@ -94,6 +95,16 @@ for rate in 0.05 0.1 0.2; do
     for config in reference default "default --set lapses=believe" relearning; do
       # shellcheck disable=SC2086
       row --flip-rewards "$rate" --variant $variant --config $config
+    done
+  done
+done
+
+header "Graded rewards: each object's second-best action rewarded R, the correct one 1 (wrong actions: any but the correct one):"
+for reward in 0.25 0.5 0.75; do
+  for variant in exact uncertain "continuous --redraw"; do
+    for config in reference default "default --set reward_values=sign"; do
+      # shellcheck disable=SC2086
+      row --second-best "$reward" --variant $variant --config $config
     done
   done
 done

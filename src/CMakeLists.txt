@@ -29,6 +29,7 @@ hybridcat_add_module(knowledge DEPENDS core
     knowledge/learner_change_evidence.cpp
     knowledge/learner_hypotheses.cpp
     knowledge/learner_decay.cpp
+    knowledge/learner_grades.cpp
     knowledge/learner_lapses.cpp
     knowledge/learner_reward.cpp
     knowledge/learner_state.cpp

@@ -32,6 +32,7 @@ hybridcat_add_test_suite(knowledge_tests
   knowledge/learner_improvements_test.cpp
   knowledge/learner_joint_fit_test.cpp
   knowledge/learner_decay_test.cpp
+  knowledge/learner_grades_test.cpp
   knowledge/learner_lapses_test.cpp
   knowledge/learner_world_change_test.cpp
   knowledge/learner_input_test.cpp

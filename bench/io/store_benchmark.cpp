@@ -36,7 +36,7 @@ void BM_SessionStep(benchmark::State& state) {
     episode.features = objects.back();
     episode.decision = decision;
     episode.performed = decision.action;
-    episode.reward = Reward::Positive;
+    episode.reward = 1.0;
     if (!store.recordStep(learner, episode)) state.SkipWithError("the graph was not stored");
   });
   std::size_t next = 0;
@@ -47,7 +47,7 @@ void BM_SessionStep(benchmark::State& state) {
     episode.features = objects[next];
     episode.decision = learner.perceive(objects[next]).value();
     episode.performed = episode.decision.action;
-    episode.reward = Reward::Positive;
+    episode.reward = 1.0;
     (void)learner.reward(episode.decision, episode.reward).value();
     const auto start = std::chrono::steady_clock::now();
     if (!store.recordStep(learner, episode)) state.SkipWithError("the step was not stored");

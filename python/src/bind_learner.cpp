@@ -35,7 +35,7 @@ py::dict reward(Learner& learner, const py::handle& given, const py::handle& per
     raise({ErrorCode::InvalidInput, "no decision awaits a reward: call perceive() first"});
   }
   knowledge::Decision decision = *pending;
-  const knowledge::Reward value = rewardFrom(given);
+  const double value = rewardFrom(given);
   if (!performed.is_none()) {
     decision.action = valueOr(learner.actions().lookup(performed.cast<std::string>()));
   }
@@ -84,7 +84,7 @@ action did for them, and the weights of the features, learnt online from rewards
 
     learner = hybridcat.Learner()                 # the sorting scenario, default options
     decision = learner.perceive({"color": [1, 0, 0, 0], "shape": [1, 0]})
-    learner.reward("+")                            # or "-", 1, -1, True, ...
+    learner.reward("+")                            # or "-", 1, -1, 0.5, True, ...
 
 Bad input raises a hybridcat.Error subclass and leaves the learner unchanged. A Learner is a
 value: copy.copy() copies the whole knowledge.)")

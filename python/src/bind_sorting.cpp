@@ -29,12 +29,14 @@ sorting::SortingScenarioOptions scenario(const std::string& variant,
                                          const std::string& family,
                                          const py::object& frequencies,
                                          double miscolor,
+                                         double second_best,
                                          const py::object& perception) {
   sorting::SortingScenarioOptions options;
   options.variant = valueOr(fromString<sorting::SortingVariant>(variant));
   options.objects = objects;
   options.family = family;
   options.miscolor = miscolor;
+  options.second_best = second_best;
   if (!frequencies.is_none()) {
     const auto given = frequencies.cast<std::vector<double>>();
     if (given.size() != sorting::kSortingTypeCount) {
@@ -94,6 +96,7 @@ py::dict run(const std::string& variant,
              const std::string& family,
              const py::object& frequencies,
              double miscolor,
+             double second_best,
              const py::object& options,
              bool redraw,
              const py::object& rule_change,
@@ -103,7 +106,8 @@ py::dict run(const std::string& variant,
              bool steps,
              const py::object& perception) {
   auto setup = experiment(options, seed, permutations, baseline_alpha, flip_rewards, threads);
-  setup.scenario = scenario(variant, objects, family, frequencies, miscolor, perception);
+  setup.scenario =
+      scenario(variant, objects, family, frequencies, miscolor, second_best, perception);
   setup.redraw_objects = redraw;
   setup.keep_steps = steps;
   // Order 0's multiset names the rule change's types and is reported; redrawn orders draw
@@ -180,11 +184,13 @@ py::dict makeStream(const std::string& variant,
                     const std::string& family,
                     const py::object& frequencies,
                     double miscolor,
+                    double second_best,
                     std::size_t order,
                     bool redraw,
                     const py::object& rule_change,
                     const py::object& perception) {
-  const auto options = scenario(variant, objects, family, frequencies, miscolor, perception);
+  const auto options =
+      scenario(variant, objects, family, frequencies, miscolor, second_best, perception);
   if (redraw && order == 0) {
     raise({ErrorCode::InvalidArgument,
            "redraw: objects are drawn per order, so name one with order"});
@@ -206,11 +212,16 @@ py::dict makeStream(const std::string& variant,
   }
   const auto rows = static_cast<py::ssize_t>(stream.items.size());
   const auto width = static_cast<py::ssize_t>(stream.schema.valueCount());
+  const auto actions = static_cast<py::ssize_t>(stream.actions.size());
   py::array_t<double> values({rows, width});
+  py::array_t<double> rewards({rows, actions});
   py::list types, correct;
   for (py::ssize_t i = 0; i < rows; ++i) {
     const StreamItem& item = stream.items[static_cast<std::size_t>(i)];
     std::copy(item.values.begin(), item.values.end(), values.mutable_data(i, 0));
+    for (py::ssize_t a = 0; a < actions; ++a) {
+      *rewards.mutable_data(i, a) = rewardOf(item, static_cast<ActionId>(a));
+    }
     types.append(item.type);
     correct.append(stream.actions.name(item.correct_action));
   }
@@ -220,24 +231,27 @@ py::dict makeStream(const std::string& variant,
   out["values"] = values;
   out["types"] = types;
   out["correct_actions"] = correct;
+  out["rewards"] = rewards;
   return out;
 }
 
 }  // namespace
 
 void bindSorting(py::module_& module) {
-  module.def("run", &run, py::arg("variant") = "exact", py::kw_only(), py::arg("objects") = 100,
-             py::arg("permutations") = 50, py::arg("seed") = 1, py::arg("family") = "sorting",
-             py::arg("frequencies") = py::none(), py::arg("miscolor") = 0.0,
-             py::arg("options") = "default", py::arg("redraw") = false,
-             py::arg("rule_change") = py::none(), py::arg("flip_rewards") = 0.0,
-             py::arg("baseline_alpha") = 0.25, py::arg("threads") = 0, py::arg("steps") = false,
-             py::arg("perception") = py::none(),
-             "Runs the sorting scenario as `hybridcat sort` does and returns what `sort --json` "
-             "prints: the options, the summary (beside the LinUCB baseline on the same orders) "
-             "and every run. variant: exact, uncertain, continuous or images; flip_rewards: the "
-             "share of rewards given the wrong way round (`sort --flip-rewards`); miscolor: the "
-             "share of objects seen in a wrong color (`sort --miscolor`).");
+  module.def(
+      "run", &run, py::arg("variant") = "exact", py::kw_only(), py::arg("objects") = 100,
+      py::arg("permutations") = 50, py::arg("seed") = 1, py::arg("family") = "sorting",
+      py::arg("frequencies") = py::none(), py::arg("miscolor") = 0.0, py::arg("second_best") = 0.0,
+      py::arg("options") = "default", py::arg("redraw") = false,
+      py::arg("rule_change") = py::none(), py::arg("flip_rewards") = 0.0,
+      py::arg("baseline_alpha") = 0.25, py::arg("threads") = 0, py::arg("steps") = false,
+      py::arg("perception") = py::none(),
+      "Runs the sorting scenario as `hybridcat sort` does and returns what `sort --json` "
+      "prints: the options, the summary (beside the LinUCB baseline on the same orders) "
+      "and every run. variant: exact, uncertain, continuous or images; flip_rewards: the "
+      "share of rewards given the wrong way round (`sort --flip-rewards`); miscolor: the "
+      "share of objects seen in a wrong color (`sort --miscolor`); second_best: the reward of "
+      "each object's second-best action (`sort --second-best`).");
   module.def("run_stream", &runStream, py::arg("path"), py::kw_only(),
              py::arg("options") = "default", py::arg("seed") = 1,
              py::arg("permutations") = py::none(), py::arg("rule_change") = py::none(),
@@ -247,12 +261,13 @@ void bindSorting(py::module_& module) {
              "or in `permutations` random orders.");
   module.def("make_stream", &makeStream, py::arg("variant") = "exact", py::kw_only(),
              py::arg("objects") = 100, py::arg("seed") = 1, py::arg("family") = "sorting",
-             py::arg("frequencies") = py::none(), py::arg("miscolor") = 0.0, py::arg("order") = 1,
-             py::arg("redraw") = false, py::arg("rule_change") = py::none(),
-             py::arg("perception") = py::none(),
+             py::arg("frequencies") = py::none(), py::arg("miscolor") = 0.0,
+             py::arg("second_best") = 0.0, py::arg("order") = 1, py::arg("redraw") = false,
+             py::arg("rule_change") = py::none(), py::arg("perception") = py::none(),
              "The objects of order `order` of an experiment (0: the multiset unshuffled), as "
              "`hybridcat stream --permutation ORDER` writes them: values (objects x values), "
-             "types, correct_actions, schema and actions.");
+             "types, correct_actions, rewards (objects x actions: what each action is given), "
+             "schema and actions.");
   module.def("learner_seed", &sorting::learnerSeed, py::arg("seed"), py::arg("run"),
              "The seed of run `run`'s learner (0-based) in an experiment with seed `seed`.");
   module.def(

@@ -49,9 +49,9 @@ nlohmann::json fromPython(const py::handle& object);
 /// array) of its characteristics' values, or one flat sequence in schema order.
 std::vector<double> objectValues(const py::handle& values, const Schema& schema);
 
-/// A reward: a word the library understands ("+", "positive", "bad", ...), True/False, or the
-/// number 1, 0 or -1.
-knowledge::Reward rewardFrom(const py::handle& reward);
+/// A reward in [-1, 1]: a word the library understands ("+", "positive", "bad", "0.5", ...),
+/// True/False (1, -1), or a number.
+double rewardFrom(const py::handle& reward);
 
 /// Options given as a LearnerOptions or a preset's name ("default", "relearning", ...).
 knowledge::LearnerOptions optionsFrom(const py::handle& options);

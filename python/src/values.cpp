@@ -70,23 +70,19 @@ std::vector<double> objectValues(const py::handle& values, const Schema& schema)
   return flat;
 }
 
-knowledge::Reward rewardFrom(const py::handle& reward) {
+double rewardFrom(const py::handle& reward) {
   if (py::isinstance<py::str>(reward))
-    return valueOr(knowledge::parseReward(reward.cast<std::string>()));
-  if (py::isinstance<py::bool_>(reward)) {
-    return reward.cast<bool>() ? knowledge::Reward::Positive : knowledge::Reward::Negative;
-  }
+    return valueOr(knowledge::parseRewardValue(reward.cast<std::string>()));
+  if (py::isinstance<py::bool_>(reward)) return reward.cast<bool>() ? 1.0 : -1.0;
   if (!isText(reward) && py::hasattr(reward, "__float__")) {
     const double value = reward.cast<double>();
-    if (value == 1.0) return knowledge::Reward::Positive;
-    if (value == -1.0) return knowledge::Reward::Negative;
-    if (value == 0.0) return knowledge::Reward::Neutral;
+    if (value >= -1.0 && value <= 1.0) return value;
     raise({ErrorCode::InvalidArgument, "reward " + std::string(py::repr(reward)) +
-                                           ": a reward is 1, 0 or -1, True or False, or a word "
-                                           "such as '+', '-', 'positive', 'neutral'"});
+                                           ": a reward is a number in [-1, 1], True or False, "
+                                           "or a word such as '+', '-', 'positive', 'neutral'"});
   }
   raise({ErrorCode::InvalidArgument,
-         "reward: expected a word, a bool or 1, 0, -1, got " + typeName(reward)});
+         "reward: expected a word, a bool or a number in [-1, 1], got " + typeName(reward)});
 }
 
 knowledge::LearnerOptions optionsFrom(const py::handle& options) {

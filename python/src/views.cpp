@@ -39,6 +39,20 @@ py::dict categoryFeatures(const CategoryView& view) {
   return dict;
 }
 
+// With reward_values = estimate: per counted action its mean reward and how many it heard.
+py::dict categoryEstimates(const CategoryView& view) {
+  py::dict dict;
+  const knowledge::Category& c = view.category;
+  for (ActionId a = 0; a < c.rewarded.size(); ++a) {
+    if (c.rewarded[a] == 0) continue;
+    py::dict estimate;
+    estimate["mean"] = c.estimates[a];
+    estimate["rewards"] = c.rewarded[a];
+    dict[py::str(view.actions.name(a))] = estimate;
+  }
+  return dict;
+}
+
 py::dict categoryExperiences(const CategoryView& view) {
   py::dict dict;
   for (ActionId a = 0; a < view.actions.size(); ++a) {
@@ -109,6 +123,10 @@ void bindViews(py::module_& module) {
                              "characteristic and how many objects each holds.")
       .def_property_readonly("experiences", &categoryExperiences,
                              "Per action: 'positive', 'negative', 'neutral' or 'none'.")
+      .def_property_readonly("estimates", &categoryEstimates,
+                             "With reward_values = estimate: per action rewarded since its "
+                             "experience was set, {'mean': the mean reward, 'rewards': how "
+                             "many}; a graded reward (0.5: good, not the best) shows here.")
       .def_property_readonly(
           "joints",
           [](const CategoryView& v) { return toPython(io::jointsToJson(v.category.joints)); },

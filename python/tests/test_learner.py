@@ -133,8 +133,10 @@ def test_bad_input_raises_and_leaves_the_learner_unchanged():
         learner.reward("+")
     assert learner.state() == before
     learner.perceive(RED_APPLE)
-    with pytest.raises(hybridcat.InvalidArgumentError, match="a reward is 1, 0 or -1"):
-        learner.reward(0.5)
+    with pytest.raises(hybridcat.InvalidArgumentError, match=r"a reward is a number in \[-1, 1\]"):
+        learner.reward(1.5)
+    with pytest.raises(hybridcat.InvalidInputError, match="'1.5' is outside"):
+        learner.reward("1.5")
     with pytest.raises(hybridcat.InvalidInputError, match="unknown action 'the-floor'"):
         learner.reward("+", performed="the-floor")
     assert learner.pending is not None
@@ -246,3 +248,41 @@ def test_similarities_as_numpy():
     with pytest.raises(hybridcat.InvalidArgumentError, match="category 999 does not exist"):
         learner.similarity(ids[0], 999)
     assert sum(learner.weights.values()) == pytest.approx(3.0)
+
+
+def test_a_graded_reward_is_kept_as_a_mean_and_a_better_action_sought():
+    # Red apples are good in the toy box and best in the fruit basket.
+    rating = {"toy-box": 0.5, "fruit-basket": 1.0, "rubbish-bin": -1.0}
+    learner = hybridcat.Learner(seed=5)
+    learner.perceive(RED_APPLE)
+    learner.reward(0.5, performed="toy-box")
+    category = learner.category(learner.category_ids[0])
+    assert category.estimates == {"toy-box": {"mean": 0.5, "rewards": 1}}
+    chosen = []
+    for _ in range(6):
+        decision = learner.perceive(RED_APPLE)
+        chosen.append(decision.action)
+        learner.reward(rating[decision.action])
+    assert chosen[-1] == "fruit-basket"
+    assert chosen.count("toy-box") == 0, "a good action is not taken again while a better may exist"
+    best = learner.category(learner.category_ids[0]).estimates["fruit-basket"]
+    assert best["mean"] == 1.0 and best["rewards"] >= 1
+    # The sign alone keeps the first good action.
+    options = hybridcat.LearnerOptions.preset("default")
+    options["reward_values"] = "sign"
+    content = hybridcat.Learner(options=options, seed=5)
+    content.perceive(RED_APPLE)
+    content.reward("0.5", performed="toy-box")
+    assert all(content.perceive(RED_APPLE).action == "toy-box" and content.reward(0.5) for _ in range(3))
+
+
+def test_make_stream_gives_what_each_action_is_rewarded():
+    stream = hybridcat.sorting.make_stream(objects=12, second_best=0.5)
+    actions = stream["actions"]
+    for row, correct in zip(stream["rewards"], stream["correct_actions"]):
+        best = actions.index(correct)
+        assert row[best] == 1.0
+        assert row[(best + 1) % len(actions)] == 0.5
+        assert sorted(row) == [-1.0, 0.5, 1.0]
+    plain = hybridcat.sorting.make_stream(objects=12)
+    assert all(sorted(row) == [-1.0, -1.0, 1.0] for row in plain["rewards"])

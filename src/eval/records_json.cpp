@@ -82,6 +82,8 @@ nlohmann::json runRecordToJson(const RunRecord& run,
                        {"categories", step.categories}};
       // Only an inconsistent supervisor flips rewards; other traces stay as they were.
       if (step.reward_flipped) s["reward_flipped"] = true;
+      // Graded rewards only (D53): +1 and -1 are what `wrong` and `reward_flipped` say.
+      if (step.reward != 1.0 && step.reward != -1.0) s["reward"] = step.reward;
       if (step.decision.analogy != knowledge::kNoCategory) {
         s["analogy"] = step.decision.analogy;
         s["analogy_similarity"] = step.decision.analogy_similarity;

@@ -45,7 +45,9 @@ Result<RunRecord> runStream(const ObjectStream& stream,
     }
     const bool wrong = decision->action != item.correct_action;
     const bool flip = !flipped.empty() && flipped[i] != 0;
-    auto summary = learner.reward(*decision, wrong != flip ? Reward::Negative : Reward::Positive);
+    // A flipped reward is the graded one turned round: +1 and -1 trade places.
+    const double given = rewardOf(item, decision->action);
+    auto summary = learner.reward(*decision, flip ? -given : given);
     if (!summary) return summary.error();
 
     StepRecord step;
@@ -55,6 +57,7 @@ Result<RunRecord> runStream(const ObjectStream& stream,
     step.correct_action = item.correct_action;
     step.wrong = wrong;
     step.reward_flipped = flip;
+    step.reward = flip ? -given : given;
     step.desired = tracker.desiredPartition();
     step.categories = learner.categoryCount();
     record.steps.push_back(std::move(step));

@@ -86,6 +86,34 @@ std::optional<Error> readActionCounts(const json& category,
   return std::nullopt;
 }
 
+// The reward estimates (D53) of the actions that counted some: {"action": {"mean", "rewards"}}.
+json estimatesToJson(const Category& c, const ActionSet& actions) {
+  json out = json::object();
+  for (std::size_t a = 0; a < c.rewarded.size(); ++a) {
+    if (c.rewarded[a] == 0) continue;
+    out[actions.name(a)] = {{"mean", c.estimates[a]}, {"rewards", c.rewarded[a]}};
+  }
+  return out;
+}
+
+std::optional<Error> readEstimates(const json& category, Category& c, const ActionSet& actions) {
+  c.estimates.assign(actions.size(), 0.0);
+  c.rewarded.assign(actions.size(), 0);
+  const auto found = category.find("estimates");
+  if (found == category.end()) return std::nullopt;
+  for (const auto& [action, value] : found->items()) {
+    auto a = actions.lookup(action);
+    if (!a) return bad("category " + std::to_string(c.id) + ": " + a.error().message);
+    if (!value.at("mean").is_number()) {
+      return bad("category " + std::to_string(c.id) + ": the estimate of " + action + " is " +
+                 value.at("mean").dump() + ", not a number");
+    }
+    c.estimates[*a] = value.at("mean").get<double>();
+    c.rewarded[*a] = wholeNumber<std::uint32_t>(value.at("rewards"), "rewards");
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 json optionsToJson(const LearnerOptions& options) {
@@ -163,7 +191,7 @@ json episodeToJson(const Episode& e, const ActionSet& actions) {
               {"features", e.features},
               {"decision", decisionToJson(e.decision, actions)},
               {"performed", actions.name(e.performed)},
-              {"reward", std::string(toString(e.reward))},
+              {"reward", formatRewardValue(e.reward)},
               {"events", eventsToJson(e.events)}};
   if (!e.request_id.empty()) out["request_id"] = e.request_id;
   return out;
@@ -257,6 +285,9 @@ json knowledgeToJson(const LearnerState& state) {
       category["doubted"] = std::move(marks);
     }
     if (!c.joints.empty()) category["joints"] = jointsToJson(c.joints);
+    if (json estimates = estimatesToJson(c, state.actions); !estimates.empty()) {
+      category["estimates"] = std::move(estimates);
+    }
     if (c.last_seen != 0) {
       category["first_seen"] = c.first_seen;
       category["last_seen"] = c.last_seen;
@@ -371,6 +402,7 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
             readActionCounts(jc, "doubted", c.id, state.actions, c.doubted)}) {
         if (error) return *error;
       }
+      if (auto error = readEstimates(jc, c, state.actions)) return *error;
       if (const auto found = jc.find("joints"); found != jc.end()) {
         auto joints = jointsFromJson(*found);
         if (!joints) return bad("category " + std::to_string(c.id) + ": " + joints.error().message);

@@ -205,7 +205,8 @@ struct KnowledgeStore::Impl {
   // weigh it), one of version 5 or before the lapse counts and the experiences' confirmations
   // and doubts (0: its learner believed every reward), one of version 6 or before the steps at
   // which each category was first and last seen (0: unknown; a learner that decays counts
-  // them as seen when it is restored), in one transaction.
+  // them as seen when it is restored), one of version 7 or before the reward estimates (0:
+  // none counted; the sign stands for itself), in one transaction.
   Status migrateColumns(int from_version) {
     if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
     auto failed = [&](const Error& error) {
@@ -231,6 +232,11 @@ struct KnowledgeStore::Impl {
       sql +=
           "ALTER TABLE categories ADD COLUMN first_seen INTEGER NOT NULL DEFAULT 0;"
           "ALTER TABLE categories ADD COLUMN last_seen INTEGER NOT NULL DEFAULT 0;";
+    }
+    if (from_version < 8) {
+      sql +=
+          "ALTER TABLE experiences ADD COLUMN estimate REAL NOT NULL DEFAULT 0;"
+          "ALTER TABLE experiences ADD COLUMN rewarded INTEGER NOT NULL DEFAULT 0;";
     }
     if (auto s = execute(db, sql.c_str(), path); !s) return failed(s.error());
     Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");
@@ -308,7 +314,7 @@ struct KnowledgeStore::Impl {
       if (!performed)
         return Error{ErrorCode::InvalidInput, where + ": " + performed.error().message};
       e.performed = *performed;
-      auto reward = parseReward(select.text(6));
+      auto reward = parseRewardValue(select.text(6));
       if (!reward) return Error{ErrorCode::InvalidInput, where + ": " + reward.error().message};
       e.reward = *reward;
       if (!select.isNull(8)) {
@@ -618,7 +624,7 @@ Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
   insert.bind(3, json(episode.features).dump());
   insert.bind(4, decisionToJson(episode.decision, actions).dump());
   insert.bind(5, actions.name(episode.performed));
-  insert.bind(6, std::string(toString(episode.reward)));
+  insert.bind(6, formatRewardValue(episode.reward));
   insert.bind(7, eventsToJson(episode.events).dump());
   if (episode.correct_action) {
     insert.bind(8, actions.name(*episode.correct_action));

@@ -41,7 +41,7 @@ struct CategoryWriter {
   Statement insert_experience{
       db,
       "INSERT INTO experiences (category, action, experience, contradictions, confirmations, "
-      "doubted) VALUES (?, ?, ?, ?, ?, ?)"};
+      "doubted, estimate, rewarded) VALUES (?, ?, ?, ?, ?, ?, ?, ?)"};
 
   static bool run(Statement& statement) {
     const bool done = statement.step() == SQLITE_DONE;
@@ -93,8 +93,9 @@ struct CategoryWriter {
       const std::int64_t contradictions = count(c.contradictions);
       const std::int64_t confirmations = count(c.confirmations);
       const std::int64_t doubted = count(c.doubted);
+      const std::int64_t rewarded = count(c.rewarded);
       if (c.experiences[a] == Experience::None && contradictions == 0 && confirmations == 0 &&
-          doubted == 0) {
+          doubted == 0 && rewarded == 0) {
         continue;
       }
       insert_experience.bind(1, id);
@@ -103,6 +104,8 @@ struct CategoryWriter {
       insert_experience.bind(4, contradictions);
       insert_experience.bind(5, confirmations);
       insert_experience.bind(6, doubted);
+      insert_experience.bindReal(7, rewarded > 0 ? c.estimates[a] : 0.0);
+      insert_experience.bind(8, rewarded);
       if (!run(insert_experience)) return false;
     }
     return true;
@@ -136,6 +139,8 @@ CREATE TABLE experiences (category INTEGER NOT NULL, action TEXT NOT NULL,
                           experience TEXT NOT NULL, contradictions INTEGER NOT NULL,
                           confirmations INTEGER NOT NULL DEFAULT 0,
                           doubted INTEGER NOT NULL DEFAULT 0,
+                          estimate REAL NOT NULL DEFAULT 0,
+                          rewarded INTEGER NOT NULL DEFAULT 0,
                           PRIMARY KEY (category, action)) WITHOUT ROWID;
 )sql";
 
@@ -314,6 +319,8 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
       c.contradictions.assign(state.actions.size(), 0);
       c.confirmations.assign(state.actions.size(), 0);
       c.doubted.assign(state.actions.size(), 0);
+      c.estimates.assign(state.actions.size(), 0.0);
+      c.rewarded.assign(state.actions.size(), 0);
       categories.emplace(c.id, std::move(c));
     }
   }
@@ -366,7 +373,8 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
   }
   {
     const std::string sql = std::string("SELECT category, action, experience, contradictions, ") +
-                            (store_version < 6 ? "0, 0" : "confirmations, doubted") +
+                            (store_version < 6 ? "0, 0" : "confirmations, doubted") + ", " +
+                            (store_version < 8 ? "0.0, 0" : "estimate, rewarded") +
                             " FROM experiences";
     Statement select(db, sql.c_str());
     while (select.step() == SQLITE_ROW) {
@@ -374,13 +382,15 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
       auto action = state.actions.lookup(select.text(1));
       auto experience = parseExperience(select.text(2));
       if (!c || !action || !experience || select.integer(3) < 0 || select.integer(4) < 0 ||
-          select.integer(5) < 0 || select.integer(5) > 1) {
+          select.integer(5) < 0 || select.integer(5) > 1 || select.integer(7) < 0) {
         return damaged(what, "an experience of no known category, action or kind");
       }
       c->experiences[*action] = *experience;
       c->contradictions[*action] = static_cast<std::uint32_t>(select.integer(3));
       c->confirmations[*action] = static_cast<std::uint32_t>(select.integer(4));
       c->doubted[*action] = static_cast<std::uint8_t>(select.integer(5));
+      c->estimates[*action] = select.real(6);
+      c->rewarded[*action] = static_cast<std::uint32_t>(select.integer(7));
     }
   }
   for (auto& [id, c] : categories) {

@@ -56,6 +56,53 @@ std::string formatValue(double value) {
   return std::string(buffer, end);
 }
 
+// The `rewards` field of one row: "action=reward" entries separated by ';' for the actions
+// whose reward is not the default (+1 for the correct action, -1 for any other); empty: none.
+// Returns an error message naming what is wrong, or empty.
+std::string parseRewards(std::string_view field,
+                         const ActionSet& actions,
+                         ActionId correct,
+                         std::vector<double>& rewards) {
+  rewards.clear();
+  if (field.empty()) return {};
+  rewards.assign(actions.size(), -1.0);
+  rewards[correct] = 1.0;
+  std::size_t start = 0;
+  while (start <= field.size()) {
+    const std::size_t end = std::min(field.find(';', start), field.size());
+    const std::string_view entry = trim(field.substr(start, end - start));
+    start = end + 1;
+    if (entry.empty()) continue;
+    const std::size_t equals = entry.find('=');
+    if (equals == std::string_view::npos) {
+      std::string message(1, '\'');
+      return message.append(entry).append("' is not action=reward");
+    }
+    auto action = actions.lookup(trim(entry.substr(0, equals)));
+    if (!action) return action.error().message;
+    const std::string_view number = trim(entry.substr(equals + 1));
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
+    if (number.empty() || ec != std::errc() || ptr != number.data() + number.size() ||
+        !(value >= -1.0 && value <= 1.0)) {
+      std::string message = "the reward of " + actions.name(*action) + ", '";
+      return message.append(number).append("', is not a number in [-1, 1]");
+    }
+    rewards[*action] = value;
+  }
+  if (!(rewards[correct] > 0.0)) {
+    return "the correct action " + actions.name(correct) + " is rewarded " +
+           formatValue(rewards[correct]) + ": the best action is rewarded above 0";
+  }
+  for (ActionId a = 0; a < rewards.size(); ++a) {
+    if (a != correct && !(rewards[a] < rewards[correct])) {
+      return actions.name(a) + " is rewarded as well as the correct action " +
+             actions.name(correct) + ": the correct action is the best one";
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<ObjectStream> readStreamCsv(std::istream& in,
@@ -89,7 +136,7 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
 
   const std::vector<std::string> header = splitFields(trim(line));
   const std::size_t header_line = line_number;
-  std::optional<std::size_t> type_column, action_column;
+  std::optional<std::size_t> type_column, action_column, rewards_column;
   std::vector<Feature> features;
   // For each value column: (feature index, characteristic index).
   std::map<std::size_t, std::pair<std::size_t, std::size_t>> value_columns;
@@ -108,11 +155,16 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
       action_column = c;
       continue;
     }
+    if (name == "rewards") {
+      rewards_column = c;
+      continue;
+    }
     const std::size_t underscore = name.find('_');
     if (underscore == std::string::npos || underscore == 0 || underscore + 1 == name.size()) {
       return parseError(
           source, header_line,
-          column(c, name) + " is neither type, correct_action nor <feature>_<characteristic>");
+          column(c, name) +
+              " is neither type, correct_action, rewards nor <feature>_<characteristic>");
     }
     const std::string feature = name.substr(0, underscore);
     const std::string characteristic = name.substr(underscore + 1);
@@ -198,6 +250,13 @@ Result<ObjectStream> readStreamCsv(std::istream& in,
                         column(*action_column, "correct_action") + ": " + action.error().message);
     }
     item.correct_action = *action;
+    if (rewards_column) {
+      const std::string problem =
+          parseRewards(row[*rewards_column], stream.actions, *action, item.rewards);
+      if (!problem.empty()) {
+        return parseError(source, at, column(*rewards_column, "rewards") + ": " + problem);
+      }
+    }
     stream.items.push_back(std::move(item));
   }
   return stream;
@@ -221,11 +280,24 @@ void writeStreamCsv(std::ostream& out, const ObjectStream& stream) {
       out << ',' << feature.name << '_' << characteristic;
     }
   }
-  out << ",correct_action\n";
+  const bool graded = std::any_of(stream.items.begin(), stream.items.end(),
+                                  [](const StreamItem& item) { return !item.rewards.empty(); });
+  out << ",correct_action" << (graded ? ",rewards" : "") << '\n';
   for (const StreamItem& item : stream.items) {
     out << item.type;
     for (double value : item.values) out << ',' << formatValue(value);
-    out << ',' << stream.actions.name(item.correct_action) << '\n';
+    out << ',' << stream.actions.name(item.correct_action);
+    if (graded) {
+      out << ',';
+      const char* separator = "";
+      for (ActionId a = 0; a < item.rewards.size(); ++a) {
+        const double standard = a == item.correct_action ? 1.0 : -1.0;
+        if (item.rewards[a] == standard) continue;
+        out << separator << stream.actions.name(a) << '=' << formatValue(item.rewards[a]);
+        separator = ";";
+      }
+    }
+    out << '\n';
   }
 }
 

@@ -20,6 +20,8 @@ Category Category::fromObject(CategoryId id,
   category.contradictions.assign(action_count, 0);
   category.confirmations.assign(action_count, 0);
   category.doubted.assign(action_count, 0);
+  category.estimates.assign(action_count, 0.0);
+  category.rewarded.assign(action_count, 0);
   return category;
 }
 
@@ -32,6 +34,29 @@ std::optional<ActionId> Category::firstPositiveAction() const {
     if (experiences[a] == Experience::Positive) return a;
   }
   return std::nullopt;
+}
+
+double Category::estimate(ActionId a) const {
+  if (a < rewarded.size() && rewarded[a] > 0) return estimates[a];
+  switch (experiences[a]) {
+    case Experience::Positive:
+      return 1.0;
+    case Experience::Negative:
+      return -1.0;
+    case Experience::Neutral:
+    case Experience::None:
+      return 0.0;
+  }
+  return 0.0;
+}
+
+std::optional<ActionId> Category::bestPositiveAction() const {
+  std::optional<ActionId> best;
+  for (ActionId a = 0; a < experiences.size(); ++a) {
+    if (experiences[a] != Experience::Positive) continue;
+    if (!best || estimate(a) > estimate(*best)) best = a;
+  }
+  return best;
 }
 
 std::optional<std::size_t> findContainingVector(const std::vector<IntervalVector>& vectors,

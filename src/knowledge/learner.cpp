@@ -258,8 +258,9 @@ void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out, doubl
     out[f] = featureSimilarity(a.features[f], a.objects, b.features[f], b.objects,
                                options.feature_similarity);
   }
-  out[schema.featureCount()] = experienceSimilarity(
-      a.experiences, b.experiences, options.shared_negative, options.distinct_positives);
+  out[schema.featureCount()] =
+      experienceSimilarity(leadingExperiences(a, leading_a), leadingExperiences(b, leading_b),
+                           options.shared_negative, options.distinct_positives);
   // Each hypothesis's witness kernel of its mean similarity. The kernel of a mean is the
   // geometric mean of the kernels, so a set of two features needs no exponential of its own:
   // its features' sets come before it (initHypotheses()).
@@ -437,15 +438,22 @@ void Learner::Impl::tallyVotes(std::size_t slot) {
     if (!votes_at_all) continue;
     // Relative to the best possible similarity, so the weights stay finite for any tau.
     const double weight = std::exp((similarity - 1.0) / options.analogy_tau);
-    const auto& experiences = slots[t].experiences;
+    const Category& voter = slots[t];
     for (ActionId a = 0; a < actions.size(); ++a) {
-      if (experiences[a] == Experience::Positive) {
-        votes[a] += weight;
+      // As much as it was rewarded: a full vote for a reward of +1 or -1 (D53). An action the
+      // voter is not content with is no analogy to follow: it says, as far as it fell short of
+      // the best, that the best is another action.
+      if (voter.experiences[a] == Experience::Positive) {
+        if (!contentWith(voter, a)) {
+          votes[a] -= weight * (1.0 - voter.estimate(a));
+          continue;
+        }
+        votes[a] += weight * voter.estimate(a);
         if (best_voter[a].second == kNoSlot || weight > best_voter[a].first) {
           best_voter[a] = {weight, t};
         }
-      } else if (experiences[a] == Experience::Negative) {
-        votes[a] -= weight;
+      } else if (voter.experiences[a] == Experience::Negative) {
+        votes[a] += weight * voter.estimate(a);
       }
     }
   }
@@ -463,8 +471,10 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
     decision.rule = SelectionRule::Exploration;
     return;
   }
-  // Rule 1: the category's own positive experience.
-  if (auto action = category.firstPositiveAction()) {
+  // Rule 1: the category's own positive experience, the best rewarded one; unless it was
+  // rewarded well below what the supervisor gives its best actions (D53).
+  if (auto action = category.bestPositiveAction()) {
+    if (seeksBetter(category, *action) && tryBetterAction(slot, decision)) return;
     decision.action = *action;
     decision.rule = SelectionRule::OwnExperience;
     return;
@@ -490,16 +500,21 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
       const Category& top = slots[ranking.front().second];
       for (const auto& [similarity, t] : ranking) {
         const Category& other = slots[t];
+        // Its best rewarded action that may be lent (the first where rewards were +1 or -1).
+        std::optional<ActionId> lent;
         for (ActionId a = 0; a < actions.size(); ++a) {
           if (other.experiences[a] != Experience::Positive) continue;
           if (category.experiences[a] == Experience::Negative) continue;
           if (top.experiences[a] == Experience::Negative) continue;
-          decision.action = a;
-          decision.rule = SelectionRule::Analogy;
-          decision.analogy = other.id;
-          decision.analogy_similarity = similarity;
-          return;
+          if (!contentWith(other, a)) continue;
+          if (!lent || other.estimate(a) > other.estimate(*lent)) lent = a;
         }
+        if (!lent) continue;
+        decision.action = *lent;
+        decision.rule = SelectionRule::Analogy;
+        decision.analogy = other.id;
+        decision.analogy_similarity = similarity;
+        return;
       }
     }
   }
@@ -586,7 +601,18 @@ Result<Decision> Learner::perceive(std::span<const double> object) {
 }
 
 Result<RewardSummary> Learner::reward(const Decision& decision, Reward reward) {
+  if (reward != Reward::Positive && reward != Reward::Negative && reward != Reward::Neutral) {
+    return Error{ErrorCode::InvalidInput, "reward: not a reward value"};
+  }
+  return this->reward(decision, valueOf(reward));
+}
+
+Result<RewardSummary> Learner::reward(const Decision& decision, double value) {
   Impl& m = *impl_;
+  if (!(value >= -1.0 && value <= 1.0)) {
+    return Error{ErrorCode::InvalidInput,
+                 "reward: " + formatRewardValue(value) + " is not a number in [-1, 1]"};
+  }
   if (!m.has_pending) {
     return Error{ErrorCode::InvalidInput, "reward: no decision is waiting for a reward"};
   }
@@ -600,12 +626,9 @@ Result<RewardSummary> Learner::reward(const Decision& decision, Reward reward) {
                                               std::to_string(decision.action) + " is unknown (" +
                                               std::to_string(m.actions.size()) + " actions)"};
   }
-  if (reward != Reward::Positive && reward != Reward::Negative && reward != Reward::Neutral) {
-    return Error{ErrorCode::InvalidInput, "reward: not a reward value"};
-  }
   m.events.clear();
   m.has_pending = false;
-  RewardSummary summary = m.applyReward(decision, reward);
+  RewardSummary summary = m.applyReward(decision, value);
   // After the reward, so that its events (which a store writes and its history keeps) hold
   // the categories that fade; the object's own category, just seen, never does.
   summary.faded = m.fadeUnseen();

@@ -86,6 +86,8 @@ struct Learner::Impl {
   std::vector<std::size_t> pending_vectors;  // per feature: vector the object was counted in
   // Scratch for the fit test, so that a step allocates nothing.
   mutable std::vector<std::uint32_t> fit_vectors;
+  // leadingExperiences() of a pair: for computePair(), and for mergeable(), which calls it.
+  mutable std::vector<Experience> leading_a, leading_b, merging_a, merging_b;
   /// Per slot, the smallest box that holds every interval vector of its category: the lower
   /// bounds of every characteristic, then the upper ones. An object outside it fits none of the
   /// category's vectors, which the fit test sees in one contiguous read (updateFitBox()).
@@ -225,6 +227,34 @@ struct Learner::Impl {
   /// With every action failed, one of those whose failure was confirmed least often.
   ActionId leastFailedAction(std::size_t slot, bool& found);
 
+  // learner_grades.cpp: graded rewards, reward_values = estimate (D53)
+  /// Every experience of `category` forgotten, and the rewards counted for them.
+  static void clearExperiences(Category& category);
+  /// Counts a reward of `value` with `action` into the category's estimate where the
+  /// experience has the reward's sign (`set_anew`: the reward has just set it).
+  void countRewardValue(std::size_t slot, ActionId action, double value, bool set_anew);
+  /// The experiences the category is compared and merged by: its own, except that with
+  /// reward_values = estimate a positive one it is not content with counts as untried (a
+  /// second-best action is not what the category is). `scratch` holds them when they differ.
+  std::span<const Experience> leadingExperiences(const Category& category,
+                                                 std::vector<Experience>& scratch) const;
+  /// Whether the category's positive experience with `action` is as good as a reward says
+  /// (within better_margin of 1, or reward_values = sign): only such an experience is lent.
+  bool contentWith(const Category& category, ActionId action) const {
+    return options.reward_values != RewardValues::Estimate ||
+           !(category.estimate(action) < 1.0 - options.better_margin);
+  }
+  /// Whether both categories found `action` good, one by more than better_margin better.
+  bool differInDegree(const Category& a, const Category& b, ActionId action) const;
+  /// The estimates of `kept` and `gone` for action a, pooled into `kept` as one mean.
+  static void poolEstimates(Category& kept, const Category& gone, ActionId a);
+  /// Whether the category's best action (`best`) was rewarded so far below the best reward
+  /// given that the actions it has not tried are worth a try.
+  bool seeksBetter(const Category& category, ActionId best) const;
+  /// An action the category has not tried: the one a most similar category found good, else a
+  /// uniformly drawn one; false when it has tried every action.
+  bool tryBetterAction(std::size_t slot, Decision& decision);
+
   // learner_decay.cpp: decay = unseen (D52)
   /// Marks `category` as seen at this step (its first object too, where it had none).
   void noteSeen(Category& category) const;
@@ -236,7 +266,7 @@ struct Learner::Impl {
   std::size_t fadeUnseen();
 
   // learner_reward.cpp: rewards, splits, merges and weights
-  RewardSummary applyReward(const Decision& decision, Reward reward);
+  RewardSummary applyReward(const Decision& decision, double value);
   bool holdsOnlyPending(std::size_t slot) const;
   /// world_change = forget-all: every category but `slot` forgets its experiences; `witness`
   /// is the category whose contradicted experience showed the change.

@@ -102,6 +102,8 @@ constexpr EnumNames<MergeConflict, 3> kMergeConflictNames{
       {MergeConflict::RefuseDistinct, "refuse-distinct"}}}};
 constexpr EnumNames<Decay, 2> kDecayNames{"decay",
                                           {{{Decay::Off, "off"}, {Decay::Unseen, "unseen"}}}};
+constexpr EnumNames<RewardValues, 2> kRewardValuesNames{
+    "reward_values", {{{RewardValues::Sign, "sign"}, {RewardValues::Estimate, "estimate"}}}};
 constexpr EnumNames<Volatility, 2> kVolatilityNames{
     "volatility", {{{Volatility::Ignore, "ignore"}, {Volatility::Relearn, "relearn"}}}};
 
@@ -168,6 +170,8 @@ std::string groupOf(std::string_view name) {
       {"volatile_hazard", "world changes"},
       {"decay", "forgetting"},
       {"decay_risk", "forgetting"},
+      {"reward_values", "rewards"},
+      {"better_margin", "rewards"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -190,6 +194,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"witness_prior", "change_detection=surprise"},
       {"volatile_hazard", "volatility=relearn"},
       {"decay_risk", "decay=unseen"},
+      {"better_margin", "reward_values=estimate"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -341,6 +346,14 @@ const std::vector<Accessor>& accessors() {
               "unseen: the chance, for a category recurring at its own rate, of a silence as "
               "long as the one that removes it",
               1e-12, 0.5, &LearnerOptions::decay_risk),
+      choice("reward_values",
+             "what a graded reward in [-1, 1] leaves in an experience: its sign, or also the "
+             "mean of the rewards with their count, by which the best action is chosen",
+             kRewardValuesNames, &LearnerOptions::reward_values),
+      numeric("better_margin",
+              "estimate: how far below 1 a category's best action may be rewarded before it "
+              "tries the actions it has not tried (1 or more: never)",
+              0.0, 2.0, &LearnerOptions::better_margin),
   };
   return table;
 }
@@ -398,6 +411,7 @@ const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence) { return kMergeEvide
 const EnumNames<MergeConflict, 3>& enumNames(MergeConflict) { return kMergeConflictNames; }
 const EnumNames<Volatility, 2>& enumNames(Volatility) { return kVolatilityNames; }
 const EnumNames<Decay, 2>& enumNames(Decay) { return kDecayNames; }
+const EnumNames<RewardValues, 2>& enumNames(RewardValues) { return kRewardValuesNames; }
 
 std::string_view toString(FitTieRule value) { return kFitTieNames.name(value); }
 std::string_view toString(FeatureSimilarity value) { return kFeatureSimilarityNames.name(value); }
@@ -426,6 +440,7 @@ std::string_view toString(FitTest value) { return kFitTestNames.name(value); }
 std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
 std::string_view toString(Lapses value) { return kLapsesNames.name(value); }
 std::string_view toString(Decay value) { return kDecayNames.name(value); }
+std::string_view toString(RewardValues value) { return kRewardValuesNames.name(value); }
 std::string_view toString(WorldChangeWeights value) { return kWorldChangeWeightsNames.name(value); }
 
 LearnerOptions LearnerOptions::reference() {
@@ -440,6 +455,7 @@ LearnerOptions LearnerOptions::reference() {
   options.contradiction = Contradiction::Split;
   options.lapses = Lapses::Believe;
   options.decay = Decay::Off;
+  options.reward_values = RewardValues::Sign;
   options.world_change = WorldChange::KeepOthers;
   options.weight_evidence = WeightEvidence::PaperCases;
   options.world_change_weights = WorldChangeWeights::Keep;

@@ -8,9 +8,11 @@
 
 namespace hybridcat::knowledge {
 
-RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward) {
+RewardSummary Learner::Impl::applyReward(const Decision& decision, double value) {
+  const Reward reward = signOf(value);
   RewardSummary summary;
   std::size_t slot = slotOf(decision.category);
+  const std::size_t rewarded_slot = slot;
   const ActionId action = decision.action;
   const Experience stored = slots[slot].experiences[action];
   const Experience received = toExperience(reward);
@@ -38,10 +40,9 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     // The categories most alike to the object were confidently wrong: what every category
     // learned is stale, and this object's reward is the first thing known of the new rule.
     forgetOtherExperiences(slot, slot);
-    auto& own = slots[slot].experiences;
-    std::fill(own.begin(), own.end(), Experience::None);
+    clearExperiences(slots[slot]);
     forgetAgreement(slots[slot]);
-    own[action] = received;
+    slots[slot].experiences[action] = received;
     summary.experience_changed = true;
   } else if (stored == Experience::None) {
     // Weight adaption, case 3: a first experience that contradicts the most similar category's.
@@ -55,8 +56,7 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     // failure shows that the world changed.
     if (const std::size_t lender = contradictedLender(decision, received); lender != kNoSlot) {
       forgetOtherExperiences(slot, lender);
-      auto& own = slots[slot].experiences;
-      std::fill(own.begin(), own.end(), Experience::None);
+      clearExperiences(slots[slot]);
       forgetAgreement(slots[slot]);
     }
     slots[slot].experiences[action] = received;
@@ -70,10 +70,9 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     const bool once_rewarded =
         options.lapses == Lapses::Doubt && slots[slot].confirmations[action] < 2;
     if (!once_rewarded) forgetOtherExperiences(slot, slot);
-    auto& experiences = slots[slot].experiences;
-    std::fill(experiences.begin(), experiences.end(), Experience::None);
+    clearExperiences(slots[slot]);
     forgetAgreement(slots[slot]);
-    experiences[action] = received;
+    slots[slot].experiences[action] = received;
     summary.experience_changed = true;
   } else if (contradicts(stored, received) &&
              options.contradiction == Contradiction::OverwriteRepeated &&
@@ -97,6 +96,9 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, Reward reward
     summary.experience_changed = true;
   }
   // Same reward, or a neutral one against a kept reward: nothing to learn.
+  if (options.reward_values == RewardValues::Estimate) {
+    countRewardValue(slot, action, value, summary.experience_changed || slot != rewarded_slot);
+  }
 
   if (weighs_lapses) recordAgreement(slot, action, received, summary);
   if (summary.experience_changed) {
@@ -136,7 +138,7 @@ void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness
                     [](Experience e) { return e == Experience::None; })) {
       continue;
     }
-    std::fill(other.begin(), other.end(), Experience::None);
+    clearExperiences(slots[t]);
     forgetAgreement(slots[t]);
     recomputeRow(t);
     markDirty(t);
@@ -222,9 +224,8 @@ std::size_t Learner::Impl::relearnPartOf(std::size_t slot,
   const CategoryId from_id = slots[slot].id;
   std::fill(slots[slot].contradictions.begin(), slots[slot].contradictions.end(), 0u);
   if (part == slots[slot].objects) {
-    auto& experiences = slots[slot].experiences;
-    std::fill(experiences.begin(), experiences.end(), Experience::None);
-    experiences[action] = received;
+    clearExperiences(slots[slot]);
+    slots[slot].experiences[action] = received;
     summary.experience_changed = true;
     emit({Event::Kind::Relearned, step, from_id});
     return slot;
@@ -356,14 +357,17 @@ double Learner::Impl::featureOnlySimilarity(std::size_t s, std::size_t t) const 
 }
 
 bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
-  const auto& a = slots[s].experiences;
-  const auto& b = slots[t].experiences;
+  const auto a = leadingExperiences(slots[s], merging_a);
+  const auto b = leadingExperiences(slots[t], merging_b);
   bool a_positive = false, b_positive = false, shared_positive = false, conflict = false;
   for (std::size_t action = 0; action < a.size(); ++action) {
-    conflict |= contradicts(a[action], b[action]);
+    // A good action and a better one are not the same experience (D53).
+    const bool unlike = differInDegree(slots[s], slots[t], action);
+    conflict |= contradicts(a[action], b[action]) || unlike;
     a_positive |= a[action] == Experience::Positive;
     b_positive |= b[action] == Experience::Positive;
-    shared_positive |= a[action] == Experience::Positive && b[action] == Experience::Positive;
+    shared_positive |=
+        a[action] == Experience::Positive && b[action] == Experience::Positive && !unlike;
   }
   if (options.merge_span == MergeSpan::OneFeature) {
     // Merged, the category would hold every combination of its parts' vectors: a pair that
@@ -489,6 +493,8 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
         mine == Experience::None || (mine == Experience::Neutral && theirs != Experience::None);
     if (mine_is_empty || (contradicts(mine, theirs) && gone_is_larger)) {
       mine = theirs;
+      kept.estimates[a] = gone.estimates[a];
+      kept.rewarded[a] = gone.rewarded[a];
       // What confirmed the experience it had is no agreement with the one it takes.
       kept.confirmations[a] = gone.confirmations[a];
       kept.doubted[a] = gone.doubted[a];
@@ -496,6 +502,7 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
         if (a < joint.agreed.size()) joint.agreed[a] = 0;
       }
     } else if (mine == theirs) {
+      poolEstimates(kept, gone, a);
       kept.confirmations[a] += gone.confirmations[a];
       kept.doubted[a] = std::max(kept.doubted[a], gone.doubted[a]);
     }

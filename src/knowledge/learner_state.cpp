@@ -13,6 +13,25 @@ Error damaged(const std::string& what) {
   return Error{ErrorCode::InvalidInput, "knowledge state: " + what};
 }
 
+// Checks the reward estimates (D53): each counted one of its experience's sign, in [-1, 1].
+std::string estimateProblem(const Category& c, std::size_t actions) {
+  // Empty: none counted, as knowledge written without estimates has it.
+  if (!c.estimates.empty() && c.estimates.size() != actions) {
+    return "has the wrong number of reward estimates";
+  }
+  if (c.rewarded.size() != c.estimates.size()) return "has estimates without their counts";
+  for (std::size_t a = 0; a < c.rewarded.size(); ++a) {
+    if (c.rewarded[a] == 0) continue;
+    const double e = c.estimates[a];
+    if (!(e >= -1.0 && e <= 1.0)) return "has a reward estimate outside [-1, 1]";
+    const bool agrees = (c.experiences[a] == Experience::Positive && e > 0.0) ||
+                        (c.experiences[a] == Experience::Negative && e < 0.0) ||
+                        (c.experiences[a] == Experience::Neutral && e == 0.0);
+    if (!agrees) return "has a reward estimate of another sign than its experience";
+  }
+  return {};
+}
+
 // Checks one category against the schema and actions; empty when it is sound.
 std::string categoryProblem(const Category& c, const Schema& schema, std::size_t actions) {
   if (c.objects <= 0) return "holds no objects";
@@ -31,6 +50,7 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
       return "doubts a reward against no experience";
     }
   }
+  if (auto problem = estimateProblem(c, actions); !problem.empty()) return problem;
   for (std::size_t f = 0; f < c.features.size(); ++f) {
     if (c.features[f].empty()) return "has no vector for feature " + schema.feature(f).name;
     std::int64_t counted = 0;
@@ -191,6 +211,8 @@ Result<Learner> Learner::fromState(LearnerState state) {
   for (Category& category : state.categories) {
     category.confirmations.resize(m.actions.size(), 0);
     category.doubted.resize(m.actions.size(), 0);
+    category.estimates.resize(m.actions.size(), 0.0);
+    category.rewarded.resize(m.actions.size(), 0);
     m.slot_of_id[category.id] = m.slots.size();
     m.by_age.push_back(m.slots.size());
     m.slots.push_back(std::move(category));

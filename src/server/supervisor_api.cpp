@@ -338,10 +338,16 @@ Reply SupervisorApi::reward(const std::string& id, const json& body) {
     auto parsed = session::parseFeedback(word->get<std::string>(), decision, session_.actions());
     if (!parsed) return failure(parsed.error());
     feedback = *parsed;
+  } else if (word != body.end() && word->is_number()) {
+    const double value = word->get<double>();
+    if (!(value >= -1.0 && value <= 1.0)) {
+      return failure(400, "\"reward\" " + word->dump() + " is outside [-1, 1]");
+    }
+    feedback.reward = value;
   } else {
     return failure(400,
-                   "give \"reward\" (+, -, 0, a word, or the right action's name) or "
-                   "\"correct_action\"");
+                   "give \"reward\" (+, -, 0, a word, a number in [-1, 1], or the right "
+                   "action's name) or \"correct_action\"");
   }
   auto episode = session_.answer(feedback);
   ++version_;

@@ -103,6 +103,40 @@ TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
   EXPECT_NE(not_restored.error().message.find("doubt"), std::string::npos);
 }
 
+// reward_values = estimate (D53): the mean rewards and their counts go through a file; the
+// sign reading writes none, and a bad estimate is refused.
+TEST(KnowledgeJson, RewardEstimatesRoundTrip) {
+  Learner learner = freshLearner();
+  const std::vector<double> red_apple{1, 0, 0, 0, 1, 0};
+  for (const double reward : {0.5, 0.75}) {
+    Decision d = learner.perceive(red_apple).value();
+    d.action = 0;
+    ASSERT_TRUE(learner.reward(d, reward).ok());
+  }
+  const LearnerState state = learner.state();
+  nlohmann::json j = knowledgeToJson(state);
+  const nlohmann::json& estimate = j.at("categories").at(0).at("estimates").at("toy-box");
+  EXPECT_EQ(estimate.at("mean"), 0.625);
+  EXPECT_EQ(estimate.at("rewards"), 2);
+  auto back = knowledgeFromJson(j);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, state);
+  EXPECT_TRUE(Learner::fromState(*back).ok());
+  j["categories"][0]["estimates"]["toy-box"]["mean"] = "high";
+  EXPECT_FALSE(knowledgeFromJson(j).ok());
+  j["categories"][0]["estimates"]["toy-box"]["mean"] = -0.5;  // of the other sign
+  EXPECT_FALSE(Learner::fromState(knowledgeFromJson(j).value()).ok());
+  // The sign reading's file has none, though it heard the same rewards.
+  Learner signs = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                  LearnerOptions::reference(), 1)
+                      .value();
+  Decision d = signs.perceive(red_apple).value();
+  ASSERT_TRUE(signs.reward(d, 0.5).ok());
+  const nlohmann::json plain = knowledgeToJson(signs.state());
+  EXPECT_EQ(plain.at("categories").size(), 1u);
+  EXPECT_EQ(plain.dump().find("estimates"), std::string::npos);
+}
+
 TEST(KnowledgeJson, ChangeEvidenceHypothesisScoresAndWorldChangesAreWrittenOnlyWhenSet) {
   LearnerState state = freshLearner().state();
   const auto plain = knowledgeToJson(state);
@@ -280,7 +314,7 @@ TEST(KnowledgeJson, TheHistoryDocumentNamesWhatMadeItAndListsEveryEpisodeInOrder
   episodes[0].id = 1;
   episodes[0].source = "stream:1";
   episodes[0].performed = 2;
-  episodes[0].reward = Reward::Negative;
+  episodes[0].reward = -1.0;
   episodes[1].id = 2;
   episodes[1].source = "stream:2";
   const auto document = historyDocument(episodes, actions);

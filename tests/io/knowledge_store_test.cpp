@@ -60,8 +60,7 @@ void learnAndStore(Learner& learner, KnowledgeStore& store, Rng& rng, int steps)
     const Decision d = learner.perceive(episode.features).value();
     episode.decision = d;
     episode.performed = d.action;
-    episode.reward =
-        d.action == (episode.features[4] > 0 ? 1u : 0u) ? Reward::Positive : Reward::Negative;
+    episode.reward = d.action == (episode.features[4] > 0 ? 1u : 0u) ? 1.0 : -1.0;
     ASSERT_TRUE(learner.reward(d, episode.reward).ok());
     episode.events.assign(learner.lastEvents().begin(), learner.lastEvents().end());
     ASSERT_TRUE(store.recordStep(learner, episode).ok());

@@ -41,7 +41,7 @@ void learn(Learner& learner, int steps, std::uint64_t seed, KnowledgeStore* stor
       episode.features = values;
       episode.decision = d;
       episode.performed = d.action;
-      episode.reward = reward;
+      episode.reward = valueOf(reward);
       ASSERT_TRUE(store->recordStep(learner, episode).ok());
     }
   }
@@ -183,6 +183,11 @@ TEST(KnowledgeTables, AVersion1StoreIsMigratedOnOpen) {
 // store of that version held the knowledge.
 void makeVersion(const std::string& path, int version) {
   std::string sql;
+  if (version < 8) {
+    sql +=
+        "ALTER TABLE experiences DROP COLUMN estimate;"
+        "ALTER TABLE experiences DROP COLUMN rewarded;";
+  }
   if (version < 7) {
     sql +=
         "ALTER TABLE categories DROP COLUMN first_seen;"
@@ -207,6 +212,12 @@ void makeVersion(const std::string& path, int version) {
 
 // The state as a store of `version` holds it: what it had no column for is 0 or none.
 LearnerState asVersion(LearnerState state, int version) {
+  if (version < 8) {
+    for (Category& c : state.categories) {
+      std::fill(c.estimates.begin(), c.estimates.end(), 0.0);
+      std::fill(c.rewarded.begin(), c.rewarded.end(), 0u);
+    }
+  }
   if (version < 7) {
     for (Category& c : state.categories) c.first_seen = c.last_seen = 0;
   }
@@ -369,6 +380,30 @@ TEST(KnowledgeTables, AVersion6StoreGetsTheSeenStepsOnOpen) {
   fs::remove_all(dir);
 }
 
+// A learner that keeps reward estimates, as a version 7 store held it: without them, so that
+// each experience stands for its sign until it is rewarded again.
+TEST(KnowledgeTables, AVersion7StoreGetsTheRewardEstimatesOnOpen) {
+  const fs::path dir = scratch("migrate7");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 40, 41, &store);
+  }
+  makeVersion(path, 7);
+  const LearnerState expected = asVersion(learner.state(), 7);
+  ASSERT_NE(expected, learner.state());
+  auto store = KnowledgeStore::open(path);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(store->currentState(), expected);
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  Learner resumed = Learner::fromState(store->currentState()).value();
+  learn(resumed, 10, 43, &*store);
+  EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly)->currentState(), resumed.state());
+  EXPECT_GT(scalar(path, "SELECT SUM(rewarded) FROM experiences"), 0.0);
+  fs::remove_all(dir);
+}
+
 TEST(KnowledgeTables, ADamagedTableIsRefusedAndLeftAlone) {
   const fs::path dir = scratch("damaged");
   const std::string path = (dir / "kb.db").string();
@@ -437,7 +472,7 @@ TEST(KnowledgeTables, StepsWrittenIncrementallyKeepTheWholeState) {
       episode.decision = learner.perceive(values).value();
       episode.performed = episode.decision.action;
       const ActionId right = (color + rule_shift + (values[4] > 0 ? 1 : 0)) % 3;
-      episode.reward = episode.performed == right ? Reward::Positive : Reward::Negative;
+      episode.reward = episode.performed == right ? 1.0 : -1.0;
       faded += learner.reward(episode.decision, episode.reward).value().faded;
       ASSERT_TRUE(store.recordStep(learner, episode).ok());
       ASSERT_EQ(store.currentState(), learner.state()) << "run " << run << ", step " << step;

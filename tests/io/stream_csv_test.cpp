@@ -34,6 +34,43 @@ TEST(StreamCsv, RoundTripsExactly) {
   EXPECT_EQ(*back, stream);
 }
 
+TEST(StreamCsv, GradedRewardsRoundTripAndReadAsTheSupervisorGivesThem) {
+  Rng rng(3);
+  eval::sorting::SortingScenarioOptions options;
+  options.objects = 12;
+  options.second_best = 0.5;
+  const auto stream = eval::sorting::makeSortingMultiset(options, rng).value();
+  std::ostringstream out;
+  writeStreamCsv(out, stream);
+  EXPECT_NE(out.str().find(",correct_action,rewards\n"), std::string::npos) << out.str();
+  // A red apple belongs in the fruit basket; its second-best action is the rubbish bin.
+  EXPECT_NE(out.str().find("red-apple,1,0,0,0,1,0,fruit-basket,rubbish-bin=0.5\n"),
+            std::string::npos)
+      << out.str();
+  auto back = parse(out.str());
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, stream);
+  const StreamItem& apple = back->items.front();
+  EXPECT_EQ(rewardOf(apple, apple.correct_action), 1.0);
+  EXPECT_EQ(rewardOf(apple, 2), 0.5);
+  EXPECT_EQ(rewardOf(apple, 0), -1.0);
+
+  // A row may leave its rewards to the defaults; entries name only what differs.
+  auto mixed = parse("# actions: a,b,c\nx_p,correct_action,rewards\n1,a,\n0,b,a=0.25; c=-0.5\n");
+  ASSERT_TRUE(mixed.ok()) << mixed.error().message;
+  EXPECT_TRUE(mixed->items[0].rewards.empty());
+  EXPECT_EQ(mixed->items[1].rewards, (std::vector<double>{0.25, 1.0, -0.5}));
+}
+
+TEST(StreamCsv, BadGradedRewardsAreNamed) {
+  const std::string head = "# actions: a,b\nx_p,correct_action,rewards\n";
+  expectError(head + "1,a,b=2\n", "test.csv:3: column 3 (rewards): the reward of b, '2', is not");
+  expectError(head + "1,a,b\n", "'b' is not action=reward");
+  expectError(head + "1,a,z=0.5\n", "unknown action 'z'");
+  expectError(head + "1,a,b=1\n", "b is rewarded as well as the correct action a");
+  expectError(head + "1,a,a=-0.5\n", "the correct action a is rewarded -0.5");
+}
+
 TEST(StreamCsv, SchemaComesFromTheHeader) {
   auto stream = parse(
       "correct_action,size_small,weight_light,size_big,weight_heavy\n"

@@ -87,6 +87,31 @@ TEST_F(SupervisorApiTest, ARewardIsTakenOnceAndOnlyForThePendingDecision) {
   EXPECT_EQ(api->state().body["episodes"], 1);
 }
 
+// A graded reward, as a number or as text, is stored as given and kept in the estimate (D53).
+TEST_F(SupervisorApiTest, AGradedRewardIsStoredAndLearntAsGiven) {
+  auto api = openApi();
+  Reply answered = api->reward(api->presentValues(kRedApple).body["id"], {{"reward", 0.5}});
+  ASSERT_EQ(answered.status, 200) << answered.body.dump();
+  EXPECT_EQ(answered.body["episode"]["reward"], "0.5");
+  answered = api->reward(api->presentValues(kRedApple).body["id"], {{"reward", "0.25"}});
+  ASSERT_EQ(answered.status, 200) << answered.body.dump();
+  EXPECT_EQ(answered.body["episode"]["reward"], "0.25");
+  api.reset();
+  // The log replays to the knowledge the rewards built.
+  auto store = io::KnowledgeStore::open(path_, io::StoreAccess::ReadOnly).value();
+  const auto episodes = store.episodes().value();
+  ASSERT_EQ(episodes.size(), 2u);
+  EXPECT_EQ(episodes[0].reward, 0.5);
+  EXPECT_EQ(episodes[1].reward, 0.25);
+  auto replayed = knowledge::Learner::fromState(store.baseState()).value();
+  ASSERT_TRUE(io::replayEpisodes(replayed, episodes).ok());
+  const knowledge::LearnerState stored = store.currentState();
+  EXPECT_EQ(replayed.state(), stored);
+  const auto& category = stored.categories.front();
+  const ActionId acted = episodes[0].performed;
+  EXPECT_EQ(category.rewarded[acted], episodes[1].performed == acted ? 2u : 1u);
+}
+
 TEST_F(SupervisorApiTest, ARequestIdMakesShowingAnObjectExactlyOnce) {
   json object = kRedApple;
   object["request_id"] = "robot-7:object-1";
@@ -158,6 +183,10 @@ TEST_F(SupervisorApiTest, BadBodiesAreRefusedWithTheirReasonAndChangeNothing) {
   }
   const std::string id = api->presentValues(kRedApple).body["id"];
   EXPECT_EQ(api->reward(id, {{"reward", "maybe"}}).status, 400);
+  const Reply outside = api->reward(id, {{"reward", 1.5}});
+  EXPECT_EQ(outside.status, 400);
+  EXPECT_NE(outside.body["error"].get<std::string>().find("outside [-1, 1]"), std::string::npos);
+  EXPECT_EQ(api->reward(id, {{"reward", "-2"}}).status, 400);
   EXPECT_EQ(api->reward(id, {{"correct_action", "oven"}}).status, 400);
   EXPECT_EQ(api->reward(id, json::object()).status, 400);
   EXPECT_EQ(api->state().body["pending"]["id"], id);  // still awaiting a good answer

@@ -71,7 +71,7 @@ TEST_F(SessionTest, OneObjectAtATimeAndDiscardRestoresTheStoredLearner) {
   EXPECT_FALSE(session.pending().has_value());
   EXPECT_EQ(session.learner().state(), before);
   EXPECT_EQ(session.store().episodeCount(), 0);
-  EXPECT_FALSE(session.answer({Reward::Positive, std::nullopt}).ok());
+  EXPECT_FALSE(session.answer({1.0, std::nullopt}).ok());
 }
 
 TEST_F(SessionTest, BadValuesAreRefusedAndChangeNothing) {
@@ -87,7 +87,7 @@ TEST_F(SessionTest, BadValuesAreRefusedAndChangeNothing) {
 TEST_F(SessionTest, AnObjectWhoseRequestWasAnsweredIsRefusedBeforeItIsLearnt) {
   auto session = Session::create(path_, NewStore{}).value();
   ASSERT_TRUE(session.present(kRedApple, "robot", "req-1").ok());
-  ASSERT_TRUE(session.answer({Reward::Positive, std::nullopt}).ok());
+  ASSERT_TRUE(session.answer({1.0, std::nullopt}).ok());
   const auto after = session.learner().state();
   const auto again = session.present(kRedApple, "robot", "req-1");
   ASSERT_FALSE(again.ok());
@@ -104,10 +104,10 @@ TEST_F(SessionTest, UndoTakesBackTheLastStep) {
   auto session = Session::create(path_, NewStore{}).value();
   const auto fresh = session.learner().state();
   auto pending = session.present(kRedApple, "a").value();
-  ASSERT_TRUE(session.answer({Reward::Negative, std::nullopt}).ok());
+  ASSERT_TRUE(session.answer({-1.0, std::nullopt}).ok());
   const auto after_one = session.learner().state();
   pending = session.present(kGreenBlock, "b").value();
-  ASSERT_TRUE(session.answer({Reward::Positive, std::nullopt}).ok());
+  ASSERT_TRUE(session.answer({1.0, std::nullopt}).ok());
   EXPECT_EQ(session.undo().value(), 1);
   EXPECT_EQ(session.learner().state(), after_one);
   EXPECT_EQ(session.undo().value(), 0);
@@ -136,18 +136,24 @@ TEST(Feedback, RewardWordsAndActionNames) {
   const ActionSet actions = ActionSet::sortingScenario();
   knowledge::Decision decision;
   decision.action = actions.find("fruit-basket").value();
-  EXPECT_EQ(parseFeedback("+", decision, actions).value(), (Feedback{Reward::Positive, {}}));
-  EXPECT_EQ(parseFeedback("bad", decision, actions).value(), (Feedback{Reward::Negative, {}}));
-  EXPECT_EQ(parseFeedback("0", decision, actions).value(), (Feedback{Reward::Neutral, {}}));
+  EXPECT_EQ(parseFeedback("+", decision, actions).value(), (Feedback{1.0, {}}));
+  EXPECT_EQ(parseFeedback("bad", decision, actions).value(), (Feedback{-1.0, {}}));
+  EXPECT_EQ(parseFeedback("0", decision, actions).value(), (Feedback{0.0, {}}));
   EXPECT_EQ(parseFeedback("fruit-basket", decision, actions).value(),
-            (Feedback{Reward::Positive, decision.action}));
+            (Feedback{1.0, decision.action}));
   const ActionId bin = actions.find("rubbish-bin").value();
-  EXPECT_EQ(parseFeedback("rubbish-bin", decision, actions).value(),
-            (Feedback{Reward::Negative, bin}));
+  EXPECT_EQ(parseFeedback("rubbish-bin", decision, actions).value(), (Feedback{-1.0, bin}));
+  // A graded reward: good, but not the best (D53).
+  EXPECT_EQ(parseFeedback("0.5", decision, actions).value(), (Feedback{0.5, {}}));
+  EXPECT_EQ(parseFeedback("-0.25", decision, actions).value(), (Feedback{-0.25, {}}));
   const auto unknown = parseFeedback("maybe", decision, actions);
   ASSERT_FALSE(unknown.ok());
   EXPECT_NE(unknown.error().message.find("'maybe'"), std::string::npos);
+  EXPECT_NE(unknown.error().message.find("a number in [-1, 1]"), std::string::npos);
   EXPECT_NE(unknown.error().message.find("rubbish-bin"), std::string::npos);
+  const auto outside = parseFeedback("2", decision, actions);
+  ASSERT_FALSE(outside.ok());
+  EXPECT_NE(outside.error().message.find("'2' is outside [-1, 1]"), std::string::npos);
 }
 
 TEST(Describe, DecisionFeaturesAndEvents) {

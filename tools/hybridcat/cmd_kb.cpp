@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -39,6 +40,11 @@ std::string experienceText(const Category& c, const ActionSet& actions) {
     if (c.experiences[a] == Experience::None) continue;
     text += (text.empty() ? "" : ", ") + actions.name(a) + " " +
             std::string(toString(c.experiences[a]));
+    // A graded reward's mean (D53), where it says more than the sign.
+    if (a < c.rewarded.size() && c.rewarded[a] > 0 && std::abs(c.estimates[a]) != 1.0) {
+      text += " (mean " + formatNumber(c.estimates[a], 2) + " of " + std::to_string(c.rewarded[a]) +
+              ")";
+    }
   }
   return text;
 }
@@ -203,7 +209,7 @@ int history(const KbOptions& o) {
     }
     table.addRow({std::to_string(e.id), e.time, e.source, std::to_string(e.decision.category),
                   std::string(toString(e.decision.rule)), actions.name(e.performed),
-                  std::string(toString(e.reward)), events});
+                  formatRewardValue(e.reward), events});
   }
   table.print(std::cout);
   return kExitOk;

@@ -104,7 +104,9 @@ class Supervisor {
       feedback = session::feedbackFromCorrect(decision, *known_correct);
     } else {
       while (true) {
-        if (interactive_) std::cerr << "  reward (+, -, 0, or the right action)? " << std::flush;
+        if (interactive_)
+          std::cerr << "  reward (+, -, 0, a number in [-1, 1], or the right action)? "
+                    << std::flush;
         const auto line = reward_line();
         if (!line && stop_signal != 0) return stopped(session_);
         if (!line) {
@@ -128,8 +130,8 @@ class Supervisor {
     if (!episode) return reportError(episode.error());
     std::cout << "stored episode " << episode->id << ": " << source << " -> "
               << session_.actions().name(decision.action) << " (" << toString(decision.rule)
-              << "), " << toString(feedback.reward) << session::describeEvents(episode->events)
-              << std::endl;
+              << "), " << knowledge::formatRewardValue(feedback.reward)
+              << session::describeEvents(episode->events) << std::endl;
     return kExitOk;
   }
 
@@ -343,7 +345,8 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
   command->footer(
       "Input, one line per object: the path of an image of it, or its feature values (white "
       "space or commas); then the reward on the next line (+, -, 0, positive, negative, neutral, "
-      "good, bad, or the name of the right action). With --camera an empty line takes a frame. "
+      "good, bad, a number in [-1, 1] such as 0.5 for good but not the best, or the name of "
+      "the right action). With --camera an empty line takes a frame. "
       "Commands: undo (take back the last step), show, help, quit.");
   command->callback([o, &runner] { runner = [o] { return runSession(*o); }; });
 }

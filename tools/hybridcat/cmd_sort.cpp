@@ -57,6 +57,13 @@ std::string experienceText(const eval::FinalCategory& category, const ActionSet&
   return text;
 }
 
+// "+" and "-" for the paper's rewards, the number for a graded one (D53).
+std::string rewardText(double reward) {
+  if (reward == 1.0) return "+";
+  if (reward == -1.0) return "-";
+  return formatNumber(reward, 2);
+}
+
 void printSummary(const eval::sorting::SortSummary& s, std::ostream& out) {
   TextTable table({"measure", "median", "p10", "p90"});
   auto row = [&](const char* name, const eval::Percentiles& p) {
@@ -139,9 +146,8 @@ void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostre
     table.addRow({std::to_string(step.step), step.type,
                   std::to_string(d.category) + (d.new_category ? " new" : ""),
                   std::string(knowledge::toString(d.rule)), actions.name(d.action),
-                  std::string(step.wrong != step.reward_flipped ? "-" : "+") +
-                      (step.reward_flipped ? " (flipped)" : ""),
-                  similar, std::to_string(step.categories), step.desired ? "yes" : ""});
+                  rewardText(step.reward) + (step.reward_flipped ? " (flipped)" : ""), similar,
+                  std::to_string(step.categories), step.desired ? "yes" : ""});
   }
   table.print(out);
 }

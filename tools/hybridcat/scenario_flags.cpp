@@ -39,6 +39,7 @@ Result<eval::sorting::SortingScenarioOptions> ScenarioFlags::resolve(
                      std::to_string(i)};
   }
   options.miscolor = miscolor;
+  options.second_best = second_best;
   if (auto error = options.validate()) return *error;
   // Loaded for every variant: sweep resolves the scenario once for all its variants.
   auto perceiving = perception.resolve();
@@ -71,6 +72,11 @@ void addScenarioFlags(CLI::App& command, ScenarioFlags& flags) {
                   "for the images variant")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  command
+      .add_option("--second-best", flags.second_best,
+                  "reward in [0, 1) of each object's second-best action, the one after its "
+                  "correct action (which stays the best, +1); 0: every other action is -1")
+      ->capture_default_str();
   command.add_option("--seed", flags.seed, "seed of the objects, their orders and the learners")
       ->check(within64Bits())
       ->capture_default_str();

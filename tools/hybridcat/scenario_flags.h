@@ -22,6 +22,7 @@ struct ScenarioFlags {
   std::uint64_t seed = 1;
   std::string family = "sorting";
   double miscolor = 0.0;
+  double second_best = 0.0;
   /// How the Images variant perceives its rendered objects.
   PerceptionFlags perception;
 

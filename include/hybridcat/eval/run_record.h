@@ -35,6 +35,7 @@ struct StepRecord {
   ActionId correct_action = 0;
   bool wrong = false;           ///< not the correct action (rewarded negatively unless flipped)
   bool reward_flipped = false;  ///< the supervisor gave the other reward (flippedRewards())
+  double reward = 0.0;          ///< the reward the learner heard, in [-1, 1]
   bool desired = false;         ///< after the step, the objects so far form the desired partition
   std::size_t categories = 0;   ///< categories after the step
 };

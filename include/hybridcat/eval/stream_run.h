@@ -10,12 +10,13 @@
 
 namespace hybridcat::eval {
 
-/// Runs a fresh learner over a stream: each object is perceived, its action rewarded positive
-/// when it is the item's correct action and negative otherwise, and the learner's events are
+/// Runs a fresh learner over a stream: each object is perceived, its action rewarded as the
+/// item says (rewardOf(): +1 for the correct action, -1 for any other, unless the item grades
+/// them; wrong actions are those other than the correct one), and the learner's events are
 /// followed to measure when the desired categories form. `seed` seeds the learner. Where
-/// `flipped` (one flag per object, or empty) holds 1, the supervisor gives the other reward
-/// (flippedRewards()); wrong actions are still those against each item's correct action.
-/// Objects seen in a wrong color (sorting::isMiscolored()) are left out of the desired
+/// `flipped` (one flag per object, or empty) holds 1, the supervisor gives the reward turned
+/// round, -r for r (flippedRewards()); wrong actions are still those against each item's correct
+/// action. Objects seen in a wrong color (sorting::isMiscolored()) are left out of the desired
 /// partition: whatever category they went to, it is not wrong for the colour they showed.
 Result<RunRecord> runStream(const ObjectStream& stream,
                             const knowledge::LearnerOptions& options,

@@ -23,7 +23,8 @@ struct Episode {
   std::vector<double> features;
   knowledge::Decision decision;  ///< what the learner chose, and why
   ActionId performed = 0;        ///< the action rewarded (the chosen one unless overridden)
-  knowledge::Reward reward = knowledge::Reward::Neutral;
+  /// The reward in [-1, 1] (docs/algorithm.md, D53): 1 positive, -1 negative, 0 neutral.
+  double reward = 0.0;
   std::vector<knowledge::Event> events;    ///< of the reward
   std::optional<ActionId> correct_action;  ///< when the input named it
   /// The request that showed the object, when its sender named one: a second request of
@@ -43,7 +44,7 @@ enum class StoreAccess { ReadWrite, ReadOnly };
 /// or truncated, or comes from a newer version is refused with a message and left unchanged.
 class KnowledgeStore {
  public:
-  inline static constexpr int kVersion = 7;
+  inline static constexpr int kVersion = 8;
 
   /// Creates a new store holding `initial` (a fresh learner's state); refuses an existing file.
   static Result<KnowledgeStore> create(const std::string& path,

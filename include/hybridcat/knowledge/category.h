@@ -59,6 +59,11 @@ struct Category {
   /// object counted in the category (after a merge, of either category). 0 with decay = off.
   std::uint64_t first_seen = 0;
   std::uint64_t last_seen = 0;
+  /// With reward_values = estimate (docs/algorithm.md, D53): estimates[a] is the mean of the
+  /// rewards with action a since experiences[a] was set (of its sign), rewarded[a] their count.
+  /// A count of 0 (the paper's reading, knowledge written before D53) means the sign's value.
+  std::vector<double> estimates;
+  std::vector<std::uint32_t> rewarded;
 
   /// A category holding one object, with no experience yet (and no joints).
   static Category fromObject(CategoryId id,
@@ -72,6 +77,12 @@ struct Category {
 
   /// The first action with a positive experience, if any.
   std::optional<ActionId> firstPositiveAction() const;
+  /// What the category expects of action a: its estimate where rewards were counted, else its
+  /// experience's value (1 positive, -1 negative, 0 neutral or none).
+  double estimate(ActionId a) const;
+  /// The positive action with the highest estimate, the first on a tie (so firstPositiveAction()
+  /// where every reward was +1 or -1), if any.
+  std::optional<ActionId> bestPositiveAction() const;
 
   bool operator==(const Category&) const = default;
 };

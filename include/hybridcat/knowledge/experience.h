@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "hybridcat/core/enum_names.h"
@@ -25,6 +26,18 @@ const EnumNames<Experience, 4>& enumNames(Experience);
 /// "0", "neutral", "none". Case-insensitive. Anything else is an error naming the word.
 Result<Reward> parseReward(std::string_view word);
 Result<Experience> parseExperience(std::string_view word);
+
+/// A graded reward (docs/algorithm.md, D53): a number in [-1, 1], 1 the best a supervisor can
+/// say, -1 the worst, 0 neutral. Accepts the words of parseReward() (+ is 1, - is -1, 0 is 0)
+/// and numbers in [-1, 1] ("0.5", "-0.25", "+0.8"). Anything else is an error naming the word.
+Result<double> parseRewardValue(std::string_view word);
+/// The reward's sign: positive above 0, negative below, neutral at 0.
+Reward signOf(double value);
+/// 1 for a positive reward, -1 for a negative one, 0 for a neutral one.
+double valueOf(Reward reward);
+/// The word for 1, -1 and 0 ("positive", "negative", "neutral"), the shortest number that reads
+/// back as the same double otherwise; parseRewardValue() reads both.
+std::string formatRewardValue(double value);
 
 inline Experience toExperience(Reward reward) {
   switch (reward) {

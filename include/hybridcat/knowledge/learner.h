@@ -77,6 +77,10 @@ class Learner {
   /// Learns from the reward for the latest decision. `decision.action` may have been changed
   /// to the action actually performed.
   Result<RewardSummary> reward(const Decision& decision, Reward reward);
+  /// The same for a graded reward in [-1, 1] (D53): its sign acts as Reward does (+1 is
+  /// Reward::Positive exactly), and with reward_values = estimate the experience it confirms
+  /// or sets keeps the mean of such rewards, so that a good action can be told from a better.
+  Result<RewardSummary> reward(const Decision& decision, double value);
 
   /// The structural events of the latest perceive() or reward() call, in order. Valid until
   /// the next call.

@@ -100,6 +100,15 @@ enum class Decay {
            ///< odds decay_risk) is removed with its experiences
 };
 
+/// What a graded reward (a number in [-1, 1]) leaves in an experience (docs/algorithm.md, D53).
+enum class RewardValues {
+  Sign,      ///< only its sign: positive, negative or neutral, as the paper's rewards are
+  Estimate,  ///< its sign, and per category and action the mean of the rewards since the sign was
+             ///< set, with their count: rule 1 takes the best of the positive actions, analogies
+             ///< lend it and votes weigh by it, and a category whose best is rewarded well below
+             ///< 1, the best a reward says (better_margin), tries the actions it has not tried
+};
+
 /// What the other categories make of a world change: a contradiction on a category that holds
 /// nothing but the very object (Contradiction::OverwriteIdentical), i.e. the supervisor now
 /// wants another action for exactly what was rewarded before.
@@ -312,6 +321,7 @@ const EnumNames<MergeEvidence, 4>& enumNames(MergeEvidence);
 const EnumNames<MergeConflict, 3>& enumNames(MergeConflict);
 const EnumNames<Volatility, 2>& enumNames(Volatility);
 const EnumNames<Decay, 2>& enumNames(Decay);
+const EnumNames<RewardValues, 2>& enumNames(RewardValues);
 std::string_view toString(FitTieRule value);
 std::string_view toString(AnalogyRule value);
 std::string_view toString(FeatureSimilarity value);
@@ -321,6 +331,7 @@ std::string_view toString(AnalogyFrom value);
 std::string_view toString(Contradiction value);
 std::string_view toString(Lapses value);
 std::string_view toString(Decay value);
+std::string_view toString(RewardValues value);
 std::string_view toString(WorldChange value);
 std::string_view toString(UntriedChoice value);
 std::string_view toString(UntriedTies value);
@@ -430,6 +441,14 @@ struct LearnerOptions {
   /// With decay = unseen: the chance, for a category that recurs at the rate its objects so far
   /// show, of a silence as long as the one that removes it; in (0, 0.5].
   double decay_risk = 1e-5;
+
+  // Graded rewards (paper: Conclusion, the "somatic markers" of its outlook).
+  RewardValues reward_values = RewardValues::Estimate;
+  /// With reward_values = estimate: a category whose best positive action so far is rewarded
+  /// more than this below 1 (the best a reward says) tries, before settling for it, the
+  /// actions it has not tried. Rewards of only +1 and -1 never make it try; 1 or more never
+  /// does. In [0, 2].
+  double better_margin = 0.1;
 
   /// The paper read as literally as its text allows: the configuration that reproduces it.
   static LearnerOptions reference();

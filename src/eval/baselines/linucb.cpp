@@ -95,7 +95,8 @@ Result<RunMeasures> runLinUcb(const ObjectStream& stream,
     const ActionId action = bandit.choose(item.values);
     const bool wrong = action != item.correct_action;
     const bool flip = !flipped.empty() && flipped[i] != 0;
-    bandit.update(item.values, action, wrong != flip ? -1.0 : 1.0);
+    const double given = rewardOf(item, action);
+    bandit.update(item.values, action, flip ? -given : given);
     ++measures.steps;
     if (wrong) {
       ++measures.wrong_actions;

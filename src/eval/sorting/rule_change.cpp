@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <vector>
 
 namespace hybridcat::eval::sorting {
 
@@ -62,7 +63,17 @@ ObjectStream withRuleChange(ObjectStream stream, const RuleChange& change) {
        ++i) {
     StreamItem& item = stream.items[i];
     for (const auto& [type, action] : change.new_actions) {
-      if (item.type == type) item.correct_action = action;
+      if (item.type != type) continue;
+      // Graded rewards move with the correct action: the second-best stays the one after it.
+      if (!item.rewards.empty()) {
+        const std::size_t n = item.rewards.size();
+        std::vector<double> moved(n);
+        for (std::size_t a = 0; a < n; ++a) {
+          moved[(a + n - item.correct_action + action) % n] = item.rewards[a];
+        }
+        item.rewards = std::move(moved);
+      }
+      item.correct_action = action;
     }
   }
   return stream;

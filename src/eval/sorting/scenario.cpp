@@ -97,6 +97,11 @@ std::optional<Error> SortingScenarioOptions::validate() const {
   if (!(miscolor >= 0.0 && miscolor <= 1.0)) {
     return Error{ErrorCode::InvalidArgument, "the share of miscolored objects must be in [0, 1]"};
   }
+  if (!(second_best >= 0.0 && second_best < 1.0)) {
+    return Error{ErrorCode::InvalidArgument,
+                 "the reward of the second-best action must be in [0, 1): the correct action's "
+                 "is 1"};
+  }
   if (miscolor > 0.0 && variant == SortingVariant::Images) {
     return Error{ErrorCode::InvalidArgument,
                  "miscolored objects: the images variant's perception misreads by itself"};
@@ -158,6 +163,18 @@ ObjectStream miscolored(const ObjectStream& stream, double share, Rng& rng) {
   return out;
 }
 
+ObjectStream withSecondBest(const ObjectStream& stream, double reward) {
+  const std::size_t actions = stream.actions.size();
+  if (actions < 2) return stream;
+  ObjectStream out = stream;
+  for (StreamItem& item : out.items) {
+    item.rewards.assign(actions, -1.0);
+    item.rewards[item.correct_action] = 1.0;
+    item.rewards[(item.correct_action + 1) % actions] = reward;
+  }
+  return out;
+}
+
 namespace {
 Result<ObjectStream> drawSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
   if (options.family != "sorting") {
@@ -184,6 +201,7 @@ Result<ObjectStream> drawSortingMultiset(const SortingScenarioOptions& options, 
 Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, Rng& rng) {
   if (auto error = options.validate()) return *error;
   auto stream = drawSortingMultiset(options, rng);
+  if (stream && options.second_best > 0.0) stream = withSecondBest(*stream, options.second_best);
   // Drawn after the values, so a stream without miscolored objects is the one drawn before.
   if (stream && options.miscolor > 0.0) return miscolored(*stream, options.miscolor, rng);
   return stream;

@@ -50,6 +50,7 @@ nlohmann::json sortDocument(const SortExperimentResult& result,
   }
   if (experiment.reward_flip_rate > 0.0) out["reward_flip_rate"] = experiment.reward_flip_rate;
   if (experiment.scenario.miscolor > 0.0) out["miscolor"] = experiment.scenario.miscolor;
+  if (experiment.scenario.second_best > 0.0) out["second_best"] = experiment.scenario.second_best;
   out["summary"] = sortSummaryToJson(result.summary);
   nlohmann::json runs = nlohmann::json::array();
   for (const RunRecord& run : result.runs) {

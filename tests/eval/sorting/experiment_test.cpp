@@ -73,6 +73,22 @@ TEST(SortExperiment, RedrawnObjectsGiveEveryOrderItsOwnMultiset) {
   EXPECT_EQ(refused.error().message, "order 4 has no objects");
 }
 
+// Each object's second-best action rewarded 0.5 (D53): the estimates look past it for the best,
+// where the sign alone settles for whichever good action came first.
+TEST(SortExperiment, ASecondBestActionIsLeftForTheBest) {
+  SortExperimentOptions options;
+  options.scenario.second_best = 0.5;
+  options.permutations = 20;
+  const auto graded = runSortExperiment(options).value();
+  options.learner.reward_values = knowledge::RewardValues::Sign;
+  const auto signs = runSortExperiment(options).value();
+  EXPECT_LE(graded.summary.wrong_actions.median, 6.0);
+  EXPECT_GE(graded.summary.reached_fraction, 0.9);
+  EXPECT_GE(signs.summary.wrong_actions.median, 3 * graded.summary.wrong_actions.median);
+  options.scenario.second_best = 1.0;
+  EXPECT_FALSE(runSortExperiment(options).ok()) << "the correct action must stay the best";
+}
+
 TEST(SortExperiment, RejectsBadOptions) {
   SortExperimentOptions options;
   options.permutations = 0;

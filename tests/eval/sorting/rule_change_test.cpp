@@ -40,6 +40,18 @@ TEST(RuleChange, NamesWhatIsWrong) {
   EXPECT_NE(message("5:red-apple=toy-box,red-apple=rubbish-bin").find("twice"), std::string::npos);
 }
 
+TEST(RuleChange, GradedRewardsMoveWithTheCorrectAction) {
+  const auto stream = withSecondBest(scenario(), 0.5);
+  const auto change = parseRuleChange("1:red-apple=toy-box", stream).value();
+  const auto changed = withRuleChange(stream, change);
+  for (const StreamItem& item : changed.items) {
+    if (item.type != "red-apple") continue;
+    ASSERT_EQ(item.correct_action, 0u);
+    // Best the toy box, second-best the action after it, the fruit basket.
+    EXPECT_EQ(item.rewards, (std::vector<double>{1.0, 0.5, -1.0}));
+  }
+}
+
 TEST(RuleChange, ChangesOnlyTheNamedTypesFromItsObjectOn) {
   Rng order(4);
   const auto stream = shuffled(scenario(), order);

@@ -77,6 +77,11 @@ struct SortingScenarioOptions {
   /// a stream of a few misperceived objects, as the images variant has by itself. Not for the
   /// images variant, nor for a family without a feature "color".
   double miscolor = 0.0;
+  /// A supervisor whose preferences differ in degree (docs/algorithm.md, D53): with a value in
+  /// (0, 1), each object's second-best action, the one after its correct action in the action
+  /// list (the first after the last), is rewarded this instead of -1; the correct action stays
+  /// the best (+1), and wrong actions are still those other than it. 0: none; in [0, 1).
+  double second_best = 0.0;
 
   std::optional<Error> validate() const;
 };
@@ -98,6 +103,11 @@ Result<ObjectStream> makeSortingMultiset(const SortingScenarioOptions& options, 
 /// still rewards the object's true action. Its type becomes "TYPE-seen-COLOR"
 /// (isMiscolored()). A stream without a feature "color" is returned unchanged.
 ObjectStream miscolored(const ObjectStream& stream, double share, Rng& rng);
+
+/// The stream with each object's second-best action (the one after its correct action, the
+/// first after the last) rewarded `reward` instead of -1 (SortingScenarioOptions::second_best).
+/// A stream of one action is returned unchanged.
+ObjectStream withSecondBest(const ObjectStream& stream, double reward);
 
 /// Whether a stream's type names an object miscolored() gave a wrong color.
 bool isMiscolored(std::string_view type);
