@@ -118,6 +118,15 @@ class SupervisorPageTest(unittest.TestCase):
         self.assertIn("negative", self.newest_row())
         self.assertEqual(len(self.browser.find_elements(By.CSS_SELECTOR, "#weights polyline")), 3)
 
+        # Good, but not the best: a graded reward, stored as its number.
+        self.find("#values").send_keys("1 0 0 0 1 0\n")
+        self.wait.until(lambda b: self.enabled('button[data-reward="0.5"]'))
+        self.click('button[data-reward="0.5"]')
+        self.wait.until(lambda b: len(self.rows()) == 3)
+        self.assertIn("0.5", self.newest_row())
+        self.click("#undo")
+        self.wait.until(lambda b: len(self.rows()) == 2)
+
         # Undo takes the last step back, in the page and in the store.
         self.click("#undo")
         self.wait.until(lambda b: len(self.rows()) == 1)

@@ -84,6 +84,8 @@ function renderAnswers() {
     box.append(button);
   };
   add('+ right', '+', 'good', '+');
+  // A graded reward (docs/algorithm.md, D53): the learner keeps looking for a better action.
+  add('½ good, not the best', '0.5', 'fair', 'h');
   add('− wrong', '-', 'bad', '-');
   add('neutral', '0', '', 'n');
   state.actions.forEach((name, i) => add(`${i + 1}: it was ${name}`, name, '', String(i + 1)));
@@ -238,6 +240,7 @@ document.addEventListener('keydown', (e) => {
   if (e.key === '+' || e.key === '=') answer('+');
   else if (e.key === '-') answer('-');
   else if (e.key === 'n') answer('0');
+  else if (e.key === 'h') answer('0.5');
   else if (e.key === 'u') undoLast();
   else if (/^[1-9]$/.test(e.key) && Number(e.key) <= state.actions.length) {
     answer(state.actions[Number(e.key) - 1]);
