@@ -20,11 +20,14 @@ using namespace hybridcat::knowledge;
 // the action move the weights at every reward; world 2: the relearning preset, which does that
 // with delta_aw = 0.3; world 3: relearning with merge_check = all-pairs, which checks every
 // pair after every weight change (docs/algorithm.md, D39); world 4: the default without decay
-// (decay = off), beside world 0 what asking every category whether it faded costs (D52).
+// (decay = off), beside world 0 what asking every category whether it faded costs (D52); world
+// 5: the default keeping only the rewards' signs (reward_values = sign), beside world 0 what
+// keeping the estimates of D53 costs.
 LearnerOptions worldOptions(std::int64_t world) {
-  if (world == 4) {
+  if (world == 4 || world == 5) {
     LearnerOptions options = LearnerOptions::defaults();
-    options.decay = Decay::Off;
+    if (world == 4) options.decay = Decay::Off;
+    if (world == 5) options.reward_values = RewardValues::Sign;
     return options;
   }
   if (world >= 2) {
@@ -38,8 +41,12 @@ LearnerOptions worldOptions(std::int64_t world) {
 }
 
 const char* worldName(std::int64_t world) {
-  static const char* const kNames[] = {"default", "default, weights moving", "relearning",
-                                       "relearning, all pairs", "default, decay off"};
+  static const char* const kNames[] = {"default",
+                                       "default, weights moving",
+                                       "relearning",
+                                       "relearning, all pairs",
+                                       "default, decay off",
+                                       "default, signs only"};
   return kNames[world];
 }
 
@@ -69,7 +76,7 @@ void BM_SteadyStateStep(benchmark::State& state) {
   state.SetLabel(worldName(state.range(1)));
 }
 BENCHMARK(BM_SteadyStateStep)
-    ->ArgsProduct({{10, 100, 1000, 10000}, {0, 1, 2, 4}})
+    ->ArgsProduct({{10, 100, 1000, 10000}, {0, 1, 2, 4, 5}})
     ->ArgNames({"categories", "world"})
     ->Unit(benchmark::kMicrosecond);
 // Checking every pair grows with their square: 10,000 categories would take seconds a step.

@@ -2,8 +2,10 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli_support.h"
 #include "commands.h"
@@ -37,10 +39,17 @@ void addParamsCommand(CLI::App& app, Runner& runner) {
       std::vector<knowledge::ParameterInfo> parameters = learnerParameters();
       std::stable_sort(parameters.begin(), parameters.end(),
                        [](const auto& a, const auto& b) { return a.group < b.group; });
+      // A bound too small for two decimals (decay_risk's 1e-12) keeps its own digits.
+      auto bound = [](double value) {
+        if (value == 0.0 || std::abs(value) >= 0.01) return formatNumber(value, 2);
+        std::ostringstream out;
+        out << value;
+        return out.str();
+      };
       for (const auto& p : parameters) {
         std::string range;
         if (p.numeric) {
-          range = "[" + formatNumber(p.min, 2) + ", " + formatNumber(p.max, 2) + "]";
+          range = "[" + bound(p.min) + ", " + bound(p.max) + "]";
         } else {
           for (const auto& c : p.choices) range += (range.empty() ? "" : "|") + c;
         }
