@@ -36,20 +36,6 @@ std::optional<ActionId> Category::firstPositiveAction() const {
   return std::nullopt;
 }
 
-double Category::estimate(ActionId a) const {
-  if (a < rewarded.size() && rewarded[a] > 0) return estimates[a];
-  switch (experiences[a]) {
-    case Experience::Positive:
-      return 1.0;
-    case Experience::Negative:
-      return -1.0;
-    case Experience::Neutral:
-    case Experience::None:
-      return 0.0;
-  }
-  return 0.0;
-}
-
 std::optional<ActionId> Category::bestPositiveAction() const {
   std::optional<ActionId> best;
   for (ActionId a = 0; a < experiences.size(); ++a) {

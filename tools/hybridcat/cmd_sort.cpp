@@ -287,6 +287,10 @@ int runSort(const SortOptions& o) {
   if (o.flip_rewards > 0.0) {
     description += ", " + formatNumber(100.0 * o.flip_rewards, 1) + "% of rewards flipped";
   }
+  if (o.scenario.second_best > 0.0) {
+    description += ", each object's second-best action rewarded " +
+                   formatNumber(o.scenario.second_best, 2);
+  }
 
   if (o.json) {
     nlohmann::json out = eval::sorting::sortDocument(*result, multiset, experiment, o.trace);

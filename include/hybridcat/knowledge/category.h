@@ -78,8 +78,13 @@ struct Category {
   /// The first action with a positive experience, if any.
   std::optional<ActionId> firstPositiveAction() const;
   /// What the category expects of action a: its estimate where rewards were counted, else its
-  /// experience's value (1 positive, -1 negative, 0 neutral or none).
-  double estimate(ActionId a) const;
+  /// experience's value (1 positive, -1 negative, 0 neutral or none). Inline: the votes of
+  /// rule 2 read it for every category.
+  double estimate(ActionId a) const {
+    if (a < rewarded.size() && rewarded[a] > 0) return estimates[a];
+    if (experiences[a] == Experience::Positive) return 1.0;
+    return experiences[a] == Experience::Negative ? -1.0 : 0.0;
+  }
   /// The positive action with the highest estimate, the first on a tie (so firstPositiveAction()
   /// where every reward was +1 or -1), if any.
   std::optional<ActionId> bestPositiveAction() const;
