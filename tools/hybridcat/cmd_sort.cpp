@@ -288,8 +288,8 @@ int runSort(const SortOptions& o) {
     description += ", " + formatNumber(100.0 * o.flip_rewards, 1) + "% of rewards flipped";
   }
   if (o.scenario.second_best > 0.0) {
-    description += ", each object's second-best action rewarded " +
-                   formatNumber(o.scenario.second_best, 2);
+    description +=
+        ", each object's second-best action rewarded " + formatNumber(o.scenario.second_best, 2);
   }
 
   if (o.json) {
