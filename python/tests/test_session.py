@@ -38,10 +38,13 @@ def test_steps_are_stored_and_read_back_by_the_command_line(cli, tmp_path):
 def test_undo_discard_and_answers_in_every_form(tmp_path):
     with hybridcat.Session.create(tmp_path / "kb.db", options="relearning") as session:
         assert session.learner.options == hybridcat.LearnerOptions.preset("relearning")
-        for answer in ("+", "-", "neutral", 1, -1, True, "rubbish-bin"):
+        for answer in ("+", "-", "neutral", 1, -1, True, "rubbish-bin", 0.5, "-0.25"):
             session.present(RED_APPLE)
             session.answer(answer)
-        assert session.episode_count == 7
+        assert session.episode_count == 9
+        assert [e["reward"] for e in session.episodes()[-2:]] == ["0.5", "-0.25"]
+        assert session.undo() == 8
+        assert session.undo() == 7
         assert session.undo() == 6
         session.present(RED_BLOCK)
         session.discard()
