@@ -258,9 +258,14 @@ void Learner::Impl::computePair(std::size_t s, std::size_t t, double* out, doubl
     out[f] = featureSimilarity(a.features[f], a.objects, b.features[f], b.objects,
                                options.feature_similarity);
   }
+  const std::span<const Experience> ea = not_content[s]
+                                             ? leadingExperiences(a, leading_a)
+                                             : std::span<const Experience>(a.experiences);
+  const std::span<const Experience> eb = not_content[t]
+                                             ? leadingExperiences(b, leading_b)
+                                             : std::span<const Experience>(b.experiences);
   out[schema.featureCount()] =
-      experienceSimilarity(leadingExperiences(a, leading_a), leadingExperiences(b, leading_b),
-                           options.shared_negative, options.distinct_positives);
+      experienceSimilarity(ea, eb, options.shared_negative, options.distinct_positives);
   // Each hypothesis's witness kernel of its mean similarity. The kernel of a mean is the
   // geometric mean of the kernels, so a set of two features needs no exponential of its own:
   // its features' sets come before it (initHypotheses()).
@@ -304,6 +309,7 @@ void Learner::Impl::fillRow(std::size_t s, double* row) const {
 
 void Learner::Impl::recomputeRow(std::size_t slot) {
   updateFitBox(slot);
+  updateContent(slot);
   // Both measures are symmetric to the last bit, so each row holds what the other's would.
   double* own = cache.find(slot);
   if (own != nullptr) fillRow(slot, own);

@@ -44,16 +44,22 @@ void Learner::Impl::countRewardValue(std::size_t slot,
   }
 }
 
+void Learner::Impl::updateContent(std::size_t slot) {
+  if (not_content.size() < slots.size()) not_content.resize(slots.size(), 0);
+  const Category& category = slots[slot];
+  bool any = false;
+  for (ActionId a = 0; a < category.experiences.size(); ++a) {
+    any |= category.experiences[a] == Experience::Positive && !contentWith(category, a);
+  }
+  not_content[slot] = any ? 1 : 0;
+}
+
 std::span<const Experience> Learner::Impl::leadingExperiences(
     const Category& category, std::vector<Experience>& scratch) const {
   const auto& experiences = category.experiences;
   if (options.reward_values != RewardValues::Estimate) return experiences;
-  // Read for every pair whose similarities are computed: the plain loop first, as most
-  // categories are content with all they found good. A count of 0 stands for +1: content.
-  const double content = 1.0 - options.better_margin;
   auto lesser = [&](ActionId a) {
-    return experiences[a] == Experience::Positive && category.rewarded[a] > 0 &&
-           category.estimates[a] < content;
+    return experiences[a] == Experience::Positive && !contentWith(category, a);
   };
   bool any = false;
   for (ActionId a = 0; a < experiences.size(); ++a) any |= lesser(a);

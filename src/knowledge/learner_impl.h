@@ -88,6 +88,11 @@ struct Learner::Impl {
   mutable std::vector<std::uint32_t> fit_vectors;
   // leadingExperiences() of a pair: for computePair(), and for mergeable(), which calls it.
   mutable std::vector<Experience> leading_a, leading_b, merging_a, merging_b;
+  // Per slot, 1 where the category is not content with a positive experience, so that its
+  // leadingExperiences() differ from its experiences; kept by recomputeRow() (updateContent()),
+  // which every change of experiences or estimates is followed by, so that computePair() reads
+  // one flag per category instead of its experiences.
+  std::vector<char> not_content;
   /// Per slot, the smallest box that holds every interval vector of its category: the lower
   /// bounds of every characteristic, then the upper ones. An object outside it fits none of the
   /// category's vectors, which the fit test sees in one contiguous read (updateFitBox()).
@@ -244,6 +249,9 @@ struct Learner::Impl {
     return options.reward_values != RewardValues::Estimate ||
            !(category.estimate(action) < 1.0 - options.better_margin);
   }
+  /// Sets not_content[slot] from the category's experiences and estimates (always 0 with
+  /// reward_values = sign, where contentWith() holds for every experience).
+  void updateContent(std::size_t slot);
   /// Whether both categories found `action` good, one by more than better_margin better.
   bool differInDegree(const Category& a, const Category& b, ActionId action) const;
   /// The estimates of `kept` and `gone` for action a, pooled into `kept` as one mean.

@@ -219,7 +219,10 @@ Result<Learner> Learner::fromState(LearnerState state) {
     m.alive.push_back(1);
     m.is_dirty.push_back(0);
   }
-  for (std::size_t slot = 0; slot < m.slots.size(); ++slot) m.updateFitBox(slot);
+  for (std::size_t slot = 0; slot < m.slots.size(); ++slot) {
+    m.updateFitBox(slot);
+    m.updateContent(slot);
+  }
   // The similarities are computed as steps read them (detail::SimilarityCache).
   return learner;
 }
