@@ -1,5 +1,6 @@
 #include "hybridcat/session/feedback.h"
 
+#include <cctype>
 #include <string>
 
 namespace hybridcat::session {
@@ -11,11 +12,18 @@ Feedback feedbackFromCorrect(const knowledge::Decision& decision, ActionId corre
 Result<Feedback> parseFeedback(std::string_view word,
                                const knowledge::Decision& decision,
                                const ActionSet& actions) {
+  // The reward words first, as before graded rewards; then an action's name; then a number.
+  if (auto reward = knowledge::parseReward(word)) {
+    return Feedback{knowledge::valueOf(*reward), std::nullopt};
+  }
   if (auto action = actions.find(word)) return feedbackFromCorrect(decision, *action);
   auto reward = knowledge::parseRewardValue(word);
   if (reward) return Feedback{*reward, std::nullopt};
-  // A number outside [-1, 1] says so; any other word gets the list of what is understood.
-  if (reward.error().message.find("outside") != std::string::npos) return reward.error();
+  // What looks like a number is told what is wrong with it; any other word gets the list of
+  // what is understood.
+  const bool numeric = !word.empty() && (std::isdigit(static_cast<unsigned char>(word[0])) ||
+                                         word[0] == '+' || word[0] == '-' || word[0] == '.');
+  if (numeric) return reward.error();
   std::string names;
   for (const std::string& name : actions.names()) {
     names.append(names.empty() ? "" : ", ").append(name);
