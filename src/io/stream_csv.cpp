@@ -57,8 +57,9 @@ std::string formatValue(double value) {
 }
 
 // The `rewards` field of one row: "action=reward" entries separated by ';' for the actions
-// whose reward is not the default (+1 for the correct action, -1 for any other); empty: none.
-// Returns an error message naming what is wrong, or empty.
+// whose reward is not the default (+1 for the correct action, -1 for any other). `rewards` is
+// left empty where every action keeps its default, as the writer then writes nothing, so that
+// a row reads back the same. Returns an error message naming what is wrong, or empty.
 std::string parseRewards(std::string_view field,
                          const ActionSet& actions,
                          ActionId correct,
@@ -94,12 +95,15 @@ std::string parseRewards(std::string_view field,
     return "the correct action " + actions.name(correct) + " is rewarded " +
            formatValue(rewards[correct]) + ": the best action is rewarded above 0";
   }
+  bool graded = false;
   for (ActionId a = 0; a < rewards.size(); ++a) {
     if (a != correct && !(rewards[a] < rewards[correct])) {
       return actions.name(a) + " is rewarded as well as the correct action " +
              actions.name(correct) + ": the correct action is the best one";
     }
+    graded |= rewards[a] != (a == correct ? 1.0 : -1.0);
   }
+  if (!graded) rewards.clear();
   return {};
 }
 

@@ -59,6 +59,11 @@ TEST(StreamCsv, GradedRewardsRoundTripAndReadAsTheSupervisorGivesThem) {
   auto mixed = parse("# actions: a,b,c\nx_p,correct_action,rewards\n1,a,\n0,b,a=0.25; c=-0.5\n");
   ASSERT_TRUE(mixed.ok()) << mixed.error().message;
   EXPECT_TRUE(mixed->items[0].rewards.empty());
+  // Entries that name only defaults, or none at all, grade nothing.
+  auto plain = parse("# actions: a,b\nx_p,correct_action,rewards\n1,a,;;\n1,a,a=1; b=-1\n");
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  EXPECT_TRUE(plain->items[0].rewards.empty());
+  EXPECT_TRUE(plain->items[1].rewards.empty());
   EXPECT_EQ(mixed->items[1].rewards, (std::vector<double>{0.25, 1.0, -0.5}));
 }
 
