@@ -38,7 +38,7 @@ hybridcat_add_module(knowledge DEPENDS core
 
 # The subsymbolic classifiers: an RPROP multilayer perceptron and its input scaler.
 hybridcat_add_module(learning DEPENDS core
-  SOURCES learning/mlp_classifier.cpp learning/scaler.cpp
+  SOURCES learning/mlp_classifier.cpp learning/scaler.cpp learning/novelty_model.cpp
   PUBLIC_LIBS opencv_core opencv_ml)
 
 # What render and vision share about OpenCV's colour conversions (header only).
@@ -85,6 +85,7 @@ hybridcat_add_module(eval DEPENDS io render vision
     eval/perception/cross_validation.cpp
     eval/perception/evaluation.cpp
     eval/perception/evaluation_json.cpp
+    eval/perception/open_set.cpp
     eval/perception/feature_neighbours.cpp
     eval/perception/training.cpp
     eval/sorting/experiment.cpp

@@ -65,6 +65,7 @@ hybridcat_add_test_suite(eval_tests
 
 hybridcat_add_test_suite(vision_tests
   learning/mlp_classifier_test.cpp
+  learning/novelty_model_test.cpp
   learning/scaler_test.cpp
   render/color_names_test.cpp
   render/scene_test.cpp

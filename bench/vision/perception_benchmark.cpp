@@ -1,10 +1,13 @@
 // Frames per second of perception on a 640x480 frame, from the decoded image to both
-// percentage vectors, in each segmentation mode; and the cost of rendering one such frame.
+// percentage vectors, in each segmentation mode; the same without the color model's novelty
+// model, which tells unknown colors (docs/perception.md, P12), for what that costs; and the cost
+// of rendering one such frame.
 // OpenCV's own worker threads are switched off so the numbers are for one core.
 
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "hybridcat/render/dataset.h"
 #include "hybridcat/vision/perception.h"
@@ -23,11 +26,29 @@ std::vector<cv::Mat> frames() {
   return images;
 }
 
-void perceive(benchmark::State& state, hybridcat::vision::SegmentationMode mode) {
+// The shipped models, the color model without its novelty model when `novelty` is false.
+hybridcat::Result<hybridcat::vision::Perception> shipped(
+    const hybridcat::vision::PerceptionOptions& options, bool novelty) {
+  using hybridcat::learning::MlpClassifier;
+  if (novelty) return hybridcat::vision::Perception::withShippedModels(options);
+  std::string color(hybridcat::vision::shippedColorModel());
+  color.erase(color.find("\nnovelty:") + 1);
+  auto color_model = MlpClassifier::fromYaml(color, "color model without novelty");
+  if (!color_model) return color_model.error();
+  auto shape_model = MlpClassifier::fromYaml(std::string(hybridcat::vision::shippedShapeModel()),
+                                             "shipped shape model");
+  if (!shape_model) return shape_model.error();
+  return hybridcat::vision::Perception::paper(std::move(*color_model), std::move(*shape_model),
+                                              options);
+}
+
+void perceive(benchmark::State& state,
+              hybridcat::vision::SegmentationMode mode,
+              bool novelty = true) {
   cv::setNumThreads(0);
   hybridcat::vision::PerceptionOptions options;
   options.segmentation.mode = mode;
-  auto perception = hybridcat::vision::Perception::withShippedModels(options);
+  auto perception = shipped(options, novelty);
   if (!perception) {
     state.SkipWithError(perception.error().message.c_str());
     return;
@@ -48,6 +69,9 @@ void BM_PerceiveAccurate(benchmark::State& state) {
 void BM_PerceiveFast(benchmark::State& state) {
   perceive(state, hybridcat::vision::SegmentationMode::Fast);
 }
+void BM_PerceiveFastWithoutNovelty(benchmark::State& state) {
+  perceive(state, hybridcat::vision::SegmentationMode::Fast, false);
+}
 
 void BM_Render640x480(benchmark::State& state) {
   cv::setNumThreads(0);
@@ -60,6 +84,7 @@ void BM_Render640x480(benchmark::State& state) {
 
 BENCHMARK(BM_PerceiveAccurate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PerceiveFast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PerceiveFastWithoutNovelty)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render640x480)->Unit(benchmark::kMillisecond);
 
 }  // namespace

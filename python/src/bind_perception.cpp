@@ -24,9 +24,11 @@ struct PerceptView {
   cv::Size original;  // the size of the image perceived, which mask and box refer to
 };
 
-vision::PerceptionOptions perceptionOptions(const std::string& mode) {
+vision::PerceptionOptions perceptionOptions(const std::string& mode, double unknown_above) {
   vision::PerceptionOptions options;
   options.segmentation.mode = valueOr(fromString<vision::SegmentationMode>(mode));
+  options.unknown_above = unknown_above;
+  if (auto error = options.validate()) raise(*error);
   return options;
 }
 
@@ -100,6 +102,22 @@ py::dict inputs(const PerceptView& v) {
   return dict;
 }
 
+py::dict novelty(const PerceptView& v) {
+  py::dict dict;
+  for (std::size_t f = 0; f < v.schema.featureCount() && f < v.percept.novelty.size(); ++f) {
+    if (v.percept.novelty[f]) dict[py::str(v.schema.feature(f).name)] = *v.percept.novelty[f];
+  }
+  return dict;
+}
+
+py::list unknown(const PerceptView& v) {
+  py::list list;
+  for (std::size_t f = 0; f < v.schema.featureCount() && f < v.percept.unknown.size(); ++f) {
+    if (v.percept.unknown[f]) list.append(py::str(v.schema.feature(f).name));
+  }
+  return list;
+}
+
 py::array_t<double> values(const PerceptView& v) {
   const auto flat = v.percept.featureValues();
   py::array_t<double> array(static_cast<py::ssize_t>(flat.size()));
@@ -137,6 +155,13 @@ void bindPerception(py::module_& module) {
                              "Learner.perceive().")
       .def_property_readonly("inputs", &inputs,
                              "Per feature, the network's inputs (the feature vector).")
+      .def_property_readonly("novelty", &novelty,
+                             "Per feature whose model can tell, how unlike its training data the "
+                             "object is: above 1 farther than nearly all of the class's own "
+                             "examples, {'color': 0.4}.")
+      .def_property_readonly("unknown", &unknown,
+                             "The features whose value the models do not know: ['color'] for a "
+                             "color far from red, green, yellow and brown.")
       .def_property_readonly("mask", &mask, "The object's mask (H x W, uint8, 255 on the object).")
       .def_property_readonly("box", &box, "The object's upright bounding box (x, y, w, h).")
       .def_property_readonly(
@@ -158,21 +183,24 @@ extractor and a multilayer perceptron give class percentages.
 Safe to use from several threads; the interpreter lock is released while it works.)")
       .def_static(
           "load_default",
-          [](const std::string& mode) {
+          [](const std::string& mode, double unknown_above) {
             return std::make_shared<Perception>(
-                valueOr(Perception::withShippedModels(perceptionOptions(mode))));
+                valueOr(Perception::withShippedModels(perceptionOptions(mode, unknown_above))));
           },
-          py::arg("mode") = "accurate",
+          py::arg("mode") = "accurate", py::kw_only(),
+          py::arg("unknown_above") = vision::PerceptionOptions{}.unknown_above,
           "The paper's channels with the models shipped in the library; mode 'accurate' "
-          "(background model and GrabCut) or 'fast'.")
+          "(background model and GrabCut) or 'fast'. A color whose novelty is above "
+          "`unknown_above` is called unknown (float('inf'): never).")
       .def_static(
           "load",
-          [](const py::handle& directory, const std::string& mode) {
+          [](const py::handle& directory, const std::string& mode, double unknown_above) {
             const std::string path = py::str(py::module_::import("os").attr("fspath")(directory));
-            return std::make_shared<Perception>(
-                valueOr(Perception::fromModelDirectory(path, perceptionOptions(mode))));
+            return std::make_shared<Perception>(valueOr(
+                Perception::fromModelDirectory(path, perceptionOptions(mode, unknown_above))));
           },
-          py::arg("directory"), py::arg("mode") = "accurate",
+          py::arg("directory"), py::arg("mode") = "accurate", py::kw_only(),
+          py::arg("unknown_above") = vision::PerceptionOptions{}.unknown_above,
           "The models a `hybridcat train` wrote to `directory` (color_mlp.yml, shape_mlp.yml).")
       .def("perceive", &perceive, py::arg("image"),
            "Perceives the one object of an image: a numpy array (H x W x 3 uint8 BGR, or H x W "

@@ -87,3 +87,23 @@ def test_trained_models_load_from_their_directory(cli, tmp_path, renders):
     trained = hybridcat.Perception.load(models, mode="fast")
     assert trained.schema == hybridcat.Perception.load_default().schema
     assert trained.perceive(renders[0]["path"]).values.shape == (6,)
+
+
+def test_a_blue_object_is_unknown_and_a_red_one_is_not(perception):
+    image = np.full((240, 320, 3), 190, np.uint8)
+    image[80:160, 100:220] = (200, 60, 30)  # a blue (BGR) block: none of the four colors
+    blue = perception.perceive(image)
+    assert blue.unknown == ["color"]
+    assert blue.novelty["color"] > 1.0
+    assert "shape" not in blue.novelty  # the shape model cannot tell
+    assert blue.to_dict()["unknown"] == ["color"]
+    image[80:160, 100:220] = (30, 40, 200)
+    red = perception.perceive(image)
+    assert red.unknown == [] and red.novelty["color"] < 1.0
+    # The limit decides the verdict, not the percentages.
+    lenient = hybridcat.Perception.load_default(unknown_above=float("inf"))
+    image[80:160, 100:220] = (200, 60, 30)
+    assert lenient.perceive(image).unknown == []
+    assert lenient.perceive(image).percentages == blue.percentages
+    with pytest.raises(hybridcat.InvalidArgumentError, match="unknown"):
+        hybridcat.Perception.load_default(unknown_above=0.0)

@@ -137,6 +137,7 @@ std::string MlpClassifier::toYaml() const {
           << "{";
   network_->write(storage);
   storage << "}";
+  if (novelty_) novelty_->write(storage, "novelty");
   return storage.releaseAndGetString();
 }
 
@@ -235,6 +236,16 @@ Result<MlpClassifier> MlpClassifier::read(cv::FileStorage& storage, std::string_
                      std::to_string(model.hidden_nodes_) + "-" + std::to_string(outputs) +
                      " do not match " + std::to_string(model.scaler_.inputCount()) +
                      " scaled inputs and " + std::to_string(model.labels_.size()) + " labels"};
+  }
+  // Optional: models written before it existed have none.
+  if (const cv::FileNode novelty = storage["novelty"]; !novelty.empty()) {
+    auto read_novelty = NoveltyModel::read(novelty);
+    if (!read_novelty) return Error{ErrorCode::ParseError, where + read_novelty.error().message};
+    if (read_novelty->thresholds().size() != model.labels_.size()) {
+      return Error{ErrorCode::ParseError,
+                   where + "the novelty model's classes are not the model's labels"};
+    }
+    model.novelty_ = std::move(*read_novelty);
   }
   return model;
 }

@@ -32,10 +32,15 @@ constexpr std::array kBrown{
     HsvRange{20, 34, 0.40, 0.80, 0.14, 0.25, "dark brown", 2},
     HsvRange{20, 28, 0.55, 0.85, 0.25, 0.40, "red-brown", 2},
 };
+// Colors of none of the four: far ones (blue, purple, grey) and ones between two classes that
+// people name apart (orange: brown's hue, lighter than any brown; pink: between purple and
+// red), kept 7 degrees of hue or a gap in value from every class like the classes themselves.
 constexpr std::array kOther{
     HsvRange{190, 270, 0.40, 1.00, 0.35, 1.00, "blue", 3},
     HsvRange{270, 330, 0.35, 1.00, 0.35, 1.00, "purple", 2},
     HsvRange{0, 360, 0.00, 0.08, 0.15, 0.95, "grey", 1},
+    HsvRange{20, 36, 0.60, 1.00, 0.70, 1.00, "orange", 2},
+    HsvRange{330, 343, 0.35, 1.00, 0.50, 1.00, "pink", 1},
 };
 
 double uniform(Rng& rng, double from, double to) { return from + (to - from) * rng.uniform01(); }

@@ -77,6 +77,18 @@ Result<std::vector<float>> ColorQuarterExtractor::extract(const Segmentation& se
   return inputs;
 }
 
+cv::Mat colorNoveltyProjection() {
+  constexpr float kQuarter = 0.25f;
+  constexpr float kLightnessWeight = 0.1f;
+  cv::Mat projection = cv::Mat::zeros(3, colorInputCount(ColorInputs::ABL), CV_32F);
+  for (int q = 0; q < 4; ++q) {
+    projection.at<float>(0, 2 * q) = kQuarter;                     // a of quarter q
+    projection.at<float>(1, 2 * q + 1) = kQuarter;                 // b
+    projection.at<float>(2, 8 + q) = kQuarter * kLightnessWeight;  // L
+  }
+  return projection;
+}
+
 Result<std::vector<float>> ShapeRatioExtractor::extract(const Segmentation& segmentation) const {
   const std::vector<cv::Point>& contour = segmentation.contour;
   if (contour.size() < 3) {

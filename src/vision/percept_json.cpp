@@ -18,6 +18,18 @@ nlohmann::json perceptToJson(const Percept& percept, const Schema& schema) {
     inputs[feature.name] = percept.inputs[f];
   }
   entry["inputs"] = inputs;
+  // Only where a model can tell: a model without a novelty model never says unknown.
+  nlohmann::json novelty = nlohmann::json::object();
+  nlohmann::json unknown = nlohmann::json::array();
+  for (std::size_t f = 0; f < schema.featureCount() && f < percept.novelty.size(); ++f) {
+    if (!percept.novelty[f]) continue;
+    novelty[schema.feature(f).name] = std::round(*percept.novelty[f] * 1e4) / 1e4;
+    if (percept.unknown[f]) unknown.push_back(schema.feature(f).name);
+  }
+  if (!novelty.empty()) {
+    entry["novelty"] = novelty;
+    entry["unknown"] = unknown;
+  }
   const Segmentation& s = percept.segmentation;
   const double k = 1.0 / s.scale;
   entry["box"] = {std::lround(s.box.x * k), std::lround(s.box.y * k), std::lround(s.box.width * k),

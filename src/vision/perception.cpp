@@ -7,12 +7,31 @@
 #include "hybridcat/vision/image_input.h"
 
 namespace hybridcat::vision {
+namespace {
+
+// What one feature channel made of the object.
+struct ChannelAnswer {
+  std::vector<float> inputs;
+  std::vector<double> percentages;
+  std::optional<double> novelty;
+};
+
+}  // namespace
 
 std::vector<double> Percept::featureValues() const {
   std::vector<double> values;
   for (const auto& feature : percentages)
     values.insert(values.end(), feature.begin(), feature.end());
   return values;
+}
+
+std::optional<Error> PerceptionOptions::validate() const {
+  if (!(unknown_above > 0.0)) {
+    return Error{ErrorCode::InvalidArgument,
+                 "the novelty above which an object is unknown must "
+                 "be above 0"};
+  }
+  return segmentation.validate();
 }
 
 Result<Perception> Perception::create(std::vector<FeatureChannel> channels,
@@ -33,6 +52,15 @@ Result<Perception> Perception::create(std::vector<FeatureChannel> channels,
                                                    " inputs, the extractor gives " +
                                                    std::to_string(channel.extractor->inputCount())};
     }
+    if (const learning::NoveltyModel* novelty = channel.classifier.novelty()) {
+      const int gives = channel.novelty_extractor ? channel.novelty_extractor->inputCount()
+                                                  : channel.extractor->inputCount();
+      if (gives != novelty->inputCount()) {
+        return Error{ErrorCode::InvalidArgument,
+                     name + ": the novelty model takes " + std::to_string(novelty->inputCount()) +
+                         " inputs, its extractor gives " + std::to_string(gives)};
+      }
+    }
     features.push_back({name, channel.classifier.labels()});
   }
   auto schema = Schema::create(std::move(features));
@@ -47,8 +75,20 @@ Result<Perception> Perception::paper(learning::MlpClassifier color,
   // refused by create() as a mismatch with the paper's 8.
   const ColorInputs inputs = colorInputsWithCount(color.inputCount()).value_or(ColorInputs::AB);
   std::vector<FeatureChannel> channels;
-  channels.push_back({std::make_shared<ColorQuarterExtractor>(inputs), std::move(color)});
-  channels.push_back({std::make_shared<ShapeRatioExtractor>(), std::move(shape)});
+  std::shared_ptr<const FeatureExtractor> novelty_inputs;
+  if (const learning::NoveltyModel* novelty = color.novelty();
+      novelty && novelty->inputCount() != color.inputCount()) {
+    const auto novelty_colors = colorInputsWithCount(novelty->inputCount());
+    if (!novelty_colors) {
+      return Error{ErrorCode::InvalidArgument, "color: the novelty model takes " +
+                                                   std::to_string(novelty->inputCount()) +
+                                                   " inputs, which no color extraction gives"};
+    }
+    novelty_inputs = std::make_shared<ColorQuarterExtractor>(*novelty_colors);
+  }
+  channels.push_back(
+      {std::make_shared<ColorQuarterExtractor>(inputs), std::move(color), novelty_inputs});
+  channels.push_back({std::make_shared<ShapeRatioExtractor>(), std::move(shape), nullptr});
   return create(std::move(channels), options);
 }
 
@@ -86,8 +126,7 @@ Result<Percept> Perception::perceive(const cv::Mat& image, std::string_view name
     return Error{ErrorCode::InvalidInput, message};
   }
   // One channel: extract, then classify. Channels share nothing but the read-only segmentation.
-  auto run = [&](const FeatureChannel& channel)
-      -> Result<std::pair<std::vector<float>, std::vector<double>>> {
+  auto run = [&](const FeatureChannel& channel) -> Result<ChannelAnswer> {
     try {
       auto inputs = channel.extractor->extract(percept.segmentation);
       if (!inputs) {
@@ -97,16 +136,27 @@ Result<Percept> Perception::perceive(const cv::Mat& image, std::string_view name
       }
       auto classes = channel.classifier.classify(*inputs);
       if (!classes) return classes.error();
-      return std::pair{std::move(*inputs), std::move(*classes)};
+      ChannelAnswer answer{std::move(*inputs), std::move(*classes), std::nullopt};
+      if (const learning::NoveltyModel* model = channel.classifier.novelty()) {
+        Result<std::vector<float>> novelty_inputs = answer.inputs;
+        if (channel.novelty_extractor) {
+          novelty_inputs = channel.novelty_extractor->extract(percept.segmentation);
+        }
+        if (!novelty_inputs) return novelty_inputs.error();
+        auto novelty = model->novelty(*novelty_inputs);
+        if (!novelty) return novelty.error();
+        answer.novelty = *novelty;
+      }
+      return answer;
     } catch (const cv::Exception& e) {
       std::string message(name);
       message += ": " + std::string(channel.extractor->name()) + " failed: " + e.err;
       return Error{ErrorCode::InvalidInput, message};
     }
   };
-  std::vector<Result<std::pair<std::vector<float>, std::vector<double>>>> results;
+  std::vector<Result<ChannelAnswer>> results;
   if (options_.parallel && channels_.size() > 1) {
-    std::vector<std::future<Result<std::pair<std::vector<float>, std::vector<double>>>>> pending;
+    std::vector<std::future<Result<ChannelAnswer>>> pending;
     for (std::size_t c = 1; c < channels_.size(); ++c) {
       pending.push_back(std::async(std::launch::async, run, std::cref(channels_[c])));
     }
@@ -117,8 +167,10 @@ Result<Percept> Perception::perceive(const cv::Mat& image, std::string_view name
   }
   for (auto& result : results) {
     if (!result) return result.error();
-    percept.inputs.push_back(std::move(result->first));
-    percept.percentages.push_back(std::move(result->second));
+    percept.inputs.push_back(std::move(result->inputs));
+    percept.percentages.push_back(std::move(result->percentages));
+    percept.unknown.push_back(result->novelty && *result->novelty > options_.unknown_above);
+    percept.novelty.push_back(result->novelty);
   }
   return percept;
 }

@@ -83,6 +83,21 @@ TEST(ColorClasses, KnownClassesAreApartInHueWhereTheirValuesOverlap) {
   }
 }
 
+TEST(ColorClasses, UnknownColorsAreApartFromEveryClassWhereTheyOverlap) {
+  for (ColorClass known :
+       {ColorClass::Red, ColorClass::Green, ColorClass::Yellow, ColorClass::Brown}) {
+    for (const HsvRange& other : colorRanges(ColorClass::Other)) {
+      for (const HsvRange& range : colorRanges(known)) {
+        const bool overlap = other.val_from < range.val_to && range.val_from < other.val_to &&
+                             other.sat_from < range.sat_to && range.sat_from < other.sat_to;
+        if (!overlap) continue;
+        EXPECT_GE(hueGap(other, range), 7.0)
+            << "other " << other.name << " vs " << toString(known) << " " << range.name;
+      }
+    }
+  }
+}
+
 TEST(ColorClasses, ParseAndPrintRoundTrip) {
   for (ColorClass c : {ColorClass::Red, ColorClass::Green, ColorClass::Yellow, ColorClass::Brown,
                        ColorClass::Other}) {

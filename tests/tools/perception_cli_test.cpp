@@ -154,6 +154,64 @@ TEST(PerceptionCli, PerceptionEvalKeepsUnknownColorsOnTheirOwnRow) {
   EXPECT_EQ(others, 4);
 }
 
+TEST(PerceptionCli, PerceptionEvalMeasuresWhatItCallsUnknown) {
+  const auto dir = scratch("openset");
+  ASSERT_EQ(run("render -q -n 20 --other --width 320 --height 240 -o " + dir.string()).exit_code,
+            0);
+  const std::string labels = (dir / "labels.csv").string();
+  const Output result = run("perception-eval -q --json --labels " + labels);
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.out);
+  const auto& open_set = json.at("open_set");
+  EXPECT_EQ(open_set["limit"], 1.0);
+  // The curve counts the same objects at every limit, and a higher limit never calls more
+  // objects unknown.
+  ASSERT_GE(open_set["curve"].size(), 3u);
+  int previous_unknown = 1 << 30;
+  for (const auto& point : open_set["curve"]) {
+    EXPECT_EQ(point["known"], 16);
+    EXPECT_EQ(point["others"], 4);
+    const int unknown = point["known_unknown"].get<int>() + point["others_unknown"].get<int>();
+    EXPECT_LE(unknown, previous_unknown);
+    previous_unknown = unknown;
+  }
+  // Per color at the limit: what the answers' novelty says.
+  int others_unknown = 0;
+  for (const auto& answer : json["answers"]) {
+    ASSERT_TRUE(answer.contains("color_novelty")) << answer.dump();
+    if (answer["color"] == "other") others_unknown += answer["color_novelty"].get<double>() > 1.0;
+  }
+  int listed = 0;
+  for (const auto& group : open_set["colors"]) {
+    if (!group["known"].get<bool>()) listed += group["unknown"].get<int>();
+  }
+  EXPECT_EQ(listed, others_unknown);
+  // The text names the trade-off too.
+  const Output text = run("perception-eval -q --labels " + labels);
+  EXPECT_NE(text.out.find("other colors called unknown"), std::string::npos) << text.out;
+  EXPECT_EQ(run("perception-eval -q --unknown-above 0 --labels " + labels).exit_code, 2);
+}
+
+TEST(PerceptionCli, ClassifySaysWhichColorsItDoesNotKnow) {
+  const auto dir = scratch("classify-unknown");
+  ASSERT_EQ(run("render -q -n 20 --other --width 320 --height 240 -o " + dir.string()).exit_code,
+            0);
+  const Output result = run("classify --json " + (dir / "scene_00016.png").string() + " " +
+                            (dir / "scene_00000.png").string());
+  ASSERT_EQ(result.exit_code, 0);
+  const auto images = nlohmann::json::parse(result.out).at("images");
+  ASSERT_EQ(images.size(), 2u);
+  for (const auto& image : images) {
+    ASSERT_TRUE(image.contains("novelty")) << image.dump();
+    const bool unknown = !image["unknown"].empty();
+    EXPECT_EQ(unknown, image["novelty"]["color"].get<double>() > 1.0);
+  }
+  const Output never =
+      run("classify --json --unknown-above inf " + (dir / "scene_00016.png").string());
+  ASSERT_EQ(never.exit_code, 0);
+  EXPECT_TRUE(nlohmann::json::parse(never.out)["images"][0]["unknown"].empty());
+}
+
 TEST(PerceptionCli, PerceptionEvalRefusesALabelsFileWithoutTheColumns) {
   const auto dir = scratch("badlabels");
   std::ofstream(dir / "labels.csv") << "name,colour\na.png,red\n";

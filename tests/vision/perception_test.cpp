@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "hybridcat/render/dataset.h"
 
@@ -59,6 +60,64 @@ TEST(Perception, RecognisesTypicalRenders) {
   }
 }
 
+TEST(Perception, ColorsOfNoneOfTheClassesAreUnknownAndTheClassesAreNot) {
+  auto perception = Perception::withShippedModels();
+  ASSERT_TRUE(perception.ok());
+  ASSERT_NE(perception->channels()[0].classifier.novelty(), nullptr);
+  EXPECT_EQ(perception->channels()[1].classifier.novelty(), nullptr);
+  render::SceneOptions options;
+  options.hard_case_rate = 0;
+  std::size_t far = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    Rng rng(seed);
+    const render::SceneSpec spec =
+        render::randomScene(render::ObjectKind::Ball, render::ColorClass::Other, options, rng);
+    auto percept = perception->perceive(render::renderScene(spec).image);
+    ASSERT_TRUE(percept.ok()) << percept.error().message;
+    ASSERT_EQ(percept->novelty.size(), 2u);
+    ASSERT_TRUE(percept->novelty[0].has_value());
+    EXPECT_FALSE(percept->novelty[1].has_value());  // the shape model has no novelty model
+    EXPECT_FALSE(percept->unknown[1]);
+    // Blue and purple lie far from every class in a and b (docs/perception.md, P12).
+    if (spec.color_range == "blue" || spec.color_range == "purple") {
+      ++far;
+      EXPECT_TRUE(percept->unknown[0]) << spec.color_range << " seed " << seed;
+      EXPECT_GT(*percept->novelty[0], 1.0);
+    }
+  }
+  EXPECT_GE(far, 4u);
+  for (render::ColorClass color : {render::ColorClass::Red, render::ColorClass::Green,
+                                   render::ColorClass::Yellow, render::ColorClass::Brown}) {
+    auto percept = perception->perceive(renderOf(render::ObjectKind::Apple, color, 11));
+    ASSERT_TRUE(percept.ok());
+    EXPECT_FALSE(percept->unknown[0]) << render::toString(color);
+    EXPECT_LT(*percept->novelty[0], 1.0) << render::toString(color);
+  }
+}
+
+TEST(Perception, TheUnknownLimitDecidesAndMustBePositive) {
+  PerceptionOptions never;
+  never.unknown_above = std::numeric_limits<double>::infinity();
+  auto lenient = Perception::withShippedModels(never);
+  PerceptionOptions strict;
+  strict.unknown_above = 1e-9;
+  auto everything = Perception::withShippedModels(strict);
+  ASSERT_TRUE(lenient.ok() && everything.ok());
+  const cv::Mat image = renderOf(render::ObjectKind::Box, render::ColorClass::Yellow, 3);
+  auto a = lenient->perceive(image);
+  auto b = everything->perceive(image);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_FALSE(a->unknown[0]);
+  EXPECT_TRUE(b->unknown[0]);
+  EXPECT_EQ(a->novelty, b->novelty);
+  EXPECT_EQ(a->percentages, b->percentages);  // the limit changes the verdict only
+  PerceptionOptions zero;
+  zero.unknown_above = 0.0;
+  auto refused = Perception::withShippedModels(zero);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("unknown"), std::string::npos);
+}
+
 TEST(Perception, ParallelChannelsGiveTheSameAnswer) {
   PerceptionOptions parallel;
   parallel.parallel = true;
@@ -71,6 +130,7 @@ TEST(Perception, ParallelChannelsGiveTheSameAnswer) {
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->inputs, b->inputs);
   EXPECT_EQ(a->percentages, b->percentages);
+  EXPECT_EQ(a->novelty, b->novelty);
 }
 
 TEST(Perception, SameImageSameAnswerOnAnyHistory) {

@@ -15,6 +15,7 @@
 #include "hybridcat/eval/perception/evaluation.h"
 #include "hybridcat/eval/perception/evaluation_json.h"
 #include "hybridcat/eval/perception/feature_neighbours.h"
+#include "hybridcat/eval/perception/open_set.h"
 #include "hybridcat/io/provenance_json.h"
 #include "hybridcat/render/dataset.h"
 #include "perception_flags.h"
@@ -84,6 +85,35 @@ void printTable(std::ostream& out,
   for (std::size_t c = 0; c < m.classes().size(); ++c) add(m.classes()[c], m.counts()[c]);
   for (const auto& [name, row] : m.unknown()) add(name + " (unknown)", row);
   confusion.print(out);
+  out << "\n";
+}
+
+// The open-set trade-off: what answering "unknown" above each novelty limit keeps and rejects,
+// then per color at the perception's own limit.
+void printOpenSet(std::ostream& out,
+                  const eval::perception::PerceptionEvaluation& evaluation,
+                  double limit) {
+  out << "unknown colors: an object is called unknown when its color novelty is above the "
+         "limit (--unknown-above, now "
+      << formatNumber(limit, 2) << ")\n";
+  TextTable curve({"limit", "known colors answered right", "known called unknown",
+                   "other colors called unknown"});
+  const std::vector<double> limits = eval::perception::defaultOpenSetLimits();
+  for (const auto& point :
+       eval::perception::openSetCurve(evaluation.answers, evaluation.color.classes(), limits)) {
+    curve.addRow({formatNumber(point.limit, 2), ratio(point.known_correct, point.known),
+                  ratio(point.known_unknown, point.known),
+                  ratio(point.others_unknown, point.others)});
+  }
+  curve.print(out);
+  out << "\n";
+  TextTable colors({"color", "objects", "called unknown"});
+  for (const auto& group :
+       eval::perception::unknownByColor(evaluation.answers, evaluation.color.classes(), limit)) {
+    colors.addRow({group.color + (group.known ? "" : " (unknown)"), std::to_string(group.objects),
+                   ratio(group.called_unknown, group.objects)});
+  }
+  colors.print(out);
   out << "\n";
 }
 
@@ -198,6 +228,10 @@ int runCrossValidation(const PerceptionEvalOptions& o, const std::vector<io::Lab
   std::cout << "with photos:\n";
   printTable(std::cout, "color", result->with_photos.color);
   printTable(std::cout, "shape", result->with_photos.shape);
+  std::cout << "renders only, ";
+  printOpenSet(std::cout, result->renders_only, perception->unknown_above);
+  std::cout << "with photos, ";
+  printOpenSet(std::cout, result->with_photos, perception->unknown_above);
   printFailures(std::cout, result->with_photos.failures);
   printMisreads(std::cout, result->with_photos);
   return kExitOk;
@@ -278,6 +312,9 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
   std::cout << "\n";
   printTable(std::cout, "color", result.color);
   printTable(std::cout, "shape", result.shape);
+  if (perception->channels().front().classifier.novelty() != nullptr) {
+    printOpenSet(std::cout, result, perception->options().unknown_above);
+  }
   if (neighbours) {
     std::cout << "the features alone: each picture called what most of its " << o.neighbours
               << " nearest pictures of other objects are labeled\n";

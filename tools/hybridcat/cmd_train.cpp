@@ -89,6 +89,12 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
   command->add_option("--seed", o->training.seed, "seed of the training scenes")
       ->check(within64Bits())
       ->capture_default_str();
+  command
+      ->add_option("--unknown-quantile", o->training.novelty.quantile,
+                   "share of each color's training objects that its unknown-color threshold "
+                   "keeps inside (docs/perception.md, P12)")
+      ->check(CLI::Range(0.5, 1.0))
+      ->capture_default_str();
   command->add_option("--scenes", o->training.scenes, "training scenes to render")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}));

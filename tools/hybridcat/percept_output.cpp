@@ -26,12 +26,16 @@ void printPercept(std::ostream& out,
       return percept.percentages[f][a] > percept.percentages[f][b];
     });
     std::ostringstream classes;
+    if (f < percept.unknown.size() && percept.unknown[f]) classes << "  unknown, nearest:";
     for (std::size_t c : order) {
       classes << "  " << feature.characteristics[c] << " " << std::fixed << std::setprecision(1)
               << 100.0 * percept.percentages[f][c] << "%";
     }
     std::ostringstream inputs;
     for (float v : percept.inputs[f]) inputs << " " << std::fixed << std::setprecision(3) << v;
+    if (f < percept.novelty.size() && percept.novelty[f]) {
+      inputs << "  novelty " << std::fixed << std::setprecision(2) << *percept.novelty[f];
+    }
     out << "  " << std::left << std::setw(6) << feature.name << classes.str() << "\n"
         << "  " << std::setw(6) << ""
         << "  inputs:" << inputs.str() << "\n";

@@ -13,6 +13,10 @@ Result<vision::PerceptionOptions> PerceptionFlags::options() const {
   }
   options.segmentation.mode = *segmentation_mode;
   options.parallel = parallel;
+  options.unknown_above = unknown_above;
+  if (auto error = options.validate()) {
+    return Error{error->code, "--unknown-above: " + error->message};
+  }
   return options;
 }
 
@@ -37,6 +41,13 @@ void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::st
                          "shipped models)");
   command.add_flag("--parallel", flags.parallel,
                    when + "run the color and shape extractors on two threads per image");
+  command
+      .add_option("--unknown-above", flags.unknown_above,
+                  when +
+                      "call an object's color unknown when its novelty (distance to the color "
+                      "model's training data over its class's threshold) is above this; inf: "
+                      "never")
+      ->capture_default_str();
   addSegmentationTuning(command, flags.tuning, when);
 }
 

@@ -19,6 +19,7 @@ struct PerceptionFlags {
   std::string mode = "accurate";
   std::string models;  ///< directory with color_mlp.yml and shape_mlp.yml; empty: shipped
   bool parallel = false;
+  double unknown_above = vision::PerceptionOptions{}.unknown_above;
   vision::SegmentationOptions tuning;  ///< threshold and darkening weight from the flags
 
   /// The perception these flags describe, or an error naming the bad flag or model file.
@@ -27,8 +28,8 @@ struct PerceptionFlags {
   Result<vision::PerceptionOptions> options() const;
 };
 
-/// --mode, --models, --parallel and the segmentation tuning; `when` starts each help text
-/// (e.g. "images variant: ").
+/// --mode, --models, --parallel, --unknown-above and the segmentation tuning; `when` starts each
+/// help text (e.g. "images variant: ").
 void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::string& when = "");
 
 /// --threshold and --darkening-weight, the segmentation's two tuning knobs.

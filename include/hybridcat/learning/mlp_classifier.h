@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hybridcat/core/result.h"
+#include "hybridcat/learning/novelty_model.h"
 #include "hybridcat/learning/scaler.h"
 
 namespace hybridcat::learning {
@@ -59,6 +60,12 @@ class MlpClassifier {
   const std::string& provenance() const { return provenance_; }
   void setProvenance(std::string provenance) { provenance_ = std::move(provenance); }
 
+  /// What tells inputs unlike the training data (docs/perception.md, P12), saved with the
+  /// model; nullptr for a model without one (written before it existed). Its inputs may be a
+  /// richer extraction of the same object than the classifier's (for color: a, b and L).
+  const NoveltyModel* novelty() const { return novelty_ ? &*novelty_ : nullptr; }
+  void setNovelty(NoveltyModel novelty) { novelty_ = std::move(novelty); }
+
   /// The model as cv::FileStorage YAML text, and written to / read from a file.
   std::string toYaml() const;
   Status save(const std::string& path) const;
@@ -75,6 +82,7 @@ class MlpClassifier {
   int hidden_nodes_ = 0;
   double target_ = 0.9;
   std::string provenance_;
+  std::optional<NoveltyModel> novelty_;
   cv::Ptr<cv::ml::ANN_MLP> network_;
 };
 

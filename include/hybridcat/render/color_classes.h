@@ -56,7 +56,7 @@ cv::Vec3f sampleSurfaceColor(ColorClass color, Rng& rng, std::string_view* range
 
 /// A surface color of `color` under `palette`: sampleSurveyColor() (color_names.h) for the four
 /// classes under Palette::Survey, else sampleSurfaceColor(). Other always comes from its ranges
-/// (blue, purple, grey), far from the four classes under either palette.
+/// (blue, purple, grey, orange, pink), apart from the four classes under either palette.
 cv::Vec3f sampleSurfaceColor(ColorClass color,
                              Palette palette,
                              Rng& rng,

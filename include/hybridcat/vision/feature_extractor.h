@@ -1,5 +1,6 @@
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -59,6 +60,13 @@ class ColorQuarterExtractor final : public FeatureExtractor {
  private:
   ColorInputs inputs_;
 };
+
+/// Where color novelty is measured (docs/perception.md, P12), as a projection of
+/// ColorInputs::ABL's 12 inputs: the object's mean a and mean b over the four quarters, and a
+/// tenth of its mean L. Lightness weighs less because the light changes it more than a and b,
+/// but it keeps greys, whites and blacks apart from the dark, desaturated browns. 3 x 12,
+/// CV_32F.
+cv::Mat colorNoveltyProjection();
 
 /// The paper's shape inputs: the object's contour area over the area of its minimum-area
 /// rotated rectangle, and over the area of its minimal enclosing circle. Both are in (0, 1]:

@@ -23,8 +23,12 @@ struct PerceptionOptions {
   /// Run the feature channels concurrently for one frame (paper: the extractors "can be
   /// multithreaded"). Off by default: at these sizes a thread costs more than it saves.
   bool parallel = false;
+  /// A channel whose classifier has a novelty model calls an object unknown when its novelty
+  /// is above this (docs/perception.md, P12): 1 is the threshold the model was fitted with,
+  /// higher answers more objects with a class, infinity never says unknown. > 0.
+  double unknown_above = 1.0;
 
-  std::optional<Error> validate() const { return segmentation.validate(); }
+  std::optional<Error> validate() const;
 };
 
 /// What perception saw in one image.
@@ -34,6 +38,13 @@ struct Percept {
   /// (labels of that channel's classifier, each in [0, 1], summing to 1).
   std::vector<std::vector<float>> inputs;
   std::vector<std::vector<double>> percentages;
+  /// Per channel, how unlike the classifier's training data the object is (NoveltyModel:
+  /// above 1 farther than nearly all of its class's examples); empty where the classifier has
+  /// no novelty model.
+  std::vector<std::optional<double>> novelty;
+  /// Per channel, whether the object is unknown to it: its novelty is above
+  /// PerceptionOptions::unknown_above. The percentages still name the nearest classes.
+  std::vector<bool> unknown;
 
   /// All percentages concatenated: one object for the learner, in schema() order.
   std::vector<double> featureValues() const;
@@ -44,6 +55,9 @@ struct Percept {
 struct FeatureChannel {
   std::shared_ptr<const FeatureExtractor> extractor;
   learning::MlpClassifier classifier;
+  /// What gives the classifier's novelty model its inputs, when it has one (for color: the
+  /// quarters with lightness); without it the model reads the classifier's inputs.
+  std::shared_ptr<const FeatureExtractor> novelty_extractor;
 };
 
 /// The subsymbolic half (paper: "Feature extraction"): segmentation, then per feature an

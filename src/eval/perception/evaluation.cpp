@@ -34,6 +34,7 @@ LabeledImageSource renderedImages(std::uint64_t seed,
     labeled.true_mask = std::move(scene.mask);
     labeled.color = std::string(render::toString(spec.color));
     labeled.shape = std::string(render::shapeClassOf(spec.kind));
+    labeled.color_detail = spec.color_range;
     return labeled;
   };
 }
@@ -113,6 +114,8 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
     std::optional<double> iou;
     bool competing = false;
     std::vector<std::vector<float>> inputs;
+    std::optional<double> color_novelty;
+    std::string color_detail;
   };
   std::vector<Outcome> outcomes(count);
   std::atomic<std::size_t> done{0};
@@ -122,6 +125,7 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
     outcome.name = labeled.name;
     outcome.color = labeled.color;
     outcome.shape = labeled.shape;
+    outcome.color_detail = labeled.color_detail;
     if (labeled.unreadable) {
       outcome.failure = labeled.unreadable;
     } else {
@@ -132,6 +136,7 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
         outcome.color_answer = predictedClass(percept->percentages.at(0));
         outcome.shape_answer = predictedClass(percept->percentages.at(1));
         outcome.competing = percept->segmentation.competing > 0;
+        outcome.color_novelty = percept->novelty.at(0);
         outcome.inputs = std::move(percept->inputs);
         if (!labeled.true_mask.empty()) {
           // Compared at the working resolution, where the mask was found.
@@ -157,6 +162,7 @@ PerceptionEvaluation evaluatePerception(const vision::Perception& perception,
     evaluation.answers.push_back({outcome.name, outcome.color, outcome.shape,
                                   name_of(evaluation.color, outcome.color_answer),
                                   name_of(evaluation.shape, outcome.shape_answer), outcome.iou,
+                                  outcome.color_novelty, std::move(outcome.color_detail),
                                   std::move(outcome.inputs)});
     if (outcome.failure) evaluation.failures.push_back(*outcome.failure);
     if (!outcome.color.empty()) evaluation.color.add(outcome.color, outcome.color_answer);

@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "hybridcat/eval/perception/open_set.h"
 #include "hybridcat/vision/perception.h"
 
 namespace hybridcat::eval::perception {
@@ -41,9 +42,34 @@ nlohmann::json answersToJson(const PerceptionEvaluation& evaluation) {
                             {"shape", answer.shape},
                             {"shape_answer", name_or_null(answer.shape_answer)}};
     if (answer.mask_iou) entry["mask_iou"] = *answer.mask_iou;
+    if (answer.color_novelty) entry["color_novelty"] = *answer.color_novelty;
+    if (!answer.color_detail.empty()) entry["color_detail"] = answer.color_detail;
     out.push_back(std::move(entry));
   }
   return out;
+}
+
+nlohmann::json openSetToJson(const PerceptionEvaluation& evaluation, double limit) {
+  const std::vector<double> limits = defaultOpenSetLimits();
+  nlohmann::json curve = nlohmann::json::array();
+  for (const OpenSetPoint& point :
+       openSetCurve(evaluation.answers, evaluation.color.classes(), limits)) {
+    curve.push_back({{"limit", point.limit},
+                     {"known", point.known},
+                     {"known_correct", point.known_correct},
+                     {"known_unknown", point.known_unknown},
+                     {"others", point.others},
+                     {"others_unknown", point.others_unknown}});
+  }
+  nlohmann::json colors = nlohmann::json::array();
+  for (const UnknownByColor& group :
+       unknownByColor(evaluation.answers, evaluation.color.classes(), limit)) {
+    colors.push_back({{"color", group.color},
+                      {"known", group.known},
+                      {"objects", group.objects},
+                      {"unknown", group.called_unknown}});
+  }
+  return {{"limit", limit}, {"curve", curve}, {"colors", colors}};
 }
 
 namespace {
@@ -82,6 +108,9 @@ nlohmann::json evaluationDocument(const PerceptionEvaluation& evaluation,
                        {"at_least_0.9", overlap->share_at_least_0_9}};
   }
   out["answers"] = answersToJson(evaluation);
+  if (const auto& color = perception.channels().front().classifier; color.novelty() != nullptr) {
+    out["open_set"] = openSetToJson(evaluation, perception.options().unknown_above);
+  }
   if (neighbours != nullptr) {
     out["neighbours"] = {{"k", images.neighbours},
                          {"color", confusionToJson(neighbours->color)},
@@ -107,9 +136,12 @@ nlohmann::json crossValidationDocument(const CrossValidation& result,
                              {"color_inputs", vision::toString(options.training.color_inputs)}};
   out["color"] = confusionToJson(result.with_photos.color);
   out["shape"] = confusionToJson(result.with_photos.shape);
-  out["renders_only"] = {{"color", confusionToJson(result.renders_only.color)},
-                         {"shape", confusionToJson(result.renders_only.shape)},
-                         {"answers", answersToJson(result.renders_only)}};
+  out["renders_only"] = {
+      {"color", confusionToJson(result.renders_only.color)},
+      {"shape", confusionToJson(result.renders_only.shape)},
+      {"answers", answersToJson(result.renders_only)},
+      {"open_set", openSetToJson(result.renders_only, options.perception.unknown_above)}};
+  out["open_set"] = openSetToJson(result.with_photos, options.perception.unknown_above);
   out["failed"] = result.with_photos.failures.size();
   out["failures"] = failureMessages(result.with_photos.failures);
   out["answers"] = answersToJson(result.with_photos);

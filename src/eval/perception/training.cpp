@@ -22,6 +22,7 @@ std::string formatShort(double value) {
 }
 
 constexpr int kShapeInputs = 2;
+constexpr int kColorClasses = 4;
 constexpr int kCircular = 0;
 constexpr int kRectangular = 1;
 
@@ -30,6 +31,7 @@ void extractInBothModes(const cv::Mat& image,
                         const PerceptionTrainingOptions& options,
                         detail::TrainingExample& example) {
   const vision::ColorQuarterExtractor color_extractor(options.color_inputs);
+  const vision::ColorQuarterExtractor novelty_extractor(vision::ColorInputs::ABL);
   const vision::ShapeRatioExtractor shape_extractor;
   // Every image is segmented in both modes, so one pair of models serves both.
   for (vision::SegmentationMode mode :
@@ -43,12 +45,14 @@ void extractInBothModes(const cv::Mat& image,
     }
     auto color = color_extractor.extract(*found);
     auto shape = shape_extractor.extract(*found);
-    if (!color || !shape) {
+    auto novelty = novelty_extractor.extract(*found);
+    if (!color || !shape || !novelty) {
       ++example.skipped;
       continue;
     }
     example.color.push_back(std::move(*color));
     example.shape.push_back(std::move(*shape));
+    example.color_novelty.push_back(std::move(*novelty));
   }
 }
 
@@ -148,6 +152,7 @@ std::optional<Error> PerceptionTrainingOptions::validate() const {
   if (auto error = scene.validate()) return error;
   if (auto error = segmentation.validate()) return error;
   if (auto error = color.validate()) return error;
+  if (auto error = novelty.validate()) return error;
   return shape.validate();
 }
 
@@ -204,6 +209,20 @@ Result<PerceptionTrainingResult> trainOnExamples(const std::vector<WeightedExamp
   const TrainingRows shape = collectRows(
       examples, kShapeInputs, [](const TrainingExample& e) -> const auto& { return e.shape; },
       [](const TrainingExample& e) { return e.shape_label; });
+  // Each object once, its two segmentations one group: a photograph weighted 20, or the other
+  // segmentation of the same render, would otherwise be its nearest neighbour.
+  std::vector<WeightedExample> once;
+  std::vector<int> novelty_groups;
+  for (std::size_t e = 0; e < examples.size(); ++e) {
+    const TrainingExample& example = *examples[e].example;
+    once.push_back({&example, 1});
+    if (example.color_label < 0) continue;
+    novelty_groups.insert(novelty_groups.end(), example.color_novelty.size(), static_cast<int>(e));
+  }
+  const TrainingRows novelty = collectRows(
+      once, vision::colorInputCount(vision::ColorInputs::ABL),
+      [](const TrainingExample& e) -> const auto& { return e.color_novelty; },
+      [](const TrainingExample& e) { return e.color_label; });
   if (color.inputs.rows < 16 || shape.inputs.rows < 16) {
     return Error{ErrorCode::InvalidInput, "too few training scenes segmented"};
   }
@@ -213,6 +232,11 @@ Result<PerceptionTrainingResult> trainOnExamples(const std::vector<WeightedExamp
   auto color_model = learning::MlpClassifier::train("color", {"red", "green", "yellow", "brown"},
                                                     color.inputs, color.labels, options.color);
   if (!color_model) return color_model.error();
+  auto novelty_model =
+      learning::NoveltyModel::fit(novelty.inputs, novelty.labels, novelty_groups, kColorClasses,
+                                  vision::colorNoveltyProjection(), options.novelty);
+  if (!novelty_model) return novelty_model.error();
+  color_model->setNovelty(std::move(*novelty_model));
   auto shape_model = learning::MlpClassifier::train("shape", {"circular", "rectangular"},
                                                     shape.inputs, shape.labels, options.shape);
   if (!shape_model) return shape_model.error();

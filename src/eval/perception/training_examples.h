@@ -17,6 +17,9 @@ struct TrainingExample {
   /// One vector per segmentation mode that found the object.
   std::vector<std::vector<float>> color;
   std::vector<std::vector<float>> shape;
+  /// The color inputs with lightness (ColorInputs::ABL), one per vector of `color`: what the
+  /// novelty model measures.
+  std::vector<std::vector<float>> color_novelty;
   /// Class index in the network's label order; -1 when the label is not one of its classes
   /// (a photograph of an "other" color still trains the shape network).
   int color_label = -1;

@@ -174,7 +174,8 @@ TEST(EvaluatePerception, HeldOutRendersAreMostlyRight) {
 
 TEST(ImageAnswer, AnUnknownLabelIsNeverMisread) {
   const ConfusionMatrix known({"red", "green"});
-  ImageAnswer answer{"a.png", "other", "circular", "red", "circular", std::nullopt, {}};
+  ImageAnswer answer{"a.png",      "other",      "circular", "red", "circular",
+                     std::nullopt, std::nullopt, "",         {}};
   EXPECT_FALSE(answer.colorMisread(known));
   answer.color = "green";
   EXPECT_TRUE(answer.colorMisread(known));

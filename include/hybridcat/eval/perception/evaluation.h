@@ -24,6 +24,9 @@ struct LabeledImage {
   std::string color;
   std::string shape;
   cv::Mat true_mask;
+  /// For renders, the color range or survey name the object's color came from ("orange",
+  /// "pale green"); empty for photographs.
+  std::string color_detail;
   /// Set when the image could not be read; the labels still count it as unanswered.
   std::optional<Error> unreadable;
 };
@@ -47,6 +50,10 @@ struct ImageAnswer {
   std::string color_answer;  ///< the class with the highest percentage; empty: no answer
   std::string shape_answer;
   std::optional<double> mask_iou;  ///< when the image has a true mask and an answer
+  /// How unlike the color model's training data the object is (vision::Percept::novelty),
+  /// when the model has a novelty model and there is an answer.
+  std::optional<double> color_novelty;
+  std::string color_detail;  ///< LabeledImage::color_detail
   /// The classifier inputs of each feature channel (color, shape) that gave the answers; empty
   /// without an answer.
   std::vector<std::vector<float>> inputs;

@@ -18,6 +18,8 @@ nlohmann::json confusionToJson(const ConfusionMatrix& matrix);
 
 /// Every image's true classes and answers (null: no answer), with the mask overlap when known.
 nlohmann::json answersToJson(const PerceptionEvaluation& evaluation);
+/// The open-set trade-off (open_set.h) at the default limits, and per color at `limit`.
+nlohmann::json openSetToJson(const PerceptionEvaluation& evaluation, double limit);
 
 /// What was evaluated, as the documents below name it.
 struct EvaluatedImages {

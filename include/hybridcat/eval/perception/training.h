@@ -33,6 +33,9 @@ struct PerceptionTrainingOptions {
   vision::ColorInputs color_inputs = vision::ColorInputs::AB;
   learning::MlpOptions color{.hidden_nodes = 10};
   learning::MlpOptions shape{.hidden_nodes = 2};
+  /// The color model's novelty model (docs/perception.md, P12), fitted on the a, b and L
+  /// inputs of the same training objects, each counted once.
+  learning::NoveltyOptions novelty;
   /// Threads for rendering and feature extraction (0: every core); the networks train on one
   /// thread, and the result does not depend on this.
   std::size_t threads = 0;
