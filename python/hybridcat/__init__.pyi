@@ -156,10 +156,16 @@ class Percept:
 
 class Perception:
     @staticmethod
-    def load_default(mode: str = "accurate", *, unknown_above: float = 1.0) -> Perception: ...
+    def load_default(
+        mode: str = "accurate", *, unknown_above: float = 1.0, unknown_as_value: bool = False
+    ) -> Perception: ...
     @staticmethod
     def load(
-        directory: _PathLike, mode: str = "accurate", *, unknown_above: float = 1.0
+        directory: _PathLike,
+        mode: str = "accurate",
+        *,
+        unknown_above: float = 1.0,
+        unknown_as_value: bool = False,
     ) -> Perception: ...
     def perceive(self, image: Union[npt.NDArray[np.uint8], _PathLike]) -> Percept: ...
     @property

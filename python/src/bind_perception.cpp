@@ -24,10 +24,13 @@ struct PerceptView {
   cv::Size original;  // the size of the image perceived, which mask and box refer to
 };
 
-vision::PerceptionOptions perceptionOptions(const std::string& mode, double unknown_above) {
+vision::PerceptionOptions perceptionOptions(const std::string& mode,
+                                            double unknown_above,
+                                            bool unknown_as_value) {
   vision::PerceptionOptions options;
   options.segmentation.mode = valueOr(fromString<vision::SegmentationMode>(mode));
   options.unknown_above = unknown_above;
+  options.unknown_as_value = unknown_as_value;
   if (auto error = options.validate()) raise(*error);
   return options;
 }
@@ -86,7 +89,7 @@ py::dict percentages(const PerceptView& v) {
   for (std::size_t f = 0; f < v.schema.featureCount(); ++f) {
     const Feature& feature = v.schema.feature(f);
     py::dict classes;
-    for (std::size_t c = 0; c < feature.characteristics.size(); ++c) {
+    for (std::size_t c = 0; c < v.percept.percentages[f].size(); ++c) {
       classes[py::str(feature.characteristics[c])] = v.percept.percentages[f][c];
     }
     dict[py::str(feature.name)] = classes;
@@ -183,24 +186,28 @@ extractor and a multilayer perceptron give class percentages.
 Safe to use from several threads; the interpreter lock is released while it works.)")
       .def_static(
           "load_default",
-          [](const std::string& mode, double unknown_above) {
-            return std::make_shared<Perception>(
-                valueOr(Perception::withShippedModels(perceptionOptions(mode, unknown_above))));
+          [](const std::string& mode, double unknown_above, bool unknown_as_value) {
+            return std::make_shared<Perception>(valueOr(Perception::withShippedModels(
+                perceptionOptions(mode, unknown_above, unknown_as_value))));
           },
           py::arg("mode") = "accurate", py::kw_only(),
           py::arg("unknown_above") = vision::PerceptionOptions{}.unknown_above,
+          py::arg("unknown_as_value") = false,
           "The paper's channels with the models shipped in the library; mode 'accurate' "
           "(background model and GrabCut) or 'fast'. A color whose novelty is above "
-          "`unknown_above` is called unknown (float('inf'): never).")
+          "`unknown_above` is called unknown (float('inf'): never); with `unknown_as_value` "
+          "the color feature gains the characteristic 'unknown', 1 for such a color.")
       .def_static(
           "load",
-          [](const py::handle& directory, const std::string& mode, double unknown_above) {
+          [](const py::handle& directory, const std::string& mode, double unknown_above,
+             bool unknown_as_value) {
             const std::string path = py::str(py::module_::import("os").attr("fspath")(directory));
-            return std::make_shared<Perception>(valueOr(
-                Perception::fromModelDirectory(path, perceptionOptions(mode, unknown_above))));
+            return std::make_shared<Perception>(valueOr(Perception::fromModelDirectory(
+                path, perceptionOptions(mode, unknown_above, unknown_as_value))));
           },
           py::arg("directory"), py::arg("mode") = "accurate", py::kw_only(),
           py::arg("unknown_above") = vision::PerceptionOptions{}.unknown_above,
+          py::arg("unknown_as_value") = false,
           "The models a `hybridcat train` wrote to `directory` (color_mlp.yml, shape_mlp.yml).")
       .def("perceive", &perceive, py::arg("image"),
            "Perceives the one object of an image: a numpy array (H x W x 3 uint8 BGR, or H x W "

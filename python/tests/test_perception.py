@@ -107,3 +107,15 @@ def test_a_blue_object_is_unknown_and_a_red_one_is_not(perception):
     assert lenient.perceive(image).percentages == blue.percentages
     with pytest.raises(hybridcat.InvalidArgumentError, match="unknown"):
         hybridcat.Perception.load_default(unknown_above=0.0)
+
+
+def test_an_unknown_color_can_be_a_value_of_its_own(perception):
+    own = hybridcat.Perception.load_default(unknown_as_value=True)
+    assert own.schema["color"] == ["red", "green", "yellow", "brown", "unknown"]
+    image = np.full((240, 320, 3), 190, np.uint8)
+    image[80:160, 100:220] = (200, 60, 30)  # blue
+    seen = own.perceive(image)
+    assert list(seen.values[:5]) == [0, 0, 0, 0, 1]
+    assert seen.percentages == perception.perceive(image).percentages  # the network's, as read
+    learner = hybridcat.Learner(own.schema)
+    learner.perceive(seen.values)

@@ -10,9 +10,13 @@ nlohmann::json perceptToJson(const Percept& percept, const Schema& schema) {
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
     const Feature& feature = schema.feature(f);
     nlohmann::json classes = nlohmann::json::object();
+    // The network's percentages, then (unknown_as_value) the learner's value of `unknown`.
+    const std::vector<double> values = percept.featureValues(f);
     for (std::size_t c = 0; c < feature.characteristics.size(); ++c) {
+      const double value =
+          c < percept.percentages[f].size() ? percept.percentages[f][c] : values.at(c);
       // Rounded to 4 decimals: percentages, not the network's full float precision.
-      classes[feature.characteristics[c]] = std::round(percept.percentages[f][c] * 1e4) / 1e4;
+      classes[feature.characteristics[c]] = std::round(value * 1e4) / 1e4;
     }
     entry[feature.name] = classes;
     inputs[feature.name] = percept.inputs[f];

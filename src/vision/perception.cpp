@@ -1,5 +1,6 @@
 #include "hybridcat/vision/perception.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <future>
 #include <string>
@@ -18,10 +19,22 @@ struct ChannelAnswer {
 
 }  // namespace
 
+std::vector<double> Percept::featureValues(std::size_t f) const {
+  std::vector<double> values = percentages.at(f);
+  if (f < unknown_value.size() && unknown_value[f]) {
+    const bool is_unknown = unknown[f];
+    if (is_unknown) std::fill(values.begin(), values.end(), 0.0);
+    values.push_back(is_unknown ? 1.0 : 0.0);
+  }
+  return values;
+}
+
 std::vector<double> Percept::featureValues() const {
   std::vector<double> values;
-  for (const auto& feature : percentages)
+  for (std::size_t f = 0; f < percentages.size(); ++f) {
+    const std::vector<double> feature = featureValues(f);
     values.insert(values.end(), feature.begin(), feature.end());
+  }
   return values;
 }
 
@@ -61,7 +74,16 @@ Result<Perception> Perception::create(std::vector<FeatureChannel> channels,
                          " inputs, its extractor gives " + std::to_string(gives)};
       }
     }
-    features.push_back({name, channel.classifier.labels()});
+    std::vector<std::string> characteristics = channel.classifier.labels();
+    if (options.unknown_as_value && channel.classifier.novelty() != nullptr) {
+      if (std::find(characteristics.begin(), characteristics.end(), kUnknownValue) !=
+          characteristics.end()) {
+        return Error{ErrorCode::InvalidArgument,
+                     name + ": the classifier has a class named 'unknown' already"};
+      }
+      characteristics.emplace_back(kUnknownValue);
+    }
+    features.push_back({name, std::move(characteristics)});
   }
   auto schema = Schema::create(std::move(features));
   if (!schema) return schema.error();
@@ -170,6 +192,7 @@ Result<Percept> Perception::perceive(const cv::Mat& image, std::string_view name
     percept.inputs.push_back(std::move(result->inputs));
     percept.percentages.push_back(std::move(result->percentages));
     percept.unknown.push_back(result->novelty && *result->novelty > options_.unknown_above);
+    percept.unknown_value.push_back(options_.unknown_as_value && result->novelty.has_value());
     percept.novelty.push_back(result->novelty);
   }
   return percept;

@@ -72,6 +72,45 @@ TEST(SessionImages, FilesAreStoredWithThePerceivedFeatures) {
   EXPECT_EQ((*episodes)[1].correct_action, store->learner()->actions().find("toy-box"));
 }
 
+TEST(SessionImages, UnknownColorsAsAValueGiveTheStoreTheirCharacteristic) {
+  const auto dir = scratch("unknown");
+  // A blue block on a grey table: none of the four colors.
+  cv::Mat blue(240, 320, CV_8UC3, cv::Scalar(190, 190, 190));
+  blue(cv::Rect(100, 80, 120, 80)).setTo(cv::Scalar(200, 60, 30));
+  const fs::path picture = dir / "blue.png";
+  cv::imwrite(picture.string(), blue);
+  const fs::path apple = writeScene(dir, 0);
+  std::ofstream(dir / "rewards.txt") << "rubbish-bin\nfruit-basket\n";
+  const std::string kb = (dir / "kb.db").string();
+  const std::string session = std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb;
+  ASSERT_EQ(runShell(session + " --unknown-as-value --rewards " + (dir / "rewards.txt").string() +
+                     " " + picture.string() + " " + apple.string() + " < /dev/null > " +
+                     (dir / "out.txt").string() + " 2>&1"),
+            0);
+  {
+    auto store = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly);
+    ASSERT_TRUE(store.ok()) << store.error().message;
+    const knowledge::LearnerState state = store->currentState();
+    const auto& colors = state.schema.feature(0).characteristics;
+    ASSERT_EQ(colors.size(), 5u);
+    EXPECT_EQ(colors.back(), vision::kUnknownValue);
+    auto episodes = store->episodes();
+    ASSERT_TRUE(episodes.ok());
+    ASSERT_EQ(episodes->size(), 2u);
+    EXPECT_EQ((*episodes)[0].features[4], 1.0);  // the blue block: unknown
+    EXPECT_EQ((*episodes)[1].features[4], 0.0);  // the apple: a known color
+    // The blue block and the red apple are two categories: nothing of red is in the unknown one.
+    EXPECT_NE((*episodes)[0].decision.category, (*episodes)[1].decision.category);
+  }
+  // Without the flag, perception's schema is not the store's: refused with both named.
+  const int rc = runShell(session + " " + picture.string() + " < /dev/null > /dev/null 2> " +
+                          (dir / "err.txt").string());
+  EXPECT_EQ(rc, 3);
+  std::ifstream err(dir / "err.txt");
+  const std::string message((std::istreambuf_iterator<char>(err)), {});
+  EXPECT_NE(message.find("unknown"), std::string::npos) << message;
+}
+
 TEST(SessionImages, APictureWithoutAnObjectIsRefusedAndStoresNothing) {
   const auto dir = scratch("blank");
   cv::imwrite((dir / "blank.png").string(), cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 90, 90)));

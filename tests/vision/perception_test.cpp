@@ -118,6 +118,42 @@ TEST(Perception, TheUnknownLimitDecidesAndMustBePositive) {
   EXPECT_NE(refused.error().message.find("unknown"), std::string::npos);
 }
 
+TEST(Perception, AnUnknownColorCanBeAValueOfItsOwnForTheLearner) {
+  PerceptionOptions options;
+  options.unknown_as_value = true;
+  auto perception = Perception::withShippedModels(options);
+  ASSERT_TRUE(perception.ok()) << perception.error().message;
+  const std::vector<std::string> colors{"red", "green", "yellow", "brown", kUnknownValue};
+  EXPECT_EQ(perception->schema().feature(0).characteristics, colors);
+  EXPECT_EQ(perception->schema().feature(1), Schema::sortingScenario().feature(1));
+  render::SceneOptions scene;
+  scene.hard_case_rate = 0;
+  bool saw_unknown = false;
+  for (std::uint64_t seed = 1; seed <= 6 && !saw_unknown; ++seed) {
+    Rng rng(seed);
+    const auto spec =
+        render::randomScene(render::ObjectKind::Block, render::ColorClass::Other, scene, rng);
+    auto percept = perception->perceive(render::renderScene(spec).image);
+    ASSERT_TRUE(percept.ok());
+    if (!percept->unknown[0]) continue;
+    saw_unknown = true;
+    const std::vector<double> values = percept->featureValues();
+    ASSERT_EQ(values.size(), 7u);
+    EXPECT_EQ(std::vector<double>(values.begin(), values.begin() + 5),
+              (std::vector<double>{0, 0, 0, 0, 1}));
+    EXPECT_TRUE(perception->schema().validateObject(values).ok());
+    // The network's own percentages are still there for a person to read.
+    EXPECT_EQ(percept->percentages[0].size(), 4u);
+  }
+  EXPECT_TRUE(saw_unknown);
+  auto red = perception->perceive(renderOf(render::ObjectKind::Apple, render::ColorClass::Red, 11));
+  ASSERT_TRUE(red.ok());
+  const std::vector<double> values = red->featureValues(0);
+  ASSERT_EQ(values.size(), 5u);
+  EXPECT_EQ(values[4], 0.0);
+  EXPECT_EQ(std::vector<double>(values.begin(), values.begin() + 4), red->percentages[0]);
+}
+
 TEST(Perception, ParallelChannelsGiveTheSameAnswer) {
   PerceptionOptions parallel;
   parallel.parallel = true;

@@ -85,8 +85,16 @@ int runServe(ServeOptions o) {
   o.http.max_upload_bytes = o.max_upload_mb << 20;
   bool created = false;
   auto session = session::Session::openOrCreate(
-      o.kb, [&] { return o.store.newStore(std::nullopt); }, !o.store.learner.overrides.empty(),
-      &created, o.store.wait());
+      o.kb,
+      [&]() -> Result<session::NewStore> {
+        auto start = o.store.newStore(std::nullopt);
+        if (!start) return start;
+        auto schema = newStoreSchema(o.perception, start->schema);
+        if (!schema) return schema.error();
+        start->schema = std::move(*schema);
+        return start;
+      },
+      !o.store.learner.overrides.empty(), &created, o.store.wait());
   if (!session) return reportError(session.error());
   if (created) std::cerr << "created " << o.kb << " for " << session->schema().describe() << '\n';
   server::ApiOptions api_options;

@@ -217,8 +217,16 @@ int runSession(const SessionOptions& o) {
   }
   bool created = false;
   auto opened = session::Session::openOrCreate(
-      o.kb, [&] { return o.store.newStore(stream); }, !o.store.learner.overrides.empty(), &created,
-      o.store.wait());
+      o.kb,
+      [&]() -> Result<session::NewStore> {
+        auto start = o.store.newStore(stream);
+        if (!start || stream) return start;  // a stream's values say what its features are
+        auto schema = newStoreSchema(o.perception, start->schema);
+        if (!schema) return schema.error();
+        start->schema = std::move(*schema);
+        return start;
+      },
+      !o.store.learner.overrides.empty(), &created, o.store.wait());
   if (!opened) return reportError(opened.error());
   if (created && !o.quiet)
     std::cerr << "created " << o.kb << " for " << opened->schema().describe() << '\n';

@@ -20,7 +20,8 @@ void printPercept(std::ostream& out,
   out << "\n";
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
     const Feature& feature = schema.feature(f);
-    std::vector<std::size_t> order(feature.characteristics.size());
+    // The network's classes; `unknown`, a value for the learner, is said before them.
+    std::vector<std::size_t> order(percept.percentages[f].size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return percept.percentages[f][a] > percept.percentages[f][b];

@@ -14,6 +14,7 @@ Result<vision::PerceptionOptions> PerceptionFlags::options() const {
   options.segmentation.mode = *segmentation_mode;
   options.parallel = parallel;
   options.unknown_above = unknown_above;
+  options.unknown_as_value = unknown_as_value;
   if (auto error = options.validate()) {
     return Error{error->code, "--unknown-above: " + error->message};
   }
@@ -26,6 +27,13 @@ Result<vision::Perception> PerceptionFlags::resolve() const {
   const vision::PerceptionOptions& options = *resolved;
   if (models.empty()) return vision::Perception::withShippedModels(options);
   return vision::Perception::fromModelDirectory(models, options);
+}
+
+Result<Schema> newStoreSchema(const PerceptionFlags& flags, Schema task) {
+  if (!flags.unknown_as_value) return task;
+  auto perception = flags.resolve();
+  if (!perception) return perception.error();
+  return perception->schema();
 }
 
 void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::string& when) {
@@ -48,6 +56,10 @@ void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::st
                       "model's training data over its class's threshold) is above this; inf: "
                       "never")
       ->capture_default_str();
+  command.add_flag("--unknown-as-value", flags.unknown_as_value,
+                   when +
+                       "give the learner an unknown color as a value of its own: the color "
+                       "feature gains the characteristic 'unknown' (a new store takes it)");
   addSegmentationTuning(command, flags.tuning, when);
 }
 

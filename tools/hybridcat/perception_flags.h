@@ -20,6 +20,7 @@ struct PerceptionFlags {
   std::string models;  ///< directory with color_mlp.yml and shape_mlp.yml; empty: shipped
   bool parallel = false;
   double unknown_above = vision::PerceptionOptions{}.unknown_above;
+  bool unknown_as_value = false;
   vision::SegmentationOptions tuning;  ///< threshold and darkening weight from the flags
 
   /// The perception these flags describe, or an error naming the bad flag or model file.
@@ -28,8 +29,12 @@ struct PerceptionFlags {
   Result<vision::PerceptionOptions> options() const;
 };
 
-/// --mode, --models, --parallel, --unknown-above and the segmentation tuning; `when` starts each
-/// help text (e.g. "images variant: ").
+/// The features a new store of images takes: `task`'s, or with --unknown-as-value those of the
+/// perception (the task's colors and `unknown`), which the images will give.
+Result<Schema> newStoreSchema(const PerceptionFlags& flags, Schema task);
+
+/// --mode, --models, --parallel, --unknown-above, --unknown-as-value and the segmentation tuning;
+/// `when` starts each help text (e.g. "images variant: ").
 void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::string& when = "");
 
 /// --threshold and --darkening-weight, the segmentation's two tuning knobs.

@@ -17,6 +17,8 @@ namespace hybridcat::vision {
 /// The model files of a directory of trained models (`hybridcat train`, `--models`).
 inline constexpr const char* kColorModelFile = "color_mlp.yml";
 inline constexpr const char* kShapeModelFile = "shape_mlp.yml";
+/// The characteristic an unknown value takes with PerceptionOptions::unknown_as_value.
+inline constexpr const char* kUnknownValue = "unknown";
 
 struct PerceptionOptions {
   SegmentationOptions segmentation;
@@ -27,6 +29,12 @@ struct PerceptionOptions {
   /// is above this (docs/perception.md, P12): 1 is the threshold the model was fitted with,
   /// higher answers more objects with a class, infinity never says unknown. > 0.
   double unknown_above = 1.0;
+  /// Give the learner an unknown color as a value of its own (docs/perception.md, P12): every
+  /// channel whose classifier has a novelty model gains the characteristic `unknown` in the
+  /// schema, 1 for an unknown object (whose classes are then 0) and 0 for a known one (whose
+  /// classes keep their percentages). Off: the schema is the classifiers' labels, as the
+  /// paper's, and an unknown object is given to the learner as its nearest classes.
+  bool unknown_as_value = false;
 
   std::optional<Error> validate() const;
 };
@@ -45,8 +53,14 @@ struct Percept {
   /// Per channel, whether the object is unknown to it: its novelty is above
   /// PerceptionOptions::unknown_above. The percentages still name the nearest classes.
   std::vector<bool> unknown;
+  /// Per channel, whether the schema gives it the characteristic `unknown`
+  /// (PerceptionOptions::unknown_as_value and a novelty model).
+  std::vector<bool> unknown_value;
 
-  /// All percentages concatenated: one object for the learner, in schema() order.
+  /// The learner's values of channel f, in schema() order: its percentages, and with
+  /// unknown_value[f] the value of `unknown` after them (an unknown object: the classes 0).
+  std::vector<double> featureValues(std::size_t f) const;
+  /// Every channel's featureValues() concatenated: one object for the learner.
   std::vector<double> featureValues() const;
 };
 
@@ -83,7 +97,8 @@ class Perception {
   Result<Percept> perceive(const cv::Mat& image, std::string_view name = "image") const;
 
   /// The learner schema this perception produces: one feature per channel, its classifier's
-  /// labels as characteristics. For the paper's channels: Schema::sortingScenario().
+  /// labels as characteristics (and `unknown` after them, with unknown_as_value). For the
+  /// paper's channels: Schema::sortingScenario().
   const Schema& schema() const { return schema_; }
   const std::vector<FeatureChannel>& channels() const { return channels_; }
   const PerceptionOptions& options() const { return options_; }
