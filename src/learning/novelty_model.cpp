@@ -35,6 +35,8 @@ double quantileOf(std::vector<double> distances, double quantile) {
   return distances[std::clamp<std::size_t>(rank, 1, distances.size()) - 1];
 }
 
+constexpr int kMaxDims = 16;  // read() refuses more projected dimensions
+
 // The smallest threshold a class gets: its points may all coincide.
 constexpr double kMinimumThreshold = 1e-6;
 
@@ -46,6 +48,9 @@ std::optional<Error> NoveltyOptions::validate() const {
   }
   if (!(thinning >= 0.0 && std::isfinite(thinning))) {
     return Error{ErrorCode::InvalidArgument, "the novelty thinning must be finite and >= 0"};
+  }
+  if (!(site_scale > 0.0 && site_scale <= 1.0)) {
+    return Error{ErrorCode::InvalidArgument, "the site examples' scale must be in (0, 1]"};
   }
   return std::nullopt;
 }
@@ -137,7 +142,49 @@ Result<NoveltyModel> NoveltyModel::fit(const cv::Mat& inputs,
   return model;
 }
 
+Status NoveltyModel::addSiteExamples(const cv::Mat& inputs,
+                                     const std::vector<int>& labels,
+                                     double site_scale) {
+  if (!(site_scale > 0.0 && site_scale <= 1.0)) {
+    return Error{ErrorCode::InvalidArgument, "novelty: the site examples' scale must be in (0, 1]"};
+  }
+  if (inputs.type() != CV_32F || inputs.cols != inputCount() ||
+      static_cast<std::size_t>(inputs.rows) != labels.size()) {
+    return Error{ErrorCode::InvalidArgument, "novelty: site examples of the wrong shape"};
+  }
+  const int dims = projection_.rows;
+  cv::Mat added(inputs.rows, dims, CV_32F);
+  for (int r = 0; r < inputs.rows; ++r) {
+    const int label = labels[static_cast<std::size_t>(r)];
+    if (label < 0 || label >= static_cast<int>(thresholds_.size())) {
+      return Error{ErrorCode::InvalidArgument, "novelty: a site example's label is no class"};
+    }
+    if (!cv::checkRange(inputs.row(r))) {
+      return Error{ErrorCode::InvalidArgument, "novelty: a site example is not finite"};
+    }
+    double projected[kMaxDims];
+    project(projection_, inputs.ptr<float>(r), projected);
+    for (int d = 0; d < dims; ++d) added.at<float>(r, d) = static_cast<float>(projected[d]);
+  }
+  points_.push_back(added);
+  for (int label : labels) classes_.push_back(label);
+  site_.resize(classes_.size() - labels.size(), 0);
+  site_.resize(classes_.size(), 1);
+  site_scale_ = site_scale;
+  return Ok{};
+}
+
+std::size_t NoveltyModel::siteExampleCount() const {
+  return static_cast<std::size_t>(std::count(site_.begin(), site_.end(), 1));
+}
+
 Result<double> NoveltyModel::novelty(std::span<const float> inputs) const {
+  auto found = nearest(inputs);
+  if (!found) return found.error();
+  return found->novelty;
+}
+
+Result<NoveltyModel::Nearest> NoveltyModel::nearest(std::span<const float> inputs) const {
   if (static_cast<int>(inputs.size()) != inputCount()) {
     return Error{ErrorCode::InvalidInput, "novelty: expected " + std::to_string(inputCount()) +
                                               " inputs, got " + std::to_string(inputs.size())};
@@ -145,19 +192,26 @@ Result<double> NoveltyModel::novelty(std::span<const float> inputs) const {
   for (float value : inputs) {
     if (!std::isfinite(value)) return Error{ErrorCode::InvalidInput, "novelty: non-finite input"};
   }
-  constexpr int kMaxDims = 16;  // read() refuses more
   double projected[kMaxDims];
   project(projection_, inputs.data(), projected);
-  double nearest = std::numeric_limits<double>::infinity();
-  int nearest_class = 0;
+  double best = std::numeric_limits<double>::infinity();
+  int best_point = 0;
   for (int k = 0; k < points_.rows; ++k) {
-    const double d = squaredDistance(projected, points_.ptr<float>(k), projection_.rows);
-    if (d < nearest) {
-      nearest = d;
-      nearest_class = classes_[static_cast<std::size_t>(k)];
+    double d = squaredDistance(projected, points_.ptr<float>(k), projection_.rows);
+    if (static_cast<std::size_t>(k) < site_.size() && site_[static_cast<std::size_t>(k)] != 0) {
+      d *= site_scale_ * site_scale_;
+    }
+    if (d < best) {
+      best = d;
+      best_point = k;
     }
   }
-  return std::sqrt(nearest) / thresholds_[static_cast<std::size_t>(nearest_class)];
+  const auto point = static_cast<std::size_t>(best_point);
+  Nearest found;
+  found.label = classes_[point];
+  found.novelty = std::sqrt(best) / thresholds_[static_cast<std::size_t>(found.label)];
+  found.site = point < site_.size() && site_[point] != 0;
+  return found;
 }
 
 void NoveltyModel::write(cv::FileStorage& storage, const std::string& node) const {
@@ -171,7 +225,15 @@ void NoveltyModel::write(cv::FileStorage& storage, const std::string& node) cons
   }
   storage << node << "{"
           << "quantile" << quantile_ << "projection" << projection_ << "thresholds" << thresholds
-          << "classes" << classes << "points" << points_ << "}";
+          << "classes" << classes << "points" << points_;
+  // Only an adapted model has site examples, so the shipped file stays as it is.
+  if (siteExampleCount() > 0) {
+    cv::Mat site(1, static_cast<int>(site_.size()), CV_8U);
+    for (std::size_t k = 0; k < site_.size(); ++k)
+      site.at<unsigned char>(static_cast<int>(k)) = site_[k];
+    storage << "site" << site << "site_scale" << site_scale_;
+  }
+  storage << "}";
 }
 
 Result<NoveltyModel> NoveltyModel::read(const cv::FileNode& node) {
@@ -191,7 +253,7 @@ Result<NoveltyModel> NoveltyModel::read(const cv::FileNode& node) {
   };
   if (!(model.quantile_ > 0.0 && model.quantile_ <= 1.0)) return bad("quantile is not in (0, 1]");
   if (model.projection_.type() != CV_32F || model.projection_.empty() ||
-      model.projection_.rows > 16 || !cv::checkRange(model.projection_)) {
+      model.projection_.rows > kMaxDims || !cv::checkRange(model.projection_)) {
     return bad("projection is not a finite matrix of at most 16 rows");
   }
   if (thresholds.type() != CV_64F || thresholds.rows != 1 || thresholds.cols < 1) {
@@ -213,6 +275,18 @@ Result<NoveltyModel> NoveltyModel::read(const cv::FileNode& node) {
     const int c = classes.at<int>(k);
     if (c < 0 || c >= thresholds.cols) return bad("classes name a class without a threshold");
     model.classes_.push_back(c);
+  }
+  if (const cv::FileNode site = node["site"]; !site.empty()) {
+    cv::Mat flags;
+    site >> flags;
+    if (flags.type() != CV_8U || flags.rows != 1 || flags.cols != model.points_.rows) {
+      return bad("site flags are not one per point");
+    }
+    for (int k = 0; k < flags.cols; ++k) model.site_.push_back(flags.at<unsigned char>(k) != 0);
+    node["site_scale"] >> model.site_scale_;
+    if (!(model.site_scale_ > 0.0 && model.site_scale_ <= 1.0)) {
+      return bad("site scale is not in (0, 1]");
+    }
   }
   return model;
 }

@@ -34,6 +34,11 @@ nlohmann::json perceptToJson(const Percept& percept, const Schema& schema) {
     entry["novelty"] = novelty;
     entry["unknown"] = unknown;
   }
+  nlohmann::json by_example = nlohmann::json::array();
+  for (std::size_t f = 0; f < schema.featureCount() && f < percept.by_example.size(); ++f) {
+    if (percept.by_example[f]) by_example.push_back(schema.feature(f).name);
+  }
+  if (!by_example.empty()) entry["by_example"] = by_example;
   const Segmentation& s = percept.segmentation;
   const double k = 1.0 / s.scale;
   entry["box"] = {std::lround(s.box.x * k), std::lround(s.box.y * k), std::lround(s.box.width * k),

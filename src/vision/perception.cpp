@@ -15,6 +15,7 @@ struct ChannelAnswer {
   std::vector<float> inputs;
   std::vector<double> percentages;
   std::optional<double> novelty;
+  bool by_example = false;
 };
 
 }  // namespace
@@ -158,16 +159,23 @@ Result<Percept> Perception::perceive(const cv::Mat& image, std::string_view name
       }
       auto classes = channel.classifier.classify(*inputs);
       if (!classes) return classes.error();
-      ChannelAnswer answer{std::move(*inputs), std::move(*classes), std::nullopt};
+      ChannelAnswer answer{std::move(*inputs), std::move(*classes), std::nullopt, false};
       if (const learning::NoveltyModel* model = channel.classifier.novelty()) {
         Result<std::vector<float>> novelty_inputs = answer.inputs;
         if (channel.novelty_extractor) {
           novelty_inputs = channel.novelty_extractor->extract(percept.segmentation);
         }
         if (!novelty_inputs) return novelty_inputs.error();
-        auto novelty = model->novelty(*novelty_inputs);
-        if (!novelty) return novelty.error();
-        answer.novelty = *novelty;
+        auto nearest = model->nearest(*novelty_inputs);
+        if (!nearest) return nearest.error();
+        answer.novelty = nearest->novelty;
+        if (nearest->site) {
+          // A site example is nearer than anything the network was trained on: its label is
+          // what the user says such an object is.
+          std::fill(answer.percentages.begin(), answer.percentages.end(), 0.0);
+          answer.percentages.at(static_cast<std::size_t>(nearest->label)) = 1.0;
+          answer.by_example = true;
+        }
       }
       return answer;
     } catch (const cv::Exception& e) {
@@ -192,6 +200,7 @@ Result<Percept> Perception::perceive(const cv::Mat& image, std::string_view name
     percept.inputs.push_back(std::move(result->inputs));
     percept.percentages.push_back(std::move(result->percentages));
     percept.unknown.push_back(result->novelty && *result->novelty > options_.unknown_above);
+    percept.by_example.push_back(result->by_example);
     percept.unknown_value.push_back(options_.unknown_as_value && result->novelty.has_value());
     percept.novelty.push_back(result->novelty);
   }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -163,6 +164,44 @@ TEST(NoveltyModel, ADamagedNodeIsRefusedWithTheReason) {
   auto read = NoveltyModel::read(in["novelty"]);
   ASSERT_FALSE(read.ok());
   EXPECT_NE(read.error().message.find("quantile"), std::string::npos) << read.error().message;
+}
+
+TEST(NoveltyModel, SiteExamplesAnswerForTheirNeighbourhood) {
+  NoveltyModel model = fitted();
+  // Between the classes, where nothing was trained: novel, until a site example says what it
+  // is.
+  const float between[2] = {40.0f, 0.0f};
+  ASSERT_GT(model.novelty(between).value(), 1.0);
+  cv::Mat example = (cv::Mat_<float>(1, 2) << 40.0f, 1.0f);
+  ASSERT_TRUE(model.addSiteExamples(example, {1}, 1.0).ok());
+  EXPECT_EQ(model.siteExampleCount(), 1u);
+  auto nearest = model.nearest(between);
+  ASSERT_TRUE(nearest.ok());
+  EXPECT_TRUE(nearest->site);
+  EXPECT_EQ(nearest->label, 1);
+  EXPECT_LT(nearest->novelty, 1.0);
+  // Far from it the training points answer as before.
+  auto tight = model.nearest(std::array<float, 2>{0.0f, 0.0f});
+  ASSERT_TRUE(tight.ok());
+  EXPECT_FALSE(tight->site);
+  EXPECT_EQ(tight->label, 0);
+  // A scale below 1 lets the example win where a training point is a little nearer.
+  NoveltyModel scaled = fitted();
+  cv::Mat near_tight = (cv::Mat_<float>(1, 2) << 9.0f, 0.0f);
+  ASSERT_TRUE(scaled.addSiteExamples(near_tight, {1}, 0.5).ok());
+  const float probe[2] = {7.5f, 0.0f};  // about 2 beyond the tight class, 1.5 from the example
+  EXPECT_TRUE(scaled.nearest(probe)->site);
+  EXPECT_FALSE(scaled.addSiteExamples(near_tight, {2}, 0.5).ok());  // no class 2
+  EXPECT_FALSE(scaled.addSiteExamples(near_tight, {1}, 0.0).ok());
+  // Written and read back with its examples and scale.
+  cv::FileStorage out(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  scaled.write(out, "novelty");
+  cv::FileStorage in(out.releaseAndGetString(), cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  auto read = NoveltyModel::read(in["novelty"]);
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  EXPECT_EQ(read->siteExampleCount(), 1u);
+  EXPECT_EQ(read->siteScale(), 0.5);
+  EXPECT_TRUE(read->nearest(probe)->site);
 }
 
 TEST(NoveltyModel, AClassifierKeepsItsNoveltyModelInItsFile) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_process.h"
+#include "hybridcat/learning/mlp_classifier.h"
 
 namespace {
 
@@ -333,6 +334,35 @@ TEST(PerceptionCli, TrainNamesThePhotographsWithoutTheirDirectory) {
   const std::string text((std::istreambuf_iterator<char>(model)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("plus 4 photographs of labels.csv weighted 3"), std::string::npos);
   EXPECT_EQ(text.find("somewhere"), std::string::npos);
+}
+
+TEST(PerceptionCli, TrainAdaptsTheShippedModelsToPhotographsInPlaceOfRetraining) {
+  const auto dir = scratch("adapt");
+  const std::string set = (dir / "set").string();
+  ASSERT_EQ(run("render -q -n 8 --width 320 --height 240 -o " + set).exit_code, 0);
+  const std::string labels = set + "/labels.csv";
+  const std::string models = (dir / "adapted").string();
+  const Output adapted = run("train --adapt --photos " + labels + " -o " + models);
+  ASSERT_EQ(adapted.exit_code, 0);
+  EXPECT_NE(adapted.out.find("adapted the shipped models to 8 photographs"), std::string::npos)
+      << adapted.out;
+  // The networks are the shipped ones; the color model names the photographs it was adapted to.
+  std::ifstream model(dir / "adapted" / "color_mlp.yml");
+  const std::string text((std::istreambuf_iterator<char>(model)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("adapted to 8 photographs of labels.csv"), std::string::npos);
+  auto adapted_model =
+      hybridcat::learning::MlpClassifier::load((dir / "adapted" / "color_mlp.yml").string());
+  ASSERT_TRUE(adapted_model.ok()) << adapted_model.error().message;
+  ASSERT_NE(adapted_model->novelty(), nullptr);
+  EXPECT_EQ(adapted_model->novelty()->siteExampleCount(), 16u);  // 8 pictures, 2 modes each
+  // Its own pictures are answered by their examples, with their labels.
+  const Output seen = run("classify --json --models " + models + " " + set + "/scene_00000.png");
+  ASSERT_EQ(seen.exit_code, 0);
+  const auto image = nlohmann::json::parse(seen.out)["images"][0];
+  EXPECT_EQ(image["by_example"], nlohmann::json::array({"color"})) << image.dump();
+  // --adapt needs photographs, --from only goes with --adapt.
+  EXPECT_EQ(run("train --adapt -o " + models).exit_code, 2);
+  EXPECT_EQ(run("train --from " + models + " -o " + models).exit_code, 2);
 }
 
 TEST(PerceptionCli, SortImagesVariantPerceivesWithTheModelsAskedFor) {

@@ -22,8 +22,36 @@ struct TrainOptions {
   eval::perception::PerceptionTrainingOptions training;
   std::string palette{render::toString(render::SceneOptions{}.palette)};
   std::string color_inputs{vision::toString(vision::ColorInputs::AB)};
+  bool adapt = false;
+  std::string base;  ///< models to adapt; empty: the shipped ones
   bool quiet = false;
 };
+
+// --adapt: the base models with the photographs added as site examples (P13), in seconds.
+int runAdaptation(const TrainOptions& o) {
+  auto base = o.base.empty() ? vision::Perception::withShippedModels()
+                             : vision::Perception::fromModelDirectory(o.base);
+  if (!base) return reportError(base.error());
+  const auto& channels = base->channels();
+  auto adapted = eval::perception::adaptPerceptionModels(
+      channels[0].classifier, channels[1].classifier, o.training.photos, o.training);
+  if (!adapted) return reportError(adapted.error());
+  if (auto error = createOutputDirectory(o.output)) return reportError(*error);
+  const std::filesystem::path directory(o.output);
+  if (auto saved = adapted->color.save((directory / vision::kColorModelFile).string()); !saved) {
+    return reportError(saved.error());
+  }
+  if (auto saved = adapted->shape.save((directory / vision::kShapeModelFile).string()); !saved) {
+    return reportError(saved.error());
+  }
+  std::cout << "adapted " << (o.base.empty() ? std::string("the shipped models") : o.base) << " to "
+            << adapted->photos << " photographs of " << o.photos << " (" << adapted->examples
+            << " color examples) in " << o.output << "\n";
+  for (const Error& left_out : adapted->photos_left_out) {
+    std::cerr << "hybridcat: warning: " << left_out.message << "\n";
+  }
+  return kExitOk;
+}
 
 int runTrainCommand(TrainOptions o) {
   auto palette = resolvePalette(o.palette);
@@ -41,6 +69,15 @@ int runTrainCommand(TrainOptions o) {
     o.training.photos = std::move(*rows);
     // The file's name only: where the set lies must not change the model files.
     o.training.photos_source = std::filesystem::path(o.photos).filename().string();
+  }
+  if (o.adapt) {
+    if (o.training.photos.empty()) {
+      return reportError({ErrorCode::InvalidArgument, "--adapt needs --photos"});
+    }
+    return runAdaptation(o);
+  }
+  if (!o.base.empty()) {
+    return reportError({ErrorCode::InvalidArgument, "--from names the models --adapt adapts"});
   }
   if (auto error = createOutputDirectory(o.output)) return reportError(*error);
   Progress progress("render and extract", !o.quiet);
@@ -114,6 +151,16 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
                       "labels file of photographs to train on next to the renders (header "
                       "file,color,shape as for perception-eval; a color or shape outside the "
                       "classes trains only the other network)");
+  command->add_flag("--adapt", o->adapt,
+                    "adapt models to the --photos in seconds instead of training: each "
+                    "photograph's color becomes an example of its label that objects near it "
+                    "are answered by (docs/perception.md, P13)");
+  command->add_option("--from", o->base, "with --adapt: the models to adapt (default: shipped)");
+  command
+      ->add_option("--site-scale", o->training.novelty.site_scale,
+                   "with --adapt: the fraction of its distance a photograph's example counts")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
   addPhotoWeightOption(*command, o->training.photo_weight);
   addSegmentationTuning(*command, o->training.segmentation);
   addPaletteOption(*command, o->palette);

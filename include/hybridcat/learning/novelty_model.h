@@ -21,6 +21,10 @@ struct NoveltyOptions {
   /// projected space: the model file stays small and a query fast without changing what is
   /// near (docs/perception.md, P12). 0 keeps every point.
   double thinning = 1.5;
+  /// A site example's distance counts this fraction of itself (addSiteExamples()): pictures of
+  /// the user's own objects in their own light speak for their neighbourhood more than renders
+  /// do. In (0, 1]; 1 weighs them as renders.
+  double site_scale = 0.5;
 
   std::optional<Error> validate() const;
 };
@@ -51,15 +55,33 @@ class NoveltyModel {
                                   const cv::Mat& projection,
                                   const NoveltyOptions& options);
 
-  /// The novelty of one input vector (inputCount() values): 0 on a training point, 1 at its
-  /// class's threshold. Wrong length or non-finite inputs are an InvalidInput error.
+  /// Adds examples of a site (a user's own objects in their light, docs/perception.md, P13) as
+  /// points of their classes, without thinning and without changing the thresholds: an input
+  /// nearest to one of them is as known as one near a training point, and answered with its
+  /// class. `inputs` N x inputCount() (CV_32F, finite), `labels` in [0, classes).
+  /// Their distances count `site_scale` of themselves (NoveltyOptions::site_scale); the scale
+  /// of the last call holds for every site example.
+  Status addSiteExamples(const cv::Mat& inputs, const std::vector<int>& labels, double site_scale);
+
+  /// What the model says of one input: its novelty (0 on a point, 1 at the threshold of the
+  /// nearest point's class), that point's class, and whether it is a site example.
+  struct Nearest {
+    double novelty = 0.0;
+    int label = 0;
+    bool site = false;
+  };
+  /// Wrong length or non-finite inputs are an InvalidInput error.
+  Result<Nearest> nearest(std::span<const float> inputs) const;
+  /// nearest()'s novelty alone.
   Result<double> novelty(std::span<const float> inputs) const;
 
   int inputCount() const { return projection_.cols; }
   std::size_t pointCount() const { return static_cast<std::size_t>(points_.rows); }
+  std::size_t siteExampleCount() const;
   /// Per class, the distance at which its novelty is 1.
   const std::vector<double>& thresholds() const { return thresholds_; }
   double quantile() const { return quantile_; }
+  double siteScale() const { return site_scale_; }
 
   /// Writes the model as node `node` of a cv::FileStorage, and reads one written so.
   void write(cv::FileStorage& storage, const std::string& node) const;
@@ -67,11 +89,13 @@ class NoveltyModel {
   static Result<NoveltyModel> read(const cv::FileNode& node);
 
  private:
-  cv::Mat projection_;              // P x D
-  cv::Mat points_;                  // K x P, the kept training points, projected
-  std::vector<int> classes_;        // K: each point's class
-  std::vector<double> thresholds_;  // per class
+  cv::Mat projection_;               // P x D
+  cv::Mat points_;                   // K x P, the kept training points, projected
+  std::vector<int> classes_;         // K: each point's class
+  std::vector<unsigned char> site_;  // K, or empty: 1 for a site example
+  std::vector<double> thresholds_;   // per class
   double quantile_ = 0.0;
+  double site_scale_ = 1.0;
 };
 
 }  // namespace hybridcat::learning

@@ -53,6 +53,10 @@ struct Percept {
   /// Per channel, whether the object is unknown to it: its novelty is above
   /// PerceptionOptions::unknown_above. The percentages still name the nearest classes.
   std::vector<bool> unknown;
+  /// Per channel, whether the answer is that of a site example (docs/perception.md, P13): the
+  /// object lies nearer to one of the user's own labeled pictures than to any training render,
+  /// and its percentages are that picture's class alone.
+  std::vector<bool> by_example;
   /// Per channel, whether the schema gives it the characteristic `unknown`
   /// (PerceptionOptions::unknown_as_value and a novelty model).
   std::vector<bool> unknown_value;

@@ -275,4 +275,44 @@ Result<PerceptionTrainingResult> trainPerceptionModels(const PerceptionTrainingO
   return *result;
 }
 
+Result<PerceptionAdaptation> adaptPerceptionModels(learning::MlpClassifier color,
+                                                   learning::MlpClassifier shape,
+                                                   const std::vector<io::LabelRow>& photos,
+                                                   const PerceptionTrainingOptions& options) {
+  if (auto error = options.validate()) return *error;
+  if (color.novelty() == nullptr) {
+    return Error{ErrorCode::InvalidInput,
+                 "the color model has no novelty model to adapt: retrain it with hybridcat "
+                 "train"};
+  }
+  PerceptionAdaptation adaptation;
+  auto examples = detail::photoExamples(photos, options, adaptation.photos_left_out);
+  if (!examples) return examples.error();
+  std::vector<detail::WeightedExample> once;
+  for (const detail::TrainingExample& example : *examples) {
+    if (example.color_label < 0 || example.color_novelty.empty()) continue;
+    once.push_back({&example, 1});
+    ++adaptation.photos;
+  }
+  const TrainingRows rows = collectRows(
+      once, color.novelty()->inputCount(),
+      [](const detail::TrainingExample& e) -> const auto& { return e.color_novelty; },
+      [](const detail::TrainingExample& e) { return e.color_label; });
+  learning::NoveltyModel novelty = *color.novelty();
+  if (auto added = novelty.addSiteExamples(rows.inputs, rows.labels, options.novelty.site_scale);
+      !added) {
+    return added.error();
+  }
+  adaptation.examples = static_cast<std::size_t>(rows.inputs.rows);
+  color.setNovelty(std::move(novelty));
+  std::string provenance = color.provenance();
+  provenance += std::string(provenance.empty() ? "" : "; ") + "adapted to " +
+                std::to_string(adaptation.photos) + " photographs";
+  if (!options.photos_source.empty()) provenance += " of " + options.photos_source;
+  color.setProvenance(std::move(provenance));
+  adaptation.color = std::move(color);
+  adaptation.shape = std::move(shape);
+  return adaptation;
+}
+
 }  // namespace hybridcat::eval::perception

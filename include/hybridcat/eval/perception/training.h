@@ -69,6 +69,27 @@ struct PerceptionTrainingResult {
 
 using TrainingProgress = std::function<void(std::size_t, std::size_t)>;
 
+/// Models adapted to a site's photographs (docs/perception.md, P13).
+struct PerceptionAdaptation {
+  learning::MlpClassifier color;
+  learning::MlpClassifier shape;
+  std::size_t photos = 0;    ///< photographs of one of the four colors that were added
+  std::size_t examples = 0;  ///< their vectors (one per segmentation mode that found the object)
+  /// Photographs in which no object was found, so left out, with the reason.
+  std::vector<Error> photos_left_out;
+};
+
+/// Adapts models to a site in seconds, without retraining a network: every photograph of one
+/// of the four colors adds its color vectors (both segmentation modes of `options`) to the
+/// color model's novelty model as site examples, so that an object nearer to one of them than
+/// to any training render is answered with its label and is known. Photographs of another
+/// color or of none are skipped; an unreadable one is an error naming it. The color model must
+/// have a novelty model (one `hybridcat train` of this version wrote); the shape model is kept.
+Result<PerceptionAdaptation> adaptPerceptionModels(learning::MlpClassifier color,
+                                                   learning::MlpClassifier shape,
+                                                   const std::vector<io::LabelRow>& photos,
+                                                   const PerceptionTrainingOptions& options);
+
 /// Renders the training scenes, extracts the paper's features from them and from the
 /// photographs, and trains both MLPs (RPROP; 10 hidden nodes for color, 2 for shape). Same
 /// options, same models, bit for bit. An unreadable photograph is an error naming it.
