@@ -68,6 +68,10 @@ Result<NoveltyModel> NoveltyModel::fit(const cv::Mat& inputs,
     return Error{ErrorCode::InvalidArgument,
                  "novelty: the inputs, labels and projection do not fit together"};
   }
+  if (projection.rows > kMaxDims) {
+    return Error{ErrorCode::InvalidArgument,
+                 "novelty: the projection has more than " + std::to_string(kMaxDims) + " rows"};
+  }
   const int dims = projection.rows;
   std::vector<int> per_class(static_cast<std::size_t>(classes), 0);
   for (int label : labels) {
@@ -93,7 +97,6 @@ Result<NoveltyModel> NoveltyModel::fit(const cv::Mat& inputs,
   // than `thinning`.
   const double thinning2 = options.thinning * options.thinning;
   std::vector<int> kept;
-  std::vector<int> kept_of_row(static_cast<std::size_t>(inputs.rows), -1);
   cv::Mat points(0, dims, CV_32F);
   for (int r = 0; r < inputs.rows; ++r) {
     const double* row = projected.ptr<double>(r);
@@ -104,7 +107,6 @@ Result<NoveltyModel> NoveltyModel::fit(const cv::Mat& inputs,
                 squaredDistance(row, points.ptr<float>(static_cast<int>(k)), dims) < thinning2;
     }
     if (covered && options.thinning > 0.0) continue;
-    kept_of_row[static_cast<std::size_t>(r)] = static_cast<int>(kept.size());
     kept.push_back(r);
     cv::Mat point(1, dims, CV_32F);
     for (int d = 0; d < dims; ++d) point.at<float>(d) = static_cast<float>(row[d]);

@@ -69,6 +69,10 @@ Result<Perception> Perception::create(std::vector<FeatureChannel> channels,
     if (const learning::NoveltyModel* novelty = channel.classifier.novelty()) {
       const int gives = channel.novelty_extractor ? channel.novelty_extractor->inputCount()
                                                   : channel.extractor->inputCount();
+      if (novelty->thresholds().size() != channel.classifier.labels().size()) {
+        return Error{ErrorCode::InvalidArgument,
+                     name + ": the novelty model's classes are not the classifier's labels"};
+      }
       if (gives != novelty->inputCount()) {
         return Error{ErrorCode::InvalidArgument,
                      name + ": the novelty model takes " + std::to_string(novelty->inputCount()) +

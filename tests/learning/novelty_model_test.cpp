@@ -127,6 +127,7 @@ TEST(NoveltyModel, BadInputIsRefused) {
   EXPECT_FALSE(NoveltyModel::fit(c.inputs, c.labels, {}, 1, identity2(), {}).ok());  // label 1
   EXPECT_FALSE(NoveltyModel::fit(c.inputs, {1, 0}, {}, 2, identity2(), {}).ok());
   EXPECT_FALSE(NoveltyModel::fit(c.inputs, c.labels, {}, 2, cv::Mat::eye(3, 3, CV_32F), {}).ok());
+  EXPECT_FALSE(NoveltyModel::fit(c.inputs, c.labels, {}, 2, cv::Mat::ones(17, 2, CV_32F), {}).ok());
   NoveltyOptions bad;
   bad.quantile = 0.0;
   EXPECT_FALSE(NoveltyModel::fit(c.inputs, c.labels, {}, 2, identity2(), bad).ok());

@@ -360,6 +360,13 @@ TEST(PerceptionCli, TrainAdaptsTheShippedModelsToPhotographsInPlaceOfRetraining)
   ASSERT_EQ(seen.exit_code, 0);
   const auto image = nlohmann::json::parse(seen.out)["images"][0];
   EXPECT_EQ(image["by_example"], nlohmann::json::array({"color"})) << image.dump();
+  // Photographs of none of the four colors adapt nothing: refused, no model written.
+  std::ofstream(dir / "others.csv") << "file,color,shape\n"
+                                    << set << "/scene_00000.png,other,circular\n";
+  const Output none = run("train --adapt --photos " + (dir / "others.csv").string() + " -o " +
+                          (dir / "none").string());
+  EXPECT_EQ(none.exit_code, 3);
+  EXPECT_FALSE(std::filesystem::exists(dir / "none" / "color_mlp.yml"));
   // --adapt needs photographs, --from only goes with --adapt.
   EXPECT_EQ(run("train --adapt -o " + models).exit_code, 2);
   EXPECT_EQ(run("train --from " + models + " -o " + models).exit_code, 2);

@@ -294,6 +294,10 @@ Result<PerceptionAdaptation> adaptPerceptionModels(learning::MlpClassifier color
     once.push_back({&example, 1});
     ++adaptation.photos;
   }
+  if (adaptation.photos == 0) {
+    return Error{ErrorCode::InvalidInput,
+                 "none of the photographs shows an object of one of the four colors"};
+  }
   const TrainingRows rows = collectRows(
       once, color.novelty()->inputCount(),
       [](const detail::TrainingExample& e) -> const auto& { return e.color_novelty; },
