@@ -166,16 +166,26 @@ if(HYBRIDCAT_DOT)
 endif()
 
 # The shipped MLP models (models/*.yml, written by `hybridcat train`) are compiled into the
-# library, so perception works without locating data files at run time.
+# library, so perception works without locating data files at run time. Each is split into raw
+# string literals of at most 60,000 characters: compilers need not take a longer literal (clang
+# warns), and the color model with its novelty model is about 120,000.
 set(_hybridcat_models color_mlp shape_mlp)
 foreach(_model IN LISTS _hybridcat_models)
   set(_path ${PROJECT_SOURCE_DIR}/models/${_model}.yml)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_path})
+  set(_text "")
   if(EXISTS ${_path})
-    file(READ ${_path} HYBRIDCAT_MODEL_${_model})
-  else()
-    set(HYBRIDCAT_MODEL_${_model} "")
+    file(READ ${_path} _text)
   endif()
+  string(LENGTH "${_text}" _length)
+  set(_chunks "")
+  set(_at 0)
+  while(_at LESS _length)
+    string(SUBSTRING "${_text}" ${_at} 60000 _chunk)
+    string(APPEND _chunks "      R\"hybridcat_model(${_chunk})hybridcat_model\",\n")
+    math(EXPR _at "${_at} + 60000")
+  endwhile()
+  set(HYBRIDCAT_MODEL_${_model} "${_chunks}")
 endforeach()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/shipped_models.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/shipped_models.cpp @ONLY)
