@@ -47,6 +47,7 @@ hybridcat_add_module(imaging INTERFACE DEPENDS core PUBLIC_LIBS opencv_core open
 # Synthetic photographs of the sorting scenario's objects and the colour classes' names.
 hybridcat_add_module(render DEPENDS imaging
   SOURCES render/color_classes.cpp render/color_names.cpp render/dataset.cpp render/scene.cpp
+          render/table_scene.cpp
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_imgcodecs)
 
 # Perception: segmentation, the paper's colour and shape features, the shipped networks.
@@ -58,6 +59,7 @@ hybridcat_add_module(vision DEPENDS imaging learning
     vision/image_input.cpp
     vision/percept_json.cpp
     vision/perception.cpp
+    vision/scene_segmentation.cpp
     vision/segmentation.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/shipped_models.cpp
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
@@ -86,6 +88,7 @@ hybridcat_add_module(eval DEPENDS io render vision
     eval/perception/evaluation.cpp
     eval/perception/evaluation_json.cpp
     eval/perception/open_set.cpp
+    eval/perception/scene_evaluation.cpp
     eval/perception/feature_neighbours.cpp
     eval/perception/training.cpp
     eval/sorting/experiment.cpp

@@ -103,13 +103,16 @@ Status writeRenderedLabelsCsv(std::ostream& out,
                               bool with_masks,
                               const Provenance& provenance,
                               const std::string& name) {
+  const bool with_placement =
+      std::any_of(rows.begin(), rows.end(), [](const auto& row) { return !row.placement.empty(); });
   out << provenanceComment(provenance) << '\n'
       << "file,color,shape,object,color_range,background,elongated" << (with_masks ? ",mask" : "")
-      << '\n';
+      << (with_placement ? ",placement" : "") << '\n';
   for (const RenderedLabelRow& row : rows) {
     out << row.label.file << ',' << row.label.color << ',' << row.label.shape << ',' << row.object
         << ',' << row.color_range << ',' << row.background << ',' << (row.elongated ? 1 : 0);
     if (with_masks) out << ',' << row.label.mask;
+    if (with_placement) out << ',' << row.placement;
     out << '\n';
   }
   if (!out.flush()) return Error{ErrorCode::IoError, name + ": cannot write"};

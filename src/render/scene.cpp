@@ -121,18 +121,26 @@ cv::Mat drawBackground(const SceneSpec& spec, cv::RNG& noise_rng) {
   return background;
 }
 
+// The outline in image pixels: unitOutline() scaled, rotated and moved to the object's place.
+std::vector<cv::Point2d> placedOutline(const SceneSpec& spec, Rng& shape_rng) {
+  const double c = std::cos(spec.angle);
+  const double s = std::sin(spec.angle);
+  std::vector<cv::Point2d> outline = unitOutline(spec, shape_rng);
+  for (cv::Point2d& p : outline) {
+    p = {spec.center.x + spec.radius * (c * p.x - s * p.y),
+         spec.center.y + spec.radius * (s * p.x + c * p.y)};
+  }
+  return outline;
+}
+
 // The object's shaded color and its antialiased coverage in [0, 1].
 void drawObject(
     const SceneSpec& spec, Rng& shape_rng, cv::RNG& noise_rng, cv::Mat& color, cv::Mat& coverage) {
   const cv::Size size(spec.width, spec.height);
   std::vector<cv::Point> polygon;
-  const double c = std::cos(spec.angle);
-  const double s = std::sin(spec.angle);
   constexpr int kShift = 4;  // sub-pixel vertex precision for fillPoly
-  for (const cv::Point2d& p : unitOutline(spec, shape_rng)) {
-    const double x = spec.center.x + spec.radius * (c * p.x - s * p.y);
-    const double y = spec.center.y + spec.radius * (s * p.x + c * p.y);
-    polygon.emplace_back(cvRound(x * (1 << kShift)), cvRound(y * (1 << kShift)));
+  for (const cv::Point2d& p : placedOutline(spec, shape_rng)) {
+    polygon.emplace_back(cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift)));
   }
   cv::Mat coverage8 = cv::Mat::zeros(size, CV_8U);
   cv::fillPoly(coverage8, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255),
@@ -315,70 +323,117 @@ SceneSpec randomScene(ObjectKind kind, ColorClass color, const SceneOptions& opt
   return spec;
 }
 
-RenderedScene renderScene(const SceneSpec& spec) {
-  cv::RNG noise_rng(spec.texture_seed);
+std::vector<cv::Point2d> objectOutline(const SceneSpec& spec) {
   Rng shape_rng(spec.texture_seed);
+  return placedOutline(spec, shape_rng);
+}
+
+RenderedObjects renderObjects(const SceneSpec& table, const std::vector<SceneSpec>& objects) {
+  // One random stream for the table and, in drawing order, every object: a single object
+  // whose seed is the table's draws exactly what renderScene() always drew.
+  cv::RNG noise_rng(table.texture_seed);
   const double gradient = noise_rng.uniform(0.0, 0.35);
-  cv::Mat background = drawBackground(spec, noise_rng);
+  cv::Mat background = drawBackground(table, noise_rng);
+  const cv::Size size(table.width, table.height);
 
-  cv::Mat object_color;
-  cv::Mat coverage;
-  drawObject(spec, shape_rng, noise_rng, object_color, coverage);
+  std::vector<cv::Mat> colors(objects.size());
+  std::vector<cv::Mat> coverages(objects.size());
+  cv::Mat darkening(size, CV_32F, cv::Scalar(1.0));
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const SceneSpec& spec = objects[i];
+    Rng shape_rng(spec.texture_seed);
+    drawObject(spec, shape_rng, noise_rng, colors[i], coverages[i]);
 
-  // The cast shadow: the silhouette moved away from the light, softened, darkening the table.
-  const double offset = spec.radius * noise_rng.uniform(0.08, 0.25);
-  const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, -offset * std::cos(spec.light_angle), 0, 1,
-                         -offset * std::sin(spec.light_angle));
-  cv::Mat shadow;
-  cv::warpAffine(coverage, shadow, shift, coverage.size());
-  // A soft shadow has no fine detail: blurred at a quarter of the size, then enlarged.
-  const double softness = std::max(1.0, spec.radius * 0.15);
-  cv::Mat small_shadow;
-  cv::resize(shadow, small_shadow, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
-  cv::GaussianBlur(small_shadow, small_shadow, cv::Size(), std::max(0.5, softness / 4));
-  cv::resize(small_shadow, shadow, coverage.size(), 0, 0, cv::INTER_LINEAR);
-  cv::Mat darkening = 1.0 - spec.shadow * shadow;
+    // The cast shadow: the silhouette moved away from the light, softened, darkening the
+    // table.
+    const double offset = spec.radius * noise_rng.uniform(0.08, 0.25);
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, -offset * std::cos(spec.light_angle), 0,
+                           1, -offset * std::sin(spec.light_angle));
+    cv::Mat shadow;
+    cv::warpAffine(coverages[i], shadow, shift, size);
+    // A soft shadow has no fine detail: blurred at a quarter of the size, then enlarged.
+    const double softness = std::max(1.0, spec.radius * 0.15);
+    cv::Mat small_shadow;
+    cv::resize(shadow, small_shadow, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+    cv::GaussianBlur(small_shadow, small_shadow, cv::Size(), std::max(0.5, softness / 4));
+    cv::resize(small_shadow, shadow, size, 0, 0, cv::INTER_LINEAR);
+    if (i == 0) {
+      darkening = 1.0 - spec.shadow * shadow;
+    } else {
+      darkening = darkening.mul(1.0 - spec.shadow * shadow);
+    }
+  }
 
-  cv::Mat light = lightField(spec, gradient);
+  cv::Mat light = lightField(table, gradient);
   // Auto exposure: a camera does not let the brightest part of the table burn out to white.
   double brightest = 0;
   for (int ch = 0; ch < 3; ++ch) {
-    brightest = std::max(brightest, static_cast<double>(spec.background_bgr[ch] * spec.cast[ch]));
+    brightest = std::max(brightest, static_cast<double>(table.background_bgr[ch] * table.cast[ch]));
   }
   double light_max = 0;
   cv::minMaxLoc(light, nullptr, &light_max);
   const double exposure = 0.97 / (brightest * light_max * 1.1);
   if (exposure < 1.0) light *= exposure;
-  cv::Mat image(background.size(), CV_32FC3);
-  for (int y = 0; y < image.rows; ++y) {
+  // The table darkened by the shadows, then every object over what lies beneath it.
+  cv::Mat surface(size, CV_32FC3);
+  for (int y = 0; y < surface.rows; ++y) {
     const auto* bg = background.ptr<cv::Vec3f>(y);
-    const auto* obj = object_color.ptr<cv::Vec3f>(y);
-    const auto* alpha = coverage.ptr<float>(y);
     const auto* dark = darkening.ptr<float>(y);
-    const auto* lit = light.ptr<float>(y);
-    auto* out = image.ptr<cv::Vec3f>(y);
-    for (int x = 0; x < image.cols; ++x) {
-      for (int ch = 0; ch < 3; ++ch) {
-        const float surface = bg[x][ch] * dark[x] * (1.0f - alpha[x]) + obj[x][ch] * alpha[x];
-        out[x][ch] = surface * lit[x] * spec.cast[ch];
+    auto* out = surface.ptr<cv::Vec3f>(y);
+    for (int x = 0; x < surface.cols; ++x) {
+      for (int ch = 0; ch < 3; ++ch) out[x][ch] = bg[x][ch] * dark[x];
+    }
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    for (int y = 0; y < surface.rows; ++y) {
+      const auto* obj = colors[i].ptr<cv::Vec3f>(y);
+      const auto* alpha = coverages[i].ptr<float>(y);
+      auto* out = surface.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < surface.cols; ++x) {
+        if (alpha[x] == 0.0f) continue;
+        for (int ch = 0; ch < 3; ++ch) {
+          out[x][ch] = out[x][ch] * (1.0f - alpha[x]) + obj[x][ch] * alpha[x];
+        }
       }
     }
   }
-  if (spec.blur_sigma > 0) cv::GaussianBlur(image, image, cv::Size(), spec.blur_sigma);
-  if (spec.noise_sigma > 0) {
+  cv::Mat image(size, CV_32FC3);
+  for (int y = 0; y < image.rows; ++y) {
+    const auto* in = surface.ptr<cv::Vec3f>(y);
+    const auto* lit = light.ptr<float>(y);
+    auto* out = image.ptr<cv::Vec3f>(y);
+    for (int x = 0; x < image.cols; ++x) {
+      for (int ch = 0; ch < 3; ++ch) out[x][ch] = in[x][ch] * lit[x] * table.cast[ch];
+    }
+  }
+  if (table.blur_sigma > 0) cv::GaussianBlur(image, image, cv::Size(), table.blur_sigma);
+  if (table.noise_sigma > 0) {
     cv::Mat noise(image.size(), CV_32FC3);
-    noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, spec.noise_sigma);
+    noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, table.noise_sigma);
     image += noise;
   }
-  RenderedScene scene;
-  image.convertTo(scene.image, CV_8UC3, 255.0);  // saturates to [0, 255]
-  if (spec.jpeg_quality > 0) {
+  RenderedObjects rendered;
+  image.convertTo(rendered.image, CV_8UC3, 255.0);  // saturates to [0, 255]
+  if (table.jpeg_quality > 0) {
     std::vector<uchar> jpeg;
-    cv::imencode(".jpg", scene.image, jpeg, {cv::IMWRITE_JPEG_QUALITY, spec.jpeg_quality});
-    scene.image = cv::imdecode(jpeg, cv::IMREAD_COLOR);
+    cv::imencode(".jpg", rendered.image, jpeg, {cv::IMWRITE_JPEG_QUALITY, table.jpeg_quality});
+    rendered.image = cv::imdecode(jpeg, cv::IMREAD_COLOR);
   }
-  cv::compare(coverage, 0.5, scene.mask, cv::CMP_GT);
-  return scene;
+  // What is visible of each object: its own coverage less that of every object above it.
+  cv::Mat above = cv::Mat::zeros(size, CV_8U);
+  rendered.masks.resize(objects.size());
+  for (std::size_t i = objects.size(); i-- > 0;) {
+    cv::Mat own;
+    cv::compare(coverages[i], 0.5, own, cv::CMP_GT);
+    rendered.masks[i] = own & ~above;
+    above |= own;
+  }
+  return rendered;
+}
+
+RenderedScene renderScene(const SceneSpec& spec) {
+  RenderedObjects rendered = renderObjects(spec, {spec});
+  return {std::move(rendered.image), std::move(rendered.masks.front())};
 }
 
 }  // namespace hybridcat::render

@@ -1,6 +1,8 @@
 #include "hybridcat/vision/debug_figures.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -49,6 +51,39 @@ DebugFigures drawDebugFigures(const cv::Mat& original, const Segmentation& segme
              cvRound(static_cast<double>(radius) * to_original), cv::Scalar(255, 128, 0),
              thickness);
   return figures;
+}
+
+cv::Mat drawSceneFigure(const cv::Mat& original,
+                        const std::vector<Segmentation>& objects,
+                        const std::vector<std::string>& captions) {
+  // Bright colors that stay apart from each other on most tables, repeated past eight.
+  static const cv::Scalar kColors[] = {{255, 255, 255}, {0, 220, 255}, {255, 160, 0},
+                                       {200, 0, 255},   {0, 255, 120}, {255, 0, 160},
+                                       {0, 140, 255},   {255, 255, 0}};
+  cv::Mat figure = original.clone();
+  const int thickness = std::max(1, original.cols / 320);
+  const double font_scale = std::max(0.4, original.cols / 1000.0);
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const Segmentation& object = objects[i];
+    const cv::Scalar& color = kColors[i % std::size(kColors)];
+    const std::vector<cv::Point> contour = toOriginal(object.contour, object.scale);
+    cv::polylines(figure, std::vector<std::vector<cv::Point>>{contour}, true, color, thickness);
+    std::string label = std::to_string(i + 1);
+    if (i < captions.size() && !captions[i].empty()) label += " " + captions[i];
+    const cv::Rect box = cv::boundingRect(contour);
+    int baseline = 0;
+    const cv::Size text =
+        cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font_scale, thickness, &baseline);
+    // Above the box where there is room, inside its top otherwise; a dark band keeps the text
+    // readable on any table.
+    const int y = box.y - 4 >= text.height ? box.y - 4 : box.y + text.height + 4;
+    const int x = std::clamp(box.x, 0, std::max(0, figure.cols - text.width));
+    cv::rectangle(figure, {x - 1, y - text.height - 2}, {x + text.width + 1, y + baseline},
+                  cv::Scalar(0, 0, 0), cv::FILLED);
+    cv::putText(figure, label, {x, y}, cv::FONT_HERSHEY_SIMPLEX, font_scale, color, thickness,
+                cv::LINE_AA);
+  }
+  return figure;
 }
 
 Result<std::vector<std::string>> writeDebugFigures(const std::string& directory,

@@ -44,6 +44,7 @@ nlohmann::json perceptToJson(const Percept& percept, const Schema& schema) {
   entry["box"] = {std::lround(s.box.x * k), std::lround(s.box.y * k), std::lround(s.box.width * k),
                   std::lround(s.box.height * k)};
   entry["competing"] = s.competing;
+  entry["solidity"] = std::round(s.solidity * 1e3) / 1e3;
   return entry;
 }
 

@@ -142,16 +142,47 @@ Result<Perception> Perception::fromModelDirectory(const std::string& directory,
 Result<Percept> Perception::perceive(const cv::Mat& image, std::string_view name) const {
   auto checked = checkedColorImage(image, name);
   if (!checked) return checked.error();
-  Percept percept;
+  Segmentation segmentation;
   try {
-    auto segmentation = segmentObject(*checked, options_.segmentation, name);
-    if (!segmentation) return segmentation.error();
-    percept.segmentation = std::move(*segmentation);
+    auto found = segmentObject(*checked, options_.segmentation, name);
+    if (!found) return found.error();
+    segmentation = std::move(*found);
   } catch (const cv::Exception& e) {
     std::string message(name);
     message += ": segmentation failed: " + e.err;
     return Error{ErrorCode::InvalidInput, message};
   }
+  return describe(std::move(segmentation), name);
+}
+
+Result<std::vector<Percept>> Perception::perceiveAll(const cv::Mat& image,
+                                                     std::string_view name) const {
+  auto checked = checkedColorImage(image, name);
+  if (!checked) return checked.error();
+  std::vector<Segmentation> segmentations;
+  try {
+    auto found = segmentObjects(*checked, options_.segmentation, name);
+    if (!found) return found.error();
+    segmentations = std::move(*found);
+  } catch (const cv::Exception& e) {
+    std::string message(name);
+    message += ": segmentation failed: " + e.err;
+    return Error{ErrorCode::InvalidInput, message};
+  }
+  std::vector<Percept> percepts;
+  percepts.reserve(segmentations.size());
+  for (std::size_t i = 0; i < segmentations.size(); ++i) {
+    const std::string object_name = std::string(name) + " object " + std::to_string(i + 1);
+    auto percept = describe(std::move(segmentations[i]), object_name);
+    if (!percept) return percept.error();
+    percepts.push_back(std::move(*percept));
+  }
+  return percepts;
+}
+
+Result<Percept> Perception::describe(Segmentation segmentation, std::string_view name) const {
+  Percept percept;
+  percept.segmentation = std::move(segmentation);
   // One channel: extract, then classify. Channels share nothing but the read-only segmentation.
   auto run = [&](const FeatureChannel& channel) -> Result<ChannelAnswer> {
     try {

@@ -7,6 +7,7 @@
 
 #include "background_model.h"
 #include "hybridcat/imaging/lab_tables.h"
+#include "segmentation_steps.h"
 
 namespace hybridcat::vision {
 namespace {
@@ -25,8 +26,11 @@ int closingDiameter(const SegmentationOptions& options) {
   return std::max(3, (workingSize(options) / 32) | 1);
 }
 
-// The region of `mask` with all its holes filled: everything not reachable from the image
-// border through background pixels. Highlights inside an object often match the background.
+}  // namespace
+
+namespace detail {
+
+// Highlights inside an object often match the background, hence the filling.
 cv::Mat filledRegion(const cv::Mat& mask) {
   cv::Mat padded;
   cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
@@ -35,7 +39,6 @@ cv::Mat filledRegion(const cv::Mat& mask) {
   return ~outside;
 }
 
-// Pixels on the image's outermost rows and columns that belong to `component`.
 double borderShare(const cv::Mat& labels, int component) {
   long on = 0;
   const long total = 2L * (labels.rows + labels.cols);
@@ -49,6 +52,10 @@ double borderShare(const cv::Mat& labels, int component) {
   }
   return static_cast<double>(on) / static_cast<double>(total);
 }
+
+}  // namespace detail
+
+namespace {
 
 struct Candidates {
   cv::Mat mask;       // the chosen region, holes filled
@@ -70,7 +77,7 @@ Candidates largestRegion(const cv::Mat& foreground, const SegmentationOptions& o
     if (area < min_area) continue;
     // A region running along most of the border is the background model failing (a table
     // edge, a second surface), not an object lying on it.
-    if (borderShare(labels, c) > 0.35) continue;
+    if (detail::borderShare(labels, c) > 0.35) continue;
     areas.push_back(area);
     if (area > best_area) {
       best_area = area;
@@ -84,17 +91,22 @@ Candidates largestRegion(const cv::Mat& foreground, const SegmentationOptions& o
     if (area >= options.competing_fraction * best_area) ++result.competing;
   }
   --result.competing;  // the chosen region itself
-  result.mask = filledRegion(labels == best);
+  result.mask = detail::filledRegion(labels == best);
   return result;
 }
 
-// GrabCut on a padded box around the first mask: definite object where the mask survives an
-// erosion, probable object and probable background near its edge, definite background beyond.
+}  // namespace
+
+namespace detail {
+
 // Its cost grows with the box, so a box longer than kGrabCutSide is reduced first and the
 // answer enlarged back; the edge it finds is smooth at that scale.
 constexpr int kGrabCutSide = 96;
 
-cv::Mat grabCutRefined(const cv::Mat& image, const cv::Mat& mask, int iterations) {
+cv::Mat grabCutRefined(const cv::Mat& image,
+                       const cv::Mat& mask,
+                       int iterations,
+                       const cv::Mat& others) {
   const cv::Rect box = cv::boundingRect(mask);
   const int pad = std::max(4, static_cast<int>(0.15 * std::max(box.width, box.height)));
   const cv::Rect roi =
@@ -104,13 +116,19 @@ cv::Mat grabCutRefined(const cv::Mat& image, const cv::Mat& mask, int iterations
       std::min(1.0, static_cast<double>(kGrabCutSide) / std::max(roi.width, roi.height));
   cv::Mat sub_image;
   cv::Mat sub_mask;
+  cv::Mat sub_others;
   if (reduce < 1.0) {
     cv::resize(image(roi), sub_image, cv::Size(), reduce, reduce, cv::INTER_AREA);
     cv::resize(mask(roi), sub_mask, sub_image.size(), 0, 0, cv::INTER_AREA);
     sub_mask = sub_mask > 127;
+    if (!others.empty()) {
+      cv::resize(others(roi), sub_others, sub_image.size(), 0, 0, cv::INTER_AREA);
+      sub_others = sub_others > 127;
+    }
   } else {
     sub_image = image(roi).clone();
     sub_mask = mask(roi).clone();
+    if (!others.empty()) sub_others = others(roi);
   }
   const cv::Rect small_box = cv::boundingRect(sub_mask);
   const int edge =
@@ -126,6 +144,7 @@ cv::Mat grabCutRefined(const cv::Mat& image, const cv::Mat& mask, int iterations
   labels.setTo(cv::GC_PR_BGD, outer);
   labels.setTo(cv::GC_PR_FGD, sub_mask);
   labels.setTo(cv::GC_FGD, inner);
+  if (!sub_others.empty()) labels.setTo(cv::GC_BGD, sub_others & ~inner);
   cv::Mat background_model;
   cv::Mat foreground_model;
   // GrabCut seeds its colour models with k-means on the thread's cv::theRNG(), whose state
@@ -144,7 +163,7 @@ cv::Mat grabCutRefined(const cv::Mat& image, const cv::Mat& mask, int iterations
   return refined;
 }
 
-}  // namespace
+}  // namespace detail
 
 namespace {
 constexpr EnumNames<SegmentationMode, 2> kSegmentationModeNames{
@@ -183,22 +202,22 @@ std::optional<Error> SegmentationOptions::validate() const {
   if (!(competing_fraction > 0 && competing_fraction <= 1)) {
     return Error{ErrorCode::InvalidArgument, "competing_fraction must be in (0, 1]"};
   }
+  if (!(split_ratio > 0 && split_ratio < 1)) {
+    return Error{ErrorCode::InvalidArgument, "split_ratio must be in (0, 1)"};
+  }
+  if (!(color_split >= 0 && color_split < 1)) {
+    return Error{ErrorCode::InvalidArgument, "color_split must be in [0, 1) (0: off)"};
+  }
   if (grabcut_iterations < 1) {
     return Error{ErrorCode::InvalidArgument, "grabcut_iterations must be >= 1"};
   }
   return std::nullopt;
 }
 
-Result<Segmentation> segmentObject(const cv::Mat& image,
-                                   const SegmentationOptions& options,
-                                   std::string_view name) {
-  if (auto error = options.validate()) return *error;
-  std::string where(name);
-  where += ": ";
-  if (image.empty() || image.type() != CV_8UC3) {
-    return Error{ErrorCode::InvalidInput, where + "segmentation needs an 8-bit BGR image"};
-  }
-  Segmentation result;
+namespace detail {
+
+Foreground foregroundOf(const cv::Mat& image, const SegmentationOptions& options) {
+  Foreground result;
   const int longer = std::max(image.cols, image.rows);
   const int target = workingSize(options);
   if (longer > target) {
@@ -214,16 +233,41 @@ Result<Segmentation> segmentObject(const cv::Mat& image,
   lab8.convertTo(lab, CV_32F);
   cv::Mat bgr;
   result.image.convertTo(bgr, CV_32F);
-  const cv::Mat distance =
-      detail::backgroundDistance(lab, bgr,
-                                 {options.border_fraction, options.darkening_weight,
-                                  options.shadow_tolerance, options.shadow_texture});
-  cv::Mat foreground = distance > options.threshold;
+  const cv::Mat distance = backgroundDistance(lab, bgr,
+                                              {options.border_fraction, options.darkening_weight,
+                                               options.shadow_tolerance, options.shadow_texture});
+  result.mask = distance > options.threshold;
   const cv::Mat small = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3));
   const int closing = closingDiameter(options);
   const cv::Mat medium = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(closing, closing));
-  cv::morphologyEx(foreground, foreground, cv::MORPH_OPEN, small);
-  cv::morphologyEx(foreground, foreground, cv::MORPH_CLOSE, medium);
+  cv::morphologyEx(result.mask, result.mask, cv::MORPH_OPEN, small);
+  cv::morphologyEx(result.mask, result.mask, cv::MORPH_CLOSE, medium);
+  return result;
+}
+
+double solidity(const std::vector<cv::Point>& contour) {
+  std::vector<cv::Point> hull;
+  cv::convexHull(contour, hull);
+  const double hull_area = cv::contourArea(hull);
+  return hull_area > 0 ? std::min(1.0, cv::contourArea(contour) / hull_area) : 1.0;
+}
+
+}  // namespace detail
+
+Result<Segmentation> segmentObject(const cv::Mat& image,
+                                   const SegmentationOptions& options,
+                                   std::string_view name) {
+  if (auto error = options.validate()) return *error;
+  std::string where(name);
+  where += ": ";
+  if (image.empty() || image.type() != CV_8UC3) {
+    return Error{ErrorCode::InvalidInput, where + "segmentation needs an 8-bit BGR image"};
+  }
+  detail::Foreground found_foreground = detail::foregroundOf(image, options);
+  Segmentation result;
+  result.image = found_foreground.image;
+  result.scale = found_foreground.scale;
+  const cv::Mat& foreground = found_foreground.mask;
 
   Candidates found = largestRegion(foreground, options);
   if (found.mask.empty()) {
@@ -234,7 +278,8 @@ Result<Segmentation> segmentObject(const cv::Mat& image,
   result.competing = found.competing;
 
   if (options.mode == SegmentationMode::Accurate) {
-    cv::Mat refined = grabCutRefined(result.image, result.mask, options.grabcut_iterations);
+    cv::Mat refined =
+        detail::grabCutRefined(result.image, result.mask, options.grabcut_iterations, {});
     if (!refined.empty()) {
       Candidates kept = largestRegion(refined, options);
       // GrabCut occasionally swallows a shadow or loses a pale object; a refinement that
@@ -260,6 +305,7 @@ Result<Segmentation> segmentObject(const cv::Mat& image,
       [](const auto& a, const auto& b) { return cv::contourArea(a) < cv::contourArea(b); });
   result.contour = std::move(*largest);
   result.box = cv::boundingRect(result.contour);
+  result.solidity = detail::solidity(result.contour);
   return result;
 }
 

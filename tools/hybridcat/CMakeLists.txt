@@ -10,6 +10,7 @@ add_executable(hybridcat_cli
   cmd_train.cpp
   cmd_classify.cpp
   cmd_perception_eval.cpp
+  cmd_scene_eval.cpp
   perception_flags.cpp
   percept_output.cpp
   cmd_replay.cpp

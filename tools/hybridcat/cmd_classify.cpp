@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "cli_support.h"
 #include "commands.h"
@@ -26,7 +27,54 @@ struct ClassifyOptions {
   bool json = false;
   std::string debug;
   int camera = -1;
+  bool all_objects = false;
 };
+
+// Every object of one picture (--all-objects): a block per object, left to right, and with
+// --debug the picture with the objects numbered in that order.
+void classifyAll(const ClassifyOptions& o,
+                 const vision::Perception& perception,
+                 const std::string& name,
+                 const cv::Mat& image,
+                 nlohmann::json& results,
+                 int& exit_code) {
+  auto percepts = perception.perceiveAll(image, name);
+  if (!percepts) {
+    exit_code = reportError(percepts.error());
+    results.push_back({{"file", name}, {"error", percepts.error().message}});
+    return;
+  }
+  std::string figure;
+  if (!o.debug.empty()) {
+    std::vector<vision::Segmentation> objects;
+    std::vector<std::string> captions;
+    for (const vision::Percept& percept : *percepts) {
+      objects.push_back(percept.segmentation);
+      captions.push_back(perceptCaption(perception, percept));
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(o.debug, ec);
+    figure = (std::filesystem::path(o.debug) /
+              (std::filesystem::path(name).stem().string() + "_objects.png"))
+                 .string();
+    if (ec || !cv::imwrite(figure, vision::drawSceneFigure(image, objects, captions))) {
+      exit_code = reportError({ErrorCode::IoError, figure + ": cannot write"});
+      figure.clear();
+    }
+  }
+  for (std::size_t k = 0; k < percepts->size(); ++k) {
+    const std::string label =
+        name + " object " + std::to_string(k + 1) + " of " + std::to_string(percepts->size());
+    if (!o.json) printPercept(std::cout, label, (*percepts)[k], perception.schema());
+    nlohmann::json entry = vision::perceptToJson((*percepts)[k], perception.schema());
+    entry["file"] = name;
+    entry["object"] = k + 1;
+    entry["objects"] = percepts->size();
+    if (!figure.empty()) entry["debug"] = {figure};
+    results.push_back(std::move(entry));
+  }
+  if (!o.json && !figure.empty()) std::cout << "objects numbered in " << figure << "\n";
+}
 
 int runClassifyCommand(const ClassifyOptions& o) {
   auto perception = o.perception.resolve();
@@ -37,6 +85,10 @@ int runClassifyCommand(const ClassifyOptions& o) {
   nlohmann::json results = nlohmann::json::array();
   int exit_code = kExitOk;
   auto classify = [&](const std::string& name, const Result<cv::Mat>& image) {
+    if (o.all_objects && image) {
+      classifyAll(o, *perception, name, *image, results, exit_code);
+      return;
+    }
     Result<vision::Percept> percept =
         image ? perception->perceive(*image, name) : Result<vision::Percept>(image.error());
     if (!percept) {
@@ -93,8 +145,8 @@ void addClassifyCommand(CLI::App& app, Runner& runner) {
   auto o = std::make_shared<ClassifyOptions>();
   auto* command = app.add_subcommand(
       "classify",
-      "Perceive the one object in each image: color and shape percentages and the feature "
-      "vectors behind them");
+      "Perceive the object in each image (or with --all-objects every object): color and shape "
+      "percentages and the feature vectors behind them");
   command->add_option("images", o->images, "image files (PNG, JPEG, ...)");
   addPerceptionFlags(*command, o->perception);
   command->add_flag("--json", o->json,
@@ -103,6 +155,9 @@ void addClassifyCommand(CLI::App& app, Runner& runner) {
   command->add_option("--debug", o->debug,
                       "write the paper's figures per image into this directory: silhouette, "
                       "quartered bounding box, rotated rectangle and enclosing circle");
+  command->add_flag("--all-objects", o->all_objects,
+                    "every object in each image, left to right, not only the largest; --debug "
+                    "then draws them numbered (NAME_objects.png)");
   command->add_option("--camera", o->camera,
                       "also classify frames of camera N (OpenCV index), one per Enter key");
   command->callback([o, &runner] { runner = [o] { return runClassifyCommand(*o); }; });

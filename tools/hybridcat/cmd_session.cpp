@@ -8,10 +8,12 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -24,6 +26,7 @@
 #include "hybridcat/session/image_perceiver.h"
 #include "hybridcat/session/object_source.h"
 #include "hybridcat/session/session.h"
+#include "hybridcat/vision/debug_figures.h"
 #include "perception_flags.h"
 #include "store_flags.h"
 
@@ -44,6 +47,8 @@ struct SessionOptions {
   int camera = -1;
   std::size_t max_objects = 0;
   PerceptionFlags perception;
+  bool all_objects = false;
+  std::string figures;
 };
 
 // SIGINT and SIGTERM end a session between steps: the step under way is finished and stored
@@ -196,6 +201,33 @@ Result<std::vector<SourcePtr>> objectSources(const SessionOptions& o,
   return sources;
 }
 
+// With --all-objects: says how many objects a picture holds and in which order they come, and
+// with --figures draws them numbered in that order.
+Status showFrameObjects(const SessionOptions& o,
+                        const std::string& source,
+                        const cv::Mat& image,
+                        const std::vector<vision::Percept>& percepts) {
+  std::string figure;
+  if (!o.figures.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.figures, ec);
+    if (ec) return Error{ErrorCode::IoError, o.figures + ": cannot create: " + ec.message()};
+    std::vector<vision::Segmentation> objects;
+    for (const vision::Percept& percept : percepts) objects.push_back(percept.segmentation);
+    const std::string stem = std::filesystem::path(source.substr(0, source.find(' '))).stem();
+    figure = (std::filesystem::path(o.figures) / (stem + "_objects.png")).string();
+    if (!cv::imwrite(figure, vision::drawSceneFigure(image, objects))) {
+      return Error{ErrorCode::IoError, figure + ": cannot write"};
+    }
+  }
+  if (!o.quiet) {
+    std::cerr << source << ": " << percepts.size() << " object(s), taken left to right";
+    if (!figure.empty()) std::cerr << " (numbered in " << figure << ")";
+    std::cerr << "\n";
+  }
+  return Ok{};
+}
+
 int runSession(const SessionOptions& o) {
   for (const auto& [path, option, kind] : {std::tuple{&o.stream, "--stream", PathKind::File},
                                            std::tuple{&o.rewards, "--rewards", PathKind::File},
@@ -301,8 +333,27 @@ int runSession(const SessionOptions& o) {
       if (int rc = supervisor.command(object.command); rc != kExitOk) return rc;
       continue;
     }
-    std::vector<double> values = object.values;
-    if (object.kind == session::SourceItem::Kind::Image) {
+    // The objects this item gives the learner, each with where it came from: one, or with
+    // --all-objects every object of a picture, left to right.
+    std::vector<std::pair<std::vector<double>, std::string>> taken;
+    if (object.kind != session::SourceItem::Kind::Image) {
+      taken.emplace_back(object.values, object.source);
+    } else if (o.all_objects && object.image) {
+      auto percepts = perceiver.perceiveAll(object.source, *object.image);
+      if (!percepts) {
+        const int rc = reportError(percepts.error());
+        if (!interactive) return rc;
+        continue;
+      }
+      if (auto shown = showFrameObjects(o, object.source, *object.image, *percepts); !shown) {
+        return reportError(shown.error());
+      }
+      for (std::size_t k = 0; k < percepts->size(); ++k) {
+        taken.emplace_back((*percepts)[k].featureValues(), object.source + " object " +
+                                                               std::to_string(k + 1) + " of " +
+                                                               std::to_string(percepts->size()));
+      }
+    } else {
       auto perceived = object.image ? perceiver.features(object.source, *object.image, warn)
                                     : Result<std::vector<double>>(object.image.error());
       if (!perceived) {
@@ -310,12 +361,16 @@ int runSession(const SessionOptions& o) {
         if (!interactive) return rc;
         continue;
       }
-      values = std::move(*perceived);
+      taken.emplace_back(std::move(*perceived), object.source);
     }
-    ++objects;
-    if (int rc = supervisor.step(values, object.source, next_reward, object.correct_action);
-        rc != kExitOk && !interactive) {
-      return rc;
+    for (const auto& [values, source] : taken) {
+      if (o.max_objects != 0 && objects == o.max_objects) break;
+      if (stop_signal != 0) return stopped(supervisor.session());
+      ++objects;
+      if (int rc = supervisor.step(values, source, next_reward, object.correct_action);
+          rc != kExitOk && !interactive) {
+        return rc;
+      }
     }
   }
   return kExitOk;
@@ -348,6 +403,14 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
   command->add_option("--max-objects", o->max_objects, "stop after this many objects (0: no limit)")
       ->capture_default_str();
   addPerceptionFlags(*command, o->perception);
+  auto* all_objects = command->add_flag(
+      "--all-objects", o->all_objects,
+      "take every object of a picture, left to right, one step each (without it: the largest)");
+  command
+      ->add_option("--figures", o->figures,
+                   "with --all-objects: draw each picture's objects numbered in the order they "
+                   "are taken, as NAME_objects.png in this directory")
+      ->needs(all_objects);
   addStoreFlags(*command, o->store);
   command->add_flag("--quiet", o->quiet, "print only the stored episodes");
   command->footer(

@@ -25,5 +25,6 @@ void addRenderCommand(CLI::App& app, Runner& runner);
 void addTrainCommand(CLI::App& app, Runner& runner);
 void addClassifyCommand(CLI::App& app, Runner& runner);
 void addPerceptionEvalCommand(CLI::App& app, Runner& runner);
+void addSceneEvalCommand(CLI::App& app, Runner& runner);
 
 }  // namespace hybridcat::cli

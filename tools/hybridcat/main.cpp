@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   hybridcat::cli::addTrainCommand(app, runner);
   hybridcat::cli::addClassifyCommand(app, runner);
   hybridcat::cli::addPerceptionEvalCommand(app, runner);
+  hybridcat::cli::addSceneEvalCommand(app, runner);
 
   try {
     app.parse(argc, argv);

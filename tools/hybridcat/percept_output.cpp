@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <iterator>
 #include <numeric>
 #include <ostream>
 #include <sstream>
@@ -16,6 +17,11 @@ void printPercept(std::ostream& out,
   if (percept.segmentation.competing > 0) {
     out << "  (warning: " << percept.segmentation.competing
         << " other object-like region(s) competed; the largest was taken)";
+  }
+  if (percept.segmentation.solidity < vision::kSeveralObjectsSolidity) {
+    out << "  (warning: its outline is far from convex, solidity " << std::fixed
+        << std::setprecision(2) << percept.segmentation.solidity
+        << ": possibly several touching objects, or one partly hidden)";
   }
   out << "\n";
   for (std::size_t f = 0; f < schema.featureCount(); ++f) {
@@ -41,6 +47,22 @@ void printPercept(std::ostream& out,
         << "  " << std::setw(6) << ""
         << "  inputs:" << inputs.str() << "\n";
   }
+}
+
+std::string perceptCaption(const vision::Perception& perception, const vision::Percept& percept) {
+  std::string caption;
+  for (std::size_t f = 0; f < percept.percentages.size(); ++f) {
+    if (!caption.empty()) caption += " ";
+    if (f < percept.unknown.size() && percept.unknown[f]) {
+      caption += "unknown";
+      continue;
+    }
+    const auto& p = percept.percentages[f];
+    const auto best =
+        static_cast<std::size_t>(std::distance(p.begin(), std::max_element(p.begin(), p.end())));
+    caption += perception.channels().at(f).classifier.labels().at(best);
+  }
+  return caption;
 }
 
 }  // namespace hybridcat::cli

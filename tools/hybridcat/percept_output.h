@@ -14,4 +14,7 @@ void printPercept(std::ostream& out,
                   const vision::Percept& percept,
                   const Schema& schema);
 
+/// The answer in a few words: per channel its best class, or "unknown" ("red circular").
+std::string perceptCaption(const vision::Perception& perception, const vision::Percept& percept);
+
 }  // namespace hybridcat::cli

@@ -35,11 +35,15 @@ struct RenderedLabelRow {
   std::string color_range;  ///< the palette entry its surface color was drawn from
   std::string background;
   bool elongated = false;
+  /// In a picture of several objects: how it lies against the others (apart, touching,
+  /// occluding); the rows of one picture share its file and each has its own mask.
+  std::string placement;
 };
 
 /// Writes the labels file of rendered pictures (`hybridcat render`): the provenance as a '#'
 /// line, the header file,color,shape,object,color_range,background,elongated (and mask when
-/// `with_masks`), then a row per picture. A failed write is an IoError naming `name`.
+/// `with_masks`, placement when a row has one), then a row per picture (per object of a
+/// picture of several). A failed write is an IoError naming `name`.
 Status writeRenderedLabelsCsv(std::ostream& out,
                               const std::vector<RenderedLabelRow>& rows,
                               bool with_masks,

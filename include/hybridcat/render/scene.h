@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hybridcat/core/enum_names.h"
 #include "hybridcat/core/result.h"
@@ -87,5 +88,20 @@ struct RenderedScene {
 };
 
 RenderedScene renderScene(const SceneSpec& spec);
+
+/// Several objects on one table, each with the mask of what is visible of it (255 inside).
+struct RenderedObjects {
+  cv::Mat image;
+  std::vector<cv::Mat> masks;
+};
+
+/// Renders `objects` in order, each over those before it, on the table of `table`: its
+/// background, light, camera (blur, noise, JPEG) and texture seed; its object fields are unused.
+/// Every object casts its own shadow on the table. renderScene(spec) is
+/// renderObjects(spec, {spec}).
+RenderedObjects renderObjects(const SceneSpec& table, const std::vector<SceneSpec>& objects);
+
+/// The object's outline in image pixels, as renderScene() fills it.
+std::vector<cv::Point2d> objectOutline(const SceneSpec& spec);
 
 }  // namespace hybridcat::render

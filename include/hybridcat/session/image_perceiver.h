@@ -26,12 +26,19 @@ class ImagePerceiver {
                                    const cv::Mat& image,
                                    const std::function<void(const std::string&)>& warning);
 
+  /// Every object in `image` (vision::Perception::perceiveAll()), left to right: the order in
+  /// which a session takes them.
+  Result<std::vector<vision::Percept>> perceiveAll(const std::string& name, const cv::Mat& image);
+
   /// The feature values of the object in `image`, as perceive() finds them.
   Result<std::vector<double>> features(const std::string& name,
                                        const cv::Mat& image,
                                        const std::function<void(const std::string&)>& warning);
 
  private:
+  // Builds perception on first use and checks its features against the store's.
+  Status ready(const std::string& name);
+
   Factory make_;
   Schema store_schema_;
   std::shared_ptr<const vision::Perception> perception_;

@@ -99,6 +99,10 @@ class Perception {
 
   /// Perceives the one object of an 8-bit BGR `image`; `name` labels error messages.
   Result<Percept> perceive(const cv::Mat& image, std::string_view name = "image") const;
+  /// Perceives every object of `image` (segmentObjects()), left to right. Errors name the
+  /// object ("NAME object 2") whose features failed; NoObject when there is none.
+  Result<std::vector<Percept>> perceiveAll(const cv::Mat& image,
+                                           std::string_view name = "image") const;
 
   /// The learner schema this perception produces: one feature per channel, its classifier's
   /// labels as characteristics (and `unknown` after them, with unknown_as_value). For the
@@ -110,6 +114,9 @@ class Perception {
  private:
   Perception(std::vector<FeatureChannel> channels, Schema schema, PerceptionOptions options)
       : channels_(std::move(channels)), schema_(std::move(schema)), options_(options) {}
+
+  // Features, percentages and novelty of one segmented object.
+  Result<Percept> describe(Segmentation segmentation, std::string_view name) const;
 
   std::vector<FeatureChannel> channels_;
   Schema schema_;

@@ -52,6 +52,15 @@ struct SegmentationOptions {
   double competing_fraction = 0.3;
   /// GrabCut iterations in Accurate mode, >= 1.
   int grabcut_iterations = 2;
+  /// segmentObjects(): one region holds several objects when its distance transform has
+  /// peaks whose saddle between them is below this fraction of the lower peak (two touching
+  /// objects meet at a narrow neck). In (0, 1); higher splits more readily.
+  double split_ratio = 0.75;
+  /// segmentObjects(): a region whose pixels form two colors (2-means in a, b and half of L)
+  /// is split between them when the histogram along the line through the two centres dips
+  /// between them below this fraction of its lower peak (shading gives no such valley). In
+  /// [0, 1); 0 turns the color split off.
+  double color_split = 0.25;
 
   std::optional<Error> validate() const;
 };
@@ -68,6 +77,10 @@ struct Segmentation {
   int competing = 0;
   /// Whether GrabCut refined the mask (Accurate mode, and its result passed the sanity check).
   bool refined = false;
+  /// The mask's area over that of its convex hull. Single objects of the paper's shapes are
+  /// above 0.9; far below, the region is likely several touching objects that could not be told
+  /// apart, or an object partly hidden by another (segmentObjects() says which it suspects).
+  double solidity = 1.0;
 };
 
 /// Finds the one object in `image` (8-bit BGR, see checkedColorImage()). The background is
@@ -78,6 +91,19 @@ struct Segmentation {
 Result<Segmentation> segmentObject(const cv::Mat& image,
                                    const SegmentationOptions& options,
                                    std::string_view name = "image");
+
+/// Finds every object in `image`: the object-like regions of segmentObject(), each split
+/// where its distance transform has several peaks (SegmentationOptions::split_ratio) along the
+/// color edges between them (watershed), and refined by GrabCut in Accurate mode with the other
+/// objects as definite background. The objects share one working image and are ordered left
+/// to right by the centres of their boxes. ErrorCode::NoObject, naming `name`, when there is
+/// none.
+Result<std::vector<Segmentation>> segmentObjects(const cv::Mat& image,
+                                                 const SegmentationOptions& options,
+                                                 std::string_view name = "image");
+
+/// The solidity under which a region is reported as possibly several objects.
+inline constexpr double kSeveralObjectsSolidity = 0.85;
 
 /// Points of the working image mapped back to the original image.
 std::vector<cv::Point> toOriginal(const std::vector<cv::Point>& points, double scale);

@@ -1,0 +1,88 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hybridcat/eval/perception/evaluation.h"
+#include "hybridcat/render/dataset.h"
+#include "hybridcat/render/table_scene.h"
+#include "hybridcat/vision/perception.h"
+
+namespace hybridcat::eval::perception {
+
+/// Held-out table scenes to measure multi-object perception on (docs/perception.md, P14).
+struct SceneEvaluationOptions {
+  std::uint64_t seed = render::kHeldOutSeed;
+  std::size_t scenes = 200;
+  render::TableSceneOptions table;
+  /// A found object matches a true one when the intersection over union of their masks is
+  /// at least this (each true object matches at most one found, and the other way round).
+  double min_iou = 0.5;
+  std::size_t threads = 0;  ///< 0: every core
+};
+
+/// One true object of a scene and what perception made of it.
+struct SceneObjectAnswer {
+  std::size_t scene = 0;
+  std::size_t object = 0;  ///< its place in the scene's drawing order
+  std::size_t objects_in_scene = 0;
+  render::Placement placement = render::Placement::Apart;
+  std::string color;  ///< true labels
+  std::string shape;
+  double visible = 1.0;      ///< share of the object's own area that is not hidden
+  bool found = false;        ///< a found object matches it
+  double iou = 0.0;          ///< of the match, or the best overlap with any found object
+  std::string answer_color;  ///< argmax of the percentages (empty when not found)
+  std::string answer_shape;
+  bool color_unknown = false;  ///< the color channel called it unknown
+};
+
+/// Tallies of a group of true objects (all, or those of one placement or scene size).
+struct DetectionTally {
+  std::size_t objects = 0;      ///< true objects
+  std::size_t found = 0;        ///< of them matched
+  std::size_t color_right = 0;  ///< of the matched: argmax color right
+  std::size_t shape_right = 0;
+  std::size_t color_unknown = 0;  ///< of the matched: called unknown
+
+  double recall() const;
+  double colorAccuracy() const;
+  double shapeAccuracy() const;
+};
+
+struct SceneEvaluation {
+  std::size_t scenes = 0;
+  std::size_t detections = 0;        ///< objects perception reported
+  std::size_t false_detections = 0;  ///< of them matching no true object
+  /// Found objects whose outline is far from convex (solidity below
+  /// vision::kSeveralObjectsSolidity): possibly several objects, or one partly hidden.
+  std::size_t several_suspected = 0;
+  std::vector<Error> failures;  ///< scenes perception could not answer
+  /// Every true object, scene by scene in drawing order.
+  std::vector<SceneObjectAnswer> answers;
+  /// Scenes with a missed object or a false detection, in order.
+  std::vector<std::size_t> scenes_with_errors;
+
+  double precision() const;
+  DetectionTally tally() const;
+  DetectionTally tally(render::Placement placement) const;
+  /// True objects in scenes of `objects` objects.
+  DetectionTally tallyOfSize(std::size_t objects) const;
+  /// Precision among scenes of `objects` objects.
+  double precisionOfSize(std::size_t objects) const;
+
+  /// Per scene size, the detections and false detections (index: objects in the scene).
+  std::vector<std::size_t> detections_by_size;
+  std::vector<std::size_t> false_by_size;
+};
+
+/// Renders `options.scenes` table scenes, perceives every object of each
+/// (Perception::perceiveAll) and matches them to the true visible masks, compared in the
+/// segmentation's working image.
+SceneEvaluation evaluateScenes(const vision::Perception& perception,
+                               const SceneEvaluationOptions& options,
+                               const EvaluationProgress& progress = {});
+
+}  // namespace hybridcat::eval::perception

@@ -1,0 +1,202 @@
+#include "hybridcat/eval/perception/scene_evaluation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+
+#include "../parallel_for.h"
+
+namespace hybridcat::eval::perception {
+namespace {
+
+double share(std::size_t part, std::size_t whole) {
+  return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole);
+}
+
+std::string argmaxLabel(const std::vector<double>& percentages,
+                        const std::vector<std::string>& labels) {
+  const auto best = std::max_element(percentages.begin(), percentages.end());
+  return labels.at(static_cast<std::size_t>(std::distance(percentages.begin(), best)));
+}
+
+double iou(const cv::Mat& a, const cv::Mat& b) {
+  const double both = cv::countNonZero(a & b);
+  const double either = cv::countNonZero(a | b);
+  return either == 0 ? 0.0 : both / either;
+}
+
+struct SceneResult {
+  std::vector<SceneObjectAnswer> answers;
+  std::size_t detections = 0;
+  std::size_t false_detections = 0;
+  std::size_t several_suspected = 0;
+  std::optional<Error> failure;
+};
+
+SceneResult evaluateScene(const vision::Perception& perception,
+                          const SceneEvaluationOptions& options,
+                          std::size_t index) {
+  const render::TableSceneSpec spec = render::tableDatasetScene(options.seed, index, options.table);
+  const render::RenderedObjects rendered = render::renderTableScene(spec);
+  SceneResult result;
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    SceneObjectAnswer answer;
+    answer.scene = index;
+    answer.object = i;
+    answer.objects_in_scene = spec.objects.size();
+    answer.placement = spec.placements[i];
+    answer.color = render::toString(spec.objects[i].color);
+    answer.shape = render::shapeClassOf(spec.objects[i].kind);
+    result.answers.push_back(std::move(answer));
+  }
+  auto percepts = perception.perceiveAll(rendered.image, "scene " + std::to_string(index));
+  if (!percepts) {
+    result.failure = percepts.error();
+    return result;
+  }
+  result.detections = percepts->size();
+  const cv::Size working = percepts->front().segmentation.mask.size();
+  // The true masks in the working image, where the found ones are.
+  std::vector<cv::Mat> truth;
+  for (const cv::Mat& mask : rendered.masks) {
+    cv::Mat small;
+    cv::resize(mask, small, working, 0, 0, cv::INTER_AREA);
+    truth.push_back(small > 127);
+  }
+  struct Pair {
+    double iou;
+    std::size_t truth;
+    std::size_t found;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t t = 0; t < truth.size(); ++t) {
+    for (std::size_t f = 0; f < percepts->size(); ++f) {
+      const double overlap = iou(truth[t], (*percepts)[f].segmentation.mask);
+      result.answers[t].iou = std::max(result.answers[t].iou, overlap);
+      if (overlap >= options.min_iou) pairs.push_back({overlap, t, f});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.iou > b.iou; });
+  std::vector<bool> truth_used(truth.size(), false);
+  std::vector<bool> found_used(percepts->size(), false);
+  const auto& channels = perception.channels();
+  for (const Pair& pair : pairs) {
+    if (truth_used[pair.truth] || found_used[pair.found]) continue;
+    truth_used[pair.truth] = true;
+    found_used[pair.found] = true;
+    const vision::Percept& percept = (*percepts)[pair.found];
+    SceneObjectAnswer& answer = result.answers[pair.truth];
+    answer.found = true;
+    answer.iou = pair.iou;
+    answer.answer_color =
+        argmaxLabel(percept.percentages.at(0), channels.at(0).classifier.labels());
+    answer.answer_shape =
+        argmaxLabel(percept.percentages.at(1), channels.at(1).classifier.labels());
+    answer.color_unknown = percept.unknown.at(0);
+  }
+  for (std::size_t f = 0; f < percepts->size(); ++f) {
+    if (!found_used[f]) ++result.false_detections;
+    if ((*percepts)[f].segmentation.solidity < vision::kSeveralObjectsSolidity) {
+      ++result.several_suspected;
+    }
+  }
+  // The visible share of each object: its visible pixels over the area of its outline.
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    std::vector<cv::Point2f> outline;
+    for (const cv::Point2d& p : render::objectOutline(spec.objects[i])) outline.emplace_back(p);
+    const double whole = cv::contourArea(outline);
+    result.answers[i].visible =
+        whole == 0 ? 0.0 : std::min(1.0, cv::countNonZero(rendered.masks[i]) / whole);
+  }
+  return result;
+}
+
+}  // namespace
+
+double DetectionTally::recall() const { return share(found, objects); }
+double DetectionTally::colorAccuracy() const { return share(color_right, found); }
+double DetectionTally::shapeAccuracy() const { return share(shape_right, found); }
+
+double SceneEvaluation::precision() const {
+  return share(detections - false_detections, detections);
+}
+
+namespace {
+template <typename Keep>
+DetectionTally tallyOf(const std::vector<SceneObjectAnswer>& answers, Keep keep) {
+  DetectionTally tally;
+  for (const SceneObjectAnswer& answer : answers) {
+    if (!keep(answer)) continue;
+    ++tally.objects;
+    if (!answer.found) continue;
+    ++tally.found;
+    tally.color_right += answer.answer_color == answer.color;
+    tally.shape_right += answer.answer_shape == answer.shape;
+    tally.color_unknown += answer.color_unknown;
+  }
+  return tally;
+}
+}  // namespace
+
+DetectionTally SceneEvaluation::tally() const {
+  return tallyOf(answers, [](const SceneObjectAnswer&) { return true; });
+}
+
+DetectionTally SceneEvaluation::tally(render::Placement placement) const {
+  return tallyOf(answers, [&](const SceneObjectAnswer& a) { return a.placement == placement; });
+}
+
+DetectionTally SceneEvaluation::tallyOfSize(std::size_t objects) const {
+  return tallyOf(answers,
+                 [&](const SceneObjectAnswer& a) { return a.objects_in_scene == objects; });
+}
+
+double SceneEvaluation::precisionOfSize(std::size_t objects) const {
+  if (objects >= detections_by_size.size()) return 0.0;
+  return share(detections_by_size[objects] - false_by_size[objects], detections_by_size[objects]);
+}
+
+SceneEvaluation evaluateScenes(const vision::Perception& perception,
+                               const SceneEvaluationOptions& options,
+                               const EvaluationProgress& progress) {
+  std::vector<SceneResult> results(options.scenes);
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  detail::parallelFor(options.scenes, options.threads, [&](std::size_t i) {
+    results[i] = evaluateScene(perception, options, i);
+    const std::size_t finished = ++done;
+    if (progress) {
+      std::lock_guard lock(progress_mutex);
+      progress(finished, options.scenes);
+    }
+  });
+  SceneEvaluation evaluation;
+  evaluation.scenes = options.scenes;
+  const auto sizes = static_cast<std::size_t>(options.table.max_objects) + 1;
+  evaluation.detections_by_size.assign(sizes, 0);
+  evaluation.false_by_size.assign(sizes, 0);
+  for (std::size_t scene = 0; scene < results.size(); ++scene) {
+    SceneResult& result = results[scene];
+    const std::size_t size = result.answers.size();
+    evaluation.detections += result.detections;
+    evaluation.false_detections += result.false_detections;
+    evaluation.several_suspected += result.several_suspected;
+    if (size < sizes) {
+      evaluation.detections_by_size[size] += result.detections;
+      evaluation.false_by_size[size] += result.false_detections;
+    }
+    if (result.failure) evaluation.failures.push_back(*result.failure);
+    const bool missed = std::any_of(result.answers.begin(), result.answers.end(),
+                                    [](const SceneObjectAnswer& a) { return !a.found; });
+    if (missed || result.false_detections > 0) {
+      evaluation.scenes_with_errors.push_back(scene);
+    }
+    for (SceneObjectAnswer& answer : result.answers)
+      evaluation.answers.push_back(std::move(answer));
+  }
+  return evaluation;
+}
+
+}  // namespace hybridcat::eval::perception

@@ -1,0 +1,313 @@
+// segmentObjects(): every object of a frame, where segmentObject() takes the largest.
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "hybridcat/vision/segmentation.h"
+#include "segmentation_steps.h"
+
+namespace hybridcat::vision {
+namespace {
+
+// The reconstruction by dilation of `marker` under `mask` (marker <= mask): every pixel
+// raised to the highest level of the marker it is joined to through pixels of the mask at least
+// that high. Each pass of a 3x3 dilation spreads one pixel; the image's size bounds the passes.
+cv::Mat reconstructed(cv::Mat marker, const cv::Mat& mask) {
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::Mat grown;
+  const int passes = mask.rows + mask.cols;
+  for (int pass = 0; pass < passes; ++pass) {
+    cv::dilate(marker, grown, kernel);
+    grown = cv::min(grown, mask);
+    if (cv::countNonZero(grown != marker) == 0) break;
+    std::swap(grown, marker);
+  }
+  return marker;
+}
+
+// The markers of the objects in one region (CV_8U, 255 inside): the h-maxima of the logarithm
+// of its distance transform with h = -log(split_ratio), so that two peaks stay apart when the
+// saddle between them lies below split_ratio times the lower one, whatever their size. The
+// logarithm turns that ratio into a height. The reconstruction of (f - h) under f flattens
+// every peak that rises less than h above its saddle; its regional maxima (the plateaus with
+// no higher neighbour, found by a second reconstruction a hair lower) are the objects' cores.
+cv::Mat objectCores(const cv::Mat& region, double split_ratio, double min_radius) {
+  cv::Mat distance;
+  cv::distanceTransform(region, distance, cv::DIST_L2, cv::DIST_MASK_5);
+  cv::Mat f;
+  cv::log(distance + 1.0, f);
+  const auto h = static_cast<float>(-std::log(split_ratio));
+  const cv::Mat flattened = reconstructed(cv::max(f - h, 0.0f), f);
+  constexpr float kHair = 1e-3f;
+  const cv::Mat lower = reconstructed(cv::max(flattened - kHair, 0.0f), flattened);
+  cv::Mat cores = (flattened - lower) > 0.5f * kHair;
+  // Cores of too small a radius are bumps of the outline, not objects.
+  cores &= distance >= min_radius;
+  return cores;
+}
+
+struct Region {
+  cv::Mat mask;  // CV_8U, in the working image
+};
+
+// The parts of a region by its shape: split by watershed from its cores when it has more than
+// one, the region itself otherwise.
+std::vector<Region> splitByShape(const cv::Mat& image,
+                                 const cv::Mat& region,
+                                 const SegmentationOptions& options,
+                                 double min_radius) {
+  const cv::Rect box = cv::boundingRect(region);
+  const int pad = 2;
+  const cv::Rect roi =
+      cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
+      cv::Rect(0, 0, image.cols, image.rows);
+  const cv::Mat local = region(roi);
+  cv::Mat cores_labels;
+  const int cores = cv::connectedComponents(objectCores(local, options.split_ratio, min_radius),
+                                            cores_labels, 8) -
+                    1;
+  if (cores <= 1) return {Region{region.clone()}};
+  // Markers: the cores 1..cores, everything outside the region a label of its own, the rest
+  // of the region for the flooding, which follows the image's color edges.
+  cv::Mat markers = cores_labels.clone();
+  markers.setTo(cores + 1, local == 0);
+  cv::Mat local_image = image(roi).clone();
+  cv::watershed(local_image, markers);
+  std::vector<Region> parts;
+  for (int c = 1; c <= cores; ++c) {
+    Region part{cv::Mat::zeros(region.size(), CV_8U)};
+    cv::Mat inside = (markers == c) & local;
+    inside.copyTo(part.mask(roi));
+    parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
+// How much of the region's outline a part of it lies on: an object of a pile shows some of its
+// outline, a highlight or a print inside an object none.
+double outlineShare(const cv::Mat& part, const cv::Mat& region) {
+  cv::Mat inner;
+  cv::erode(region, inner, cv::Mat());
+  const cv::Mat outline = region & ~inner;
+  const double total = cv::countNonZero(outline);
+  return total == 0 ? 0.0 : cv::countNonZero(outline & part) / total;
+}
+
+// How deep the valley between two clusters is: the samples projected on the line through the
+// centres, in a histogram smoothed over three bins; the lowest bin between the centres over the
+// lower of the two highest bins on either side. Near 0: two colors; near 1: one surface
+// shading gradually from one to the other.
+double valleyDepth(const cv::Mat& samples, const cv::Mat& centres) {
+  constexpr int kBins = 40;
+  cv::Mat axis = centres.row(1) - centres.row(0);
+  const double length = cv::norm(axis);
+  if (length == 0) return 1.0;
+  axis /= length;
+  // Positions along the axis: the first centre at bin 10, the second at bin 30.
+  std::vector<double> histogram(kBins, 0.0);
+  for (int i = 0; i < samples.rows; ++i) {
+    const double t = (samples.row(i) - centres.row(0)).dot(axis) / length;
+    const int bin = static_cast<int>(std::floor(10 + 20 * t));
+    if (bin >= 0 && bin < kBins) histogram[static_cast<std::size_t>(bin)] += 1;
+  }
+  std::vector<double> smooth(kBins, 0.0);
+  for (int b = 1; b + 1 < kBins; ++b) {
+    const auto u = static_cast<std::size_t>(b);
+    smooth[u] = (histogram[u - 1] + histogram[u] + histogram[u + 1]) / 3;
+  }
+  const auto begin = smooth.begin();
+  const double low = *std::min_element(begin + 10, begin + 31);
+  const double left = *std::max_element(begin, begin + 21);
+  const double right = *std::max_element(begin + 20, smooth.end());
+  const double peak = std::min(left, right);
+  return peak <= 0 ? 1.0 : low / peak;
+}
+
+// Splits a region between its colors (docs/perception.md, P14) when its pixels form two
+// clusters of (a, b, L/2) with a valley between them: valleyDepth() below `color_split`. Each
+// coherent piece of a cluster (opened, at least `min_area` pixels, on at least a tenth of the
+// region's outline) seeds one part, and the parts' borders follow the image's color edges
+// (watershed). Shading changes a surface's color gradually and leaves no valley; a highlight or
+// a print lies inside its object, off the outline. The region itself when it is one color.
+std::vector<Region> splitByColor(const cv::Mat& image,
+                                 const cv::Mat& lab,
+                                 const Region& region,
+                                 const SegmentationOptions& options,
+                                 double min_area) {
+  std::vector<cv::Point> pixels;
+  cv::findNonZero(region.mask, pixels);
+  if (options.color_split <= 0 || static_cast<double>(pixels.size()) < 2 * min_area) {
+    return {region};
+  }
+  cv::Mat samples(static_cast<int>(pixels.size()), 3, CV_32F);
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const cv::Vec3f& v = lab.at<cv::Vec3f>(pixels[i]);
+    auto* row = samples.ptr<float>(static_cast<int>(i));
+    row[0] = v[1];
+    row[1] = v[2];
+    row[2] = 0.5f * v[0];
+  }
+  cv::Mat assignment;
+  cv::Mat centres;
+  cv::theRNG().state = 0x2545F4914F6CDD1DULL;  // the same image gives the same split
+  cv::kmeans(samples, 2, assignment,
+             cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 10, 0.5), 1,
+             cv::KMEANS_PP_CENTERS, centres);
+  // Colors closer than this (8-bit L*a*b units) are one color whatever the histogram says.
+  constexpr double kLeastColorDistance = 10.0;
+  if (cv::norm(centres.row(0), centres.row(1)) < kLeastColorDistance ||
+      valleyDepth(samples, centres) >= options.color_split) {
+    return {region};
+  }
+  cv::Mat markers = cv::Mat::zeros(region.mask.size(), CV_32S);
+  int seeds = 0;
+  for (int c = 0; c < 2; ++c) {
+    cv::Mat cluster = cv::Mat::zeros(region.mask.size(), CV_8U);
+    for (int i = 0; i < samples.rows; ++i) {
+      if (assignment.at<int>(i) == c) cluster.at<uchar>(pixels[static_cast<std::size_t>(i)]) = 255;
+    }
+    cv::morphologyEx(cluster, cluster, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+    cv::Mat pieces;
+    cv::Mat stats;
+    cv::Mat centroids;
+    const int count = cv::connectedComponentsWithStats(cluster, pieces, stats, centroids, 8);
+    for (int k = 1; k < count; ++k) {
+      if (stats.at<int>(k, cv::CC_STAT_AREA) < min_area) continue;
+      const cv::Mat piece = pieces == k;
+      if (outlineShare(piece, region.mask) < 0.1) continue;
+      cv::Mat core;
+      cv::erode(piece, core, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+      markers.setTo(++seeds, core);
+    }
+  }
+  if (seeds < 2) return {region};
+  markers.setTo(seeds + 1, region.mask == 0);
+  cv::watershed(image, markers);
+  std::vector<Region> parts;
+  for (int c = 1; c <= seeds; ++c) parts.push_back(Region{(markers == c) & region.mask});
+  return parts;
+}
+
+// The objects of a region: split by its shape, or where its shape says nothing by its colors,
+// and each part split again, up to `depth` times (a pile of three is split twice). Parts
+// smaller than `min_area` are dropped.
+void splitObjects(const cv::Mat& image,
+                  const cv::Mat& lab,
+                  Region region,
+                  const SegmentationOptions& options,
+                  double min_area,
+                  double min_radius,
+                  int depth,
+                  std::vector<Region>& out) {
+  if (depth > 0) {
+    std::vector<Region> parts = splitByShape(image, region.mask, options, min_radius);
+    if (parts.size() < 2) parts = splitByColor(image, lab, region, options, min_area);
+    if (parts.size() >= 2) {
+      for (Region& part : parts) {
+        if (cv::countNonZero(part.mask) < min_area) continue;
+        splitObjects(image, lab, std::move(part), options, min_area, min_radius, depth - 1, out);
+      }
+      return;
+    }
+  }
+  out.push_back(std::move(region));
+}
+
+}  // namespace
+
+Result<std::vector<Segmentation>> segmentObjects(const cv::Mat& image,
+                                                 const SegmentationOptions& options,
+                                                 std::string_view name) {
+  if (auto error = options.validate()) return *error;
+  std::string where(name);
+  where += ": ";
+  if (image.empty() || image.type() != CV_8UC3) {
+    return Error{ErrorCode::InvalidInput, where + "segmentation needs an 8-bit BGR image"};
+  }
+  const detail::Foreground foreground = detail::foregroundOf(image, options);
+  const double min_area = options.min_area_fraction * foreground.mask.rows * foreground.mask.cols;
+  // An object's core must be wider than the smallest object's half radius.
+  const double min_radius = 0.5 * std::sqrt(min_area / CV_PI);
+
+  cv::Mat labels;
+  cv::Mat stats;
+  cv::Mat centroids;
+  const int count = cv::connectedComponentsWithStats(foreground.mask, labels, stats, centroids, 8);
+  cv::Mat lab;
+  if (options.color_split > 0) {
+    cv::Mat lab8;
+    cv::cvtColor(foreground.image, lab8, cv::COLOR_BGR2Lab);
+    lab8.convertTo(lab, CV_32F);
+  }
+  std::vector<Region> regions;
+  for (int c = 1; c < count; ++c) {
+    if (stats.at<int>(c, cv::CC_STAT_AREA) < min_area) continue;
+    // As in segmentObject(): a region along most of the border is the background model failing.
+    if (detail::borderShare(labels, c) > 0.35) continue;
+    // A pile of up to five objects is taken apart.
+    constexpr int kSplits = 4;
+    splitObjects(foreground.image, lab, Region{detail::filledRegion(labels == c)}, options,
+                 min_area, min_radius, kSplits, regions);
+  }
+  if (regions.empty()) {
+    return Error{ErrorCode::NoObject,
+                 where + "no object found: nothing stands out from the background"};
+  }
+
+  cv::Mat all = cv::Mat::zeros(foreground.mask.size(), CV_8U);
+  for (const Region& region : regions) all |= region.mask;
+  std::vector<Segmentation> objects;
+  for (const Region& region : regions) {
+    Segmentation object;
+    object.image = foreground.image;
+    object.scale = foreground.scale;
+    object.mask = region.mask;
+    if (options.mode == SegmentationMode::Accurate) {
+      const cv::Mat others = all & ~region.mask;
+      const cv::Mat refined =
+          detail::grabCutRefined(foreground.image, region.mask, options.grabcut_iterations, others);
+      if (!refined.empty()) {
+        // The same sanity check as for one object: a refinement that changes the area by
+        // more than 40 percent is distrusted.
+        const cv::Mat kept = detail::filledRegion(refined & ~others);
+        const double before = cv::countNonZero(region.mask);
+        const double after = cv::countNonZero(kept);
+        if (after > 0.6 * before && after < 1.4 * before) {
+          object.mask = kept;
+          object.refined = true;
+        }
+      }
+    }
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(object.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    if (contours.empty()) continue;
+    auto largest = std::max_element(
+        contours.begin(), contours.end(),
+        [](const auto& a, const auto& b) { return cv::contourArea(a) < cv::contourArea(b); });
+    // Only the largest piece is the object: the mask is redrawn from it, so that features
+    // see what the contour outlines.
+    object.mask = cv::Mat::zeros(object.mask.size(), CV_8U);
+    cv::drawContours(object.mask, contours,
+                     static_cast<int>(std::distance(contours.begin(), largest)), cv::Scalar(255),
+                     cv::FILLED);
+    object.contour = std::move(*largest);
+    object.box = cv::boundingRect(object.contour);
+    object.solidity = detail::solidity(object.contour);
+    objects.push_back(std::move(object));
+  }
+  if (objects.empty()) {
+    return Error{ErrorCode::NoObject, where + "no object found: no region has a contour"};
+  }
+  std::sort(objects.begin(), objects.end(), [](const Segmentation& a, const Segmentation& b) {
+    const double ax = a.box.x + 0.5 * a.box.width;
+    const double bx = b.box.x + 0.5 * b.box.width;
+    if (ax != bx) return ax < bx;
+    return a.box.y + 0.5 * a.box.height < b.box.y + 0.5 * b.box.height;
+  });
+  return objects;
+}
+
+}  // namespace hybridcat::vision
