@@ -53,6 +53,7 @@ hybridcat_add_test_suite(eval_tests
   eval/membership_test.cpp
   eval/perception/evaluation_json_test.cpp
   eval/perception/evaluation_test.cpp
+  eval/perception/scene_evaluation_test.cpp
   eval/perception/training_test.cpp
   eval/sorting/rule_change_test.cpp
   eval/run_record_test.cpp
@@ -69,10 +70,12 @@ hybridcat_add_test_suite(vision_tests
   learning/scaler_test.cpp
   render/color_names_test.cpp
   render/scene_test.cpp
+  render/table_scene_test.cpp
   vision/background_model_test.cpp
   vision/feature_extractor_test.cpp
   vision/image_input_test.cpp
   vision/perception_test.cpp
+  vision/scene_segmentation_test.cpp
   vision/segmentation_test.cpp)
 
 hybridcat_add_test_suite(session_tests
@@ -97,7 +100,8 @@ target_link_libraries(io_tests PRIVATE SQLite::SQLite3)
 if(HYBRIDCAT_BUILD_TOOLS)
   find_package(nlohmann_json CONFIG REQUIRED)
   hybridcat_add_test_suite(cli_tests tools/bad_input_test.cpp tools/cli_test.cpp
-                           tools/exit_codes_test.cpp tools/perception_cli_test.cpp tools/session_images_test.cpp
+                           tools/exit_codes_test.cpp tools/perception_cli_test.cpp tools/scene_cli_test.cpp
+                           tools/session_images_test.cpp
                            tools/session_test.cpp)
   target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_tests PRIVATE HYBRIDCAT_CLI="$<TARGET_FILE:hybridcat_cli>"

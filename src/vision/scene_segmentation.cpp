@@ -1,6 +1,7 @@
 // segmentObjects(): every object of a frame, where segmentObject() takes the largest.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -48,6 +49,15 @@ cv::Mat objectCores(const cv::Mat& region, double split_ratio, double min_radius
   return cores;
 }
 
+// The box around a mask's pixels, a few pixels wider on each side, inside the image: what the
+// steps of one region work on, so that their cost is that of the region, not of the image.
+cv::Rect paddedBox(const cv::Mat& mask) {
+  constexpr int kPad = 2;
+  const cv::Rect box = cv::boundingRect(mask);
+  return cv::Rect(box.x - kPad, box.y - kPad, box.width + 2 * kPad, box.height + 2 * kPad) &
+         cv::Rect(0, 0, mask.cols, mask.rows);
+}
+
 struct Region {
   cv::Mat mask;  // CV_8U, in the working image
 };
@@ -69,10 +79,12 @@ std::vector<Region> splitByShape(const cv::Mat& image,
                                             cores_labels, 8) -
                     1;
   if (cores <= 1) return {Region{region.clone()}};
-  // Markers: the cores 1..cores, everything outside the region a label of its own, the rest
-  // of the region for the flooding, which follows the image's color edges.
+  // Markers: the cores 1..cores, the rest of the region for the flooding, which follows the
+  // image's color edges. Outside the region is -1, which watershed never floods nor floods
+  // from: a background marker would flood into an object without a core of its own and lose
+  // it, where flooding from a neighbour's core keeps it (for the color split to take apart).
   cv::Mat markers = cores_labels.clone();
-  markers.setTo(cores + 1, local == 0);
+  markers.setTo(-1, local == 0);
   cv::Mat local_image = image(roi).clone();
   cv::watershed(local_image, markers);
   std::vector<Region> parts;
@@ -136,35 +148,55 @@ std::vector<Region> splitByColor(const cv::Mat& image,
                                  const Region& region,
                                  const SegmentationOptions& options,
                                  double min_area) {
+  if (options.color_split <= 0) return {region};
+  const cv::Rect roi = paddedBox(region.mask);
+  const cv::Mat local = region.mask(roi);
+  const cv::Mat local_lab = lab(roi);
   std::vector<cv::Point> pixels;
-  cv::findNonZero(region.mask, pixels);
-  if (options.color_split <= 0 || static_cast<double>(pixels.size()) < 2 * min_area) {
-    return {region};
-  }
+  cv::findNonZero(local, pixels);
+  if (static_cast<double>(pixels.size()) < 2 * min_area) return {region};
   cv::Mat samples(static_cast<int>(pixels.size()), 3, CV_32F);
   for (std::size_t i = 0; i < pixels.size(); ++i) {
-    const cv::Vec3f& v = lab.at<cv::Vec3f>(pixels[i]);
+    const cv::Vec3f& v = local_lab.at<cv::Vec3f>(pixels[i]);
     auto* row = samples.ptr<float>(static_cast<int>(i));
     row[0] = v[1];
     row[1] = v[2];
     row[2] = 0.5f * v[0];
   }
+  // Two colors, or in a pile of three or more the two of three with the deepest valley
+  // between them (the third, between or beside them, fills in a valley of two means).
   cv::Mat assignment;
-  cv::Mat centres;
-  cv::theRNG().state = 0x2545F4914F6CDD1DULL;  // the same image gives the same split
-  cv::kmeans(samples, 2, assignment,
-             cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 10, 0.5), 1,
-             cv::KMEANS_PP_CENTERS, centres);
-  // Colors closer than this (8-bit L*a*b units) are one color whatever the histogram says.
-  constexpr double kLeastColorDistance = 10.0;
-  if (cv::norm(centres.row(0), centres.row(1)) < kLeastColorDistance ||
-      valleyDepth(samples, centres) >= options.color_split) {
-    return {region};
+  std::array<int, 2> pair{0, 1};
+  bool split = false;
+  for (int k = 2; k <= 3 && !split; ++k) {
+    cv::Mat centres;
+    cv::theRNG().state = 0x2545F4914F6CDD1DULL;  // the same image gives the same split
+    cv::kmeans(samples, k, assignment,
+               cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 10, 0.5), 1,
+               cv::KMEANS_PP_CENTERS, centres);
+    double deepest = 1.0;
+    for (int i = 0; i < k; ++i) {
+      for (int j = i + 1; j < k; ++j) {
+        cv::Mat two;
+        cv::vconcat(centres.row(i), centres.row(j), two);
+        // Colors closer than this (8-bit L*a*b units) are one color whatever the histogram
+        // says.
+        constexpr double kLeastColorDistance = 10.0;
+        if (cv::norm(centres.row(i), centres.row(j)) < kLeastColorDistance) continue;
+        const double valley = valleyDepth(samples, two);
+        if (valley < deepest) {
+          deepest = valley;
+          pair = {i, j};
+        }
+      }
+    }
+    split = deepest < options.color_split;
   }
-  cv::Mat markers = cv::Mat::zeros(region.mask.size(), CV_32S);
+  if (!split) return {region};
+  cv::Mat markers = cv::Mat::zeros(local.size(), CV_32S);
   int seeds = 0;
-  for (int c = 0; c < 2; ++c) {
-    cv::Mat cluster = cv::Mat::zeros(region.mask.size(), CV_8U);
+  for (int c : pair) {
+    cv::Mat cluster = cv::Mat::zeros(local.size(), CV_8U);
     for (int i = 0; i < samples.rows; ++i) {
       if (assignment.at<int>(i) == c) cluster.at<uchar>(pixels[static_cast<std::size_t>(i)]) = 255;
     }
@@ -177,18 +209,36 @@ std::vector<Region> splitByColor(const cv::Mat& image,
     for (int k = 1; k < count; ++k) {
       if (stats.at<int>(k, cv::CC_STAT_AREA) < min_area) continue;
       const cv::Mat piece = pieces == k;
-      if (outlineShare(piece, region.mask) < 0.1) continue;
+      if (outlineShare(piece, local) < 0.1) continue;
       cv::Mat core;
       cv::erode(piece, core, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
       markers.setTo(++seeds, core);
     }
   }
   if (seeds < 2) return {region};
-  markers.setTo(seeds + 1, region.mask == 0);
-  cv::watershed(image, markers);
+  markers.setTo(-1, local == 0);  // as in splitByShape(): the outside is never flooded
+  const cv::Mat local_image = image(roi).clone();
+  cv::watershed(local_image, markers);
   std::vector<Region> parts;
-  for (int c = 1; c <= seeds; ++c) parts.push_back(Region{(markers == c) & region.mask});
+  for (int c = 1; c <= seeds; ++c) {
+    Region part{cv::Mat::zeros(region.mask.size(), CV_8U)};
+    part.mask(roi).setTo(255, (markers == c) & local);
+    parts.push_back(std::move(part));
+  }
   return parts;
+}
+
+// A region at least this solid is one object: the paper's shapes are convex or nearly so
+// (an apple's dent keeps it above 0.96), while objects that touch or overlap meet at a notch.
+// Splitting is by far the costliest step of finding the objects, and most regions skip it.
+constexpr double kConvexSolidity = 0.96;
+
+double regionSolidity(const cv::Mat& mask) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask(paddedBox(mask)).clone(), contours, cv::RETR_EXTERNAL,
+                   cv::CHAIN_APPROX_SIMPLE);
+  if (contours.size() != 1) return 0.0;  // pieces apart: not one convex object
+  return detail::solidity(contours.front());
 }
 
 // The objects of a region: split by its shape, or where its shape says nothing by its colors,
@@ -202,7 +252,7 @@ void splitObjects(const cv::Mat& image,
                   double min_radius,
                   int depth,
                   std::vector<Region>& out) {
-  if (depth > 0) {
+  if (depth > 0 && regionSolidity(region.mask) < kConvexSolidity) {
     std::vector<Region> parts = splitByShape(image, region.mask, options, min_radius);
     if (parts.size() < 2) parts = splitByColor(image, lab, region, options, min_area);
     if (parts.size() >= 2) {
@@ -267,8 +317,8 @@ Result<std::vector<Segmentation>> segmentObjects(const cv::Mat& image,
     object.mask = region.mask;
     if (options.mode == SegmentationMode::Accurate) {
       const cv::Mat others = all & ~region.mask;
-      const cv::Mat refined =
-          detail::grabCutRefined(foreground.image, region.mask, options.grabcut_iterations, others);
+      const cv::Mat refined = detail::grabCutRefined(foreground.image, region.mask,
+                                                     options.object_grabcut_iterations, others);
       if (!refined.empty()) {
         // The same sanity check as for one object: a refinement that changes the area by
         // more than 40 percent is distrusted.

@@ -42,13 +42,17 @@ std::string ratio(std::size_t part, std::size_t whole) {
 
 void addTallyRow(TextTable& table, const std::string& name, const ep::DetectionTally& tally) {
   table.addRow({name, std::to_string(tally.objects), ratio(tally.found, tally.objects),
-                ratio(tally.color_right, tally.found), ratio(tally.shape_right, tally.found),
-                ratio(tally.color_unknown, tally.found)});
+                std::to_string(tally.merged), std::to_string(tally.partial),
+                std::to_string(tally.missed), ratio(tally.color_right, tally.found),
+                ratio(tally.shape_right, tally.found), ratio(tally.color_unknown, tally.found)});
 }
 
 nlohmann::json tallyJson(const ep::DetectionTally& tally) {
   return {{"objects", tally.objects},
           {"found", tally.found},
+          {"merged", tally.merged},
+          {"partial", tally.partial},
+          {"missed", tally.missed},
           {"recall", tally.recall()},
           {"color_accuracy", tally.colorAccuracy()},
           {"shape_accuracy", tally.shapeAccuracy()},
@@ -95,6 +99,7 @@ nlohmann::json evaluationJson(const ep::SceneEvaluation& result, const SceneEval
                        {"shape", a.shape},
                        {"visible", a.visible},
                        {"found", a.found},
+                       {"miss", ep::toString(a.miss)},
                        {"iou", a.iou},
                        {"answer_color", a.answer_color},
                        {"answer_shape", a.answer_shape},
@@ -180,16 +185,17 @@ int runSceneEvalCommand(SceneEvalOptions& o) {
             << ratio(all.found, all.objects) << "\n"
             << "found objects whose outline is far from convex (possibly several): "
             << result.several_suspected << "\n\n";
-  TextTable placements(
-      {"placement", "objects", "found", "color right", "shape right", "color unknown"});
+  TextTable placements({"placement", "objects", "found", "merged", "partial", "missed",
+                        "color right", "shape right", "color unknown"});
   addTallyRow(placements, "all", all);
   for (render::Placement placement :
        {render::Placement::Apart, render::Placement::Touching, render::Placement::Occluding}) {
     addTallyRow(placements, std::string(render::toString(placement)), result.tally(placement));
   }
   placements.print(std::cout);
-  std::cout << "(color and shape among the found objects; a placement is how an object lies "
-               "against those drawn before it)\n\n";
+  std::cout << "(not found: merged with another object, found in part or too large, or not at "
+               "all; color and shape among the found objects; a placement is how an object "
+               "lies against those drawn before it)\n\n";
   TextTable sizes(
       {"objects in scene", "objects", "precision", "recall", "color right", "shape right"});
   for (auto n = static_cast<std::size_t>(o.evaluation.table.min_objects);

@@ -94,6 +94,37 @@ void addSegmentationTuning(CLI::App& command,
                       "pieces (0: 1/32 of the working size, 5 in fast mode and 11 in accurate)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--working-size", options.working_size,
+                  when +
+                      "segmentation: longer side in pixels the image is reduced to first (0: 320 "
+                      "in accurate mode, 160 in fast)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--grabcut-iterations", options.grabcut_iterations,
+                  when + "segmentation: GrabCut iterations in accurate mode")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  command
+      .add_option("--object-grabcut-iterations", options.object_grabcut_iterations,
+                  when + "several objects: GrabCut iterations per object in accurate mode")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  command
+      .add_option("--split-ratio", options.split_ratio,
+                  when +
+                      "several objects: a region is split where the narrowing between two of "
+                      "its parts is below this fraction of the smaller part's half width")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 0.99));
+  command
+      .add_option("--color-split", options.color_split,
+                  when +
+                      "several objects: a region of two colors is split between them when "
+                      "their histogram dips below this fraction of its lower peak (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
 }
 
 void addPaletteOption(CLI::App& command, std::string& palette) {

@@ -52,10 +52,14 @@ struct SegmentationOptions {
   double competing_fraction = 0.3;
   /// GrabCut iterations in Accurate mode, >= 1.
   int grabcut_iterations = 2;
+  /// segmentObjects(): GrabCut iterations per object in Accurate mode, >= 1. One, since with
+  /// eight objects GrabCut is most of the cost and a second iteration changes the measured
+  /// detection and accuracy by a few objects in a thousand (docs/perception.md, P14).
+  int object_grabcut_iterations = 1;
   /// segmentObjects(): one region holds several objects when its distance transform has
   /// peaks whose saddle between them is below this fraction of the lower peak (two touching
   /// objects meet at a narrow neck). In (0, 1); higher splits more readily.
-  double split_ratio = 0.75;
+  double split_ratio = 0.9;
   /// segmentObjects(): a region whose pixels form two colors (2-means in a, b and half of L)
   /// is split between them when the histogram along the line through the two centres dips
   /// between them below this fraction of its lower peak (shading gives no such valley). In
@@ -78,8 +82,9 @@ struct Segmentation {
   /// Whether GrabCut refined the mask (Accurate mode, and its result passed the sanity check).
   bool refined = false;
   /// The mask's area over that of its convex hull. Single objects of the paper's shapes are
-  /// above 0.9; far below, the region is likely several touching objects that could not be told
-  /// apart, or an object partly hidden by another (segmentObjects() says which it suspects).
+  /// above 0.95 (two touching discs 0.88); below 0.9, the region is likely several touching objects
+  /// that could not be told apart, or an object partly hidden by another (segmentObjects() says
+  /// which it suspects).
   double solidity = 1.0;
 };
 
@@ -103,7 +108,7 @@ Result<std::vector<Segmentation>> segmentObjects(const cv::Mat& image,
                                                  std::string_view name = "image");
 
 /// The solidity under which a region is reported as possibly several objects.
-inline constexpr double kSeveralObjectsSolidity = 0.85;
+inline constexpr double kSeveralObjectsSolidity = 0.9;
 
 /// Points of the working image mapped back to the original image.
 std::vector<cv::Point> toOriginal(const std::vector<cv::Point>& points, double scale);

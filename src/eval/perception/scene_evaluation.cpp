@@ -96,6 +96,25 @@ SceneResult evaluateScene(const vision::Perception& perception,
         argmaxLabel(percept.percentages.at(1), channels.at(1).classifier.labels());
     answer.color_unknown = percept.unknown.at(0);
   }
+  // Why the unmatched true objects were missed, by the share of each that found objects hold.
+  auto held = [&](std::size_t f, std::size_t t) {
+    const double area = cv::countNonZero(truth[t]);
+    return area == 0 ? 0.0 : cv::countNonZero(truth[t] & (*percepts)[f].segmentation.mask) / area;
+  };
+  for (std::size_t t = 0; t < truth.size(); ++t) {
+    if (truth_used[t]) continue;
+    SceneObjectAnswer& answer = result.answers[t];
+    double most = 0.0;
+    bool merged = false;
+    for (std::size_t f = 0; f < percepts->size(); ++f) {
+      const double share = held(f, t);
+      most = std::max(most, share);
+      for (std::size_t other = 0; other < truth.size() && share > 0.5; ++other) {
+        merged = merged || (other != t && held(f, other) > 0.5);
+      }
+    }
+    answer.miss = merged ? Miss::Merged : most >= 0.1 ? Miss::Partial : Miss::Missed;
+  }
   for (std::size_t f = 0; f < percepts->size(); ++f) {
     if (!found_used[f]) ++result.false_detections;
     if ((*percepts)[f].segmentation.solidity < vision::kSeveralObjectsSolidity) {
@@ -113,7 +132,15 @@ SceneResult evaluateScene(const vision::Perception& perception,
   return result;
 }
 
+constexpr EnumNames<Miss, 4> kMissNames{"miss",
+                                        {{{Miss::None, "none"},
+                                          {Miss::Merged, "merged"},
+                                          {Miss::Partial, "partial"},
+                                          {Miss::Missed, "missed"}}}};
+
 }  // namespace
+
+std::string_view toString(Miss miss) { return kMissNames.name(miss); }
 
 double DetectionTally::recall() const { return share(found, objects); }
 double DetectionTally::colorAccuracy() const { return share(color_right, found); }
@@ -130,6 +157,9 @@ DetectionTally tallyOf(const std::vector<SceneObjectAnswer>& answers, Keep keep)
   for (const SceneObjectAnswer& answer : answers) {
     if (!keep(answer)) continue;
     ++tally.objects;
+    tally.merged += answer.miss == Miss::Merged;
+    tally.partial += answer.miss == Miss::Partial;
+    tally.missed += answer.miss == Miss::Missed;
     if (!answer.found) continue;
     ++tally.found;
     tally.color_right += answer.answer_color == answer.color;

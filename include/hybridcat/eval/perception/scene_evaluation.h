@@ -3,8 +3,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "hybridcat/core/enum_names.h"
 #include "hybridcat/eval/perception/evaluation.h"
 #include "hybridcat/render/dataset.h"
 #include "hybridcat/render/table_scene.h"
@@ -23,6 +25,15 @@ struct SceneEvaluationOptions {
   std::size_t threads = 0;  ///< 0: every core
 };
 
+/// Why a true object matched no found one.
+enum class Miss {
+  None,     ///< it was found
+  Merged,   ///< most of it lies in a found object that holds most of another true object too
+  Partial,  ///< a found object holds at least a tenth of it, but overlaps it too little
+  Missed    ///< no found object holds a tenth of it
+};
+std::string_view toString(Miss miss);
+
 /// One true object of a scene and what perception made of it.
 struct SceneObjectAnswer {
   std::size_t scene = 0;
@@ -33,6 +44,7 @@ struct SceneObjectAnswer {
   std::string shape;
   double visible = 1.0;      ///< share of the object's own area that is not hidden
   bool found = false;        ///< a found object matches it
+  Miss miss = Miss::None;    ///< why it was not found
   double iou = 0.0;          ///< of the match, or the best overlap with any found object
   std::string answer_color;  ///< argmax of the percentages (empty when not found)
   std::string answer_shape;
@@ -41,8 +53,11 @@ struct SceneObjectAnswer {
 
 /// Tallies of a group of true objects (all, or those of one placement or scene size).
 struct DetectionTally {
-  std::size_t objects = 0;      ///< true objects
-  std::size_t found = 0;        ///< of them matched
+  std::size_t objects = 0;  ///< true objects
+  std::size_t found = 0;    ///< of them matched
+  std::size_t merged = 0;   ///< of the others: why they were not (Miss)
+  std::size_t partial = 0;
+  std::size_t missed = 0;
   std::size_t color_right = 0;  ///< of the matched: argmax color right
   std::size_t shape_right = 0;
   std::size_t color_unknown = 0;  ///< of the matched: called unknown
