@@ -6,6 +6,9 @@
 
 #include <memory>
 #include <opencv2/imgproc.hpp>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "bindings.h"
 #include "hybridcat/core/enum_names.h"
@@ -64,7 +67,9 @@ cv::Mat imageFromArray(const py::array& given) {
   return image;
 }
 
-PerceptView perceive(const Perception& perception, const py::handle& image) {
+// The image an argument names: a numpy array or the path of an image file, and its name for
+// error messages.
+std::pair<cv::Mat, std::string> imageOf(const py::handle& image) {
   cv::Mat mat;
   std::string name = "image";
   if (py::isinstance<py::str>(image) || py::hasattr(image, "__fspath__")) {
@@ -78,10 +83,31 @@ PerceptView perceive(const Perception& perception, const py::handle& image) {
         {ErrorCode::InvalidInput, "image: expected a numpy array or a path, got " +
                                       std::string(py::str(py::type::of(image).attr("__name__")))});
   }
-  py::gil_scoped_release release;
-  auto percept = perception.perceive(mat, name);
-  py::gil_scoped_acquire acquire;
-  return {valueOr(std::move(percept)), perception.schema(), mat.size()};
+  return {mat, name};
+}
+
+PerceptView perceive(const Perception& perception, const py::handle& image) {
+  const auto [mat, name] = imageOf(image);
+  std::optional<Result<vision::Percept>> percept;
+  {
+    py::gil_scoped_release release;
+    percept = perception.perceive(mat, name);
+  }
+  return {valueOr(std::move(*percept)), perception.schema(), mat.size()};
+}
+
+std::vector<PerceptView> perceiveAll(const Perception& perception, const py::handle& image) {
+  const auto [mat, name] = imageOf(image);
+  std::optional<Result<std::vector<vision::Percept>>> percepts;
+  {
+    py::gil_scoped_release release;
+    percepts = perception.perceiveAll(mat, name);
+  }
+  std::vector<PerceptView> views;
+  for (vision::Percept& percept : valueOr(std::move(*percepts))) {
+    views.push_back({std::move(percept), perception.schema(), mat.size()});
+  }
+  return views;
 }
 
 py::dict percentages(const PerceptView& v) {
@@ -170,6 +196,10 @@ void bindPerception(py::module_& module) {
       .def_property_readonly(
           "competing", [](const PerceptView& v) { return v.percept.segmentation.competing; },
           "Object-like regions that competed with the chosen one.")
+      .def_property_readonly(
+          "solidity", [](const PerceptView& v) { return v.percept.segmentation.solidity; },
+          "The mask's area over its convex hull's: below 0.9 possibly several touching objects "
+          "or one partly hidden.")
       .def(
           "to_dict",
           [](const PerceptView& v) { return toPython(vision::perceptToJson(v.percept, v.schema)); },
@@ -213,6 +243,10 @@ Safe to use from several threads; the interpreter lock is released while it work
            "Perceives the one object of an image: a numpy array (H x W x 3 uint8 BGR, or H x W "
            "grey) or the path of an image file. Raises NoObjectError when nothing object-like "
            "is found.")
+      .def("perceive_all", &perceiveAll, py::arg("image"),
+           "Perceives every object of an image, left to right: touching objects are split "
+           "where their outline narrows or their colors differ (docs/perception.md, P14). "
+           "Raises NoObjectError when nothing object-like is found.")
       .def_property_readonly(
           "schema", [](const Perception& p) { return schemaToPython(p.schema()); },
           "The features and characteristics it produces.");

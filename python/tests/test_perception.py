@@ -63,6 +63,29 @@ def test_mask_and_box_refer_to_the_image_given(perception):
     assert learner.perceive(percept.values).step == 1
 
 
+def test_every_object_of_a_table_is_perceived_left_to_right(perception):
+    image = np.full((240, 320, 3), 160, np.uint8)
+    image[60:110, 20:80] = (40, 160, 60)  # a green block (BGR)
+    image[150:200, 130:180] = (40, 190, 210)  # a yellow one
+    image[90:140, 230:300] = (40, 40, 200)  # a red one
+    percepts = perception.perceive_all(image)
+    assert [max(p.percentages["color"], key=p.percentages["color"].get) for p in percepts] == [
+        "green",
+        "yellow",
+        "red",
+    ]
+    lefts = [p.box[0] for p in percepts]
+    assert lefts == sorted(lefts)
+    for percept in percepts:
+        assert percept.solidity > 0.9
+        assert percept.mask.shape == (240, 320)
+    # Each mask holds its own object and none of the others.
+    assert (percepts[0].mask[60:110, 20:80] == 255).mean() > 0.9
+    assert (percepts[0].mask[:, 120:] == 0).all()
+    with pytest.raises(hybridcat.NoObjectError):
+        perception.perceive_all(np.full((240, 320, 3), 160, np.uint8))
+
+
 def test_a_grey_image_is_taken_and_bad_images_are_named(perception):
     grey = np.full((120, 160), 200, np.uint8)
     grey[40:80, 60:100] = 20

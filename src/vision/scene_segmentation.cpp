@@ -266,6 +266,33 @@ void splitObjects(const cv::Mat& image,
   out.push_back(std::move(region));
 }
 
+// An object that meets another may be partly hidden by it, and the bite changes its outline's
+// area ratios, which are all the shape feature sees. The paper's shapes are convex, so the
+// convex hull of what is visible is the best guess at the whole outline: the contour of such
+// an object becomes its hull (Segmentation::completed). Its mask, which color reads, stays what
+// is visible. An object on top keeps its outline, since its hull is itself.
+void completeWhereHidden(std::vector<Segmentation>& objects) {
+  std::vector<cv::Mat> grown(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    cv::dilate(objects[i].mask, grown[i],
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const cv::Rect& b = objects[i].box;
+    const cv::Rect near(b.x - 3, b.y - 3, b.width + 6, b.height + 6);
+    bool meets = false;
+    for (std::size_t j = 0; j < objects.size() && !meets; ++j) {
+      if (j == i || (near & objects[j].box).area() == 0) continue;
+      meets = cv::countNonZero(grown[i] & objects[j].mask) > 0;
+    }
+    if (!meets) continue;
+    std::vector<cv::Point> hull;
+    cv::convexHull(objects[i].contour, hull);
+    objects[i].contour = std::move(hull);
+    objects[i].completed = true;
+  }
+}
+
 }  // namespace
 
 Result<std::vector<Segmentation>> segmentObjects(const cv::Mat& image,
@@ -351,6 +378,7 @@ Result<std::vector<Segmentation>> segmentObjects(const cv::Mat& image,
   if (objects.empty()) {
     return Error{ErrorCode::NoObject, where + "no object found: no region has a contour"};
   }
+  completeWhereHidden(objects);
   std::sort(objects.begin(), objects.end(), [](const Segmentation& a, const Segmentation& b) {
     const double ax = a.box.x + 0.5 * a.box.width;
     const double bx = b.box.x + 0.5 * b.box.width;

@@ -45,9 +45,9 @@ SegmentationOptions options(SegmentationMode mode = SegmentationMode::Fast) {
 
 TEST(SegmentObjects, ObjectsApartAreFoundLeftToRight) {
   cv::Mat image = table();
-  ball(image, {250, 120}, 30, {40, 40, 200});                                     // red
+  ball(image, {250, 120}, 30, {40, 40, 200});                                      // red
   cv::rectangle(image, {20, 60}, {80, 110}, cv::Scalar(40, 160, 60), cv::FILLED);  // green
-  ball(image, {150, 180}, 25, {40, 190, 210});                                    // yellow
+  ball(image, {150, 180}, 25, {40, 190, 210});                                     // yellow
   for (SegmentationMode mode : {SegmentationMode::Fast, SegmentationMode::Accurate}) {
     auto found = segmentObjects(image, options(mode));
     ASSERT_TRUE(found.ok()) << found.error().message;
@@ -57,6 +57,7 @@ TEST(SegmentObjects, ObjectsApartAreFoundLeftToRight) {
     EXPECT_NEAR((*found)[2].box.x + (*found)[2].box.width / 2.0, 250, 4);
     for (const Segmentation& object : *found) {
       EXPECT_GT(object.solidity, kSeveralObjectsSolidity);
+      EXPECT_FALSE(object.completed);  // nothing meets it, so its outline is its own
       EXPECT_EQ(object.image.data, (*found)[0].image.data);  // one working image for all
     }
   }
@@ -98,6 +99,16 @@ TEST(SegmentObjects, ABlockHalfOverABallOfAnotherColorIsSplitByColor) {
   EXPECT_NEAR((*found)[0].box.height, 100, 8);
   EXPECT_NEAR((*found)[1].box.x + (*found)[1].box.width, 230, 6);
   EXPECT_NEAR((*found)[1].box.y + (*found)[1].box.height, 200, 6);
+  // The ball, bitten by the block, is judged by the hull of what is visible of it: its area
+  // over that of its enclosing circle is a disc's again.
+  ASSERT_TRUE((*found)[0].completed);
+  const double hull_area = cv::contourArea((*found)[0].contour);
+  cv::Point2f centre;
+  float radius = 0;
+  cv::minEnclosingCircle((*found)[0].contour, centre, radius);
+  const auto r = static_cast<double>(radius);
+  EXPECT_GT(hull_area / (CV_PI * r * r), 0.8);
+  EXPECT_LT(cv::countNonZero((*found)[0].mask), hull_area);  // the mask is what is visible
   SegmentationOptions neither = by_color;
   neither.color_split = 0.0;
   auto merged = segmentObjects(image, neither);
@@ -176,8 +187,8 @@ TEST(PerceiveAll, EveryObjectOfARenderedTableGetsItsColor) {
       }
     }
     const auto& p = percept.percentages[0];
-    const auto answer = static_cast<std::size_t>(
-        std::distance(p.begin(), std::max_element(p.begin(), p.end())));
+    const auto answer =
+        static_cast<std::size_t>(std::distance(p.begin(), std::max_element(p.begin(), p.end())));
     EXPECT_EQ(labels[answer], render::toString(colors[best]));
   }
 }

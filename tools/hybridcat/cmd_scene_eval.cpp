@@ -228,6 +228,10 @@ void addSceneEvalCommand(CLI::App& app, Runner& runner) {
   command->add_option("--seed", e.seed, "seed of the scenes")
       ->check(within64Bits())
       ->capture_default_str();
+  command->add_option("--width", e.table.scene.width, "image width in pixels")
+      ->capture_default_str();
+  command->add_option("--height", e.table.scene.height, "image height in pixels")
+      ->capture_default_str();
   command->add_option("--min-objects", e.table.min_objects, "fewest objects on a table")
       ->capture_default_str();
   command->add_option("--max-objects", e.table.max_objects, "most objects on a table (<= 16)")

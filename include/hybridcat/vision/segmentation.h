@@ -86,6 +86,10 @@ struct Segmentation {
   /// that could not be told apart, or an object partly hidden by another (segmentObjects() says
   /// which it suspects).
   double solidity = 1.0;
+  /// segmentObjects(): the object meets another, which may hide part of it, so `contour` is the
+  /// convex hull of its visible outline (what the shape feature reads); `mask` stays what is
+  /// visible.
+  bool completed = false;
 };
 
 /// Finds the one object in `image` (8-bit BGR, see checkedColorImage()). The background is
