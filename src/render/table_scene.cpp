@@ -145,9 +145,8 @@ TableSceneSpec randomTableScene(const TableSceneOptions& options, Rng& rng) {
   // The table's own object fields are never drawn; its background, light and camera are
   // those of an ordinary scene.
   result.table = drawObject();
-  const auto count = static_cast<int>(options.min_objects +
-                                      static_cast<int>(rng.uniformIndex(static_cast<std::uint64_t>(
-                                          options.max_objects - options.min_objects + 1))));
+  const auto choices = static_cast<std::uint64_t>(options.max_objects - options.min_objects) + 1;
+  const int count = options.min_objects + static_cast<int>(rng.uniformIndex(choices));
   const double shorter = std::min(scene.width, scene.height);
   const double gap = 0.02 * shorter;
   const double margin = 0.01 * shorter;

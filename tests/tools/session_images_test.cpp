@@ -72,6 +72,53 @@ TEST(SessionImages, FilesAreStoredWithThePerceivedFeatures) {
   EXPECT_EQ((*episodes)[1].correct_action, store->learner()->actions().find("toy-box"));
 }
 
+TEST(SessionImages, ACorrectedColorIsKeptForTheNextAdaptation) {
+  const auto dir = scratch("corrections");
+  const fs::path apple = writeScene(dir, 0);
+  const fs::path box = writeScene(dir, 3);
+  // The apple is said to be brown before its reward; the box is only rewarded.
+  std::ofstream(dir / "rewards.txt") << "color brown\n+\n-\n";
+  const std::string kb = (dir / "kb.db").string();
+  const fs::path labels = dir / "site" / "corrections.csv";
+  const std::string session = std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb +
+                              " --corrections " + labels.string() + " --rewards " +
+                              (dir / "rewards.txt").string() + " ";
+  ASSERT_EQ(runShell(session + apple.string() + " " + box.string() + " < /dev/null > " +
+                     (dir / "out.txt").string() + " 2>&1"),
+            0);
+  std::ifstream file(labels);
+  std::string header;
+  std::string row;
+  std::getline(file, header);
+  std::getline(file, row);
+  EXPECT_EQ(header, "file,color,shape");
+  EXPECT_EQ(row, "corrected_1.png,brown,circular");
+  EXPECT_FALSE(std::getline(file, row));  // the box was not corrected
+  const cv::Mat cut = cv::imread((dir / "site" / "corrected_1.png").string());
+  ASSERT_FALSE(cut.empty());
+  EXPECT_LT(cut.cols, 320);  // the object with a margin, not the whole picture
+  auto store = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly);
+  ASSERT_TRUE(store.ok());
+  EXPECT_EQ(store->episodes()->size(), 2u);
+  // The kept pictures are what train --adapt takes.
+  EXPECT_EQ(runShell(std::string(HYBRIDCAT_CLI) + " train --adapt --photos " + labels.string() +
+                     " -o " + (dir / "adapted").string() + " > /dev/null 2>&1"),
+            0);
+  EXPECT_TRUE(fs::exists(dir / "adapted" / "color_mlp.yml"));
+
+  // A color the models do not know is refused, and that object's step is not stored.
+  std::ofstream(dir / "bad.txt") << "color blue\n+\n";
+  const std::string bad = std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb +
+                          " --corrections " + labels.string() + " --rewards " +
+                          (dir / "bad.txt").string() + " " + apple.string() + " < /dev/null > " +
+                          (dir / "bad_out.txt").string() + " 2>&1";
+  EXPECT_EQ(runShell(bad), 3);
+  EXPECT_EQ(io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly)->episodes()->size(), 2u);
+  std::ifstream said(dir / "bad_out.txt");
+  const std::string message{std::istreambuf_iterator<char>(said), std::istreambuf_iterator<char>()};
+  EXPECT_NE(message.find("'blue' is not a color the models know"), std::string::npos) << message;
+}
+
 TEST(SessionImages, UnknownColorsAsAValueGiveTheStoreTheirCharacteristic) {
   const auto dir = scratch("unknown");
   // A blue block on a grey table: none of the four colors.

@@ -19,6 +19,7 @@
 #include <tuple>
 
 #include "cli_support.h"
+#include "color_corrections.h"
 #include "commands.h"
 #include "hybridcat/core/object_stream.h"
 #include "hybridcat/io/stream_csv.h"
@@ -49,7 +50,12 @@ struct SessionOptions {
   PerceptionFlags perception;
   bool all_objects = false;
   std::string figures;
+  std::string corrections;
 };
+
+// Keeps the current picture's object under the color a person names ("color brown"), or says
+// why it cannot.
+using ColorCorrector = std::function<Result<std::string>(const std::string& color)>;
 
 // SIGINT and SIGTERM end a session between steps: the step under way is finished and stored
 // (or, waiting for its reward, dropped), then the session stops with 128 + the signal. The
@@ -87,7 +93,8 @@ class Supervisor {
            const std::string& source,
            const std::function<std::optional<std::string>()>& reward_line,
            std::optional<ActionId> known_correct,
-           const std::string& request_id = {}) {
+           const std::string& request_id = {},
+           const ColorCorrector& correct_color = {}) {
     if (!request_id.empty()) {
       auto stored = session_.store().episodeForRequest(request_id);
       if (!stored) return reportError(stored.error());
@@ -122,6 +129,23 @@ class Supervisor {
         std::istringstream words(*line);
         std::string word;
         words >> word;
+        if (word == "color") {
+          std::string color;
+          words >> color;
+          Result<std::string> kept =
+              correct_color ? correct_color(color)
+                            : Result<std::string>(
+                                  Error{ErrorCode::InvalidInput,
+                                        "a color can be corrected only for a picture, and with "
+                                        "--corrections FILE"});
+          if (!kept) {
+            if (!interactive_) return reportError(kept.error());
+            std::cerr << "hybridcat: " << kept.error().message << '\n';
+          } else if (!quiet_) {
+            std::cerr << "  kept " << *kept << " as " << color << " for the next train --adapt\n";
+          }
+          continue;
+        }
         auto parsed = session::parseFeedback(word, decision, session_.actions());
         if (parsed) {
           feedback = *parsed;
@@ -247,6 +271,12 @@ int runSession(const SessionOptions& o) {
     if (!device) return reportError(device.error());
     camera = std::move(*device);
   }
+  std::optional<ColorCorrections> corrections;
+  if (!o.corrections.empty()) {
+    auto file = ColorCorrections::open(o.corrections);
+    if (!file) return reportError(file.error());
+    corrections = std::move(*file);
+  }
   bool created = false;
   auto opened = session::Session::openOrCreate(
       o.kb,
@@ -335,9 +365,14 @@ int runSession(const SessionOptions& o) {
     }
     // The objects this item gives the learner, each with where it came from: one, or with
     // --all-objects every object of a picture, left to right.
-    std::vector<std::pair<std::vector<double>, std::string>> taken;
+    struct Taken {
+      std::vector<double> values;
+      std::string source;
+      std::optional<vision::Percept> percept;  // for a picture
+    };
+    std::vector<Taken> taken;
     if (object.kind != session::SourceItem::Kind::Image) {
-      taken.emplace_back(object.values, object.source);
+      taken.push_back({object.values, object.source, std::nullopt});
     } else if (o.all_objects && object.image) {
       auto percepts = perceiver.perceiveAll(object.source, *object.image);
       if (!percepts) {
@@ -349,25 +384,34 @@ int runSession(const SessionOptions& o) {
         return reportError(shown.error());
       }
       for (std::size_t k = 0; k < percepts->size(); ++k) {
-        taken.emplace_back((*percepts)[k].featureValues(), object.source + " object " +
-                                                               std::to_string(k + 1) + " of " +
-                                                               std::to_string(percepts->size()));
+        taken.push_back({(*percepts)[k].featureValues(),
+                         object.source + " object " + std::to_string(k + 1) + " of " +
+                             std::to_string(percepts->size()),
+                         std::move((*percepts)[k])});
       }
     } else {
-      auto perceived = object.image ? perceiver.features(object.source, *object.image, warn)
-                                    : Result<std::vector<double>>(object.image.error());
+      auto perceived = object.image ? perceiver.perceive(object.source, *object.image, warn)
+                                    : Result<vision::Percept>(object.image.error());
       if (!perceived) {
         const int rc = reportError(perceived.error());
         if (!interactive) return rc;
         continue;
       }
-      taken.emplace_back(std::move(*perceived), object.source);
+      taken.push_back({perceived->featureValues(), object.source, std::move(*perceived)});
     }
-    for (const auto& [values, source] : taken) {
+    for (const Taken& one : taken) {
       if (o.max_objects != 0 && objects == o.max_objects) break;
       if (stop_signal != 0) return stopped(supervisor.session());
       ++objects;
-      if (int rc = supervisor.step(values, source, next_reward, object.correct_action);
+      ColorCorrector correct_color;
+      if (corrections && one.percept && perceiver.perception()) {
+        correct_color = [&](const std::string& color) {
+          return corrections->add(*object.image, *one.percept, *perceiver.perception(), color,
+                                  one.source);
+        };
+      }
+      if (int rc = supervisor.step(one.values, one.source, next_reward, object.correct_action, {},
+                                   correct_color);
           rc != kExitOk && !interactive) {
         return rc;
       }
@@ -411,13 +455,18 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
                    "with --all-objects: draw each picture's objects numbered in the order they "
                    "are taken, as NAME_objects.png in this directory")
       ->needs(all_objects);
+  command->add_option("--corrections", o->corrections,
+                      "a labels file (file,color,shape) for the pictures whose color you correct: "
+                      "type 'color NAME' before the reward, and the object is cut out beside the "
+                      "file under that color, for hybridcat train --adapt --photos FILE");
   addStoreFlags(*command, o->store);
   command->add_flag("--quiet", o->quiet, "print only the stored episodes");
   command->footer(
       "Input, one line per object: the path of an image of it, or its feature values (white "
       "space or commas); then the reward on the next line (+, -, 0, positive, negative, neutral, "
       "good, bad, a number in [-1, 1] such as 0.5 for good but not the best, or the name of "
-      "the right action). With --camera an empty line takes a frame. "
+      "the right action). With --camera an empty line takes a frame. With --corrections, "
+      "'color NAME' before the reward keeps the picture's object as of that color. "
       "Commands: undo (take back the last step), show, help, quit.");
   command->callback([o, &runner] { runner = [o] { return runSession(*o); }; });
 }

@@ -30,6 +30,9 @@ class ImagePerceiver {
   /// which a session takes them.
   Result<std::vector<vision::Percept>> perceiveAll(const std::string& name, const cv::Mat& image);
 
+  /// The perception in use: null until the first picture has been perceived.
+  const vision::Perception* perception() const { return perception_.get(); }
+
   /// The feature values of the object in `image`, as perceive() finds them.
   Result<std::vector<double>> features(const std::string& name,
                                        const cv::Mat& image,

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "hybridcat/core/result.h"
+#include "hybridcat/vision/perception.h"
+
+namespace hybridcat::cli {
+
+/// The pictures whose color a person corrected in a session (`color NAME` before the reward),
+/// kept as a labels file (file,color,shape) for the next `hybridcat train --adapt --photos`:
+/// each object is cut out of its picture with a margin of table around it, written as a PNG
+/// beside the labels file, and given a row with the color the person named and the shape
+/// perception saw.
+class ColorCorrections {
+ public:
+  /// Opens `path` for appending, creating it with its header when missing; an existing file
+  /// must be a labels file (its header names file, color and shape).
+  static Result<ColorCorrections> open(const std::filesystem::path& path);
+
+  /// Keeps the object `percept` found in `image` as of color `color`; `source` names the
+  /// picture in messages. Returns the path of the picture written.
+  Result<std::string> add(const cv::Mat& image,
+                          const vision::Percept& percept,
+                          const vision::Perception& perception,
+                          const std::string& color,
+                          const std::string& source);
+
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  explicit ColorCorrections(std::filesystem::path path) : path_(std::move(path)) {}
+
+  std::filesystem::path path_;
+};
+
+}  // namespace hybridcat::cli
