@@ -68,11 +68,7 @@ std::vector<Region> splitByShape(const cv::Mat& image,
                                  const cv::Mat& region,
                                  const SegmentationOptions& options,
                                  double min_radius) {
-  const cv::Rect box = cv::boundingRect(region);
-  const int pad = 2;
-  const cv::Rect roi =
-      cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
-      cv::Rect(0, 0, image.cols, image.rows);
+  const cv::Rect roi = paddedBox(region);
   const cv::Mat local = region(roi);
   cv::Mat cores_labels;
   const int cores = cv::connectedComponents(objectCores(local, options.split_ratio, min_radius),
@@ -230,7 +226,7 @@ std::vector<Region> splitByColor(const cv::Mat& image,
 
 // A region at least this solid is one object: the paper's shapes are convex or nearly so
 // (an apple's dent keeps it above 0.96), while objects that touch or overlap meet at a notch.
-// Splitting is by far the costliest step of finding the objects, and most regions skip it.
+// Splitting a region costs many times measuring it, so most regions skip the split.
 constexpr double kConvexSolidity = 0.96;
 
 double regionSolidity(const cv::Mat& mask) {

@@ -42,16 +42,10 @@ struct PerceptionEvalOptions {
   bool quiet = false;
 };
 
-std::string ratio(std::size_t part, std::size_t whole) {
-  if (whole == 0) return "-";
-  return formatNumber(static_cast<double>(part) / static_cast<double>(whole), 3) + " (" +
-         std::to_string(part) + "/" + std::to_string(whole) + ")";
-}
-
 // P(Y=c|X=c) and P(X=c|Y=c) of class c, with their counts.
 std::pair<std::string, std::string> classCells(const eval::perception::ConfusionMatrix& m,
                                                std::size_t c) {
-  return {ratio(m.counts()[c][c], m.support(c)), ratio(m.counts()[c][c], m.answered(c))};
+  return {shareCell(m.counts()[c][c], m.support(c)), shareCell(m.counts()[c][c], m.answered(c))};
 }
 
 // The paper's two entries for a class, "-" for a class it does not have.
@@ -101,9 +95,9 @@ void printOpenSet(std::ostream& out,
   const std::vector<double> limits = eval::perception::defaultOpenSetLimits();
   for (const auto& point :
        eval::perception::openSetCurve(evaluation.answers, evaluation.color.classes(), limits)) {
-    curve.addRow({formatNumber(point.limit, 2), ratio(point.known_correct, point.known),
-                  ratio(point.known_unknown, point.known),
-                  ratio(point.others_unknown, point.others)});
+    curve.addRow({formatNumber(point.limit, 2), shareCell(point.known_correct, point.known),
+                  shareCell(point.known_unknown, point.known),
+                  shareCell(point.others_unknown, point.others)});
   }
   curve.print(out);
   out << "\n";
@@ -111,7 +105,7 @@ void printOpenSet(std::ostream& out,
   for (const auto& group :
        eval::perception::unknownByColor(evaluation.answers, evaluation.color.classes(), limit)) {
     colors.addRow({group.color + (group.known ? "" : " (unknown)"), std::to_string(group.objects),
-                   ratio(group.called_unknown, group.objects)});
+                   shareCell(group.called_unknown, group.objects)});
   }
   colors.print(out);
   out << "\n";

@@ -112,9 +112,8 @@ int runRenderCommand(const RenderOptions& o) {
     stem << "scene_" << std::setw(5) << std::setfill('0') << i;
     io::RenderedLabelRow row;
     row.label.file = stem.str() + ".png";
-    if (!cv::imwrite((directory / row.label.file).string(), rendered.image)) {
-      return reportError(
-          {ErrorCode::IoError, (directory / row.label.file).string() + ": cannot write"});
+    if (auto written = writeImage(directory / row.label.file, rendered.image); !written) {
+      return reportError(written.error());
     }
     row.label.color = render::toString(spec.color);
     row.label.shape = render::shapeClassOf(spec.kind);
@@ -124,9 +123,8 @@ int runRenderCommand(const RenderOptions& o) {
     row.elongated = spec.elongated;
     if (o.masks) {
       row.label.mask = stem.str() + "_mask.png";
-      if (!cv::imwrite((directory / row.label.mask).string(), rendered.mask)) {
-        return reportError(
-            {ErrorCode::IoError, (directory / row.label.mask).string() + ": cannot write"});
+      if (auto written = writeImage(directory / row.label.mask, rendered.mask); !written) {
+        return reportError(written.error());
       }
     }
     rows.push_back(std::move(row));
@@ -173,7 +171,9 @@ void addRenderCommand(CLI::App& app, Runner& runner) {
   command
       ->add_option("--max-objects", o->max_objects,
                    "render tables of several objects (apart, touching, partly hidden), up to "
-                   "this many (<= 16): a row per object with its visible mask and placement")
+                   "this many (<= 16): a row per object with its visible mask and placement "
+                   "(scene-eval measures such tables; perception-eval takes one object a "
+                   "picture)")
       ->check(CLI::Range(1, 16));
   command->add_option("--min-objects", o->min_objects, "with --max-objects: fewest per table")
       ->capture_default_str()

@@ -34,17 +34,12 @@ struct SceneEvalOptions {
   bool quiet = false;
 };
 
-std::string ratio(std::size_t part, std::size_t whole) {
-  if (whole == 0) return "-";
-  return formatNumber(static_cast<double>(part) / static_cast<double>(whole), 3) + " (" +
-         std::to_string(part) + "/" + std::to_string(whole) + ")";
-}
-
 void addTallyRow(TextTable& table, const std::string& name, const ep::DetectionTally& tally) {
-  table.addRow({name, std::to_string(tally.objects), ratio(tally.found, tally.objects),
+  table.addRow({name, std::to_string(tally.objects), shareCell(tally.found, tally.objects),
                 std::to_string(tally.merged), std::to_string(tally.partial),
-                std::to_string(tally.missed), ratio(tally.color_right, tally.found),
-                ratio(tally.shape_right, tally.found), ratio(tally.color_unknown, tally.found)});
+                std::to_string(tally.missed), shareCell(tally.color_right, tally.found),
+                shareCell(tally.shape_right, tally.found),
+                shareCell(tally.color_unknown, tally.found)});
 }
 
 nlohmann::json tallyJson(const ep::DetectionTally& tally) {
@@ -181,8 +176,8 @@ int runSceneEvalCommand(SceneEvalOptions& o) {
             << " scenes without an answer\n"
             << "detection at mask overlap >= " << formatNumber(o.evaluation.min_iou, 2)
             << ": precision "
-            << ratio(result.detections - result.false_detections, result.detections) << ", recall "
-            << ratio(all.found, all.objects) << "\n"
+            << shareCell(result.detections - result.false_detections, result.detections)
+            << ", recall " << shareCell(all.found, all.objects) << "\n"
             << "found objects whose outline is far from convex (possibly several): "
             << result.several_suspected << "\n\n";
   TextTable placements({"placement", "objects", "found", "merged", "partial", "missed",

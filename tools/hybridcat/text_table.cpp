@@ -4,6 +4,8 @@
 #include <cctype>
 #include <ostream>
 
+#include "hybridcat/core/format.h"
+
 namespace hybridcat::cli {
 namespace {
 
@@ -15,6 +17,12 @@ bool looksNumeric(const std::string& cell) {
 }
 
 }  // namespace
+
+std::string shareCell(std::size_t part, std::size_t whole) {
+  if (whole == 0) return "-";
+  return formatNumber(static_cast<double>(part) / static_cast<double>(whole), 3) + " (" +
+         std::to_string(part) + "/" + std::to_string(whole) + ")";
+}
 
 void TextTable::print(std::ostream& out) const {
   std::vector<std::size_t> widths(header_.size(), 0);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -17,5 +18,8 @@ class TextTable {
   std::vector<std::string> header_;
   std::vector<std::vector<std::string>> rows_;
 };
+
+/// A share as a table cell: "0.945 (4305/4555)", or "-" when `whole` is 0.
+std::string shareCell(std::size_t part, std::size_t whole);
 
 }  // namespace hybridcat::cli
