@@ -39,11 +39,11 @@ cv::Mat objectCores(const cv::Mat& region, double split_ratio, double min_radius
   cv::distanceTransform(region, distance, cv::DIST_L2, cv::DIST_MASK_5);
   cv::Mat f;
   cv::log(distance + 1.0, f);
-  const auto h = static_cast<float>(-std::log(split_ratio));
-  const cv::Mat flattened = reconstructed(cv::max(f - h, 0.0f), f);
-  constexpr float kHair = 1e-3f;
-  const cv::Mat lower = reconstructed(cv::max(flattened - kHair, 0.0f), flattened);
-  cv::Mat cores = (flattened - lower) > 0.5f * kHair;
+  const double h = -std::log(split_ratio);
+  const cv::Mat flattened = reconstructed(cv::max(f - h, 0.0), f);
+  constexpr double kHair = 1e-3;
+  const cv::Mat lower = reconstructed(cv::max(flattened - kHair, 0.0), flattened);
+  cv::Mat cores = (flattened - lower) > 0.5 * kHair;
   // Cores of too small a radius are bumps of the outline, not objects.
   cores &= distance >= min_radius;
   return cores;
