@@ -110,6 +110,7 @@ hybridcat_add_module(eval DEPENDS io render vision
 # objects come from (files, a watched folder, a camera, a CSV stream, typed lines).
 hybridcat_add_module(session DEPENDS io vision
   SOURCES
+    session/color_corrections.cpp
     session/describe.cpp
     session/feedback.cpp
     session/image_perceiver.cpp

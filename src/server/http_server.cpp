@@ -131,13 +131,14 @@ void HttpServer::Impl::routes() {
     res.set_content(*svg, "image/svg+xml");
   });
   http.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) { events(res); });
-  http.Get(std::string("/api/objects/") + kDecisionId + "/(photo|silhouette|quarters|shape)\\.png",
-           [this](const httplib::Request& req, httplib::Response& res) {
-             auto png = api->figurePng(req.matches[1], req.matches[2].str());
-             if (!png) return sendError(res, 404, "no picture of decision " + req.matches[1].str());
-             res.set_header("Cache-Control", "no-store");
-             res.set_content(*png, "image/png");
-           });
+  http.Get(
+      std::string("/api/objects/") + kDecisionId + "/(photo|silhouette|quarters|shape|scene)\\.png",
+      [this](const httplib::Request& req, httplib::Response& res) {
+        auto png = api->figurePng(req.matches[1], req.matches[2].str());
+        if (!png) return sendError(res, 404, "no picture of decision " + req.matches[1].str());
+        res.set_header("Cache-Control", "no-store");
+        res.set_content(*png, "image/png");
+      });
   http.Post("/api/objects",
             [this](const httplib::Request& req, httplib::Response& res) { postObject(req, res); });
   http.Post(std::string("/api/objects/") + kDecisionId + "/reward",
@@ -145,6 +146,12 @@ void HttpServer::Impl::routes() {
               auto body = parseBody(req);
               if (!body) return sendError(res, 400, body.error().message);
               send(res, api->reward(req.matches[1], *body));
+            });
+  http.Post(std::string("/api/objects/") + kDecisionId + "/color",
+            [this](const httplib::Request& req, httplib::Response& res) {
+              auto body = parseBody(req);
+              if (!body) return sendError(res, 400, body.error().message);
+              send(res, api->correctColor(req.matches[1], *body));
             });
   http.Post(std::string("/api/objects/") + kDecisionId + "/discard",
             [this](const httplib::Request& req, httplib::Response& res) {

@@ -1,6 +1,7 @@
 #include "hybridcat/server/supervisor_api.h"
 
 #include <algorithm>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -130,7 +131,7 @@ SupervisorApi::SupervisorApi(session::Session session,
                              ApiOptions options)
     : session_(std::move(session)),
       perceiver_(std::move(perception), session_.schema()),
-      options_(options),
+      options_(std::move(options)),
       run_id_(randomRunId()) {}
 
 Result<std::unique_ptr<SupervisorApi>> SupervisorApi::create(
@@ -138,9 +139,16 @@ Result<std::unique_ptr<SupervisorApi>> SupervisorApi::create(
   if (options.figure_width < 16) {
     return Error{ErrorCode::InvalidArgument, "figure width must be at least 16 pixels"};
   }
+  std::optional<session::ColorCorrections> corrections;
+  if (!options.corrections.empty()) {
+    auto opened = session::ColorCorrections::open(options.corrections);
+    if (!opened) return opened.error();
+    corrections = std::move(*opened);
+  }
   std::unique_ptr<SupervisorApi> api(
-      new SupervisorApi(std::move(session), std::move(perception), options));
+      new SupervisorApi(std::move(session), std::move(perception), std::move(options)));
   if (auto status = api->loadWeightHistory(); !status) return status.error();
+  api->corrections_ = std::move(corrections);
   return api;
 }
 
@@ -237,25 +245,103 @@ Reply SupervisorApi::presentImage(const cv::Mat& picture,
   if (session_.pending()) {
     return failure(409, "decision " + pending_id_ + " is pending: answer or discard it first");
   }
+  if (options_.all_objects) return presentScene(*image, name, request_id);
   std::vector<std::string> warnings;
   auto percept = perceiver_.perceive(
       name, *image, [&](const std::string& message) { warnings.push_back(message); });
   if (!percept) return failure(percept.error());
   json seen = vision::perceptToJson(*percept, session_.schema());
   seen["warnings"] = warnings;
-  const vision::DebugFigures drawn = vision::drawDebugFigures(*image, percept->segmentation);
+  return presentObject(*image, {std::move(*percept), name, request_id, nullptr}, std::move(seen),
+                       {});
+}
+
+Reply SupervisorApi::presentScene(const cv::Mat& image,
+                                  const std::string& name,
+                                  const std::string& request_id) {
+  auto percepts = perceiver_.perceiveAll(name, image);
+  if (!percepts) return failure(percepts.error());
+  Scene scene{image, {}, {}};
+  for (const vision::Percept& percept : *percepts) scene.outlines.push_back(percept.segmentation);
+  const std::size_t count = percepts->size();
+  json stored = json::array();
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::string number = std::to_string(k + 1);
+    PictureObject object{std::move((*percepts)[k]),
+                         name + " object " + number + " of " + std::to_string(count),
+                         request_id.empty() ? "" : request_id + "#" + number,
+                         {{"object", k + 1}, {"objects", count}}};
+    // Sent again (after a restart): what is stored is not shown twice.
+    if (!object.request_id.empty()) {
+      auto episode = session_.store().episodeForRequest(object.request_id);
+      if (!episode) return failure(episode.error());
+      if (*episode) {
+        stored.push_back(io::episodeToJson(**episode, session_.actions()));
+        continue;
+      }
+    }
+    scene.waiting.push_back(std::move(object));
+  }
+  if (scene.waiting.empty()) {
+    return Reply{200, {{"episode", stored.back()}, {"episodes", stored}, {"already_stored", true}}};
+  }
+  scene_ = std::move(scene);
+  return presentNextOfScene();
+}
+
+Reply SupervisorApi::presentNextOfScene() {
+  PictureObject object = std::move(scene_->waiting.front());
+  scene_->waiting.pop_front();
+  const cv::Mat image = scene_->image;
+  // Every object numbered, the one shown now marked.
+  std::vector<std::string> captions(scene_->outlines.size());
+  captions.at(object.scene["object"].get<std::size_t>() - 1) = "now";
+  std::vector<std::pair<std::string, std::string>> scene_figure = {
+      {"scene", encodePng(vision::drawSceneFigure(image, scene_->outlines, captions),
+                          options_.figure_width)}};
+  if (scene_->waiting.empty()) scene_.reset();
+  json seen = vision::perceptToJson(object.percept, session_.schema());
+  seen["warnings"] = json::array();
+  Reply shown = presentObject(image, std::move(object), std::move(seen), std::move(scene_figure));
+  if (shown.status >= 300) scene_.reset();  // the rest of a picture that failed is dropped
+  return shown;
+}
+
+Reply SupervisorApi::presentObject(const cv::Mat& image,
+                                   PictureObject object,
+                                   json percept,
+                                   std::vector<std::pair<std::string, std::string>> extra_figures) {
+  const vision::DebugFigures drawn = vision::drawDebugFigures(image, object.percept.segmentation);
   Figures figures;
-  figures.png = {{"photo", encodePng(*image, options_.figure_width)},
+  figures.png = {{"photo", encodePng(image, options_.figure_width)},
                  {"silhouette", encodePng(drawn.silhouette, options_.figure_width)},
                  {"quarters", encodePng(drawn.quarters, options_.figure_width)},
                  {"shape", encodePng(drawn.shape, options_.figure_width)}};
-  return present(percept->featureValues(), name, request_id, std::move(seen), std::move(figures));
+  // An overview of several objects comes first: it says which object the others show.
+  figures.png.insert(figures.png.begin(), std::make_move_iterator(extra_figures.begin()),
+                     std::make_move_iterator(extra_figures.end()));
+  std::vector<double> values = object.percept.featureValues();
+  const std::string source = object.source;
+  const std::string request_id = object.request_id;
+  picture_ = PendingPicture{{}, image, std::move(object), {}, {}};
+  Reply shown =
+      present(std::move(values), source, request_id, std::move(percept), std::move(figures));
+  if (shown.status < 300) {
+    picture_->id = pending_id_;
+    shown.body = pendingJson();  // now with what the picture adds
+  } else {
+    picture_.reset();
+  }
+  return shown;
 }
 
 // A request of a name already seen: the pending decision it made, or the episode stored for it.
 std::optional<Reply> SupervisorApi::seenBefore(const std::string& request_id) const {
   const auto& pending = session_.pending();
-  if (pending && pending->request_id == request_id) return Reply{200, pendingJson()};
+  if (pending &&
+      (pending->request_id == request_id || pending->request_id.starts_with(request_id + "#"))) {
+    return Reply{200, pendingJson()};
+  }
   auto stored = session_.store().episodeForRequest(request_id);
   if (!stored) return failure(stored.error());
   if (!*stored) return std::nullopt;
@@ -294,6 +380,16 @@ json SupervisorApi::pendingJson() const {
               {"explanation", session::explainDecision(pending->decision, session_.actions())},
               {"features", session::describeFeatures(pending->values, session_.schema())}};
   if (pending_percept_) out["percept"] = *pending_percept_;
+  if (picture_ && picture_->id == pending_id_) {
+    if (!picture_->object.scene.is_null()) {
+      out["scene"] = picture_->object.scene;
+      out["scene"]["waiting"] = scene_ ? scene_->waiting.size() : 0;
+    }
+    if (corrections_ && perceiver_.perception()) {
+      out["colors"] = perceiver_.perception()->channels().at(0).classifier.labels();
+      if (!picture_->corrected_color.empty()) out["corrected_color"] = picture_->corrected_color;
+    }
+  }
   json figures = json::array();
   if (figures_ && figures_->id == pending_id_) {
     for (const auto& [name, unused] : figures_->png) figures.push_back(name);
@@ -353,6 +449,7 @@ Reply SupervisorApi::reward(const std::string& id, const json& body) {
   ++version_;
   if (!episode) {
     pending_id_.clear();
+    scene_.reset();
     publish("discard");
     idle_.notify_all();
     return failure(episode.error());
@@ -362,10 +459,11 @@ Reply SupervisorApi::reward(const std::string& id, const json& body) {
   noteFaded(*episode);
   pending_id_.clear();
   publish("episode");
-  idle_.notify_all();
   json out = {{"episode", io::episodeToJson(*episode, session_.actions())},
               {"events", session::describeEvents(episode->events)},
               {"weights", weights}};
+  if (scene_) out["next"] = presentNextOfScene().body;
+  idle_.notify_all();
   return {200, out};
 }
 
@@ -378,8 +476,10 @@ Reply SupervisorApi::discard(const std::string& id) {
   pending_id_.clear();
   ++version_;
   publish("discard");
+  json out = {{"discarded", id}};
+  if (scene_) out["next"] = presentNextOfScene().body;
   idle_.notify_all();
-  return {200, {{"discarded", id}}};
+  return {200, out};
 }
 
 Reply SupervisorApi::undo() {
@@ -388,6 +488,7 @@ Reply SupervisorApi::undo() {
   const bool had_pending = session_.pending().has_value();
   auto remaining = session_.undo();
   if (had_pending) pending_id_.clear();
+  scene_.reset();
   ++version_;
   if (!remaining) {
     publish("discard");
@@ -404,6 +505,46 @@ Reply SupervisorApi::undo() {
   return {200, {{"episodes", *remaining}}};
 }
 
+Reply SupervisorApi::correctColor(const std::string& id, const json& body) {
+  std::lock_guard lock(mutex_);
+  if (!corrections_) {
+    return failure(404,
+                   "this server keeps no color corrections (start it with --corrections "
+                   "FILE.csv)");
+  }
+  if (!session_.pending() || id != pending_id_) {
+    return failure(409, "decision " + id + " is not pending");
+  }
+  if (!picture_ || picture_->id != id || !perceiver_.perception()) {
+    return failure(409, "decision " + id + " was given as feature values: it has no picture");
+  }
+  const auto color = body.is_object() ? body.find("color") : body.end();
+  if (!body.is_object() || color == body.end() || !color->is_string()) {
+    return failure(400, "give \"color\": the name of the object's right color");
+  }
+  const std::string name = color->get<std::string>();
+  const std::string& source = picture_->object.source;
+  if (picture_->corrected_picture.empty()) {
+    auto kept = corrections_->add(picture_->image, picture_->object.percept,
+                                  *perceiver_.perception(), name, source);
+    if (!kept) return failure(kept.error());
+    picture_->corrected_picture = *kept;
+  } else if (name != picture_->corrected_color) {
+    if (auto relabelled = corrections_->relabel(picture_->corrected_picture,
+                                                *perceiver_.perception(), name, source);
+        !relabelled) {
+      return failure(relabelled.error());
+    }
+  }
+  picture_->corrected_color = name;
+  publish("correction");
+  return {200,
+          {{"id", id},
+           {"color", name},
+           {"picture", picture_->corrected_picture},
+           {"labels", corrections_->path().string()}}};
+}
+
 Reply SupervisorApi::state() const {
   std::lock_guard lock(mutex_);
   const knowledge::Learner& learner = session_.learner();
@@ -418,6 +559,8 @@ Reply SupervisorApi::state() const {
               {"actions", session_.actions().names()},
               {"features", features},
               {"camera", camera_ != nullptr},
+              {"all_objects", options_.all_objects},
+              {"corrections", corrections_ ? json(corrections_->path().string()) : json(nullptr)},
               {"version", version_}};
   return {200, out};
 }

@@ -12,7 +12,7 @@ from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.common.exceptions import StaleElementReferenceException
 from selenium.webdriver.common.by import By
-from selenium.webdriver.support.ui import WebDriverWait
+from selenium.webdriver.support.ui import Select, WebDriverWait
 
 from serve_process import HYBRIDCAT, Serve
 
@@ -156,6 +156,47 @@ class SupervisorPageTest(unittest.TestCase):
             self.assertEqual(self.server.call("GET", "/api/state")["episodes"], 1)
         finally:
             other.quit()
+
+    def test_a_table_is_taken_object_by_object_and_a_color_corrected(self):
+        # A server of its own that shows every object of a picture and keeps corrected colors.
+        self.server.kill()
+        tables = os.path.join(self.dir.name, "tables")
+        subprocess.run([HYBRIDCAT, "render", "-o", tables, "-n", "1", "--max-objects", "3",
+                        "--min-objects", "3", "--seed", "4", "--width", "480", "--height", "360",
+                        "-q"], check=True, stdout=subprocess.DEVNULL)
+        labels = os.path.join(self.dir.name, "kept", "corrections.csv")
+        self.server = Serve(os.path.join(self.dir.name, "table.db"), "--all-objects",
+                            "--corrections", labels).start()
+        self.open_page(self.browser)
+        self.find("#file").send_keys(os.path.join(tables, "table_00000.png"))
+        self.wait.until(lambda b: "Object 1 of" in self.find("#scene").text)
+        objects = self.server.call("GET", "/api/state")["pending"]["scene"]["objects"]
+        self.assertGreaterEqual(objects, 2)
+        self.wait.until(lambda b: b.execute_script(
+            "const i = document.getElementById('figure-scene');"
+            "return i !== null && i.complete && i.naturalWidth > 0;"))
+
+        # The person says the first object is really brown: kept, and shown as kept.
+        Select(self.find("#color-choice")).select_by_value("brown")
+        self.click("#correct-color")
+        self.wait.until(lambda b: "kept as brown" in self.find("#color-kept").text)
+        self.assertIn("train --adapt --photos", self.find("#message").text)
+        self.shoot("supervisor_scene.png")
+        with open(labels) as f:
+            rows = [line.strip().split(",") for line in f][1:]
+        self.assertEqual(len(rows), 1)
+        self.assertEqual(rows[0][1], "brown")
+        self.assertTrue(os.path.exists(os.path.join(os.path.dirname(labels), rows[0][0])))
+
+        # Each reward brings the next object, until the picture is done.
+        for k in range(1, objects + 1):
+            self.wait.until(lambda b: f"Object {k} of {objects}" in self.find("#scene").text)
+            self.click('button[data-reward="+"]')
+            self.wait.until(lambda b: len(self.rows()) == k)
+        self.wait.until(lambda b: self.find("#scene").get_attribute("hidden") is not None)
+        self.assertIn(f"object {objects} of {objects}", self.newest_row())
+        self.assertTrue(self.find("#color-form").get_attribute("hidden") is not None)
+        self.assertEqual(self.server.call("GET", "/api/state")["episodes"], objects)
 
     def test_a_refused_upload_is_explained(self):
         self.open_page(self.browser)

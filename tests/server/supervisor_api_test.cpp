@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hybridcat/core/content_hash.h"
+#include "hybridcat/io/labels_csv.h"
 #include "hybridcat/vision/perception.h"
 
 namespace hybridcat::server {
@@ -29,12 +30,13 @@ class SupervisorApiTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  std::unique_ptr<SupervisorApi> openApi() {
+  std::unique_ptr<SupervisorApi> openApi(ApiOptions options = {}) {
     auto session = std::filesystem::exists(path_)
                        ? session::Session::open(path_)
                        : session::Session::create(path_, session::NewStore{});
-    return SupervisorApi::create(std::move(session).value(),
-                                 [] { return vision::Perception::withShippedModels(); })
+    return SupervisorApi::create(
+               std::move(session).value(), [] { return vision::Perception::withShippedModels(); },
+               options)
         .value();
   }
 
@@ -325,6 +327,126 @@ TEST_F(SupervisorApiTest, TheGraphShowsWhatFadedAndForgetsItOnUndo) {
   EXPECT_NE(api->graphSvg().value().find(forgotten), std::string::npos);
   ASSERT_EQ(api->undo().status, 200);
   EXPECT_EQ(api->graphSvg().value().find(forgotten), std::string::npos);
+}
+
+// A table of three objects apart on a grey cloth: a red ball, a green block, a yellow ball.
+std::string threeObjectsPng() {
+  cv::Mat image(240, 480, CV_8UC3, cv::Scalar(190, 190, 190));
+  cv::circle(image, {80, 120}, 40, cv::Scalar(30, 30, 200), cv::FILLED);
+  cv::rectangle(image, cv::Rect(195, 85, 90, 70), cv::Scalar(40, 160, 40), cv::FILLED);
+  cv::circle(image, {400, 120}, 40, cv::Scalar(30, 210, 230), cv::FILLED);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  return {png.begin(), png.end()};
+}
+
+TEST_F(SupervisorApiTest, EveryObjectOfAPictureIsShownInTurnLeftToRight) {
+  ApiOptions options;
+  options.all_objects = true;
+  const std::string picture = threeObjectsPng();
+  {
+    auto api = openApi(options);
+    const Reply first = api->presentEncodedImage(picture, "upload:table.png", "table-1");
+    ASSERT_EQ(first.status, 201) << first.body.dump();
+    EXPECT_EQ(first.body["scene"], (json{{"object", 1}, {"objects", 3}, {"waiting", 2}}));
+    EXPECT_GT(first.body["percept"]["color"]["red"].get<double>(), 0.5);
+    EXPECT_TRUE(api->figurePng(first.body["id"], "scene").has_value());
+    EXPECT_NE(first.body["source"].get<std::string>().find("object 1 of 3"), std::string::npos);
+    // Sent again meanwhile: the object of it now pending, not a second copy of the picture.
+    EXPECT_EQ(api->presentEncodedImage(picture, "upload:table.png", "table-1").body["id"],
+              first.body["id"]);
+    // Answering one shows the next, further right.
+    const Reply answered = api->reward(first.body["id"], {{"reward", "+"}});
+    ASSERT_EQ(answered.status, 200) << answered.body.dump();
+    const json second = answered.body["next"];
+    EXPECT_EQ(second["scene"]["object"], 2);
+    EXPECT_GT(second["percept"]["box"][0].get<int>(), first.body["percept"]["box"][0].get<int>());
+    EXPECT_GT(second["percept"]["color"]["green"].get<double>(), 0.5);
+    // Discarding one shows the next too; the last leaves nothing pending.
+    const Reply skipped = api->discard(second["id"]);
+    ASSERT_EQ(skipped.status, 200);
+    const json third = skipped.body["next"];
+    EXPECT_EQ(third["scene"], (json{{"object", 3}, {"objects", 3}, {"waiting", 0}}));
+    const Reply last = api->reward(third["id"], {{"reward", "+"}});
+    ASSERT_EQ(last.status, 200);
+    EXPECT_FALSE(last.body.contains("next"));
+    EXPECT_TRUE(api->state().body["pending"].is_null());
+    EXPECT_EQ(api->state().body["episodes"], 2);
+  }
+  // After a restart the same picture shows only what is not stored: the discarded object.
+  auto api = openApi(options);
+  const Reply again = api->presentEncodedImage(picture, "upload:table.png", "table-1");
+  ASSERT_EQ(again.status, 201) << again.body.dump();
+  EXPECT_EQ(again.body["scene"]["object"], 2);
+  EXPECT_EQ(again.body["scene"]["waiting"], 0);
+  ASSERT_EQ(api->reward(again.body["id"], {{"reward", "-"}}).status, 200);
+  const Reply stored = api->presentEncodedImage(picture, "upload:table.png", "table-1");
+  EXPECT_EQ(stored.status, 200);
+  EXPECT_EQ(stored.body["already_stored"], true);
+  EXPECT_EQ(stored.body["episodes"].size(), 3u);
+  EXPECT_EQ(api->state().body["episodes"], 3);
+}
+
+TEST_F(SupervisorApiTest, UndoDropsTheObjectsOfAPictureStillWaiting) {
+  ApiOptions options;
+  options.all_objects = true;
+  auto api = openApi(options);
+  const Reply first = api->presentEncodedImage(threeObjectsPng(), "upload:table.png");
+  ASSERT_EQ(first.status, 201);
+  const Reply answered = api->reward(first.body["id"], {{"reward", "+"}});
+  ASSERT_EQ(answered.body["next"]["scene"]["object"], 2);
+  ASSERT_EQ(api->undo().status, 200);
+  EXPECT_TRUE(api->state().body["pending"].is_null());
+  EXPECT_EQ(api->state().body["episodes"], 0);
+  // A picture given after it starts afresh.
+  EXPECT_EQ(api->presentEncodedImage(threeObjectsPng(), "upload:again.png").body["scene"]["object"],
+            1);
+}
+
+TEST_F(SupervisorApiTest, AColorMarkedWrongIsKeptForTheNextAdaptation) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(200, 200, 200));
+  cv::circle(image, {160, 120}, 50, cv::Scalar(30, 30, 200), cv::FILLED);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  const std::string picture(png.begin(), png.end());
+  {
+    auto api = openApi();  // without --corrections
+    const std::string id = api->presentEncodedImage(picture, "upload:apple.png").body["id"];
+    EXPECT_EQ(api->correctColor(id, {{"color", "brown"}}).status, 404);
+  }
+  std::filesystem::remove(path_);
+  ApiOptions options;
+  options.corrections = (dir_ / "kept" / "corrections.csv").string();
+  auto api = openApi(options);
+  const Reply shown = api->presentEncodedImage(picture, "upload:apple.png");
+  ASSERT_EQ(shown.status, 201);
+  const std::string id = shown.body["id"];
+  EXPECT_EQ(shown.body["colors"], (json{"red", "green", "yellow", "brown"}));
+  EXPECT_EQ(api->correctColor("other", {{"color", "brown"}}).status, 409);
+  EXPECT_EQ(api->correctColor(id, {{"colour", "brown"}}).status, 400);
+  const Reply orange = api->correctColor(id, {{"color", "orange"}});
+  EXPECT_EQ(orange.status, 400);
+  EXPECT_NE(orange.body["error"].get<std::string>().find("'orange'"), std::string::npos);
+
+  const Reply kept = api->correctColor(id, {{"color", "brown"}});
+  ASSERT_EQ(kept.status, 200) << kept.body.dump();
+  const std::string cut_out = kept.body["picture"];
+  EXPECT_FALSE(cv::imread(cut_out).empty());
+  EXPECT_EQ(api->state().body["pending"]["corrected_color"], "brown");
+  // A second correction of the same object changes its row; it is never kept twice.
+  ASSERT_EQ(api->correctColor(id, {{"color", "yellow"}}).status, 200);
+  auto rows = io::readLabelsCsv(options.corrections).value();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].color, "yellow");
+  EXPECT_EQ(rows[0].shape, "circular");
+  EXPECT_EQ(std::filesystem::path(rows[0].file).filename(),
+            std::filesystem::path(cut_out).filename());
+  // The decision is still the person's to answer; an object given as values has no picture.
+  ASSERT_EQ(api->reward(id, {{"reward", "+"}}).status, 200);
+  EXPECT_EQ(api->correctColor(id, {{"color", "red"}}).status, 409);
+  const std::string typed = api->presentValues(kRedApple).body["id"];
+  EXPECT_EQ(api->correctColor(typed, {{"color", "red"}}).status, 409);
+  EXPECT_EQ(io::readLabelsCsv(options.corrections).value().size(), 1u);
 }
 
 }  // namespace

@@ -16,7 +16,6 @@ add_executable(hybridcat_cli
   cmd_replay.cpp
   cmd_serve.cpp
   cmd_session.cpp
-  color_corrections.cpp
   cmd_sort.cpp
   cmd_stream.cpp
   cmd_sweep.cpp

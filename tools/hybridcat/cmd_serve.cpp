@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "hybridcat/server/folder_feeder.h"
 #include "hybridcat/server/http_server.h"
+#include "hybridcat/session/color_corrections.h"
 #include "perception_flags.h"
 #include "store_flags.h"
 
@@ -30,6 +31,8 @@ struct ServeOptions {
   double poll_seconds = 0.5;
   int camera = -1;
   double min_similarity = 0.5;
+  bool all_objects = false;
+  std::string corrections;
   PerceptionFlags perception;
 };
 
@@ -83,6 +86,12 @@ int runServe(ServeOptions o) {
     o.http.token = *token;
   }
   o.http.max_upload_bytes = o.max_upload_mb << 20;
+  // Before the store: a labels file that cannot be kept must not leave a new, empty store.
+  if (!o.corrections.empty()) {
+    if (auto corrections = session::ColorCorrections::open(o.corrections); !corrections) {
+      return reportError(corrections.error());
+    }
+  }
   bool created = false;
   auto session = session::Session::openOrCreate(
       o.kb,
@@ -99,6 +108,8 @@ int runServe(ServeOptions o) {
   if (created) std::cerr << "created " << o.kb << " for " << session->schema().describe() << '\n';
   server::ApiOptions api_options;
   api_options.graph_min_similarity = o.min_similarity;
+  api_options.all_objects = o.all_objects;
+  api_options.corrections = o.corrections;
   auto api = server::SupervisorApi::create(
       std::move(*session), [&o] { return o.perception.resolve(); }, api_options);
   if (!api) return reportError(api.error());
@@ -164,6 +175,14 @@ void addServeCommand(CLI::App& app, Runner& runner) {
                    "the graph's dashed edges join categories at least this similar")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  command->add_flag("--all-objects", o->all_objects,
+                    "show every object of a picture, one after the other from left to right, "
+                    "each as soon as the one before is answered (the page draws them "
+                    "numbered); otherwise the largest alone");
+  command->add_option("--corrections", o->corrections,
+                      "keep the objects whose color a person corrects in the page (\"the color "
+                      "is really\") as pictures beside this labels file (file,color,shape), "
+                      "for hybridcat train --adapt --photos FILE.csv");
   addStoreFlags(*command, o->store);
   addPerceptionFlags(*command, o->perception);
   command->footer(

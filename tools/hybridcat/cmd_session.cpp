@@ -19,10 +19,10 @@
 #include <tuple>
 
 #include "cli_support.h"
-#include "color_corrections.h"
 #include "commands.h"
 #include "hybridcat/core/object_stream.h"
 #include "hybridcat/io/stream_csv.h"
+#include "hybridcat/session/color_corrections.h"
 #include "hybridcat/session/describe.h"
 #include "hybridcat/session/image_perceiver.h"
 #include "hybridcat/session/object_source.h"
@@ -271,9 +271,9 @@ int runSession(const SessionOptions& o) {
     if (!device) return reportError(device.error());
     camera = std::move(*device);
   }
-  std::optional<ColorCorrections> corrections;
+  std::optional<session::ColorCorrections> corrections;
   if (!o.corrections.empty()) {
-    auto file = ColorCorrections::open(o.corrections);
+    auto file = session::ColorCorrections::open(o.corrections);
     if (!file) return reportError(file.error());
     corrections = std::move(*file);
   }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 
 #include "hybridcat/io/knowledge_dot.h"
 #include "hybridcat/server/event_hub.h"
+#include "hybridcat/session/color_corrections.h"
 #include "hybridcat/session/image_perceiver.h"
 #include "hybridcat/session/object_source.h"
 #include "hybridcat/session/session.h"
@@ -31,6 +33,12 @@ struct ApiOptions {
   double graph_min_similarity = 0.5;
   /// The pictures of an object (the photo and the paper's figures) are scaled to this width.
   int figure_width = 480;
+  /// Every object of a picture is shown, one after the other and left to right
+  /// (vision::Perception::perceiveAll()); otherwise the largest alone.
+  bool all_objects = false;
+  /// The labels file where the colors a person corrects are kept with their pictures
+  /// (session::ColorCorrections), for `hybridcat train --adapt --photos`; empty: none are.
+  std::string corrections;
 };
 
 /// The supervisor session as a JSON API, independent of how requests arrive (docs/api.md): the
@@ -55,7 +63,12 @@ class SupervisorApi {
   Reply presentEncodedImage(std::string_view bytes,
                             const std::string& name,
                             const std::string& request_id = {});
-  /// An object as a decoded picture (a watched folder's file, a camera frame).
+  /// An object as a decoded picture (a watched folder's file, a camera frame). With
+  /// ApiOptions::all_objects every object in it is shown in turn, left to right: the first at
+  /// once, each next one as soon as the one before is answered or discarded; the pending
+  /// decision's "scene" says which of how many it is. Each object's request id is
+  /// `request_id#N`, so the same picture sent again after a restart shows only the objects
+  /// not yet stored.
   Reply presentImage(const cv::Mat& image,
                      const std::string& name,
                      const std::string& request_id = {});
@@ -68,10 +81,16 @@ class SupervisorApi {
   /// The supervisor's answer to decision `id`: {"reward": "+"} (or -, 0, a word, the name of the
   /// right action) or {"correct_action": "name"}. Committed to the store before it returns.
   Reply reward(const std::string& id, const nlohmann::json& body);
-  /// Drops pending decision `id` unanswered.
+  /// Drops pending decision `id` unanswered (and shows the next object of its picture).
   Reply discard(const std::string& id);
-  /// Takes back the last stored step (and drops a pending decision).
+  /// Takes back the last stored step (and drops a pending decision and the objects of its
+  /// picture still waiting).
   Reply undo();
+
+  /// The person says decision `id`'s object is of another color: {"color": "brown"}. The
+  /// object is cut out of its picture and kept in the labels file of ApiOptions::corrections;
+  /// a second correction of the same object changes its row. The decision stays pending.
+  Reply correctColor(const std::string& id, const nlohmann::json& body);
 
   /// The pending decision (or null), the counts, weights, actions and features.
   Reply state() const;
@@ -81,7 +100,8 @@ class SupervisorApi {
   Reply history() const;
   /// The knowledge graph drawn by Graphviz (`hybridcat kb graph`), redrawn when it changed.
   Result<std::string> graphSvg();
-  /// A picture of decision `id`'s object as PNG: "photo", "silhouette", "quarters" or "shape";
+  /// A picture of decision `id`'s object as PNG: "photo", "silhouette", "quarters", "shape",
+  /// or for an object of a picture of several "scene" (every object numbered);
   /// nothing for an unknown id or name, or an object given as values. Kept for the newest
   /// object only.
   std::optional<std::string> figurePng(const std::string& id, std::string_view figure) const;
@@ -96,6 +116,27 @@ class SupervisorApi {
     std::string id;
     std::vector<std::pair<std::string, std::string>> png;  ///< name, PNG bytes
   };
+  /// An object of a picture, as perception found it.
+  struct PictureObject {
+    vision::Percept percept;
+    std::string source;
+    std::string request_id;
+    nlohmann::json scene;  ///< {"object": N, "objects": M} for one of several, else null
+  };
+  /// A picture of several objects whose objects are being shown.
+  struct Scene {
+    cv::Mat image;
+    std::vector<vision::Segmentation> outlines;  ///< of every object, in the order shown
+    std::deque<PictureObject> waiting;
+  };
+  /// The pending decision's picture, for a color correction.
+  struct PendingPicture {
+    std::string id;  ///< the decision's
+    cv::Mat image;
+    PictureObject object;
+    std::string corrected_color;
+    std::string corrected_picture;
+  };
 
   SupervisorApi(session::Session session,
                 session::ImagePerceiver::Factory perception,
@@ -104,6 +145,12 @@ class SupervisorApi {
   /// Keeps the categories `episode` let fade, for the graph.
   void noteFaded(const io::Episode& episode);
   std::optional<Reply> seenBefore(const std::string& request_id) const;
+  Reply presentScene(const cv::Mat& image, const std::string& name, const std::string& request_id);
+  Reply presentNextOfScene();
+  Reply presentObject(const cv::Mat& image,
+                      PictureObject object,
+                      nlohmann::json percept,
+                      std::vector<std::pair<std::string, std::string>> extra_figures);
   Reply present(std::vector<double> values,
                 const std::string& source,
                 const std::string& request_id,
@@ -124,6 +171,9 @@ class SupervisorApi {
   std::string pending_id_;
   std::optional<nlohmann::json> pending_percept_;
   std::optional<Figures> figures_;
+  std::optional<Scene> scene_;
+  std::optional<PendingPicture> picture_;
+  std::optional<session::ColorCorrections> corrections_;
   std::vector<nlohmann::json> weight_history_;  ///< {"episode": id, "weights": {...}}
   /// The categories the log shows fading, with the episode that did it, oldest first.
   std::vector<std::pair<std::int64_t, io::FadedCategory>> faded_;

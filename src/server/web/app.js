@@ -45,7 +45,7 @@ function renderFigures() {
   box.replaceChildren();
   if (!shown || !shown.figures.length) return;
   const captions = { photo: 'photo', silhouette: 'silhouette', quarters: 'quartered box',
-                     shape: 'rectangle and circle' };
+                     shape: 'rectangle and circle', scene: 'the objects, in the order they come' };
   for (const name of shown.figures) {
     const img = element('img', { src: withToken(`/api/objects/${shown.id}/${name}.png`),
                                  alt: `${captions[name]} of the object`, id: `figure-${name}` });
@@ -69,6 +69,44 @@ function renderBars() {
     }
     box.append(group);
   }
+}
+
+// One object of a picture of several: which, and how many wait (serve --all-objects).
+function renderScene() {
+  const scene = state && state.pending && state.pending.scene;
+  $('scene').hidden = !scene;
+  if (!scene) return;
+  const more = scene.waiting ? `; ${scene.waiting} more to come` : '';
+  $('scene').textContent = `Object ${scene.object} of ${scene.objects} in this picture${more}.`;
+}
+
+// Marking the perceived color wrong (serve --corrections): the object is kept under the right
+// one for the next adaptation of the models.
+function renderCorrection() {
+  const pending = state && state.pending;
+  const form = $('color-form');
+  form.hidden = !(pending && pending.colors);
+  if (form.hidden) return;
+  const choice = $('color-choice');
+  if (choice.dataset.decision !== pending.id) {
+    choice.replaceChildren(...pending.colors.map((c) => element('option', { value: c }, c)));
+    choice.dataset.decision = pending.id;
+    if (pending.corrected_color) choice.value = pending.corrected_color;
+  }
+  $('correct-color').disabled = busy;
+  $('color-kept').textContent = pending.corrected_color
+    ? `kept as ${pending.corrected_color} in ${state.corrections}` : '';
+}
+
+function correctColor() {
+  if (!state || !state.pending) return;
+  const id = state.pending.id;
+  const color = $('color-choice').value;
+  return run(async () => {
+    const done = await call('POST', `/api/objects/${id}/color`, JSON.stringify({ color }),
+                            'application/json');
+    say(`Kept as ${done.color} for the next adaptation: hybridcat train --adapt --photos ${done.labels}`, true);
+  });
 }
 
 function renderAnswers() {
@@ -162,7 +200,9 @@ async function refresh() {
       $('decision').textContent = 'No object yet: give one above.';
     }
     renderFigures();
+    renderScene();
     renderBars();
+    renderCorrection();
     renderAnswers();
     renderHistory(history);
     await renderGraph();
@@ -226,6 +266,7 @@ $('camera').addEventListener('click', () => run(async () => {
   say('');
   await call('POST', '/api/camera');
 }));
+$('color-form').addEventListener('submit', (e) => { e.preventDefault(); correctColor(); });
 $('values-form').addEventListener('submit', (e) => {
   e.preventDefault();
   const values = $('values').value.split(/[\s,;]+/).filter((v) => v !== '').map(Number);
@@ -236,7 +277,7 @@ $('values-form').addEventListener('submit', (e) => {
   });
 });
 document.addEventListener('keydown', (e) => {
-  if (e.target.tagName === 'INPUT' || e.ctrlKey || e.metaKey || e.altKey || !state) return;
+  if (['INPUT', 'SELECT'].includes(e.target.tagName) || e.ctrlKey || e.metaKey || e.altKey || !state) return;
   if (e.key === '+' || e.key === '=') answer('+');
   else if (e.key === '-') answer('-');
   else if (e.key === 'n') answer('0');

@@ -6,13 +6,13 @@
 #include "hybridcat/core/result.h"
 #include "hybridcat/vision/perception.h"
 
-namespace hybridcat::cli {
+namespace hybridcat::session {
 
-/// The pictures whose color a person corrected in a session (`color NAME` before the reward),
-/// kept as a labels file (file,color,shape) for the next `hybridcat train --adapt --photos`:
-/// each object is cut out of its picture with a margin of table around it, written as a PNG
-/// beside the labels file, and given a row with the color the person named and the shape
-/// perception saw.
+/// The pictures whose color a person corrected (`color NAME` before the reward in `hybridcat
+/// session`, "The color is really" in the page of `hybridcat serve`), kept as a labels file
+/// (file,color,shape) for the next `hybridcat train --adapt --photos`: each object is cut out
+/// of its picture with a margin of table around it, written as a PNG beside the labels file,
+/// and given a row with the color the person named and the shape perception saw.
 class ColorCorrections {
  public:
   /// Opens `path` for appending, creating it with its header when missing; an existing file
@@ -27,6 +27,13 @@ class ColorCorrections {
                           const std::string& color,
                           const std::string& source);
 
+  /// Gives the picture `picture` (as add() returned it) the color `color` instead: a person who
+  /// picked the wrong name corrects the correction, and the picture keeps one row.
+  Status relabel(const std::string& picture,
+                 const vision::Perception& perception,
+                 const std::string& color,
+                 const std::string& source);
+
   const std::filesystem::path& path() const { return path_; }
 
  private:
@@ -35,4 +42,4 @@ class ColorCorrections {
   std::filesystem::path path_;
 };
 
-}  // namespace hybridcat::cli
+}  // namespace hybridcat::session

@@ -1,13 +1,29 @@
-#include "color_corrections.h"
+#include "hybridcat/session/color_corrections.h"
 
 #include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <vector>
 
 #include "hybridcat/io/labels_csv.h"
 
-namespace hybridcat::cli {
+namespace hybridcat::session {
+namespace {
+
+Status checkKnownColor(const vision::Perception& perception,
+                       const std::string& color,
+                       const std::string& source) {
+  const auto& colors = perception.channels().at(0).classifier.labels();
+  if (std::find(colors.begin(), colors.end(), color) != colors.end()) return Ok{};
+  std::string known;
+  for (const std::string& name : colors) known += (known.empty() ? "" : ", ") + name;
+  return Error{ErrorCode::InvalidInput,
+               source + ": '" + color + "' is not a color the models know (" + known + ")"};
+}
+
+}  // namespace
 
 Result<ColorCorrections> ColorCorrections::open(const std::filesystem::path& path) {
   std::error_code ec;
@@ -29,13 +45,7 @@ Result<std::string> ColorCorrections::add(const cv::Mat& image,
                                           const vision::Perception& perception,
                                           const std::string& color,
                                           const std::string& source) {
-  const auto& colors = perception.channels().at(0).classifier.labels();
-  if (std::find(colors.begin(), colors.end(), color) == colors.end()) {
-    std::string known;
-    for (const std::string& name : colors) known += (known.empty() ? "" : ", ") + name;
-    return Error{ErrorCode::InvalidInput,
-                 source + ": '" + color + "' is not a color the models know (" + known + ")"};
-  }
+  if (auto known = checkKnownColor(perception, color, source); !known) return known.error();
   // The object's box in the picture's pixels, with half its size of table on every side: the
   // background model of the adaptation's segmentation needs a border of table.
   const vision::Segmentation& s = percept.segmentation;
@@ -67,4 +77,39 @@ Result<std::string> ColorCorrections::add(const cv::Mat& image,
   return picture.string();
 }
 
-}  // namespace hybridcat::cli
+Status ColorCorrections::relabel(const std::string& picture,
+                                 const vision::Perception& perception,
+                                 const std::string& color,
+                                 const std::string& source) {
+  if (auto known = checkKnownColor(perception, color, source); !known) return known;
+  const std::string file = std::filesystem::path(picture).filename().string();
+  std::ifstream in(path_);
+  std::vector<std::string> lines;
+  bool found = false;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string name, old_color, shape;
+    if (!lines.empty() && std::getline(fields, name, ',') && name == file &&
+        std::getline(fields, old_color, ',') && std::getline(fields, shape)) {
+      line = name + ',' + color + ',' + shape;
+      found = true;
+    }
+    lines.push_back(line);
+  }
+  if (!found) {
+    return Error{ErrorCode::InvalidInput, path_.string() + ": holds no row for " + file};
+  }
+  // Written beside it and renamed over it: a crash leaves the old file or the new, whole.
+  const std::filesystem::path written = path_.string() + ".new";
+  {
+    std::ofstream out(written, std::ios::trunc);
+    for (const std::string& line : lines) out << line << '\n';
+    if (!out.flush()) return Error{ErrorCode::IoError, written.string() + ": cannot write"};
+  }
+  std::error_code ec;
+  std::filesystem::rename(written, path_, ec);
+  if (ec) return Error{ErrorCode::IoError, path_.string() + ": cannot replace: " + ec.message()};
+  return Ok{};
+}
+
+}  // namespace hybridcat::session
