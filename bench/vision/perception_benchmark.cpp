@@ -90,10 +90,14 @@ std::vector<cv::Mat> tablesOfEight() {
   return images;
 }
 
-void perceiveEight(benchmark::State& state, hybridcat::vision::SegmentationMode mode) {
+// `concavity_split` false: without the cut between notches (P14), for what it costs.
+void perceiveEight(benchmark::State& state,
+                   hybridcat::vision::SegmentationMode mode,
+                   bool concavity_split = true) {
   cv::setNumThreads(0);
   hybridcat::vision::PerceptionOptions options;
   options.segmentation.mode = mode;
+  if (!concavity_split) options.segmentation.concavity_split = 0.0;
   auto perception = hybridcat::vision::Perception::withShippedModels(options);
   if (!perception) {
     state.SkipWithError(perception.error().message.c_str());
@@ -120,6 +124,13 @@ void BM_PerceiveEightObjectsFast(benchmark::State& state) {
   perceiveEight(state, hybridcat::vision::SegmentationMode::Fast);
 }
 
+void BM_PerceiveEightObjectsAccurateWithoutConcavitySplit(benchmark::State& state) {
+  perceiveEight(state, hybridcat::vision::SegmentationMode::Accurate, false);
+}
+void BM_PerceiveEightObjectsFastWithoutConcavitySplit(benchmark::State& state) {
+  perceiveEight(state, hybridcat::vision::SegmentationMode::Fast, false);
+}
+
 void BM_Render640x480(benchmark::State& state) {
   cv::setNumThreads(0);
   std::size_t i = 0;
@@ -134,6 +145,8 @@ BENCHMARK(BM_PerceiveFast)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PerceiveFastWithoutNovelty)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PerceiveEightObjectsAccurate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PerceiveEightObjectsFast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PerceiveEightObjectsAccurateWithoutConcavitySplit)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PerceiveEightObjectsFastWithoutConcavitySplit)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render640x480)->Unit(benchmark::kMillisecond);
 
 }  // namespace

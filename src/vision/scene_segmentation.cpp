@@ -113,11 +113,19 @@ double valleyDepth(const cv::Mat& samples, const cv::Mat& centres) {
   const double length = cv::norm(axis);
   if (length == 0) return 1.0;
   axis /= length;
-  // Positions along the axis: the first centre at bin 10, the second at bin 30.
+  // Positions along the axis: the first centre at bin 10, the second at bin 30. One pass over
+  // the samples' floats: a matrix expression per sample cost more than the k-means.
+  const int dims = samples.cols;
+  const auto* origin = centres.ptr<float>(0);
+  const auto* direction = axis.ptr<float>(0);
   std::vector<double> histogram(kBins, 0.0);
   for (int i = 0; i < samples.rows; ++i) {
-    const double t = (samples.row(i) - centres.row(0)).dot(axis) / length;
-    const int bin = static_cast<int>(std::floor(10 + 20 * t));
+    const auto* sample = samples.ptr<float>(i);
+    double along = 0.0;
+    for (int k = 0; k < dims; ++k) {
+      along += static_cast<double>(sample[k] - origin[k]) * static_cast<double>(direction[k]);
+    }
+    const int bin = static_cast<int>(std::floor(10 + 20 * (along / length)));
     if (bin >= 0 && bin < kBins) histogram[static_cast<std::size_t>(bin)] += 1;
   }
   std::vector<double> smooth(kBins, 0.0);
@@ -237,9 +245,99 @@ double regionSolidity(const cv::Mat& mask) {
   return detail::solidity(contours.front());
 }
 
+// Splits a region between two notches of its outline (docs/perception.md, P14). Two convex
+// objects of one color lying broadly over each other leave splitByShape() no neck and
+// splitByColor() no valley, but their outlines still cross at two notches. Of the notches
+// deeper than `concavity_split` times the region's radius, the pair with the shortest cut for
+// their depths is cut first; a cut is kept when it leaves two parts, each more convex than the
+// region and none a sliver. Where the parts meet follows the image's edges near the cut
+// (watershed from the parts less a band along it), since the hidden object's border is the
+// outline of the one on top, not a straight line. The region itself when no cut holds.
+std::vector<Region> splitByConcavities(const cv::Mat& image,
+                                       const Region& region,
+                                       const SegmentationOptions& options,
+                                       double min_area) {
+  if (options.concavity_split <= 0) return {region};
+  const cv::Rect roi = paddedBox(region.mask);
+  const cv::Mat local = region.mask(roi);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(local.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.size() != 1 || contours.front().size() < 8) return {region};
+  const std::vector<cv::Point>& contour = contours.front();
+  std::vector<cv::Vec4i> defects;
+  try {
+    std::vector<int> hull;
+    cv::convexHull(contour, hull, false, false);
+    if (hull.size() < 3) return {region};
+    cv::convexityDefects(contour, hull, defects);
+  } catch (const cv::Exception&) {
+    return {region};  // an outline that crosses itself has no defects OpenCV can measure
+  }
+  const double area = cv::countNonZero(local);
+  const double min_depth = options.concavity_split * std::sqrt(area / CV_PI);
+  std::vector<std::pair<cv::Point, double>> notches;
+  for (const cv::Vec4i& d : defects) {
+    const double depth = d[3] / 256.0;  // fixed point, 8 fractional bits
+    if (depth >= min_depth) notches.emplace_back(contour[static_cast<std::size_t>(d[2])], depth);
+  }
+  if (notches.size() < 2) return {region};
+  struct Cut {
+    double cost;
+    cv::Point from, to;
+  };
+  std::vector<Cut> cuts;
+  for (std::size_t i = 0; i < notches.size(); ++i) {
+    for (std::size_t j = i + 1; j < notches.size(); ++j) {
+      const double length = cv::norm(notches[i].first - notches[j].first);
+      cuts.push_back(
+          {length / (notches[i].second + notches[j].second), notches[i].first, notches[j].first});
+    }
+  }
+  std::sort(cuts.begin(), cuts.end(), [](const Cut& a, const Cut& b) { return a.cost < b.cost; });
+  const double whole = detail::solidity(contour);
+  const double least_part = std::max(min_area, 0.1 * area);
+  constexpr std::size_t kCutsTried = 6;
+  for (std::size_t c = 0; c < std::min(cuts.size(), kCutsTried); ++c) {
+    cv::Mat cut = local.clone();
+    cv::line(cut, cuts[c].from, cuts[c].to, cv::Scalar(0), 3);
+    cv::Mat labels;
+    cv::Mat stats;
+    cv::Mat centroids;
+    const int count = cv::connectedComponentsWithStats(cut, labels, stats, centroids, 4);
+    std::vector<int> sides;
+    for (int k = 1; k < count; ++k) {
+      if (stats.at<int>(k, cv::CC_STAT_AREA) >= least_part) sides.push_back(k);
+    }
+    if (sides.size() != 2) continue;
+    const bool more_convex = std::all_of(
+        sides.begin(), sides.end(), [&](int k) { return regionSolidity(labels == k) > whole; });
+    if (!more_convex) continue;
+    // Seeds: each side less a band along the cut, a fifth of the cut's length wide.
+    cv::Mat band = cv::Mat::zeros(local.size(), CV_8U);
+    const int width =
+        std::max(3, static_cast<int>(std::lround(0.2 * cv::norm(cuts[c].from - cuts[c].to))));
+    cv::line(band, cuts[c].from, cuts[c].to, cv::Scalar(255), width);
+    cv::Mat markers = cv::Mat::zeros(local.size(), CV_32S);
+    for (std::size_t s = 0; s < sides.size(); ++s) {
+      markers.setTo(static_cast<int>(s) + 1, (labels == sides[s]) & ~band);
+    }
+    markers.setTo(-1, local == 0);  // as in splitByShape(): the outside is never flooded
+    const cv::Mat local_image = image(roi).clone();
+    cv::watershed(local_image, markers);
+    std::vector<Region> parts;
+    for (int k = 1; k <= 2; ++k) {
+      Region part{cv::Mat::zeros(region.mask.size(), CV_8U)};
+      part.mask(roi).setTo(255, (markers == k) & local);
+      parts.push_back(std::move(part));
+    }
+    return parts;
+  }
+  return {region};
+}
+
 // The objects of a region: split by its shape, or where its shape says nothing by its colors,
-// and each part split again, up to `depth` times (a pile of three is split twice). Parts
-// smaller than `min_area` are dropped.
+// or where neither does between two notches of its outline, and each part split again, up to
+// `depth` times (a pile of three is split twice). Parts smaller than `min_area` are dropped.
 void splitObjects(const cv::Mat& image,
                   const cv::Mat& lab,
                   Region region,
@@ -251,6 +349,7 @@ void splitObjects(const cv::Mat& image,
   if (depth > 0 && regionSolidity(region.mask) < kConvexSolidity) {
     std::vector<Region> parts = splitByShape(image, region.mask, options, min_radius);
     if (parts.size() < 2) parts = splitByColor(image, lab, region, options, min_area);
+    if (parts.size() < 2) parts = splitByConcavities(image, region, options, min_area);
     if (parts.size() >= 2) {
       for (Region& part : parts) {
         if (cv::countNonZero(part.mask) < min_area) continue;

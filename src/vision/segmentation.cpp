@@ -208,6 +208,9 @@ std::optional<Error> SegmentationOptions::validate() const {
   if (!(color_split >= 0 && color_split < 1)) {
     return Error{ErrorCode::InvalidArgument, "color_split must be in [0, 1) (0: off)"};
   }
+  if (!(concavity_split >= 0 && concavity_split < 1)) {
+    return Error{ErrorCode::InvalidArgument, "concavity_split must be in [0, 1) (0: off)"};
+  }
   if (grabcut_iterations < 1 || object_grabcut_iterations < 1) {
     return Error{ErrorCode::InvalidArgument, "GrabCut iterations must be >= 1"};
   }

@@ -77,6 +77,7 @@ TEST(SegmentObjects, TwoTouchingBallsOfOneColorAreSplitAtTheirNeck) {
   SegmentationOptions never = options();
   never.split_ratio = 0.01;
   never.color_split = 0.0;
+  never.concavity_split = 0.0;
   auto merged = segmentObjects(image, never);
   ASSERT_TRUE(merged.ok());
   ASSERT_EQ(merged->size(), 1u);
@@ -111,9 +112,50 @@ TEST(SegmentObjects, ABlockHalfOverABallOfAnotherColorIsSplitByColor) {
   EXPECT_LT(cv::countNonZero((*found)[0].mask), hull_area);  // the mask is what is visible
   SegmentationOptions neither = by_color;
   neither.color_split = 0.0;
+  neither.concavity_split = 0.0;
   auto merged = segmentObjects(image, neither);
   ASSERT_TRUE(merged.ok());
   EXPECT_EQ(merged->size(), 1u);
+}
+
+TEST(SegmentObjects, ABlockOverABallOfTheSameColorIsCutBetweenTheNotches) {
+  cv::Mat image = table();
+  // The same block over the same ball, both red: no neck and no second color, but the outlines
+  // cross at two notches.
+  ball(image, {130, 110}, 50, {40, 40, 190});
+  cv::rectangle(image, {150, 130}, {230, 200}, cv::Scalar(40, 40, 180), cv::FILLED);
+  SegmentationOptions by_notches = options();
+  by_notches.split_ratio = 0.01;
+  for (SegmentationMode mode : {SegmentationMode::Fast, SegmentationMode::Accurate}) {
+    by_notches.mode = mode;
+    auto found = segmentObjects(image, by_notches);
+    ASSERT_TRUE(found.ok()) << found.error().message;
+    ASSERT_EQ(found->size(), 2u);
+    EXPECT_NEAR((*found)[0].box.x, 80, 6);
+    EXPECT_NEAR((*found)[0].box.y, 60, 6);
+    EXPECT_NEAR((*found)[1].box.x + (*found)[1].box.width, 230, 6);
+    EXPECT_NEAR((*found)[1].box.y + (*found)[1].box.height, 200, 6);
+    for (const Segmentation& object : *found) {
+      EXPECT_GT(cv::countNonZero(object.mask), 3000);  // neither is a sliver of the other
+    }
+  }
+  SegmentationOptions off = by_notches;
+  off.concavity_split = 0.0;
+  auto merged = segmentObjects(image, off);
+  ASSERT_TRUE(merged.ok());
+  EXPECT_EQ(merged->size(), 1u);
+}
+
+TEST(SegmentObjects, AnAppleWithOneDentIsNotCut) {
+  cv::Mat image = table();
+  // A ball with one deep bite out of its side: one notch, so no cut between two.
+  ball(image, {160, 120}, 60, {40, 40, 190});
+  cv::circle(image, {220, 120}, 22, cv::Scalar(160, 160, 160), cv::FILLED);
+  SegmentationOptions o = options();
+  o.split_ratio = 0.01;
+  auto found = segmentObjects(image, o);
+  ASSERT_TRUE(found.ok()) << found.error().message;
+  EXPECT_EQ(found->size(), 1u);
 }
 
 TEST(SegmentObjects, AShadedBallWithAHighlightIsOneObject) {
@@ -144,6 +186,9 @@ TEST(SegmentObjects, SplitOptionsAreChecked) {
   o.color_split = 1.0;
   EXPECT_TRUE(o.validate().has_value());
   o.color_split = 0.25;
+  o.concavity_split = 1.0;
+  EXPECT_TRUE(o.validate().has_value());
+  o.concavity_split = 0.1;
   o.object_grabcut_iterations = 0;
   EXPECT_TRUE(o.validate().has_value());
   o.object_grabcut_iterations = 1;

@@ -125,6 +125,14 @@ void addSegmentationTuning(CLI::App& command,
                       "their histogram dips below this fraction of its lower peak (0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.99));
+  command
+      .add_option("--concavity-split", options.concavity_split,
+                  when +
+                      "several objects: a region that neither narrows nor changes color is cut "
+                      "between two notches of its outline deeper than this fraction of its "
+                      "radius (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
 }
 
 void addPaletteOption(CLI::App& command, std::string& palette) {

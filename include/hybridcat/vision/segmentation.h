@@ -65,6 +65,11 @@ struct SegmentationOptions {
   /// between them below this fraction of its lower peak (shading gives no such valley). In
   /// [0, 1); 0 turns the color split off.
   double color_split = 0.25;
+  /// segmentObjects(): a region that neither its shape's necks nor its colors split is cut
+  /// between two notches of its outline deeper than this fraction of its radius (the square
+  /// root of its area over pi), where two objects of one color lie over each other, when the
+  /// cut leaves two parts each more convex than the region. In [0, 1); 0 turns it off.
+  double concavity_split = 0.1;
 
   std::optional<Error> validate() const;
 };

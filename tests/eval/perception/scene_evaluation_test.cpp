@@ -59,6 +59,7 @@ TEST(SceneEvaluation, SplittingFindsTouchingObjectsThatOneRegionPerPileMerges) {
   vision::SegmentationOptions never = split;
   never.split_ratio = 0.01;
   never.color_split = 0.0;
+  never.concavity_split = 0.0;
   const DetectionTally with_split = evaluateScenes(shipped(split), options).tally();
   const DetectionTally without = evaluateScenes(shipped(never), options).tally();
   EXPECT_GT(without.merged, with_split.merged + 5);
