@@ -312,6 +312,9 @@ struct Learner::Impl {
   /// The weighted similarity of the features alone, without experience, in [-1, 1].
   double featureOnlySimilarity(std::size_t s, std::size_t t) const;
   std::pair<std::size_t, std::size_t> mergeCandidate() const;
+  /// Whether both categories have a positive experience of one action that the rewards
+  /// confirmed merge_confirmations times in each (D54).
+  bool confirmedAlike(std::size_t s, std::size_t t) const;
   void mergeInto(std::size_t keep, std::size_t absorb);
   std::vector<std::uint32_t> mergeFeatureVectors(std::vector<IntervalVector>& vectors) const;
   void runMergeLoop(RewardSummary& summary);

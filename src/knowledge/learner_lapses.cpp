@@ -3,6 +3,7 @@
 // next reward of that category and action tells a lapse from a change.
 
 #include <algorithm>
+#include <cmath>
 
 #include "learner_impl.h"
 
@@ -55,6 +56,12 @@ void Learner::Impl::recordAgreement(std::size_t slot,
     return;
   }
   ++category.confirmations[action];
+  // A category confirmed often enough may now merge below theta_mc (D54): its pairs are
+  // checked again.
+  if (options.merge_confirmations > 0.0 && static_cast<double>(category.confirmations[action]) ==
+                                               std::ceil(options.merge_confirmations)) {
+    markDirty(slot);
+  }
   if (JointVector* joint = objectJoint(slot)) {
     joint->agreed.resize(actions.size(), 0);
     ++joint->agreed[action];

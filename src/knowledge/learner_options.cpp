@@ -172,6 +172,7 @@ std::string groupOf(std::string_view name) {
       {"decay_risk", "forgetting"},
       {"reward_values", "rewards"},
       {"better_margin", "rewards"},
+      {"merge_confirmations", "merging"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -195,6 +196,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"volatile_hazard", "volatility=relearn"},
       {"decay_risk", "decay=unseen"},
       {"better_margin", "reward_values=estimate"},
+      {"merge_confirmations", "lapses=doubt"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -354,6 +356,10 @@ const std::vector<Accessor>& accessors() {
               "estimate: how far below 1 a category's best action may be rewarded before it "
               "tries the actions it has not tried (1 or more: never)",
               0.0, 2.0, &LearnerOptions::better_margin),
+      numeric("merge_confirmations",
+              "two categories whose shared positive action was confirmed this many times in "
+              "each merge at any non-negative similarity, whatever theta_mc (0: off)",
+              0.0, 1000.0, &LearnerOptions::merge_confirmations),
   };
   return table;
 }
@@ -474,6 +480,7 @@ LearnerOptions LearnerOptions::reference() {
   options.merge_span = MergeSpan::AnyFeatures;
   options.fit_test = FitTest::PerFeature;
   options.volatility = Volatility::Ignore;
+  options.merge_confirmations = 0.0;
   return options;
 }
 
@@ -492,6 +499,7 @@ LearnerOptions LearnerOptions::relearning() {
   options.merge_evidence = MergeEvidence::Similarity;
   options.theta_mn = 1.0;
   options.theta_mc = 1.0;
+  options.merge_confirmations = 0.0;  // never merges
   options.delta_aw = 0.3;
   options.theta_wc = 0.3;
   options.weight_evidence = WeightEvidence::EveryWitness;

@@ -404,6 +404,22 @@ bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
   return true;
 }
 
+bool Learner::Impl::confirmedAlike(std::size_t s, std::size_t t) const {
+  const double needed = options.merge_confirmations;
+  if (needed <= 0.0) return false;
+  const Category& a = slots[s];
+  const Category& b = slots[t];
+  for (ActionId action = 0; action < actions.size(); ++action) {
+    if (a.experiences[action] == Experience::Positive &&
+        b.experiences[action] == Experience::Positive &&
+        static_cast<double>(a.confirmations[action]) >= needed &&
+        static_cast<double>(b.confirmations[action]) >= needed) {
+      return true;
+    }
+  }
+  return false;
+}
+
 std::pair<std::size_t, std::size_t> Learner::Impl::mergeCandidate() const {
   // Without a weight change only pairs touching a changed category can have crossed theta_mc,
   // because every other pair was below it after the previous check. With merge_check =
@@ -417,7 +433,12 @@ std::pair<std::size_t, std::size_t> Learner::Impl::mergeCandidate() const {
   double best_similarity = -std::numeric_limits<double>::infinity();
   auto consider = [&](std::size_t s, std::size_t t) {
     const double similarity = combined(s, t);
-    if (similarity < plasticity.theta_mc) return;
+    // Categories the rewards have shown to be one kind for acting need only not be unlike
+    // (D54); theta_mc = 1 still means that nothing merges but the identical.
+    const bool relaxed =
+        plasticity.theta_mc > 0.0 && plasticity.theta_mc < 1.0 && confirmedAlike(s, t);
+    const double threshold = relaxed ? 0.0 : plasticity.theta_mc;
+    if (similarity < threshold) return;
     CategoryId lo = std::min(slots[s].id, slots[t].id);
     CategoryId hi = std::max(slots[s].id, slots[t].id);
     bool better = best.first == kNoSlot || similarity > best_similarity;

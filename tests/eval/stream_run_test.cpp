@@ -51,12 +51,35 @@ TEST(RunStream, DesiredCategoriesCannotFormAboveOneThird) {
   }
   auto options = knowledge::LearnerOptions::defaults();
   options.theta_mc = 0.9;
+  options.merge_confirmations = 0.0;  // theta_mc alone decides, as in the paper (D7)
   const auto stream = scripted(types);
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const RunRecord run = runStream(stream, options, seed).value();
     EXPECT_FALSE(run.measures.reached);
     EXPECT_EQ(run.categories.size(), 2u);
     EXPECT_EQ(run.measures.lower_bound, 1u);
+  }
+}
+
+TEST(RunStream, CategoriesTheRewardsConfirmedAsOneKindMergeAboveOneThird) {
+  std::vector<SortingType> types;
+  for (int i = 0; i < 20; ++i) {
+    types.push_back(SortingType::RedApple);
+    types.push_back(SortingType::GreenApple);
+  }
+  auto options = knowledge::LearnerOptions::defaults();
+  options.theta_mc = 0.9;  // above the apples' similarity of one third (D7)
+  const auto stream = scripted(types);
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const RunRecord run = runStream(stream, options, seed).value();
+    // Both kinds went to the basket, each confirmed eight times (D54): one category.
+    EXPECT_TRUE(run.measures.reached) << seed;
+    EXPECT_EQ(run.categories.size(), 1u) << seed;
+  }
+  // Confirmed fewer times than the apples of either kind can be: never merged.
+  options.merge_confirmations = 21.0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    EXPECT_EQ(runStream(stream, options, seed).value().categories.size(), 2u) << seed;
   }
 }
 

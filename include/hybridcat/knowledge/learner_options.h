@@ -393,6 +393,11 @@ struct LearnerOptions {
   double theta_mn = 0.85;
   MergeCheck merge_check = MergeCheck::Bounded;
   MergeSpan merge_span = MergeSpan::AnyFeatures;
+  /// Two categories whose shared positive action was confirmed at least this many times in
+  /// each (Category::confirmations, counted with lapses = doubt) merge at any non-negative
+  /// similarity, whatever theta_mc: the rewards have shown them to be one kind for acting
+  /// (docs/algorithm.md, D54). 0: only theta_mc decides, as in the paper. In [0, 1000].
+  double merge_confirmations = 8.0;
 
   // Weights (paper: Dynamic Weight Adaption).
   /// delta_aw: how much one weight adaption moves, >= 0. Weights start at 1 and sum to the
