@@ -311,6 +311,11 @@ Reply SupervisorApi::presentObject(const cv::Mat& image,
                                    PictureObject object,
                                    json percept,
                                    std::vector<std::pair<std::string, std::string>> extra_figures) {
+  if (object.percept.segmentation.solidity < vision::kSeveralObjectsSolidity) {
+    percept["warnings"].push_back("its outline is far from convex (solidity " +
+                                  formatNumber(object.percept.segmentation.solidity, 2) +
+                                  "): possibly several touching objects, or one partly hidden");
+  }
   const vision::DebugFigures drawn = vision::drawDebugFigures(image, object.percept.segmentation);
   Figures figures;
   figures.png = {{"photo", encodePng(image, options_.figure_width)},

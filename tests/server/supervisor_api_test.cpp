@@ -387,6 +387,32 @@ TEST_F(SupervisorApiTest, EveryObjectOfAPictureIsShownInTurnLeftToRight) {
   EXPECT_EQ(api->state().body["episodes"], 3);
 }
 
+TEST_F(SupervisorApiTest, AnOutlineOfSeveralObjectsIsReportedWithTheDecision) {
+  // Two touching red balls, with every split switched off: one region, far from convex.
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(190, 190, 190));
+  cv::circle(image, {120, 120}, 40, cv::Scalar(30, 30, 200), cv::FILLED);
+  cv::circle(image, {196, 120}, 40, cv::Scalar(30, 30, 200), cv::FILLED);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  vision::PerceptionOptions never_split;
+  never_split.segmentation.split_ratio = 0.01;
+  never_split.segmentation.color_split = 0.0;
+  never_split.segmentation.concavity_split = 0.0;
+  ApiOptions options;
+  options.all_objects = true;
+  auto api =
+      SupervisorApi::create(
+          session::Session::create(path_, session::NewStore{}).value(),
+          [never_split] { return vision::Perception::withShippedModels(never_split); }, options)
+          .value();
+  const Reply shown = api->presentEncodedImage(std::string(png.begin(), png.end()), "two.png");
+  ASSERT_EQ(shown.status, 201) << shown.body.dump();
+  EXPECT_EQ(shown.body["scene"]["objects"], 1);
+  ASSERT_EQ(shown.body["percept"]["warnings"].size(), 1u);
+  EXPECT_NE(shown.body["percept"]["warnings"][0].get<std::string>().find("several"),
+            std::string::npos);
+}
+
 TEST_F(SupervisorApiTest, UndoDropsTheObjectsOfAPictureStillWaiting) {
   ApiOptions options;
   options.all_objects = true;

@@ -199,6 +199,9 @@ async function refresh() {
     } else {
       $('decision').textContent = 'No object yet: give one above.';
     }
+    // What perception was unsure of: other regions, or an outline of several objects.
+    const warnings = (pending && pending.percept && pending.percept.warnings) || [];
+    $('warnings').textContent = warnings.length ? `Note: ${warnings.join('; ')}.` : '';
     renderFigures();
     renderScene();
     renderBars();
