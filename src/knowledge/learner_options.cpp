@@ -358,7 +358,7 @@ const std::vector<Accessor>& accessors() {
               0.0, 2.0, &LearnerOptions::better_margin),
       numeric("merge_confirmations",
               "two categories whose shared positive action was confirmed this many times in "
-              "each merge at any non-negative similarity, whatever theta_mc (0: off)",
+              "each merge at any non-negative similarity, whatever theta_mc below 1 (0: off)",
               0.0, 1000.0, &LearnerOptions::merge_confirmations),
   };
   return table;

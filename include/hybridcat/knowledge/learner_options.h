@@ -395,8 +395,8 @@ struct LearnerOptions {
   MergeSpan merge_span = MergeSpan::AnyFeatures;
   /// Two categories whose shared positive action was confirmed at least this many times in
   /// each (Category::confirmations, counted with lapses = doubt) merge at any non-negative
-  /// similarity, whatever theta_mc: the rewards have shown them to be one kind for acting
-  /// (docs/algorithm.md, D54). 0: only theta_mc decides, as in the paper. In [0, 1000].
+  /// similarity, whatever theta_mc below 1: the rewards have shown them to be one kind for
+  /// acting (docs/algorithm.md, D54). 0: only theta_mc decides, as in the paper. In [0, 1000].
   double merge_confirmations = 8.0;
 
   // Weights (paper: Dynamic Weight Adaption).
