@@ -34,7 +34,8 @@ hybridcat_add_module(knowledge DEPENDS core
     knowledge/learner_reward.cpp
     knowledge/learner_state.cpp
     knowledge/similarity.cpp
-    knowledge/weights.cpp)
+    knowledge/weights.cpp
+    knowledge/widen_state.cpp)
 
 # The subsymbolic classifiers: an RPROP multilayer perceptron and its input scaler.
 hybridcat_add_module(learning DEPENDS core

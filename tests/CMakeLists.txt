@@ -92,6 +92,7 @@ hybridcat_add_test_suite(io_tests
   io/knowledge_dot_test.cpp
   io/knowledge_json_test.cpp
   io/knowledge_store_test.cpp
+  io/knowledge_store_widening_test.cpp
   io/knowledge_tables_test.cpp
   io/stream_csv_test.cpp)
 find_package(SQLite3 REQUIRED)

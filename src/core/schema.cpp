@@ -73,6 +73,32 @@ Status Schema::validateObject(std::span<const double> values) const {
   return Ok{};
 }
 
+Result<std::vector<std::size_t>> Schema::positionsIn(const Schema& wider) const {
+  auto refuse = [&](const std::string& why) {
+    return Error{ErrorCode::InvalidInput,
+                 wider.describe() + " does not widen " + describe() + ": " + why};
+  };
+  if (wider.featureCount() != featureCount()) return refuse("other features");
+  std::vector<std::size_t> positions;
+  positions.reserve(value_count_);
+  for (std::size_t f = 0; f < features_.size(); ++f) {
+    const Feature& mine = features_[f];
+    const Feature& theirs = wider.feature(f);
+    if (mine.name != theirs.name)
+      return refuse("'" + theirs.name + "' where '" + mine.name + "' was");
+    std::size_t next = 0;  // characteristics of `theirs` not yet matched
+    for (const std::string& characteristic : mine.characteristics) {
+      while (next < theirs.characteristics.size() && theirs.characteristics[next] != characteristic)
+        ++next;
+      if (next == theirs.characteristics.size()) {
+        return refuse("'" + mine.name + "' lost or moved '" + characteristic + "'");
+      }
+      positions.push_back(wider.offset(f) + next++);
+    }
+  }
+  return positions;
+}
+
 std::string Schema::describe() const {
   std::string text;
   for (const Feature& feature : features_) {

@@ -744,6 +744,98 @@ Status KnowledgeStore::replaceState(const LearnerState& state) {
   return Ok{};
 }
 
+Status KnowledgeStore::widenSchema(const Schema& wider) {
+  Impl& m = *impl_;
+  if (auto s = m.writable(); !s) return s;
+  const Schema& narrow = m.initial.schema;
+  if (wider == narrow) return Ok{};
+  auto positions = narrow.positionsIn(wider);
+  if (!positions) return Error{positions.error().code, m.path + ": " + positions.error().message};
+  auto initial = widenState(m.initial, wider);
+  auto base = widenState(m.base, wider);
+  auto current = widenState(m.current(), wider);
+  if (!initial || !base || !current) return storeError(m.path, "cannot widen its states");
+  auto widen = [&](const std::vector<double>& values) {
+    return widenValues(values, *positions, wider.valueCount());
+  };
+  // What the learner learnt must not change: the widened log, replayed from the widened
+  // base, has to arrive at the widened current state.
+  auto replayed = Learner::fromState(*base);
+  if (!replayed) return replayed.error();
+  if (auto s = forEachEpisode(m.base_episode,
+                              [&](const Episode& e) -> Status {
+                                Episode wide = e;
+                                wide.features = widen(e.features);
+                                if (auto d = replayEpisode(*replayed, wide); !d) return d.error();
+                                return Ok{};
+                              });
+      !s) {
+    return s;
+  }
+  if (replayed->state() != *current) {
+    return Error{ErrorCode::InvalidInput,
+                 m.path + ": widening it to " + wider.describe() +
+                     " would change what its log teaches; the file was left unchanged"};
+  }
+  if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s;
+  auto failed = [&](const std::string& why) -> Status {
+    detail::rollback(m.db);
+    m.reload();
+    return storeError(m.path, why + " (widening its schema; the file was left unchanged)");
+  };
+  if (auto s = m.unchangedByOthers(); !s) {
+    detail::rollback(m.db);
+    return s;
+  }
+  std::vector<std::pair<std::string, std::string>> meta{
+      {"initial_state", knowledgeToJson(*initial).dump()}};
+  if (m.base_episode > 0 || m.base != m.initial)
+    meta.emplace_back("base_state", knowledgeToJson(*base).dump());
+  for (const auto& [key, value] : meta) {
+    Statement upsert(m.db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
+    upsert.bind(1, key);
+    upsert.bind(2, value);
+    if (upsert.step() != SQLITE_DONE) return failed(sqlite3_errmsg(m.db));
+  }
+  {
+    // Every logged object, rewritten in place; read first, as SQLite may not step a select
+    // over rows that are being updated.
+    std::vector<std::pair<std::int64_t, std::string>> rows;
+    Statement select(m.db, "SELECT id, features FROM episodes ORDER BY id");
+    int rc = 0;
+    while ((rc = select.step()) == SQLITE_ROW) {
+      std::vector<double> values;
+      try {
+        values = json::parse(select.text(1)).get<std::vector<double>>();
+      } catch (const json::exception& ex) {
+        return failed("episode " + std::to_string(select.integer(0)) + ": " + ex.what());
+      }
+      rows.emplace_back(select.integer(0), json(widen(values)).dump());
+    }
+    if (rc != SQLITE_DONE) return failed(sqlite3_errmsg(m.db));
+    Statement update(m.db, "UPDATE episodes SET features = ? WHERE id = ?");
+    for (const auto& [id, features] : rows) {
+      update.bind(1, features);
+      update.bind(2, id);
+      if (update.step() != SQLITE_DONE) return failed(sqlite3_errmsg(m.db));
+      update.reset();
+    }
+  }
+  const Schema previous = m.initial.schema;
+  m.initial.schema = wider;  // the tables are read and written over the initial schema
+  if (auto s = m.writeState(*current); !s) {
+    m.initial.schema = previous;
+    return failed(s.error().message);
+  }
+  if (auto s = execute(m.db, "COMMIT;", m.path); !s) {
+    m.initial.schema = previous;
+    return failed(s.error().message);
+  }
+  m.initial = std::move(*initial);
+  m.base = std::move(*base);
+  return Ok{};
+}
+
 Result<Decision> replayEpisode(Learner& learner, const Episode& episode) {
   auto decision = learner.perceive(episode.features);
   if (!decision) {

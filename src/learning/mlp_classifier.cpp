@@ -1,5 +1,6 @@
 #include "hybridcat/learning/mlp_classifier.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -112,15 +113,44 @@ Result<std::vector<double>> MlpClassifier::classify(std::span<const float> input
   for (int c = 0; c < inputCount(); ++c) row.at<float>(c) = inputs[static_cast<std::size_t>(c)];
   cv::Mat outputs;
   network_->predict(scaler_.transform(row), outputs);
-  std::vector<double> percentages(labels_.size());
+  const std::size_t outputs_count = networkClassCount();
+  std::vector<double> percentages(labels_.size(), 0.0);
   double sum = 0;
-  for (std::size_t k = 0; k < labels_.size(); ++k) {
+  for (std::size_t k = 0; k < outputs_count; ++k) {
     percentages[k] =
         std::max(0.0, static_cast<double>(outputs.at<float>(0, static_cast<int>(k))) + target_);
     sum += percentages[k];
   }
-  for (double& p : percentages) p = sum > 0 ? p / sum : 1.0 / static_cast<double>(labels_.size());
+  for (std::size_t k = 0; k < outputs_count; ++k) {
+    percentages[k] = sum > 0 ? percentages[k] / sum : 1.0 / static_cast<double>(outputs_count);
+  }
   return percentages;
+}
+
+Result<int> MlpClassifier::addExampleClass(const std::string& label) {
+  if (!novelty_) {
+    return Error{ErrorCode::InvalidInput, feature_ +
+                                              ": the model has no novelty model to hold a new "
+                                              "class; retrain it with hybridcat train"};
+  }
+  if (label.empty() || label == "unknown" || label.find_first_of(", \t\r\n") != std::string::npos) {
+    return Error{ErrorCode::InvalidInput, feature_ + ": '" + label +
+                                              "' cannot name a class (empty, 'unknown', or with "
+                                              "',' or white space)"};
+  }
+  if (std::find(labels_.begin(), labels_.end(), label) != labels_.end()) {
+    return Error{ErrorCode::InvalidInput, feature_ + ": '" + label + "' is a class already"};
+  }
+  std::vector<double> known(
+      novelty_->thresholds().begin(),
+      novelty_->thresholds().begin() + static_cast<std::ptrdiff_t>(networkClassCount()));
+  std::nth_element(known.begin(), known.begin() + static_cast<std::ptrdiff_t>(known.size() / 2),
+                   known.end());
+  auto added = novelty_->addClass(known[known.size() / 2]);
+  if (!added) return added.error();
+  labels_.push_back(label);
+  ++example_classes_;
+  return *added;
 }
 
 std::string MlpClassifier::toYaml() const {
@@ -128,8 +158,15 @@ std::string MlpClassifier::toYaml() const {
   storage << "format" << kFormat << "version" << kVersion << "feature" << feature_;
   storage << "labels"
           << "[";
-  for (const std::string& label : labels_) storage << label;
+  for (std::size_t k = 0; k < networkClassCount(); ++k) storage << labels_[k];
   storage << "]";
+  // Only a model with named classes has the node, so every other file stays as it was.
+  if (example_classes_ > 0) {
+    storage << "example_labels"
+            << "[";
+    for (std::size_t k = networkClassCount(); k < labels_.size(); ++k) storage << labels_[k];
+    storage << "]";
+  }
   storage << "target" << target_;
   if (!provenance_.empty()) storage << "provenance" << provenance_;
   scaler_.write(storage, "scaler");
@@ -202,6 +239,7 @@ Result<MlpClassifier> MlpClassifier::read(cv::FileStorage& storage, std::string_
     return Error{ErrorCode::ParseError, where + "the label map needs at least two classes"};
   }
   for (const auto& label : labels) model.labels_.push_back(static_cast<std::string>(label));
+  const std::size_t network_labels = model.labels_.size();
   storage["target"] >> model.target_;
   if (!(model.target_ > 0 && model.target_ < 1)) {
     return Error{ErrorCode::ParseError, where + "the output target must be in (0, 1)"};
@@ -230,12 +268,25 @@ Result<MlpClassifier> MlpClassifier::read(cv::FileStorage& storage, std::string_
   const int inputs = sizes.at<int>(0);
   model.hidden_nodes_ = sizes.at<int>(1);
   const int outputs = sizes.at<int>(2);
-  if (inputs != model.scaler_.inputCount() || outputs != static_cast<int>(model.labels_.size())) {
+  if (inputs != model.scaler_.inputCount() || outputs != static_cast<int>(network_labels)) {
     return Error{ErrorCode::ParseError,
                  where + "layer sizes " + std::to_string(inputs) + "-" +
                      std::to_string(model.hidden_nodes_) + "-" + std::to_string(outputs) +
                      " do not match " + std::to_string(model.scaler_.inputCount()) +
-                     " scaled inputs and " + std::to_string(model.labels_.size()) + " labels"};
+                     " scaled inputs and " + std::to_string(network_labels) + " labels"};
+  }
+  if (const cv::FileNode named = storage["example_labels"]; !named.empty()) {
+    if (!named.isSeq()) return Error{ErrorCode::ParseError, where + "example_labels is no list"};
+    for (const auto& label : named) {
+      const std::string named_label = static_cast<std::string>(label);
+      if (named_label.empty() || std::find(model.labels_.begin(), model.labels_.end(),
+                                           named_label) != model.labels_.end()) {
+        return Error{ErrorCode::ParseError,
+                     where + "example label '" + named_label + "' is empty or a class already"};
+      }
+      model.labels_.push_back(named_label);
+      ++model.example_classes_;
+    }
   }
   // Optional: models written before it existed have none.
   if (const cv::FileNode novelty = storage["novelty"]; !novelty.empty()) {
@@ -246,6 +297,10 @@ Result<MlpClassifier> MlpClassifier::read(cv::FileStorage& storage, std::string_
                    where + "the novelty model's classes are not the model's labels"};
     }
     model.novelty_ = std::move(*read_novelty);
+  }
+  if (model.example_classes_ > 0 && !model.novelty_) {
+    return Error{ErrorCode::ParseError,
+                 where + "example labels need the novelty model that holds their examples"};
   }
   return model;
 }

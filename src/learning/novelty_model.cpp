@@ -146,7 +146,11 @@ Result<NoveltyModel> NoveltyModel::fit(const cv::Mat& inputs,
 
 Status NoveltyModel::addSiteExamples(const cv::Mat& inputs,
                                      const std::vector<int>& labels,
-                                     double site_scale) {
+                                     double site_scale,
+                                     const std::vector<int>& groups) {
+  if (!groups.empty() && groups.size() != labels.size()) {
+    return Error{ErrorCode::InvalidArgument, "novelty: site example groups are not one per row"};
+  }
   if (!(site_scale > 0.0 && site_scale <= 1.0)) {
     return Error{ErrorCode::InvalidArgument, "novelty: the site examples' scale must be in (0, 1]"};
   }
@@ -168,12 +172,42 @@ Status NoveltyModel::addSiteExamples(const cv::Mat& inputs,
     project(projection_, inputs.ptr<float>(r), projected);
     for (int d = 0; d < dims; ++d) added.at<float>(r, d) = static_cast<float>(projected[d]);
   }
+  // The classes only site examples hold: none of the points there are now.
+  std::vector<bool> held_by_training(thresholds_.size(), false);
+  for (std::size_t k = 0; k < classes_.size(); ++k) {
+    if (k >= site_.size() || site_[k] == 0)
+      held_by_training[static_cast<std::size_t>(classes_[k])] = true;
+  }
+  auto group = [&](std::size_t r) { return groups.empty() ? static_cast<int>(r) : groups[r]; };
+  for (std::size_t r = 0; r < labels.size(); ++r) {
+    const auto label = static_cast<std::size_t>(labels[r]);
+    if (held_by_training[label]) continue;
+    double here[kMaxDims];
+    for (int d = 0; d < dims; ++d)
+      here[d] = static_cast<double>(added.at<float>(static_cast<int>(r), d));
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t q = 0; q < labels.size(); ++q) {
+      if (labels[q] != labels[r] || group(q) == group(r)) continue;
+      nearest =
+          std::min(nearest, squaredDistance(here, added.ptr<float>(static_cast<int>(q)), dims));
+    }
+    if (std::isfinite(nearest))
+      thresholds_[label] = std::max(thresholds_[label], site_scale * std::sqrt(nearest));
+  }
   points_.push_back(added);
   for (int label : labels) classes_.push_back(label);
   site_.resize(classes_.size() - labels.size(), 0);
   site_.resize(classes_.size(), 1);
   site_scale_ = site_scale;
   return Ok{};
+}
+
+Result<int> NoveltyModel::addClass(double threshold) {
+  if (!(threshold > 0.0 && std::isfinite(threshold))) {
+    return Error{ErrorCode::InvalidArgument, "novelty: a class's threshold must be above 0"};
+  }
+  thresholds_.push_back(threshold);
+  return static_cast<int>(thresholds_.size()) - 1;
 }
 
 std::size_t NoveltyModel::siteExampleCount() const {

@@ -535,8 +535,7 @@ Reply SupervisorApi::correctColor(const std::string& id, const json& body) {
     if (!kept) return failure(kept.error());
     picture_->corrected_picture = *kept;
   } else if (name != picture_->corrected_color) {
-    if (auto relabelled = corrections_->relabel(picture_->corrected_picture,
-                                                *perceiver_.perception(), name, source);
+    if (auto relabelled = corrections_->relabel(picture_->corrected_picture, name, source);
         !relabelled) {
       return failure(relabelled.error());
     }
@@ -547,7 +546,8 @@ Reply SupervisorApi::correctColor(const std::string& id, const json& body) {
           {{"id", id},
            {"color", name},
            {"picture", picture_->corrected_picture},
-           {"labels", corrections_->path().string()}}};
+           {"labels", corrections_->path().string()},
+           {"new", !session::ColorCorrections::isKnownColor(*perceiver_.perception(), name)}}};
 }
 
 Reply SupervisorApi::state() const {

@@ -12,18 +12,26 @@
 namespace hybridcat::session {
 namespace {
 
-Status checkKnownColor(const vision::Perception& perception,
-                       const std::string& color,
-                       const std::string& source) {
-  const auto& colors = perception.channels().at(0).classifier.labels();
-  if (std::find(colors.begin(), colors.end(), color) != colors.end()) return Ok{};
-  std::string known;
-  for (const std::string& name : colors) known += (known.empty() ? "" : ", ") + name;
-  return Error{ErrorCode::InvalidInput,
-               source + ": '" + color + "' is not a color the models know (" + known + ")"};
+// A color a person names: one of the models' classes, or a new one for the next adaptation
+// to add (docs/perception.md, P15), which must then be a name a schema can take.
+Status checkColorName(const std::string& color, const std::string& source) {
+  if (color.empty() || color == "unknown" || color == "other" ||
+      color.find_first_of(", \t\r\n_") != std::string::npos) {
+    return Error{ErrorCode::InvalidInput,
+                 source + ": '" + color +
+                     "' cannot name a color (empty, 'unknown', 'other', or with ',', '_' or "
+                     "white space)"};
+  }
+  return Ok{};
 }
 
 }  // namespace
+
+bool ColorCorrections::isKnownColor(const vision::Perception& perception,
+                                    const std::string& color) {
+  const auto& colors = perception.channels().at(0).classifier.labels();
+  return std::find(colors.begin(), colors.end(), color) != colors.end();
+}
 
 Result<ColorCorrections> ColorCorrections::open(const std::filesystem::path& path) {
   std::error_code ec;
@@ -45,7 +53,7 @@ Result<std::string> ColorCorrections::add(const cv::Mat& image,
                                           const vision::Perception& perception,
                                           const std::string& color,
                                           const std::string& source) {
-  if (auto known = checkKnownColor(perception, color, source); !known) return known.error();
+  if (auto known = checkColorName(color, source); !known) return known.error();
   // The object's box in the picture's pixels, with half its size of table on every side: the
   // background model of the adaptation's segmentation needs a border of table.
   const vision::Segmentation& s = percept.segmentation;
@@ -78,10 +86,9 @@ Result<std::string> ColorCorrections::add(const cv::Mat& image,
 }
 
 Status ColorCorrections::relabel(const std::string& picture,
-                                 const vision::Perception& perception,
                                  const std::string& color,
                                  const std::string& source) {
-  if (auto known = checkKnownColor(perception, color, source); !known) return known;
+  if (auto known = checkColorName(color, source); !known) return known;
   const std::string file = std::filesystem::path(picture).filename().string();
   std::ifstream in(path_);
   std::vector<std::string> lines;

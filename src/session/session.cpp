@@ -138,6 +138,20 @@ Result<std::int64_t> Session::undo() {
   return s.store.episodeCount();
 }
 
+Status Session::widenSchema(const Schema& wider) {
+  State& s = *state_;
+  if (wider == schema()) return Ok{};
+  if (s.pending) {
+    return Error{ErrorCode::InvalidArgument,
+                 s.store.path() + ": a decision is pending; answer it before the schema widens"};
+  }
+  if (auto widened = s.store.widenSchema(wider); !widened) return widened;
+  auto stored = s.store.learner();
+  if (!stored) return stored.error();
+  s.learner = std::move(*stored);
+  return Ok{};
+}
+
 const std::optional<PendingDecision>& Session::pending() const { return state_->pending; }
 const knowledge::Learner& Session::learner() const { return state_->learner; }
 const io::KnowledgeStore& Session::store() const { return state_->store; }

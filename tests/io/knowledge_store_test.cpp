@@ -17,6 +17,7 @@
 
 #include "hybridcat/core/rng.h"
 #include "hybridcat/io/knowledge_json.h"
+#include "scratch_files.h"
 
 namespace hybridcat::io {
 namespace {
@@ -25,18 +26,10 @@ using namespace knowledge;
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hybridcat_store_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::scratchDirectory("hybridcat_store_test_", name);
 }
 
-std::string contents(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
+std::string contents(const fs::path& path) { return testing::fileContents(path); }
 
 Learner freshLearner() {
   return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),

@@ -10,6 +10,7 @@
 #include "hybridcat/core/rng.h"
 #include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/io/knowledge_store.h"
+#include "scratch_files.h"
 
 namespace hybridcat::io {
 namespace {
@@ -18,10 +19,7 @@ using namespace knowledge;
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hybridcat_tables_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::scratchDirectory("hybridcat_tables_test_", name);
 }
 
 // Runs `steps` steps of a sorting-like task on the learner.

@@ -226,5 +226,57 @@ TEST(NoveltyModel, AClassifierKeepsItsNoveltyModelInItsFile) {
   EXPECT_NE(mismatched.error().message.find("novelty"), std::string::npos);
 }
 
+TEST(NoveltyModel, AClassOfExamplesOnlyReachesAsFarAsItsPicturesLieApart) {
+  NoveltyModel model = fitted();
+  const double tight = model.thresholds()[0];
+  const int named = model.addClass(tight).value();
+  ASSERT_EQ(named, 2);
+  // Three pictures far from both clusters, 10 apart, each in two nearly equal views.
+  cv::Mat examples =
+      (cv::Mat_<float>(6, 2) << 0, 200, 0.1f, 200, 10, 200, 10.1f, 200, 20, 200, 20.1f, 200);
+  ASSERT_TRUE(model.addSiteExamples(examples, {2, 2, 2, 2, 2, 2}, 0.5, {0, 0, 1, 1, 2, 2}).ok());
+  // The threshold is half (the site scale) of the distance to the nearest other picture: 10.
+  EXPECT_NEAR(model.thresholds()[2], 0.5 * 10.0, 0.01);
+  const std::array<float, 2> between{5, 203};
+  const auto found = model.nearest(between).value();
+  EXPECT_EQ(found.label, 2);
+  EXPECT_TRUE(found.site);
+  EXPECT_LT(found.novelty, 1.0);
+  const std::array<float, 2> far{60, 200};
+  EXPECT_GT(model.nearest(far)->novelty, 1.0);
+  // A class the training points hold keeps its threshold.
+  EXPECT_EQ(model.thresholds()[0], tight);
+  EXPECT_FALSE(model.addClass(0.0).ok());
+}
+
+TEST(NoveltyModel, ANamedClassIsAnsweredByItsExamplesAndKeptInTheFile) {
+  const Clusters c = clusters();
+  MlpOptions options;
+  options.hidden_nodes = 3;
+  auto classifier = MlpClassifier::train("toy", {"a", "b"}, c.inputs, c.labels, options).value();
+  EXPECT_FALSE(classifier.addExampleClass("c").ok());  // no novelty model to hold it
+  classifier.setNovelty(fitted());
+  EXPECT_FALSE(classifier.addExampleClass("a").ok());
+  EXPECT_FALSE(classifier.addExampleClass("unknown").ok());
+  EXPECT_FALSE(classifier.addExampleClass("light blue").ok());
+  ASSERT_EQ(classifier.addExampleClass("c").value(), 2);
+  EXPECT_EQ(classifier.labels(), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(classifier.networkClassCount(), 2u);
+  const std::array<float, 2> input{0, 0};
+  const auto percentages = classifier.classify(input).value();
+  ASSERT_EQ(percentages.size(), 3u);
+  EXPECT_EQ(percentages[2], 0.0);  // the network has no output for it
+  EXPECT_NEAR(percentages[0] + percentages[1], 1.0, 1e-9);
+  auto read = MlpClassifier::fromYaml(classifier.toYaml(), "named");
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  EXPECT_EQ(read->labels(), classifier.labels());
+  EXPECT_EQ(read->networkClassCount(), 2u);
+  EXPECT_EQ(read->novelty()->thresholds().size(), 3u);
+  EXPECT_EQ(read->classify(input).value(), percentages);
+  // A model without a named class writes no example_labels node.
+  auto plain = MlpClassifier::train("toy", {"a", "b"}, c.inputs, c.labels, options).value();
+  EXPECT_EQ(plain.toYaml().find("example_labels"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hybridcat::learning

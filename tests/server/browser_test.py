@@ -12,7 +12,7 @@ from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.common.exceptions import StaleElementReferenceException
 from selenium.webdriver.common.by import By
-from selenium.webdriver.support.ui import Select, WebDriverWait
+from selenium.webdriver.support.ui import WebDriverWait
 
 from serve_process import HYBRIDCAT, Serve
 
@@ -176,8 +176,18 @@ class SupervisorPageTest(unittest.TestCase):
             "const i = document.getElementById('figure-scene');"
             "return i !== null && i.complete && i.naturalWidth > 0;"))
 
-        # The person says the first object is really brown: kept, and shown as kept.
-        Select(self.find("#color-choice")).select_by_value("brown")
+        # The person types a color the models do not know: kept, and said to be new.
+        self.assertEqual(
+            self.browser.execute_script(
+                "return [...document.querySelectorAll('#color-names option')].map(o => o.value)"),
+            ["red", "green", "yellow", "brown"])
+        self.find("#color-choice").send_keys("orange")
+        self.click("#correct-color")
+        self.wait.until(lambda b: "kept as orange" in self.find("#color-kept").text)
+        self.assertIn("do not know", self.find("#message").text)
+        # Then thinks better of it: the first object is really brown, and keeps one row.
+        self.find("#color-choice").clear()
+        self.find("#color-choice").send_keys("brown")
         self.click("#correct-color")
         self.wait.until(lambda b: "kept as brown" in self.find("#color-kept").text)
         self.assertIn("train --adapt --photos", self.find("#message").text)

@@ -450,9 +450,10 @@ TEST_F(SupervisorApiTest, AColorMarkedWrongIsKeptForTheNextAdaptation) {
   EXPECT_EQ(shown.body["colors"], (json{"red", "green", "yellow", "brown"}));
   EXPECT_EQ(api->correctColor("other", {{"color", "brown"}}).status, 409);
   EXPECT_EQ(api->correctColor(id, {{"colour", "brown"}}).status, 400);
-  const Reply orange = api->correctColor(id, {{"color", "orange"}});
-  EXPECT_EQ(orange.status, 400);
-  EXPECT_NE(orange.body["error"].get<std::string>().find("'orange'"), std::string::npos);
+  const Reply nameless = api->correctColor(id, {{"color", "light blue"}});
+  EXPECT_EQ(nameless.status, 400);
+  EXPECT_NE(nameless.body["error"].get<std::string>().find("'light blue' cannot name a color"),
+            std::string::npos);
 
   const Reply kept = api->correctColor(id, {{"color", "brown"}});
   ASSERT_EQ(kept.status, 200) << kept.body.dump();
@@ -460,6 +461,12 @@ TEST_F(SupervisorApiTest, AColorMarkedWrongIsKeptForTheNextAdaptation) {
   EXPECT_FALSE(cv::imread(cut_out).empty());
   EXPECT_EQ(api->state().body["pending"]["corrected_color"], "brown");
   // A second correction of the same object changes its row; it is never kept twice.
+  EXPECT_EQ(kept.body["new"], false);
+  // A color the models do not know is kept as such, for the adaptation to add (P15).
+  const Reply orange = api->correctColor(id, {{"color", "orange"}});
+  ASSERT_EQ(orange.status, 200) << orange.body.dump();
+  EXPECT_EQ(orange.body["new"], true);
+  EXPECT_EQ(io::readLabelsCsv(options.corrections).value().at(0).color, "orange");
   ASSERT_EQ(api->correctColor(id, {{"color", "yellow"}}).status, 200);
   auto rows = io::readLabelsCsv(options.corrections).value();
   ASSERT_EQ(rows.size(), 1u);

@@ -14,6 +14,7 @@
 #include "cli_process.h"
 #include "hybridcat/core/content_hash.h"
 #include "hybridcat/io/knowledge_store.h"
+#include "hybridcat/io/labels_csv.h"
 #include "hybridcat/render/dataset.h"
 #include "hybridcat/vision/perception.h"
 
@@ -106,8 +107,8 @@ TEST(SessionImages, ACorrectedColorIsKeptForTheNextAdaptation) {
             0);
   EXPECT_TRUE(fs::exists(dir / "adapted" / "color_mlp.yml"));
 
-  // A color the models do not know is refused, and that object's step is not stored.
-  std::ofstream(dir / "bad.txt") << "color blue\n+\n";
+  // A name no schema can take is refused, and that object's step is not stored.
+  std::ofstream(dir / "bad.txt") << "color unknown\n+\n";
   const std::string bad = std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + kb +
                           " --corrections " + labels.string() + " --rewards " +
                           (dir / "bad.txt").string() + " " + apple.string() + " < /dev/null > " +
@@ -116,7 +117,74 @@ TEST(SessionImages, ACorrectedColorIsKeptForTheNextAdaptation) {
   EXPECT_EQ(io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly)->episodes()->size(), 2u);
   std::ifstream said(dir / "bad_out.txt");
   const std::string message{std::istreambuf_iterator<char>(said), std::istreambuf_iterator<char>()};
-  EXPECT_NE(message.find("'blue' is not a color the models know"), std::string::npos) << message;
+  EXPECT_NE(message.find("'unknown' cannot name a color"), std::string::npos) << message;
+}
+
+TEST(SessionImages, AColorAPersonNamesBecomesAClassAndTheStoreWidensToIt) {
+  const auto dir = scratch("named");
+  // Blue blocks on a grey table: none of the four colors.
+  auto blueBlock = [&](int k) {
+    cv::Mat image(240, 320, CV_8UC3, cv::Scalar(190, 190, 190));
+    image(cv::Rect(90 + 4 * k, 70 + 3 * k, 120, 80)).setTo(cv::Scalar(200, 60 + 6 * k, 30));
+    const fs::path path = dir / ("blue_" + std::to_string(k) + ".png");
+    cv::imwrite(path.string(), image);
+    return path;
+  };
+  const fs::path apple = writeScene(dir, 0);
+  const std::string kb = (dir / "kb.db").string();
+  const fs::path labels = dir / "site" / "corrections.csv";
+  std::ofstream(dir / "rewards.txt") << "+\ncolor blue\n+\ncolor blue\n+\n";
+  const std::string cli = HYBRIDCAT_CLI;
+  ASSERT_EQ(runShell(cli + " session --kb " + kb + " --corrections " + labels.string() +
+                     " --rewards " + (dir / "rewards.txt").string() + " " + apple.string() + " " +
+                     blueBlock(0).string() + " " + blueBlock(1).string() + " < /dev/null > " +
+                     (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string()),
+            0);
+  std::ifstream err_file(dir / "err.txt");
+  const std::string said{std::istreambuf_iterator<char>(err_file),
+                         std::istreambuf_iterator<char>()};
+  EXPECT_NE(said.find("which adds blue as a color"), std::string::npos) << said;
+  EXPECT_EQ(io::readLabelsCsv(labels.string()).value().size(), 2u);
+
+  // The adaptation makes blue a class of its own...
+  ASSERT_EQ(runShell(cli + " train --adapt --photos " + labels.string() + " -o " +
+                     (dir / "models").string() + " > " + (dir / "adapt.txt").string() + " 2>&1"),
+            0);
+  std::ifstream adapt_file(dir / "adapt.txt");
+  const std::string adapted{std::istreambuf_iterator<char>(adapt_file),
+                            std::istreambuf_iterator<char>()};
+  EXPECT_NE(adapted.find("new color: blue"), std::string::npos) << adapted;
+  auto perception = vision::Perception::fromModelDirectory((dir / "models").string());
+  ASSERT_TRUE(perception.ok()) << perception.error().message;
+  EXPECT_EQ(perception->schema().describe(),
+            "color(red,green,yellow,brown,blue) shape(circular,rectangular)");
+  const auto other_blue = perception->perceive(cv::imread(blueBlock(2).string())).value();
+  EXPECT_EQ(other_blue.percentages[0], (std::vector<double>{0, 0, 0, 0, 1}));
+  EXPECT_FALSE(other_blue.unknown[0]);
+
+  // ...and the store, opened with those models, widens to it without changing what it learnt.
+  const auto before = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value();
+  const auto old_decisions = before.episodes().value();
+  std::ofstream(dir / "more.txt") << "+\n";
+  ASSERT_EQ(runShell(cli + " session --kb " + kb + " --models " + (dir / "models").string() +
+                     " --rewards " + (dir / "more.txt").string() + " " + blueBlock(2).string() +
+                     " < /dev/null > /dev/null 2> " + (dir / "err2.txt").string()),
+            0);
+  std::ifstream err2_file(dir / "err2.txt");
+  const std::string widened{std::istreambuf_iterator<char>(err2_file),
+                            std::istreambuf_iterator<char>()};
+  EXPECT_NE(widened.find("widened from color(red,green,yellow,brown)"), std::string::npos)
+      << widened;
+  auto store = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value();
+  EXPECT_EQ(store.initialState().schema, perception->schema());
+  const auto episodes = store.episodes().value();
+  ASSERT_EQ(episodes.size(), 4u);
+  for (std::size_t i = 0; i < old_decisions.size(); ++i) {
+    EXPECT_EQ(episodes[i].decision, old_decisions[i].decision);
+    EXPECT_EQ(episodes[i].features.size(), 7u);
+    EXPECT_EQ(episodes[i].features[4], 0.0);
+  }
+  EXPECT_EQ(episodes[3].features[4], 1.0);  // the new picture is blue, to the learner too
 }
 
 TEST(SessionImages, UnknownColorsAsAValueGiveTheStoreTheirCharacteristic) {

@@ -106,6 +106,8 @@ int runServe(ServeOptions o) {
       !o.store.learner.overrides.empty(), &created, o.store.wait());
   if (!session) return reportError(session.error());
   if (created) std::cerr << "created " << o.kb << " for " << session->schema().describe() << '\n';
+  if (auto widened = widenStoreToModels(o.perception, *session, false); !widened)
+    return reportError(widened.error());
   server::ApiOptions api_options;
   api_options.graph_min_similarity = o.min_similarity;
   api_options.all_objects = o.all_objects;

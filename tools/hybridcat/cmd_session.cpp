@@ -94,7 +94,8 @@ class Supervisor {
            const std::function<std::optional<std::string>()>& reward_line,
            std::optional<ActionId> known_correct,
            const std::string& request_id = {},
-           const ColorCorrector& correct_color = {}) {
+           const ColorCorrector& correct_color = {},
+           const std::function<bool(const std::string&)>& new_color = {}) {
     if (!request_id.empty()) {
       auto stored = session_.store().episodeForRequest(request_id);
       if (!stored) return reportError(stored.error());
@@ -142,7 +143,10 @@ class Supervisor {
             if (!interactive_) return reportError(kept.error());
             std::cerr << "hybridcat: " << kept.error().message << '\n';
           } else if (!quiet_) {
-            std::cerr << "  kept " << *kept << " as " << color << " for the next train --adapt\n";
+            std::cerr << "  kept " << *kept << " as " << color << " for the next train --adapt";
+            if (new_color && new_color(color))
+              std::cerr << ", which adds " << color << " as a color";
+            std::cerr << '\n';
           }
           continue;
         }
@@ -292,6 +296,10 @@ int runSession(const SessionOptions& o) {
   if (!opened) return reportError(opened.error());
   if (created && !o.quiet)
     std::cerr << "created " << o.kb << " for " << opened->schema().describe() << '\n';
+  if (!stream) {
+    if (auto widened = widenStoreToModels(o.perception, *opened, o.quiet); !widened)
+      return reportError(widened.error());
+  }
   if (stream && (stream->schema != opened->schema() || stream->actions != opened->actions())) {
     return reportError({ErrorCode::InvalidInput,
                         o.stream + ": its features or actions differ from those of " + o.kb});
@@ -404,14 +412,18 @@ int runSession(const SessionOptions& o) {
       if (stop_signal != 0) return stopped(supervisor.session());
       ++objects;
       ColorCorrector correct_color;
+      std::function<bool(const std::string&)> new_color;
       if (corrections && one.percept && perceiver.perception()) {
         correct_color = [&](const std::string& color) {
           return corrections->add(*object.image, *one.percept, *perceiver.perception(), color,
                                   one.source);
         };
+        new_color = [&](const std::string& color) {
+          return !session::ColorCorrections::isKnownColor(*perceiver.perception(), color);
+        };
       }
       if (int rc = supervisor.step(one.values, one.source, next_reward, object.correct_action, {},
-                                   correct_color);
+                                   correct_color, new_color);
           rc != kExitOk && !interactive) {
         return rc;
       }
@@ -455,10 +467,12 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
                    "with --all-objects: draw each picture's objects numbered in the order they "
                    "are taken, as NAME_objects.png in this directory")
       ->needs(all_objects);
-  command->add_option("--corrections", o->corrections,
-                      "a labels file (file,color,shape) for the pictures whose color you correct: "
-                      "type 'color NAME' before the reward, and the object is cut out beside the "
-                      "file under that color, for hybridcat train --adapt --photos FILE");
+  command->add_option(
+      "--corrections", o->corrections,
+      "a labels file (file,color,shape) for the pictures whose color you correct: "
+      "type 'color NAME' before the reward, and the object is cut out beside the "
+      "file under that color, for hybridcat train --adapt --photos FILE (a color the "
+      "models do not know becomes a class of its own)");
   addStoreFlags(*command, o->store);
   command->add_flag("--quiet", o->quiet, "print only the stored episodes");
   command->footer(

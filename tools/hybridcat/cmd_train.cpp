@@ -24,6 +24,7 @@ struct TrainOptions {
   std::string color_inputs{vision::toString(vision::ColorInputs::AB)};
   bool adapt = false;
   std::string base;  ///< models to adapt; empty: the shipped ones
+  bool known_colors_only = false;
   bool quiet = false;
 };
 
@@ -33,8 +34,10 @@ int runAdaptation(const TrainOptions& o) {
                              : vision::Perception::fromModelDirectory(o.base);
   if (!base) return reportError(base.error());
   const auto& channels = base->channels();
+  eval::perception::PerceptionTrainingOptions training = o.training;
+  training.name_new_colors = !o.known_colors_only;
   auto adapted = eval::perception::adaptPerceptionModels(
-      channels[0].classifier, channels[1].classifier, o.training.photos, o.training);
+      channels[0].classifier, channels[1].classifier, training.photos, training);
   if (!adapted) return reportError(adapted.error());
   if (auto error = createOutputDirectory(o.output)) return reportError(*error);
   const std::filesystem::path directory(o.output);
@@ -47,6 +50,10 @@ int runAdaptation(const TrainOptions& o) {
   std::cout << "adapted " << (o.base.empty() ? std::string("the shipped models") : o.base) << " to "
             << adapted->photos << " photographs of " << o.photos << " (" << adapted->examples
             << " color examples) in " << o.output << "\n";
+  for (const std::string& color : adapted->new_colors) {
+    std::cout << "new color: " << color
+              << " (answered for objects nearest its examples; a store widens to it)\n";
+  }
   for (const Error& left_out : adapted->photos_left_out) {
     std::cerr << "hybridcat: warning: " << left_out.message << "\n";
   }
@@ -78,6 +85,9 @@ int runTrainCommand(TrainOptions o) {
   }
   if (!o.base.empty()) {
     return reportError({ErrorCode::InvalidArgument, "--from names the models --adapt adapts"});
+  }
+  if (o.known_colors_only) {
+    return reportError({ErrorCode::InvalidArgument, "--known-colors-only is for --adapt"});
   }
   if (auto error = createOutputDirectory(o.output)) return reportError(*error);
   Progress progress("render and extract", !o.quiet);
@@ -154,7 +164,11 @@ void addTrainCommand(CLI::App& app, Runner& runner) {
   command->add_flag("--adapt", o->adapt,
                     "adapt models to the --photos in seconds instead of training: each "
                     "photograph's color becomes an example of its label that objects near it "
-                    "are answered by (docs/perception.md, P13)");
+                    "are answered by (docs/perception.md, P13); a color the models do not know "
+                    "becomes a class of its own (P15)");
+  command->add_flag("--known-colors-only", o->known_colors_only,
+                    "with --adapt: skip photographs of colors the models do not know instead "
+                    "of adding them as classes");
   command->add_option("--from", o->base, "with --adapt: the models to adapt (default: shipped)");
   command
       ->add_option("--site-scale", o->training.novelty.site_scale,

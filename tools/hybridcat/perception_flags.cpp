@@ -1,6 +1,9 @@
 #include "perception_flags.h"
 
 #include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "hybridcat/session/session.h"
 
 namespace hybridcat::cli {
 
@@ -30,10 +33,25 @@ Result<vision::Perception> PerceptionFlags::resolve() const {
 }
 
 Result<Schema> newStoreSchema(const PerceptionFlags& flags, Schema task) {
-  if (!flags.unknown_as_value) return task;
+  if (!flags.unknown_as_value && flags.models.empty()) return task;
   auto perception = flags.resolve();
   if (!perception) return perception.error();
   return perception->schema();
+}
+
+Status widenStoreToModels(const PerceptionFlags& flags, session::Session& session, bool quiet) {
+  if (flags.models.empty()) return Ok{};
+  auto perception = flags.resolve();
+  if (!perception) return perception.error();
+  const Schema before = session.schema();
+  const Schema& wider = perception->schema();
+  if (wider == before || !before.positionsIn(wider)) return Ok{};
+  if (auto widened = session.widenSchema(wider); !widened) return widened;
+  if (!quiet) {
+    std::cerr << session.store().path() << ": widened from " << before.describe() << " to "
+              << wider.describe() << " (the new colors 0 in every category and episode)\n";
+  }
+  return Ok{};
 }
 
 void addPerceptionFlags(CLI::App& command, PerceptionFlags& flags, const std::string& when) {

@@ -12,6 +12,10 @@ class App;
 class Option;
 }  // namespace CLI
 
+namespace hybridcat::session {
+class Session;
+}  // namespace hybridcat::session
+
 namespace hybridcat::cli {
 
 /// Options every command that perceives images shares.
@@ -29,9 +33,15 @@ struct PerceptionFlags {
   Result<vision::PerceptionOptions> options() const;
 };
 
-/// The features a new store of images takes: `task`'s, or with --unknown-as-value those of the
-/// perception (the task's colors and `unknown`), which the images will give.
+/// The features a new store of images takes: `task`'s, or with --unknown-as-value or --models
+/// those of the perception (the task's colors, the colors a person named, `unknown`), which
+/// the images will give.
 Result<Schema> newStoreSchema(const PerceptionFlags& flags, Schema task);
+
+/// An existing store whose features the --models widen (a color a person named since it was
+/// made) is carried over to them (Session::widenSchema()), with a line on stderr unless
+/// `quiet`. Any other difference is left for the first image to report.
+Status widenStoreToModels(const PerceptionFlags& flags, session::Session& session, bool quiet);
 
 /// --mode, --models, --parallel, --unknown-above, --unknown-as-value and the segmentation tuning;
 /// `when` starts each help text (e.g. "images variant: ").

@@ -47,6 +47,13 @@ class Schema {
   /// message names the feature and characteristic at fault.
   Status validateObject(std::span<const double> values) const;
 
+  /// Where each of this schema's values lies in `wider`, when `wider` is this schema with
+  /// characteristics added (the same features in the same order, each feature's
+  /// characteristics in the same order with others among or after them): what a store is
+  /// widened to when a person names a color the models did not know (docs/file_formats.md).
+  /// The error names the first feature at which `wider` is no such widening.
+  Result<std::vector<std::size_t>> positionsIn(const Schema& wider) const;
+
   /// "color(red,green,yellow,brown) shape(circular,rectangular)"
   std::string describe() const;
 

@@ -88,6 +88,14 @@ class KnowledgeStore {
   /// and replay start from; one transaction.
   Status replaceState(const knowledge::LearnerState& state);
 
+  /// Carries the store over to `wider`, its schema with characteristics added (a color a
+  /// person named, docs/file_formats.md): the initial, imported and current states get [0, 0]
+  /// for each new characteristic (widenState()) and every logged object the value 0 for it,
+  /// in one transaction. Replay of the widened log from the widened base must give the
+  /// widened current state exactly, or nothing is written. Nothing to do when `wider` is the
+  /// store's schema; a schema that does not widen it is an InvalidInput error naming both.
+  Status widenSchema(const Schema& wider);
+
   Result<std::vector<Episode>> episodes() const;
   /// Every episode after episode `after` (0: all), oldest first, read one at a time: memory
   /// does not grow with the log. An error `visit` returns stops the reading and is returned.

@@ -1,10 +1,13 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "hybridcat/core/action_set.h"
+#include "hybridcat/core/result.h"
 #include "hybridcat/core/schema.h"
 #include "hybridcat/knowledge/category.h"
 #include "hybridcat/knowledge/learner_options.h"
@@ -42,5 +45,16 @@ struct LearnerState {
 
   bool operator==(const LearnerState&) const = default;
 };
+
+/// `state` over a schema with characteristics added (Schema::positionsIn()): every interval
+/// vector gets [0, 0] for each new characteristic, which is what its objects had of it, as
+/// perception gave them no percentage for it. Equation 2's Delta is a sum of gaps, so every
+/// similarity, and so every decision, stays what it was (docs/file_formats.md).
+Result<LearnerState> widenState(const LearnerState& state, const Schema& wider);
+
+/// An object's values over the wider schema: 0 for each new characteristic.
+std::vector<double> widenValues(std::span<const double> values,
+                                std::span<const std::size_t> positions,
+                                std::size_t wider_count);
 
 }  // namespace hybridcat::knowledge

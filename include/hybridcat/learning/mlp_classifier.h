@@ -50,7 +50,17 @@ class MlpClassifier {
   Result<std::vector<double>> classify(std::span<const float> inputs) const;
 
   const std::string& feature() const { return feature_; }
+  /// The network's classes, then those only site examples answer (addExampleClass()).
   const std::vector<std::string>& labels() const { return labels_; }
+  /// How many of labels() are the network's outputs; the rest come from examples.
+  std::size_t networkClassCount() const { return labels_.size() - example_classes_; }
+
+  /// Adds a class the network has no output for, answered only where a site example of it is
+  /// the nearest point of the novelty model (a color a person named that no render shows,
+  /// docs/perception.md P15). classify() gives it 0; its novelty threshold is the median of
+  /// the network classes' thresholds. Needs a novelty model; the name must be new and a
+  /// valid characteristic (no ',' or white space, not "unknown"). Returns its index.
+  Result<int> addExampleClass(const std::string& label);
   int inputCount() const { return scaler_.inputCount(); }
   int hiddenNodes() const { return hidden_nodes_; }
   double target() const { return target_; }
@@ -78,6 +88,7 @@ class MlpClassifier {
 
   std::string feature_;
   std::vector<std::string> labels_;
+  std::size_t example_classes_ = 0;  // the last labels_, which the network does not output
   StandardScaler scaler_;
   int hidden_nodes_ = 0;
   double target_ = 0.9;

@@ -60,8 +60,19 @@ class NoveltyModel {
   /// nearest to one of them is as known as one near a training point, and answered with its
   /// class. `inputs` N x inputCount() (CV_32F, finite), `labels` in [0, classes).
   /// Their distances count `site_scale` of themselves (NoveltyOptions::site_scale); the scale
-  /// of the last call holds for every site example.
-  Status addSiteExamples(const cv::Mat& inputs, const std::vector<int>& labels, double site_scale);
+  /// of the last call holds for every site example. A class that no training point holds (one
+  /// addClass() made) takes as its threshold the largest (scaled) distance from one of its
+  /// examples here to the nearest of its examples of another `groups` value (another
+  /// photograph), when that is above its threshold: a class known from a handful of pictures
+  /// is as wide as they are apart. `groups` as in fit(); empty: one photograph per row.
+  Status addSiteExamples(const cv::Mat& inputs,
+                         const std::vector<int>& labels,
+                         double site_scale,
+                         const std::vector<int>& groups = {});
+
+  /// Adds a class that only site examples will hold (a color a person named, which no
+  /// training render shows), with novelty 1 at `threshold`; returns its index. > 0 and finite.
+  Result<int> addClass(double threshold);
 
   /// What the model says of one input: its novelty (0 on a point, 1 at the threshold of the
   /// nearest point's class), that point's class, and whether it is a site example.

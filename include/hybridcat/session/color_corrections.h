@@ -20,7 +20,9 @@ class ColorCorrections {
   static Result<ColorCorrections> open(const std::filesystem::path& path);
 
   /// Keeps the object `percept` found in `image` as of color `color`; `source` names the
-  /// picture in messages. Returns the path of the picture written.
+  /// picture in messages. Returns the path of the picture written. A color the models do not
+  /// know is kept too: the next `train --adapt` adds it as a class (docs/perception.md, P15);
+  /// "unknown", "other" and names with ',', '_' or white space are refused.
   Result<std::string> add(const cv::Mat& image,
                           const vision::Percept& percept,
                           const vision::Perception& perception,
@@ -29,12 +31,12 @@ class ColorCorrections {
 
   /// Gives the picture `picture` (as add() returned it) the color `color` instead: a person who
   /// picked the wrong name corrects the correction, and the picture keeps one row.
-  Status relabel(const std::string& picture,
-                 const vision::Perception& perception,
-                 const std::string& color,
-                 const std::string& source);
+  Status relabel(const std::string& picture, const std::string& color, const std::string& source);
 
   const std::filesystem::path& path() const { return path_; }
+
+  /// Whether `color` is one of the classes of `perception`'s color model.
+  static bool isKnownColor(const vision::Perception& perception, const std::string& color);
 
  private:
   explicit ColorCorrections(std::filesystem::path path) : path_(std::move(path)) {}

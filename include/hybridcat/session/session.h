@@ -77,6 +77,11 @@ class Session {
   /// Takes back the last stored step; returns how many episodes remain.
   Result<std::int64_t> undo();
 
+  /// Carries the store and the learner over to `wider`, the schema with characteristics
+  /// added (a color a person named: KnowledgeStore::widenSchema()). Refused while a decision
+  /// is pending, whose values are of the old schema.
+  Status widenSchema(const Schema& wider);
+
   const std::optional<PendingDecision>& pending() const;
   const knowledge::Learner& learner() const;
   const io::KnowledgeStore& store() const;

@@ -9,6 +9,7 @@
 #include "hybridcat/render/color_classes.h"
 #include "hybridcat/vision/feature_extractor.h"
 #include "hybridcat/vision/image_input.h"
+#include "hybridcat/vision/perception.h"
 #include "training_examples.h"
 
 namespace hybridcat::eval::perception {
@@ -87,6 +88,7 @@ double trainingAccuracy(const learning::MlpClassifier& model,
 struct TrainingRows {
   cv::Mat inputs;
   std::vector<int> labels;
+  std::vector<int> groups;  // the example each row came from, in order
 };
 
 template <typename Vectors, typename Label>
@@ -102,13 +104,15 @@ TrainingRows collectRows(const std::vector<detail::WeightedExample>& examples,
   out.inputs.create(static_cast<int>(rows), columns, CV_32F);
   out.labels.reserve(rows);
   int row = 0;
-  for (const auto& [example, weight] : examples) {
+  for (std::size_t e = 0; e < examples.size(); ++e) {
+    const auto& [example, weight] = examples[e];
     const int label = label_of(*example);
     if (label < 0) continue;
     for (std::size_t copy = 0; copy < weight; ++copy) {
       for (const std::vector<float>& vector : vectors_of(*example)) {
         std::copy(vector.begin(), vector.end(), out.inputs.ptr<float>(row++));
         out.labels.push_back(label);
+        out.groups.push_back(static_cast<int>(e));
       }
     }
   }
@@ -289,21 +293,39 @@ Result<PerceptionAdaptation> adaptPerceptionModels(learning::MlpClassifier color
   auto examples = detail::photoExamples(photos, options, adaptation.photos_left_out);
   if (!examples) return examples.error();
   std::vector<detail::WeightedExample> once;
-  for (const detail::TrainingExample& example : *examples) {
-    if (example.color_label < 0 || example.color_novelty.empty()) continue;
+  for (std::size_t i = 0; i < examples->size(); ++i) {
+    detail::TrainingExample& example = (*examples)[i];
+    if (example.color_novelty.empty()) continue;
+    const std::string& name = photos[i].color;
+    if (example.color_label < 0) {
+      // An earlier adaptation's class, a class named now, or no color to learn.
+      const auto& labels = color.labels();
+      const auto known = std::find(labels.begin(), labels.end(), name);
+      if (known != labels.end()) {
+        example.color_label = static_cast<int>(known - labels.begin());
+      } else if (options.name_new_colors && !name.empty() && name != "other" &&
+                 name != vision::kUnknownValue) {
+        auto added = color.addExampleClass(name);
+        if (!added) return Error{added.error().code, photos[i].file + ": " + added.error().message};
+        example.color_label = *added;
+        adaptation.new_colors.push_back(name);
+      } else {
+        continue;
+      }
+    }
     once.push_back({&example, 1});
     ++adaptation.photos;
   }
   if (adaptation.photos == 0) {
-    return Error{ErrorCode::InvalidInput,
-                 "none of the photographs shows an object of one of the four colors"};
+    return Error{ErrorCode::InvalidInput, "none of the photographs shows an object of a color"};
   }
   const TrainingRows rows = collectRows(
       once, color.novelty()->inputCount(),
       [](const detail::TrainingExample& e) -> const auto& { return e.color_novelty; },
       [](const detail::TrainingExample& e) { return e.color_label; });
   learning::NoveltyModel novelty = *color.novelty();
-  if (auto added = novelty.addSiteExamples(rows.inputs, rows.labels, options.novelty.site_scale);
+  if (auto added = novelty.addSiteExamples(rows.inputs, rows.labels, options.novelty.site_scale,
+                                           rows.groups);
       !added) {
     return added.error();
   }

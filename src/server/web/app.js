@@ -89,9 +89,10 @@ function renderCorrection() {
   if (form.hidden) return;
   const choice = $('color-choice');
   if (choice.dataset.decision !== pending.id) {
-    choice.replaceChildren(...pending.colors.map((c) => element('option', { value: c }, c)));
+    // The models' colors to pick from; any other name is a new color (docs/perception.md, P15).
+    $('color-names').replaceChildren(...pending.colors.map((c) => element('option', { value: c })));
     choice.dataset.decision = pending.id;
-    if (pending.corrected_color) choice.value = pending.corrected_color;
+    choice.value = pending.corrected_color || '';
   }
   $('correct-color').disabled = busy;
   $('color-kept').textContent = pending.corrected_color
@@ -101,11 +102,13 @@ function renderCorrection() {
 function correctColor() {
   if (!state || !state.pending) return;
   const id = state.pending.id;
-  const color = $('color-choice').value;
+  const color = $('color-choice').value.trim();
   return run(async () => {
     const done = await call('POST', `/api/objects/${id}/color`, JSON.stringify({ color }),
                             'application/json');
-    say(`Kept as ${done.color} for the next adaptation: hybridcat train --adapt --photos ${done.labels}`, true);
+    say(done.new
+      ? `Kept as ${done.color}, a color the models do not know: hybridcat train --adapt --photos ${done.labels} adds it`
+      : `Kept as ${done.color} for the next adaptation: hybridcat train --adapt --photos ${done.labels}`, true);
   });
 }
 

@@ -49,6 +49,11 @@ struct PerceptionTrainingOptions {
   std::size_t photo_weight = 20;
   /// Where the photographs came from (e.g. the labels file), for the models' provenance.
   std::string photos_source;
+  /// Adaptation only: a photograph whose color the models do not know, named by anything but
+  /// "other" or "unknown" (a person's "this is orange"), adds that color as a class of its own
+  /// (MlpClassifier::addExampleClass(), docs/perception.md P15). Off: such photographs are
+  /// skipped, as before there were named classes.
+  bool name_new_colors = true;
 
   std::optional<Error> validate() const;
 };
@@ -73,18 +78,22 @@ using TrainingProgress = std::function<void(std::size_t, std::size_t)>;
 struct PerceptionAdaptation {
   learning::MlpClassifier color;
   learning::MlpClassifier shape;
-  std::size_t photos = 0;    ///< photographs of one of the four colors that were added
+  std::size_t photos = 0;    ///< photographs of a color the models know or were given here
   std::size_t examples = 0;  ///< their vectors (one per segmentation mode that found the object)
   /// Photographs in which no object was found, so left out, with the reason.
   std::vector<Error> photos_left_out;
+  /// The colors the photographs named that the models did not know, now classes, in order.
+  std::vector<std::string> new_colors;
 };
 
 /// Adapts models to a site in seconds, without retraining a network: every photograph of one
 /// of the four colors adds its color vectors (both segmentation modes of `options`) to the
 /// color model's novelty model as site examples, so that an object nearer to one of them than
-/// to any training render is answered with its label and is known. Photographs of another
-/// color or of none are skipped; an unreadable one is an error naming it. The color model must
-/// have a novelty model (one `hybridcat train` of this version wrote); the shape model is kept.
+/// to any training render is answered with its label and is known. A photograph of a color
+/// the models do not know adds it as a class (PerceptionTrainingOptions::name_new_colors);
+/// one of "other", "unknown" or no color is skipped; an unreadable one is an error naming it. The
+/// color model must have a novelty model (one `hybridcat train` of this version wrote); the shape
+/// model is kept.
 Result<PerceptionAdaptation> adaptPerceptionModels(learning::MlpClassifier color,
                                                    learning::MlpClassifier shape,
                                                    const std::vector<io::LabelRow>& photos,
