@@ -186,6 +186,19 @@ until close() (or the end of a with block) lets the file go.
       .def(
           "undo", [](SessionHandle& h) { return valueOr(h.get().undo()); },
           "Takes back the last stored step; returns how many episodes remain.")
+      .def(
+          "widen_schema",
+          [](SessionHandle& h, const py::handle& schema) {
+            check(h.get().widenSchema(schemaFrom(schema)));
+          },
+          py::arg("schema"),
+          "Carries the file over to its features with characteristics added (a color a person "
+          "named, e.g. {'color': [..., 'orange'], 'shape': [...]}): 0 for them in every "
+          "category and stored object, every past decision the same. Anything but such a "
+          "widening is refused.")
+      .def_property_readonly(
+          "schema", [](SessionHandle& h) { return schemaToPython(h.get().schema()); },
+          "The features and their characteristics, in order.")
       .def_property_readonly(
           "pending",
           [](SessionHandle& h) -> py::object {

@@ -133,3 +133,26 @@ def test_a_second_writer_may_wait_for_the_first_to_close(tmp_path):
     closer.join()
     with pytest.raises(hybridcat.InvalidArgumentError):
         hybridcat.Session.open(path, wait=-1)
+
+
+def test_a_named_color_widens_the_file_and_keeps_every_decision(tmp_path):
+    path = tmp_path / "kb.db"
+    with hybridcat.Session.create(path, seed=3) as session:
+        for values, action in [(RED_APPLE, "fruit-basket"), (RED_BLOCK, "toy-box")] * 3:
+            session.present(values)
+            session.answer(correct=action)
+        before = [e["decision"] for e in session.episodes()]
+        wider = {"color": ["red", "green", "yellow", "brown", "orange"],
+                 "shape": ["circular", "rectangular"]}
+        with pytest.raises(hybridcat.InvalidInputError, match="does not widen"):
+            session.widen_schema({"color": ["green", "red", "yellow", "brown"],
+                                  "shape": ["circular", "rectangular"]})
+        session.widen_schema(wider)
+        assert session.schema == wider
+        episodes = session.episodes()
+        assert [e["decision"] for e in episodes] == before
+        assert all(len(e["features"]) == 7 and e["features"][4] == 0 for e in episodes)
+        decision = session.present({"color": [0, 0, 0, 0, 1], "shape": [1, 0]})
+        assert decision.new_category
+    with hybridcat.Session.open(path) as again:
+        assert again.schema == wider
