@@ -66,6 +66,7 @@ Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path) {
   const auto shape = column("shape");
   const auto mask = column("mask");
   const auto group = column("group");
+  const auto placement = column("placement");
   if (!file || !color || !shape) {
     return Error{ErrorCode::ParseError,
                  path + ":" + std::to_string(number) +
@@ -93,6 +94,7 @@ Result<std::vector<LabelRow>> readLabelsCsv(const std::string& path) {
       row.mask = (mask_file.is_absolute() ? mask_file : base / mask_file).string();
     }
     if (group && *group < fields.size()) row.group = fields[*group];
+    if (placement && *placement < fields.size()) row.placement = fields[*placement];
     rows.push_back(std::move(row));
   }
   return rows;

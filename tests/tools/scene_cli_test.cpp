@@ -149,4 +149,33 @@ TEST(SceneCli, SceneEvalJsonAddsUpAndFiguresShowTheErrors) {
   EXPECT_EQ(run("scene-eval -q -n 2 --max-objects 20").exit_code, 2);
 }
 
+TEST(SceneCli, SceneEvalTakesLabeledPicturesOfTablesAndPerceptionEvalSendsThemThere) {
+  const auto dir = scratch("labeled");
+  ASSERT_EQ(run("render -q -o " + dir.string() + " -n 4 --max-objects 5 --width 320 --height 240")
+                .exit_code,
+            0);
+  const std::string labels = (dir / "labels.csv").string();
+  const Output labeled = run("scene-eval -q --mode fast --json --labels " + labels);
+  ASSERT_EQ(labeled.exit_code, 0);
+  const auto json = nlohmann::json::parse(labeled.out);
+  EXPECT_EQ(json.at("labels"), labels);
+  EXPECT_EQ(json.at("scenes"), 4);
+  // The renders measured directly give the same figures.
+  const Output rendered =
+      run("scene-eval -q --mode fast --json -n 4 --width 320 --height 240 --max-objects 5");
+  ASSERT_EQ(rendered.exit_code, 0);
+  const auto direct = nlohmann::json::parse(rendered.out);
+  EXPECT_EQ(json.at("all"), direct.at("all"));
+  EXPECT_EQ(json.at("precision"), direct.at("precision"));
+  // One answer a picture cannot measure a table: refused, naming where to go instead.
+  const Output refused = hybridcat::test_support::captureCommand(
+      std::string(HYBRIDCAT_CLI) + " perception-eval -q --labels " + labels + " 2>&1");
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_NE(refused.out.find("scene-eval --labels"), std::string::npos) << refused.out;
+  // Rows without masks cannot tell a table's objects apart.
+  std::ofstream(dir / "no_masks.csv") << "file,color,shape\ntable_00000.png,red,circular\n";
+  EXPECT_EQ(run("scene-eval -q --labels " + (dir / "no_masks.csv").string()).exit_code, 3);
+  EXPECT_EQ(run("scene-eval -q --labels " + labels + " --seed 3").exit_code, 2);
+}
+
 }  // namespace

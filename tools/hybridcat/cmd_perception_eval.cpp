@@ -252,6 +252,17 @@ int runPerceptionEvalCommand(const PerceptionEvalOptions& o) {
     auto read = io::readLabelsCsv(o.labels);
     if (!read) return reportError(read.error());
     rows = std::move(*read);
+    // A picture of several objects is a table, which one answer per picture cannot measure.
+    std::map<std::string, std::size_t> rows_of;
+    for (const io::LabelRow& row : rows) {
+      if (++rows_of[row.file] == 2) {
+        return reportError({ErrorCode::InvalidInput,
+                            o.labels + ": " + row.file +
+                                " has several rows, one per object of a table: perception-eval "
+                                "takes one object a picture; hybridcat scene-eval --labels " +
+                                o.labels + " measures tables"});
+      }
+    }
     count = rows.size();
     description = std::to_string(count) + " labeled images of " + o.labels;
     source = eval::perception::labeledFiles(rows);

@@ -172,7 +172,7 @@ void addRenderCommand(CLI::App& app, Runner& runner) {
       ->add_option("--max-objects", o->max_objects,
                    "render tables of several objects (apart, touching, partly hidden), up to "
                    "this many (<= 16): a row per object with its visible mask and placement "
-                   "(scene-eval measures such tables; perception-eval takes one object a "
+                   "(scene-eval --labels measures them; perception-eval takes one object a "
                    "picture)")
       ->check(CLI::Range(1, 16));
   command->add_option("--min-objects", o->min_objects, "with --max-objects: fewest per table")

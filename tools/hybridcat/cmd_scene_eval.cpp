@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -13,8 +14,10 @@
 #include "commands.h"
 #include "hybridcat/core/format.h"
 #include "hybridcat/eval/perception/scene_evaluation.h"
+#include "hybridcat/io/labels_csv.h"
 #include "hybridcat/io/provenance_json.h"
 #include "hybridcat/vision/debug_figures.h"
+#include "hybridcat/vision/image_input.h"
 #include "percept_output.h"
 #include "perception_flags.h"
 #include "text_table.h"
@@ -28,6 +31,7 @@ struct SceneEvalOptions {
   ep::SceneEvaluationOptions evaluation;
   std::string palette{render::toString(render::SceneOptions{}.palette)};
   PerceptionFlags perception;
+  std::string labels;  ///< a labels file of pictures of tables, instead of renders
   std::string figures;
   std::size_t figures_limit = 12;
   bool json = false;
@@ -57,10 +61,14 @@ nlohmann::json tallyJson(const ep::DetectionTally& tally) {
 nlohmann::json evaluationJson(const ep::SceneEvaluation& result, const SceneEvalOptions& o) {
   nlohmann::json out;
   out["mode"] = o.perception.mode;
-  out["seed"] = o.evaluation.seed;
+  if (o.labels.empty()) {
+    out["seed"] = o.evaluation.seed;
+    out["min_objects"] = o.evaluation.table.min_objects;
+    out["max_objects"] = o.evaluation.table.max_objects;
+  } else {
+    out["labels"] = o.labels;
+  }
   out["scenes"] = result.scenes;
-  out["min_objects"] = o.evaluation.table.min_objects;
-  out["max_objects"] = o.evaluation.table.max_objects;
   out["min_iou"] = o.evaluation.min_iou;
   out["detections"] = result.detections;
   out["false_detections"] = result.false_detections;
@@ -73,8 +81,8 @@ nlohmann::json evaluationJson(const ep::SceneEvaluation& result, const SceneEval
         tallyJson(result.tally(placement));
   }
   nlohmann::json sizes = nlohmann::json::array();
-  for (auto n = static_cast<std::size_t>(o.evaluation.table.min_objects);
-       n <= static_cast<std::size_t>(o.evaluation.table.max_objects); ++n) {
+  for (std::size_t n = 1; n < result.detections_by_size.size(); ++n) {
+    if (result.tallyOfSize(n).objects == 0) continue;
     nlohmann::json size = tallyJson(result.tallyOfSize(n));
     size["objects_in_scene"] = n;
     size["precision"] = result.precisionOfSize(n);
@@ -106,18 +114,22 @@ nlohmann::json evaluationJson(const ep::SceneEvaluation& result, const SceneEval
 
 // The scenes with errors drawn: found objects numbered with their answers, and the outline of
 // every true object that none matched in red.
+// A scene's picture and its objects' true masks: rendered again, or read from the labels.
+using SceneSource = std::function<Result<render::RenderedObjects>(std::size_t scene)>;
+
 Result<std::size_t> writeErrorFigures(const vision::Perception& perception,
                                       const ep::SceneEvaluation& result,
-                                      const SceneEvalOptions& o) {
+                                      const SceneEvalOptions& o,
+                                      const SceneSource& source) {
   std::error_code ec;
   std::filesystem::create_directories(o.figures, ec);
   if (ec) return Error{ErrorCode::IoError, o.figures + ": cannot create: " + ec.message()};
   std::size_t written = 0;
   for (std::size_t scene : result.scenes_with_errors) {
     if (written == o.figures_limit) break;
-    const render::TableSceneSpec spec =
-        render::tableDatasetScene(o.evaluation.seed, scene, o.evaluation.table);
-    const render::RenderedObjects rendered = render::renderTableScene(spec);
+    auto read = source(scene);
+    if (!read) return read.error();
+    const render::RenderedObjects& rendered = *read;
     cv::Mat figure = rendered.image.clone();
     auto percepts = perception.perceiveAll(rendered.image);
     if (percepts) {
@@ -149,14 +161,45 @@ int runSceneEvalCommand(SceneEvalOptions& o) {
   if (!palette) return reportError(palette.error());
   o.evaluation.table.scene.palette = *palette;
   if (auto error = o.evaluation.table.validate()) return reportError(*error);
+  std::vector<ep::LabeledScene> labeled;
+  if (!o.labels.empty()) {
+    auto rows = io::readLabelsCsv(o.labels);
+    if (!rows) return reportError(rows.error());
+    auto scenes = ep::labeledScenes(*rows);
+    if (!scenes) return reportError(scenes.error());
+    if (scenes->empty()) {
+      return reportError({ErrorCode::InvalidInput, o.labels + ": the labels file has no rows"});
+    }
+    labeled = std::move(*scenes);
+  }
   auto perception = o.perception.resolve();
   if (!perception) return reportError(perception.error());
   Progress progress("scene-eval", !o.quiet);
-  const ep::SceneEvaluation result =
-      ep::evaluateScenes(*perception, o.evaluation,
-                         [&](std::size_t done, std::size_t total) { progress(done, total); });
+  const auto report = [&](std::size_t done, std::size_t total) { progress(done, total); };
+  ep::SceneEvaluation result;
+  if (labeled.empty()) {
+    result = ep::evaluateScenes(*perception, o.evaluation, report);
+  } else {
+    auto evaluated = ep::evaluateLabeledScenes(*perception, labeled, o.evaluation.min_iou,
+                                               o.evaluation.threads, report);
+    if (!evaluated) return reportError(evaluated.error());
+    result = std::move(*evaluated);
+  }
+  const SceneSource source = [&](std::size_t scene) -> Result<render::RenderedObjects> {
+    if (labeled.empty()) {
+      return render::renderTableScene(
+          render::tableDatasetScene(o.evaluation.seed, scene, o.evaluation.table));
+    }
+    render::RenderedObjects read;
+    auto image = vision::loadColorImage(labeled[scene].file);
+    if (!image) return image.error();
+    read.image = *image;
+    for (const ep::LabeledObject& object : labeled[scene].objects)
+      read.masks.push_back(cv::imread(object.mask, cv::IMREAD_GRAYSCALE));
+    return read;
+  };
   if (!o.figures.empty()) {
-    auto written = writeErrorFigures(*perception, result, o);
+    auto written = writeErrorFigures(*perception, result, o, source);
     if (!written) return reportError(written.error());
     std::cerr << "scene-eval: " << *written << " figures of scenes with errors in " << o.figures
               << "\n";
@@ -169,10 +212,14 @@ int runSceneEvalCommand(SceneEvalOptions& o) {
     return kExitOk;
   }
   const ep::DetectionTally all = result.tally();
-  std::cout << "perception (" << o.perception.mode << " segmentation) on " << result.scenes
-            << " held-out table scenes of " << o.evaluation.table.min_objects << " to "
-            << o.evaluation.table.max_objects << " objects (seed " << o.evaluation.seed
-            << "): " << all.objects << " objects, " << result.failures.size()
+  std::cout << "perception (" << o.perception.mode << " segmentation) on " << result.scenes;
+  if (labeled.empty()) {
+    std::cout << " held-out table scenes of " << o.evaluation.table.min_objects << " to "
+              << o.evaluation.table.max_objects << " objects (seed " << o.evaluation.seed << ")";
+  } else {
+    std::cout << " labeled pictures of " << o.labels;
+  }
+  std::cout << ": " << all.objects << " objects, " << result.failures.size()
             << " scenes without an answer\n"
             << "detection at mask overlap >= " << formatNumber(o.evaluation.min_iou, 2)
             << ": precision "
@@ -193,8 +240,7 @@ int runSceneEvalCommand(SceneEvalOptions& o) {
                "lies against those drawn before it)\n\n";
   TextTable sizes(
       {"objects in scene", "objects", "precision", "recall", "color right", "shape right"});
-  for (auto n = static_cast<std::size_t>(o.evaluation.table.min_objects);
-       n <= static_cast<std::size_t>(o.evaluation.table.max_objects); ++n) {
+  for (std::size_t n = 1; n < result.detections_by_size.size(); ++n) {
     const ep::DetectionTally tally = result.tallyOfSize(n);
     if (tally.objects == 0) continue;
     sizes.addRow({std::to_string(n), std::to_string(tally.objects),
@@ -217,12 +263,18 @@ void addSceneEvalCommand(CLI::App& app, Runner& runner) {
       "partly hidden): detection precision and recall by mask overlap, and each object's color "
       "and shape");
   auto& e = o->evaluation;
-  command->add_option("--count,-n", e.scenes, "table scenes to evaluate")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
-  command->add_option("--seed", e.seed, "seed of the scenes")
-      ->check(within64Bits())
-      ->capture_default_str();
+  auto* labels = command->add_option(
+      "--labels", o->labels,
+      "a labels file of pictures of tables instead of renders: a row per object (file, color, "
+      "shape, mask: its visible mask, 8-bit, the picture's size; optional placement), as "
+      "hybridcat render --max-objects writes");
+  auto* count = command->add_option("--count,-n", e.scenes, "table scenes to evaluate")
+                    ->capture_default_str()
+                    ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  auto* seed = command->add_option("--seed", e.seed, "seed of the scenes")
+                   ->check(within64Bits())
+                   ->capture_default_str();
+  labels->excludes(count)->excludes(seed);
   command->add_option("--width", e.table.scene.width, "image width in pixels")
       ->capture_default_str();
   command->add_option("--height", e.table.scene.height, "image height in pixels")

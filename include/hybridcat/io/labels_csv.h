@@ -21,6 +21,9 @@ struct LabelRow {
   /// never trains on one picture of an object and tests on another. Empty: the row is a
   /// group of its own.
   std::string group;
+  /// Optional column "placement" of a table's object (`apart`, `touching`, `occluding`, as
+  /// `hybridcat render --max-objects` writes it); empty when the file has none.
+  std::string placement;
 };
 
 /// Reads a CSV labels file whose header names at least `file`, `color` and `shape`; other

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <map>
 #include <mutex>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
 #include "../parallel_for.h"
+#include "hybridcat/vision/image_input.h"
 
 namespace hybridcat::eval::perception {
 namespace {
@@ -35,32 +38,25 @@ struct SceneResult {
   std::optional<Error> failure;
 };
 
-SceneResult evaluateScene(const vision::Perception& perception,
-                          const SceneEvaluationOptions& options,
-                          std::size_t index) {
-  const render::TableSceneSpec spec = render::tableDatasetScene(options.seed, index, options.table);
-  const render::RenderedObjects rendered = render::renderTableScene(spec);
-  SceneResult result;
-  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
-    SceneObjectAnswer answer;
-    answer.scene = index;
-    answer.object = i;
-    answer.objects_in_scene = spec.objects.size();
-    answer.placement = spec.placements[i];
-    answer.color = render::toString(spec.objects[i].color);
-    answer.shape = render::shapeClassOf(spec.objects[i].kind);
-    result.answers.push_back(std::move(answer));
-  }
-  auto percepts = perception.perceiveAll(rendered.image, "scene " + std::to_string(index));
+// Perceives every object of `image` and matches them to the true masks (full size, one per
+// entry of result.answers, which hold the true labels), compared in the segmentation's
+// working image.
+void matchObjects(const vision::Perception& perception,
+                  const cv::Mat& image,
+                  const std::vector<cv::Mat>& masks,
+                  double min_iou,
+                  const std::string& name,
+                  SceneResult& result) {
+  auto percepts = perception.perceiveAll(image, name);
   if (!percepts) {
     result.failure = percepts.error();
-    return result;
+    return;
   }
   result.detections = percepts->size();
   const cv::Size working = percepts->front().segmentation.mask.size();
   // The true masks in the working image, where the found ones are.
   std::vector<cv::Mat> truth;
-  for (const cv::Mat& mask : rendered.masks) {
+  for (const cv::Mat& mask : masks) {
     cv::Mat small;
     cv::resize(mask, small, working, 0, 0, cv::INTER_AREA);
     truth.push_back(small > 127);
@@ -75,7 +71,7 @@ SceneResult evaluateScene(const vision::Perception& perception,
     for (std::size_t f = 0; f < percepts->size(); ++f) {
       const double overlap = iou(truth[t], (*percepts)[f].segmentation.mask);
       result.answers[t].iou = std::max(result.answers[t].iou, overlap);
-      if (overlap >= options.min_iou) pairs.push_back({overlap, t, f});
+      if (overlap >= min_iou) pairs.push_back({overlap, t, f});
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.iou > b.iou; });
@@ -121,6 +117,27 @@ SceneResult evaluateScene(const vision::Perception& perception,
       ++result.several_suspected;
     }
   }
+}
+
+SceneResult evaluateScene(const vision::Perception& perception,
+                          const SceneEvaluationOptions& options,
+                          std::size_t index) {
+  const render::TableSceneSpec spec = render::tableDatasetScene(options.seed, index, options.table);
+  const render::RenderedObjects rendered = render::renderTableScene(spec);
+  SceneResult result;
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    SceneObjectAnswer answer;
+    answer.scene = index;
+    answer.object = i;
+    answer.objects_in_scene = spec.objects.size();
+    answer.placement = spec.placements[i];
+    answer.color = render::toString(spec.objects[i].color);
+    answer.shape = render::shapeClassOf(spec.objects[i].kind);
+    result.answers.push_back(std::move(answer));
+  }
+  matchObjects(perception, rendered.image, rendered.masks, options.min_iou,
+               "scene " + std::to_string(index), result);
+  if (result.failure) return result;
   // The visible share of each object: its visible pixels over the area of its outline.
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     std::vector<cv::Point2f> outline;
@@ -188,23 +205,13 @@ double SceneEvaluation::precisionOfSize(std::size_t objects) const {
   return share(detections_by_size[objects] - false_by_size[objects], detections_by_size[objects]);
 }
 
-SceneEvaluation evaluateScenes(const vision::Perception& perception,
-                               const SceneEvaluationOptions& options,
-                               const EvaluationProgress& progress) {
-  std::vector<SceneResult> results(options.scenes);
-  std::atomic<std::size_t> done{0};
-  std::mutex progress_mutex;
-  detail::parallelFor(options.scenes, options.threads, [&](std::size_t i) {
-    results[i] = evaluateScene(perception, options, i);
-    const std::size_t finished = ++done;
-    if (progress) {
-      std::lock_guard lock(progress_mutex);
-      progress(finished, options.scenes);
-    }
-  });
+namespace {
+
+// The scenes' results in one evaluation; `max_objects` bounds the scene sizes tallied.
+SceneEvaluation collect(std::vector<SceneResult>& results, std::size_t max_objects) {
   SceneEvaluation evaluation;
-  evaluation.scenes = options.scenes;
-  const auto sizes = static_cast<std::size_t>(options.table.max_objects) + 1;
+  evaluation.scenes = results.size();
+  const std::size_t sizes = max_objects + 1;
   evaluation.detections_by_size.assign(sizes, 0);
   evaluation.false_by_size.assign(sizes, 0);
   for (std::size_t scene = 0; scene < results.size(); ++scene) {
@@ -227,6 +234,100 @@ SceneEvaluation evaluateScenes(const vision::Perception& perception,
       evaluation.answers.push_back(std::move(answer));
   }
   return evaluation;
+}
+
+}  // namespace
+
+SceneEvaluation evaluateScenes(const vision::Perception& perception,
+                               const SceneEvaluationOptions& options,
+                               const EvaluationProgress& progress) {
+  std::vector<SceneResult> results(options.scenes);
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  detail::parallelFor(options.scenes, options.threads, [&](std::size_t i) {
+    results[i] = evaluateScene(perception, options, i);
+    const std::size_t finished = ++done;
+    if (progress) {
+      std::lock_guard lock(progress_mutex);
+      progress(finished, options.scenes);
+    }
+  });
+  return collect(results, static_cast<std::size_t>(options.table.max_objects));
+}
+
+Result<std::vector<LabeledScene>> labeledScenes(const std::vector<io::LabelRow>& rows) {
+  std::vector<LabeledScene> scenes;
+  std::map<std::string, std::size_t> index_of;
+  for (const io::LabelRow& row : rows) {
+    if (row.mask.empty()) {
+      return Error{ErrorCode::InvalidInput,
+                   row.file +
+                       ": an object without a mask (column 'mask'): a table's objects "
+                       "are told apart by their masks"};
+    }
+    auto placement = row.placement.empty() ? Result<render::Placement>(render::Placement::Apart)
+                                           : fromString<render::Placement>(row.placement);
+    if (!placement) {
+      return Error{ErrorCode::InvalidInput, row.file + ": " + placement.error().message};
+    }
+    const auto [where, added] = index_of.emplace(row.file, scenes.size());
+    if (added) scenes.push_back({row.file, {}});
+    scenes[where->second].objects.push_back({row.color, row.shape, row.mask, *placement});
+  }
+  return scenes;
+}
+
+Result<SceneEvaluation> evaluateLabeledScenes(const vision::Perception& perception,
+                                              const std::vector<LabeledScene>& scenes,
+                                              double min_iou,
+                                              std::size_t threads,
+                                              const EvaluationProgress& progress) {
+  std::vector<SceneResult> results(scenes.size());
+  std::vector<std::optional<Error>> unreadable(scenes.size());
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  detail::parallelFor(scenes.size(), threads, [&](std::size_t i) {
+    const LabeledScene& scene = scenes[i];
+    auto image = vision::loadColorImage(scene.file);
+    if (!image) {
+      unreadable[i] = image.error();
+      return;
+    }
+    std::vector<cv::Mat> masks;
+    SceneResult& result = results[i];
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+      const LabeledObject& object = scene.objects[k];
+      cv::Mat mask = cv::imread(object.mask, cv::IMREAD_GRAYSCALE);
+      if (mask.empty() || mask.size() != image->size()) {
+        unreadable[i] =
+            Error{mask.empty() ? ErrorCode::IoError : ErrorCode::InvalidInput,
+                  object.mask + (mask.empty() ? ": cannot read the mask"
+                                              : ": the mask is not the size of " + scene.file)};
+        return;
+      }
+      masks.push_back(std::move(mask));
+      SceneObjectAnswer answer;
+      answer.scene = i;
+      answer.object = k;
+      answer.objects_in_scene = scene.objects.size();
+      answer.placement = object.placement;
+      answer.color = object.color;
+      answer.shape = object.shape;
+      result.answers.push_back(std::move(answer));
+    }
+    matchObjects(perception, *image, masks, min_iou, scene.file, result);
+    const std::size_t finished = ++done;
+    if (progress) {
+      std::lock_guard lock(progress_mutex);
+      progress(finished, scenes.size());
+    }
+  });
+  for (const auto& error : unreadable) {
+    if (error) return *error;
+  }
+  std::size_t largest = 0;
+  for (const LabeledScene& scene : scenes) largest = std::max(largest, scene.objects.size());
+  return collect(results, largest);
 }
 
 }  // namespace hybridcat::eval::perception

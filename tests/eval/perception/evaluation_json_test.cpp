@@ -42,7 +42,7 @@ TEST(EvaluationJson, TheMaskOverlapSummaryReadsTheQuantilesAndTheShareAboveNineT
 TEST(EvaluationJson, TheEvaluationDocumentHasBothTablesTheModelsAndEveryAnswer) {
   auto perception = vision::Perception::withShippedModels();
   ASSERT_TRUE(perception.ok());
-  std::vector<io::LabelRow> rows{{"/nonexistent.png", "red", "circular", "", ""}};
+  std::vector<io::LabelRow> rows{{"/nonexistent.png", "red", "circular", "", "", ""}};
   const PerceptionEvaluation evaluation = evaluatePerception(*perception, 1, labeledFiles(rows), 1);
   const EvaluatedImages images{"accurate", "labels.csv", std::nullopt, "", 0};
   const auto document = evaluationDocument(evaluation, *perception, images);

@@ -95,11 +95,11 @@ TEST(ReadLabelsCsv, NamesTheMissingColumnAndTheShortLine) {
 
 TEST(ReadLabelsCsv, ReadsWhatRenderWritesAndSkipsItsProvenanceLine) {
   std::vector<io::RenderedLabelRow> written(2);
-  written[0].label = {"scene_0.png", "red", "circular", "scene_0_mask.png", ""};
+  written[0].label = {"scene_0.png", "red", "circular", "scene_0_mask.png", "", ""};
   written[0].object = "apple";
   written[0].color_range = "typical";
   written[0].background = "wood";
-  written[1].label = {"scene_1.png", "brown", "rectangular", "scene_1_mask.png", ""};
+  written[1].label = {"scene_1.png", "brown", "rectangular", "scene_1_mask.png", "", ""};
   written[1].object = "box";
   written[1].elongated = true;
   std::ostringstream out;
@@ -122,18 +122,18 @@ TEST(ReadLabelsCsv, ReadsWhatRenderWritesAndSkipsItsProvenanceLine) {
 }
 
 TEST(ObjectOfRows, RowsOfAGroupAreOneObjectAndARowWithoutOneIsItsOwn) {
-  const std::vector<io::LabelRow> rows{{"a1.png", "red", "circular", "", "apple"},
-                                       {"x.png", "red", "circular", "", ""},
-                                       {"b.png", "green", "circular", "", "bear"},
-                                       {"a2.png", "red", "circular", "", "apple"},
-                                       {"y.png", "red", "circular", "", ""}};
+  const std::vector<io::LabelRow> rows{{"a1.png", "red", "circular", "", "apple", ""},
+                                       {"x.png", "red", "circular", "", "", ""},
+                                       {"b.png", "green", "circular", "", "bear", ""},
+                                       {"a2.png", "red", "circular", "", "apple", ""},
+                                       {"y.png", "red", "circular", "", "", ""}};
   EXPECT_EQ(io::objectOfRows(rows), (std::vector<std::size_t>{0, 1, 2, 0, 3}));
 }
 
 TEST(EvaluatePerception, CountsUnreadableImagesAsUnanswered) {
   auto perception = vision::Perception::withShippedModels();
   ASSERT_TRUE(perception.ok());
-  std::vector<io::LabelRow> rows{{"/nonexistent.png", "red", "circular", "", ""}};
+  std::vector<io::LabelRow> rows{{"/nonexistent.png", "red", "circular", "", "", ""}};
   const PerceptionEvaluation result = evaluatePerception(*perception, 1, labeledFiles(rows), 1);
   ASSERT_EQ(result.failures.size(), 1u);
   EXPECT_EQ(result.color.counts()[0][4], 1u);

@@ -41,7 +41,7 @@ LabeledSet labeledSet(const std::vector<Picture>& pictures) {
       answer.inputs = {p.color_inputs, {p.shape_input}};
     }
     set.perceived.answers.push_back(answer);
-    set.rows.push_back({answer.name, p.color, p.shape, "", p.group});
+    set.rows.push_back({answer.name, p.color, p.shape, "", p.group, ""});
   }
   return set;
 }

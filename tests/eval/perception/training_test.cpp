@@ -43,7 +43,7 @@ std::vector<io::LabelRow> redRendersLabeled(const std::string& color, std::size_
     const auto file = dir / ("red_" + std::to_string(index) + ".png");
     cv::imwrite(file.string(), render::renderScene(spec).image);
     rows.push_back({file.string(), color, std::string(render::shapeClassOf(spec.kind)), "",
-                    "object " + std::to_string(index)});
+                    "object " + std::to_string(index), ""});
   }
   return rows;
 }
@@ -92,7 +92,7 @@ TEST(TrainPerceptionModels, APhotographOfAnotherColorTrainsOnlyTheShapeNetwork) 
 
 TEST(TrainPerceptionModels, AnUnreadablePhotographIsAnErrorNamingIt) {
   PerceptionTrainingOptions options = quickTraining();
-  options.photos = {{"/nonexistent/apple.jpg", "red", "circular", "", ""}};
+  options.photos = {{"/nonexistent/apple.jpg", "red", "circular", "", "", ""}};
   auto trained = trainPerceptionModels(options);
   ASSERT_FALSE(trained.ok());
   EXPECT_NE(trained.error().message.find("/nonexistent/apple.jpg"), std::string::npos);
@@ -130,7 +130,7 @@ TEST(TrainPerceptionModels, TheProvenanceNamesTheShadowTextureOnlyWhenUsed) {
 }
 
 io::LabelRow row(const std::string& color, const std::string& group) {
-  return {"f.png", color, "circular", "", group};
+  return {"f.png", color, "circular", "", group, ""};
 }
 
 TEST(AssignFolds, KeepsAGroupTogetherAndSharesEachColorOut) {

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "hybridcat/core/enum_names.h"
+#include "hybridcat/core/result.h"
 #include "hybridcat/eval/perception/evaluation.h"
+#include "hybridcat/io/labels_csv.h"
 #include "hybridcat/render/dataset.h"
 #include "hybridcat/render/table_scene.h"
 #include "hybridcat/vision/perception.h"
@@ -99,5 +101,35 @@ struct SceneEvaluation {
 SceneEvaluation evaluateScenes(const vision::Perception& perception,
                                const SceneEvaluationOptions& options,
                                const EvaluationProgress& progress = {});
+
+/// One labeled object of a picture of a table: its labels, its true visible mask's file (8-bit,
+/// the picture's size, nonzero on the object) and how it lies.
+struct LabeledObject {
+  std::string color;
+  std::string shape;
+  std::string mask;
+  render::Placement placement = render::Placement::Apart;
+};
+
+/// A picture of a table and its labeled objects.
+struct LabeledScene {
+  std::string file;
+  std::vector<LabeledObject> objects;
+};
+
+/// The pictures of a labels file (`hybridcat render --max-objects` writes one, a person can
+/// draw the masks of their own tables): the rows of one file are its objects, in order. Every
+/// row needs a mask; a placement, when given, must be one of Placement's names (none:
+/// apart). The error names the row's picture.
+Result<std::vector<LabeledScene>> labeledScenes(const std::vector<io::LabelRow>& rows);
+
+/// evaluateScenes() on labeled pictures: each object's visible share counts as 1, as the
+/// masks are what is visible. An unreadable picture or mask, or a mask of another size than its
+/// picture, is an error naming it.
+Result<SceneEvaluation> evaluateLabeledScenes(const vision::Perception& perception,
+                                              const std::vector<LabeledScene>& scenes,
+                                              double min_iou,
+                                              std::size_t threads = 0,
+                                              const EvaluationProgress& progress = {});
 
 }  // namespace hybridcat::eval::perception
