@@ -133,10 +133,12 @@ Result<int> MlpClassifier::addExampleClass(const std::string& label) {
                                               ": the model has no novelty model to hold a new "
                                               "class; retrain it with hybridcat train"};
   }
-  if (label.empty() || label == "unknown" || label.find_first_of(", \t\r\n") != std::string::npos) {
+  // The label becomes a characteristic of the learner's schema (core/schema.h).
+  if (label.empty() || label == "unknown" ||
+      label.find_first_of(",\" \t\r\n\v\f") != std::string::npos) {
     return Error{ErrorCode::InvalidInput, feature_ + ": '" + label +
                                               "' cannot name a class (empty, 'unknown', or with "
-                                              "',' or white space)"};
+                                              "',', '\"' or white space)"};
   }
   if (std::find(labels_.begin(), labels_.end(), label) != labels_.end()) {
     return Error{ErrorCode::InvalidInput, feature_ + ": '" + label + "' is a class already"};

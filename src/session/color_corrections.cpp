@@ -16,10 +16,10 @@ namespace {
 // to add (docs/perception.md, P15), which must then be a name a schema can take.
 Status checkColorName(const std::string& color, const std::string& source) {
   if (color.empty() || color == "unknown" || color == "other" ||
-      color.find_first_of(", \t\r\n_") != std::string::npos) {
+      color.find_first_of(",\" \t\r\n\v\f") != std::string::npos) {
     return Error{ErrorCode::InvalidInput,
                  source + ": '" + color +
-                     "' cannot name a color (empty, 'unknown', 'other', or with ',', '_' or "
+                     "' cannot name a color (empty, 'unknown', 'other', or with ',', '\"' or "
                      "white space)"};
   }
   return Ok{};

@@ -259,6 +259,7 @@ TEST(NoveltyModel, ANamedClassIsAnsweredByItsExamplesAndKeptInTheFile) {
   EXPECT_FALSE(classifier.addExampleClass("a").ok());
   EXPECT_FALSE(classifier.addExampleClass("unknown").ok());
   EXPECT_FALSE(classifier.addExampleClass("light blue").ok());
+  EXPECT_FALSE(classifier.addExampleClass("sky\"blue").ok());
   ASSERT_EQ(classifier.addExampleClass("c").value(), 2);
   EXPECT_EQ(classifier.labels(), (std::vector<std::string>{"a", "b", "c"}));
   EXPECT_EQ(classifier.networkClassCount(), 2u);

@@ -59,7 +59,7 @@ class MlpClassifier {
   /// the nearest point of the novelty model (a color a person named that no render shows,
   /// docs/perception.md P15). classify() gives it 0; its novelty threshold is the median of
   /// the network classes' thresholds. Needs a novelty model; the name must be new and a
-  /// valid characteristic (no ',' or white space, not "unknown"). Returns its index.
+  /// valid characteristic (no ',', '"' or white space, not "unknown"). Returns its index.
   Result<int> addExampleClass(const std::string& label);
   int inputCount() const { return scaler_.inputCount(); }
   int hiddenNodes() const { return hidden_nodes_; }

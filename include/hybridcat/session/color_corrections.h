@@ -22,7 +22,7 @@ class ColorCorrections {
   /// Keeps the object `percept` found in `image` as of color `color`; `source` names the
   /// picture in messages. Returns the path of the picture written. A color the models do not
   /// know is kept too: the next `train --adapt` adds it as a class (docs/perception.md, P15);
-  /// "unknown", "other" and names with ',', '_' or white space are refused.
+  /// "unknown", "other" and names with ',', '"' or white space are refused.
   Result<std::string> add(const cv::Mat& image,
                           const vision::Percept& percept,
                           const vision::Perception& perception,
