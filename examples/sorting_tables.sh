@@ -60,6 +60,7 @@ options=(
   "--set witness_prior=even"
   "--set volatile_hazard=0"
   "--set lapses=believe"
+  "--set identical_change=world"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -92,7 +93,7 @@ done
 header "An inconsistent supervisor: a share of rewards flipped at random (wrong actions against the true map):"
 for rate in 0.05 0.1 0.2; do
   for variant in exact uncertain "continuous --redraw"; do
-    for config in reference default "default --set lapses=believe" relearning; do
+    for config in reference default "default --set lapses=believe" "default --set identical_change=world" relearning; do
       # shellcheck disable=SC2086
       row --flip-rewards "$rate" --variant $variant --config $config
     done
@@ -125,6 +126,7 @@ configs=("--config reference" "--config default" "--config default --set lapses=
   "--config default --set change_detection=contradiction --set world_change_categories=keep"
   "--config default --set volatile_after=1"
   "--config default --set change_attention=weights"
+  "--config default --set identical_change=world"
   "--config relearning")
 for change in "${changes[@]}"; do
   for variant in exact uncertain "continuous --redraw"; do

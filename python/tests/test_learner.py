@@ -155,9 +155,11 @@ def test_own_schema_and_actions():
 
 
 def test_a_world_that_changed_twice_is_volatile():
-    # Every reward believed: a single contradiction is news (lapses=doubt would doubt it).
+    # Every reward believed, and a contradiction on the object itself news of the whole world:
+    # lapses=doubt would doubt it, identical_change=category leave the world to the detector.
+    options = hybridcat.LearnerOptions({"lapses": "believe", "identical_change": "world"})
     learner = hybridcat.Learner(schema={"size": ["small", "large"]}, actions=["keep", "drop"],
-                                options=hybridcat.LearnerOptions({"lapses": "believe"}), seed=5)
+                                options=options, seed=5)
     small = {"size": [1.0, 0.0]}
     # The same object rewarded, then punished, then rewarded for one action: two world changes.
     for reward in ("+", "-", "+"):

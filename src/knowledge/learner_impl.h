@@ -276,6 +276,12 @@ struct Learner::Impl {
   // learner_reward.cpp: rewards, splits, merges and weights
   RewardSummary applyReward(const Decision& decision, double value);
   bool holdsOnlyPending(std::size_t slot) const;
+  /// Whether a contradicted category of one repeated object marks a world change by itself
+  /// (identical_change = world, or no change detector to judge instead).
+  bool declaresWorldChange() const {
+    return options.identical_change == IdenticalChange::World ||
+           options.change_detection != ChangeDetection::Surprise;
+  }
   /// world_change = forget-all: every category but `slot` forgets its experiences; `witness`
   /// is the category whose contradicted experience showed the change.
   void forgetOtherExperiences(std::size_t slot, std::size_t witness);

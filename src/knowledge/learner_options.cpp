@@ -63,6 +63,9 @@ constexpr EnumNames<ChangeAlternative, 2> kChangeAlternativeNames{
 constexpr EnumNames<WorldChangeCategories, 2> kWorldChangeCategoriesNames{
     "world_change_categories",
     {{{WorldChangeCategories::Keep, "keep"}, {WorldChangeCategories::Restart, "restart"}}}};
+constexpr EnumNames<IdenticalChange, 2> kIdenticalChangeNames{
+    "identical_change",
+    {{{IdenticalChange::World, "world"}, {IdenticalChange::Category, "category"}}}};
 constexpr EnumNames<MergeCheck, 3> kMergeCheckNames{"merge_check",
                                                     {{{MergeCheck::AllPairs, "all-pairs"},
                                                       {MergeCheck::Touched, "touched"},
@@ -173,6 +176,7 @@ std::string groupOf(std::string_view name) {
       {"reward_values", "rewards"},
       {"better_margin", "rewards"},
       {"merge_confirmations", "merging"},
+      {"identical_change", "world changes"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -197,6 +201,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"decay_risk", "decay=unseen"},
       {"better_margin", "reward_values=estimate"},
       {"merge_confirmations", "lapses=doubt"},
+      {"identical_change", "change_detection=surprise"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -360,6 +365,10 @@ const std::vector<Accessor>& accessors() {
               "two categories whose shared positive action was confirmed this many times in "
               "each merge at any non-negative similarity, whatever theta_mc below 1 (0: off)",
               0.0, 1000.0, &LearnerOptions::merge_confirmations),
+      choice("identical_change",
+             "what a contradicted category of one repeated object says: the world changed, or "
+             "only its own rule (the change detector judges the world)",
+             kIdenticalChangeNames, &LearnerOptions::identical_change),
   };
   return table;
 }
@@ -406,6 +415,7 @@ const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior) { return kWitnessPrior
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
+const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange) { return kIdenticalChangeNames; }
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck) { return kMergeCheckNames; }
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan) { return kMergeSpanNames; }
 const EnumNames<FitTest, 3>& enumNames(FitTest) { return kFitTestNames; }
@@ -441,6 +451,7 @@ std::string_view toString(WorldChangeCategories value) {
   return kWorldChangeCategoriesNames.name(value);
 }
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
+std::string_view toString(IdenticalChange value) { return kIdenticalChangeNames.name(value); }
 std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value); }
 std::string_view toString(FitTest value) { return kFitTestNames.name(value); }
 std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
@@ -481,6 +492,7 @@ LearnerOptions LearnerOptions::reference() {
   options.fit_test = FitTest::PerFeature;
   options.volatility = Volatility::Ignore;
   options.merge_confirmations = 0.0;
+  options.identical_change = IdenticalChange::World;
   return options;
 }
 
@@ -506,6 +518,8 @@ LearnerOptions LearnerOptions::relearning() {
   // Already as plastic as a volatile world makes the default; without it, `--set delta_aw=0.05`
   // and the like would take effect only until the second world change.
   options.volatility = Volatility::Ignore;
+  // Its card test measures the same either way but for a card more with the key cards hidden.
+  options.identical_change = IdenticalChange::World;
   return options;
 }
 

@@ -63,13 +63,15 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, double value)
     summary.experience_changed = true;
   } else if (contradicts(stored, received) && options.contradiction != Contradiction::Split &&
              holdsOnlyPending(slot)) {
-    // The world changed, so everything else known about this object is stale as well, and
-    // with world_change = forget-all so is what every other category learned. Where lapses
-    // are doubted, an experience that only the reward which set it stood for may have been the
-    // lapse: the object relearns, and the change detector decides about the world.
+    // What the supervisor wants of this object changed, so everything else known about it is
+    // stale as well. With identical_change = world the world changed, and with world_change =
+    // forget-all so is what every other category learned; where lapses are doubted, an
+    // experience that only the reward which set it stood for may have been the lapse, and then
+    // the object relearns and the change detector decides about the world. With `category` the
+    // detector always decides: one kind's rule, or two slips, say nothing of the others.
     const bool once_rewarded =
         options.lapses == Lapses::Doubt && slots[slot].confirmations[action] < 2;
-    if (!once_rewarded) forgetOtherExperiences(slot, slot);
+    if (!once_rewarded && declaresWorldChange()) forgetOtherExperiences(slot, slot);
     clearExperiences(slots[slot]);
     forgetAgreement(slots[slot]);
     slots[slot].experiences[action] = received;

@@ -180,6 +180,7 @@ TEST(AnalogyRule, EvidenceVoteCountsFailuresAgainstAnAction) {
 TEST(RepeatedContradiction, OverwriteRepeatedMovesTheObjectsVectorsOut) {
   LearnerOptions options = LearnerOptions::defaults();
   options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
+  options.identical_change = IdenticalChange::World;  // on the object itself (D55)
   options.contradiction = Contradiction::OverwriteRepeated;
   options.fit_tie = FitTieRule::MostObjects;  // the merged category keeps getting apples
   Learner learner = make(options);
@@ -212,6 +213,7 @@ TEST(RepeatedContradiction, OverwriteRepeatedMovesTheObjectsVectorsOut) {
 TEST(RepeatedContradiction, AConfirmationInBetweenMeansAMisfitNotANewWish) {
   LearnerOptions options = LearnerOptions::defaults();
   options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
+  options.identical_change = IdenticalChange::World;  // on the object itself (D55)
   options.contradiction = Contradiction::OverwriteRepeated;
   options.fit_tie = FitTieRule::MostObjects;
   Learner learner = make(options);
@@ -234,6 +236,7 @@ TEST(RepeatedContradiction, AConfirmationInBetweenMeansAMisfitNotANewWish) {
 TEST(RepeatedContradiction, CountsSurviveTheLearnersState) {
   LearnerOptions options = LearnerOptions::defaults();
   options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
+  options.identical_change = IdenticalChange::World;  // on the object itself (D55)
   options.fit_tie = FitTieRule::MostObjects;
   Learner learner = make(options);
   for (int i = 0; i < 3; ++i) {

@@ -265,7 +265,8 @@ TEST(WorldChange, ForgetAllClearsEveryCategorysExperience) {
   for (WorldChange mode : {WorldChange::ForgetAll, WorldChange::KeepOthers}) {
     LearnerOptions options = LearnerOptions::defaults();
     options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
-    options.theta_mc = 1.0;            // keep the two objects in categories of their own
+    options.identical_change = IdenticalChange::World;  // on the object itself (D55)
+    options.theta_mc = 1.0;  // keep the two objects in categories of their own
     options.world_change = mode;
     Learner learner = make(options, 2);
     teach(learner, kRedApple, kFruitBasket);
@@ -327,6 +328,7 @@ TEST(WorldChangeWeights, EqualizeResetsTheFeatureWeightsOnly) {
   for (WorldChangeWeights mode : {WorldChangeWeights::Equalize, WorldChangeWeights::Keep}) {
     LearnerOptions options = LearnerOptions::defaults();
     options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
+    options.identical_change = IdenticalChange::World;  // on the object itself (D55)
     options.theta_mc = 1.0;
     options.delta_aw = 0.1;
     options.weight_evidence = WeightEvidence::EveryWitness;

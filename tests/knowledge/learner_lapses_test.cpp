@@ -14,9 +14,11 @@ namespace {
 
 using namespace testing;
 
-LearnerOptions withLapses(Lapses lapses) {
+LearnerOptions withLapses(Lapses lapses,
+                          IdenticalChange identical_change = IdenticalChange::Category) {
   LearnerOptions options = LearnerOptions::defaults();
   options.lapses = lapses;
+  options.identical_change = identical_change;
   return options;
 }
 
@@ -39,8 +41,8 @@ std::size_t countEvents(const Learner& learner, Event::Kind kind) {
 
 // Red apples to the basket and yellow blocks to the toy box, each confirmed twice after the
 // reward that taught it.
-Learner taught(Lapses lapses) {
-  Learner learner = make(withLapses(lapses));
+Learner taught(Lapses lapses, IdenticalChange identical_change = IdenticalChange::Category) {
+  Learner learner = make(withLapses(lapses, identical_change));
   for (int i = 0; i < 3; ++i) {
     act(learner, kRedApple, kFruitBasket, Reward::Positive);
     act(learner, kYellowBlock, kToyBox, Reward::Positive);
@@ -52,6 +54,14 @@ const Category& categoryOf(const Learner& learner, const SortingObject& object) 
   Learner probe = learner;
   const Decision d = probe.perceive(object).value();
   return *learner.findCategory(d.category);
+}
+
+// Whether the learner still acts on what it was taught of the object: its own positive
+// experience (rule 1), not an analogy or a guess in a category made anew.
+bool stillKnows(const Learner& learner, const SortingObject& object, ActionId action) {
+  Learner probe = learner;
+  const Decision d = probe.perceive(object).value();
+  return d.rule == SelectionRule::OwnExperience && d.action == action;
 }
 
 TEST(Lapses, ARewardAgainstAConfirmedExperienceIsHeldAndChangesNothing) {
@@ -91,19 +101,54 @@ TEST(Lapses, AConfirmationAfterADoubtShowsALapse) {
 }
 
 TEST(Lapses, ASecondContradictionCountsAsTheFirstWouldHave) {
-  Learner doubting = taught(Lapses::Doubt);
+  // With identical_change = world a category of one repeated object confirmed and then
+  // contradicted twice shows a changed world, as the believing learner concludes from the
+  // first contradiction.
+  Learner doubting = taught(Lapses::Doubt, IdenticalChange::World);
   act(doubting, kRedApple, kFruitBasket, Reward::Negative);
   const RewardSummary second = act(doubting, kRedApple, kFruitBasket, Reward::Negative);
   EXPECT_FALSE(second.doubted);
   EXPECT_EQ(doubting.state().lapses_seen, 0u);
-  // A category of one repeated object confirmed and then contradicted twice: the world changed,
-  // as the believing learner concludes from the first contradiction.
-  Learner believing = taught(Lapses::Believe);
+  Learner believing = taught(Lapses::Believe, IdenticalChange::World);
   act(believing, kRedApple, kFruitBasket, Reward::Negative);
   EXPECT_EQ(countEvents(believing, Event::Kind::Doubted), 0u);
   EXPECT_EQ(believing.worldChanges(), 1u);
   EXPECT_EQ(doubting.worldChanges(), 1u);
   EXPECT_EQ(categoryOf(doubting, kRedApple).experiences[kFruitBasket], Experience::Negative);
+  EXPECT_FALSE(stillKnows(doubting, kYellowBlock, kToyBox));
+}
+
+// identical_change = category (D55): the same two contradictions say that the red apples' rule
+// changed, or that the supervisor slipped twice; they relearn, and the yellow blocks, which no
+// reward contradicted, keep the toy box. The change detector heard both surprises and judged
+// them too few for a changed world.
+TEST(Lapses, AContradictedRepeatedObjectRelearnsAloneWhenTheDetectorJudgesTheWorld) {
+  Learner doubting = taught(Lapses::Doubt, IdenticalChange::Category);
+  act(doubting, kRedApple, kFruitBasket, Reward::Negative);
+  const RewardSummary second = act(doubting, kRedApple, kFruitBasket, Reward::Negative);
+  EXPECT_FALSE(second.doubted);
+  EXPECT_TRUE(second.experience_changed);
+  EXPECT_EQ(doubting.worldChanges(), 0u);
+  EXPECT_EQ(countEvents(doubting, Event::Kind::WorldChanged), 0u);
+  EXPECT_EQ(categoryOf(doubting, kRedApple).experiences[kFruitBasket], Experience::Negative);
+  EXPECT_TRUE(stillKnows(doubting, kYellowBlock, kToyBox));
+  // A believing learner relearns at the first contradiction, and keeps the others as well.
+  Learner believing = taught(Lapses::Believe, IdenticalChange::Category);
+  act(believing, kRedApple, kFruitBasket, Reward::Negative);
+  EXPECT_EQ(believing.worldChanges(), 0u);
+  EXPECT_EQ(categoryOf(believing, kRedApple).experiences[kFruitBasket], Experience::Negative);
+  EXPECT_TRUE(stillKnows(believing, kYellowBlock, kToyBox));
+  // Without a change detector to judge the world, the contradiction itself marks it (D25).
+  LearnerOptions no_detector = withLapses(Lapses::Believe, IdenticalChange::Category);
+  no_detector.change_detection = ChangeDetection::Contradiction;
+  Learner contradicted = make(no_detector);
+  for (int i = 0; i < 3; ++i) {
+    act(contradicted, kRedApple, kFruitBasket, Reward::Positive);
+    act(contradicted, kYellowBlock, kToyBox, Reward::Positive);
+  }
+  act(contradicted, kRedApple, kFruitBasket, Reward::Negative);
+  EXPECT_EQ(contradicted.worldChanges(), 1u);
+  EXPECT_FALSE(stillKnows(contradicted, kYellowBlock, kToyBox));
 }
 
 TEST(Lapses, BelieveKeepsNoCounts) {
@@ -127,7 +172,7 @@ TEST(Lapses, AOnceRewardedObjectContradictedRelearnsWithoutAWorldChange) {
   EXPECT_EQ(countEvents(learner, Event::Kind::WorldChanged), 0u);
   EXPECT_EQ(categoryOf(learner, kYellowBlock).experiences[kToyBox], Experience::Negative);
   EXPECT_EQ(categoryOf(learner, kRedApple).experiences[kFruitBasket], Experience::Positive);
-  Learner believing = make(withLapses(Lapses::Believe));
+  Learner believing = make(withLapses(Lapses::Believe, IdenticalChange::World));
   act(believing, kRedApple, kFruitBasket, Reward::Positive);
   act(believing, kRedApple, kFruitBasket, Reward::Positive);
   act(believing, kYellowBlock, kToyBox, Reward::Positive);

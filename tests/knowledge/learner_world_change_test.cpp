@@ -66,6 +66,7 @@ TEST(WorldChangeCategories, RestartLeavesTheObjectAlone) {
   for (const auto categories : {WorldChangeCategories::Keep, WorldChangeCategories::Restart}) {
     LearnerOptions options = LearnerOptions::defaults();
     options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
+    options.identical_change = IdenticalChange::World;  // on the object itself (D55)
     options.world_change_categories = categories;
     Learner learner = make(options);
     act(learner, kRedApple, kFruitBasket, Reward::Positive);
@@ -374,10 +375,12 @@ TEST(ChangeDetection, DamagedEvidenceIsRefused) {
   EXPECT_FALSE(Learner::fromState(negative).ok());
 }
 
-// The defaults with every reward believed: a single contradiction is news (D51 doubts it).
+// The defaults with every reward believed: a single contradiction on the object itself is news
+// of a changed world (D51 doubts it, D55 leaves the world to the change detector).
 LearnerOptions believing() {
   LearnerOptions options = LearnerOptions::defaults();
   options.lapses = Lapses::Believe;
+  options.identical_change = IdenticalChange::World;
   return options;
 }
 
@@ -392,6 +395,7 @@ TEST(Volatility, ASecondWorldChangeMakesTheLearnerRelearn) {
   for (const auto volatility : {Volatility::Ignore, Volatility::Relearn}) {
     LearnerOptions options = LearnerOptions::defaults();
     options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
+    options.identical_change = IdenticalChange::World;  // on the object itself (D55)
     options.volatility = volatility;
     Learner learner = make(options);
     changeTheRedBlocksTwice(learner);
@@ -424,6 +428,7 @@ TEST(Volatility, AChangeSoonAfterTheStartShowsAVolatileWorld) {
   for (const double volatile_hazard : {0.0, 0.05}) {
     LearnerOptions options = LearnerOptions::defaults();
     options.lapses = Lapses::Believe;  // a single contradiction is news (D51 doubts it)
+    options.identical_change = IdenticalChange::World;  // on the object itself (D55)
     options.volatile_hazard = volatile_hazard;
     Learner learner = make(options);
     act(learner, kRedBlock, kToyBox, Reward::Positive);

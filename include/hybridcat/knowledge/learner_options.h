@@ -165,6 +165,16 @@ enum class WorldChangeCategories {
             ///< grouped so they keep acting alike; the object starts the graph anew (D38)
 };
 
+/// What a contradicted category of one repeated object says (docs/algorithm.md, D25, D55); with
+/// change_detection = surprise.
+enum class IdenticalChange {
+  World,     ///< the world changed: every category forgets what it learned (D25), unless a
+             ///< lapse may explain it (D51: only the reward that set the experience stood for it)
+  Category,  ///< the object's own rule changed, or a reward was a slip: its category relearns,
+             ///< and whether the world changed is the change detector's to judge, from the
+             ///< evidence of every category alike to the object
+};
+
 /// Which pairs of categories the merge check looks at after a reward (paper: Reward Processing
 /// and Knowledge Generalization).
 enum class MergeCheck {
@@ -311,6 +321,7 @@ const EnumNames<ChangeAttention, 2>& enumNames(ChangeAttention);
 const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative);
 const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
+const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
 const EnumNames<FitTest, 3>& enumNames(FitTest);
@@ -345,6 +356,7 @@ std::string_view toString(ChangeAttention value);
 std::string_view toString(ChangeAlternative value);
 std::string_view toString(WitnessPrior value);
 std::string_view toString(WorldChangeCategories value);
+std::string_view toString(IdenticalChange value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
 std::string_view toString(FitTest value);
@@ -430,6 +442,7 @@ struct LearnerOptions {
   ChangeAlternative change_alternative = ChangeAlternative::OneRightAction;
   WitnessPrior witness_prior = WitnessPrior::Alternative;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
+  IdenticalChange identical_change = IdenticalChange::Category;
   Volatility volatility = Volatility::Relearn;
   /// With volatility = relearn: how many noticed world changes make a world volatile. One
   /// change may be a single rearrangement; a second shows rules that keep changing. >= 1.
