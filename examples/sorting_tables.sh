@@ -61,6 +61,7 @@ options=(
   "--set volatile_hazard=0"
   "--set lapses=believe"
   "--set identical_change=world"
+  "--set failed_ties=uniform"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -93,7 +94,7 @@ done
 header "An inconsistent supervisor: a share of rewards flipped at random (wrong actions against the true map):"
 for rate in 0.05 0.1 0.2; do
   for variant in exact uncertain "continuous --redraw"; do
-    for config in reference default "default --set lapses=believe" "default --set identical_change=world" relearning; do
+    for config in reference default "default --set lapses=believe" "default --set identical_change=world" "default --set failed_ties=uniform" relearning; do
       # shellcheck disable=SC2086
       row --flip-rewards "$rate" --variant $variant --config $config
     done
@@ -127,6 +128,7 @@ configs=("--config reference" "--config default" "--config default --set lapses=
   "--config default --set volatile_after=1"
   "--config default --set change_attention=weights"
   "--config default --set identical_change=world"
+  "--config default --set failed_ties=uniform"
   "--config relearning")
 for change in "${changes[@]}"; do
   for variant in exact uncertain "continuous --redraw"; do

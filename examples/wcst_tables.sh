@@ -53,6 +53,8 @@ rows=(
   "--config default --set identical_change=world --key-cards hidden"
   "--config relearning --set identical_change=category"
   "--config relearning --set identical_change=category --key-cards hidden"
+  "--config default --set failed_ties=uniform"
+  "--config default --set failed_ties=uniform --key-cards hidden"
   "--config relearning --set witness_prior=even"
   "--config reference"
   "--config reference --key-cards hidden"

@@ -79,7 +79,22 @@ ActionId Learner::Impl::leastFailedAction(std::size_t slot, bool& found) {
   // have failed by a lapse.
   const auto& confirmed = slots[slot].confirmations;
   const std::uint32_t least = *std::min_element(confirmed.begin(), confirmed.end());
-  return uniformAction([&](ActionId a) { return confirmed[a] == least; }, found);
+  auto least_failed = [&](ActionId a) { return confirmed[a] == least; };
+  if (options.failed_ties == FailedTies::Hypotheses && scoresHypotheses(options)) {
+    // Of failures confirmed equally often (a slip on the right action's first reward leaves it
+    // failed as often as the wrong ones), the one that the categories alike to the object in
+    // some set of features say is right (D56), as among untried actions (D48).
+    tie_predictions.assign(actions.size(), 0.0);
+    double top = 0.0;
+    for (ActionId a = 0; a < actions.size(); ++a) {
+      if (!least_failed(a)) continue;
+      tie_predictions[a] = hypothesesPositive(slot, a);
+      top = std::max(top, tie_predictions[a]);
+    }
+    return uniformAction([&](ActionId a) { return least_failed(a) && tie_predictions[a] == top; },
+                         found);
+  }
+  return uniformAction(least_failed, found);
 }
 
 }  // namespace hybridcat::knowledge

@@ -63,6 +63,8 @@ constexpr EnumNames<ChangeAlternative, 2> kChangeAlternativeNames{
 constexpr EnumNames<WorldChangeCategories, 2> kWorldChangeCategoriesNames{
     "world_change_categories",
     {{{WorldChangeCategories::Keep, "keep"}, {WorldChangeCategories::Restart, "restart"}}}};
+constexpr EnumNames<FailedTies, 2> kFailedTiesNames{
+    "failed_ties", {{{FailedTies::Uniform, "uniform"}, {FailedTies::Hypotheses, "hypotheses"}}}};
 constexpr EnumNames<IdenticalChange, 2> kIdenticalChangeNames{
     "identical_change",
     {{{IdenticalChange::World, "world"}, {IdenticalChange::Category, "category"}}}};
@@ -177,6 +179,7 @@ std::string groupOf(std::string_view name) {
       {"better_margin", "rewards"},
       {"merge_confirmations", "merging"},
       {"identical_change", "world changes"},
+      {"failed_ties", "action selection"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -202,6 +205,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"better_margin", "reward_values=estimate"},
       {"merge_confirmations", "lapses=doubt"},
       {"identical_change", "change_detection=surprise"},
+      {"failed_ties", "lapses=doubt"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -369,6 +373,9 @@ const std::vector<Accessor>& accessors() {
              "what a contradicted category of one repeated object says: the world changed, or "
              "only its own rule (the change detector judges the world)",
              kIdenticalChangeNames, &LearnerOptions::identical_change),
+      choice("failed_ties",
+             "how rule 3 chooses among the least confirmed failures once every action failed",
+             kFailedTiesNames, &LearnerOptions::failed_ties),
   };
   return table;
 }
@@ -416,6 +423,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange) { return kIdenticalChangeNames; }
+const EnumNames<FailedTies, 2>& enumNames(FailedTies) { return kFailedTiesNames; }
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck) { return kMergeCheckNames; }
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan) { return kMergeSpanNames; }
 const EnumNames<FitTest, 3>& enumNames(FitTest) { return kFitTestNames; }
@@ -452,6 +460,7 @@ std::string_view toString(WorldChangeCategories value) {
 }
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
 std::string_view toString(IdenticalChange value) { return kIdenticalChangeNames.name(value); }
+std::string_view toString(FailedTies value) { return kFailedTiesNames.name(value); }
 std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value); }
 std::string_view toString(FitTest value) { return kFitTestNames.name(value); }
 std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
@@ -493,6 +502,7 @@ LearnerOptions LearnerOptions::reference() {
   options.volatility = Volatility::Ignore;
   options.merge_confirmations = 0.0;
   options.identical_change = IdenticalChange::World;
+  options.failed_ties = FailedTies::Uniform;
   return options;
 }
 

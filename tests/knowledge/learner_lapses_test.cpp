@@ -228,6 +228,45 @@ TEST(Lapses, WithEveryActionFailedTheLeastConfirmedFailureIsRetried) {
   }
 }
 
+// A slip on the right action's first reward leaves it failed as often as the wrong ones. With
+// failed_ties = hypotheses (D56) the categories alike to the object in some set of features say
+// which of the equally failed actions to retry: the green blocks, blocks too, go to the toy box.
+TEST(Lapses, AmongEquallyFailedActionsTheAlikeCategoriesChoose) {
+  for (const FailedTies ties : {FailedTies::Hypotheses, FailedTies::Uniform}) {
+    LearnerOptions options = withLapses(Lapses::Doubt);
+    options.failed_ties = ties;
+    LearnerState state = make(options).state();
+    Category red = Category::fromObject(1, state.schema, 3, kRedBlock);
+    red.experiences.assign(3, Experience::Negative);
+    red.confirmations = {1, 1, 1};
+    Category green = Category::fromObject(2, state.schema, 3, kGreenBlock);
+    green.objects = 3;
+    green.features[0][0].count = 3;
+    green.features[1][0].count = 3;
+    green.experiences[kToyBox] = Experience::Positive;
+    green.confirmations[kToyBox] = 3;
+    state.categories = {red, green};
+    state.next_id = 3;
+    state.step = 6;
+    ASSERT_TRUE(Learner::fromState(state).ok()) << Learner::fromState(state).error().message;
+    std::size_t toy_box = 0;
+    const int trials = 20;
+    for (int trial = 0; trial < trials; ++trial) {
+      Learner learner = Learner::fromState(state).value();
+      const Decision d = learner.perceive(kRedBlock).value();
+      EXPECT_EQ(d.rule, SelectionRule::AllNegative);
+      toy_box += d.action == kToyBox;
+      state.rng = learner.state().rng;  // another draw next time
+    }
+    if (ties == FailedTies::Hypotheses) {
+      EXPECT_EQ(toy_box, static_cast<std::size_t>(trials));
+    } else {
+      EXPECT_LT(toy_box, static_cast<std::size_t>(trials));  // a third of the draws, by chance
+      EXPECT_GT(toy_box, 0u);
+    }
+  }
+}
+
 TEST(Lapses, DamagedCountsAreRefusedByName) {
   LearnerState state = taught(Lapses::Doubt).state();
   LearnerState twice = state;

@@ -67,6 +67,14 @@ enum class UntriedTies {
                ///< some set of features still say where it goes when none is alike in all
 };
 
+/// With lapses = doubt: how rule 3 chooses among the least often confirmed failures once every
+/// action has failed with the category (docs/algorithm.md, D51, D56).
+enum class FailedTies {
+  Uniform,     ///< uniformly
+  Hypotheses,  ///< as untried_ties = hypotheses chooses among untried actions (D48): the action
+               ///< the categories alike to the object in some set of features say is right
+};
+
 /// What a positive reward against a kept negative (or the reverse) does.
 enum class Contradiction {
   Split,               ///< split the object off into a new category, as the paper says
@@ -322,6 +330,7 @@ const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative);
 const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange);
+const EnumNames<FailedTies, 2>& enumNames(FailedTies);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
 const EnumNames<FitTest, 3>& enumNames(FitTest);
@@ -357,6 +366,7 @@ std::string_view toString(ChangeAlternative value);
 std::string_view toString(WitnessPrior value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(IdenticalChange value);
+std::string_view toString(FailedTies value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
 std::string_view toString(FitTest value);
@@ -443,6 +453,7 @@ struct LearnerOptions {
   WitnessPrior witness_prior = WitnessPrior::Alternative;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   IdenticalChange identical_change = IdenticalChange::Category;
+  FailedTies failed_ties = FailedTies::Hypotheses;
   Volatility volatility = Volatility::Relearn;
   /// With volatility = relearn: how many noticed world changes make a world volatile. One
   /// change may be a single rearrangement; a second shows rules that keep changing. >= 1.
