@@ -156,7 +156,8 @@ def test_own_schema_and_actions():
 
 def test_a_world_that_changed_twice_is_volatile():
     # Every reward believed, and a contradiction on the object itself news of the whole world:
-    # lapses=doubt would doubt it, identical_change=category leave the world to the detector.
+    # lapses=doubt would doubt it, and identical_change=category would leave the world to the
+    # change detector.
     options = hybridcat.LearnerOptions({"lapses": "believe", "identical_change": "world"})
     learner = hybridcat.Learner(schema={"size": ["small", "large"]}, actions=["keep", "drop"],
                                 options=options, seed=5)

@@ -528,7 +528,8 @@ LearnerOptions LearnerOptions::relearning() {
   // Already as plastic as a volatile world makes the default; without it, `--set delta_aw=0.05`
   // and the like would take effect only until the second world change.
   options.volatility = Volatility::Ignore;
-  // Its card test measures the same either way but for a card more with the key cards hidden.
+  // Its card test measures the same either way but with the key cards hidden, where `category`
+  // completes fewer standard tests (docs/algorithm.md, D55).
   options.identical_change = IdenticalChange::World;
   return options;
 }
