@@ -35,6 +35,7 @@ hybridcat_add_module(knowledge DEPENDS core
     knowledge/learner_state.cpp
     knowledge/similarity.cpp
     knowledge/weights.cpp
+    knowledge/task_transfer.cpp
     knowledge/widen_state.cpp)
 
 # The subsymbolic classifiers: an RPROP multilayer perceptron and its input scaler.
@@ -99,6 +100,7 @@ hybridcat_add_module(eval DEPENDS io render vision
     eval/sorting/summary_json.cpp
     eval/sorting/sweep.cpp
     eval/sorting/task_family.cpp
+    eval/sorting/transfer.cpp
     eval/wcst/agents.cpp
     eval/wcst/card_test.cpp
     eval/wcst/card_test_json.cpp

@@ -40,6 +40,7 @@ hybridcat_add_test_suite(knowledge_tests
   knowledge/learner_property_test.cpp
   knowledge/learner_state_test.cpp
   knowledge/similarity_test.cpp
+  knowledge/task_transfer_test.cpp
   knowledge/weights_test.cpp)
 
 hybridcat_add_test_suite(eval_tests
@@ -61,6 +62,7 @@ hybridcat_add_test_suite(eval_tests
   eval/sorting/summary_json_test.cpp
   eval/statistics_test.cpp
   eval/sorting/task_family_test.cpp
+  eval/sorting/transfer_test.cpp
   eval/wcst/card_test_json_test.cpp
   eval/wcst/card_test_test.cpp)
 

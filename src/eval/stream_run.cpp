@@ -14,17 +14,28 @@ Result<RunRecord> runStream(const ObjectStream& stream,
                             const LearnerOptions& options,
                             std::uint64_t seed,
                             std::span<const char> flipped) {
+  auto created = Learner::create(stream.schema, stream.actions, options, seed);
+  if (!created) return created.error();
+  auto record = runStreamWith(*created, stream, flipped);
+  if (record) record->seed = seed;
+  return record;
+}
+
+Result<RunRecord> runStreamWith(Learner& learner,
+                                const ObjectStream& stream,
+                                std::span<const char> flipped) {
   if (!flipped.empty() && flipped.size() != stream.items.size()) {
     return Error{ErrorCode::InvalidArgument, "run: " + std::to_string(flipped.size()) +
                                                  " reward flags for " +
                                                  std::to_string(stream.items.size()) + " objects"};
   }
-  auto created = Learner::create(stream.schema, stream.actions, options, seed);
-  if (!created) return created.error();
-  Learner& learner = *created;
-
+  if (learner.schema() != stream.schema || learner.actions() != stream.actions) {
+    return Error{ErrorCode::InvalidArgument,
+                 "run: the stream's features or actions are not the learner's"};
+  }
+  // A learner that knew categories before counts its steps on from where it was.
+  const std::uint64_t steps_before = learner.step();
   RunRecord record;
-  record.seed = seed;
   record.steps.reserve(stream.items.size());
   std::vector<std::size_t> classes;
   classes.reserve(stream.items.size());
@@ -51,7 +62,7 @@ Result<RunRecord> runStream(const ObjectStream& stream,
     if (!summary) return summary.error();
 
     StepRecord step;
-    step.step = decision->step;
+    step.step = i + 1;  // the run's own count, decision->step for a fresh learner
     step.type = item.type;
     step.decision = *decision;
     step.correct_action = item.correct_action;
@@ -83,7 +94,8 @@ Result<RunRecord> runStream(const ObjectStream& stream,
     for (const std::string& type : type_order) {
       std::int64_t count = 0;
       if (members_it != tracker.members().end()) {
-        for (std::uint64_t step : members_it->second) count += stream.items[step - 1].type == type;
+        for (std::uint64_t step : members_it->second)
+          count += stream.items[step - steps_before - 1].type == type;
       }
       if (count > 0) final_category.members.emplace_back(type, count);
     }

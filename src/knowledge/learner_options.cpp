@@ -63,6 +63,8 @@ constexpr EnumNames<ChangeAlternative, 2> kChangeAlternativeNames{
 constexpr EnumNames<WorldChangeCategories, 2> kWorldChangeCategoriesNames{
     "world_change_categories",
     {{{WorldChangeCategories::Keep, "keep"}, {WorldChangeCategories::Restart, "restart"}}}};
+constexpr EnumNames<UntriedMerge, 2> kUntriedMergeNames{
+    "untried_merge", {{{UntriedMerge::Similarity, "similarity"}, {UntriedMerge::Wait, "wait"}}}};
 constexpr EnumNames<FailedTies, 2> kFailedTiesNames{
     "failed_ties", {{{FailedTies::Uniform, "uniform"}, {FailedTies::Hypotheses, "hypotheses"}}}};
 constexpr EnumNames<IdenticalChange, 2> kIdenticalChangeNames{
@@ -180,6 +182,7 @@ std::string groupOf(std::string_view name) {
       {"merge_confirmations", "merging"},
       {"identical_change", "world changes"},
       {"failed_ties", "action selection"},
+      {"untried_merge", "merging"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -376,6 +379,10 @@ const std::vector<Accessor>& accessors() {
       choice("failed_ties",
              "how rule 3 chooses among the least confirmed failures once every action failed",
              kFailedTiesNames, &LearnerOptions::failed_ties),
+      choice("untried_merge",
+             "whether a category with no experience yet (one a new task took over from another) "
+             "merges by similarity, or waits for its first reward",
+             kUntriedMergeNames, &LearnerOptions::untried_merge),
   };
   return table;
 }
@@ -424,6 +431,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
 }
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange) { return kIdenticalChangeNames; }
 const EnumNames<FailedTies, 2>& enumNames(FailedTies) { return kFailedTiesNames; }
+const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge) { return kUntriedMergeNames; }
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck) { return kMergeCheckNames; }
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan) { return kMergeSpanNames; }
 const EnumNames<FitTest, 3>& enumNames(FitTest) { return kFitTestNames; }
@@ -461,6 +469,7 @@ std::string_view toString(WorldChangeCategories value) {
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
 std::string_view toString(IdenticalChange value) { return kIdenticalChangeNames.name(value); }
 std::string_view toString(FailedTies value) { return kFailedTiesNames.name(value); }
+std::string_view toString(UntriedMerge value) { return kUntriedMergeNames.name(value); }
 std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value); }
 std::string_view toString(FitTest value) { return kFitTestNames.name(value); }
 std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
@@ -503,6 +512,7 @@ LearnerOptions LearnerOptions::reference() {
   options.merge_confirmations = 0.0;
   options.identical_change = IdenticalChange::World;
   options.failed_ties = FailedTies::Uniform;
+  options.untried_merge = UntriedMerge::Similarity;
   return options;
 }
 

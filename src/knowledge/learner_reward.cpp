@@ -361,6 +361,14 @@ double Learner::Impl::featureOnlySimilarity(std::size_t s, std::size_t t) const 
 bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
   const auto a = leadingExperiences(slots[s], merging_a);
   const auto b = leadingExperiences(slots[t], merging_b);
+  if (options.untried_merge == UntriedMerge::Wait) {
+    // Its own experiences: a positive one the leading view hides as lesser (D53) was rewarded.
+    auto untried = [](const Category& category) {
+      return std::all_of(category.experiences.begin(), category.experiences.end(),
+                         [](Experience e) { return e == Experience::None; });
+    };
+    if (untried(slots[s]) || untried(slots[t])) return false;
+  }
   bool a_positive = false, b_positive = false, shared_positive = false, conflict = false;
   for (std::size_t action = 0; action < a.size(); ++action) {
     // A good action and a better one are not the same experience (D53).

@@ -146,6 +146,12 @@ bool mayMerge(const Learner& learner, CategoryId i, CategoryId j) {
     b_positive |= b[k] == Experience::Positive;
     shared |= a[k] == Experience::Positive && b[k] == Experience::Positive;
   }
+  // A category without any experience waits for its first reward (untried_merge = wait, D57).
+  auto untried = [](const std::vector<Experience>& experiences) {
+    return std::all_of(experiences.begin(), experiences.end(),
+                       [](Experience e) { return e == Experience::None; });
+  };
+  if (options.untried_merge == UntriedMerge::Wait && (untried(a) || untried(b))) return false;
   if (options.merge_span == MergeSpan::OneFeature) {
     const auto values = learner.attributeSimilarities(i, j);
     const auto differing =

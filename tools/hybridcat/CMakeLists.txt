@@ -19,6 +19,7 @@ add_executable(hybridcat_cli
   cmd_sort.cpp
   cmd_stream.cpp
   cmd_sweep.cpp
+  cmd_transfer.cpp
   cmd_wcst.cpp
   gnuplot.cpp
   learner_flags.cpp

@@ -16,6 +16,7 @@ void addParamsCommand(CLI::App& app, Runner& runner);
 void addSortCommand(CLI::App& app, Runner& runner);
 void addStreamCommand(CLI::App& app, Runner& runner);
 void addSweepCommand(CLI::App& app, Runner& runner);
+void addTransferCommand(CLI::App& app, Runner& runner);
 void addWcstCommand(CLI::App& app, Runner& runner);
 void addSessionCommand(CLI::App& app, Runner& runner);
 void addServeCommand(CLI::App& app, Runner& runner);

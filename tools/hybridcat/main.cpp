@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   hybridcat::cli::addSortCommand(app, runner);
   hybridcat::cli::addStreamCommand(app, runner);
   hybridcat::cli::addSweepCommand(app, runner);
+  hybridcat::cli::addTransferCommand(app, runner);
   hybridcat::cli::addWcstCommand(app, runner);
   hybridcat::cli::addSessionCommand(app, runner);
   hybridcat::cli::addServeCommand(app, runner);

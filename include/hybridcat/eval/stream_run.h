@@ -8,6 +8,10 @@
 #include "hybridcat/eval/run_record.h"
 #include "hybridcat/knowledge/learner_options.h"
 
+namespace hybridcat::knowledge {
+class Learner;
+}
+
 namespace hybridcat::eval {
 
 /// Runs a fresh learner over a stream: each object is perceived, its action rewarded as the
@@ -22,5 +26,13 @@ Result<RunRecord> runStream(const ObjectStream& stream,
                             const knowledge::LearnerOptions& options,
                             std::uint64_t seed,
                             std::span<const char> flipped = {});
+
+/// runStream() with a given learner, which may know categories already (a task that starts
+/// from another's, knowledge::transferredState()) and is left as the run leaves it. Only the
+/// objects of this run are tracked: the desired partition is that of the stream's objects.
+/// The record's seed is left 0.
+Result<RunRecord> runStreamWith(knowledge::Learner& learner,
+                                const ObjectStream& stream,
+                                std::span<const char> flipped = {});
 
 }  // namespace hybridcat::eval

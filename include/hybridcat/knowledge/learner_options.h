@@ -183,6 +183,16 @@ enum class IdenticalChange {
              ///< evidence of every category alike to the object
 };
 
+/// Whether a category that has no experience yet takes part in merges (docs/algorithm.md, D57).
+/// In one task a category has one from its first reward on; a task that started from another's
+/// categories (knowledge::transferredState()) holds many without, as does a graph kept through
+/// a world change with world_change_categories = keep.
+enum class UntriedMerge {
+  Similarity,  ///< like any pair, by similarity alone: the paper, where every category has one
+  Wait,        ///< only once it has one: nothing in this task says it calls for the action of
+               ///< a category it resembles, and merged on resemblance the two act alike at once
+};
+
 /// Which pairs of categories the merge check looks at after a reward (paper: Reward Processing
 /// and Knowledge Generalization).
 enum class MergeCheck {
@@ -330,6 +340,7 @@ const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative);
 const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange);
+const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge);
 const EnumNames<FailedTies, 2>& enumNames(FailedTies);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
@@ -366,6 +377,7 @@ std::string_view toString(ChangeAlternative value);
 std::string_view toString(WitnessPrior value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(IdenticalChange value);
+std::string_view toString(UntriedMerge value);
 std::string_view toString(FailedTies value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
@@ -454,6 +466,7 @@ struct LearnerOptions {
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   IdenticalChange identical_change = IdenticalChange::Category;
   FailedTies failed_ties = FailedTies::Hypotheses;
+  UntriedMerge untried_merge = UntriedMerge::Wait;
   Volatility volatility = Volatility::Relearn;
   /// With volatility = relearn: how many noticed world changes make a world volatile. One
   /// change may be a single rearrangement; a second shows rules that keep changing. >= 1.

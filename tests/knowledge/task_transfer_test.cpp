@@ -1,0 +1,162 @@
+#include "hybridcat/knowledge/task_transfer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "hybridcat/knowledge/learner.h"
+#include "learner_state.h"
+#include "sorting_objects.h"
+
+namespace hybridcat::knowledge {
+namespace {
+
+using namespace testing;
+
+// A default learner that sorted each type twice: the apples for the basket end in one
+// category of two combinations (red and green), the blocks in another.
+Learner sortedLearner() {
+  Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                    LearnerOptions::defaults(), 3)
+                        .value();
+  const std::pair<SortingObject, ActionId> shown[] = {
+      {kRedApple, kFruitBasket}, {kGreenApple, kFruitBasket}, {kRedBlock, kToyBox},
+      {kGreenBlock, kToyBox},    {kRedApple, kFruitBasket},   {kGreenApple, kFruitBasket},
+      {kRedBlock, kToyBox},      {kGreenBlock, kToyBox}};
+  for (const auto& [object, action] : shown) {
+    Decision decision = learner.perceive(object).value();
+    decision.action = action;
+    learner.reward(decision, Reward::Positive).value();
+  }
+  return learner;
+}
+
+ActionSet handOver() { return ActionSet::create({"hand-over", "leave"}).value(); }
+
+std::size_t combinationCount(const Learner& learner) {
+  std::size_t count = 0;
+  for (CategoryId id : learner.categoryIds()) {
+    count += std::max<std::size_t>(1, learner.findCategory(id)->joints.size());
+  }
+  return count;
+}
+
+TEST(TaskTransfer, KeepsTheCategoriesAsFormedWithoutTheirExperiences) {
+  const Learner source = sortedLearner();
+  ASSERT_LT(source.categoryCount(), combinationCount(source));  // something was merged
+  const LearnerState state =
+      transferredState(source.state(), handOver(),
+                       {TransferCategories::AsFormed, TransferWeights::Reset}, 5)
+          .value();
+  EXPECT_EQ(state.actions, handOver());
+  EXPECT_EQ(state.step, source.step());
+  ASSERT_EQ(state.categories.size(), source.categoryCount());
+  for (std::size_t i = 0; i < state.categories.size(); ++i) {
+    const Category& from = *source.findCategory(source.categoryIds()[i]);
+    const Category& to = state.categories[i];
+    EXPECT_EQ(to.id, from.id);
+    EXPECT_EQ(to.features, from.features);
+    EXPECT_EQ(to.objects, from.objects);
+    EXPECT_EQ(to.joints.size(), from.joints.size());
+    EXPECT_EQ(to.experiences, std::vector<Experience>(2, Experience::None));
+  }
+  EXPECT_EQ(state.weights, std::vector<double>(3, 1.0));
+  EXPECT_TRUE(Learner::fromState(state).ok());
+}
+
+TEST(TaskTransfer, CombinationsBecomeCategoriesOfTheirOwn) {
+  const Learner source = sortedLearner();
+  const LearnerState state =
+      transferredState(source.state(), handOver(), {}, 5).value();  // combinations, reset
+  ASSERT_EQ(state.categories.size(), combinationCount(source));
+  std::int64_t objects = 0;
+  for (std::size_t i = 0; i < state.categories.size(); ++i) {
+    const Category& category = state.categories[i];
+    if (i > 0) {
+      EXPECT_LT(state.categories[i - 1].id, category.id);
+    }
+    EXPECT_LT(category.id, state.next_id);
+    for (const auto& vectors : category.features) EXPECT_EQ(vectors.size(), 1u);
+    objects += category.objects;
+  }
+  EXPECT_EQ(objects, 8);
+  // Each new category holds the objects of one type: a red apple fits one that no green one
+  // fits.
+  Learner learner = Learner::fromState(state).value();
+  const Decision red = learner.perceive(kRedApple).value();
+  EXPECT_FALSE(red.new_category);
+  const Decision green = learner.perceive(kGreenApple).value();
+  EXPECT_FALSE(green.new_category);
+  EXPECT_NE(red.category, green.category);
+}
+
+TEST(TaskTransfer, KeepsTheFeatureWeightsWhenAsked) {
+  Learner source = sortedLearner();
+  LearnerState moved = source.state();
+  moved.weights = {1.4, 0.4, 1.2};
+  source = Learner::fromState(moved).value();
+  const LearnerState kept =
+      transferredState(source.state(), handOver(),
+                       {TransferCategories::Combinations, TransferWeights::Keep}, 5)
+          .value();
+  ASSERT_EQ(kept.weights.size(), 3u);
+  EXPECT_DOUBLE_EQ(kept.weights[2], 1.0);
+  EXPECT_DOUBLE_EQ(kept.weights[0] + kept.weights[1], 2.0);
+  EXPECT_DOUBLE_EQ(kept.weights[0] / kept.weights[1], 1.4 / 0.4);
+}
+
+TEST(TaskTransfer, TheNewTasksRewardsLeaveTheSourceAsItWas) {
+  const Learner source = sortedLearner();
+  const LearnerSnapshot before = snapshot(source);
+  Learner second =
+      Learner::fromState(transferredState(source.state(), handOver(), {}, 5).value()).value();
+  for (const SortingObject& object : {kRedApple, kGreenBlock, kRedBlock, kGreenApple}) {
+    Decision decision = second.perceive(object).value();
+    decision.action = object[0] == 1.0 ? 0 : 1;
+    second.reward(decision, Reward::Negative).value();
+  }
+  EXPECT_EQ(snapshot(source), before);
+  EXPECT_NE(second.state().categories, source.state().categories);
+}
+
+TEST(TaskTransfer, RefusesADamagedSourceAndNamesWhatIsWrong) {
+  LearnerState damaged = sortedLearner().state();
+  damaged.categories.front().objects += 1;
+  const auto refused = transferredState(damaged, handOver(), {}, 5);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("category"), std::string::npos) << refused.error().message;
+}
+
+// A category the new task has not rewarded yet does not merge on resemblance alone
+// (untried_merge = wait, D57); the paper's reading merges it like any pair.
+TEST(TaskTransfer, UntriedCategoriesWaitForTheirFirstReward) {
+  // Two red apples of slightly different color that the first task never merged.
+  LearnerOptions never_merging;
+  never_merging.theta_mc = 1.0;
+  never_merging.merge_confirmations = 0.0;
+  Learner source =
+      Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), never_merging, 3)
+          .value();
+  const std::vector<double> red_apples[] = {{1, 0, 0, 0, 1, 0}, {0.85, 0.05, 0.05, 0.05, 1, 0}};
+  for (const auto& object : red_apples) {
+    Decision decision = source.perceive(object).value();
+    decision.action = kFruitBasket;
+    source.reward(decision, Reward::Positive).value();
+  }
+  ASSERT_EQ(source.categoryCount(), 2u);
+  for (UntriedMerge untried : {UntriedMerge::Wait, UntriedMerge::Similarity}) {
+    LearnerState state = source.state();
+    state.options = LearnerOptions::defaults();
+    state.options.untried_merge = untried;
+    // Merging on similarity alone, as the paper does.
+    state.options.merge_evidence = MergeEvidence::Similarity;
+    Learner second = Learner::fromState(transferredState(state, handOver(), {}, 5).value()).value();
+    Decision decision = second.perceive(red_apples[0]).value();
+    decision.action = 0;
+    second.reward(decision, Reward::Positive).value();
+    EXPECT_EQ(second.categoryCount(), untried == UntriedMerge::Wait ? 2u : 1u) << toString(untried);
+  }
+}
+
+}  // namespace
+}  // namespace hybridcat::knowledge
