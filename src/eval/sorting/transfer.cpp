@@ -218,7 +218,7 @@ Result<TransferExperimentResult> runTransferExperiment(const TransferExperimentO
   TransferExperimentResult result;
   for (auto& run : results) {
     if (!run->ok()) return run->error();
-    result.runs.push_back(std::move(**run));
+    result.runs.push_back(**run);
   }
   result.summary = summariseTransfer(result.runs);
   return result;
