@@ -5,6 +5,7 @@
 
 #include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/knowledge/learner.h"
+#include "hybridcat/knowledge/task_transfer.h"
 #include "hybridcat/knowledge/weights.h"
 #include "views.h"
 
@@ -164,6 +165,23 @@ value: copy.copy() copies the whole knowledge.)")
                              "World changes noticed so far.")
       .def_property_readonly("schema", [](const Learner& l) { return schemaToPython(l.schema()); })
       .def_property_readonly("actions", [](const Learner& l) { return l.actions().names(); })
+      .def(
+          "for_new_task",
+          [](const Learner& learner, const py::object& actions, const std::string& categories,
+             const std::string& weights, std::uint64_t seed) {
+            const knowledge::TransferOptions transfer{
+                valueOr(fromString<knowledge::TransferCategories>(categories)),
+                valueOr(fromString<knowledge::TransferWeights>(weights))};
+            return valueOr(Learner::fromState(valueOr(knowledge::transferredState(
+                learner.state(), actionsFrom(actions), transfer, seed))));
+          },
+          py::arg("actions"), py::arg("categories") = "combinations",
+          py::arg("weights") = "reset", py::arg("seed") = 1,
+          "A learner for another task on the same objects (docs/algorithm.md, D57): this one's "
+          "categories without their experiences (categories: 'combinations', each combination "
+          "of vectors their objects showed a category of its own, or 'as-formed'), its options, "
+          "the weights reset or kept ('reset', 'keep'), and the new task's actions. The two are "
+          "separate values: the new task's rewards never change this learner.")
       .def(
           "state",
           [](const Learner& learner) { return toPython(io::knowledgeToJson(learner.state())); },

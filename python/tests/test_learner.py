@@ -289,3 +289,29 @@ def test_make_stream_gives_what_each_action_is_rewarded():
         assert sorted(row) == [-1.0, 0.5, 1.0]
     plain = hybridcat.sorting.make_stream(objects=12)
     assert all(sorted(row) == [-1.0, -1.0, 1.0] for row in plain["rewards"])
+
+
+def test_a_new_task_starts_from_the_categories_and_leaves_the_first_alone():
+    sorting = hybridcat.Learner(seed=3)
+    shown = [(RED_APPLE, "fruit-basket"), (GREEN_APPLE, "fruit-basket"), (RED_BLOCK, "toy-box")]
+    for values, action in shown * 2:
+        sorting.perceive(values)
+        sorting.reward(1, performed=action)
+    before = sorting.state()
+    hand_over = sorting.for_new_task(["hand-over", "leave"])
+    assert hand_over.actions == ["hand-over", "leave"]
+    assert hand_over.step == sorting.step
+    # Each combination of vectors is a category: the red and green apples apart again.
+    assert hand_over.category_count == 3 > sorting.category_count
+    assert all(
+        category.experiences == {"hand-over": "none", "leave": "none"}
+        for category in hand_over.categories
+    )
+    decision = hand_over.perceive(RED_APPLE)
+    assert not decision.new_category
+    hand_over.reward(-1, performed="leave")
+    assert sorting.state() == before
+    as_formed = sorting.for_new_task(["hand-over", "leave"], categories="as-formed")
+    assert as_formed.category_count == sorting.category_count
+    with pytest.raises(hybridcat.InvalidArgumentError, match="transfer categories"):
+        sorting.for_new_task(["hand-over", "leave"], categories="all")
