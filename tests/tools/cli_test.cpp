@@ -121,6 +121,33 @@ TEST(Cli, BadRuleChangesAndFamiliesAreNamed) {
   EXPECT_EQ(images.exit_code, 2);
 }
 
+TEST(Cli, TransferComparesBothStartsForEveryHandOverTask) {
+  const Output table = run("transfer --variant uncertain --permutations 4 --quiet");
+  ASSERT_EQ(table.exit_code, 0);
+  for (const char* task : {"color=red", "color=brown", "shape=circular", "shape=rectangular"}) {
+    EXPECT_NE(table.out.find(task), std::string::npos) << task;
+  }
+  EXPECT_NE(table.out.find("from scratch"), std::string::npos);
+  const Output json =
+      run("transfer --family sizes --hand-over size=large --permutations 4 --json --quiet");
+  ASSERT_EQ(json.exit_code, 0);
+  const auto parsed = nlohmann::json::parse(json.out);
+  ASSERT_EQ(parsed["tasks"].size(), 1u);
+  const auto& task = parsed["tasks"][0];
+  EXPECT_EQ(task["hand_over"], "size=large");
+  EXPECT_EQ(task["runs"], 4);
+  EXPECT_EQ(task["transfer_better"].get<int>() + task["equal"].get<int>() +
+                task["transfer_worse"].get<int>(),
+            4);
+  EXPECT_TRUE(task.contains("baseline_wrong_actions"));
+  const Output bad_task = runForErrors("transfer --hand-over size=large --quiet");
+  EXPECT_EQ(bad_task.exit_code, 2);
+  EXPECT_NE(bad_task.out.find("no feature 'size'"), std::string::npos) << bad_task.out;
+  const Output bad_weights = runForErrors("transfer --weights some --quiet");
+  EXPECT_EQ(bad_weights.exit_code, 2);
+  EXPECT_NE(bad_weights.out.find("reset, keep"), std::string::npos) << bad_weights.out;
+}
+
 TEST(Cli, EveryFamilyRuns) {
   for (const char* family : {"sizes", "five-actions", "conjunction", "late-type"}) {
     const Output result =
@@ -315,7 +342,8 @@ TEST(Cli, KnowledgeStoreShowExportImportGraph) {
 }
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"sort", "stream", "sweep", "params", "wcst", "session", "kb", "replay"}) {
+  for (const char* sub :
+       {"sort", "stream", "sweep", "transfer", "params", "wcst", "session", "kb", "replay"}) {
     const Output result = run(std::string(sub) + " --help");
     EXPECT_EQ(result.exit_code, 0) << sub;
     EXPECT_NE(result.out.find("--"), std::string::npos) << sub;
