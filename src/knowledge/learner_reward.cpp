@@ -71,11 +71,14 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, double value)
     // detector always decides: one kind's rule, or two slips, say nothing of the others.
     const bool once_rewarded =
         options.lapses == Lapses::Doubt && slots[slot].confirmations[action] < 2;
+    const std::uint64_t changes_before = world_changes;
     if (!once_rewarded && declaresWorldChange()) forgetOtherExperiences(slot, slot);
     clearExperiences(slots[slot]);
     forgetAgreement(slots[slot]);
     slots[slot].experiences[action] = received;
     summary.experience_changed = true;
+    // Without a change of world the category relearns alone, and the history says so.
+    if (world_changes == changes_before) emit({Event::Kind::Relearned, step, slots[slot].id});
   } else if (contradicts(stored, received) &&
              options.contradiction == Contradiction::OverwriteRepeated &&
              slots[slot].contradictions[action] > 0) {

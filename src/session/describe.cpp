@@ -74,7 +74,7 @@ std::string describeEvents(std::span<const knowledge::Event> events) {
                    : std::string("the world changed: experiences forgotten");
         break;
       case Kind::Relearned:
-        text = "contradicted again: " + id(e.category) + " relearns";
+        text = "contradicted: " + id(e.category) + " relearns";
         break;
       case Kind::Doubted:
         text = "held as a possible lapse: " + id(e.category) + " keeps its experience";

@@ -170,6 +170,9 @@ TEST(Lapses, AOnceRewardedObjectContradictedRelearnsWithoutAWorldChange) {
   const RewardSummary summary = act(learner, kYellowBlock, kToyBox, Reward::Negative);
   EXPECT_FALSE(summary.doubted);
   EXPECT_EQ(countEvents(learner, Event::Kind::WorldChanged), 0u);
+  // The history says that the category relearned, and which.
+  EXPECT_EQ(countEvents(learner, Event::Kind::Relearned), 1u);
+  EXPECT_EQ(learner.lastEvents().back().category, categoryOf(learner, kYellowBlock).id);
   EXPECT_EQ(categoryOf(learner, kYellowBlock).experiences[kToyBox], Experience::Negative);
   EXPECT_EQ(categoryOf(learner, kRedApple).experiences[kFruitBasket], Experience::Positive);
   Learner believing = make(withLapses(Lapses::Believe, IdenticalChange::World));
@@ -178,6 +181,7 @@ TEST(Lapses, AOnceRewardedObjectContradictedRelearnsWithoutAWorldChange) {
   act(believing, kYellowBlock, kToyBox, Reward::Positive);
   act(believing, kYellowBlock, kToyBox, Reward::Negative);
   EXPECT_EQ(countEvents(believing, Event::Kind::WorldChanged), 1u);
+  EXPECT_EQ(countEvents(believing, Event::Kind::Relearned), 0u);  // the world changed instead
 }
 
 // Category 2 holds red apples, whose rewards confirmed the basket, and a green block that came

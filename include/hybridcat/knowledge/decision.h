@@ -67,9 +67,10 @@ struct Event {
                      ///< forget-all): every category but `category` forgot its experiences;
                      ///< `other` is the category whose contradicted experience showed it
                      ///< (`category` itself when the object was contradicted).
-    Relearned,       ///< `category` was contradicted again before any confirmation and
-                     ///< replaced its experiences by the new reward
-                     ///< (Contradiction::OverwriteRepeated).
+    Relearned,       ///< `category` replaced its experiences by the new reward: contradicted
+                     ///< again before any confirmation (Contradiction::OverwriteRepeated), or
+                     ///< holding only the very object and contradicted without the world
+                     ///< having changed (D23, D55).
     Doubted,         ///< A reward against `category`'s confirmed experience with the action
                      ///< was held as a possible lapse (LearnerOptions::lapses = doubt): it
                      ///< changed nothing, and the next reward of that action decides.
