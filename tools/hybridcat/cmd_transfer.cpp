@@ -1,6 +1,6 @@
 // hybridcat transfer: a second task on the sorting scenario's objects, learned once from the
-// categories the first task formed and once from nothing (docs/results.md, "Transfer between
-// tasks").
+// categories the first task formed and once from nothing (docs/results.md, "Two tasks on the
+// same objects").
 
 #include <CLI/CLI.hpp>
 #include <iostream>

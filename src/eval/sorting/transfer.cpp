@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <limits>
 
 #include "../parallel_for.h"
 #include "hybridcat/eval/baselines/linucb.h"
@@ -47,7 +46,7 @@ Result<TaskPosition> positionOf(const HandOverTask& task, const Schema& schema) 
   return TaskPosition{*feature, static_cast<std::size_t>(found - characteristics.begin())};
 }
 
-// Measures of several runs; infinite where a run never reached the desired categories.
+// The share of `runs` that reached the desired categories.
 double reachedShare(std::size_t reached, std::size_t runs) {
   return runs == 0 ? 0.0 : static_cast<double>(reached) / static_cast<double>(runs);
 }

@@ -17,9 +17,9 @@
 
 namespace hybridcat::eval::sorting {
 
-/// A second task on a family's objects (docs/results.md, "Transfer between tasks"): hand over
-/// the objects whose feature `feature` is `characteristic` (action "hand-over"), leave the
-/// others where they are ("leave").
+/// A second task on a family's objects (docs/results.md, "Two tasks on the same objects"):
+/// hand over the objects whose feature `feature` is `characteristic` (action "hand-over"),
+/// leave the others where they are ("leave").
 struct HandOverTask {
   std::string feature;
   std::string characteristic;
