@@ -175,8 +175,8 @@ value: copy.copy() copies the whole knowledge.)")
             return valueOr(Learner::fromState(valueOr(knowledge::transferredState(
                 learner.state(), actionsFrom(actions), transfer, seed))));
           },
-          py::arg("actions"), py::arg("categories") = "combinations",
-          py::arg("weights") = "reset", py::arg("seed") = 1,
+          py::arg("actions"), py::arg("categories") = "combinations", py::arg("weights") = "reset",
+          py::arg("seed") = 1,
           "A learner for another task on the same objects (docs/algorithm.md, D57): this one's "
           "categories without their experiences (categories: 'combinations', each combination "
           "of vectors their objects showed a category of its own, or 'as-formed'), its options, "
