@@ -107,6 +107,14 @@ Result<LearnerState> transferredState(const LearnerState& source,
   // Ids must increase in the order of the categories, as a learner keeps them.
   std::sort(state.categories.begin(), state.categories.end(),
             [](const Category& a, const Category& b) { return a.id < b.id; });
+  // A learner founds at most two categories per object, and its state is checked against that
+  // (Learner::fromState()): where the combinations' new ids would pass it, the categories are
+  // numbered anew from 1, in the same order.
+  if ((state.next_id - 1) / 2 > state.step) {
+    CategoryId next = 1;
+    for (Category& category : state.categories) category.id = next++;
+    state.next_id = next;
+  }
   return state;
 }
 

@@ -90,6 +90,31 @@ TEST(TaskTransfer, CombinationsBecomeCategoriesOfTheirOwn) {
   EXPECT_NE(red.category, green.category);
 }
 
+// A source that founded nearly two categories per object leaves no room for the combinations'
+// new ids: they are numbered anew, and the state restores.
+TEST(TaskTransfer, CombinationsBeyondTheIdBoundAreNumberedAnew) {
+  LearnerState state = sortedLearner().state();
+  Category mixed = Category::fromObject(1, state.schema, 3, kRedApple);
+  mixed.objects = 3;
+  mixed.features = {{IntervalVector::point(std::vector<double>{1, 0, 0, 0}),
+                     IntervalVector::point(std::vector<double>{0, 1, 0, 0}),
+                     IntervalVector::point(std::vector<double>{0, 0, 0, 1})},
+                    {IntervalVector::point(std::vector<double>{1, 0})}};
+  mixed.features[1][0].count = 3;
+  mixed.joints = {{{0, 0}, 1, {}}, {{1, 0}, 1, {}}, {{2, 0}, 1, {}}};
+  mixed.experiences[kFruitBasket] = Experience::Positive;
+  mixed.id = 8;
+  state.categories = {mixed};
+  state.step = 4;
+  state.next_id = 9;  // eight categories founded in four steps: the most a learner allows
+  ASSERT_TRUE(Learner::fromState(state).ok());
+  const LearnerState transferred = transferredState(state, handOver(), {}, 5).value();
+  ASSERT_EQ(transferred.categories.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(transferred.categories[i].id, i + 1);
+  EXPECT_EQ(transferred.next_id, 4u);
+  EXPECT_TRUE(Learner::fromState(transferred).ok());
+}
+
 TEST(TaskTransfer, KeepsTheFeatureWeightsWhenAsked) {
   Learner source = sortedLearner();
   LearnerState moved = source.state();

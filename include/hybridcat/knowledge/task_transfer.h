@@ -41,7 +41,9 @@ struct TransferOptions {
 /// `source`, formed (docs/algorithm.md, D57): the source's categories (or their combinations,
 /// as `options` says), each with its interval vectors, objects, combinations and times seen,
 /// and none of its experiences; the weights as `options` says; the source's options, step and
-/// category ids (so that a category keeps its id in both tasks); a random engine seeded with
+/// category ids (so that a category keeps its id in both tasks; the extra combinations get new
+/// ones, and where those would exceed two per object perceived, every category is numbered
+/// anew from 1 in the same order); a random engine seeded with
 /// `seed`; and nothing the source's rewards taught of its world (hypothesis scores, change and
 /// volatility evidence, lapses). Nothing of the new task's later rewards can reach the source's
 /// state, which is a separate value.
