@@ -187,6 +187,91 @@ TEST(SessionImages, AColorAPersonNamesBecomesAClassAndTheStoreWidensToIt) {
   EXPECT_EQ(episodes[3].features[4], 1.0);  // the new picture is blue, to the learner too
 }
 
+TEST(SessionImages, AColorNamedInARunningSessionIsKnownFromTheNextPicture) {
+  const auto dir = scratch("named_live");
+  auto blueBlock = [&](int k) {
+    cv::Mat image(240, 320, CV_8UC3, cv::Scalar(190, 190, 190));
+    image(cv::Rect(90 + 4 * k, 70 + 3 * k, 120, 80)).setTo(cv::Scalar(200, 60 + 6 * k, 30));
+    const fs::path path = dir / ("blue_" + std::to_string(k) + ".png");
+    cv::imwrite(path.string(), image);
+    return path;
+  };
+  const fs::path apple = writeScene(dir, 0);
+  const std::string kb = (dir / "kb.db").string();
+  const fs::path labels = dir / "site" / "corrections.csv";
+  const fs::path models = dir / "models";
+  // The first blue block is named blue; the second is perceived after the adaptation.
+  std::ofstream(dir / "rewards.txt") << "+\ncolor blue\n+\n+\n";
+  const std::string cli = HYBRIDCAT_CLI;
+  ASSERT_EQ(runShell(cli + " session --kb " + kb + " --corrections " + labels.string() +
+                     " --adapt-into " + models.string() + " --rewards " +
+                     (dir / "rewards.txt").string() + " " + apple.string() + " " +
+                     blueBlock(0).string() + " " + blueBlock(1).string() + " < /dev/null > " +
+                     (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string()),
+            0);
+  std::ifstream err_file(dir / "err.txt");
+  const std::string said{std::istreambuf_iterator<char>(err_file),
+                         std::istreambuf_iterator<char>()};
+  EXPECT_NE(said.find("adapted the models to 1 picture of"), std::string::npos) << said;
+  EXPECT_NE(said.find("blue is a color of the models now"), std::string::npos) << said;
+  EXPECT_NE(said.find("widened from color(red,green,yellow,brown)"), std::string::npos) << said;
+
+  // The models written are those train --adapt makes of the same pictures.
+  ASSERT_EQ(runShell(cli + " train --adapt --photos " + labels.string() + " -o " +
+                     (dir / "offline").string() + " > /dev/null 2>&1"),
+            0);
+  for (const char* file : {vision::kColorModelFile, vision::kShapeModelFile}) {
+    std::ifstream live(models / file), offline(dir / "offline" / file);
+    const std::string a{std::istreambuf_iterator<char>(live), std::istreambuf_iterator<char>()};
+    const std::string b{std::istreambuf_iterator<char>(offline), std::istreambuf_iterator<char>()};
+    EXPECT_FALSE(a.empty()) << file;
+    EXPECT_EQ(a, b) << file;
+  }
+
+  // The store took blue in the session: the episodes before it have 0 of it, the next blue
+  // block is blue to the learner, and the learner replays to the stored state.
+  auto store = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value();
+  EXPECT_EQ(store.currentState().schema.describe(),
+            "color(red,green,yellow,brown,blue) shape(circular,rectangular)");
+  const auto episodes = store.episodes().value();
+  ASSERT_EQ(episodes.size(), 3u);
+  EXPECT_EQ(episodes[0].features.size(), 7u);
+  EXPECT_EQ(episodes[1].features[4], 0.0);  // perceived before the adaptation
+  EXPECT_EQ(episodes[2].features[4], 1.0);
+  auto replayed = knowledge::Learner::fromState(store.initialState()).value();
+  ASSERT_TRUE(io::replayEpisodes(replayed, episodes).ok());
+  EXPECT_EQ(replayed.state(), store.currentState());
+
+  // A later session with the same flags perceives with the adapted models from its first
+  // picture, and adapts again from the shipped models, so that no picture counts twice.
+  std::ofstream(dir / "more.txt") << "color blue\n+\n";
+  ASSERT_EQ(runShell(cli + " session --kb " + kb + " --corrections " + labels.string() +
+                     " --adapt-into " + models.string() + " --rewards " +
+                     (dir / "more.txt").string() + " " + blueBlock(2).string() +
+                     " < /dev/null > /dev/null 2> " + (dir / "err2.txt").string()),
+            0);
+  const auto later = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value().episodes();
+  ASSERT_EQ(later.value().size(), 4u);
+  EXPECT_EQ(later.value()[3].features[4], 1.0);
+  ASSERT_EQ(runShell(cli + " train --adapt --photos " + labels.string() + " -o " +
+                     (dir / "offline2").string() + " > /dev/null 2>&1"),
+            0);
+  std::ifstream live(models / vision::kColorModelFile),
+      offline(dir / "offline2" / vision::kColorModelFile);
+  const std::string a{std::istreambuf_iterator<char>(live), std::istreambuf_iterator<char>()};
+  const std::string b{std::istreambuf_iterator<char>(offline), std::istreambuf_iterator<char>()};
+  EXPECT_EQ(io::readLabelsCsv(labels.string()).value().size(), 2u);
+  EXPECT_EQ(a, b);
+
+  // The models it adapts from cannot be where it writes.
+  EXPECT_EQ(runShell(cli + " session --kb " + kb + " --corrections " + labels.string() +
+                     " --models " + models.string() + " --adapt-into " + models.string() +
+                     " --rewards " + (dir / "more.txt").string() + " " + blueBlock(3).string() +
+                     " < /dev/null > /dev/null 2> " + (dir / "err3.txt").string()),
+            2);
+  EXPECT_EQ(io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value().episodeCount(), 4);
+}
+
 TEST(SessionImages, UnknownColorsAsAValueGiveTheStoreTheirCharacteristic) {
   const auto dir = scratch("unknown");
   // A blue block on a grey table: none of the four colors.

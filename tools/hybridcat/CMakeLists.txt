@@ -12,6 +12,7 @@ add_executable(hybridcat_cli
   cmd_perception_eval.cpp
   cmd_scene_eval.cpp
   perception_flags.cpp
+  model_adaptation.cpp
   percept_output.cpp
   cmd_replay.cpp
   cmd_serve.cpp

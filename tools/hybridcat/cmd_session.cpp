@@ -17,10 +17,13 @@
 #include <optional>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/core/object_stream.h"
+#include "hybridcat/eval/perception/training.h"
+#include "hybridcat/io/labels_csv.h"
 #include "hybridcat/io/stream_csv.h"
 #include "hybridcat/session/color_corrections.h"
 #include "hybridcat/session/describe.h"
@@ -28,6 +31,8 @@
 #include "hybridcat/session/object_source.h"
 #include "hybridcat/session/session.h"
 #include "hybridcat/vision/debug_figures.h"
+#include "hybridcat/vision/perception.h"
+#include "model_adaptation.h"
 #include "perception_flags.h"
 #include "store_flags.h"
 
@@ -51,6 +56,7 @@ struct SessionOptions {
   bool all_objects = false;
   std::string figures;
   std::string corrections;
+  std::string adapt_into;
 };
 
 // Keeps the current picture's object under the color a person names ("color brown"), or says
@@ -142,8 +148,12 @@ class Supervisor {
           if (!kept) {
             if (!interactive_) return reportError(kept.error());
             std::cerr << "hybridcat: " << kept.error().message << '\n';
-          } else if (!quiet_) {
-            std::cerr << "  kept " << *kept << " as " << color << " for the next train --adapt";
+          } else {
+            corrected_ = true;
+          }
+          if (kept && !quiet_) {
+            std::cerr << "  kept " << *kept << " as " << color
+                      << (adapts_live_ ? "" : " for the next train --adapt");
             if (new_color && new_color(color))
               std::cerr << ", which adds " << color << " as a color";
             std::cerr << '\n';
@@ -189,12 +199,23 @@ class Supervisor {
   }
 
   const session::Session& session() const { return session_; }
+  /// Whether a picture's color was corrected since the last call.
+  bool takeCorrection() { return std::exchange(corrected_, false); }
+  /// With --adapt-into the models adapt after each corrected picture, not at the next train.
+  void adaptLive() { adapts_live_ = true; }
+  /// The store and learner carried over to the features of `perception`'s models, where they
+  /// widen them (widenStoreToModels()).
+  Status widenTo(const PerceptionFlags& perception) {
+    return widenStoreToModels(perception, session_, quiet_);
+  }
   /// Objects skipped because an earlier run stored them.
   std::size_t alreadyStored() const { return already_stored_; }
 
  private:
   session::Session session_;
   std::size_t already_stored_ = 0;
+  bool corrected_ = false;
+  bool adapts_live_ = false;
   bool interactive_;
   bool quiet_;
 };
@@ -256,6 +277,43 @@ Status showFrameObjects(const SessionOptions& o,
   return Ok{};
 }
 
+// --adapt-into: the models the session started with, adapted to every picture of the
+// corrections file (those of earlier sessions too), written into the directory; the session
+// perceives with them from the next picture on, and the store widens to a color they add.
+Status adaptToCorrections(const SessionOptions& o,
+                          PerceptionFlags& live,
+                          Supervisor& supervisor,
+                          session::ImagePerceiver& perceiver) {
+  auto rows = io::readLabelsCsv(o.corrections);
+  if (!rows) return rows.error();
+  eval::perception::PerceptionTrainingOptions training;
+  training.photos = std::move(*rows);
+  training.photos_source = std::filesystem::path(o.corrections).filename().string();
+  // Always from the models the person gave: the directory's own already hold these pictures.
+  auto adapted = adaptModelsInto(o.perception.models, training, o.adapt_into);
+  if (!adapted) return adapted.error();
+  if (!o.quiet) {
+    std::cerr << "  adapted the models to " << adapted->photos
+              << (adapted->photos == 1 ? " picture of " : " pictures of ") << o.corrections
+              << " in " << o.adapt_into << "; the next pictures are perceived with them\n";
+    for (const std::string& color : adapted->new_colors) {
+      const vision::Perception* before = perceiver.perception();
+      if (before && session::ColorCorrections::isKnownColor(*before, color)) continue;
+      std::cerr << "  " << color << " is a color of the models now\n";
+    }
+    for (const Error& left_out : adapted->photos_left_out) {
+      std::cerr << "hybridcat: warning: " << left_out.message << "\n";
+    }
+  }
+  PerceptionFlags adapted_flags = live;
+  adapted_flags.models = o.adapt_into;
+  if (auto widened = supervisor.widenTo(adapted_flags); !widened) return widened;
+  live = std::move(adapted_flags);
+  perceiver =
+      session::ImagePerceiver([&live] { return live.resolve(); }, supervisor.session().schema());
+  return Ok{};
+}
+
 int runSession(const SessionOptions& o) {
   for (const auto& [path, option, kind] : {std::tuple{&o.stream, "--stream", PathKind::File},
                                            std::tuple{&o.rewards, "--rewards", PathKind::File},
@@ -281,13 +339,28 @@ int runSession(const SessionOptions& o) {
     if (!file) return reportError(file.error());
     corrections = std::move(*file);
   }
+  // --adapt-into DIR: what an earlier session adapted there is perceived with from the start;
+  // it adapts again from --models (or the shipped ones), never from itself.
+  PerceptionFlags live = o.perception;
+  if (!o.adapt_into.empty()) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(o.adapt_into, o.perception.models, ec)) {
+      return reportError({ErrorCode::InvalidArgument,
+                          "--adapt-into " + o.adapt_into +
+                              ": the models it adapts from (--models) are there; name another "
+                              "directory"});
+    }
+    if (std::filesystem::exists(std::filesystem::path(o.adapt_into) / vision::kColorModelFile)) {
+      live.models = o.adapt_into;
+    }
+  }
   bool created = false;
   auto opened = session::Session::openOrCreate(
       o.kb,
       [&]() -> Result<session::NewStore> {
         auto start = o.store.newStore(stream);
         if (!start || stream) return start;  // a stream's values say what its features are
-        auto schema = newStoreSchema(o.perception, start->schema);
+        auto schema = newStoreSchema(live, start->schema);
         if (!schema) return schema.error();
         start->schema = std::move(*schema);
         return start;
@@ -297,7 +370,7 @@ int runSession(const SessionOptions& o) {
   if (created && !o.quiet)
     std::cerr << "created " << o.kb << " for " << opened->schema().describe() << '\n';
   if (!stream) {
-    if (auto widened = widenStoreToModels(o.perception, *opened, o.quiet); !widened)
+    if (auto widened = widenStoreToModels(live, *opened, o.quiet); !widened)
       return reportError(widened.error());
   }
   if (stream && (stream->schema != opened->schema() || stream->actions != opened->actions())) {
@@ -306,6 +379,7 @@ int runSession(const SessionOptions& o) {
   }
   const bool interactive = isatty(STDIN_FILENO) != 0 && o.rewards.empty() && !stream;
   Supervisor supervisor(std::move(*opened), interactive, o.quiet);
+  if (!o.adapt_into.empty()) supervisor.adaptLive();
   stopOnSignals();
   const Schema schema = supervisor.session().schema();
 
@@ -342,7 +416,7 @@ int runSession(const SessionOptions& o) {
     }
     return std::nullopt;
   };
-  session::ImagePerceiver perceiver([&] { return o.perception.resolve(); }, schema);
+  session::ImagePerceiver perceiver([&live] { return live.resolve(); }, schema);
   const auto warn = [](const std::string& message) {
     std::cerr << "hybridcat: " << message << '\n';
   };
@@ -428,6 +502,13 @@ int runSession(const SessionOptions& o) {
         return rc;
       }
     }
+    // After the picture's last object: its other objects were perceived with the models so far.
+    if (!o.adapt_into.empty() && supervisor.takeCorrection()) {
+      if (auto adapted = adaptToCorrections(o, live, supervisor, perceiver); !adapted) {
+        const int rc = reportError(adapted.error());
+        if (!interactive) return rc;
+      }
+    }
   }
   return kExitOk;
 }
@@ -467,12 +548,20 @@ void addSessionCommand(CLI::App& app, Runner& runner) {
                    "with --all-objects: draw each picture's objects numbered in the order they "
                    "are taken, as NAME_objects.png in this directory")
       ->needs(all_objects);
-  command->add_option(
+  auto* corrections = command->add_option(
       "--corrections", o->corrections,
       "a labels file (file,color,shape) for the pictures whose color you correct: "
       "type 'color NAME' before the reward, and the object is cut out beside the "
       "file under that color, for hybridcat train --adapt --photos FILE (a color the "
       "models do not know becomes a class of its own)");
+  command
+      ->add_option("--adapt-into", o->adapt_into,
+                   "after each picture whose color you corrected, adapt the models (--models, "
+                   "or the shipped ones) to every picture of the --corrections file, as train "
+                   "--adapt does, write them into this directory and perceive the next pictures "
+                   "with them: a color you named is known at once, and the store widens to it; "
+                   "a later session with the same flags starts with them")
+      ->needs(corrections);
   addStoreFlags(*command, o->store);
   command->add_flag("--quiet", o->quiet, "print only the stored episodes");
   command->footer(

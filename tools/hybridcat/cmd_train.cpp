@@ -10,6 +10,7 @@
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/eval/perception/training.h"
+#include "model_adaptation.h"
 #include "perception_flags.h"
 #include "text_table.h"
 
@@ -30,23 +31,10 @@ struct TrainOptions {
 
 // --adapt: the base models with the photographs added as site examples (P13), in seconds.
 int runAdaptation(const TrainOptions& o) {
-  auto base = o.base.empty() ? vision::Perception::withShippedModels()
-                             : vision::Perception::fromModelDirectory(o.base);
-  if (!base) return reportError(base.error());
-  const auto& channels = base->channels();
   eval::perception::PerceptionTrainingOptions training = o.training;
   training.name_new_colors = !o.known_colors_only;
-  auto adapted = eval::perception::adaptPerceptionModels(
-      channels[0].classifier, channels[1].classifier, training.photos, training);
+  auto adapted = adaptModelsInto(o.base, training, o.output);
   if (!adapted) return reportError(adapted.error());
-  if (auto error = createOutputDirectory(o.output)) return reportError(*error);
-  const std::filesystem::path directory(o.output);
-  if (auto saved = adapted->color.save((directory / vision::kColorModelFile).string()); !saved) {
-    return reportError(saved.error());
-  }
-  if (auto saved = adapted->shape.save((directory / vision::kShapeModelFile).string()); !saved) {
-    return reportError(saved.error());
-  }
   std::cout << "adapted " << (o.base.empty() ? std::string("the shipped models") : o.base) << " to "
             << adapted->photos << " photographs of " << o.photos << " (" << adapted->examples
             << " color examples) in " << o.output << "\n";
