@@ -21,6 +21,24 @@ Percentiles percentiles(const std::vector<double>& values) {
   return {quantile(values, 0.5), quantile(values, 0.1), quantile(values, 0.9), values.size()};
 }
 
+MeanInterval meanInterval(const std::vector<double>& values) {
+  MeanInterval interval;
+  interval.count = values.size();
+  if (values.empty()) return interval;
+  const auto n = static_cast<double>(values.size());
+  double sum = 0.0;
+  for (double value : values) sum += value;
+  interval.mean = sum / n;
+  interval.low = interval.high = interval.mean;
+  if (values.size() < 2) return interval;
+  double squares = 0.0;
+  for (double value : values) squares += (value - interval.mean) * (value - interval.mean);
+  const double half_width = 1.96 * std::sqrt(squares / (n - 1.0) / n);
+  interval.low = interval.mean - half_width;
+  interval.high = interval.mean + half_width;
+  return interval;
+}
+
 void ValueCounts::add(double value) {
   ++counts_[value];
   ++total_;

@@ -378,7 +378,8 @@ bool Learner::Impl::voteForAction(std::size_t slot, Decision& decision) {
   decision.action = best;
   decision.rule = SelectionRule::Analogy;
   decision.analogy = slots[lender].id;
-  decision.analogy_similarity = combined(slot, lender);
+  decision.analogy_similarity =
+      vote_by_object ? objectSimilarity(slot, lender) : combined(slot, lender);
   return true;
 }
 
@@ -433,12 +434,45 @@ ActionId Learner::Impl::bestVotedUntried(std::size_t slot, bool& found) {
   return uniformAction(least_failed, found);
 }
 
+bool Learner::Impl::votesByObject(std::size_t slot) const {
+  // A category of one object is that object: the same similarities, from the cache (D58).
+  const Category& category = slots[slot];
+  return options.untried_analogy == UntriedAnalogy::Object && category.objects > 1 &&
+         std::all_of(category.experiences.begin(), category.experiences.end(),
+                     [](Experience e) { return e == Experience::None; });
+}
+
+double Learner::Impl::objectSimilarity(std::size_t slot, std::size_t t) const {
+  const Category& other = slots[t];
+  double sum = 0.0;
+  for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+    const double value = featureSimilarity(object_points[f], 1, other.features[f], other.objects,
+                                           options.feature_similarity);
+    sum += weights[f] * value;
+  }
+  const std::span<const Experience> eb = not_content[t]
+                                             ? leadingExperiences(other, leading_b)
+                                             : std::span<const Experience>(other.experiences);
+  sum += weights[schema.featureCount()] * experienceSimilarity(slots[slot].experiences, eb,
+                                                               options.shared_negative,
+                                                               options.distinct_positives);
+  return sum / weights.total();
+}
+
 void Learner::Impl::tallyVotes(std::size_t slot) {
   votes.assign(actions.size(), 0.0);
   best_voter.assign(actions.size(), {0.0, kNoSlot});
+  vote_by_object = votesByObject(slot);
+  if (vote_by_object) {
+    object_points.resize(schema.featureCount());
+    for (std::size_t f = 0; f < schema.featureCount(); ++f) {
+      object_points[f] = {IntervalVector::point(
+          std::span<const double>(pending_values).subspan(schema.offset(f), schema.width(f)))};
+    }
+  }
   for (const std::size_t t : by_age) {
     if (t == slot) continue;
-    const double similarity = combined(slot, t);
+    const double similarity = vote_by_object ? objectSimilarity(slot, t) : combined(slot, t);
     const bool votes_at_all =
         options.analogy_from == AnalogyFrom::Positive ? similarity > 0.0 : similarity >= 0.0;
     if (!votes_at_all) continue;

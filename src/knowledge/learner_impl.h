@@ -109,11 +109,20 @@ struct Learner::Impl {
   std::vector<double> votes;            // evidence-vote: score per action
   std::vector<double> tie_predictions;  // untried_ties = hypotheses: per tied action
   std::vector<std::pair<double, std::size_t>> best_voter;  // per action: heaviest positive vote
+  // The last tallyVotes() compared by the object (D58), per feature its point vector.
+  bool vote_by_object = false;
+  std::vector<std::vector<IntervalVector>> object_points;
 
   // learner.cpp: perception and action selection
   std::size_t slotOf(CategoryId id) const;
   std::size_t attributeCount() const { return weights.size(); }
   double combined(std::size_t s, std::size_t t) const;
+  /// untried_analogy = object (D58): whether the votes for slot's action compare the others
+  /// with the object just perceived rather than with the category, which has no experience.
+  bool votesByObject(std::size_t slot) const;
+  /// combined() of the object just perceived (object_points, which tallyVotes() fills, as a
+  /// category of its own with slot's experiences) and slot t.
+  double objectSimilarity(std::size_t slot, std::size_t t) const;
   /// The per-attribute similarities of slots s and t (s != t), from s's cached row or a row
   /// computed now; valid until the cache next changes.
   std::span<const double> pairValues(std::size_t s, std::size_t t) const;
@@ -315,6 +324,9 @@ struct Learner::Impl {
   std::size_t mostResponsibleAttribute(std::size_t s, std::size_t t) const;
   std::size_t mostDifferentAttribute(std::size_t s, std::size_t t) const;
   bool mergeable(std::size_t s, std::size_t t) const;
+  /// implied_positive = conflicts (D58): whether the experiences a and b, each with the one
+  /// action left untried where every other failed taken as good, contradict each other.
+  bool impliedConflict(std::span<const Experience> a, std::span<const Experience> b) const;
   /// The weighted similarity of the features alone, without experience, in [-1, 1].
   double featureOnlySimilarity(std::size_t s, std::size_t t) const;
   std::pair<std::size_t, std::size_t> mergeCandidate() const;

@@ -65,6 +65,12 @@ constexpr EnumNames<WorldChangeCategories, 2> kWorldChangeCategoriesNames{
     {{{WorldChangeCategories::Keep, "keep"}, {WorldChangeCategories::Restart, "restart"}}}};
 constexpr EnumNames<UntriedMerge, 2> kUntriedMergeNames{
     "untried_merge", {{{UntriedMerge::Similarity, "similarity"}, {UntriedMerge::Wait, "wait"}}}};
+constexpr EnumNames<UntriedAnalogy, 2> kUntriedAnalogyNames{
+    "untried_analogy",
+    {{{UntriedAnalogy::Category, "category"}, {UntriedAnalogy::Object, "object"}}}};
+constexpr EnumNames<ImpliedPositive, 2> kImpliedPositiveNames{
+    "implied_positive",
+    {{{ImpliedPositive::Off, "off"}, {ImpliedPositive::Conflicts, "conflicts"}}}};
 constexpr EnumNames<FailedTies, 2> kFailedTiesNames{
     "failed_ties", {{{FailedTies::Uniform, "uniform"}, {FailedTies::Hypotheses, "hypotheses"}}}};
 constexpr EnumNames<IdenticalChange, 2> kIdenticalChangeNames{
@@ -183,6 +189,8 @@ std::string groupOf(std::string_view name) {
       {"identical_change", "world changes"},
       {"failed_ties", "action selection"},
       {"untried_merge", "merging"},
+      {"untried_analogy", "action selection"},
+      {"implied_positive", "merging"},
   };
   const auto found = kGroups.find(name);
   return found == kGroups.end() ? std::string() : std::string(found->second);
@@ -383,6 +391,16 @@ const std::vector<Accessor>& accessors() {
              "whether a category with no experience yet (one a new task took over from another) "
              "merges by similarity, or waits for its first reward",
              kUntriedMergeNames, &LearnerOptions::untried_merge),
+      choice("untried_analogy",
+             "what a category with no experience yet (one a new task took over from another) "
+             "is compared by when alike categories vote for its action: its intervals, or the "
+             "object it was just given",
+             kUntriedAnalogyNames, &LearnerOptions::untried_analogy),
+      choice("implied_positive",
+             "whether the merge check takes the one action a category has not tried, every "
+             "other having failed, as its good one, so that categories whose failures point to "
+             "different actions do not merge",
+             kImpliedPositiveNames, &LearnerOptions::implied_positive),
   };
   return table;
 }
@@ -432,6 +450,8 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange) { return kIdenticalChangeNames; }
 const EnumNames<FailedTies, 2>& enumNames(FailedTies) { return kFailedTiesNames; }
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge) { return kUntriedMergeNames; }
+const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy) { return kUntriedAnalogyNames; }
+const EnumNames<ImpliedPositive, 2>& enumNames(ImpliedPositive) { return kImpliedPositiveNames; }
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck) { return kMergeCheckNames; }
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan) { return kMergeSpanNames; }
 const EnumNames<FitTest, 3>& enumNames(FitTest) { return kFitTestNames; }
@@ -470,6 +490,8 @@ std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value
 std::string_view toString(IdenticalChange value) { return kIdenticalChangeNames.name(value); }
 std::string_view toString(FailedTies value) { return kFailedTiesNames.name(value); }
 std::string_view toString(UntriedMerge value) { return kUntriedMergeNames.name(value); }
+std::string_view toString(UntriedAnalogy value) { return kUntriedAnalogyNames.name(value); }
+std::string_view toString(ImpliedPositive value) { return kImpliedPositiveNames.name(value); }
 std::string_view toString(MergeSpan value) { return kMergeSpanNames.name(value); }
 std::string_view toString(FitTest value) { return kFitTestNames.name(value); }
 std::string_view toString(Volatility value) { return kVolatilityNames.name(value); }
@@ -513,6 +535,8 @@ LearnerOptions LearnerOptions::reference() {
   options.identical_change = IdenticalChange::World;
   options.failed_ties = FailedTies::Uniform;
   options.untried_merge = UntriedMerge::Similarity;
+  options.untried_analogy = UntriedAnalogy::Category;
+  options.implied_positive = ImpliedPositive::Off;
   return options;
 }
 

@@ -361,6 +361,26 @@ double Learner::Impl::featureOnlySimilarity(std::size_t s, std::size_t t) const 
   return total > 0.0 ? sum / total : 0.0;
 }
 
+namespace {
+// With every other action failed, the one left untried is the category's (D58).
+Experience impliedExperience(std::span<const Experience> experiences, std::size_t action) {
+  if (experiences[action] != Experience::None) return experiences[action];
+  for (std::size_t other = 0; other < experiences.size(); ++other) {
+    if (other != action && experiences[other] != Experience::Negative) return Experience::None;
+  }
+  return Experience::Positive;
+}
+}  // namespace
+
+bool Learner::Impl::impliedConflict(std::span<const Experience> a,
+                                    std::span<const Experience> b) const {
+  if (a.size() < 2) return false;
+  for (std::size_t action = 0; action < a.size(); ++action) {
+    if (contradicts(impliedExperience(a, action), impliedExperience(b, action))) return true;
+  }
+  return false;
+}
+
 bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
   const auto a = leadingExperiences(slots[s], merging_a);
   const auto b = leadingExperiences(slots[t], merging_b);
@@ -381,6 +401,9 @@ bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
     b_positive |= b[action] == Experience::Positive;
     shared_positive |=
         a[action] == Experience::Positive && b[action] == Experience::Positive && !unlike;
+  }
+  if (options.implied_positive == ImpliedPositive::Conflicts && impliedConflict(a, b)) {
+    return false;
   }
   if (options.merge_span == MergeSpan::OneFeature) {
     // Merged, the category would hold every combination of its parts' vectors: a pair that

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "hybridcat/core/rng.h"
@@ -25,6 +26,19 @@ TEST(Quantile, InfiniteValuesSortLast) {
   const auto p = percentiles(values);
   EXPECT_EQ(p.count, 4u);
   EXPECT_EQ(p.p90, inf);
+}
+
+TEST(MeanInterval, SpansTwoStandardErrorsAroundTheMean) {
+  // Mean 2, sample standard deviation sqrt(2.5), so 1.96 * sqrt(2.5 / 5) either side.
+  const auto interval = meanInterval({0, 1, 2, 3, 4});
+  EXPECT_DOUBLE_EQ(interval.mean, 2.0);
+  EXPECT_NEAR(interval.high - interval.mean, 1.96 * std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(interval.mean - interval.low, 1.96 * std::sqrt(0.5), 1e-12);
+  EXPECT_EQ(interval.count, 5u);
+  const auto one = meanInterval({7});
+  EXPECT_EQ(one.low, 7.0);
+  EXPECT_EQ(one.high, 7.0);
+  EXPECT_EQ(meanInterval({}).count, 0u);
 }
 
 TEST(ValueCounts, GivesExactlyTheQuantilesOfTheSampleWrittenOut) {

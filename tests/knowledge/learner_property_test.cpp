@@ -152,6 +152,21 @@ bool mayMerge(const Learner& learner, CategoryId i, CategoryId j) {
                        [](Experience e) { return e == Experience::None; });
   };
   if (options.untried_merge == UntriedMerge::Wait && (untried(a) || untried(b))) return false;
+  // With every other action failed, the one left untried counts as good (implied_positive =
+  // conflicts, D58): a pair whose failures point to different actions does not merge.
+  if (options.implied_positive == ImpliedPositive::Conflicts && a.size() > 1) {
+    auto implied = [](const std::vector<Experience>& experiences, std::size_t k) {
+      if (experiences[k] != Experience::None) return experiences[k];
+      for (std::size_t other = 0; other < experiences.size(); ++other) {
+        if (other != k && experiences[other] != Experience::Negative) return Experience::None;
+      }
+      return Experience::Positive;
+    };
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const Experience x = implied(a, k), y = implied(b, k);
+      if (contradicts(x, y)) return false;
+    }
+  }
   if (options.merge_span == MergeSpan::OneFeature) {
     const auto values = learner.attributeSimilarities(i, j);
     const auto differing =

@@ -183,5 +183,91 @@ TEST(TaskTransfer, UntriedCategoriesWaitForTheirFirstReward) {
   }
 }
 
+// A category of a new task holding one kind's objects as another task saw them: every
+// characteristic's interval as wide as noisy perception made it, each object counted in its
+// one vector, and no experience yet.
+Category wideCategory(CategoryId id, std::size_t color, std::size_t shape, std::int64_t objects) {
+  const Schema schema = Schema::sortingScenario();
+  std::vector<double> values(schema.valueCount(), 0.0);
+  values[color] = 1.0;
+  values[4 + shape] = 1.0;
+  Category category = Category::fromObject(id, schema, 2, values);
+  for (auto& feature : category.features) {
+    for (Interval& interval : feature.front().bounds) {
+      interval = interval.upper == 1.0 ? Interval{0.55, 1.0} : Interval{0.0, 0.45};
+    }
+    feature.front().count = objects;
+  }
+  category.objects = objects;
+  category.joints = {{{0, 0}, objects, {}}};
+  return category;
+}
+
+// The second task's knowledge: a red apple category untried, a green block one that learnt to
+// be left.
+LearnerState wideCategoriesState(UntriedAnalogy untried) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.untried_analogy = untried;
+  LearnerState state =
+      Learner::create(Schema::sortingScenario(), handOver(), options, 5).value().state();
+  state.categories = {wideCategory(1, 0, 0, 10), wideCategory(2, 1, 1, 10)};
+  state.categories[1].experiences[1] = Experience::Positive;
+  state.categories[1].confirmations[1] = 1;
+  state.next_id = 3;
+  state.step = 20;
+  return state;
+}
+
+// With wide intervals a red apple category and a green block category are alike enough
+// (each characteristic 0.1 apart) for the green block's action to be lent to a red apple;
+// the red apple itself is unlike a green block, and a category without experience asks as
+// its object (untried_analogy = object, D58).
+TEST(TaskTransfer, AnUntriedCategoryAsksForAnalogiesAsItsObject) {
+  for (UntriedAnalogy untried : {UntriedAnalogy::Object, UntriedAnalogy::Category}) {
+    Learner learner = Learner::fromState(wideCategoriesState(untried)).value();
+    const Decision decision = learner.perceive(kRedApple).value();
+    ASSERT_EQ(decision.category, 1u);
+    if (untried == UntriedAnalogy::Category) {
+      EXPECT_EQ(decision.rule, SelectionRule::Analogy);
+      EXPECT_EQ(decision.analogy, 2u);
+      EXPECT_GT(decision.analogy_similarity, 0.5);
+    } else {
+      EXPECT_NE(decision.rule, SelectionRule::Analogy);
+    }
+  }
+  // A green block whose category (the newest of the two it fits) has no experience is like
+  // the green blocks that were left.
+  LearnerState state = wideCategoriesState(UntriedAnalogy::Object);
+  state.categories.push_back(wideCategory(3, 1, 1, 4));
+  state.next_id = 4;
+  state.step = 30;
+  Learner learner = Learner::fromState(state).value();
+  const Decision decision = learner.perceive(kGreenBlock).value();
+  ASSERT_EQ(decision.category, 3u);
+  EXPECT_EQ(decision.rule, SelectionRule::Analogy);
+  EXPECT_EQ(decision.analogy, 2u);
+  EXPECT_EQ(decision.action, 1u);
+}
+
+// Two red apples seen a little differently, one failed to be handed over, the other failed
+// to be left: their failures point to different actions, so they are not one kind however
+// alike they look (implied_positive = conflicts, D58); the paper's merge check sees no
+// experience they disagree on.
+TEST(TaskTransfer, CategoriesWhoseFailuresPointApartDoNotMerge) {
+  const std::vector<double> red_apples[] = {{1, 0, 0, 0, 1, 0}, {0.95, 0.05, 0, 0, 1, 0}};
+  for (ImpliedPositive implied : {ImpliedPositive::Conflicts, ImpliedPositive::Off}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.implied_positive = implied;
+    Learner learner = Learner::create(Schema::sortingScenario(), handOver(), options, 3).value();
+    for (ActionId action : {ActionId{0}, ActionId{1}}) {
+      Decision decision = learner.perceive(red_apples[action]).value();
+      decision.action = action;
+      learner.reward(decision, Reward::Negative).value();
+    }
+    EXPECT_EQ(learner.categoryCount(), implied == ImpliedPositive::Conflicts ? 2u : 1u)
+        << toString(implied);
+  }
+}
+
 }  // namespace
 }  // namespace hybridcat::knowledge

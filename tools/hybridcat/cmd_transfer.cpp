@@ -38,17 +38,20 @@ nlohmann::json percentilesJson(const eval::Percentiles& p) {
 }
 
 nlohmann::json summaryJson(const eval::sorting::TransferSummary& s) {
-  nlohmann::json out{{"runs", s.runs},
-                     {"first_task_wrong_actions", percentilesJson(s.first_wrong)},
-                     {"transferred_wrong_actions", percentilesJson(s.transferred_wrong)},
-                     {"from_scratch_wrong_actions", percentilesJson(s.scratch_wrong)},
-                     {"gain", percentilesJson(s.gain)},
-                     {"transfer_better", s.transfer_better},
-                     {"equal", s.equal},
-                     {"transfer_worse", s.transfer_worse},
-                     {"transferred_reached_fraction", s.transferred_reached},
-                     {"from_scratch_reached_fraction", s.scratch_reached},
-                     {"categories_transferred", percentilesJson(s.categories_transferred)}};
+  nlohmann::json out{
+      {"runs", s.runs},
+      {"first_task_wrong_actions", percentilesJson(s.first_wrong)},
+      {"transferred_wrong_actions", percentilesJson(s.transferred_wrong)},
+      {"from_scratch_wrong_actions", percentilesJson(s.scratch_wrong)},
+      {"gain", percentilesJson(s.gain)},
+      {"mean_gain",
+       {{"mean", s.mean_gain.mean}, {"low", s.mean_gain.low}, {"high", s.mean_gain.high}}},
+      {"transfer_better", s.transfer_better},
+      {"equal", s.equal},
+      {"transfer_worse", s.transfer_worse},
+      {"transferred_reached_fraction", s.transferred_reached},
+      {"from_scratch_reached_fraction", s.scratch_reached},
+      {"categories_transferred", percentilesJson(s.categories_transferred)}};
   if (s.baseline_wrong.count > 0) {
     out["baseline_wrong_actions"] = percentilesJson(s.baseline_wrong);
   }
@@ -121,13 +124,15 @@ int runTransfer(const TransferOptions& o) {
   std::cout << "hybridcat transfer: " << description << '\n'
             << "learner: " << o.learner.config << " (" << describeOptions(*learner) << ")\n\n";
   TextTable table({"hand over", "first task", "transferred", "from scratch", "LinUCB", "gain",
-                   "better/equal/worse", "reached (transferred, scratch)"});
+                   "mean gain (95%)", "better/equal/worse", "reached (transferred, scratch)"});
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const auto& s = summaries[i];
     table.addRow({eval::sorting::toString(tasks[i]), formatNumber(s.first_wrong.median),
                   formatNumber(s.transferred_wrong.median), formatNumber(s.scratch_wrong.median),
                   s.baseline_wrong.count > 0 ? formatNumber(s.baseline_wrong.median) : "",
                   formatNumber(s.gain.median),
+                  formatNumber(s.mean_gain.mean, 2) + " (" + formatNumber(s.mean_gain.low, 2) +
+                      ", " + formatNumber(s.mean_gain.high, 2) + ")",
                   std::to_string(s.transfer_better) + "/" + std::to_string(s.equal) + "/" +
                       std::to_string(s.transfer_worse),
                   formatNumber(100.0 * s.transferred_reached) + "%, " +
@@ -135,8 +140,9 @@ int runTransfer(const TransferOptions& o) {
   }
   table.print(std::cout);
   std::cout << "medians of wrong actions over the orders; gain: the median per order of the "
-               "from-scratch run's wrong actions minus the transferred run's; better/equal/worse: "
-               "orders in which transfer made fewer, as many, more\n";
+               "from-scratch run's wrong actions minus the transferred run's, and its mean with a "
+               "95% interval; better/equal/worse: orders in which transfer made fewer, as many, "
+               "more\n";
   return kExitOk;
 }
 

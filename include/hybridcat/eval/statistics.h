@@ -23,6 +23,20 @@ double quantile(std::vector<double> values, double q);
 
 Percentiles percentiles(const std::vector<double>& values);
 
+/// The mean of a sample of finite values and a 95% interval for it: 1.96 standard errors
+/// either side (the sample's standard deviation over the square root of its size). The
+/// interval of fewer than two values is the mean alone.
+struct MeanInterval {
+  double mean = 0.0;
+  double low = 0.0;
+  double high = 0.0;
+  std::size_t count = 0;
+
+  bool operator==(const MeanInterval&) const = default;
+};
+
+MeanInterval meanInterval(const std::vector<double>& values);
+
 /// A sample kept as how often each value occurred: the measures of runs (wrong actions, cards,
 /// steps) take few distinct values, so a million runs need no more memory than fifty. Its
 /// quantiles are exactly quantile() of the sample written out.

@@ -193,6 +193,26 @@ enum class UntriedMerge {
                ///< a category it resembles, and merged on resemblance the two act alike at once
 };
 
+/// What a category that has no experience yet is compared by when the categories alike to it
+/// vote for its action (docs/algorithm.md, D58). In one task such a category holds the one
+/// object it was just founded for, so both readings agree; a category copied from another task
+/// (knowledge::transferredState()) holds that task's objects, its intervals as wide as they
+/// were.
+enum class UntriedAnalogy {
+  Category,  ///< its intervals, as any category: the paper, which knows one task
+  Object,    ///< the object it was just given: nothing this task rewarded stands behind the
+             ///< intervals yet, and wide intervals look alike to many another kind
+};
+
+/// Whether the merge check counts an action a category has not tried as good where every other
+/// action failed with it (docs/algorithm.md, D58).
+enum class ImpliedPositive {
+  Off,        ///< only rewarded experiences: the paper
+  Conflicts,  ///< the one action left untried is the category's, so that two categories whose
+              ///< failures point to different actions (with two actions: one failed to hand an
+              ///< object over, the other to leave it) do not merge however alike they look
+};
+
 /// Which pairs of categories the merge check looks at after a reward (paper: Reward Processing
 /// and Knowledge Generalization).
 enum class MergeCheck {
@@ -341,6 +361,8 @@ const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange);
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge);
+const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy);
+const EnumNames<ImpliedPositive, 2>& enumNames(ImpliedPositive);
 const EnumNames<FailedTies, 2>& enumNames(FailedTies);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
@@ -378,6 +400,8 @@ std::string_view toString(WitnessPrior value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(IdenticalChange value);
 std::string_view toString(UntriedMerge value);
+std::string_view toString(UntriedAnalogy value);
+std::string_view toString(ImpliedPositive value);
 std::string_view toString(FailedTies value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
@@ -467,6 +491,8 @@ struct LearnerOptions {
   IdenticalChange identical_change = IdenticalChange::Category;
   FailedTies failed_ties = FailedTies::Hypotheses;
   UntriedMerge untried_merge = UntriedMerge::Wait;
+  UntriedAnalogy untried_analogy = UntriedAnalogy::Object;
+  ImpliedPositive implied_positive = ImpliedPositive::Conflicts;
   Volatility volatility = Volatility::Relearn;
   /// With volatility = relearn: how many noticed world changes make a world volatile. One
   /// change may be a single rearrangement; a second shows rules that keep changing. >= 1.

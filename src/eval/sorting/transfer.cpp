@@ -75,6 +75,7 @@ TransferSummary summariseTransfer(const std::vector<TransferRun>& runs) {
   summary.scratch_wrong = percentiles(scratch);
   if (!baseline.empty()) summary.baseline_wrong = percentiles(baseline);
   summary.gain = percentiles(gain);
+  summary.mean_gain = meanInterval(gain);
   summary.transferred_reached = reachedShare(transferred_reached, runs.size());
   summary.scratch_reached = reachedShare(scratch_reached, runs.size());
   summary.categories_transferred = percentiles(categories);

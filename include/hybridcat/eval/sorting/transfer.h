@@ -64,6 +64,8 @@ struct TransferSummary {
   Percentiles first_wrong, transferred_wrong, scratch_wrong, baseline_wrong;
   /// Per order, the from-scratch run's wrong actions minus the transferred run's.
   Percentiles gain;
+  /// Its mean over the orders, with a 95% interval: the margin by which transfer is ahead.
+  MeanInterval mean_gain;
   std::size_t transfer_better = 0, equal = 0, transfer_worse = 0;
   double transferred_reached = 0.0, scratch_reached = 0.0;
   Percentiles categories_transferred;
