@@ -467,9 +467,30 @@ Reply SupervisorApi::reward(const std::string& id, const json& body) {
   json out = {{"episode", io::episodeToJson(*episode, session_.actions())},
               {"events", session::describeEvents(episode->events)},
               {"weights", weights}};
+  // The rest of a picture was perceived with the models so far: they change after it.
+  if (!scene_ && corrected_since_adaptation_ && options_.adapt) out["adapted"] = adaptPerception();
   if (scene_) out["next"] = presentNextOfScene().body;
   idle_.notify_all();
   return {200, out};
+}
+
+json SupervisorApi::adaptPerception() {
+  corrected_since_adaptation_ = false;
+  auto adapted = options_.adapt();
+  if (!adapted) return {{"error", adapted.error().message}};
+  auto perception = adapted->perception();
+  if (!perception) return {{"error", perception.error().message}};
+  const Schema& wider = perception->schema();
+  if (wider != session_.schema() && session_.schema().positionsIn(wider)) {
+    if (auto widened = session_.widenSchema(wider); !widened) {
+      return {{"error", widened.error().message}};
+    }
+  }
+  perceiver_ = session::ImagePerceiver(std::move(adapted->perception), session_.schema());
+  publish("adapted");
+  return {{"pictures", adapted->pictures},
+          {"new_colors", adapted->new_colors},
+          {"features", session_.schema().describe()}};
 }
 
 Reply SupervisorApi::discard(const std::string& id) {
@@ -541,6 +562,7 @@ Reply SupervisorApi::correctColor(const std::string& id, const json& body) {
     }
   }
   picture_->corrected_color = name;
+  corrected_since_adaptation_ = true;
   publish("correction");
   return {200,
           {{"id", id},
@@ -566,6 +588,7 @@ Reply SupervisorApi::state() const {
               {"camera", camera_ != nullptr},
               {"all_objects", options_.all_objects},
               {"corrections", corrections_ ? json(corrections_->path().string()) : json(nullptr)},
+              {"adapts", corrections_ && options_.adapt},
               {"version", version_}};
   return {200, out};
 }

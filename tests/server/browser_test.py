@@ -208,6 +208,47 @@ class SupervisorPageTest(unittest.TestCase):
         self.assertTrue(self.find("#color-form").get_attribute("hidden") is not None)
         self.assertEqual(self.server.call("GET", "/api/state")["episodes"], objects)
 
+    def test_a_color_named_in_the_page_is_known_from_the_next_picture(self):
+        # A server that adapts the models as soon as a corrected picture is answered.
+        self.server.kill()
+        labels = os.path.join(self.dir.name, "kept", "corrections.csv")
+        models = os.path.join(self.dir.name, "models")
+        self.server = Serve(os.path.join(self.dir.name, "named.db"), "--corrections", labels,
+                            "--adapt-into", models).start()
+        blue = []
+        for k in range(2):
+            # A blue block on a grey table (BGR), none of the four colors.
+            path = os.path.join(self.dir.name, f"blue_{k}.ppm")
+            width, height = 320, 240
+            pixels = bytearray()
+            for y in range(height):
+                for x in range(width):
+                    inside = 90 + 4 * k <= x < 210 + 4 * k and 70 + 3 * k <= y < 150 + 3 * k
+                    pixels += bytes((30, 60 + 6 * k, 200) if inside else (190, 190, 190))
+            with open(path, "wb") as f:
+                f.write(b"P6 %d %d 255\n" % (width, height) + bytes(pixels))
+            blue.append(path)
+        self.open_page(self.browser)
+        self.find("#file").send_keys(blue[0])
+        self.wait.until(lambda b: "category 1 (new)" in self.find("#decision").text)
+        self.assertNotIn("blue", self.find("#bars").text)
+        self.find("#color-choice").send_keys("blue")
+        self.click("#correct-color")
+        self.wait.until(lambda b: "kept as blue" in self.find("#color-kept").text)
+        self.assertIn("once this picture is answered", self.find("#message").text)
+        self.click('button[data-reward="+"]')
+        self.wait.until(lambda b: "adapted to 1 corrected picture" in self.find("#message").text)
+        self.assertIn("new colors: blue", self.find("#message").text)
+        self.assertTrue(os.path.exists(os.path.join(models, "color_mlp.yml")))
+
+        # The next blue block is perceived blue, and blue is among the colors to pick.
+        self.find("#file").send_keys(blue[1])
+        self.wait.until(lambda b: "blue" in self.find("#bars").text)
+        self.wait.until(lambda b: "blue" in b.execute_script(
+            "return [...document.querySelectorAll('#color-names option')].map(o => o.value)"))
+        features = self.server.call("GET", "/api/state")["features"][0]["characteristics"]
+        self.assertEqual(features, ["red", "green", "yellow", "brown", "blue"])
+
     def test_a_refused_upload_is_explained(self):
         self.open_page(self.browser)
         text = os.path.join(self.dir.name, "notes.png")

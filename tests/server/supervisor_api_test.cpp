@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hybridcat/core/content_hash.h"
+#include "hybridcat/eval/perception/training.h"
 #include "hybridcat/io/labels_csv.h"
 #include "hybridcat/vision/perception.h"
 
@@ -480,6 +481,67 @@ TEST_F(SupervisorApiTest, AColorMarkedWrongIsKeptForTheNextAdaptation) {
   const std::string typed = api->presentValues(kRedApple).body["id"];
   EXPECT_EQ(api->correctColor(typed, {{"color", "red"}}).status, 409);
   EXPECT_EQ(io::readLabelsCsv(options.corrections).value().size(), 1u);
+}
+
+// A blue block on a grey table: none of the four colors.
+std::string blueBlockPng(int k) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(190, 190, 190));
+  image(cv::Rect(90 + 4 * k, 70 + 3 * k, 120, 80)).setTo(cv::Scalar(200, 60 + 6 * k, 30));
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  return {png.begin(), png.end()};
+}
+
+TEST_F(SupervisorApiTest, AColorNamedInThePageIsKnownFromTheNextPicture) {
+  ApiOptions options;
+  options.corrections = (dir_ / "kept" / "corrections.csv").string();
+  const std::filesystem::path models = dir_ / "models";
+  std::size_t adaptations = 0;
+  // As serve --adapt-into does: the shipped models adapted to every kept correction.
+  options.adapt = [&]() -> Result<AdaptedPerception> {
+    ++adaptations;
+    auto shipped = vision::Perception::withShippedModels().value();
+    eval::perception::PerceptionTrainingOptions training;
+    training.photos = io::readLabelsCsv(options.corrections).value();
+    auto adapted = eval::perception::adaptPerceptionModels(shipped.channels()[0].classifier,
+                                                           shipped.channels()[1].classifier,
+                                                           training.photos, training);
+    if (!adapted) return adapted.error();
+    std::filesystem::create_directories(models);
+    EXPECT_TRUE(adapted->color.save((models / vision::kColorModelFile).string()).ok());
+    EXPECT_TRUE(adapted->shape.save((models / vision::kShapeModelFile).string()).ok());
+    return AdaptedPerception{
+        [models] { return vision::Perception::fromModelDirectory(models.string()); },
+        adapted->photos, adapted->new_colors};
+  };
+  auto api = openApi(options);
+  const Reply first = api->presentEncodedImage(blueBlockPng(0), "upload:blue_0.png");
+  ASSERT_EQ(first.status, 201) << first.body.dump();
+  const std::string id = first.body["id"];
+  ASSERT_EQ(api->correctColor(id, {{"color", "blue"}}).status, 200);
+  const Reply answered = api->reward(id, {{"reward", "+"}});
+  ASSERT_EQ(answered.status, 200) << answered.body.dump();
+  EXPECT_EQ(adaptations, 1u);
+  EXPECT_EQ(answered.body["adapted"]["new_colors"], (json{"blue"})) << answered.body.dump();
+  EXPECT_EQ(answered.body["adapted"]["pictures"], 1);
+  EXPECT_EQ(api->state().body["features"][0]["characteristics"],
+            (json{"red", "green", "yellow", "brown", "blue"}));
+
+  // The next blue block is blue to the learner; an answer without a correction adapts nothing.
+  const Reply second = api->presentEncodedImage(blueBlockPng(1), "upload:blue_1.png");
+  ASSERT_EQ(second.status, 201) << second.body.dump();
+  const std::string next = second.body["id"];
+  EXPECT_EQ(second.body["colors"], (json{"red", "green", "yellow", "brown", "blue"}));
+  const Reply stored = api->reward(next, {{"reward", "+"}});
+  ASSERT_EQ(stored.status, 200) << stored.body.dump();
+  EXPECT_FALSE(stored.body.contains("adapted"));
+  EXPECT_EQ(adaptations, 1u);
+  const auto episodes =
+      io::KnowledgeStore::open(path_, io::StoreAccess::ReadOnly).value().episodes().value();
+  ASSERT_EQ(episodes.size(), 2u);
+  EXPECT_EQ(episodes[0].features.size(), 7u);
+  EXPECT_EQ(episodes[0].features[4], 0.0);  // perceived before blue was a color
+  EXPECT_EQ(episodes[1].features[4], 1.0);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "hybridcat/server/folder_feeder.h"
 #include "hybridcat/server/http_server.h"
 #include "hybridcat/session/color_corrections.h"
+#include "model_adaptation.h"
 #include "perception_flags.h"
 #include "store_flags.h"
 
@@ -33,6 +34,7 @@ struct ServeOptions {
   double min_similarity = 0.5;
   bool all_objects = false;
   std::string corrections;
+  std::string adapt_into;
   PerceptionFlags perception;
 };
 
@@ -92,6 +94,11 @@ int runServe(ServeOptions o) {
       return reportError(corrections.error());
     }
   }
+  // --adapt-into DIR: DIR's models, where an earlier run adapted them there, from the start.
+  const std::string base_models = o.perception.models;
+  auto starting = startingPerception(o.perception, o.adapt_into);
+  if (!starting) return reportError(starting.error());
+  o.perception = std::move(*starting);
   bool created = false;
   auto session = session::Session::openOrCreate(
       o.kb,
@@ -112,6 +119,19 @@ int runServe(ServeOptions o) {
   api_options.graph_min_similarity = o.min_similarity;
   api_options.all_objects = o.all_objects;
   api_options.corrections = o.corrections;
+  if (!o.adapt_into.empty()) {
+    // Always from the models the person gave: the directory's own already hold the pictures.
+    api_options.adapt = [&o, base_models]() -> Result<server::AdaptedPerception> {
+      auto adapted = adaptToCorrections(o.corrections, base_models, o.adapt_into);
+      if (!adapted) return adapted.error();
+      PerceptionFlags flags = o.perception;
+      flags.models = o.adapt_into;
+      std::cerr << "adapted the models to " << adapted->photos << " pictures of " << o.corrections
+                << " in " << o.adapt_into << '\n';
+      return server::AdaptedPerception{[flags] { return flags.resolve(); }, adapted->photos,
+                                       adapted->new_colors};
+    };
+  }
   auto api = server::SupervisorApi::create(
       std::move(*session), [&o] { return o.perception.resolve(); }, api_options);
   if (!api) return reportError(api.error());
@@ -181,10 +201,18 @@ void addServeCommand(CLI::App& app, Runner& runner) {
                     "show every object of a picture, one after the other from left to right, "
                     "each as soon as the one before is answered (the page draws them "
                     "numbered); otherwise the largest alone");
-  command->add_option("--corrections", o->corrections,
-                      "keep the objects whose color a person corrects in the page (\"the color "
-                      "is really\") as pictures beside this labels file (file,color,shape), "
-                      "for hybridcat train --adapt --photos FILE.csv");
+  auto* corrections =
+      command->add_option("--corrections", o->corrections,
+                          "keep the objects whose color a person corrects in the page (\"the color "
+                          "is really\") as pictures beside this labels file (file,color,shape), "
+                          "for hybridcat train --adapt --photos FILE.csv");
+  command
+      ->add_option("--adapt-into", o->adapt_into,
+                   "once a picture whose color was corrected is answered, adapt the models "
+                   "(--models, or the shipped ones) to every picture of the --corrections file, "
+                   "write them into this directory and perceive the next pictures with them; "
+                   "a later server with the same flags starts with them")
+      ->needs(corrections);
   addStoreFlags(*command, o->store);
   addPerceptionFlags(*command, o->perception);
   command->footer(

@@ -22,8 +22,6 @@
 #include "cli_support.h"
 #include "commands.h"
 #include "hybridcat/core/object_stream.h"
-#include "hybridcat/eval/perception/training.h"
-#include "hybridcat/io/labels_csv.h"
 #include "hybridcat/io/stream_csv.h"
 #include "hybridcat/session/color_corrections.h"
 #include "hybridcat/session/describe.h"
@@ -280,17 +278,12 @@ Status showFrameObjects(const SessionOptions& o,
 // --adapt-into: the models the session started with, adapted to every picture of the
 // corrections file (those of earlier sessions too), written into the directory; the session
 // perceives with them from the next picture on, and the store widens to a color they add.
-Status adaptToCorrections(const SessionOptions& o,
-                          PerceptionFlags& live,
-                          Supervisor& supervisor,
-                          session::ImagePerceiver& perceiver) {
-  auto rows = io::readLabelsCsv(o.corrections);
-  if (!rows) return rows.error();
-  eval::perception::PerceptionTrainingOptions training;
-  training.photos = std::move(*rows);
-  training.photos_source = std::filesystem::path(o.corrections).filename().string();
+Status adaptSessionPerception(const SessionOptions& o,
+                              PerceptionFlags& live,
+                              Supervisor& supervisor,
+                              session::ImagePerceiver& perceiver) {
   // Always from the models the person gave: the directory's own already hold these pictures.
-  auto adapted = adaptModelsInto(o.perception.models, training, o.adapt_into);
+  auto adapted = adaptToCorrections(o.corrections, o.perception.models, o.adapt_into);
   if (!adapted) return adapted.error();
   if (!o.quiet) {
     std::cerr << "  adapted the models to " << adapted->photos
@@ -341,19 +334,9 @@ int runSession(const SessionOptions& o) {
   }
   // --adapt-into DIR: what an earlier session adapted there is perceived with from the start;
   // it adapts again from --models (or the shipped ones), never from itself.
-  PerceptionFlags live = o.perception;
-  if (!o.adapt_into.empty()) {
-    std::error_code ec;
-    if (std::filesystem::equivalent(o.adapt_into, o.perception.models, ec)) {
-      return reportError({ErrorCode::InvalidArgument,
-                          "--adapt-into " + o.adapt_into +
-                              ": the models it adapts from (--models) are there; name another "
-                              "directory"});
-    }
-    if (std::filesystem::exists(std::filesystem::path(o.adapt_into) / vision::kColorModelFile)) {
-      live.models = o.adapt_into;
-    }
-  }
+  auto starting = startingPerception(o.perception, o.adapt_into);
+  if (!starting) return reportError(starting.error());
+  PerceptionFlags live = std::move(*starting);
   bool created = false;
   auto opened = session::Session::openOrCreate(
       o.kb,
@@ -504,7 +487,7 @@ int runSession(const SessionOptions& o) {
     }
     // After the picture's last object: its other objects were perceived with the models so far.
     if (!o.adapt_into.empty() && supervisor.takeCorrection()) {
-      if (auto adapted = adaptToCorrections(o, live, supervisor, perceiver); !adapted) {
+      if (auto adapted = adaptSessionPerception(o, live, supervisor, perceiver); !adapted) {
         const int rc = reportError(adapted.error());
         if (!interactive) return rc;
       }

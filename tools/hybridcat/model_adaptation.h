@@ -5,6 +5,7 @@
 
 #include "hybridcat/core/result.h"
 #include "hybridcat/eval/perception/training.h"
+#include "perception_flags.h"
 
 namespace hybridcat::cli {
 
@@ -16,5 +17,18 @@ Result<eval::perception::PerceptionAdaptation> adaptModelsInto(
     const std::string& base,
     const eval::perception::PerceptionTrainingOptions& training,
     const std::string& output);
+
+/// The models of `base` (empty: the shipped ones) adapted to every picture of the labels file
+/// `corrections` (the colors a person corrected, session::ColorCorrections) into `output`.
+Result<eval::perception::PerceptionAdaptation> adaptToCorrections(const std::string& corrections,
+                                                                  const std::string& base,
+                                                                  const std::string& output);
+
+/// The perception a command with `--adapt-into DIR` starts with: the given flags, with DIR's
+/// models where an earlier run adapted them there (it adapts again from the given models,
+/// never from DIR's own, so that no picture counts twice); an error where DIR is the
+/// `--models` directory.
+Result<PerceptionFlags> startingPerception(const PerceptionFlags& given,
+                                           const std::string& adapt_into);
 
 }  // namespace hybridcat::cli

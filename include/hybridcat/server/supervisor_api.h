@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -28,6 +29,13 @@ struct Reply {
   nlohmann::json body;
 };
 
+/// What adapting perception to the kept color corrections gave (`serve --adapt-into`).
+struct AdaptedPerception {
+  session::ImagePerceiver::Factory perception;  ///< builds the adapted perception
+  std::size_t pictures = 0;                     ///< the corrected pictures it learnt from
+  std::vector<std::string> new_colors;          ///< colors it knows that the models did not
+};
+
 struct ApiOptions {
   /// Dashed edges of the knowledge graph's drawing join categories at least this similar.
   double graph_min_similarity = 0.5;
@@ -39,6 +47,11 @@ struct ApiOptions {
   /// The labels file where the colors a person corrects are kept with their pictures
   /// (session::ColorCorrections), for `hybridcat train --adapt --photos`; empty: none are.
   std::string corrections;
+  /// With corrections: called once the last object of a picture whose color a person
+  /// corrected is answered, to adapt perception to every kept correction. The pictures after
+  /// it are perceived with what it gives, and the store widens to a color it adds (P15). Empty:
+  /// perception stays as it started.
+  std::function<Result<AdaptedPerception>()> adapt;
 };
 
 /// The supervisor session as a JSON API, independent of how requests arrive (docs/api.md): the
@@ -158,6 +171,9 @@ class SupervisorApi {
                 std::optional<Figures> figures);
   nlohmann::json pendingJson() const;
   void publish(std::string_view kind);
+  /// ApiOptions::adapt, once a corrected picture is done with: what it reports for the reply,
+  /// or the error (the episode is stored either way).
+  nlohmann::json adaptPerception();
 
   std::mutex camera_mutex_;
   std::unique_ptr<session::ObjectSource> camera_;
@@ -173,6 +189,7 @@ class SupervisorApi {
   std::optional<Figures> figures_;
   std::optional<Scene> scene_;
   std::optional<PendingPicture> picture_;
+  bool corrected_since_adaptation_ = false;
   std::optional<session::ColorCorrections> corrections_;
   std::vector<nlohmann::json> weight_history_;  ///< {"episode": id, "weights": {...}}
   /// The categories the log shows fading, with the episode that did it, oldest first.

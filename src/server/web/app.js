@@ -106,9 +106,13 @@ function correctColor() {
   return run(async () => {
     const done = await call('POST', `/api/objects/${id}/color`, JSON.stringify({ color }),
                             'application/json');
+    // With serve --adapt-into the models adapt as soon as the picture is answered.
+    const when = state.adapts ? 'the models adapt to it once this picture is answered'
+      : `hybridcat train --adapt --photos ${done.labels} adds it`;
     say(done.new
-      ? `Kept as ${done.color}, a color the models do not know: hybridcat train --adapt --photos ${done.labels} adds it`
-      : `Kept as ${done.color} for the next adaptation: hybridcat train --adapt --photos ${done.labels}`, true);
+      ? `Kept as ${done.color}, a color the models do not know: ${when}`
+      : state.adapts ? `Kept as ${done.color}: ${when}`
+        : `Kept as ${done.color} for the next adaptation: hybridcat train --adapt --photos ${done.labels}`, true);
   });
 }
 
@@ -237,7 +241,15 @@ function answer(reward) {
   return run(async () => {
     const done = await call('POST', `/api/objects/${id}/reward`, JSON.stringify({ reward }),
                             'application/json');
-    say(`Stored episode ${done.episode.id}${done.events}.`, true);
+    let adapted = '';
+    if (done.adapted && done.adapted.error) {
+      adapted = ` The models could not adapt: ${done.adapted.error}`;
+    } else if (done.adapted) {
+      const colors = done.adapted.new_colors.length
+        ? `; new colors: ${done.adapted.new_colors.join(', ')}` : '';
+      adapted = ` The models adapted to ${done.adapted.pictures} corrected picture(s)${colors}.`;
+    }
+    say(`Stored episode ${done.episode.id}${done.events}.${adapted}`, true);
   });
 }
 
