@@ -195,9 +195,10 @@ enum class UntriedMerge {
 
 /// What a category that has no experience yet is compared by when the categories alike to it
 /// vote for its action (docs/algorithm.md, D58). In one task such a category holds the one
-/// object it was just founded for, so both readings agree; a category copied from another task
-/// (knowledge::transferredState()) holds that task's objects, its intervals as wide as they
-/// were.
+/// object it was just founded for, so both readings agree, but after a world change that
+/// forgets every experience and keeps the categories (world_change_categories = keep); a
+/// category copied from another task (knowledge::transferredState()) holds that task's objects,
+/// its intervals as wide as they were.
 enum class UntriedAnalogy {
   Category,  ///< its intervals, as any category: the paper, which knows one task
   Object,    ///< the object it was just given: nothing this task rewarded stands behind the
