@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -339,6 +340,61 @@ TEST(Cli, KnowledgeStoreShowExportImportGraph) {
   const Output replay = run("replay " + kb + " --set theta_mc=0.5");
   EXPECT_EQ(replay.exit_code, 0);
   EXPECT_NE(replay.out.find("replayed 100 episodes"), std::string::npos);
+}
+
+// A second task on the same objects gets a store of its own, from the first one's categories
+// (docs/algorithm.md, D57), and the first store is not touched.
+TEST(Cli, ASecondTaskStartsInANewStoreFromTheFirstOnesCategories) {
+  const auto dir = scratch("new_task");
+  const std::string kb = (dir / "kb.db").string();
+  const std::string csv = (dir / "objects.csv").string();
+  ASSERT_EQ(run("stream --seed 2 -o " + csv).exit_code, 0);
+  ASSERT_EQ(run("session --quiet --kb " + kb + " --stream " + csv).exit_code, 0);
+  auto knowledge = [](const std::string& store) {
+    auto parsed = nlohmann::json::parse(run("kb --kb " + store + " show --json").out);
+    parsed.erase("provenance");
+    return parsed;
+  };
+  const auto first = knowledge(kb);
+
+  const std::string task = (dir / "hand-over.db").string();
+  const Output created = run("kb --kb " + kb + " new-task --actions hand-over,leave -o " + task);
+  ASSERT_EQ(created.exit_code, 0);
+  EXPECT_NE(created.out.find("from the 3 categories of " + kb + " after 100 episodes"),
+            std::string::npos)
+      << created.out;
+  const auto second = knowledge(task);
+  EXPECT_EQ(second["actions"], (nlohmann::json{"hand-over", "leave"}));
+  EXPECT_EQ(second["episodes"], 0);
+  EXPECT_EQ(second["step"], first["step"]);
+  // Each combination of vectors a category of its own, none with an experience.
+  std::size_t combinations = 0;
+  for (const auto& category : first["categories"]) {
+    combinations += std::max<std::size_t>(1, category["joints"].size());
+  }
+  EXPECT_EQ(second["categories"].size(), combinations);
+  for (const auto& category : second["categories"]) EXPECT_TRUE(category["experiences"].empty());
+
+  // The new task learns in its own store; the first one's knowledge is as it was.
+  const std::string session = std::string(HYBRIDCAT_CLI) + " session --quiet --kb " + task;
+  const auto learnt = hybridcat::test_support::captureCommand("printf '1,0,0,0,1,0\\n+\\n' | " +
+                                                              session + " 2>/dev/null");
+  ASSERT_EQ(learnt.exit_code, 0);
+  EXPECT_NE(learnt.out.find("stored episode 1"), std::string::npos) << learnt.out;
+  EXPECT_EQ(knowledge(kb), first);
+
+  // A store is never overwritten, and bad actions or readings are named.
+  EXPECT_EQ(run("kb --kb " + kb + " new-task --actions a,b -o " + task).exit_code, 4);
+  const Output twice =
+      runForErrors("kb --kb " + kb + " new-task --actions a,a -o " + (dir / "twice.db").string());
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.out.find("--actions"), std::string::npos) << twice.out;
+  EXPECT_EQ(run("kb --kb " + kb + " new-task --actions a,b --categories none -o " +
+                (dir / "none.db").string())
+                .exit_code,
+            2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "twice.db"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "none.db"));
 }
 
 TEST(Cli, HelpOnEverySubcommand) {

@@ -18,6 +18,7 @@
 #include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/io/knowledge_store.h"
 #include "hybridcat/io/provenance_json.h"
+#include "hybridcat/knowledge/task_transfer.h"
 #include "hybridcat/knowledge/weights.h"
 #include "text_table.h"
 
@@ -32,6 +33,11 @@ struct KbOptions {
   std::string output;
   std::string input;
   double min_similarity = 0.0;
+  // new-task
+  std::vector<std::string> actions;
+  std::string categories{toString(TransferOptions{}.categories)};
+  std::string weights{toString(TransferOptions{}.weights)};
+  std::uint64_t seed = 1;
 };
 
 std::string experienceText(const Category& c, const ActionSet& actions) {
@@ -246,12 +252,47 @@ int graph(const KbOptions& o) {
   return kExitOk;
 }
 
+// A second task on the same objects (docs/algorithm.md, D57): a new store whose learner starts
+// from the categories of this one, with other actions and no experiences. The two stores are
+// separate files, so the new task's rewards never reach this one's knowledge.
+int newTask(const KbOptions& o) {
+  auto categories = fromString<TransferCategories>(o.categories);
+  if (!categories)
+    return reportError({ErrorCode::InvalidArgument, "--categories: " + categories.error().message});
+  auto weights = fromString<TransferWeights>(o.weights);
+  if (!weights)
+    return reportError({ErrorCode::InvalidArgument, "--weights: " + weights.error().message});
+  auto actions = ActionSet::create(o.actions);
+  if (!actions) {
+    return reportError({ErrorCode::InvalidArgument, "--actions: " + actions.error().message});
+  }
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+  if (!store) return reportError(store.error());
+  const LearnerState source = store->currentState();
+  auto state = transferredState(source, *actions, {*categories, *weights}, o.seed);
+  if (!state) return reportError(state.error());
+  auto created = io::KnowledgeStore::create(o.output, *state);
+  if (!created) return reportError(created.error());
+  std::cout << "created " << o.output << ": a new task (" << actions->names().size()
+            << " actions: ";
+  for (std::size_t a = 0; a < actions->size(); ++a) {
+    std::cout << (a > 0 ? ", " : "") << actions->name(a);
+  }
+  std::cout << ") starting from the " << source.categories.size() << " categories of " << o.kb
+            << " after " << store->episodeCount() << " episodes, as " << state->categories.size()
+            << " categories (" << o.categories << ", weights " << o.weights
+            << "); no experience taken over\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 void addKbCommand(CLI::App& app, Runner& runner) {
   auto o = std::make_shared<KbOptions>();
   auto* kb =
-      app.add_subcommand("kb", "Look into a knowledge store: show, export, import, history, graph");
+      app.add_subcommand("kb",
+                         "Look into a knowledge store: show, export, import, history, graph; "
+                         "start a second task from it (new-task)");
   kb->add_option("--kb", o->kb, "the knowledge store (SQLite)")->required();
   kb->require_subcommand(1);
   auto* show_cmd = kb->add_subcommand("show", "categories, experiences, weights, similarities");
@@ -275,6 +316,26 @@ void addKbCommand(CLI::App& app, Runner& runner) {
                    "draw similarity edges at or above this normalised similarity")
       ->capture_default_str();
   graph_cmd->callback([o, &runner] { runner = [o] { return graph(*o); }; });
+  auto* task_cmd = kb->add_subcommand(
+      "new-task",
+      "a new store for a second task on the same objects: other actions, this store's "
+      "categories without their experiences (docs/algorithm.md, D57); this store is not changed");
+  task_cmd->add_option("-o,--output", o->output, "the new store (SQLite); must not exist")
+      ->required();
+  task_cmd->add_option("--actions", o->actions, "the new task's actions, e.g. hand-over,leave")
+      ->required()
+      ->delimiter(',');
+  task_cmd
+      ->add_option("--categories", o->categories,
+                   "which categories it starts from: combinations (each combination of vectors "
+                   "a category's objects showed a category of its own) or as-formed")
+      ->capture_default_str();
+  task_cmd
+      ->add_option("--weights", o->weights,
+                   "what it takes of this store's feature weights: reset or keep")
+      ->capture_default_str();
+  task_cmd->add_option("--seed", o->seed, "seed of the new task's learner")->capture_default_str();
+  task_cmd->callback([o, &runner] { runner = [o] { return newTask(*o); }; });
 }
 
 }  // namespace hybridcat::cli
