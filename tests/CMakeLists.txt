@@ -94,6 +94,7 @@ hybridcat_add_test_suite(io_tests
   io/knowledge_dot_test.cpp
   io/knowledge_json_test.cpp
   io/knowledge_store_test.cpp
+  io/knowledge_store_tasks_test.cpp
   io/knowledge_store_widening_test.cpp
   io/knowledge_tables_test.cpp
   io/stream_csv_test.cpp)

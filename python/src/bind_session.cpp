@@ -7,6 +7,7 @@
 
 #include "hybridcat/io/knowledge_json.h"
 #include "hybridcat/io/knowledge_store.h"
+#include "hybridcat/knowledge/task_transfer.h"
 #include "hybridcat/session/feedback.h"
 #include "hybridcat/session/session.h"
 #include "views.h"
@@ -85,6 +86,40 @@ py::dict knowledge(const KnowledgeStore& store) {
   return toPython(io::knowledgeDocument(learner, store.episodeCount()));
 }
 
+py::list taskList(const KnowledgeStore& store) {
+  py::list out;
+  for (const io::TaskSummary& t : valueOr(store.tasks())) {
+    py::dict task;
+    task["name"] = t.name;
+    task["actions"] = t.actions;
+    task["episodes"] = t.episodes;
+    task["categories"] = t.categories;
+    task["step"] = t.step;
+    out.append(task);
+  }
+  return out;
+}
+
+void addTask(KnowledgeStore& store,
+             const std::string& name,
+             const std::vector<std::string>& actions,
+             const std::string& categories,
+             const std::string& weights,
+             std::uint64_t seed) {
+  auto argument = [](const std::string& what, const Error& error) {
+    return Error{ErrorCode::InvalidArgument, what + ": " + error.message};
+  };
+  auto set = ActionSet::create(actions);
+  if (!set) raise(argument("actions", set.error()));
+  auto from = fromString<knowledge::TransferCategories>(categories);
+  if (!from) raise(argument("categories", from.error()));
+  auto keep = fromString<knowledge::TransferWeights>(weights);
+  if (!keep) raise(argument("weights", keep.error()));
+  const auto start =
+      valueOr(knowledge::transferredState(store.currentState(), *set, {*from, *keep}, seed));
+  check(store.addTask(name, start));
+}
+
 }  // namespace
 
 void bindSession(py::module_& module) {
@@ -93,13 +128,24 @@ A knowledge file (SQLite): the learner's state and every episode that made it. O
 reading by default, beside a session that writes it.)")
       .def_static(
           "open",
-          [](const py::handle& path, bool read_only) {
-            return valueOr(KnowledgeStore::open(pathText(path), read_only
-                                                                    ? io::StoreAccess::ReadOnly
-                                                                    : io::StoreAccess::ReadWrite));
+          [](const py::handle& path, bool read_only, const std::string& task) {
+            return valueOr(KnowledgeStore::open(
+                pathText(path), read_only ? io::StoreAccess::ReadOnly : io::StoreAccess::ReadWrite,
+                {}, task));
           },
-          py::arg("path"), py::arg("read_only") = true)
+          py::arg("path"), py::arg("read_only") = true, py::arg("task") = "",
+          "Opens task `task` of a knowledge file (empty: its first).")
       .def_property_readonly("path", &KnowledgeStore::path)
+      .def_property_readonly("task", &KnowledgeStore::task, "The file's task this store reads.")
+      .def("tasks", &taskList,
+           "The file's tasks in the order they were added, as `hybridcat kb tasks --json` "
+           "lists them.")
+      .def("add_task", &addTask, py::arg("name"), py::arg("actions"),
+           py::arg("categories") = "combinations", py::arg("weights") = "reset",
+           py::arg("seed") = 1,
+           "Adds task `name` to the file (opened with read_only=False): a learner with these "
+           "actions starting from this task's categories without their experiences, as "
+           "`hybridcat kb new-task --name` (docs/algorithm.md, D57, D59).")
       .def_property_readonly("episode_count", &KnowledgeStore::episodeCount)
       .def("episodes", &episodes,
            "Every stored episode, oldest first, as `hybridcat kb history --json` lists them.")
@@ -120,44 +166,49 @@ until close() (or the end of a with block) lets the file go.
 )")
       .def_static(
           "open",
-          [](const py::handle& path, double wait) {
+          [](const py::handle& path, double wait, const std::string& task) {
             const std::string file = pathText(path);
             const auto patience = waitFor(wait);
             Result<Session> opened = Error{};
             {
               py::gil_scoped_release release;  // the wait may be long
-              opened = Session::open(file, patience);
+              opened = Session::open(file, patience, task);
             }
             return SessionHandle{valueOr(std::move(opened))};
           },
-          py::arg("path"), py::arg("wait") = 0.0,
-          "Opens an existing knowledge file; waits up to `wait` seconds for another writer to "
-          "let it go.")
+          py::arg("path"), py::arg("wait") = 0.0, py::arg("task") = "",
+          "Opens task `task` (empty: the first) of an existing knowledge file; waits up to "
+          "`wait` seconds for another writer to let it go.")
       .def_static(
           "create",
           [](const py::handle& path, const py::object& schema, const py::object& actions,
-             const py::object& options, std::uint64_t seed) {
-            return SessionHandle{
-                valueOr(Session::create(pathText(path), newStore(schema, actions, options, seed)))};
+             const py::object& options, std::uint64_t seed, const std::string& task) {
+            session::NewStore start = newStore(schema, actions, options, seed);
+            start.task = task;
+            return SessionHandle{valueOr(Session::create(pathText(path), start))};
           },
           py::arg("path"), py::arg("schema") = py::none(), py::arg("actions") = py::none(),
-          py::arg("options") = "default", py::arg("seed") = 1,
-          "Creates a knowledge file (refuses an existing one) for a new learner.")
+          py::arg("options") = "default", py::arg("seed") = 1, py::arg("task") = io::kFirstTask,
+          "Creates a knowledge file (refuses an existing one) for a new learner, as its task "
+          "`task`.")
       .def_static(
           "open_or_create",
           [](const py::handle& path, const py::object& schema, const py::object& actions,
-             const py::object& options, std::uint64_t seed, double wait) {
+             const py::object& options, std::uint64_t seed, double wait, const std::string& task) {
             // Read before the file is touched, so that a bad argument creates nothing.
-            const session::NewStore start =
+            session::NewStore start =
                 newStore(schema, actions, options.is_none() ? py::str("default") : options, seed);
+            if (!task.empty()) start.task = task;
             return SessionHandle{valueOr(Session::openOrCreate(
                 pathText(path), [&start]() -> Result<session::NewStore> { return start; },
-                !options.is_none(), nullptr, waitFor(wait)))};
+                !options.is_none(), nullptr, waitFor(wait), task))};
           },
           py::arg("path"), py::arg("schema") = py::none(), py::arg("actions") = py::none(),
           py::arg("options") = py::none(), py::arg("seed") = 1, py::arg("wait") = 0.0,
-          "Opens the file if it exists, else creates it from these (the defaults when options "
-          "is None). An existing file keeps its options: giving options for one is refused.")
+          py::arg("task") = "",
+          "Opens the file's task `task` (empty: its first) if the file exists, else creates it "
+          "from these (the defaults when options is None) as that task. An existing file keeps "
+          "its options: giving options for one is refused.")
       .def(
           "present",
           [](SessionHandle& h, const py::handle& values, const std::string& source,
@@ -211,6 +262,7 @@ until close() (or the end of a with block) lets the file go.
           "learner", [](SessionHandle& h) { return h.get().learner(); },
           "A copy of the learner as it stands.")
       .def_property_readonly("path", [](SessionHandle& h) { return h.get().store().path(); })
+      .def_property_readonly("task", [](SessionHandle& h) { return h.get().store().task(); })
       .def_property_readonly("episode_count",
                              [](SessionHandle& h) { return h.get().store().episodeCount(); })
       .def(

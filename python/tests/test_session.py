@@ -156,3 +156,33 @@ def test_a_named_color_widens_the_file_and_keeps_every_decision(tmp_path):
         assert decision.new_category
     with hybridcat.Session.open(path) as again:
         assert again.schema == wider
+
+
+def test_a_second_task_in_the_same_file_learns_without_touching_the_first(cli, tmp_path):
+    path = tmp_path / "kb.db"
+    with hybridcat.Session.create(path, seed=3, task="sorting") as session:
+        for _ in range(4):
+            session.present(RED_APPLE)
+            session.answer(correct="fruit-basket")
+            session.present(RED_BLOCK)
+            session.answer(correct="toy-box")
+        sorting = session.learner.state()
+    writer = hybridcat.KnowledgeStore.open(path, read_only=False)
+    writer.add_task("hand-over", ["hand-over", "leave"])
+    with pytest.raises(hybridcat.InvalidArgumentError, match="already holds a task 'hand-over'"):
+        writer.add_task("hand-over", ["hand-over", "leave"])
+    with pytest.raises(hybridcat.InvalidArgumentError, match="actions"):
+        writer.add_task("empty", [])
+    del writer
+    with hybridcat.Session.open(path, task="hand-over") as session:
+        assert session.task == "hand-over"
+        assert session.learner.actions == ["hand-over", "leave"]
+        session.present(RED_APPLE)
+        session.answer(correct="hand-over")
+    tasks = hybridcat.KnowledgeStore.open(path).tasks()
+    assert [(t["name"], t["episodes"]) for t in tasks] == [("sorting", 8), ("hand-over", 1)]
+    assert hybridcat.KnowledgeStore.open(path).learner().state() == sorting
+    listed = json.loads(run_cli(cli, "kb", "--kb", str(path), "tasks", "--json"))["tasks"]
+    assert [t["name"] for t in listed] == ["sorting", "hand-over"]
+    with pytest.raises(hybridcat.InvalidArgumentError, match="its tasks: sorting, hand-over"):
+        hybridcat.Session.open(path, task="leave-it")

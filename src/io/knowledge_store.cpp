@@ -14,6 +14,7 @@
 #include <functional>
 #include <optional>
 
+#include "../core/name_rules.h"
 #include "hybridcat/core/provenance.h"
 #include "hybridcat/io/knowledge_json.h"
 #include "knowledge_tables.h"
@@ -33,7 +34,9 @@ constexpr const char* kStoreFormat = "hybridcat-store";
 // Version 1 kept the knowledge as one JSON text in a table `knowledge`; version 2 keeps it in
 // the tables of knowledge_tables.h, written incrementally; version 3 adds the learner's count
 // of world changes, version 4 the categories' joints, version 5 the learner's evidence of a
-// volatile world.
+// volatile world; version 6 to 8 columns (see migrate()); version 9 the tasks: a file holds
+// several, each with its own learner and episodes, and every knowledge table and the log a
+// task column.
 constexpr const char* kMetaSql = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 )sql";
@@ -41,9 +44,28 @@ constexpr const char* kEpisodesSql = R"sql(
 CREATE TABLE episodes (id INTEGER PRIMARY KEY, time TEXT NOT NULL, source TEXT NOT NULL,
                        features TEXT NOT NULL, decision TEXT NOT NULL, performed TEXT NOT NULL,
                        reward TEXT NOT NULL, events TEXT NOT NULL, correct_action TEXT,
-                       request_id TEXT);
-CREATE UNIQUE INDEX episodes_by_request ON episodes (request_id);
+                       request_id TEXT, task TEXT NOT NULL);
+CREATE UNIQUE INDEX episodes_by_request ON episodes (task, request_id);
 )sql";
+// What a version 8 or older file becomes: its one task, named kFirstTask, in the tables of
+// version 9; run after the columns of version 8 are there.
+constexpr const char* kEpisodesTaskSql = R"sql(
+ALTER TABLE episodes ADD COLUMN task TEXT NOT NULL DEFAULT 'main';
+DROP INDEX IF EXISTS episodes_by_request;
+CREATE UNIQUE INDEX episodes_by_request ON episodes (task, request_id);
+)sql";
+
+Error badTaskName(const std::string& path, const std::string& name, const std::string& why) {
+  return Error{ErrorCode::InvalidArgument, path + ": task name '" + name + "': " + why};
+}
+
+// A task is named as an action is, so it reads in tables and on the command line.
+Status checkTaskName(const std::string& path, const std::string& name) {
+  if (const std::string problem = hybridcat::detail::nameProblem(name, false); !problem.empty()) {
+    return badTaskName(path, name, problem);
+  }
+  return Ok{};
+}
 
 bool fileExists(const std::string& path) {
   struct stat info {};
@@ -132,6 +154,7 @@ struct KnowledgeStore::Impl {
   bool read_only = false;
   int version = kVersion;  // of the file; a reader leaves a version 1 file as it is
   std::string path;
+  std::string task = kFirstTask;  // the task this store reads and writes
   sqlite3* db = nullptr;
   LearnerState initial;
   LearnerState base;  // == initial until an import
@@ -164,9 +187,9 @@ struct KnowledgeStore::Impl {
   Status writeState(const LearnerState& state) {
     LearnerState top = state;
     top.categories.clear();
-    if (auto s = detail::writeLearnerRow(db, top, true, path); !s) return s;
+    if (auto s = detail::writeLearnerRow(db, task, top, true, path); !s) return s;
     const auto now = byId(state);
-    if (auto s = detail::syncCategories(db, top, categories, now, path); !s) return s;
+    if (auto s = detail::syncCategories(db, task, top, categories, now, path); !s) return s;
     header = std::move(top);
     return Ok{};
   }
@@ -182,13 +205,11 @@ struct KnowledgeStore::Impl {
                                    std::to_string(kVersion) + "; the file was left unchanged)"};
     };
     if (auto s = execute(db, detail::kKnowledgeTablesSql, path); !s) return failed(s.error());
-    if (auto s = execute(db,
-                         "ALTER TABLE episodes ADD COLUMN request_id TEXT;"
-                         "CREATE UNIQUE INDEX episodes_by_request ON episodes (request_id);",
-                         path);
-        !s) {
+    if (auto s = execute(db, "ALTER TABLE episodes ADD COLUMN request_id TEXT;", path); !s) {
       return failed(s.error());
     }
+    if (auto s = execute(db, kEpisodesTaskSql, path); !s) return failed(s.error());
+    if (auto s = moveTaskOutOfMeta(); !s) return failed(s.error());
     if (auto s = writeState(current); !s) return failed(s.error());
     if (auto s = execute(db, "DROP TABLE knowledge;", path); !s) return failed(s.error());
     Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");
@@ -206,8 +227,9 @@ struct KnowledgeStore::Impl {
   // and doubts (0: its learner believed every reward), one of version 6 or before the steps at
   // which each category was first and last seen (0: unknown; a learner that decays counts
   // them as seen when it is restored), one of version 7 or before the reward estimates (0:
-  // none counted; the sign stands for itself), in one transaction.
-  Status migrateColumns(int from_version) {
+  // none counted; the sign stands for itself), one of version 8 or before the tasks (its one
+  // task becomes kFirstTask), in one transaction.
+  Status migrate(int from_version) {
     if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
     auto failed = [&](const Error& error) {
       detail::rollback(db);
@@ -239,11 +261,76 @@ struct KnowledgeStore::Impl {
           "ALTER TABLE experiences ADD COLUMN rewarded INTEGER NOT NULL DEFAULT 0;";
     }
     if (auto s = execute(db, sql.c_str(), path); !s) return failed(s.error());
+    if (from_version < 9) {
+      if (auto s = addTaskColumns(); !s) return failed(s.error());
+    }
     Statement update(db, "UPDATE meta SET value = ? WHERE key = 'version'");
     update.bind(1, std::to_string(kVersion));
     if (update.step() != SQLITE_DONE) return failed(storeError(path, sqlite3_errmsg(db)));
     if (auto s = execute(db, "COMMIT;", path); !s) return failed(s.error());
     version = kVersion;
+    return Ok{};
+  }
+
+  // Version 9's knowledge tables in place of version 8's, holding the same rows as task
+  // kFirstTask; inside the caller's transaction.
+  Status addTaskColumns() {
+    const auto& tables = detail::knowledgeTablesBeforeTasks();
+    for (const auto& [table, columns] : tables) {
+      const std::string rename =
+          std::string("ALTER TABLE ") + table + " RENAME TO " + table + "_before_tasks;";
+      if (auto s = execute(db, rename.c_str(), path); !s) return s;
+    }
+    if (auto s = execute(db, detail::kKnowledgeTablesSql, path); !s) return s;
+    for (const auto& [table, columns] : tables) {
+      const std::string copy = std::string("INSERT INTO ") + table + " (task, " + columns +
+                               ") SELECT '" + kFirstTask + "', " + columns + " FROM " + table +
+                               "_before_tasks; DROP TABLE " + table + "_before_tasks;";
+      if (auto s = execute(db, copy.c_str(), path); !s) return s;
+    }
+    if (auto s = execute(db, kEpisodesTaskSql, path); !s) return s;
+    return moveTaskOutOfMeta();
+  }
+
+  // The one task's states, kept in meta before version 9, as the first row of tasks.
+  Status moveTaskOutOfMeta() {
+    Statement insert(db,
+                     "INSERT INTO tasks (name, position, created, initial_state, base_state, "
+                     "base_episode) SELECT ?, 1, "
+                     "COALESCE((SELECT value FROM meta WHERE key = 'created'), ''), "
+                     "(SELECT value FROM meta WHERE key = 'initial_state'), "
+                     "(SELECT value FROM meta WHERE key = 'base_state'), "
+                     "COALESCE((SELECT CAST(value AS INTEGER) FROM meta WHERE key = "
+                     "'base_episode'), 0)");
+    insert.bind(1, std::string(kFirstTask));
+    if (insert.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(db));
+    return execute(db,
+                   "DELETE FROM meta WHERE key IN ('initial_state', 'base_state', "
+                   "'base_episode');",
+                   path);
+  }
+
+  // A new task (this store's `task`) starting from `start`, after the file's others; inside
+  // the caller's transaction. Its categories are written as new: `categories` must be empty.
+  Status insertTask(const LearnerState& start, const std::string& created) {
+    Statement insert(db,
+                     "INSERT INTO tasks (name, position, created, initial_state) VALUES (?, "
+                     "(SELECT COALESCE(MAX(position), 0) + 1 FROM tasks), ?, ?)");
+    insert.bind(1, task);
+    insert.bind(2, created);
+    insert.bind(3, knowledgeToJson(start).dump());
+    if (insert.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(db));
+    return writeState(start);
+  }
+
+  // Sets columns of this task's row in tasks (`key` = `value` pairs), inside a transaction.
+  Status updateTaskRow(const std::vector<std::pair<std::string, std::string>>& values) {
+    for (const auto& [column, value] : values) {
+      Statement update(db, ("UPDATE tasks SET " + column + " = ? WHERE name = ?").c_str());
+      update.bind(1, value);
+      update.bind(2, task);
+      if (update.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(db));
+    }
     return Ok{};
   }
 
@@ -255,7 +342,8 @@ struct KnowledgeStore::Impl {
   // Inside a write transaction: the file still holds the state this store last wrote, so no
   // other writer's step can be lost by writing over it.
   Status unchangedByOthers() const {
-    Statement stored(db, "SELECT step FROM learner WHERE id = 1");
+    Statement stored(db, "SELECT step FROM learner WHERE task = ?");
+    stored.bind(1, task);
     if (stored.step() != SQLITE_ROW ||
         stored.integer(0) != static_cast<std::int64_t>(header.step)) {
       return Error{ErrorCode::IoError,
@@ -264,11 +352,12 @@ struct KnowledgeStore::Impl {
     return Ok{};
   }
 
-  // Episodes of `clause` (a WHERE or ORDER BY clause with at most one parameter, `argument`).
-  Result<std::vector<Episode>> selectEpisodes(const std::string& clause,
+  // This task's episodes where `condition` holds (an SQL condition with at most one parameter,
+  // `argument`), oldest first.
+  Result<std::vector<Episode>> selectEpisodes(const std::string& condition,
                                               const std::string& argument) const {
     std::vector<Episode> out;
-    auto status = visitEpisodes(clause, argument, [&out](Episode&& e) -> Status {
+    auto status = visitEpisodes(condition, argument, [&out](Episode&& e) -> Status {
       out.push_back(std::move(e));
       return Ok{};
     });
@@ -278,18 +367,21 @@ struct KnowledgeStore::Impl {
 
   // Reads the selected episodes one at a time and hands each to `visit`, which may stop the
   // reading with an error of its own.
-  Status visitEpisodes(const std::string& clause,
+  Status visitEpisodes(const std::string& condition,
                        const std::string& argument,
                        const std::function<Status(Episode&&)>& visit) const {
     const Impl& m = *this;
-    // A version 1 file, read as it is, has no request ids.
+    // A version 1 file, read as it is, has no request ids, one before version 9 no tasks.
+    const bool tasked = version >= 9;
     const std::string sql =
         std::string(
             "SELECT id, time, source, features, decision, performed, reward, events, "
             "correct_action, ") +
-        (version < 2 ? "NULL" : "request_id") + " FROM episodes " + clause;
+        (version < 2 ? "NULL" : "request_id") + " FROM episodes WHERE " +
+        (tasked ? "task = ? AND " : "") + "(" + condition + ") ORDER BY id";
     Statement select(m.db, sql.c_str());
-    if (!argument.empty()) select.bind(1, argument);
+    if (tasked) select.bind(1, m.task);
+    if (!argument.empty()) select.bind(tasked ? 2 : 1, argument);
     const ActionSet& actions = m.initial.actions;
     int rc = 0;
     while ((rc = select.step()) == SQLITE_ROW) {
@@ -331,7 +423,7 @@ struct KnowledgeStore::Impl {
 
   // After a failed transaction: the memory goes back to what the file holds.
   void reload() {
-    if (auto read = detail::readKnowledgeTables(db, initial, path, version)) {
+    if (auto read = detail::readKnowledgeTables(db, task, initial, path, version)) {
       categories = std::move(read->categories);
       read->categories.clear();
       header = std::move(*read);
@@ -344,7 +436,7 @@ struct KnowledgeStore::Impl {
   // compared with what is stored.
   Status writeStep(const Learner& learner, const Decision* decision) {
     LearnerState top = learner.stateWithoutCategories();
-    if (auto s = detail::writeLearnerRow(db, top, false, path); !s) return s;
+    if (auto s = detail::writeLearnerRow(db, task, top, false, path); !s) return s;
     const auto events = learner.lastEvents();
     const bool one_step = decision && top.step == header.step + 1 &&
                           std::none_of(events.begin(), events.end(), [](const Event& e) {
@@ -359,13 +451,14 @@ struct KnowledgeStore::Impl {
       }
       std::sort(touched.begin(), touched.end());
       touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-      if (auto s = detail::syncTouchedCategories(db, top, categories, touched, learner, path); !s) {
+      if (auto s = detail::syncTouchedCategories(db, task, top, categories, touched, learner, path);
+          !s) {
         return s;
       }
     } else {
       std::vector<const Category*> now;
       for (CategoryId id : learner.categoryIds()) now.push_back(learner.findCategory(id));
-      if (auto s = detail::syncCategories(db, top, categories, now, path); !s) return s;
+      if (auto s = detail::syncCategories(db, task, top, categories, now, path); !s) return s;
     }
     header = std::move(top);
     return Ok{};
@@ -373,6 +466,15 @@ struct KnowledgeStore::Impl {
 };
 
 namespace {
+
+Error noSuchTask(const std::string& path,
+                 const std::string& task,
+                 const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  return Error{ErrorCode::InvalidArgument, path + ": holds no task '" + task +
+                                               "' (its tasks: " + list + "); kb new-task adds one"};
+}
 
 // Version 1 held the current state as one JSON text.
 Result<LearnerState> readVersion1(sqlite3* db, const std::string& path) {
@@ -397,7 +499,9 @@ KnowledgeStore& KnowledgeStore::operator=(KnowledgeStore&&) noexcept = default;
 KnowledgeStore::~KnowledgeStore() = default;
 
 Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
-                                              const LearnerState& initial) {
+                                              const LearnerState& initial,
+                                              const std::string& task) {
+  if (auto s = checkTaskName(path, task); !s) return s.error();
   if (std::filesystem::is_directory(path))
     return storeError(path, "is a folder, not a knowledge file");
   if (fileExists(path)) return storeError(path, "already exists; open it instead");
@@ -411,6 +515,7 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
   {
     Impl impl;
     impl.path = building;
+    impl.task = task;
     if (sqlite3_open_v2(building.c_str(), &impl.db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
                         nullptr) != SQLITE_OK) {
       return storeError(path, std::string("cannot create: ") + sqlite3_errmsg(impl.db));
@@ -419,18 +524,18 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
     if (auto s = execute(impl.db, "BEGIN IMMEDIATE;", path); !s) return s.error();
     if (auto s = createTables(impl.db, path); !s) return s.error();
     const Provenance provenance = makeProvenance(kStoreFormat, kVersion);
+    const std::string created = utcNow();
     for (const auto& [key, value] : {std::pair<std::string, std::string>{"format", kStoreFormat},
                                      {"version", std::to_string(kVersion)},
-                                     {"created", utcNow()},
+                                     {"created", created},
                                      {"created_by", "hybridcat " + provenance.hybridcat},
-                                     {"created_on", provenance.host},
-                                     {"initial_state", knowledgeToJson(initial).dump()}}) {
+                                     {"created_on", provenance.host}}) {
       Statement insert(impl.db, "INSERT INTO meta (key, value) VALUES (?, ?)");
       insert.bind(1, key);
       insert.bind(2, value);
       if (insert.step() != SQLITE_DONE) return storeError(path, sqlite3_errmsg(impl.db));
     }
-    if (auto s = impl.writeState(initial); !s) return s.error();
+    if (auto s = impl.insertTask(initial, created); !s) return s.error();
     if (auto s = execute(impl.db, "COMMIT;", path); !s) return s.error();
     // Closing the last connection checkpoints the log into the file and removes it.
   }
@@ -440,17 +545,18 @@ Result<KnowledgeStore> KnowledgeStore::create(const std::string& path,
     return storeError(path, "cannot create (it may have appeared meanwhile)");
   }
   ::unlink(building.c_str());
-  return open(path);
+  return open(path, StoreAccess::ReadWrite, {}, task);
 }
 
 Result<KnowledgeStore> KnowledgeStore::open(const std::string& path,
                                             StoreAccess access,
-                                            std::chrono::milliseconds wait) {
+                                            std::chrono::milliseconds wait,
+                                            const std::string& task) {
   // A read-only connection cannot remove the log files SQLite makes beside a file in WAL mode;
   // those of a refused file go once its connection is closed, if this open made them and they
   // hold nothing.
   const bool had_log_files = fileExists(path + "-wal") || fileExists(path + "-shm");
-  auto opened = openChecked(path, access, wait);
+  auto opened = openChecked(path, access, wait, task);
   std::error_code error;
   if (!opened && !had_log_files && std::filesystem::file_size(path + "-wal", error) == 0 &&
       !error) {
@@ -462,7 +568,8 @@ Result<KnowledgeStore> KnowledgeStore::open(const std::string& path,
 
 Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
                                                    StoreAccess access,
-                                                   std::chrono::milliseconds wait) {
+                                                   std::chrono::milliseconds wait,
+                                                   const std::string& task) {
   if (!fileExists(path)) return storeError(path, "no such file");
   if (std::filesystem::is_directory(path))
     return storeError(path, "is a folder, not a knowledge file");
@@ -548,6 +655,28 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
       return refuse(std::string("damaged: no episode log (") + sqlite3_errmsg(impl->db) + ")");
     }
   }
+  if (file_version >= 9) {
+    // The task asked for, or the first; its states are in its row of tasks.
+    Statement select(impl->db,
+                     "SELECT name, initial_state, base_state, base_episode FROM tasks ORDER BY "
+                     "position");
+    if (!select.prepared()) return refuse("damaged: no tasks table");
+    std::vector<std::string> names;
+    bool found = false;
+    while (select.step() == SQLITE_ROW) {
+      names.push_back(select.text(0));
+      if (found || (!task.empty() && names.back() != task)) continue;
+      found = true;
+      impl->task = names.back();
+      initial_text = select.text(1);
+      base_text = select.isNull(2) ? "" : select.text(2);
+      base_episode = std::to_string(select.integer(3));
+    }
+    if (names.empty()) return refuse("damaged: it holds no task");
+    if (!found) return noSuchTask(path, task, names);
+  } else if (!task.empty() && task != kFirstTask) {
+    return noSuchTask(path, task, {kFirstTask});
+  }
   auto initial = parseKnowledge(initial_text, path + " (initial state)");
   if (!initial) return refuse(initial.error().message);
   auto base = base_text.empty() ? initial : parseKnowledge(base_text, path + " (imported state)");
@@ -558,8 +687,9 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
     return refuse("damaged: base episode '" + base_episode + "'");
   }
   Result<LearnerState> current =
-      file_version == 1 ? readVersion1(impl->db, path)
-                        : detail::readKnowledgeTables(impl->db, *initial, path, file_version);
+      file_version == 1
+          ? readVersion1(impl->db, path)
+          : detail::readKnowledgeTables(impl->db, impl->task, *initial, path, file_version);
   if (!current) return refuse(current.error().message);
   if (auto learner = Learner::fromState(*current); !learner) {
     return refuse(learner.error().message);
@@ -584,7 +714,7 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
     if (auto s = impl->migrateFromVersion1(*current); !s) return s.error();
   } else {
     if (file_version < kVersion) {
-      if (auto s = impl->migrateColumns(file_version); !s) return s.error();
+      if (auto s = impl->migrate(file_version); !s) return s.error();
     }
     impl->categories = std::move(current->categories);
     current->categories.clear();
@@ -594,6 +724,7 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
 }
 
 const std::string& KnowledgeStore::path() const { return impl_->path; }
+const std::string& KnowledgeStore::task() const { return impl_->task; }
 const LearnerState& KnowledgeStore::initialState() const { return impl_->initial; }
 const LearnerState& KnowledgeStore::baseState() const { return impl_->base; }
 std::int64_t KnowledgeStore::baseEpisode() const { return impl_->base_episode; }
@@ -616,9 +747,10 @@ Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
   };
   if (auto s = m.writeStep(after, &episode.decision); !s) return rollback(s.error().message);
   if (episode.time.empty()) episode.time = utcNow();
-  Statement insert(m.db,
-                   "INSERT INTO episodes (time, source, features, decision, performed, reward, "
-                   "events, correct_action, request_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  Statement insert(
+      m.db,
+      "INSERT INTO episodes (time, source, features, decision, performed, reward, "
+      "events, correct_action, request_id, task) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   insert.bind(1, episode.time);
   insert.bind(2, episode.source);
   insert.bind(3, json(episode.features).dump());
@@ -636,6 +768,7 @@ Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
   } else {
     insert.bind(9, episode.request_id);
   }
+  insert.bind(10, m.task);
   if (insert.step() != SQLITE_DONE) return rollback(sqlite3_errmsg(m.db));
   episode.id = sqlite3_last_insert_rowid(m.db);
   if (auto s = execute(m.db, "COMMIT;", m.path); !s) return rollback(s.error().message);
@@ -643,26 +776,31 @@ Status KnowledgeStore::recordStep(const Learner& after, Episode& episode) {
 }
 
 Result<std::vector<Episode>> KnowledgeStore::episodes() const {
-  return impl_->selectEpisodes("ORDER BY id", {});
+  return impl_->selectEpisodes("1", {});
 }
 
 Status KnowledgeStore::forEachEpisode(std::int64_t after,
                                       const std::function<Status(const Episode&)>& visit) const {
-  return impl_->visitEpisodes("WHERE id > " + std::to_string(after) + " ORDER BY id", {},
+  return impl_->visitEpisodes("id > " + std::to_string(after), {},
                               [&visit](Episode&& e) { return visit(e); });
 }
 
 Result<std::optional<Episode>> KnowledgeStore::episodeForRequest(
     const std::string& request_id) const {
   if (impl_->version < 2) return std::optional<Episode>();
-  auto found = impl_->selectEpisodes("WHERE request_id = ?", request_id);
+  auto found = impl_->selectEpisodes("request_id = ?", request_id);
   if (!found) return found.error();
   if (found->empty()) return std::optional<Episode>();
   return std::optional<Episode>(std::move(found->front()));
 }
 
 std::int64_t KnowledgeStore::episodeCount() const {
-  Statement count(impl_->db, "SELECT COUNT(*) FROM episodes");
+  if (impl_->version < 9) {
+    Statement count(impl_->db, "SELECT COUNT(*) FROM episodes");
+    return count.step() == SQLITE_ROW ? count.integer(0) : 0;
+  }
+  Statement count(impl_->db, "SELECT COUNT(*) FROM episodes WHERE task = ?");
+  count.bind(1, impl_->task);
   return count.step() == SQLITE_ROW ? count.integer(0) : 0;
 }
 
@@ -710,7 +848,8 @@ Status KnowledgeStore::replaceState(const LearnerState& state) {
                  m.path + ": the imported knowledge has other features or actions than the store"};
   }
   const std::int64_t base_episode = episodeCount() == 0 ? 0 : [&] {
-    Statement last(m.db, "SELECT MAX(id) FROM episodes");
+    Statement last(m.db, "SELECT MAX(id) FROM episodes WHERE task = ?");
+    last.bind(1, m.task);
     return last.step() == SQLITE_ROW ? last.integer(0) : std::int64_t{0};
   }();
   if (auto s = execute(m.db, "BEGIN IMMEDIATE;", m.path); !s) return s;
@@ -718,16 +857,11 @@ Status KnowledgeStore::replaceState(const LearnerState& state) {
     detail::rollback(m.db);
     return s;
   }
-  for (const auto& [key, value] :
-       {std::pair<std::string, std::string>{"base_state", knowledgeToJson(state).dump()},
-        {"base_episode", std::to_string(base_episode)}}) {
-    Statement upsert(m.db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
-    upsert.bind(1, key);
-    upsert.bind(2, value);
-    if (upsert.step() != SQLITE_DONE) {
-      detail::rollback(m.db);
-      return storeError(m.path, sqlite3_errmsg(m.db));
-    }
+  if (auto s = m.updateTaskRow({{"base_state", knowledgeToJson(state).dump()},
+                                {"base_episode", std::to_string(base_episode)}});
+      !s) {
+    detail::rollback(m.db);
+    return s;
   }
   if (auto s = m.writeState(state); !s) {
     detail::rollback(m.db);
@@ -787,21 +921,17 @@ Status KnowledgeStore::widenSchema(const Schema& wider) {
     detail::rollback(m.db);
     return s;
   }
-  std::vector<std::pair<std::string, std::string>> meta{
+  std::vector<std::pair<std::string, std::string>> states{
       {"initial_state", knowledgeToJson(*initial).dump()}};
   if (m.base_episode > 0 || m.base != m.initial)
-    meta.emplace_back("base_state", knowledgeToJson(*base).dump());
-  for (const auto& [key, value] : meta) {
-    Statement upsert(m.db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
-    upsert.bind(1, key);
-    upsert.bind(2, value);
-    if (upsert.step() != SQLITE_DONE) return failed(sqlite3_errmsg(m.db));
-  }
+    states.emplace_back("base_state", knowledgeToJson(*base).dump());
+  if (auto s = m.updateTaskRow(states); !s) return failed(s.error().message);
   {
     // Every logged object, rewritten in place; read first, as SQLite may not step a select
     // over rows that are being updated.
     std::vector<std::pair<std::int64_t, std::string>> rows;
-    Statement select(m.db, "SELECT id, features FROM episodes ORDER BY id");
+    Statement select(m.db, "SELECT id, features FROM episodes WHERE task = ? ORDER BY id");
+    select.bind(1, m.task);
     int rc = 0;
     while ((rc = select.step()) == SQLITE_ROW) {
       std::vector<double> values;
@@ -833,6 +963,66 @@ Status KnowledgeStore::widenSchema(const Schema& wider) {
   }
   m.initial = std::move(*initial);
   m.base = std::move(*base);
+  return Ok{};
+}
+
+Result<std::vector<TaskSummary>> KnowledgeStore::tasks() const {
+  const Impl& m = *impl_;
+  if (m.version < 9) {
+    return std::vector<TaskSummary>{
+        {m.task, m.initial.actions.names(), episodeCount(), m.categories.size(), m.header.step}};
+  }
+  Statement select(m.db,
+                   "SELECT t.name, t.initial_state, "
+                   "(SELECT COUNT(*) FROM episodes e WHERE e.task = t.name), "
+                   "(SELECT COUNT(*) FROM categories c WHERE c.task = t.name), "
+                   "(SELECT step FROM learner l WHERE l.task = t.name) "
+                   "FROM tasks t ORDER BY t.position");
+  std::vector<TaskSummary> out;
+  int rc = 0;
+  while ((rc = select.step()) == SQLITE_ROW) {
+    TaskSummary summary;
+    summary.name = select.text(0);
+    auto initial = parseKnowledge(select.text(1), m.path + " (task " + summary.name + ")");
+    if (!initial) return initial.error();
+    summary.actions = initial->actions.names();
+    summary.episodes = select.integer(2);
+    summary.categories = static_cast<std::size_t>(select.integer(3));
+    summary.step = static_cast<std::uint64_t>(select.integer(4));
+    out.push_back(std::move(summary));
+  }
+  if (rc != SQLITE_DONE) return storeError(m.path, sqlite3_errmsg(m.db));
+  return out;
+}
+
+Status KnowledgeStore::addTask(const std::string& name, const LearnerState& initial) {
+  Impl& m = *impl_;
+  if (auto s = m.writable(); !s) return s;
+  if (auto s = checkTaskName(m.path, name); !s) return s;
+  if (auto learner = Learner::fromState(initial); !learner) return learner.error();
+  auto existing = tasks();
+  if (!existing) return existing.error();
+  for (const TaskSummary& t : *existing) {
+    if (t.name == name) {
+      return Error{ErrorCode::InvalidArgument,
+                   m.path + ": already holds a task '" + name + "'; name the new one otherwise"};
+    }
+  }
+  // The new task is written by a store of its own over the same connection, so that the
+  // writing code is the one every step uses; this store's task and memory stay as they are.
+  Impl adding;
+  adding.db = m.db;
+  adding.path = m.path;
+  adding.task = name;
+  adding.initial = initial;
+  Status status = execute(m.db, "BEGIN IMMEDIATE;", m.path);
+  if (status) status = adding.insertTask(initial, utcNow());
+  if (status) status = execute(m.db, "COMMIT;", m.path);
+  adding.db = nullptr;  // the connection is this store's
+  if (!status) {
+    detail::rollback(m.db);
+    return status;
+  }
   return Ok{};
 }
 

@@ -25,23 +25,25 @@ Error damaged(const std::string& what, const std::string& why) {
 // The statements that write one category, prepared once per synchronisation.
 struct CategoryWriter {
   sqlite3* db;
+  const std::string& task;
   const LearnerState& header;
-  Statement remove_category{db, "DELETE FROM categories WHERE id = ?"};
-  Statement remove_vectors{db, "DELETE FROM interval_vectors WHERE category = ?"};
-  Statement remove_intervals{db, "DELETE FROM intervals WHERE category = ?"};
-  Statement remove_experiences{db, "DELETE FROM experiences WHERE category = ?"};
+  Statement remove_category{db, "DELETE FROM categories WHERE id = ? AND task = ?"};
+  Statement remove_vectors{db, "DELETE FROM interval_vectors WHERE category = ? AND task = ?"};
+  Statement remove_intervals{db, "DELETE FROM intervals WHERE category = ? AND task = ?"};
+  Statement remove_experiences{db, "DELETE FROM experiences WHERE category = ? AND task = ?"};
   Statement insert_category{db,
-                            "INSERT INTO categories (id, objects, joints, first_seen, last_seen) "
-                            "VALUES (?, ?, ?, ?, ?)"};
-  Statement insert_vector{
-      db, "INSERT INTO interval_vectors (category, feature, vector, count) VALUES (?, ?, ?, ?)"};
+                            "INSERT INTO categories (id, objects, joints, first_seen, last_seen, "
+                            "task) VALUES (?, ?, ?, ?, ?, ?)"};
+  Statement insert_vector{db,
+                          "INSERT INTO interval_vectors (category, feature, vector, count, task) "
+                          "VALUES (?, ?, ?, ?, ?)"};
   Statement insert_interval{db,
                             "INSERT INTO intervals (category, feature, vector, characteristic, "
-                            "lower, upper) VALUES (?, ?, ?, ?, ?, ?)"};
+                            "lower, upper, task) VALUES (?, ?, ?, ?, ?, ?, ?)"};
   Statement insert_experience{
       db,
       "INSERT INTO experiences (category, action, experience, contradictions, confirmations, "
-      "doubted, estimate, rewarded) VALUES (?, ?, ?, ?, ?, ?, ?, ?)"};
+      "doubted, estimate, rewarded, task) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"};
 
   static bool run(Statement& statement) {
     const bool done = statement.step() == SQLITE_DONE;
@@ -53,6 +55,7 @@ struct CategoryWriter {
     for (Statement* s :
          {&remove_category, &remove_vectors, &remove_intervals, &remove_experiences}) {
       s->bind(1, static_cast<std::int64_t>(id));
+      s->bind(2, task);
       if (!run(*s)) return false;
     }
     return true;
@@ -65,6 +68,7 @@ struct CategoryWriter {
     insert_category.bind(3, jointsToJson(c.joints).dump());
     insert_category.bind(4, static_cast<std::int64_t>(c.first_seen));
     insert_category.bind(5, static_cast<std::int64_t>(c.last_seen));
+    insert_category.bind(6, task);
     if (!run(insert_category)) return false;
     for (std::size_t f = 0; f < c.features.size(); ++f) {
       const Feature& feature = header.schema.feature(f);
@@ -74,6 +78,7 @@ struct CategoryWriter {
         insert_vector.bind(2, feature.name);
         insert_vector.bind(3, static_cast<std::int64_t>(v));
         insert_vector.bind(4, vector.count);
+        insert_vector.bind(5, task);
         if (!run(insert_vector)) return false;
         for (std::size_t k = 0; k < vector.bounds.size(); ++k) {
           insert_interval.bind(1, id);
@@ -82,6 +87,7 @@ struct CategoryWriter {
           insert_interval.bind(4, feature.characteristics.at(k));
           insert_interval.bindReal(5, vector.bounds[k].lower);
           insert_interval.bindReal(6, vector.bounds[k].upper);
+          insert_interval.bind(7, task);
           if (!run(insert_interval)) return false;
         }
       }
@@ -106,6 +112,7 @@ struct CategoryWriter {
       insert_experience.bind(6, doubted);
       insert_experience.bindReal(7, rewarded > 0 ? c.estimates[a] : 0.0);
       insert_experience.bind(8, rewarded);
+      insert_experience.bind(9, task);
       if (!run(insert_experience)) return false;
     }
     return true;
@@ -115,43 +122,69 @@ struct CategoryWriter {
 }  // namespace
 
 const char* const kKnowledgeTablesSql = R"sql(
-CREATE TABLE learner (id INTEGER PRIMARY KEY CHECK (id = 1), step INTEGER NOT NULL,
+CREATE TABLE tasks (name TEXT PRIMARY KEY, position INTEGER NOT NULL UNIQUE, created TEXT NOT NULL,
+                    initial_state TEXT NOT NULL, base_state TEXT,
+                    base_episode INTEGER NOT NULL DEFAULT 0);
+CREATE TABLE learner (task TEXT PRIMARY KEY, step INTEGER NOT NULL,
                       next_id INTEGER NOT NULL, rng TEXT NOT NULL,
                       hypothesis_scores TEXT NOT NULL, change_evidence REAL NOT NULL,
                       world_changes INTEGER NOT NULL DEFAULT 0,
                       volatility_evidence REAL NOT NULL DEFAULT 0,
                       rewards_heard INTEGER NOT NULL DEFAULT 0,
                       lapses_seen INTEGER NOT NULL DEFAULT 0);
-CREATE TABLE options (name TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE weights (position INTEGER PRIMARY KEY, attribute TEXT NOT NULL UNIQUE,
-                      value REAL NOT NULL);
-CREATE TABLE categories (id INTEGER PRIMARY KEY, objects INTEGER NOT NULL,
+CREATE TABLE options (task TEXT NOT NULL, name TEXT NOT NULL, value TEXT NOT NULL,
+                      PRIMARY KEY (task, name)) WITHOUT ROWID;
+CREATE TABLE weights (task TEXT NOT NULL, position INTEGER NOT NULL, attribute TEXT NOT NULL,
+                      value REAL NOT NULL, PRIMARY KEY (task, position),
+                      UNIQUE (task, attribute)) WITHOUT ROWID;
+CREATE TABLE categories (task TEXT NOT NULL, id INTEGER NOT NULL, objects INTEGER NOT NULL,
                          joints TEXT NOT NULL DEFAULT '[]',
                          first_seen INTEGER NOT NULL DEFAULT 0,
-                         last_seen INTEGER NOT NULL DEFAULT 0);
-CREATE TABLE interval_vectors (category INTEGER NOT NULL, feature TEXT NOT NULL,
-                               vector INTEGER NOT NULL, count INTEGER NOT NULL,
-                               PRIMARY KEY (category, feature, vector)) WITHOUT ROWID;
-CREATE TABLE intervals (category INTEGER NOT NULL, feature TEXT NOT NULL, vector INTEGER NOT NULL,
-                        characteristic TEXT NOT NULL, lower REAL NOT NULL, upper REAL NOT NULL,
-                        PRIMARY KEY (category, feature, vector, characteristic)) WITHOUT ROWID;
-CREATE TABLE experiences (category INTEGER NOT NULL, action TEXT NOT NULL,
+                         last_seen INTEGER NOT NULL DEFAULT 0,
+                         PRIMARY KEY (task, id)) WITHOUT ROWID;
+CREATE TABLE interval_vectors (task TEXT NOT NULL, category INTEGER NOT NULL,
+                               feature TEXT NOT NULL, vector INTEGER NOT NULL,
+                               count INTEGER NOT NULL,
+                               PRIMARY KEY (task, category, feature, vector)) WITHOUT ROWID;
+CREATE TABLE intervals (task TEXT NOT NULL, category INTEGER NOT NULL, feature TEXT NOT NULL,
+                        vector INTEGER NOT NULL, characteristic TEXT NOT NULL,
+                        lower REAL NOT NULL, upper REAL NOT NULL,
+                        PRIMARY KEY (task, category, feature, vector, characteristic))
+                        WITHOUT ROWID;
+CREATE TABLE experiences (task TEXT NOT NULL, category INTEGER NOT NULL, action TEXT NOT NULL,
                           experience TEXT NOT NULL, contradictions INTEGER NOT NULL,
                           confirmations INTEGER NOT NULL DEFAULT 0,
                           doubted INTEGER NOT NULL DEFAULT 0,
                           estimate REAL NOT NULL DEFAULT 0,
                           rewarded INTEGER NOT NULL DEFAULT 0,
-                          PRIMARY KEY (category, action)) WITHOUT ROWID;
+                          PRIMARY KEY (task, category, action)) WITHOUT ROWID;
 )sql";
 
+const std::vector<TableColumns>& knowledgeTablesBeforeTasks() {
+  static const std::vector<TableColumns> tables{
+      {"learner",
+       "step, next_id, rng, hypothesis_scores, change_evidence, world_changes, "
+       "volatility_evidence, rewards_heard, lapses_seen"},
+      {"options", "name, value"},
+      {"weights", "position, attribute, value"},
+      {"categories", "id, objects, joints, first_seen, last_seen"},
+      {"interval_vectors", "category, feature, vector, count"},
+      {"intervals", "category, feature, vector, characteristic, lower, upper"},
+      {"experiences",
+       "category, action, experience, contradictions, confirmations, doubted, estimate, "
+       "rewarded"}};
+  return tables;
+}
+
 Status writeLearnerRow(sqlite3* db,
+                       const std::string& task,
                        const LearnerState& state,
                        bool with_options,
                        const std::string& what) {
   Statement learner(db,
-                    "INSERT OR REPLACE INTO learner (id, step, next_id, rng, hypothesis_scores, "
+                    "INSERT OR REPLACE INTO learner (step, next_id, rng, hypothesis_scores, "
                     "change_evidence, world_changes, volatility_evidence, rewards_heard, "
-                    "lapses_seen) VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                    "lapses_seen, task) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   learner.bind(1, static_cast<std::int64_t>(state.step));
   learner.bind(2, static_cast<std::int64_t>(state.next_id));
   learner.bind(3, state.rng);
@@ -161,24 +194,30 @@ Status writeLearnerRow(sqlite3* db,
   learner.bindReal(7, state.volatility_evidence);
   learner.bind(8, static_cast<std::int64_t>(state.rewards_heard));
   learner.bind(9, static_cast<std::int64_t>(state.lapses_seen));
+  learner.bind(10, task);
   if (learner.step() != SQLITE_DONE) return failed(db, what);
   const auto names = weightNames(state.schema);
   Statement weight(db,
-                   "INSERT OR REPLACE INTO weights (position, attribute, value) VALUES (?, ?, ?)");
+                   "INSERT OR REPLACE INTO weights (position, attribute, value, task) VALUES (?, "
+                   "?, ?, ?)");
   for (std::size_t i = 0; i < state.weights.size() && i < names.size(); ++i) {
     weight.bind(1, static_cast<std::int64_t>(i));
     weight.bind(2, names[i]);
     weight.bindReal(3, state.weights[i]);
+    weight.bind(4, task);
     if (weight.step() != SQLITE_DONE) return failed(db, what);
     weight.reset();
   }
   if (!with_options) return Ok{};
-  if (auto s = execute(db, "DELETE FROM options;", what); !s) return s;
-  Statement option(db, "INSERT INTO options (name, value) VALUES (?, ?)");
+  Statement clear(db, "DELETE FROM options WHERE task = ?");
+  clear.bind(1, task);
+  if (clear.step() != SQLITE_DONE) return failed(db, what);
+  Statement option(db, "INSERT INTO options (name, value, task) VALUES (?, ?, ?)");
   const json options = optionsToJson(state.options);
   for (auto it = options.begin(); it != options.end(); ++it) {
     option.bind(1, it.key());
     option.bind(2, it->is_string() ? it->get<std::string>() : it->dump());
+    option.bind(3, task);
     if (option.step() != SQLITE_DONE) return failed(db, what);
     option.reset();
   }
@@ -186,11 +225,12 @@ Status writeLearnerRow(sqlite3* db,
 }
 
 Status syncCategories(sqlite3* db,
+                      const std::string& task,
                       const LearnerState& header,
                       std::vector<Category>& stored,
                       std::span<const Category* const> now,
                       const std::string& what) {
-  CategoryWriter writer{db, header};
+  CategoryWriter writer{db, task, header};
   std::vector<Category> next;
   next.reserve(now.size());
   std::size_t old = 0;
@@ -222,12 +262,13 @@ Status syncCategories(sqlite3* db,
 }
 
 Status syncTouchedCategories(sqlite3* db,
+                             const std::string& task,
                              const LearnerState& header,
                              std::vector<Category>& stored,
                              std::span<const CategoryId> touched,
                              const Learner& learner,
                              const std::string& what) {
-  CategoryWriter writer{db, header};
+  CategoryWriter writer{db, task, header};
   for (CategoryId id : touched) {
     const auto at = std::lower_bound(stored.begin(), stored.end(), id,
                                      [](const Category& c, CategoryId i) { return c.id < i; });
@@ -248,18 +289,27 @@ Status syncTouchedCategories(sqlite3* db,
 }
 
 Result<LearnerState> readKnowledgeTables(sqlite3* db,
+                                         const std::string& task,
                                          const LearnerState& header,
                                          const std::string& what,
                                          int store_version) {
   LearnerState state = header;
   state.categories.clear();
+  // Before version 9 a file held one task and its tables had no task column.
+  const bool tasked = store_version >= 9;
+  const std::string only = tasked ? " WHERE task = ?" : "";
+  auto bindTask = [&](Statement& statement) {
+    if (tasked) statement.bind(1, task);
+  };
   {
     const std::string sql =
         std::string("SELECT step, next_id, rng, hypothesis_scores, change_evidence, ") +
         (store_version < 3 ? "0" : "world_changes") + ", " +
         (store_version < 5 ? "0.0" : "volatility_evidence") + ", " +
-        (store_version < 6 ? "0, 0" : "rewards_heard, lapses_seen") + " FROM learner WHERE id = 1";
+        (store_version < 6 ? "0, 0" : "rewards_heard, lapses_seen") + " FROM learner" +
+        (tasked ? only : " WHERE id = 1");
     Statement learner(db, sql.c_str());
+    bindTask(learner);
     if (!learner.prepared() || learner.step() != SQLITE_ROW) {
       return damaged(what, "no learner row");
     }
@@ -283,7 +333,8 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
   }
   {
     json options = json::object();
-    Statement select(db, "SELECT name, value FROM options");
+    Statement select(db, ("SELECT name, value FROM options" + only).c_str());
+    bindTask(select);
     while (select.step() == SQLITE_ROW) options[select.text(0)] = select.text(1);
     auto parsed = optionsFromJson(options, LearnerOptions::reference());
     if (!parsed) return damaged(what, parsed.error().message);
@@ -291,16 +342,19 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
   }
   {
     state.weights.clear();
-    Statement select(db, "SELECT value FROM weights ORDER BY position");
+    Statement select(db, ("SELECT value FROM weights" + only + " ORDER BY position").c_str());
+    bindTask(select);
     while (select.step() == SQLITE_ROW) state.weights.push_back(select.real(0));
   }
   const Schema& schema = state.schema;
   std::map<CategoryId, Category> categories;
   {
-    const std::string sql =
-        std::string("SELECT id, objects, ") + (store_version < 4 ? "'[]'" : "joints") + ", " +
-        (store_version < 7 ? "0, 0" : "first_seen, last_seen") + " FROM categories ORDER BY id";
+    const std::string sql = std::string("SELECT id, objects, ") +
+                            (store_version < 4 ? "'[]'" : "joints") + ", " +
+                            (store_version < 7 ? "0, 0" : "first_seen, last_seen") +
+                            " FROM categories" + only + " ORDER BY id";
     Statement select(db, sql.c_str());
+    bindTask(select);
     while (select.step() == SQLITE_ROW) {
       Category c;
       c.id = static_cast<CategoryId>(select.integer(0));
@@ -332,9 +386,10 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
     return schema.findFeature(name);
   };
   {
-    Statement select(db,
-                     "SELECT category, feature, vector, count FROM interval_vectors ORDER BY "
-                     "category, feature, vector");
+    Statement select(db, ("SELECT category, feature, vector, count FROM interval_vectors" + only +
+                          " ORDER BY category, feature, vector")
+                             .c_str());
+    bindTask(select);
     while (select.step() == SQLITE_ROW) {
       Category* c = category(select.integer(0));
       const auto f = feature(select.text(1));
@@ -352,9 +407,10 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
     }
   }
   {
-    Statement select(db,
-                     "SELECT category, feature, vector, characteristic, lower, upper FROM "
-                     "intervals");
+    Statement select(
+        db, ("SELECT category, feature, vector, characteristic, lower, upper FROM intervals" + only)
+                .c_str());
+    bindTask(select);
     while (select.step() == SQLITE_ROW) {
       Category* c = category(select.integer(0));
       const auto f = feature(select.text(1));
@@ -375,8 +431,9 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
     const std::string sql = std::string("SELECT category, action, experience, contradictions, ") +
                             (store_version < 6 ? "0, 0" : "confirmations, doubted") + ", " +
                             (store_version < 8 ? "0.0, 0" : "estimate, rewarded") +
-                            " FROM experiences";
+                            " FROM experiences" + only;
     Statement select(db, sql.c_str());
+    bindTask(select);
     while (select.step() == SQLITE_ROW) {
       Category* c = category(select.integer(0));
       auto action = state.actions.lookup(select.text(1));

@@ -580,6 +580,7 @@ Reply SupervisorApi::state() const {
     features.push_back({{"name", f.name}, {"characteristics", f.characteristics}});
   }
   json out = {{"pending", pendingJson()},
+              {"task", session_.store().task()},
               {"episodes", session_.store().episodeCount()},
               {"categories", learner.categoryCount()},
               {"weights", io::weightsToJson(learner.weights(), session_.schema())},

@@ -16,8 +16,10 @@ Session::Session(Session&&) noexcept = default;
 Session& Session::operator=(Session&&) noexcept = default;
 Session::~Session() = default;
 
-Result<Session> Session::open(const std::string& path, std::chrono::milliseconds wait) {
-  auto store = io::KnowledgeStore::open(path, io::StoreAccess::ReadWrite, wait);
+Result<Session> Session::open(const std::string& path,
+                              std::chrono::milliseconds wait,
+                              const std::string& task) {
+  auto store = io::KnowledgeStore::open(path, io::StoreAccess::ReadWrite, wait, task);
   if (!store) return store.error();
   auto learner = store->learner();
   if (!learner) return learner.error();
@@ -27,7 +29,7 @@ Result<Session> Session::open(const std::string& path, std::chrono::milliseconds
 Result<Session> Session::create(const std::string& path, const NewStore& start) {
   auto learner = knowledge::Learner::create(start.schema, start.actions, start.options, start.seed);
   if (!learner) return learner.error();
-  auto store = io::KnowledgeStore::create(path, learner->state());
+  auto store = io::KnowledgeStore::create(path, learner->state(), start.task);
   if (!store) return store.error();
   return Session(std::make_unique<State>(State{std::move(*store), std::move(*learner), {}}));
 }
@@ -45,13 +47,14 @@ Result<Session> Session::openOrCreate(const std::string& path,
                                       const std::function<Result<NewStore>()>& start,
                                       bool options_given,
                                       bool* created,
-                                      std::chrono::milliseconds wait) {
+                                      std::chrono::milliseconds wait,
+                                      const std::string& task) {
   std::error_code ec;
   const bool exists = std::filesystem::exists(path, ec);
   if (created) *created = !exists;
   if (exists) {
     if (options_given) return fixedOptions(path);
-    return open(path, wait);
+    return open(path, wait, task);
   }
   auto fresh = start();
   if (!fresh) return fresh.error();
@@ -61,7 +64,7 @@ Result<Session> Session::openOrCreate(const std::string& path,
   // (and so refused, naming that process, while it writes).
   if (created) *created = false;
   if (options_given) return fixedOptions(path);
-  return open(path, wait);
+  return open(path, wait, task);
 }
 
 Result<PendingDecision> Session::present(std::span<const double> values,

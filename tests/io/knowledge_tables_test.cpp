@@ -181,6 +181,30 @@ TEST(KnowledgeTables, AVersion1StoreIsMigratedOnOpen) {
 // store of that version held the knowledge.
 void makeVersion(const std::string& path, int version) {
   std::string sql;
+  if (version < 9) {
+    // One task, without a task column; its states in meta.
+    const std::pair<const char*, const char*> tables[] = {
+        {"learner",
+         "1 AS id, step, next_id, rng, hypothesis_scores, change_evidence, world_changes, "
+         "volatility_evidence, rewards_heard, lapses_seen"},
+        {"options", "name, value"},
+        {"weights", "position, attribute, value"},
+        {"categories", "id, objects, joints, first_seen, last_seen"},
+        {"interval_vectors", "category, feature, vector, count"},
+        {"intervals", "category, feature, vector, characteristic, lower, upper"},
+        {"experiences",
+         "category, action, experience, contradictions, confirmations, doubted, estimate, "
+         "rewarded"}};
+    for (const auto& [table, columns] : tables) {
+      sql += std::string("CREATE TABLE old_") + table + " AS SELECT " + columns + " FROM " + table +
+             "; DROP TABLE " + table + "; ALTER TABLE old_" + table + " RENAME TO " + table + ";";
+    }
+    sql +=
+        "INSERT INTO meta (key, value) SELECT 'initial_state', initial_state FROM tasks;"
+        "DROP TABLE tasks; DROP INDEX episodes_by_request;"
+        "ALTER TABLE episodes DROP COLUMN task;"
+        "CREATE UNIQUE INDEX episodes_by_request ON episodes (request_id);";
+  }
   if (version < 8) {
     sql +=
         "ALTER TABLE experiences DROP COLUMN estimate;"
@@ -399,6 +423,45 @@ TEST(KnowledgeTables, AVersion7StoreGetsTheRewardEstimatesOnOpen) {
   learn(resumed, 10, 43, &*store);
   EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly)->currentState(), resumed.state());
   EXPECT_GT(scalar(path, "SELECT SUM(rewarded) FROM experiences"), 0.0);
+  fs::remove_all(dir);
+}
+
+// A version 8 file held one task: it becomes the file's task "main", its episodes that task's.
+TEST(KnowledgeTables, AVersion8StoreBecomesItsOneTaskOnOpen) {
+  const fs::path dir = scratch("migrate8");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  const LearnerState initial = learner.state();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 30, 45, &store);
+  }
+  makeVersion(path, 8);
+  {
+    auto reader = KnowledgeStore::open(path, StoreAccess::ReadOnly);
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->currentState(), learner.state());
+    EXPECT_EQ(reader->task(), kFirstTask);
+    EXPECT_EQ(reader->tasks().value().size(), 1u);
+    EXPECT_FALSE(KnowledgeStore::open(path, StoreAccess::ReadOnly, {}, "other").ok());
+    EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), 8);
+  }
+  auto store = KnowledgeStore::open(path);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  EXPECT_EQ(store->currentState(), learner.state());
+  EXPECT_EQ(store->initialState(), initial);
+  EXPECT_EQ(store->episodeCount(), 30);
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM tasks WHERE name = 'main'"), 1);
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM episodes WHERE task = 'main'"), 30);
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM meta WHERE key = 'initial_state'"), 0);
+  EXPECT_EQ(scalar(path, "SELECT COUNT(*) FROM categories WHERE task = 'main'"),
+            static_cast<double>(learner.categoryCount()));
+  learn(learner, 5, 46, &*store);
+  ASSERT_TRUE(store->addTask("second", initial).ok());
+  EXPECT_EQ(store->tasks().value().size(), 2u);
+  EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly).value().currentState(),
+            learner.state());
   fs::remove_all(dir);
 }
 

@@ -68,6 +68,7 @@ TEST_F(SupervisorApiTest, ADecisionIsPendingUntilItsRewardIsStored) {
   EXPECT_EQ(answered.body["episode"]["id"], 1);
   EXPECT_TRUE(api->state().body["pending"].is_null());
   EXPECT_EQ(api->state().body["episodes"], 1);
+  EXPECT_EQ(api->state().body["task"], io::kFirstTask);
 
   // Stored before the answer returned: a new session on the file sees it.
   api.reset();

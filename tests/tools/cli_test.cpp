@@ -360,7 +360,7 @@ TEST(Cli, ASecondTaskStartsInANewStoreFromTheFirstOnesCategories) {
   const std::string task = (dir / "hand-over.db").string();
   const Output created = run("kb --kb " + kb + " new-task --actions hand-over,leave -o " + task);
   ASSERT_EQ(created.exit_code, 0);
-  EXPECT_NE(created.out.find("from the 3 categories of " + kb + " after 100 episodes"),
+  EXPECT_NE(created.out.find("from the 3 categories of " + kb + " (task main) after 100 episodes"),
             std::string::npos)
       << created.out;
   const auto second = knowledge(task);
@@ -395,6 +395,69 @@ TEST(Cli, ASecondTaskStartsInANewStoreFromTheFirstOnesCategories) {
             2);
   EXPECT_FALSE(std::filesystem::exists(dir / "twice.db"));
   EXPECT_FALSE(std::filesystem::exists(dir / "none.db"));
+}
+
+// Several tasks in one file (docs/algorithm.md, D59): each learns, is shown, listed and
+// replayed on its own, and what one learns never changes another's knowledge.
+TEST(Cli, ASecondTaskInTheSameFileLearnsOnItsOwn) {
+  const auto dir = scratch("tasks");
+  const std::string kb = (dir / "kb.db").string();
+  const std::string csv = (dir / "objects.csv").string();
+  ASSERT_EQ(run("stream --seed 4 -o " + csv).exit_code, 0);
+  ASSERT_EQ(run("session --quiet --kb " + kb + " --task sorting --stream " + csv).exit_code, 0);
+  auto knowledge = [&kb](const std::string& task) {
+    auto parsed =
+        nlohmann::json::parse(run("kb --kb " + kb + " --task " + task + " show --json").out);
+    parsed.erase("provenance");
+    return parsed;
+  };
+  const auto sorting = knowledge("sorting");
+  EXPECT_EQ(sorting["task"], "sorting");
+  const Output added =
+      run("kb --kb " + kb + " new-task --name hand-over --actions hand-over,leave");
+  ASSERT_EQ(added.exit_code, 0) << added.out;
+  EXPECT_NE(added.out.find("added task hand-over to " + kb), std::string::npos) << added.out;
+
+  const std::string session =
+      std::string(HYBRIDCAT_CLI) + " session --kb " + kb + " --task hand-over";
+  const auto learnt = hybridcat::test_support::captureCommand(
+      "printf '1,0,0,0,1,0\\n+\\n0,1,0,0,1,0\\nleave\\n' | " + session + " 2>&1");
+  ASSERT_EQ(learnt.exit_code, 0) << learnt.out;
+  EXPECT_NE(learnt.out.find("task hand-over (of 2; --task chooses)"), std::string::npos)
+      << learnt.out;
+  EXPECT_EQ(knowledge("sorting"), sorting);
+  const auto hand_over = knowledge("hand-over");
+  EXPECT_EQ(hand_over["episodes"], 2);
+  EXPECT_EQ(hand_over["actions"], (nlohmann::json{"hand-over", "leave"}));
+
+  const Output listed = run("kb --kb " + kb + " tasks");
+  EXPECT_NE(listed.out.find("sorting    toy-box,fruit-basket,rubbish-bin       100"),
+            std::string::npos)
+      << listed.out;
+  EXPECT_NE(listed.out.find("hand-over  hand-over,leave"), std::string::npos) << listed.out;
+  const Output shown = run("kb --kb " + kb + " --task hand-over show");
+  EXPECT_NE(shown.out.find(kb + ", task hand-over (of 2): 2 episodes"), std::string::npos)
+      << shown.out;
+  const Output replayed = run("replay " + kb + " --task hand-over");
+  EXPECT_NE(replayed.out.find("replayed 2 episodes of " + kb + " (task hand-over)"),
+            std::string::npos)
+      << replayed.out;
+  EXPECT_NE(replayed.out.find("0 decisions differ"), std::string::npos) << replayed.out;
+  const Output history = run("kb --kb " + kb + " --task hand-over history --json");
+  EXPECT_EQ(nlohmann::json::parse(history.out)["episodes"].size(), 2u);
+
+  // A task the file does not hold is named with those it does, and nothing is created.
+  const Output unknown = runForErrors("session --quiet --kb " + kb + " --task handover");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.out.find("holds no task 'handover' (its tasks: sorting, hand-over)"),
+            std::string::npos)
+      << unknown.out;
+  EXPECT_EQ(runForErrors("kb --kb " + kb + " --task handover show").exit_code, 2);
+  EXPECT_EQ(runForErrors("kb --kb " + kb + " new-task --name hand-over --actions a,b").exit_code,
+            2);
+  EXPECT_EQ(runForErrors("kb --kb " + kb + " new-task --actions a,b").exit_code, 2);
+  EXPECT_EQ(nlohmann::json::parse(run("kb --kb " + kb + " tasks --json").out)["tasks"].size(), 2u);
+  EXPECT_EQ(knowledge("hand-over"), hand_over);
 }
 
 TEST(Cli, HelpOnEverySubcommand) {

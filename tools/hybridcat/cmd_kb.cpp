@@ -29,11 +29,13 @@ using namespace knowledge;
 
 struct KbOptions {
   std::string kb;
+  std::string task;  // of the file; empty: its first
   bool json = false;
   std::string output;
   std::string input;
   double min_similarity = 0.0;
   // new-task
+  std::string name;
   std::vector<std::string> actions;
   std::string categories{toString(TransferOptions{}.categories)};
   std::string weights{toString(TransferOptions{}.weights)};
@@ -93,7 +95,7 @@ std::string jointsText(const Category& c) {
 }
 
 int show(const KbOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly, {}, o.task);
   if (!store) return reportError(store.error());
   auto learner = store->learner();
   if (!learner) return reportError(learner.error());
@@ -101,13 +103,18 @@ int show(const KbOptions& o) {
   const auto names = weightNames(learner->schema());
   if (o.json) {
     nlohmann::json document = io::knowledgeDocument(*learner, store->episodeCount());
+    document["task"] = store->task();
     document["provenance"] =
         io::provenanceToJson(makeProvenance(io::kKnowledgeFormat, io::kKnowledgeVersion));
     std::cout << document.dump(2) << '\n';
     return kExitOk;
   }
-  std::cout << o.kb << ": " << store->episodeCount() << " episodes, " << ids.size()
-            << " categories, " << learner->schema().describe() << "\nweights:";
+  auto tasks = store->tasks();
+  if (!tasks) return reportError(tasks.error());
+  std::cout << o.kb;
+  if (tasks->size() > 1) std::cout << ", task " << store->task() << " (of " << tasks->size() << ")";
+  std::cout << ": " << store->episodeCount() << " episodes, " << ids.size() << " categories, "
+            << learner->schema().describe() << "\nweights:";
   for (std::size_t i = 0; i < names.size(); ++i) {
     std::cout << ' ' << names[i] << ' ' << formatNumber(learner->weights()[i], 3);
   }
@@ -151,7 +158,7 @@ int show(const KbOptions& o) {
 }
 
 int exportKnowledge(const KbOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly, {}, o.task);
   if (!store) return reportError(store.error());
   nlohmann::json knowledge = io::knowledgeToJson(store->currentState());
   knowledge["provenance"] =
@@ -184,12 +191,12 @@ int importKnowledge(const KbOptions& o) {
     return reportError({learner.error().code, o.input + ": " + learner.error().message});
   }
   if (access(o.kb.c_str(), F_OK) == 0) {
-    auto store = io::KnowledgeStore::open(o.kb);
+    auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadWrite, {}, o.task);
     if (!store) return reportError(store.error());
     if (auto status = store->replaceState(*state); !status) return reportError(status.error());
     std::cout << "replaced the knowledge of " << o.kb << " by " << o.input << '\n';
   } else {
-    auto store = io::KnowledgeStore::create(o.kb, *state);
+    auto store = io::KnowledgeStore::create(o.kb, *state, o.task.empty() ? io::kFirstTask : o.task);
     if (!store) return reportError(store.error());
     std::cout << "created " << o.kb << " from " << o.input << '\n';
   }
@@ -197,7 +204,7 @@ int importKnowledge(const KbOptions& o) {
 }
 
 int history(const KbOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly, {}, o.task);
   if (!store) return reportError(store.error());
   auto episodes = store->episodes();
   if (!episodes) return reportError(episodes.error());
@@ -222,7 +229,7 @@ int history(const KbOptions& o) {
 }
 
 int graph(const KbOptions& o) {
-  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly, {}, o.task);
   if (!store) return reportError(store.error());
   auto learner = store->learner();
   if (!learner) return reportError(learner.error());
@@ -252,10 +259,15 @@ int graph(const KbOptions& o) {
   return kExitOk;
 }
 
-// A second task on the same objects (docs/algorithm.md, D57): a new store whose learner starts
-// from the categories of this one, with other actions and no experiences. The two stores are
-// separate files, so the new task's rewards never reach this one's knowledge.
+// A second task on the same objects (docs/algorithm.md, D57, D59): a learner that starts from
+// the categories of this task, with other actions and no experiences, as a new task of this
+// file (--name) or in a new file (-o). Each task keeps its own learner, so the new task's
+// rewards never reach this one's knowledge.
 int newTask(const KbOptions& o) {
+  if (o.name.empty() && o.output.empty()) {
+    return reportError({ErrorCode::InvalidArgument,
+                        "new-task: --name NAME (a task of this file) or -o NEW (a new file)"});
+  }
   auto categories = fromString<TransferCategories>(o.categories);
   if (!categories)
     return reportError({ErrorCode::InvalidArgument, "--categories: " + categories.error().message});
@@ -266,22 +278,58 @@ int newTask(const KbOptions& o) {
   if (!actions) {
     return reportError({ErrorCode::InvalidArgument, "--actions: " + actions.error().message});
   }
-  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+  const bool into_this_file = o.output.empty();
+  auto store = io::KnowledgeStore::open(
+      o.kb, into_this_file ? io::StoreAccess::ReadWrite : io::StoreAccess::ReadOnly, {}, o.task);
   if (!store) return reportError(store.error());
   const LearnerState source = store->currentState();
   auto state = transferredState(source, *actions, {*categories, *weights}, o.seed);
   if (!state) return reportError(state.error());
-  auto created = io::KnowledgeStore::create(o.output, *state);
-  if (!created) return reportError(created.error());
-  std::cout << "created " << o.output << ": a new task (" << actions->names().size()
-            << " actions: ";
+  const std::string name = o.name.empty() ? io::kFirstTask : o.name;
+  if (into_this_file) {
+    if (auto added = store->addTask(name, *state); !added) return reportError(added.error());
+    std::cout << "added task " << name << " to " << o.kb;
+  } else {
+    auto created = io::KnowledgeStore::create(o.output, *state, name);
+    if (!created) return reportError(created.error());
+    std::cout << "created " << o.output << ": task " << name;
+  }
+  std::cout << " (" << actions->names().size() << " actions: ";
   for (std::size_t a = 0; a < actions->size(); ++a) {
     std::cout << (a > 0 ? ", " : "") << actions->name(a);
   }
   std::cout << ") starting from the " << source.categories.size() << " categories of " << o.kb
-            << " after " << store->episodeCount() << " episodes, as " << state->categories.size()
-            << " categories (" << o.categories << ", weights " << o.weights
-            << "); no experience taken over\n";
+            << " (task " << store->task() << ") after " << store->episodeCount() << " episodes, as "
+            << state->categories.size() << " categories (" << o.categories << ", weights "
+            << o.weights << "); no experience taken over\n";
+  return kExitOk;
+}
+
+// The tasks a file holds, each a learner of its own.
+int listTasks(const KbOptions& o) {
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+  if (!store) return reportError(store.error());
+  auto tasks = store->tasks();
+  if (!tasks) return reportError(tasks.error());
+  if (o.json) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const io::TaskSummary& t : *tasks) {
+      list.push_back({{"name", t.name},
+                      {"actions", t.actions},
+                      {"episodes", t.episodes},
+                      {"categories", t.categories},
+                      {"step", t.step}});
+    }
+    std::cout << nlohmann::json{{"tasks", list}}.dump(2) << '\n';
+    return kExitOk;
+  }
+  TextTable table({"task", "actions", "episodes", "categories"});
+  for (const io::TaskSummary& t : *tasks) {
+    std::string actions;
+    for (const std::string& a : t.actions) actions += (actions.empty() ? "" : ",") + a;
+    table.addRow({t.name, actions, std::to_string(t.episodes), std::to_string(t.categories)});
+  }
+  table.print(std::cout);
   return kExitOk;
 }
 
@@ -292,8 +340,11 @@ void addKbCommand(CLI::App& app, Runner& runner) {
   auto* kb =
       app.add_subcommand("kb",
                          "Look into a knowledge store: show, export, import, history, graph; "
-                         "start a second task from it (new-task)");
+                         "its tasks (tasks); start a second task from one (new-task)");
   kb->add_option("--kb", o->kb, "the knowledge store (SQLite)")->required();
+  kb->add_option("--task", o->task,
+                 "the file's task to look into, import into or start from (default: its first; "
+                 "kb tasks lists them)");
   kb->require_subcommand(1);
   auto* show_cmd = kb->add_subcommand("show", "categories, experiences, weights, similarities");
   show_cmd->add_flag("--json", o->json, "print JSON (with categories, weights, episodes)");
@@ -316,12 +367,17 @@ void addKbCommand(CLI::App& app, Runner& runner) {
                    "draw similarity edges at or above this normalised similarity")
       ->capture_default_str();
   graph_cmd->callback([o, &runner] { runner = [o] { return graph(*o); }; });
+  auto* tasks_cmd = kb->add_subcommand("tasks", "the tasks the file holds");
+  tasks_cmd->add_flag("--json", o->json, "print JSON");
+  tasks_cmd->callback([o, &runner] { runner = [o] { return listTasks(*o); }; });
   auto* task_cmd = kb->add_subcommand(
       "new-task",
-      "a new store for a second task on the same objects: other actions, this store's "
-      "categories without their experiences (docs/algorithm.md, D57); this store is not changed");
-  task_cmd->add_option("-o,--output", o->output, "the new store (SQLite); must not exist")
-      ->required();
+      "a second task on the same objects: other actions, the categories of --task without "
+      "their experiences (docs/algorithm.md, D57, D59); added to this file (--name) or in a new "
+      "one (-o); no other task is changed");
+  task_cmd->add_option("--name", o->name, "the new task's name, a task added to this file");
+  task_cmd->add_option("-o,--output", o->output,
+                       "a new file (SQLite; must not exist) for the new task instead");
   task_cmd->add_option("--actions", o->actions, "the new task's actions, e.g. hand-over,leave")
       ->required()
       ->delimiter(',');

@@ -19,6 +19,7 @@ using namespace knowledge;
 
 struct ReplayOptions {
   std::string kb;
+  std::string task;
   std::vector<std::string> overrides;
   std::string config;
   bool json = false;
@@ -26,7 +27,7 @@ struct ReplayOptions {
 
 int runReplay(const ReplayOptions& o) {
   if (auto missing = missingPath(o.kb, "kb", PathKind::File)) return reportError(*missing);
-  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+  auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly, {}, o.task);
   if (!store) return reportError(store.error());
   // Episodes up to an import were learnt by other knowledge; replay what followed it.
   LearnerState initial = store->baseState();
@@ -63,7 +64,10 @@ int runReplay(const ReplayOptions& o) {
   if (auto status = store->forEachEpisode(store->baseEpisode(), replay); !status) {
     return reportError(status.error());
   }
-  std::cout << "replayed " << replayed << " episodes of " << o.kb << " with "
+  auto tasks = store->tasks();
+  if (!tasks) return reportError(tasks.error());
+  const std::string which = tasks->size() > 1 ? " (task " + store->task() + ")" : "";
+  std::cout << "replayed " << replayed << " episodes of " << o.kb << which << " with "
             << describeOptions(initial.options) << "\n(each episode performs the logged action "
             << "and gets the logged reward, so the knowledge follows the log)\n";
   std::cout << differ << " decisions differ from the log";
@@ -90,6 +94,7 @@ void addReplayCommand(CLI::App& app, Runner& runner) {
       "Re-run a store's logged episodes into a fresh learner, optionally with other options, and "
       "report where its decisions differ");
   command->add_option("kb", o->kb, "the knowledge store (SQLite)")->required();
+  command->add_option("--task", o->task, "the file's task to replay (default: its first)");
   command->add_option("--config", o->config,
                       "start from this configuration instead of the store's");
   command->add_option("--set", o->overrides, "override one option, name=value (repeatable)");

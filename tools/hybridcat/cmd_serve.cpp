@@ -99,6 +99,8 @@ int runServe(ServeOptions o) {
   auto starting = startingPerception(o.perception, o.adapt_into);
   if (!starting) return reportError(starting.error());
   o.perception = std::move(*starting);
+  auto task = o.store.existingTask(o.kb);
+  if (!task) return reportError(task.error());
   bool created = false;
   auto session = session::Session::openOrCreate(
       o.kb,
@@ -110,9 +112,10 @@ int runServe(ServeOptions o) {
         start->schema = std::move(*schema);
         return start;
       },
-      !o.store.learner.overrides.empty(), &created, o.store.wait());
+      !o.store.learner.overrides.empty(), &created, o.store.wait(), *task);
   if (!session) return reportError(session.error());
   if (created) std::cerr << "created " << o.kb << " for " << session->schema().describe() << '\n';
+  reportTask(session->store());
   if (auto widened = widenStoreToModels(o.perception, *session, false); !widened)
     return reportError(widened.error());
   server::ApiOptions api_options;

@@ -337,6 +337,8 @@ int runSession(const SessionOptions& o) {
   auto starting = startingPerception(o.perception, o.adapt_into);
   if (!starting) return reportError(starting.error());
   PerceptionFlags live = std::move(*starting);
+  auto task = o.store.existingTask(o.kb);
+  if (!task) return reportError(task.error());
   bool created = false;
   auto opened = session::Session::openOrCreate(
       o.kb,
@@ -348,10 +350,11 @@ int runSession(const SessionOptions& o) {
         start->schema = std::move(*schema);
         return start;
       },
-      !o.store.learner.overrides.empty(), &created, o.store.wait());
+      !o.store.learner.overrides.empty(), &created, o.store.wait(), *task);
   if (!opened) return reportError(opened.error());
   if (created && !o.quiet)
     std::cerr << "created " << o.kb << " for " << opened->schema().describe() << '\n';
+  if (!o.quiet) reportTask(opened->store());
   if (!stream) {
     if (auto widened = widenStoreToModels(live, *opened, o.quiet); !widened)
       return reportError(widened.error());

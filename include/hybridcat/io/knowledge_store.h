@@ -32,37 +32,65 @@ struct Episode {
   std::string request_id;
 };
 
+/// One task of a knowledge file, as tasks() lists them.
+struct TaskSummary {
+  std::string name;
+  std::vector<std::string> actions;
+  std::int64_t episodes = 0;
+  std::size_t categories = 0;
+  std::uint64_t step = 0;  ///< of its learner
+};
+
+/// The name of a file's first task when none is given, and of the one task of a file written
+/// before files held several.
+inline constexpr const char* kFirstTask = "main";
+
 /// How a store is opened: by its one writer, or by any number of readers beside it.
 enum class StoreAccess { ReadWrite, ReadOnly };
 
 /// A learner's knowledge in an SQLite file (docs/file_formats.md): its initial state, its
-/// current state and the log of every episode. Each learning step is one transaction with
-/// synchronous commits, so a crash or kill at any moment leaves the state before the step or
+/// current state and the log of every episode. A file holds one or more named tasks, each a
+/// learner of its own with its own log (docs/algorithm.md, D59); a store reads and writes the
+/// task it was opened on, and the others stay as they are. Each learning step is one transaction
+/// with synchronous commits, so a crash or kill at any moment leaves the state before the step or
 /// after it, and an episode acknowledged after recordStep() returned is never lost.
 ///
 /// open() checks the file before touching it: a file that is not a hybridcat store, is damaged
 /// or truncated, or comes from a newer version is refused with a message and left unchanged.
 class KnowledgeStore {
  public:
-  inline static constexpr int kVersion = 8;
+  inline static constexpr int kVersion = 9;
 
-  /// Creates a new store holding `initial` (a fresh learner's state); refuses an existing file.
+  /// Creates a new store holding `initial` (a fresh learner's state) as task `task`; refuses an
+  /// existing file.
   static Result<KnowledgeStore> create(const std::string& path,
-                                       const knowledge::LearnerState& initial);
+                                       const knowledge::LearnerState& initial,
+                                       const std::string& task = kFirstTask);
   /// Opens a store. Its writer holds the file's writer lock for as long as the store is open:
   /// a second writer is refused with the first one's process id, at once or after waiting up
   /// to `wait` for the first to let the file go. A reader takes no
   /// lock, never writes (a version 1 store is read as it is, not migrated) and sees the
   /// store as it was when opened; its recordStep(), undoLast() and replaceState() are refused.
+  /// `task` names the file's task to open (empty: its first); a name the file does not hold is
+  /// an InvalidArgument listing those it does.
   static Result<KnowledgeStore> open(const std::string& path,
                                      StoreAccess access = StoreAccess::ReadWrite,
-                                     std::chrono::milliseconds wait = {});
+                                     std::chrono::milliseconds wait = {},
+                                     const std::string& task = {});
 
   KnowledgeStore(KnowledgeStore&&) noexcept;
   KnowledgeStore& operator=(KnowledgeStore&&) noexcept;
   ~KnowledgeStore();
 
   const std::string& path() const;
+  /// The task this store reads and writes.
+  const std::string& task() const;
+  /// Every task of the file, in the order they were added.
+  Result<std::vector<TaskSummary>> tasks() const;
+  /// Adds task `name` to the file, its learner starting from `initial` (any features and
+  /// actions); one transaction. This store's own task is not changed. A name the file holds
+  /// already, or one that is not a name (white space, separators), is an InvalidArgument.
+  Status addTask(const std::string& name, const knowledge::LearnerState& initial);
   /// The learner as it was when the store was created.
   const knowledge::LearnerState& initialState() const;
   /// Where the log's later episodes start from: the initial state, or the last imported one.
@@ -111,7 +139,8 @@ class KnowledgeStore {
   /// open() but for removing the log files a refused open made.
   static Result<KnowledgeStore> openChecked(const std::string& path,
                                             StoreAccess access,
-                                            std::chrono::milliseconds wait);
+                                            std::chrono::milliseconds wait,
+                                            const std::string& task);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -25,6 +25,7 @@ struct NewStore {
   ActionSet actions = ActionSet::sortingScenario();
   knowledge::LearnerOptions options = knowledge::LearnerOptions::defaults();
   std::uint64_t seed = 1;
+  std::string task = io::kFirstTask;  ///< the name of the file's first task
 };
 
 /// The decision awaiting the supervisor's answer.
@@ -42,18 +43,23 @@ struct PendingDecision {
 /// store holds it. Not thread-safe: one caller at a time.
 class Session {
  public:
-  /// Opens an existing store; waits up to `wait` for another writer to let it go.
-  static Result<Session> open(const std::string& path, std::chrono::milliseconds wait = {});
+  /// Opens task `task` (empty: the first) of an existing store; waits up to `wait` for another
+  /// writer to let it go.
+  static Result<Session> open(const std::string& path,
+                              std::chrono::milliseconds wait = {},
+                              const std::string& task = {});
   /// Creates a store; refuses an existing file.
   static Result<Session> create(const std::string& path, const NewStore& start);
   /// Opens `path` if it exists, otherwise creates it from `start()` (called only then).
   /// `options_given`: the caller asked for learner options, which an existing store cannot
-  /// take (its options are fixed; `hybridcat replay` tries others): refused.
+  /// take (its options are fixed; `hybridcat replay` tries others): refused. An existing file
+  /// is opened on task `task` (empty: its first).
   static Result<Session> openOrCreate(const std::string& path,
                                       const std::function<Result<NewStore>()>& start,
                                       bool options_given,
                                       bool* created = nullptr,
-                                      std::chrono::milliseconds wait = {});
+                                      std::chrono::milliseconds wait = {},
+                                      const std::string& task = {});
 
   Session(Session&&) noexcept;
   Session& operator=(Session&&) noexcept;

@@ -197,7 +197,8 @@ async function refresh() {
       shown = { id: pending.id, figures: pending.figures, values: pending.values };
     }
     $('camera').hidden = !state.camera;
-    $('counts').textContent = `${state.episodes} episodes · ${state.categories} categories`;
+    $('counts').textContent =
+      `task ${state.task} · ${state.episodes} episodes · ${state.categories} categories`;
     if (pending) {
       $('decision').textContent = `${pending.source}: ${pending.decision.action} — ${pending.explanation}`;
     } else if (history.episodes.length) {
