@@ -27,12 +27,15 @@ std::string escape(const std::string& text) {
 
 std::string knowledgeDot(const knowledge::Learner& learner,
                          double min_similarity,
-                         std::span<const FadedCategory> faded) {
+                         std::span<const FadedCategory> faded,
+                         const std::string& title) {
   using namespace knowledge;
   std::ostringstream dot;
   dot << "graph knowledge {\n"
-      << "  graph [rankdir=TB, fontname=\"sans\", nodesep=0.3, ranksep=0.6];\n"
-      << "  node [fontname=\"sans\", fontsize=10];\n  edge [fontname=\"sans\", fontsize=9];\n";
+      << "  graph [rankdir=TB, fontname=\"sans\", nodesep=0.3, ranksep=0.6];\n";
+  // A task's name is a name (no quotes or separators), so it needs no escaping.
+  if (!title.empty()) dot << "  label=\"" << title << "\";\n  labelloc=t;\n";
+  dot << "  node [fontname=\"sans\", fontsize=10];\n  edge [fontname=\"sans\", fontsize=9];\n";
   const Schema& schema = learner.schema();
   const auto ids = learner.categoryIds();
   for (CategoryId id : ids) {

@@ -613,8 +613,12 @@ Result<std::string> SupervisorApi::graphSvg() {
   if (graph_version_ != version_) {
     std::vector<io::FadedCategory> faded;
     for (const auto& [episode, gone] : faded_) faded.push_back(gone);
+    // Titled with its task where the file holds several, as `kb graph` draws it.
+    auto tasks = session_.store().tasks();
+    if (!tasks) return tasks.error();
+    const std::string title = tasks->size() > 1 ? "task " + session_.store().task() : std::string();
     auto drawn = io::drawDot(
-        io::knowledgeDot(session_.learner(), options_.graph_min_similarity, faded), "svg");
+        io::knowledgeDot(session_.learner(), options_.graph_min_similarity, faded, title), "svg");
     if (!drawn) return drawn.error();
     graph_svg_ = std::move(*drawn);
     graph_version_ = version_;

@@ -445,6 +445,13 @@ TEST(Cli, ASecondTaskInTheSameFileLearnsOnItsOwn) {
   EXPECT_NE(replayed.out.find("0 decisions differ"), std::string::npos) << replayed.out;
   const Output history = run("kb --kb " + kb + " --task hand-over history --json");
   EXPECT_EQ(nlohmann::json::parse(history.out)["episodes"].size(), 2u);
+  const std::string dot = (dir / "hand-over.dot").string();
+  ASSERT_EQ(run("kb --kb " + kb + " --task hand-over graph -o " + dot).exit_code, 0);
+  std::ifstream drawing(dot);
+  const std::string drawn((std::istreambuf_iterator<char>(drawing)),
+                          std::istreambuf_iterator<char>());
+  EXPECT_NE(drawn.find("label=\"task hand-over\""), std::string::npos) << drawn;
+  EXPECT_NE(drawn.find("hand-over: positive"), std::string::npos) << drawn;
 
   // A task the file does not hold is named with those it does, and nothing is created.
   const Output unknown = runForErrors("session --quiet --kb " + kb + " --task handover");

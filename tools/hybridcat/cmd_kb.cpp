@@ -248,7 +248,10 @@ int graph(const KbOptions& o) {
     return Ok{};
   });
   if (!read) return reportError(read.error());
-  const std::string dot = io::knowledgeDot(*learner, o.min_similarity, faded);
+  auto tasks = store->tasks();
+  if (!tasks) return reportError(tasks.error());
+  const std::string title = tasks->size() > 1 ? "task " + store->task() : std::string();
+  const std::string dot = io::knowledgeDot(*learner, o.min_similarity, faded, title);
   auto drawing =
       extension == ".dot" ? Result<std::string>(dot) : io::drawDot(dot, extension.substr(1));
   if (!drawing) return reportError(drawing.error());

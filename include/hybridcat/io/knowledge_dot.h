@@ -20,10 +20,12 @@ struct FadedCategory {
 /// category, its feature nodes with the interval tables, the occurrence probabilities on the
 /// links, its experience node; dashed edges between categories whose normalised similarity is
 /// at least `min_similarity`. Categories that faded (oldest first) are drawn apart, dashed, the
-/// latest kFadedDrawn of them, with how many there were in all.
+/// latest kFadedDrawn of them, with how many there were in all. A `title` (the task of a file
+/// that holds several) is written above the graph.
 std::string knowledgeDot(const knowledge::Learner& learner,
                          double min_similarity,
-                         std::span<const FadedCategory> faded = {});
+                         std::span<const FadedCategory> faded = {},
+                         const std::string& title = {});
 inline constexpr std::size_t kFadedDrawn = 12;
 
 }  // namespace hybridcat::io
