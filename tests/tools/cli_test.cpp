@@ -465,6 +465,25 @@ TEST(Cli, ASecondTaskInTheSameFileLearnsOnItsOwn) {
   EXPECT_EQ(runForErrors("kb --kb " + kb + " new-task --actions a,b").exit_code, 2);
   EXPECT_EQ(nlohmann::json::parse(run("kb --kb " + kb + " tasks --json").out)["tasks"].size(), 2u);
   EXPECT_EQ(knowledge("hand-over"), hand_over);
+
+  // A task from nothing beside them, and a task carried over to another file by its export.
+  ASSERT_EQ(
+      run("kb --kb " + kb + " new-task --name scratch --actions hand-over,leave --from-nothing")
+          .exit_code,
+      0);
+  EXPECT_TRUE(knowledge("scratch")["categories"].empty());
+  const std::string exported = (dir / "hand-over.json").string();
+  ASSERT_EQ(run("kb --kb " + kb + " --task hand-over export -o " + exported).exit_code, 0);
+  const std::string other = (dir / "other.db").string();
+  ASSERT_EQ(run("session --quiet --kb " + other + " --stream " + csv).exit_code, 0);
+  const Output imported = run("kb --kb " + other + " --task hand-over import " + exported);
+  ASSERT_EQ(imported.exit_code, 0) << imported.out;
+  EXPECT_NE(imported.out.find("added task hand-over to " + other), std::string::npos)
+      << imported.out;
+  auto carried =
+      nlohmann::json::parse(run("kb --kb " + other + " --task hand-over show --json").out);
+  EXPECT_EQ(carried["categories"], hand_over["categories"]);
+  EXPECT_EQ(nlohmann::json::parse(run("kb --kb " + other + " show --json").out)["task"], "main");
 }
 
 TEST(Cli, HelpOnEverySubcommand) {

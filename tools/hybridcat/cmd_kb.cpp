@@ -40,6 +40,7 @@ struct KbOptions {
   std::string categories{toString(TransferOptions{}.categories)};
   std::string weights{toString(TransferOptions{}.weights)};
   std::uint64_t seed = 1;
+  bool from_nothing = false;
 };
 
 std::string experienceText(const Category& c, const ActionSet& actions) {
@@ -191,10 +192,27 @@ int importKnowledge(const KbOptions& o) {
     return reportError({learner.error().code, o.input + ": " + learner.error().message});
   }
   if (access(o.kb.c_str(), F_OK) == 0) {
-    auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadWrite, {}, o.task);
+    auto listed = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
+    if (!listed) return reportError(listed.error());
+    auto tasks = listed->tasks();
+    if (!tasks) return reportError(tasks.error());
+    const bool held =
+        o.task.empty() || std::any_of(tasks->begin(), tasks->end(),
+                                      [&o](const io::TaskSummary& t) { return t.name == o.task; });
+    auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadWrite, {},
+                                          held ? o.task : std::string());
     if (!store) return reportError(store.error());
+    if (!held) {
+      // A task the file does not hold yet: the export becomes one (a task carried over from
+      // another file), beside the others.
+      if (auto added = store->addTask(o.task, *state); !added) return reportError(added.error());
+      std::cout << "added task " << o.task << " to " << o.kb << " from " << o.input << '\n';
+      return kExitOk;
+    }
     if (auto status = store->replaceState(*state); !status) return reportError(status.error());
-    std::cout << "replaced the knowledge of " << o.kb << " by " << o.input << '\n';
+    std::cout << "replaced the knowledge of " << o.kb;
+    if (tasks->size() > 1) std::cout << " (task " << store->task() << ")";
+    std::cout << " by " << o.input << '\n';
   } else {
     auto store = io::KnowledgeStore::create(o.kb, *state, o.task.empty() ? io::kFirstTask : o.task);
     if (!store) return reportError(store.error());
@@ -286,7 +304,16 @@ int newTask(const KbOptions& o) {
       o.kb, into_this_file ? io::StoreAccess::ReadWrite : io::StoreAccess::ReadOnly, {}, o.task);
   if (!store) return reportError(store.error());
   const LearnerState source = store->currentState();
-  auto state = transferredState(source, *actions, {*categories, *weights}, o.seed);
+  // From nothing: the features and options of the task it is beside, none of its categories
+  // (what `hybridcat transfer` compares a transfer with).
+  Result<LearnerState> state = Error{};
+  if (o.from_nothing) {
+    auto fresh = Learner::create(source.schema, *actions, source.options, o.seed);
+    if (!fresh) return reportError(fresh.error());
+    state = fresh->state();
+  } else {
+    state = transferredState(source, *actions, {*categories, *weights}, o.seed);
+  }
   if (!state) return reportError(state.error());
   const std::string name = o.name.empty() ? io::kFirstTask : o.name;
   if (into_this_file) {
@@ -300,6 +327,11 @@ int newTask(const KbOptions& o) {
   std::cout << " (" << actions->names().size() << " actions: ";
   for (std::size_t a = 0; a < actions->size(); ++a) {
     std::cout << (a > 0 ? ", " : "") << actions->name(a);
+  }
+  if (o.from_nothing) {
+    std::cout << ") starting from nothing, with the features and options of task " << store->task()
+              << '\n';
+    return kExitOk;
   }
   std::cout << ") starting from the " << source.categories.size() << " categories of " << o.kb
             << " (task " << store->task() << ") after " << store->episodeCount() << " episodes, as "
@@ -394,6 +426,9 @@ void addKbCommand(CLI::App& app, Runner& runner) {
                    "what it takes of this store's feature weights: reset or keep")
       ->capture_default_str();
   task_cmd->add_option("--seed", o->seed, "seed of the new task's learner")->capture_default_str();
+  task_cmd->add_flag("--from-nothing", o->from_nothing,
+                     "start without categories (the features and options of --task, none of its "
+                     "knowledge): to compare with a transfer, or for a task unlike the others");
   task_cmd->callback([o, &runner] { runner = [o] { return newTask(*o); }; });
 }
 
