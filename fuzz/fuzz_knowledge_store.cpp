@@ -1,5 +1,5 @@
 // Opening a knowledge file (every command with --kb): a damaged or foreign SQLite file is
-// refused with an error, or read completely (its learner and every episode).
+// refused with an error, or read completely (each task's learner and every episode).
 
 #include <filesystem>
 
@@ -15,6 +15,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (store) {
       (void)store->learner();
       (void)store->episodes();
+      // Every task the file names, as `kb --task` opens it.
+      if (auto tasks = store->tasks()) {
+        for (std::size_t t = 1; t < tasks->size() && t < 4; ++t) {
+          auto other =
+              io::KnowledgeStore::open(path, io::StoreAccess::ReadOnly, {}, (*tasks)[t].name);
+          if (other) {
+            (void)other->learner();
+            (void)other->episodes();
+          }
+        }
+      }
     }
   }
   for (const char* suffix : {"-wal", "-shm", "-journal", "-writer"}) {

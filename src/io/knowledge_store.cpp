@@ -1012,13 +1012,17 @@ Status KnowledgeStore::addTask(const std::string& name, const LearnerState& init
   // writing code is the one every step uses; this store's task and memory stay as they are.
   Impl adding;
   adding.db = m.db;
+  // The connection is this store's: the borrower must not close it, however it ends.
+  struct Borrowed {
+    Impl& borrower;
+    ~Borrowed() { borrower.db = nullptr; }
+  } borrowed{adding};
   adding.path = m.path;
   adding.task = name;
   adding.initial = initial;
   Status status = execute(m.db, "BEGIN IMMEDIATE;", m.path);
   if (status) status = adding.insertTask(initial, utcNow());
   if (status) status = execute(m.db, "COMMIT;", m.path);
-  adding.db = nullptr;  // the connection is this store's
   if (!status) {
     detail::rollback(m.db);
     return status;

@@ -129,7 +129,8 @@ int runServe(ServeOptions o) {
       if (!adapted) return adapted.error();
       PerceptionFlags flags = o.perception;
       flags.models = o.adapt_into;
-      std::cerr << "adapted the models to " << adapted->photos << " pictures of " << o.corrections
+      std::cerr << "adapted the models to " << adapted->photos
+                << (adapted->photos == 1 ? " picture of " : " pictures of ") << o.corrections
                 << " in " << o.adapt_into << '\n';
       return server::AdaptedPerception{[flags] { return flags.resolve(); }, adapted->photos,
                                        adapted->new_colors};
