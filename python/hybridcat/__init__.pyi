@@ -196,6 +196,7 @@ class KnowledgeStore:
         categories: str = "combinations",
         weights: str = "reset",
         seed: int = 1,
+        from_nothing: bool = False,
     ) -> None: ...
     @property
     def episode_count(self) -> int: ...

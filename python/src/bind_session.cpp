@@ -105,7 +105,8 @@ void addTask(KnowledgeStore& store,
              const std::vector<std::string>& actions,
              const std::string& categories,
              const std::string& weights,
-             std::uint64_t seed) {
+             std::uint64_t seed,
+             bool from_nothing) {
   auto argument = [](const std::string& what, const Error& error) {
     return Error{ErrorCode::InvalidArgument, what + ": " + error.message};
   };
@@ -115,8 +116,12 @@ void addTask(KnowledgeStore& store,
   if (!from) raise(argument("categories", from.error()));
   auto keep = fromString<knowledge::TransferWeights>(weights);
   if (!keep) raise(argument("weights", keep.error()));
-  const auto start =
-      valueOr(knowledge::transferredState(store.currentState(), *set, {*from, *keep}, seed));
+  const knowledge::LearnerState source = store.currentState();
+  // From nothing: this task's features and options, none of its categories.
+  const knowledge::LearnerState start =
+      from_nothing
+          ? valueOr(knowledge::Learner::create(source.schema, *set, source.options, seed)).state()
+          : valueOr(knowledge::transferredState(source, *set, {*from, *keep}, seed));
   check(store.addTask(name, start));
 }
 
@@ -142,10 +147,11 @@ reading by default, beside a session that writes it.)")
            "lists them.")
       .def("add_task", &addTask, py::arg("name"), py::arg("actions"),
            py::arg("categories") = "combinations", py::arg("weights") = "reset",
-           py::arg("seed") = 1,
+           py::arg("seed") = 1, py::arg("from_nothing") = false,
            "Adds task `name` to the file (opened with read_only=False): a learner with these "
            "actions starting from this task's categories without their experiences, as "
-           "`hybridcat kb new-task --name` (docs/algorithm.md, D57, D59).")
+           "`hybridcat kb new-task --name` (docs/algorithm.md, D57, D59); with from_nothing, "
+           "from no categories.")
       .def_property_readonly("episode_count", &KnowledgeStore::episodeCount)
       .def("episodes", &episodes,
            "Every stored episode, oldest first, as `hybridcat kb history --json` lists them.")

@@ -169,6 +169,7 @@ def test_a_second_task_in_the_same_file_learns_without_touching_the_first(cli, t
         sorting = session.learner.state()
     writer = hybridcat.KnowledgeStore.open(path, read_only=False)
     writer.add_task("hand-over", ["hand-over", "leave"])
+    writer.add_task("scratch", ["hand-over", "leave"], from_nothing=True)
     with pytest.raises(hybridcat.InvalidArgumentError, match="already holds a task 'hand-over'"):
         writer.add_task("hand-over", ["hand-over", "leave"])
     with pytest.raises(hybridcat.InvalidArgumentError, match="actions"):
@@ -180,9 +181,12 @@ def test_a_second_task_in_the_same_file_learns_without_touching_the_first(cli, t
         session.present(RED_APPLE)
         session.answer(correct="hand-over")
     tasks = hybridcat.KnowledgeStore.open(path).tasks()
-    assert [(t["name"], t["episodes"]) for t in tasks] == [("sorting", 8), ("hand-over", 1)]
+    assert [(t["name"], t["episodes"]) for t in tasks] == [
+        ("sorting", 8), ("hand-over", 1), ("scratch", 0)]
+    assert tasks[1]["categories"] > 0 and tasks[2]["categories"] == 0
     assert hybridcat.KnowledgeStore.open(path).learner().state() == sorting
     listed = json.loads(run_cli(cli, "kb", "--kb", str(path), "tasks", "--json"))["tasks"]
-    assert [t["name"] for t in listed] == ["sorting", "hand-over"]
-    with pytest.raises(hybridcat.InvalidArgumentError, match="its tasks: sorting, hand-over"):
+    assert [t["name"] for t in listed] == ["sorting", "hand-over", "scratch"]
+    tasks_named = "its tasks: sorting, hand-over, scratch"
+    with pytest.raises(hybridcat.InvalidArgumentError, match=tasks_named):
         hybridcat.Session.open(path, task="leave-it")
