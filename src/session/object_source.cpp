@@ -151,6 +151,13 @@ TypedLinesSource::TypedLinesSource(std::istream& in,
                                    Schema schema,
                                    CameraSource* camera,
                                    std::function<void()> before_line)
+    : TypedLinesSource(
+          in, [fixed = std::move(schema)] { return fixed; }, camera, std::move(before_line)) {}
+
+TypedLinesSource::TypedLinesSource(std::istream& in,
+                                   std::function<Schema()> schema,
+                                   CameraSource* camera,
+                                   std::function<void()> before_line)
     : in_(&in), schema_(std::move(schema)), camera_(camera), before_line_(std::move(before_line)) {}
 
 Result<std::optional<SourceItem>> TypedLinesSource::next() {
@@ -181,7 +188,7 @@ Result<std::optional<SourceItem>> TypedLinesSource::next() {
     if (vision::hasImageExtension(text) || std::filesystem::is_regular_file(text, ec)) {
       return std::optional<SourceItem>(imageItem(text));
     }
-    auto values = parseValues(line, schema_);
+    auto values = parseValues(line, schema_());
     if (!values) {
       return Error{values.error().code,
                    "input line " + std::to_string(line_number_) + ": " + values.error().message};

@@ -200,15 +200,18 @@ TEST(SessionImages, AColorNamedInARunningSessionIsKnownFromTheNextPicture) {
   const std::string kb = (dir / "kb.db").string();
   const fs::path labels = dir / "site" / "corrections.csv";
   const fs::path models = dir / "models";
-  // The first blue block is named blue; the second is perceived after the adaptation.
-  std::ofstream(dir / "rewards.txt") << "+\ncolor blue\n+\n+\n";
+  // The first blue block is named blue; the second is perceived after the adaptation, and the
+  // values typed after the pictures are read with blue among the colors.
+  std::ofstream(dir / "rewards.txt") << "+\ncolor blue\n+\n+\n+\n";
+  std::ofstream(dir / "typed.txt") << "0,0,0,0,1,0,1\n";
   const std::string cli = HYBRIDCAT_CLI;
-  ASSERT_EQ(runShell(cli + " session --kb " + kb + " --corrections " + labels.string() +
-                     " --adapt-into " + models.string() + " --rewards " +
-                     (dir / "rewards.txt").string() + " " + apple.string() + " " +
-                     blueBlock(0).string() + " " + blueBlock(1).string() + " < /dev/null > " +
-                     (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string()),
-            0);
+  ASSERT_EQ(
+      runShell(cli + " session --kb " + kb + " --corrections " + labels.string() +
+               " --adapt-into " + models.string() + " --rewards " + (dir / "rewards.txt").string() +
+               " " + apple.string() + " " + blueBlock(0).string() + " " + blueBlock(1).string() +
+               " < " + (dir / "typed.txt").string() + " > " + (dir / "out.txt").string() + " 2> " +
+               (dir / "err.txt").string()),
+      0);
   std::ifstream err_file(dir / "err.txt");
   const std::string said{std::istreambuf_iterator<char>(err_file),
                          std::istreambuf_iterator<char>()};
@@ -234,10 +237,12 @@ TEST(SessionImages, AColorNamedInARunningSessionIsKnownFromTheNextPicture) {
   EXPECT_EQ(store.currentState().schema.describe(),
             "color(red,green,yellow,brown,blue) shape(circular,rectangular)");
   const auto episodes = store.episodes().value();
-  ASSERT_EQ(episodes.size(), 3u);
+  ASSERT_EQ(episodes.size(), 4u);
   EXPECT_EQ(episodes[0].features.size(), 7u);
   EXPECT_EQ(episodes[1].features[4], 0.0);  // perceived before the adaptation
   EXPECT_EQ(episodes[2].features[4], 1.0);
+  EXPECT_EQ(episodes[3].source, "stdin:1");
+  EXPECT_EQ(episodes[3].features, (std::vector<double>{0, 0, 0, 0, 1, 0, 1}));
   auto replayed = knowledge::Learner::fromState(store.initialState()).value();
   ASSERT_TRUE(io::replayEpisodes(replayed, episodes).ok());
   EXPECT_EQ(replayed.state(), store.currentState());
@@ -251,8 +256,8 @@ TEST(SessionImages, AColorNamedInARunningSessionIsKnownFromTheNextPicture) {
                      " < /dev/null > /dev/null 2> " + (dir / "err2.txt").string()),
             0);
   const auto later = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value().episodes();
-  ASSERT_EQ(later.value().size(), 4u);
-  EXPECT_EQ(later.value()[3].features[4], 1.0);
+  ASSERT_EQ(later.value().size(), 5u);
+  EXPECT_EQ(later.value()[4].features[4], 1.0);
   ASSERT_EQ(runShell(cli + " train --adapt --photos " + labels.string() + " -o " +
                      (dir / "offline2").string() + " > /dev/null 2>&1"),
             0);
@@ -269,7 +274,7 @@ TEST(SessionImages, AColorNamedInARunningSessionIsKnownFromTheNextPicture) {
                      " --rewards " + (dir / "more.txt").string() + " " + blueBlock(3).string() +
                      " < /dev/null > /dev/null 2> " + (dir / "err3.txt").string()),
             2);
-  EXPECT_EQ(io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value().episodeCount(), 4);
+  EXPECT_EQ(io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly).value().episodeCount(), 5);
 }
 
 TEST(SessionImages, UnknownColorsAsAValueGiveTheStoreTheirCharacteristic) {

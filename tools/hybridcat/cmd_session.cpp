@@ -224,7 +224,7 @@ using SourcePtr = std::unique_ptr<session::ObjectSource>;
 // watched folder or the typed lines (with the camera, opened already, an empty line takes a
 // frame).
 Result<std::vector<SourcePtr>> objectSources(const SessionOptions& o,
-                                             const Schema& schema,
+                                             std::function<Schema()> schema,
                                              bool interactive,
                                              std::optional<session::CameraSource>& camera) {
   std::vector<SourcePtr> sources;
@@ -244,7 +244,7 @@ Result<std::vector<SourcePtr>> objectSources(const SessionOptions& o,
     }
   };
   sources.push_back(std::make_unique<session::TypedLinesSource>(
-      std::cin, schema, camera ? &*camera : nullptr, prompt));
+      std::cin, std::move(schema), camera ? &*camera : nullptr, prompt));
   return sources;
 }
 
@@ -406,7 +406,10 @@ int runSession(const SessionOptions& o) {
   const auto warn = [](const std::string& message) {
     std::cerr << "hybridcat: " << message << '\n';
   };
-  auto sources = objectSources(o, schema, interactive, camera);
+  // Typed values are read for the store's schema as it is then: a color named in this session
+  // widens it.
+  auto sources = objectSources(
+      o, [&supervisor] { return supervisor.session().schema(); }, interactive, camera);
   if (!sources) return reportError(sources.error());
 
   std::size_t objects = 0;

@@ -115,11 +115,17 @@ class TypedLinesSource final : public ObjectSource {
                    Schema schema,
                    CameraSource* camera = nullptr,
                    std::function<void()> before_line = {});
+  /// Values are read for the schema `schema()` gives when their line is read: a session's
+  /// store may widen between two lines (a color a person named).
+  TypedLinesSource(std::istream& in,
+                   std::function<Schema()> schema,
+                   CameraSource* camera = nullptr,
+                   std::function<void()> before_line = {});
   Result<std::optional<SourceItem>> next() override;
 
  private:
   std::istream* in_;
-  Schema schema_;
+  std::function<Schema()> schema_;
   CameraSource* camera_;
   std::function<void()> before_line_;
   std::size_t line_number_ = 0;
