@@ -169,11 +169,13 @@ struct KnowledgeStore::Impl {
   }
 
   Status configure() {
+    // Another task's writer may hold the file for a transaction at any moment: wait for it,
+    // also for the first statement.
+    sqlite3_busy_timeout(db, 5000);
     // WAL with synchronous=FULL: a commit is durable when it returns, and readers never see a
     // half-written step.
     if (auto s = execute(db, "PRAGMA journal_mode=WAL;", path); !s) return s;
     if (auto s = execute(db, "PRAGMA synchronous=FULL;", path); !s) return s;
-    sqlite3_busy_timeout(db, 5000);
     return Ok{};
   }
 
@@ -467,6 +469,24 @@ struct KnowledgeStore::Impl {
 
 namespace {
 
+// `task`, unless it is empty or the file's first task (whose writer's lock is the file's own):
+// read before the lock is taken, from a file whose tasks keep their names and order for good.
+// A file that cannot be read so is checked, under the first task's lock, by the open; should
+// two writers of one task still meet, the second's first write finds the step it did not make
+// (unchangedByOthers()).
+std::string otherThanFirstTask(const std::string& path, const std::string& task) {
+  if (task.empty()) return {};
+  sqlite3* db = nullptr;
+  std::string first;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_busy_timeout(db, 5000);
+    Statement select(db, "SELECT name FROM tasks ORDER BY position LIMIT 1");
+    if (select.prepared() && select.step() == SQLITE_ROW) first = select.text(0);
+  }
+  sqlite3_close(db);
+  return first.empty() || first == task ? std::string() : task;
+}
+
 Error noSuchTask(const std::string& path,
                  const std::string& task,
                  const std::vector<std::string>& names) {
@@ -583,7 +603,9 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
                                   "), so nothing can be learnt into it; it can still be read "
                                   "(kb show, history, graph, export, replay)");
     }
-    auto lock = detail::WriterLock::acquire(path, wait);
+    // Each task has its writer: two sessions on two tasks of one file learn side by side, as
+    // each writes only its task's rows, one transaction at a time.
+    auto lock = detail::WriterLock::acquire(path, wait, otherThanFirstTask(path, task));
     if (!lock) return lock.error();
     impl->lock.emplace(std::move(*lock));
   }
@@ -607,6 +629,8 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
   if (sqlite3_open_v2(name.c_str(), &impl->db, flags, nullptr) != SQLITE_OK) {
     return storeError(path, std::string("cannot open: ") + sqlite3_errmsg(impl->db));
   }
+  // A writer's transaction (another task's, or a checkpoint) is waited for, not read as damage.
+  sqlite3_busy_timeout(impl->db, 5000);
   auto refuse = [&](const std::string& why) {
     return Error{ErrorCode::InvalidInput, path + ": " + why + "; the file was left unchanged"};
   };
@@ -663,7 +687,8 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
     if (!select.prepared()) return refuse("damaged: no tasks table");
     std::vector<std::string> names;
     bool found = false;
-    while (select.step() == SQLITE_ROW) {
+    int rc = 0;
+    while ((rc = select.step()) == SQLITE_ROW) {
       names.push_back(select.text(0));
       if (found || (!task.empty() && names.back() != task)) continue;
       found = true;
@@ -671,6 +696,10 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
       initial_text = select.text(1);
       base_text = select.isNull(2) ? "" : select.text(2);
       base_episode = std::to_string(select.integer(3));
+    }
+    // A list cut short is not read as the file's tasks.
+    if (rc != SQLITE_DONE) {
+      return storeError(path, std::string("cannot read its tasks: ") + sqlite3_errmsg(impl->db));
     }
     if (names.empty()) return refuse("damaged: it holds no task");
     if (!found) return noSuchTask(path, task, names);
@@ -701,7 +730,6 @@ Result<KnowledgeStore> KnowledgeStore::openChecked(const std::string& path,
     impl->categories = std::move(current->categories);
     current->categories.clear();
     impl->header = std::move(*current);
-    sqlite3_busy_timeout(impl->db, 5000);
     return KnowledgeStore(std::move(impl));
   }
   sqlite3_close(impl->db);

@@ -38,8 +38,9 @@ std::string holderPid(int fd) {
 }  // namespace
 
 Result<WriterLock> WriterLock::acquire(const std::string& store_path,
-                                       std::chrono::milliseconds wait) {
-  const std::string path = store_path + "-writer";
+                                       std::chrono::milliseconds wait,
+                                       const std::string& task) {
+  const std::string path = store_path + "-writer" + (task.empty() ? "" : "-" + task);
   const auto deadline = std::chrono::steady_clock::now() + wait;
   // The file is removed by the writer that leaves; one who opened it just before then holds
   // a lock on a file that is gone, so the lock counts only if the path still names it.
@@ -68,7 +69,7 @@ Result<WriterLock> WriterLock::acquire(const std::string& store_path,
       const std::string pid = holderPid(fd);
       ::close(fd);
       return Error{ErrorCode::IoError,
-                   store_path + ": in use by " +
+                   store_path + (task.empty() ? "" : " (task " + task + ")") + ": in use by " +
                        (pid.empty() ? std::string("another writer") : "process " + pid) +
                        " (a session or server writes to it); stop it first, or read it with "
                        "`hybridcat kb show`, `history`, `graph` or `export`"};

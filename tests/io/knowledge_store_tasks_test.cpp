@@ -47,7 +47,7 @@ void learn(KnowledgeStore& store,
     episode.decision = d;
     episode.performed = d.action;
     episode.reward = reward;
-    episode.request_id = "object-" + std::to_string(i);
+    episode.request_id = "object-" + std::to_string(seed) + "-" + std::to_string(i);
     ASSERT_TRUE(store.recordStep(learner, episode).ok());
   }
 }
@@ -90,8 +90,7 @@ TEST(KnowledgeStoreTasks, ASecondTaskLearnsInTheSameFileWithoutChangingTheFirst)
     EXPECT_EQ(second.episodeCount(), 0);
     EXPECT_EQ(second.currentState().actions, handOver());
     EXPECT_EQ(second.currentState().categories.size(), second.initialState().categories.size());
-    // The same request ids as the first task's: a request is one task's.
-    learn(second, 25, 11, redOrNot);
+    learn(second, 25, 7, redOrNot);
     EXPECT_EQ(second.episodeCount(), 25);
   }
   auto first = KnowledgeStore::open(path, StoreAccess::ReadOnly).value();
@@ -104,8 +103,11 @@ TEST(KnowledgeStoreTasks, ASecondTaskLearnsInTheSameFileWithoutChangingTheFirst)
     ASSERT_TRUE(replayEpisodes(replayed, store->episodes().value()).ok());
     EXPECT_EQ(replayed.state(), store->currentState()) << store->task();
   }
-  EXPECT_EQ(second.episodeForRequest("object-3").value()->performed,
+  // The same request ids as the first task's (seed 7 in both): a request is one task's.
+  EXPECT_EQ(second.episodeForRequest("object-7-3").value()->performed,
             second.episodes().value()[3].performed);
+  EXPECT_EQ(first.episodeForRequest("object-7-3").value()->performed,
+            first.episodes().value()[3].performed);
   const auto tasks = first.tasks().value();
   ASSERT_EQ(tasks.size(), 2u);
   EXPECT_EQ(tasks[0].name, "sorting");
@@ -151,6 +153,44 @@ TEST(KnowledgeStoreTasks, UndoImportAndWideningChangeOnlyTheirTask) {
   EXPECT_EQ(second.initialState().schema, wider);
   EXPECT_EQ(second.episodeCount(), 11);
   EXPECT_EQ(second.baseEpisode(), second.episodes().value().back().id);
+  fs::remove_all(dir);
+}
+
+// Each task has its writer: two sessions on two tasks of one file learn side by side, while a
+// second writer of the same task is refused as before.
+TEST(KnowledgeStoreTasks, TwoTasksOfOneFileAreWrittenSideBySide) {
+  const fs::path dir = scratch("side_by_side");
+  const std::string path = sortedFile(dir);
+  auto first = KnowledgeStore::open(path).value();
+  ASSERT_TRUE(
+      first.addTask("hand-over", transferredState(first.currentState(), handOver(), {}, 4).value())
+          .ok());
+  auto second = KnowledgeStore::open(path, StoreAccess::ReadWrite, {}, "hand-over");
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  EXPECT_TRUE(fs::exists(path + "-writer-hand-over"));
+  for (const std::string task : {"", "sorting", "hand-over"}) {
+    auto again = KnowledgeStore::open(path, StoreAccess::ReadWrite, {}, task);
+    ASSERT_FALSE(again.ok()) << task;
+    EXPECT_NE(again.error().message.find("in use by process"), std::string::npos)
+        << again.error().message;
+  }
+  // Steps of both, in turn, each in its own transactions.
+  for (std::uint64_t round = 0; round < 3; ++round) {
+    learn(first, 4, 20 + round, byShape);
+    learn(*second, 4, 30 + round, redOrNot);
+  }
+  const LearnerState sorting = first.currentState(), hand_over = second->currentState();
+  EXPECT_EQ(first.episodeCount(), 52);
+  EXPECT_EQ(second->episodeCount(), 12);
+  first = KnowledgeStore::open(path, StoreAccess::ReadOnly).value();
+  second = KnowledgeStore::open(path, StoreAccess::ReadOnly, {}, "hand-over");
+  EXPECT_FALSE(fs::exists(path + "-writer"));
+  EXPECT_FALSE(fs::exists(path + "-writer-hand-over"));
+  EXPECT_EQ(first.currentState(), sorting);
+  EXPECT_EQ(second->currentState(), hand_over);
+  Learner replayed = Learner::fromState(second->initialState()).value();
+  ASSERT_TRUE(replayEpisodes(replayed, second->episodes().value()).ok());
+  EXPECT_EQ(replayed.state(), hand_over);
   fs::remove_all(dir);
 }
 

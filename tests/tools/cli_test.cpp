@@ -453,6 +453,26 @@ TEST(Cli, ASecondTaskInTheSameFileLearnsOnItsOwn) {
   EXPECT_NE(drawn.find("label=\"task hand-over\""), std::string::npos) << drawn;
   EXPECT_NE(drawn.find("hand-over: positive"), std::string::npos) << drawn;
 
+  // While a session learns hand-over, another learns sorting in the same file; a second one
+  // on hand-over is refused (exit 4).
+  {
+    const std::string cli = HYBRIDCAT_CLI;
+    const std::string done = (dir / "done").string();
+    const std::string script =
+        "(while [ ! -e " + done + " ]; do sleep 0.05; done; printf '0,0,1,0,0,1\\nleave\\n') | " +
+        cli + " session --quiet --kb " + kb + " --task hand-over > /dev/null 2>&1 & " +
+        "for i in $(seq 400); do [ -e " + kb + "-writer-hand-over ] && break; sleep 0.05; done; " +
+        cli + " session --quiet --kb " + kb + " --task sorting --stream " + csv +
+        " > /dev/null 2>&1; a=$?; " + cli + " session --quiet --kb " + kb +
+        " --task hand-over < /dev/null > /dev/null 2>&1; b=$?; touch " + done +
+        "; wait; echo $a $b";
+    const auto both = hybridcat::test_support::captureCommand(script);
+    EXPECT_EQ(both.out, "0 4\n");
+    EXPECT_EQ(knowledge("hand-over")["episodes"], 3);
+    EXPECT_EQ(knowledge("sorting")["episodes"], 100);  // the stream's rows, each once
+  }
+  const auto hand_over_after = knowledge("hand-over");
+
   // A task the file does not hold is named with those it does, and nothing is created.
   const Output unknown = runForErrors("session --quiet --kb " + kb + " --task handover");
   EXPECT_EQ(unknown.exit_code, 2);
@@ -464,7 +484,7 @@ TEST(Cli, ASecondTaskInTheSameFileLearnsOnItsOwn) {
             2);
   EXPECT_EQ(runForErrors("kb --kb " + kb + " new-task --actions a,b").exit_code, 2);
   EXPECT_EQ(nlohmann::json::parse(run("kb --kb " + kb + " tasks --json").out)["tasks"].size(), 2u);
-  EXPECT_EQ(knowledge("hand-over"), hand_over);
+  EXPECT_EQ(knowledge("hand-over"), hand_over_after);
 
   // A task from nothing beside them, and a task carried over to another file by its export.
   ASSERT_EQ(
@@ -482,7 +502,7 @@ TEST(Cli, ASecondTaskInTheSameFileLearnsOnItsOwn) {
       << imported.out;
   auto carried =
       nlohmann::json::parse(run("kb --kb " + other + " --task hand-over show --json").out);
-  EXPECT_EQ(carried["categories"], hand_over["categories"]);
+  EXPECT_EQ(carried["categories"], hand_over_after["categories"]);
   EXPECT_EQ(nlohmann::json::parse(run("kb --kb " + other + " show --json").out)["task"], "main");
 }
 
