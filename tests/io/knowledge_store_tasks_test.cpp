@@ -147,7 +147,8 @@ TEST(KnowledgeStoreTasks, UndoImportAndWideningChangeOnlyTheirTask) {
   EXPECT_EQ(first.currentState(), sorting);
   EXPECT_EQ(first.initialState().schema, Schema::sortingScenario());
   EXPECT_EQ(first.episodeCount(), 40);
-  for (const Episode& e : first.episodes().value()) EXPECT_EQ(e.features.size(), 6u);
+  const std::vector<Episode> sorted = first.episodes().value();
+  for (const Episode& e : sorted) EXPECT_EQ(e.features.size(), 6u);
   auto second = KnowledgeStore::open(path, StoreAccess::ReadOnly, {}, "hand-over").value();
   EXPECT_EQ(second.currentState().schema, wider);
   EXPECT_EQ(second.initialState().schema, wider);
