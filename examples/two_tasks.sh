@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Two tasks in one knowledge file (docs/algorithm.md, D57 and D59): the sorting scenario learnt
 # from a stream, then a second task on the same objects, handing over the red ones, started
-# from the categories sorting formed. Prints what each task learnt.
+# from the categories sorting formed, and beside it the same task learnt from nothing. Prints
+# what each task learnt.
 #
 #   examples/two_tasks.sh [hybridcat binary]
 set -euo pipefail
@@ -20,6 +21,8 @@ awk -F, -v OFS=, '
   { $NF = ($1 ~ /^red-/) ? "hand-over" : "leave"; print }
 ' sorting.csv >hand-over.csv
 "$hybridcat" session --quiet --kb lab.db --task hand-over --stream hand-over.csv >/dev/null
+"$hybridcat" kb --kb lab.db new-task --name from-nothing --actions hand-over,leave --from-nothing
+"$hybridcat" session --quiet --kb lab.db --task from-nothing --stream hand-over.csv >/dev/null
 echo
 "$hybridcat" kb --kb lab.db tasks
 echo

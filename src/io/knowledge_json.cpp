@@ -193,6 +193,7 @@ json episodeToJson(const Episode& e, const ActionSet& actions) {
               {"performed", actions.name(e.performed)},
               {"reward", formatRewardValue(e.reward)},
               {"events", eventsToJson(e.events)}};
+  if (e.correct_action) out["correct_action"] = actions.name(*e.correct_action);
   if (!e.request_id.empty()) out["request_id"] = e.request_id;
   return out;
 }

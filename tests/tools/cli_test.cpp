@@ -445,6 +445,21 @@ TEST(Cli, ASecondTaskInTheSameFileLearnsOnItsOwn) {
   EXPECT_NE(replayed.out.find("0 decisions differ"), std::string::npos) << replayed.out;
   const Output history = run("kb --kb " + kb + " --task hand-over history --json");
   EXPECT_EQ(nlohmann::json::parse(history.out)["episodes"].size(), 2u);
+  // kb tasks counts the learner's wrong choices where the input named the right action, as
+  // the history shows them.
+  const auto sorted = nlohmann::json::parse(run("kb --kb " + kb + " history --json").out);
+  std::int64_t known = 0, wrong = 0;
+  for (const auto& e : sorted["episodes"]) {
+    if (!e.contains("correct_action")) continue;
+    ++known;
+    wrong += e["decision"]["action"] != e["correct_action"];
+  }
+  EXPECT_EQ(known, 100);
+  const auto listed_json = nlohmann::json::parse(run("kb --kb " + kb + " tasks --json").out);
+  EXPECT_EQ(listed_json["tasks"][0]["with_correct_action"], known);
+  EXPECT_EQ(listed_json["tasks"][0]["wrong_actions"], wrong);
+  EXPECT_EQ(listed_json["tasks"][1]["with_correct_action"], 1);  // "leave", the action named
+  EXPECT_NE(listed.out.find(std::to_string(wrong) + " of 100"), std::string::npos) << listed.out;
   const std::string dot = (dir / "hand-over.dot").string();
   ASSERT_EQ(run("kb --kb " + kb + " --task hand-over graph -o " + dot).exit_code, 0);
   std::ifstream drawing(dot);

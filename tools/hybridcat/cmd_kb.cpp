@@ -340,31 +340,67 @@ int newTask(const KbOptions& o) {
   return kExitOk;
 }
 
+// How often a task's learner chose otherwise than the right action, over the episodes whose
+// input named it (a stream's correct_action, an answer naming the action).
+struct TaskRecord {
+  std::int64_t known = 0;
+  std::int64_t wrong = 0;
+};
+
+Result<TaskRecord> taskRecord(const std::string& kb, const std::string& task) {
+  auto store = io::KnowledgeStore::open(kb, io::StoreAccess::ReadOnly, {}, task);
+  if (!store) return store.error();
+  TaskRecord record;
+  const Status read = store->forEachEpisode(0, [&record](const io::Episode& e) -> Status {
+    if (!e.correct_action) return Ok{};
+    ++record.known;
+    if (e.decision.action != *e.correct_action) ++record.wrong;
+    return Ok{};
+  });
+  if (!read) return read.error();
+  return record;
+}
+
 // The tasks a file holds, each a learner of its own.
 int listTasks(const KbOptions& o) {
   auto store = io::KnowledgeStore::open(o.kb, io::StoreAccess::ReadOnly);
   if (!store) return reportError(store.error());
   auto tasks = store->tasks();
   if (!tasks) return reportError(tasks.error());
+  std::vector<TaskRecord> records;
+  for (const io::TaskSummary& t : *tasks) {
+    auto record = taskRecord(o.kb, t.name);
+    if (!record) return reportError(record.error());
+    records.push_back(*record);
+  }
   if (o.json) {
     nlohmann::json list = nlohmann::json::array();
-    for (const io::TaskSummary& t : *tasks) {
+    for (std::size_t i = 0; i < tasks->size(); ++i) {
+      const io::TaskSummary& t = (*tasks)[i];
       list.push_back({{"name", t.name},
                       {"actions", t.actions},
                       {"episodes", t.episodes},
                       {"categories", t.categories},
-                      {"step", t.step}});
+                      {"step", t.step},
+                      {"with_correct_action", records[i].known},
+                      {"wrong_actions", records[i].wrong}});
     }
     std::cout << nlohmann::json{{"tasks", list}}.dump(2) << '\n';
     return kExitOk;
   }
-  TextTable table({"task", "actions", "episodes", "categories"});
-  for (const io::TaskSummary& t : *tasks) {
+  TextTable table({"task", "actions", "episodes", "categories", "wrong actions"});
+  for (std::size_t i = 0; i < tasks->size(); ++i) {
+    const io::TaskSummary& t = (*tasks)[i];
     std::string actions;
     for (const std::string& a : t.actions) actions += (actions.empty() ? "" : ",") + a;
-    table.addRow({t.name, actions, std::to_string(t.episodes), std::to_string(t.categories)});
+    const TaskRecord& r = records[i];
+    table.addRow({t.name, actions, std::to_string(t.episodes), std::to_string(t.categories),
+                  r.known == 0 ? std::string("-")
+                               : std::to_string(r.wrong) + " of " + std::to_string(r.known)});
   }
   table.print(std::cout);
+  std::cout << "wrong actions: the learner's own choice against the right action, where the "
+               "input named it\n";
   return kExitOk;
 }
 
