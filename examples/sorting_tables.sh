@@ -62,6 +62,7 @@ options=(
   "--set lapses=believe"
   "--set identical_change=world"
   "--set failed_ties=uniform"
+  "--set feature_merge=alike"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do

@@ -329,6 +329,8 @@ struct Learner::Impl {
   bool impliedConflict(std::span<const Experience> a, std::span<const Experience> b) const;
   /// The weighted similarity of the features alone, without experience, in [-1, 1].
   double featureOnlySimilarity(std::size_t s, std::size_t t) const;
+  /// The highest featureOnlySimilarity() of slot s to any other category.
+  double mostAlikeInFeatures(std::size_t s) const;
   std::pair<std::size_t, std::size_t> mergeCandidate() const;
   /// Whether both categories have a positive experience of one action that the rewards
   /// confirmed merge_confirmations times in each (D54).

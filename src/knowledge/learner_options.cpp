@@ -76,6 +76,8 @@ constexpr EnumNames<FailedTies, 2> kFailedTiesNames{
 constexpr EnumNames<IdenticalChange, 2> kIdenticalChangeNames{
     "identical_change",
     {{{IdenticalChange::World, "world"}, {IdenticalChange::Category, "category"}}}};
+constexpr EnumNames<FeatureMerge, 2> kFeatureMergeNames{
+    "feature_merge", {{{FeatureMerge::Alike, "alike"}, {FeatureMerge::Nearest, "nearest"}}}};
 constexpr EnumNames<MergeCheck, 3> kMergeCheckNames{"merge_check",
                                                     {{{MergeCheck::AllPairs, "all-pairs"},
                                                       {MergeCheck::Touched, "touched"},
@@ -187,6 +189,7 @@ std::string groupOf(std::string_view name) {
       {"better_margin", "rewards"},
       {"merge_confirmations", "merging"},
       {"identical_change", "world changes"},
+      {"feature_merge", "merging"},
       {"failed_ties", "action selection"},
       {"untried_merge", "merging"},
       {"untried_analogy", "action selection"},
@@ -216,6 +219,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"better_margin", "reward_values=estimate"},
       {"merge_confirmations", "lapses=doubt"},
       {"identical_change", "change_detection=surprise"},
+      {"feature_merge", "merge_evidence=shared-positive"},
       {"failed_ties", "lapses=doubt"},
   };
   const auto found = kNeeds.find(name);
@@ -384,6 +388,10 @@ const std::vector<Accessor>& accessors() {
              "what a contradicted category of one repeated object says: the world changed, or "
              "only its own rule (the change detector judges the world)",
              kIdenticalChangeNames, &LearnerOptions::identical_change),
+      choice("feature_merge",
+             "which category a category may join by its features alone (no positive action "
+             "shared): any alike by theta_mn, or only the one most alike to it of all",
+             kFeatureMergeNames, &LearnerOptions::feature_merge),
       choice("failed_ties",
              "how rule 3 chooses among the least confirmed failures once every action failed",
              kFailedTiesNames, &LearnerOptions::failed_ties),
@@ -448,6 +456,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange) { return kIdenticalChangeNames; }
+const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge) { return kFeatureMergeNames; }
 const EnumNames<FailedTies, 2>& enumNames(FailedTies) { return kFailedTiesNames; }
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge) { return kUntriedMergeNames; }
 const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy) { return kUntriedAnalogyNames; }
@@ -488,6 +497,7 @@ std::string_view toString(WorldChangeCategories value) {
 }
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
 std::string_view toString(IdenticalChange value) { return kIdenticalChangeNames.name(value); }
+std::string_view toString(FeatureMerge value) { return kFeatureMergeNames.name(value); }
 std::string_view toString(FailedTies value) { return kFailedTiesNames.name(value); }
 std::string_view toString(UntriedMerge value) { return kUntriedMergeNames.name(value); }
 std::string_view toString(UntriedAnalogy value) { return kUntriedAnalogyNames.name(value); }
@@ -533,6 +543,7 @@ LearnerOptions LearnerOptions::reference() {
   options.volatility = Volatility::Ignore;
   options.merge_confirmations = 0.0;
   options.identical_change = IdenticalChange::World;
+  options.feature_merge = FeatureMerge::Alike;
   options.failed_ties = FailedTies::Uniform;
   options.untried_merge = UntriedMerge::Similarity;
   options.untried_analogy = UntriedAnalogy::Category;

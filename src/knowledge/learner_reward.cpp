@@ -361,6 +361,14 @@ double Learner::Impl::featureOnlySimilarity(std::size_t s, std::size_t t) const 
   return total > 0.0 ? sum / total : 0.0;
 }
 
+double Learner::Impl::mostAlikeInFeatures(std::size_t s) const {
+  double best = -std::numeric_limits<double>::infinity();
+  for (const std::size_t t : by_age) {
+    if (t != s) best = std::max(best, featureOnlySimilarity(s, t));
+  }
+  return best;
+}
+
 namespace {
 // With every other action failed, the one left untried is the category's (D58).
 Experience impliedExperience(std::span<const Experience> experiences, std::size_t action) {
@@ -420,7 +428,16 @@ bool Learner::Impl::mergeable(std::size_t s, std::size_t t) const {
       break;
     case MergeEvidence::SharedPositive:
       if (!shared_positive && (a_positive && b_positive)) return false;
-      if (!shared_positive && featureOnlySimilarity(s, t) < options.theta_mn) return false;
+      if (!shared_positive) {
+        const double alike = featureOnlySimilarity(s, t);
+        if (alike < options.theta_mn) return false;
+        // A side without a positive action joins only what it looks most like (D60).
+        if (options.feature_merge == FeatureMerge::Nearest &&
+            ((!a_positive && alike < mostAlikeInFeatures(s)) ||
+             (!b_positive && alike < mostAlikeInFeatures(t)))) {
+          return false;
+        }
+      }
       break;
     case MergeEvidence::SamePositives:
       if (a_positive != b_positive || (a_positive && !shared_positive)) return false;

@@ -27,6 +27,24 @@ class SimilarityCache {
 
   SimilarityCache(std::size_t attributes, std::size_t derived, std::size_t budget_bytes)
       : attributes_(attributes), derived_(derived), budget_bytes_(budget_bytes) {}
+  // A copy's rows are its own: the row find() gave last is the original's, so it is forgotten.
+  SimilarityCache(const SimilarityCache& other)
+      : attributes_(other.attributes_),
+        derived_(other.derived_),
+        budget_bytes_(other.budget_bytes_),
+        max_rows_(other.max_rows_),
+        capacity_(other.capacity_),
+        clock_(other.clock_),
+        rows_(other.rows_),
+        row_of_slot_(other.row_of_slot_),
+        spare_(other.spare_) {}
+  SimilarityCache& operator=(const SimilarityCache& other) {
+    if (this != &other) *this = SimilarityCache(other);
+    return *this;
+  }
+  SimilarityCache(SimilarityCache&&) noexcept = default;
+  SimilarityCache& operator=(SimilarityCache&&) noexcept = default;
+  ~SimilarityCache() = default;
 
   std::size_t attributes() const { return attributes_; }
   std::size_t derived() const { return derived_; }

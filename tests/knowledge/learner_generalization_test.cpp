@@ -250,5 +250,61 @@ TEST(RepeatedContradiction, CountsSurviveTheLearnersState) {
   EXPECT_EQ(restored.findCategory(learner.categoryIds().front())->contradictions[kFruitBasket], 1u);
 }
 
+// A category of one vector per feature, spanning [low, high] per characteristic, that holds
+// `objects` objects and has the given experiences.
+Category spanCategory(CategoryId id,
+                      const std::vector<double>& low,
+                      const std::vector<double>& high,
+                      std::int64_t objects,
+                      const std::vector<Experience>& experiences) {
+  const Schema schema = Schema::sortingScenario();
+  Category category = Category::fromObject(id, schema, experiences.size(), low);
+  std::size_t offset = 0;
+  for (auto& vectors : category.features) {
+    for (std::size_t c = 0; c < vectors.front().bounds.size(); ++c) {
+      vectors.front().bounds[c] = {low[offset + c], high[offset + c]};
+    }
+    offset += vectors.front().bounds.size();
+    vectors.front().count = objects;
+  }
+  category.objects = objects;
+  category.experiences = experiences;
+  category.joints.push_back({{0, 0}, objects, {}});
+  category.first_seen = 1;  // seen throughout the 150 steps before (decay = unseen)
+  category.last_seen = 150;
+  return category;
+}
+
+// A misperceived object fails where it looked most at home: a red apple seen brown, sent to the
+// rubbish bin with the brown apples. Alike as it also is to the blocks, whose colors span every
+// hue and whose shapes end just short of its own, it does not join them with feature_merge =
+// nearest: merged, they would take in round objects near it from then on (D60).
+TEST(FeatureMerge, AFailedObjectJoinsOnlyWhatItLooksMostLike) {
+  for (FeatureMerge rule : {FeatureMerge::Nearest, FeatureMerge::Alike}) {
+    LearnerOptions options = LearnerOptions::defaults();
+    options.feature_merge = rule;
+    options.theta_mn = 0.3;  // alike enough to the blocks too
+    LearnerState state = make(options).state();
+    using E = Experience;
+    state.categories = {spanCategory(1, {0, 0, 0, 0, 0, 0.55}, {1, 1, 1, 1, 0.45, 1}, 100,
+                                     {E::Positive, E::Negative, E::Negative}),
+                        spanCategory(2, {0, 0, 0, 0.6, 0.7, 0}, {0.15, 0.15, 0.15, 1, 1, 0.3}, 50,
+                                     {E::Negative, E::Negative, E::Positive})};
+    state.next_id = 3;
+    state.step = 150;
+    Learner learner = Learner::fromState(state).value();
+    reward(learner, {0.05, 0.1, 0.06, 0.79, 0.62, 0.38}, kRubbishBin, Reward::Negative);
+    const Category& blocks = *learner.findCategory(1);
+    if (rule == FeatureMerge::Nearest) {
+      EXPECT_EQ(learner.categoryCount(), 3u);
+      EXPECT_EQ(blocks.objects, 100);
+      EXPECT_EQ(blocks.features[1].front().bounds[0].upper, 0.45);
+    } else {
+      EXPECT_EQ(learner.categoryCount(), 2u);
+      EXPECT_EQ(blocks.objects, 101);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hybridcat::knowledge

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 #include "hybridcat/core/rng.h"
@@ -63,6 +64,7 @@ LearnerOptions randomOptions(Rng& rng) {
   options.merge_conflict = static_cast<MergeConflict>(rng.uniformIndex(3));
   options.merge_evidence = static_cast<MergeEvidence>(rng.uniformIndex(4));
   options.theta_mn = rng.bernoulli(0.5) ? 1.0 : rng.uniform01();
+  options.feature_merge = static_cast<FeatureMerge>(rng.uniformIndex(2));
   options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
   options.feature_similarity = static_cast<FeatureSimilarity>(rng.uniformIndex(4));
   options.analogy_rule = static_cast<AnalogyRule>(rng.uniformIndex(2));
@@ -175,14 +177,30 @@ bool mayMerge(const Learner& learner, CategoryId i, CategoryId j) {
   }
   if (options.merge_evidence == MergeEvidence::SharedPositive && !shared) {
     if (a_positive && b_positive) return false;
-    const auto values = learner.attributeSimilarities(i, j);
-    const auto weights = learner.weights();
-    double sum = 0.0, total = 0.0;
-    for (std::size_t f = 0; f + 1 < values.size(); ++f) {
-      sum += weights[f] * values[f];
-      total += weights[f];
+    const auto alike = [&](CategoryId x, CategoryId y) {
+      const auto values = learner.attributeSimilarities(x, y);
+      const auto weights = learner.weights();
+      double sum = 0.0, total = 0.0;
+      for (std::size_t f = 0; f + 1 < values.size(); ++f) {
+        sum += weights[f] * values[f];
+        total += weights[f];
+      }
+      return total > 0.0 ? sum / total : 0.0;
+    };
+    const double pair = alike(i, j);
+    if (pair < options.theta_mn) return false;
+    // feature_merge = nearest: a side without a positive action joins only what it is most
+    // alike to.
+    const auto nearest = [&](CategoryId joining) {
+      for (CategoryId other : learner.categoryIds()) {
+        if (other != joining && alike(joining, other) > pair) return false;
+      }
+      return true;
+    };
+    if (options.feature_merge == FeatureMerge::Nearest &&
+        ((!a_positive && !nearest(i)) || (!b_positive && !nearest(j)))) {
+      return false;
     }
-    if ((total > 0.0 ? sum / total : 0.0) < options.theta_mn) return false;
   }
   if (options.merge_evidence == MergeEvidence::SamePositives &&
       (a_positive != b_positive || (a_positive && !shared))) {
@@ -324,6 +342,36 @@ TEST(LearnerProperties, CopyIsIndependentAndBehavesIdentically) {
   EXPECT_EQ(a, b);
   ASSERT_TRUE(learner.reward(a, Reward::Positive).ok());
   EXPECT_NE(snapshot(copy), snapshot(learner));
+}
+
+TEST(LearnerProperties, CopyOutlivesTheOriginal) {
+  // A copy's cached similarities are its own: copied at any point, a decision awaiting its
+  // reward too, it goes on as the original would have, after the original has moved on and is
+  // gone (AddressSanitizer checks that nothing of the original is read).
+  Learner learner = Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
+                                    LearnerOptions::defaults(), 8)
+                        .value();
+  Rng stream(8);
+  for (int at = 0; at < 60; ++at) {
+    const auto object = drawObject(stream, static_cast<int>(stream.uniformIndex(6)), true);
+    const Decision d = learner.perceive(object).value();
+    const Reward reward = at % 3 == 0 ? Reward::Negative : Reward::Positive;
+    auto original = std::make_optional<Learner>(learner);
+    Learner copy = *original;
+    Learner twin = *original;  // stays beside the copy, as the original was
+    Rng moves(static_cast<std::uint64_t>(at) + 100);
+    ASSERT_TRUE(original->reward(d, Reward::Negative).ok());
+    for (int i = 0; i < 3; ++i) {
+      const auto other = drawObject(moves, static_cast<int>(moves.uniformIndex(6)), true);
+      const Decision o = original->perceive(other).value();
+      ASSERT_TRUE(original->reward(o, Reward::Negative).ok());
+    }
+    original.reset();
+    ASSERT_TRUE(copy.reward(d, reward).ok());
+    ASSERT_TRUE(twin.reward(d, reward).ok());
+    ASSERT_EQ(snapshot(copy), snapshot(twin)) << "copied at step " << at;
+    ASSERT_TRUE(learner.reward(d, reward).ok());
+  }
 }
 
 }  // namespace

@@ -183,6 +183,14 @@ enum class IdenticalChange {
              ///< evidence of every category alike to the object
 };
 
+/// Which category a category may join by its features alone, without a positive action the
+/// two share (merge_evidence = shared-positive; docs/algorithm.md, D60).
+enum class FeatureMerge {
+  Alike,    ///< any whose features are alike to it by theta_mn
+  Nearest,  ///< only the one most alike to it of all: an object that failed where it looked
+            ///< most at home is not taken in by the next most alike category instead
+};
+
 /// Whether a category that has no experience yet takes part in merges (docs/algorithm.md, D57).
 /// In one task a category has one from its first reward on; a task that started from another's
 /// categories (knowledge::transferredState()) holds many without, as does a graph kept through
@@ -361,6 +369,7 @@ const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative);
 const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange);
+const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge);
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge);
 const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy);
 const EnumNames<ImpliedPositive, 2>& enumNames(ImpliedPositive);
@@ -400,6 +409,7 @@ std::string_view toString(ChangeAlternative value);
 std::string_view toString(WitnessPrior value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(IdenticalChange value);
+std::string_view toString(FeatureMerge value);
 std::string_view toString(UntriedMerge value);
 std::string_view toString(UntriedAnalogy value);
 std::string_view toString(ImpliedPositive value);
@@ -490,6 +500,7 @@ struct LearnerOptions {
   WitnessPrior witness_prior = WitnessPrior::Alternative;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   IdenticalChange identical_change = IdenticalChange::Category;
+  FeatureMerge feature_merge = FeatureMerge::Nearest;
   FailedTies failed_ties = FailedTies::Hypotheses;
   UntriedMerge untried_merge = UntriedMerge::Wait;
   UntriedAnalogy untried_analogy = UntriedAnalogy::Object;
