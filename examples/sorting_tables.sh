@@ -63,6 +63,7 @@ options=(
   "--set identical_change=world"
   "--set failed_ties=uniform"
   "--set feature_merge=alike"
+  "--set repeated_surprise=counts"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -95,7 +96,7 @@ done
 header "An inconsistent supervisor: a share of rewards flipped at random (wrong actions against the true map):"
 for rate in 0.05 0.1 0.2; do
   for variant in exact uncertain "continuous --redraw"; do
-    for config in reference default "default --set lapses=believe" "default --set identical_change=world" "default --set failed_ties=uniform" relearning; do
+    for config in reference default "default --set lapses=believe" "default --set identical_change=world" "default --set failed_ties=uniform" "default --set repeated_surprise=counts" relearning; do
       # shellcheck disable=SC2086
       row --flip-rewards "$rate" --variant $variant --config $config
     done
@@ -130,6 +131,7 @@ configs=("--config reference" "--config default" "--config default --set lapses=
   "--config default --set change_attention=weights"
   "--config default --set identical_change=world"
   "--config default --set failed_ties=uniform"
+  "--config default --set repeated_surprise=counts"
   "--config relearning")
 for change in "${changes[@]}"; do
   for variant in exact uncertain "continuous --redraw"; do

@@ -55,6 +55,8 @@ rows=(
   "--config relearning --set identical_change=category --key-cards hidden"
   "--config default --set failed_ties=uniform"
   "--config default --set failed_ties=uniform --key-cards hidden"
+  "--config default --set repeated_surprise=counts"
+  "--config default --set repeated_surprise=counts --key-cards hidden"
   "--config relearning --set witness_prior=even"
   "--config reference"
   "--config reference --key-cards hidden"

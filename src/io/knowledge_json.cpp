@@ -312,6 +312,7 @@ json knowledgeToJson(const LearnerState& state) {
   if (state.volatility_evidence != 0.0) out["volatility_evidence"] = state.volatility_evidence;
   if (state.rewards_heard != 0) out["rewards_heard"] = state.rewards_heard;
   if (state.lapses_seen != 0) out["lapses_seen"] = state.lapses_seen;
+  if (state.last_surprised != kNoCategory) out["last_surprised"] = state.last_surprised;
   return out;
 }
 
@@ -365,7 +366,8 @@ Result<LearnerState> knowledgeFromJson(const json& j) {
     state.volatility_evidence = j.value("volatility_evidence", 0.0);
     for (auto [name, field] : {std::pair{"world_changes", &LearnerState::world_changes},
                                std::pair{"rewards_heard", &LearnerState::rewards_heard},
-                               std::pair{"lapses_seen", &LearnerState::lapses_seen}}) {
+                               std::pair{"lapses_seen", &LearnerState::lapses_seen},
+                               std::pair{"last_surprised", &LearnerState::last_surprised}}) {
       const auto found = j.find(name);
       if (found == j.end()) continue;
       if (!found->is_number_unsigned()) {

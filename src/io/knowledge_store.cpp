@@ -36,7 +36,7 @@ constexpr const char* kStoreFormat = "hybridcat-store";
 // of world changes, version 4 the categories' joints, version 5 the learner's evidence of a
 // volatile world; version 6 to 8 columns (see migrate()); version 9 the tasks: a file holds
 // several, each with its own learner and episodes, and every knowledge table and the log a
-// task column.
+// task column; version 10 the category whose surprise the change evidence last heard.
 constexpr const char* kMetaSql = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 )sql";
@@ -230,7 +230,8 @@ struct KnowledgeStore::Impl {
   // which each category was first and last seen (0: unknown; a learner that decays counts
   // them as seen when it is restored), one of version 7 or before the reward estimates (0:
   // none counted; the sign stands for itself), one of version 8 or before the tasks (its one
-  // task becomes kFirstTask), in one transaction.
+  // task becomes kFirstTask), one of version 9 the category last surprised (none: its learner
+  // heard every surprise), in one transaction.
   Status migrate(int from_version) {
     if (auto s = execute(db, "BEGIN IMMEDIATE;", path); !s) return s;
     auto failed = [&](const Error& error) {
@@ -261,6 +262,10 @@ struct KnowledgeStore::Impl {
       sql +=
           "ALTER TABLE experiences ADD COLUMN estimate REAL NOT NULL DEFAULT 0;"
           "ALTER TABLE experiences ADD COLUMN rewarded INTEGER NOT NULL DEFAULT 0;";
+    }
+    // Before version 9 the learner table is made anew, with every column (addTaskColumns()).
+    if (from_version == 9) {
+      sql += "ALTER TABLE learner ADD COLUMN last_surprised INTEGER NOT NULL DEFAULT 0;";
     }
     if (auto s = execute(db, sql.c_str(), path); !s) return failed(s.error());
     if (from_version < 9) {

@@ -131,7 +131,8 @@ CREATE TABLE learner (task TEXT PRIMARY KEY, step INTEGER NOT NULL,
                       world_changes INTEGER NOT NULL DEFAULT 0,
                       volatility_evidence REAL NOT NULL DEFAULT 0,
                       rewards_heard INTEGER NOT NULL DEFAULT 0,
-                      lapses_seen INTEGER NOT NULL DEFAULT 0);
+                      lapses_seen INTEGER NOT NULL DEFAULT 0,
+                      last_surprised INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE options (task TEXT NOT NULL, name TEXT NOT NULL, value TEXT NOT NULL,
                       PRIMARY KEY (task, name)) WITHOUT ROWID;
 CREATE TABLE weights (task TEXT NOT NULL, position INTEGER NOT NULL, attribute TEXT NOT NULL,
@@ -184,7 +185,7 @@ Status writeLearnerRow(sqlite3* db,
   Statement learner(db,
                     "INSERT OR REPLACE INTO learner (step, next_id, rng, hypothesis_scores, "
                     "change_evidence, world_changes, volatility_evidence, rewards_heard, "
-                    "lapses_seen, task) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                    "lapses_seen, last_surprised, task) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   learner.bind(1, static_cast<std::int64_t>(state.step));
   learner.bind(2, static_cast<std::int64_t>(state.next_id));
   learner.bind(3, state.rng);
@@ -194,7 +195,8 @@ Status writeLearnerRow(sqlite3* db,
   learner.bindReal(7, state.volatility_evidence);
   learner.bind(8, static_cast<std::int64_t>(state.rewards_heard));
   learner.bind(9, static_cast<std::int64_t>(state.lapses_seen));
-  learner.bind(10, task);
+  learner.bind(10, static_cast<std::int64_t>(state.last_surprised));
+  learner.bind(11, task);
   if (learner.step() != SQLITE_DONE) return failed(db, what);
   const auto names = weightNames(state.schema);
   Statement weight(db,
@@ -306,7 +308,8 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
         std::string("SELECT step, next_id, rng, hypothesis_scores, change_evidence, ") +
         (store_version < 3 ? "0" : "world_changes") + ", " +
         (store_version < 5 ? "0.0" : "volatility_evidence") + ", " +
-        (store_version < 6 ? "0, 0" : "rewards_heard, lapses_seen") + " FROM learner" +
+        (store_version < 6 ? "0, 0" : "rewards_heard, lapses_seen") + ", " +
+        (store_version < 10 ? "0" : "last_surprised") + " FROM learner" +
         (tasked ? only : " WHERE id = 1");
     Statement learner(db, sql.c_str());
     bindTask(learner);
@@ -314,7 +317,7 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
       return damaged(what, "no learner row");
     }
     if (learner.integer(0) < 0 || learner.integer(1) < 1 || learner.integer(5) < 0 ||
-        learner.integer(7) < 0 || learner.integer(8) < 0) {
+        learner.integer(7) < 0 || learner.integer(8) < 0 || learner.integer(9) < 0) {
       return damaged(what, "negative step counters");
     }
     state.step = static_cast<std::uint64_t>(learner.integer(0));
@@ -330,6 +333,7 @@ Result<LearnerState> readKnowledgeTables(sqlite3* db,
     state.volatility_evidence = learner.real(6);
     state.rewards_heard = static_cast<std::uint64_t>(learner.integer(7));
     state.lapses_seen = static_cast<std::uint64_t>(learner.integer(8));
+    state.last_surprised = static_cast<CategoryId>(learner.integer(9));
   }
   {
     json options = json::object();

@@ -57,7 +57,8 @@ Status syncTouchedCategories(sqlite3* db,
 /// Reads the state the tables hold for task `task`; `header` gives the schema and actions. A
 /// table that does not hold a whole state is an InvalidInput naming what is wrong. A version 2
 /// store, read as it is, has no world_changes column, one of version 4 or before no
-/// volatility_evidence, one before version 9 no task column (`store_version` says which).
+/// volatility_evidence, one before version 9 no task column, one before version 10 no
+/// last_surprised (`store_version` says which).
 Result<knowledge::LearnerState> readKnowledgeTables(sqlite3* db,
                                                     const std::string& task,
                                                     const knowledge::LearnerState& header,

@@ -62,7 +62,7 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
   const int outcome = received == Experience::Positive ? 1 : -1;
   if (options.change_attention == ChangeAttention::Hypotheses) {
     // Each set of features predicts through the categories alike in it (witnessHypotheses()).
-    return believesChange(hypothesesPrediction(), outcome);
+    return believesChange(hypothesesPrediction(), outcome, slots[slot].id);
   }
   // Every category with something to say about the action predicts the reward, saying as much
   // as it holds objects and as it is alike to the object in the learner's weighted features;
@@ -82,10 +82,10 @@ bool Learner::Impl::detectsChange(std::size_t slot, ActionId action, Experience 
     total += say;
     if (theirs == outcome) agree += say;
   }
-  return believesChange(predictionOf(agree, total, witnessPrior(outcome)), outcome);
+  return believesChange(predictionOf(agree, total, witnessPrior(outcome)), outcome, slots[slot].id);
 }
 
-bool Learner::Impl::believesChange(double prediction, int outcome) {
+bool Learner::Impl::believesChange(double prediction, int outcome, CategoryId surprised) {
   // Had the world changed, the witnesses' experiences would say nothing (D37), and the reward
   // would be as changedWorldChance() says. The cumulative sum of the log likelihood ratio,
   // restarted where it falls below 0, is the evidence that it changed since.
@@ -100,7 +100,15 @@ bool Learner::Impl::believesChange(double prediction, int outcome) {
     prediction = (1.0 - lapse) * prediction + lapse * (1.0 - prediction);
   }
   const double changed = changedWorldChance(outcome);
-  change_evidence = std::max(0.0, change_evidence + std::log(changed / prediction));
+  double surprise = std::log(changed / prediction);
+  if (surprise > 0.0 && options.repeated_surprise == RepeatedSurprise::Once && lapses_seen > 0) {
+    // One category surprised again and again is one category's bad luck (or one rule's
+    // change, which that category relearns alone); a change of the world surprises several.
+    if (surprised == last_surprised) surprise = 0.0;
+    last_surprised = surprised;
+  }
+  change_evidence = std::max(0.0, change_evidence + surprise);
+  if (change_evidence == 0.0) last_surprised = kNoCategory;
   const double hazard = options.change_hazard;
   return change_evidence > std::log((1.0 - hazard) / hazard);
 }

@@ -181,6 +181,9 @@ struct Learner::Impl {
 
   // learner_change_evidence.cpp: change_detection = surprise
   double change_evidence = 0.0;  // log odds that the world changed since the last change
+  // With repeated_surprise = once: the category whose surprise the evidence last heard, while
+  // there is evidence (D61).
+  CategoryId last_surprised = kNoCategory;
   /// How much a witness at this similarity to the object says, in (0, 1].
   static double witnessKernel(double similarity);
   /// The probability of an outcome that witnesses saying `agree` of `total` give it, from the
@@ -197,7 +200,7 @@ struct Learner::Impl {
   bool detectsChange(std::size_t slot, ActionId action, Experience received);
   /// Adds a reward of `outcome` (+1, -1) that the witnesses gave `prediction` to the change
   /// evidence; true once the evidence suffices.
-  bool believesChange(double prediction, int outcome);
+  bool believesChange(double prediction, int outcome, CategoryId surprised);
 
   // learner_hypotheses.cpp: weight_evidence, change_attention and untried_ties = hypotheses
   std::vector<std::uint64_t> hypothesis_masks;               // the features each one says decide

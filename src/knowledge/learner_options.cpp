@@ -73,6 +73,9 @@ constexpr EnumNames<ImpliedPositive, 2> kImpliedPositiveNames{
     {{{ImpliedPositive::Off, "off"}, {ImpliedPositive::Conflicts, "conflicts"}}}};
 constexpr EnumNames<FailedTies, 2> kFailedTiesNames{
     "failed_ties", {{{FailedTies::Uniform, "uniform"}, {FailedTies::Hypotheses, "hypotheses"}}}};
+constexpr EnumNames<RepeatedSurprise, 2> kRepeatedSurpriseNames{
+    "repeated_surprise",
+    {{{RepeatedSurprise::Counts, "counts"}, {RepeatedSurprise::Once, "once"}}}};
 constexpr EnumNames<IdenticalChange, 2> kIdenticalChangeNames{
     "identical_change",
     {{{IdenticalChange::World, "world"}, {IdenticalChange::Category, "category"}}}};
@@ -190,6 +193,7 @@ std::string groupOf(std::string_view name) {
       {"merge_confirmations", "merging"},
       {"identical_change", "world changes"},
       {"feature_merge", "merging"},
+      {"repeated_surprise", "world changes"},
       {"failed_ties", "action selection"},
       {"untried_merge", "merging"},
       {"untried_analogy", "action selection"},
@@ -219,6 +223,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"better_margin", "reward_values=estimate"},
       {"merge_confirmations", "lapses=doubt"},
       {"identical_change", "change_detection=surprise"},
+      {"repeated_surprise", "change_detection=surprise"},
       {"feature_merge", "merge_evidence=shared-positive"},
       {"failed_ties", "lapses=doubt"},
   };
@@ -388,6 +393,10 @@ const std::vector<Accessor>& accessors() {
              "what a contradicted category of one repeated object says: the world changed, or "
              "only its own rule (the change detector judges the world)",
              kIdenticalChangeNames, &LearnerOptions::identical_change),
+      choice("repeated_surprise",
+             "how often the change detector hears one category's surprise: every time, or once "
+             "until another category is surprised",
+             kRepeatedSurpriseNames, &LearnerOptions::repeated_surprise),
       choice("feature_merge",
              "which category a category may join by its features alone (no positive action "
              "shared): any alike by theta_mn, or only the one most alike to it of all",
@@ -456,6 +465,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
   return kWorldChangeCategoriesNames;
 }
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange) { return kIdenticalChangeNames; }
+const EnumNames<RepeatedSurprise, 2>& enumNames(RepeatedSurprise) { return kRepeatedSurpriseNames; }
 const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge) { return kFeatureMergeNames; }
 const EnumNames<FailedTies, 2>& enumNames(FailedTies) { return kFailedTiesNames; }
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge) { return kUntriedMergeNames; }
@@ -497,6 +507,7 @@ std::string_view toString(WorldChangeCategories value) {
 }
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
 std::string_view toString(IdenticalChange value) { return kIdenticalChangeNames.name(value); }
+std::string_view toString(RepeatedSurprise value) { return kRepeatedSurpriseNames.name(value); }
 std::string_view toString(FeatureMerge value) { return kFeatureMergeNames.name(value); }
 std::string_view toString(FailedTies value) { return kFailedTiesNames.name(value); }
 std::string_view toString(UntriedMerge value) { return kUntriedMergeNames.name(value); }
@@ -543,6 +554,7 @@ LearnerOptions LearnerOptions::reference() {
   options.volatility = Volatility::Ignore;
   options.merge_confirmations = 0.0;
   options.identical_change = IdenticalChange::World;
+  options.repeated_surprise = RepeatedSurprise::Counts;
   options.feature_merge = FeatureMerge::Alike;
   options.failed_ties = FailedTies::Uniform;
   options.untried_merge = UntriedMerge::Similarity;
@@ -576,6 +588,7 @@ LearnerOptions LearnerOptions::relearning() {
   // Its card test measures the same either way but with the key cards hidden, where `category`
   // completes fewer standard tests (docs/algorithm.md, D55).
   options.identical_change = IdenticalChange::World;
+  options.repeated_surprise = RepeatedSurprise::Counts;
   return options;
 }
 

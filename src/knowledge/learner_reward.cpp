@@ -162,6 +162,7 @@ void Learner::Impl::forgetOtherExperiences(std::size_t slot, std::size_t witness
   // The hypotheses were scored on experiences that are gone, and the evidence is spent.
   std::fill(hypothesis_scores.begin(), hypothesis_scores.end(), 0.0);
   change_evidence = 0.0;
+  last_surprised = kNoCategory;
   ++world_changes;
   weighVolatility(true);
   updatePlasticity();

@@ -121,6 +121,7 @@ LearnerState Learner::stateWithoutCategories() const {
   s.volatility_evidence = m.volatility_evidence;
   s.rewards_heard = m.rewards_heard;
   s.lapses_seen = m.lapses_seen;
+  s.last_surprised = m.last_surprised;
   return s;
 }
 
@@ -203,6 +204,12 @@ Result<Learner> Learner::fromState(LearnerState state) {
   }
   m.rewards_heard = state.rewards_heard;
   m.lapses_seen = state.lapses_seen;
+  if (state.last_surprised >= state.next_id) {
+    return damaged("last_surprised " + std::to_string(state.last_surprised) +
+                   " names a category that was never founded (next_id " +
+                   std::to_string(state.next_id) + ")");
+  }
+  m.last_surprised = state.last_surprised;
   m.updatePlasticity();
   m.step = state.step;
   m.next_id = state.next_id;

@@ -57,8 +57,9 @@ TEST(KnowledgeJson, ContradictionCountsAreWrittenOnlyWhenSet) {
   EXPECT_NE(refused.error().message.find("oven"), std::string::npos);
 }
 
-// lapses = doubt (D51): the confirmations, a pending doubt, the joints' agreements and the
-// learner's counts of rewards and lapses go through a file, and damaged ones are refused.
+// lapses = doubt (D51): the confirmations, a pending doubt, the joints' agreements, the
+// learner's counts of rewards and lapses and the category last surprised (D61) go through a
+// file, and damaged ones are refused.
 TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
   Learner learner = freshLearner();
   const std::vector<double> red_apple{1, 0, 0, 0, 1, 0};
@@ -78,6 +79,9 @@ TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
   EXPECT_EQ(category.at("joints").at(0).at("agreed"), (std::vector<int>{0, 3, 0}));
   EXPECT_EQ(j.at("rewards_heard"), 6);
   EXPECT_EQ(j.at("lapses_seen"), 1);
+  // The doubt after the lapse surprised the detector (repeated_surprise = once).
+  ASSERT_EQ(state.last_surprised, state.categories.front().id);
+  EXPECT_EQ(j.at("last_surprised"), state.last_surprised);
   auto back = knowledgeFromJson(j);
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(*back, state);
@@ -89,6 +93,7 @@ TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
                           .value()
                           .state());
   EXPECT_FALSE(plain.contains("rewards_heard"));
+  EXPECT_FALSE(plain.contains("last_surprised"));
   auto negative = j;
   negative["lapses_seen"] = -1;
   const auto refused = knowledgeFromJson(negative);

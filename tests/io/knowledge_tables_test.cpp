@@ -22,16 +22,21 @@ fs::path scratch(const std::string& name) {
   return testing::scratchDirectory("hybridcat_tables_test_", name);
 }
 
-// Runs `steps` steps of a sorting-like task on the learner.
-void learn(Learner& learner, int steps, std::uint64_t seed, KnowledgeStore* store = nullptr) {
+// Runs `steps` steps of a sorting-like task on the learner, the share `slips` of the rewards
+// flipped.
+void learn(Learner& learner,
+           int steps,
+           std::uint64_t seed,
+           KnowledgeStore* store = nullptr,
+           double slips = 0.0) {
   Rng rng(seed);
   for (int i = 0; i < steps; ++i) {
     std::vector<double> values(6, 0.0);
     values[rng.uniformIndex(4)] = 0.7 + 0.3 * rng.uniform01();
     values[4 + rng.uniformIndex(2)] = 1.0;
     const Decision d = learner.perceive(values).value();
-    const Reward reward =
-        d.action == (values[4] > 0 ? 1u : 0u) ? Reward::Positive : Reward::Negative;
+    const bool right = (d.action == (values[4] > 0 ? 1u : 0u)) != rng.bernoulli(slips);
+    const Reward reward = right ? Reward::Positive : Reward::Negative;
     ASSERT_TRUE(learner.reward(d, reward).ok());
     if (store) {
       Episode episode;
@@ -205,6 +210,7 @@ void makeVersion(const std::string& path, int version) {
         "ALTER TABLE episodes DROP COLUMN task;"
         "CREATE UNIQUE INDEX episodes_by_request ON episodes (request_id);";
   }
+  if (version == 9) sql += "ALTER TABLE learner DROP COLUMN last_surprised;";
   if (version < 8) {
     sql +=
         "ALTER TABLE experiences DROP COLUMN estimate;"
@@ -234,6 +240,7 @@ void makeVersion(const std::string& path, int version) {
 
 // The state as a store of `version` holds it: what it had no column for is 0 or none.
 LearnerState asVersion(LearnerState state, int version) {
+  if (version < 10) state.last_surprised = kNoCategory;
   if (version < 8) {
     for (Category& c : state.categories) {
       std::fill(c.estimates.begin(), c.estimates.end(), 0.0);
@@ -462,6 +469,31 @@ TEST(KnowledgeTables, AVersion8StoreBecomesItsOneTaskOnOpen) {
   EXPECT_EQ(store->tasks().value().size(), 2u);
   EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly).value().currentState(),
             learner.state());
+  fs::remove_all(dir);
+}
+
+// A learner that hears a category's surprise once, as a version 9 store held it: without the
+// category last surprised, so that the next surprise is heard in full.
+TEST(KnowledgeTables, AVersion9StoreGetsTheLastSurprisedCategoryOnOpen) {
+  const fs::path dir = scratch("migrate9");
+  const std::string path = (dir / "kb.db").string();
+  Learner learner = freshLearner();
+  {
+    auto store = KnowledgeStore::create(path, learner.state()).value();
+    learn(learner, 60, 47, &store, 0.2);
+  }
+  ASSERT_NE(learner.state().last_surprised, kNoCategory);
+  EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly).value().currentState(),
+            learner.state());
+  makeVersion(path, 9);
+  const LearnerState expected = asVersion(learner.state(), 9);
+  auto store = KnowledgeStore::open(path);
+  ASSERT_TRUE(store.ok()) << store.error().message;
+  EXPECT_EQ(store->currentState(), expected);
+  EXPECT_EQ(scalar(path, "SELECT value FROM meta WHERE key = 'version'"), KnowledgeStore::kVersion);
+  Learner resumed = Learner::fromState(store->currentState()).value();
+  learn(resumed, 10, 49, &*store, 0.2);
+  EXPECT_EQ(KnowledgeStore::open(path, StoreAccess::ReadOnly)->currentState(), resumed.state());
   fs::remove_all(dir);
 }
 

@@ -11,7 +11,7 @@ namespace hybridcat::io::testing {
 
 /// An empty directory of its own under the temporary directory, `prefix` and `name` naming it.
 inline std::filesystem::path scratchDirectory(const std::string& prefix, const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / (prefix + name);
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / (prefix + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

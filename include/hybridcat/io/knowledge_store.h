@@ -59,7 +59,7 @@ enum class StoreAccess { ReadWrite, ReadOnly };
 /// or truncated, or comes from a newer version is refused with a message and left unchanged.
 class KnowledgeStore {
  public:
-  inline static constexpr int kVersion = 9;
+  inline static constexpr int kVersion = 10;
 
   /// Creates a new store holding `initial` (a fresh learner's state) as task `task`; refuses an
   /// existing file.

@@ -183,6 +183,14 @@ enum class IdenticalChange {
              ///< evidence of every category alike to the object
 };
 
+/// How often the change detector hears one category's surprise (docs/algorithm.md, D61).
+enum class RepeatedSurprise {
+  Counts,  ///< every surprising reward adds to the evidence that the world changed (D37)
+  Once,    ///< a category's surprise adds once until another category is surprised, or the
+           ///< evidence falls back to none: at a change of the rules several categories are
+           ///< surprised, where one category's unlucky rewards stay in one place
+};
+
 /// Which category a category may join by its features alone, without a positive action the
 /// two share (merge_evidence = shared-positive; docs/algorithm.md, D60).
 enum class FeatureMerge {
@@ -369,6 +377,7 @@ const EnumNames<ChangeAlternative, 2>& enumNames(ChangeAlternative);
 const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange);
+const EnumNames<RepeatedSurprise, 2>& enumNames(RepeatedSurprise);
 const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge);
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge);
 const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy);
@@ -409,6 +418,7 @@ std::string_view toString(ChangeAlternative value);
 std::string_view toString(WitnessPrior value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(IdenticalChange value);
+std::string_view toString(RepeatedSurprise value);
 std::string_view toString(FeatureMerge value);
 std::string_view toString(UntriedMerge value);
 std::string_view toString(UntriedAnalogy value);
@@ -500,6 +510,7 @@ struct LearnerOptions {
   WitnessPrior witness_prior = WitnessPrior::Alternative;
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   IdenticalChange identical_change = IdenticalChange::Category;
+  RepeatedSurprise repeated_surprise = RepeatedSurprise::Once;
   FeatureMerge feature_merge = FeatureMerge::Nearest;
   FailedTies failed_ties = FailedTies::Hypotheses;
   UntriedMerge untried_merge = UntriedMerge::Wait;

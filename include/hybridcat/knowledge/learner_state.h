@@ -42,6 +42,9 @@ struct LearnerState {
   /// were doubted the next reward showed to be lapses (their ratio is the lapse rate, D51).
   std::uint64_t rewards_heard = 0;
   std::uint64_t lapses_seen = 0;
+  /// With repeated_surprise = once: the category whose surprise the change evidence last
+  /// heard (kNoCategory while there is no evidence, or none was heard), D61.
+  CategoryId last_surprised = kNoCategory;
 
   bool operator==(const LearnerState&) const = default;
 };
