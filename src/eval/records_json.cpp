@@ -34,6 +34,7 @@ nlohmann::json runRecordToJson(const RunRecord& run,
   out["lower_bound"] = m.lower_bound;
   out["reached"] = m.reached;
   out["last_wrong_step"] = m.last_wrong_step;
+  out["world_changes"] = run.world_changes;
   nlohmann::json causes = nlohmann::json::object();
   for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
     causes[std::string(toString(static_cast<WrongCause>(c)))] = m.wrong_by_cause[c];
@@ -82,6 +83,7 @@ nlohmann::json runRecordToJson(const RunRecord& run,
                        {"categories", step.categories}};
       // Only an inconsistent supervisor flips rewards; other traces stay as they were.
       if (step.reward_flipped) s["reward_flipped"] = true;
+      if (step.world_changed) s["world_changed"] = true;
       // Graded rewards only (D53): +1 and -1 are what `wrong` and `reward_flipped` say.
       if (step.reward != 1.0 && step.reward != -1.0) s["reward"] = step.reward;
       if (step.decision.analogy != knowledge::kNoCategory) {
@@ -99,7 +101,7 @@ void writeRunsCsv(const std::vector<RunRecord>& runs, std::ostream& out) {
   // The baseline's and the rule change's columns are empty when they were not measured.
   out << "run,seed,steps,wrong_actions,steps_to_desired,lower_bound,reached,last_wrong_step,"
          "final_categories,baseline_wrong_actions,wrong_before_change,wrong_after_change,"
-         "objects_to_stable,baseline_wrong_after_change\n";
+         "objects_to_stable,baseline_wrong_after_change,world_changes\n";
   auto optional = [](bool known, std::uint64_t value) {
     return known ? std::to_string(value) : std::string();
   };
@@ -116,7 +118,7 @@ void writeRunsCsv(const std::vector<RunRecord>& runs, std::ostream& out) {
         << optional(run.change.has_value(), change.objects_to_stable) << ','
         << optional(run.baseline_change.has_value(),
                     run.baseline_change.value_or(ChangeMeasures{}).wrong_after)
-        << '\n';
+        << ',' << run.world_changes << '\n';
   }
 }
 

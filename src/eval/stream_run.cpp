@@ -35,6 +35,7 @@ Result<RunRecord> runStreamWith(Learner& learner,
   }
   // A learner that knew categories before counts its steps on from where it was.
   const std::uint64_t steps_before = learner.step();
+  const std::uint64_t changes_before = learner.worldChanges();
   RunRecord record;
   record.steps.reserve(stream.items.size());
   std::vector<std::size_t> classes;
@@ -58,6 +59,7 @@ Result<RunRecord> runStreamWith(Learner& learner,
     const bool flip = !flipped.empty() && flipped[i] != 0;
     // A flipped reward is the graded one turned round: +1 and -1 trade places.
     const double given = rewardOf(item, decision->action);
+    const std::uint64_t changes = learner.worldChanges();
     auto summary = learner.reward(*decision, flip ? -given : given);
     if (!summary) return summary.error();
 
@@ -71,11 +73,13 @@ Result<RunRecord> runStreamWith(Learner& learner,
     step.reward = flip ? -given : given;
     step.desired = tracker.desiredPartition();
     step.categories = learner.categoryCount();
+    step.world_changed = learner.worldChanges() > changes;
     record.steps.push_back(std::move(step));
     classes.push_back(item.correct_action);
   }
   learner.setEventListener(nullptr);
   record.measures = computeMeasures(record.steps, classes);
+  record.world_changes = learner.worldChanges() - changes_before;
 
   // Final categories with their member types, in order of first appearance of each type.
   std::vector<std::string> type_order;

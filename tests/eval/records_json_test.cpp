@@ -31,7 +31,9 @@ RunRecord twoStepRun() {
   step.decision.action = 0;
   step.correct_action = 1;
   step.wrong = true;
+  step.world_changed = true;
   run.steps.push_back(step);
+  run.world_changes = 1;
   return run;
 }
 
@@ -49,6 +51,7 @@ TEST(RecordsJson, ARunByNameWithItsTraceOnlyWhenAsked) {
   const auto json = runRecordToJson(run, schema, actions, false);
   EXPECT_EQ(json["seed"], 7);
   EXPECT_EQ(json["wrong_actions"], 1);
+  EXPECT_EQ(json["world_changes"], 1);
   EXPECT_EQ(json["weights"]["shape"], 1.2);
   EXPECT_EQ(json["categories"][0]["members"]["red-apple"], 2);
   EXPECT_EQ(json["categories"][0]["experiences"]["fruit-basket"], "positive");
@@ -58,6 +61,7 @@ TEST(RecordsJson, ARunByNameWithItsTraceOnlyWhenAsked) {
   ASSERT_EQ(traced["trace"].size(), 1u);
   EXPECT_EQ(traced["trace"][0]["correct_action"], "fruit-basket");
   EXPECT_EQ(traced["trace"][0]["wrong"], true);
+  EXPECT_EQ(traced["trace"][0]["world_changed"], true);
 }
 
 TEST(RecordsJson, RunsCsvLeavesWhatWasNotMeasuredEmpty) {
@@ -67,6 +71,7 @@ TEST(RecordsJson, RunsCsvLeavesWhatWasNotMeasuredEmpty) {
   measured.change->wrong_before = 1;
   measured.change->wrong_after = 4;
   measured.change->objects_to_stable = 6;
+  measured.world_changes = 2;
   std::ostringstream out;
   writeRunsCsv({twoStepRun(), measured}, out);
   std::istringstream lines(out.str());
@@ -75,8 +80,8 @@ TEST(RecordsJson, RunsCsvLeavesWhatWasNotMeasuredEmpty) {
   std::getline(lines, plain);
   std::getline(lines, with_change);
   EXPECT_EQ(header.rfind("run,seed,steps,wrong_actions,", 0), 0u);
-  EXPECT_EQ(plain, "1,7,2,1,2,1,1,1,1,,,,,");
-  EXPECT_EQ(with_change, "2,7,2,1,2,1,1,1,1,1,1,4,6,");
+  EXPECT_EQ(plain, "1,7,2,1,2,1,1,1,1,,,,,,1");
+  EXPECT_EQ(with_change, "2,7,2,1,2,1,1,1,1,1,1,4,6,,2");
 }
 
 }  // namespace

@@ -96,5 +96,39 @@ TEST(RunStream, FinalCategoriesListMemberTypes) {
   EXPECT_EQ(run.weights.size(), 3u);
 }
 
+// The supervisor swaps the bins of every type at object 31: the learner notices it, the run
+// counts each change it noticed once, at the step whose reward showed it, and a stream that
+// keeps its rules shows none.
+TEST(RunStream, CountsTheWorldChangesTheLearnerNoticed) {
+  std::vector<SortingType> types;
+  for (int i = 0; i < 10; ++i) {
+    types.push_back(SortingType::RedApple);
+    types.push_back(SortingType::BrownApple);
+    types.push_back(SortingType::RedBlock);
+  }
+  const ObjectStream stationary = scripted(types);
+  ObjectStream changing = stationary;
+  for (const StreamItem& item : stationary.items) {
+    StreamItem moved = item;
+    moved.correct_action = (item.correct_action + 1) % stationary.actions.size();
+    changing.items.push_back(moved);
+  }
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    EXPECT_EQ(
+        runStream(stationary, knowledge::LearnerOptions::defaults(), seed).value().world_changes,
+        0u)
+        << seed;
+    const RunRecord run = runStream(changing, knowledge::LearnerOptions::defaults(), seed).value();
+    EXPECT_GE(run.world_changes, 1u) << seed;
+    std::uint64_t flagged = 0;
+    for (const StepRecord& step : run.steps) {
+      if (!step.world_changed) continue;
+      ++flagged;
+      EXPECT_GT(step.step, stationary.items.size()) << seed;
+    }
+    EXPECT_EQ(flagged, run.world_changes) << seed;
+  }
+}
+
 }  // namespace
 }  // namespace hybridcat::eval

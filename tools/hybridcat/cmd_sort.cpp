@@ -74,6 +74,7 @@ void printSummary(const eval::sorting::SortSummary& s, std::ostream& out) {
   row("lower bound", s.lower_bound);
   row("step of last wrong action", s.last_wrong_step);
   row("final categories", s.final_categories);
+  row("world changes noticed", s.world_changes);
   if (s.miscolored_categories.count > 0) {
     row("categories of miscolored objects alone", s.miscolored_categories);
   }
@@ -123,13 +124,15 @@ void printFinalKnowledge(const eval::RunRecord& run,
 }
 
 void printRuns(const std::vector<eval::RunRecord>& runs, std::ostream& out) {
-  TextTable table({"run", "wrong", "steps to desired", "lower bound", "last wrong", "categories"});
+  TextTable table({"run", "wrong", "steps to desired", "lower bound", "last wrong", "categories",
+                   "world changes"});
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& m = runs[i].measures;
     table.addRow({std::to_string(i + 1), std::to_string(m.wrong_actions),
                   m.steps_to_desired ? std::to_string(*m.steps_to_desired) : "never",
                   std::to_string(m.lower_bound), std::to_string(m.last_wrong_step),
-                  std::to_string(runs[i].categories.size())});
+                  std::to_string(runs[i].categories.size()),
+                  std::to_string(runs[i].world_changes)});
   }
   table.print(out);
 }
@@ -146,8 +149,9 @@ void printTrace(const eval::RunRecord& run, const ActionSet& actions, std::ostre
     table.addRow({std::to_string(step.step), step.type,
                   std::to_string(d.category) + (d.new_category ? " new" : ""),
                   std::string(knowledge::toString(d.rule)), actions.name(d.action),
-                  rewardText(step.reward) + (step.reward_flipped ? " (flipped)" : ""), similar,
-                  std::to_string(step.categories), step.desired ? "yes" : ""});
+                  rewardText(step.reward) + (step.reward_flipped ? " (flipped)" : "") +
+                      (step.world_changed ? " (world changed)" : ""),
+                  similar, std::to_string(step.categories), step.desired ? "yes" : ""});
   }
   table.print(out);
 }

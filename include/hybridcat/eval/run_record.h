@@ -38,6 +38,7 @@ struct StepRecord {
   double reward = 0.0;          ///< the reward the learner heard, in [-1, 1]
   bool desired = false;         ///< after the step, the objects so far form the desired partition
   std::size_t categories = 0;   ///< categories after the step
+  bool world_changed = false;   ///< the learner took the step's reward for a change of the rules
 };
 
 /// A category at the end of a run, with what it holds.
@@ -94,6 +95,9 @@ struct RunRecord {
   std::optional<ChangeMeasures> baseline_change;
   std::vector<FinalCategory> categories;
   std::vector<double> weights;
+  /// Changes of the rules the learner noticed during the run (its world-changed events): at a
+  /// rule change at least one is right, in a stationary world every one is a false alarm.
+  std::uint64_t world_changes = 0;
   /// When the stream holds miscolored objects (sorting::isMiscolored()): the final categories
   /// that hold nothing else.
   std::optional<std::size_t> miscolored_categories;

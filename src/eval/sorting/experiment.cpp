@@ -23,6 +23,7 @@ void SortSummariser::add(const RunRecord& run) {
   lower_.add(static_cast<double>(m.lower_bound));
   last_wrong_.add(static_cast<double>(m.last_wrong_step));
   categories_.add(static_cast<double>(run.categories.size()));
+  world_changes_.add(static_cast<double>(run.world_changes));
   if (run.miscolored_categories) miscolored_.add(static_cast<double>(*run.miscolored_categories));
   // Whole numbers: their sum in a double is exact, whatever the order the runs come in.
   for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
@@ -48,6 +49,7 @@ SortSummary SortSummariser::summary() const {
   summary.lower_bound = lower_.percentiles();
   summary.last_wrong_step = last_wrong_.percentiles();
   summary.final_categories = categories_.percentiles();
+  summary.world_changes = world_changes_.percentiles();
   if (miscolored_.count() > 0) summary.miscolored_categories = miscolored_.percentiles();
   for (std::size_t c = 0; c < kWrongCauseCount; ++c) {
     summary.mean_wrong_by_cause[c] =

@@ -17,6 +17,7 @@ nlohmann::json sortSummaryToJson(const SortSummary& s) {
                         {"lower_bound", percentilesToJson(s.lower_bound)},
                         {"last_wrong_step", percentilesToJson(s.last_wrong_step)},
                         {"final_categories", percentilesToJson(s.final_categories)},
+                        {"world_changes", percentilesToJson(s.world_changes)},
                         {"reached_fraction", s.reached_fraction}};
   if (s.miscolored_categories.count > 0) {
     out["miscolored_categories"] = percentilesToJson(s.miscolored_categories);

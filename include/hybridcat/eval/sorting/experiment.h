@@ -28,6 +28,8 @@ struct SortSummary {
   Percentiles lower_bound;
   Percentiles last_wrong_step;
   Percentiles final_categories;
+  /// Changes of the rules the learner noticed per run (RunRecord::world_changes).
+  Percentiles world_changes;
   /// With miscolored objects (count 0 otherwise): final categories holding nothing else.
   Percentiles miscolored_categories;
   double reached_fraction = 0.0;
@@ -54,7 +56,7 @@ class SortSummariser {
  private:
   std::size_t runs_ = 0;
   std::size_t reached_ = 0;
-  ValueCounts wrong_, to_desired_, lower_, last_wrong_, categories_, miscolored_;
+  ValueCounts wrong_, to_desired_, lower_, last_wrong_, categories_, world_changes_, miscolored_;
   ValueCounts baseline_, before_, after_, stable_, baseline_after_, baseline_stable_;
   std::array<double, kWrongCauseCount> wrong_by_cause_{};
 };
