@@ -93,6 +93,23 @@ for family in sorting sizes five-actions conjunction late-type; do
   done
 done
 
+header "Other orders: 500 orders of seed 7, a seed no other table uses (the default):"
+for variant in exact uncertain "continuous --redraw"; do
+  # shellcheck disable=SC2086
+  row --permutations 500 --seed 7 --variant $variant
+done
+for frequencies in 1,1,0.2,1,1,1 3,1,1,1,1,3 1,1,1,3,0.3,0.3; do
+  for variant in exact uncertain; do
+    row --frequencies "$frequencies" --permutations 500 --seed 7 --variant "$variant"
+  done
+done
+for family in sizes five-actions conjunction late-type; do
+  for variant in exact uncertain "continuous --redraw"; do
+    # shellcheck disable=SC2086
+    row --family "$family" --permutations 500 --seed 7 --variant $variant
+  done
+done
+
 header "An inconsistent supervisor: a share of rewards flipped at random (wrong actions against the true map):"
 for rate in 0.05 0.1 0.2; do
   for variant in exact uncertain "continuous --redraw"; do
