@@ -102,8 +102,9 @@ bool Learner::Impl::believesChange(double prediction, int outcome, CategoryId su
   const double changed = changedWorldChance(outcome);
   double surprise = std::log(changed / prediction);
   if (surprise > 0.0 && options.repeated_surprise == RepeatedSurprise::Once && lapses_seen > 0) {
-    // One category surprised again and again is one category's bad luck (or one rule's
-    // change, which that category relearns alone); a change of the world surprises several.
+    // From a supervisor seen to lapse, one category surprised again and again is that
+    // category's bad luck (or its own rule's change, which it relearns alone, D55); a change of
+    // the world surprises several categories (D61). Before any lapse every surprise counts.
     if (surprised == last_surprised) surprise = 0.0;
     last_surprised = surprised;
   }

@@ -394,8 +394,8 @@ const std::vector<Accessor>& accessors() {
              "only its own rule (the change detector judges the world)",
              kIdenticalChangeNames, &LearnerOptions::identical_change),
       choice("repeated_surprise",
-             "how often the change detector hears one category's surprise: every time, or once "
-             "until another category is surprised",
+             "how often the change detector hears one category's surprise: every time, or, "
+             "once a lapse was seen, once until another category is surprised",
              kRepeatedSurpriseNames, &LearnerOptions::repeated_surprise),
       choice("feature_merge",
              "which category a category may join by its features alone (no positive action "

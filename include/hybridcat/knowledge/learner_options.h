@@ -186,9 +186,10 @@ enum class IdenticalChange {
 /// How often the change detector hears one category's surprise (docs/algorithm.md, D61).
 enum class RepeatedSurprise {
   Counts,  ///< every surprising reward adds to the evidence that the world changed (D37)
-  Once,    ///< a category's surprise adds once until another category is surprised, or the
-           ///< evidence falls back to none: at a change of the rules several categories are
-           ///< surprised, where one category's unlucky rewards stay in one place
+  Once,    ///< once the supervisor has been seen to lapse (lapses = doubt), a category's
+           ///< surprise adds once until another category is surprised or the evidence falls
+           ///< back to none: at a change of the rules several categories are surprised, where
+           ///< one category's unlucky rewards stay in one place
 };
 
 /// Which category a category may join by its features alone, without a positive action the
