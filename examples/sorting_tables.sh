@@ -64,6 +64,8 @@ options=(
   "--set failed_ties=uniform"
   "--set feature_merge=alike"
   "--set repeated_surprise=counts"
+  "--set doubted_surprise=counts"
+  "--set failed_retry=last"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -113,7 +115,7 @@ done
 header "An inconsistent supervisor: a share of rewards flipped at random (wrong actions against the true map):"
 for rate in 0.05 0.1 0.2; do
   for variant in exact uncertain "continuous --redraw"; do
-    for config in reference default "default --set lapses=believe" "default --set identical_change=world" "default --set failed_ties=uniform" "default --set repeated_surprise=counts" relearning; do
+    for config in reference default "default --set lapses=believe" "default --set identical_change=world" "default --set failed_ties=uniform" "default --set repeated_surprise=counts" "default --set doubted_surprise=counts" "default --set failed_retry=last" relearning; do
       # shellcheck disable=SC2086
       row --flip-rewards "$rate" --variant $variant --config $config
     done
@@ -149,6 +151,8 @@ configs=("--config reference" "--config default" "--config default --set lapses=
   "--config default --set identical_change=world"
   "--config default --set failed_ties=uniform"
   "--config default --set repeated_surprise=counts"
+  "--config default --set doubted_surprise=counts"
+  "--config default --set failed_retry=last"
   "--config relearning")
 for change in "${changes[@]}"; do
   for variant in exact uncertain "continuous --redraw"; do

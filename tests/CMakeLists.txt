@@ -35,6 +35,8 @@ hybridcat_add_test_suite(knowledge_tests
   knowledge/learner_grades_test.cpp
   knowledge/learner_lapses_test.cpp
   knowledge/learner_repeated_surprise_test.cpp
+  knowledge/learner_doubted_surprise_test.cpp
+  knowledge/learner_failed_retry_test.cpp
   knowledge/learner_world_change_test.cpp
   knowledge/learner_input_test.cpp
   knowledge/learner_options_test.cpp

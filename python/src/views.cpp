@@ -83,7 +83,7 @@ void bindViews(py::module_& module) {
       .def_property_readonly(
           "rule", [](const DecisionView& v) { return std::string(toString(v.decision.rule)); },
           "Which selection rule chose it: own-experience, analogy, untried, all-negative, "
-          "exploration.")
+          "retry-failed, exploration.")
       .def_property_readonly(
           "lender", [](const DecisionView& v) { return categoryId(v.decision.analogy); },
           "For an analogy, the category whose experience was borrowed.")

@@ -31,6 +31,7 @@ WrongCause wrongCause(const knowledge::Decision& decision) {
       return WrongCause::Exploration;
     case SelectionRule::Untried:
     case SelectionRule::AllNegative:
+    case SelectionRule::RetryFailed:
       break;
   }
   return decision.new_category ? WrongCause::FirstGuess : WrongCause::Retry;

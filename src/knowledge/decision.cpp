@@ -3,12 +3,13 @@
 namespace hybridcat::knowledge {
 namespace {
 
-constexpr EnumNames<SelectionRule, 5> kSelectionRuleNames{
+constexpr EnumNames<SelectionRule, 6> kSelectionRuleNames{
     "selection rule",
     {{{SelectionRule::OwnExperience, "own-experience"},
       {SelectionRule::Analogy, "analogy"},
       {SelectionRule::Untried, "untried"},
       {SelectionRule::AllNegative, "all-negative"},
+      {SelectionRule::RetryFailed, "retry-failed"},
       {SelectionRule::Exploration, "exploration"}}}};
 
 constexpr EnumNames<WeightCause, 4> kWeightCauseNames{
@@ -33,7 +34,7 @@ constexpr EnumNames<Event::Kind, 10> kEventKindNames{
 
 }  // namespace
 
-const EnumNames<SelectionRule, 5>& enumNames(SelectionRule) { return kSelectionRuleNames; }
+const EnumNames<SelectionRule, 6>& enumNames(SelectionRule) { return kSelectionRuleNames; }
 const EnumNames<WeightCause, 4>& enumNames(WeightCause) { return kWeightCauseNames; }
 const EnumNames<Event::Kind, 10>& enumNames(Event::Kind) { return kEventKindNames; }
 

@@ -558,7 +558,9 @@ void Learner::Impl::selectAction(std::size_t slot, Decision& decision) {
       }
     }
   }
-  // Rule 3: a random action that has not failed with this category.
+  // Rule 3: a random action that has not failed with this category; from a supervisor who
+  // lapses, perhaps one that did (D63).
+  if (retriesFailed(slot, decision)) return;
   if (options.untried_choice == UntriedChoice::LeastFailed ||
       options.untried_choice == UntriedChoice::EvidenceFirst) {
     if (options.analogy_rule != AnalogyRule::EvidenceVote) tallyVotes(slot);

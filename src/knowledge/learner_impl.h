@@ -243,6 +243,9 @@ struct Learner::Impl {
   static void forgetAgreement(Category& category);
   /// With every action failed, one of those whose failure was confirmed least often.
   ActionId leastFailedAction(std::size_t slot, bool& found);
+  /// failed_retry = likelier (D63): sets `decision` to a failed action and returns true where
+  /// a lapse explains its failures better than any untried action is right.
+  bool retriesFailed(std::size_t slot, Decision& decision);
 
   // learner_grades.cpp: graded rewards, reward_values = estimate (D53)
   /// Every experience of `category` forgotten, and the rewards counted for them.

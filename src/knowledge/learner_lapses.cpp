@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "learner_impl.h"
 
@@ -95,6 +96,43 @@ ActionId Learner::Impl::leastFailedAction(std::size_t slot, bool& found) {
                          found);
   }
   return uniformAction(least_failed, found);
+}
+
+bool Learner::Impl::retriesFailed(std::size_t slot, Decision& decision) {
+  if (options.failed_retry != FailedRetry::Likelier || lapses_seen == 0 ||
+      !scoresHypotheses(options)) {
+    return false;
+  }
+  // One action is right. Its chance before this category's own rewards is what the categories
+  // alike to the object predict (D48); each failure it was given since is a lapse, at the rate
+  // seen, where each failure of a wrong action is a reward given as meant. So, against an
+  // untried action, a failed one is likelier right by prediction x (lapse / (1 - lapse)) per
+  // failure.
+  const double lapse = lapseRate();
+  const double per_failure = std::log(lapse / (1.0 - lapse));
+  const Category& category = slots[slot];
+  double best_failed = -std::numeric_limits<double>::infinity();
+  double best_untried = best_failed;
+  ActionId retried = 0;
+  for (ActionId a = 0; a < actions.size(); ++a) {
+    const Experience experience = category.experiences[a];
+    if (experience == Experience::Positive) continue;
+    double score = std::log(hypothesesPositive(slot, a));
+    if (experience == Experience::Negative) {
+      const double failures = std::max(1.0, static_cast<double>(category.confirmations[a]));
+      score += failures * per_failure;
+      if (score > best_failed) {
+        best_failed = score;
+        retried = a;
+      }
+    } else {
+      best_untried = std::max(best_untried, score);
+    }
+  }
+  if (!(best_failed > best_untried)) return false;
+  decision.action = retried;
+  decision.rule = SelectionRule::RetryFailed;
+  return true;
 }
 
 }  // namespace hybridcat::knowledge

@@ -73,9 +73,14 @@ constexpr EnumNames<ImpliedPositive, 2> kImpliedPositiveNames{
     {{{ImpliedPositive::Off, "off"}, {ImpliedPositive::Conflicts, "conflicts"}}}};
 constexpr EnumNames<FailedTies, 2> kFailedTiesNames{
     "failed_ties", {{{FailedTies::Uniform, "uniform"}, {FailedTies::Hypotheses, "hypotheses"}}}};
+constexpr EnumNames<FailedRetry, 2> kFailedRetryNames{
+    "failed_retry", {{{FailedRetry::Last, "last"}, {FailedRetry::Likelier, "likelier"}}}};
 constexpr EnumNames<RepeatedSurprise, 2> kRepeatedSurpriseNames{
     "repeated_surprise",
     {{{RepeatedSurprise::Counts, "counts"}, {RepeatedSurprise::Once, "once"}}}};
+constexpr EnumNames<DoubtedSurprise, 2> kDoubtedSurpriseNames{
+    "doubted_surprise",
+    {{{DoubtedSurprise::Counts, "counts"}, {DoubtedSurprise::Withheld, "withheld"}}}};
 constexpr EnumNames<IdenticalChange, 2> kIdenticalChangeNames{
     "identical_change",
     {{{IdenticalChange::World, "world"}, {IdenticalChange::Category, "category"}}}};
@@ -194,7 +199,9 @@ std::string groupOf(std::string_view name) {
       {"identical_change", "world changes"},
       {"feature_merge", "merging"},
       {"repeated_surprise", "world changes"},
+      {"doubted_surprise", "world changes"},
       {"failed_ties", "action selection"},
+      {"failed_retry", "action selection"},
       {"untried_merge", "merging"},
       {"untried_analogy", "action selection"},
       {"implied_positive", "merging"},
@@ -224,8 +231,10 @@ std::string actsOnlyWith(std::string_view name) {
       {"merge_confirmations", "lapses=doubt"},
       {"identical_change", "change_detection=surprise"},
       {"repeated_surprise", "change_detection=surprise"},
+      {"doubted_surprise", "lapses=doubt"},
       {"feature_merge", "merge_evidence=shared-positive"},
       {"failed_ties", "lapses=doubt"},
+      {"failed_retry", "lapses=doubt"},
   };
   const auto found = kNeeds.find(name);
   return found == kNeeds.end() ? std::string() : std::string(found->second);
@@ -397,6 +406,10 @@ const std::vector<Accessor>& accessors() {
              "how often the change detector hears one category's surprise: every time, or, "
              "once a lapse was seen, once until another category is surprised",
              kRepeatedSurpriseNames, &LearnerOptions::repeated_surprise),
+      choice("doubted_surprise",
+             "what the change detector hears of a reward doubted as a lapse: its surprise at "
+             "once, or, once a lapse was seen, nothing until the next reward upholds it",
+             kDoubtedSurpriseNames, &LearnerOptions::doubted_surprise),
       choice("feature_merge",
              "which category a category may join by its features alone (no positive action "
              "shared): any alike by theta_mn, or only the one most alike to it of all",
@@ -404,6 +417,10 @@ const std::vector<Accessor>& accessors() {
       choice("failed_ties",
              "how rule 3 chooses among the least confirmed failures once every action failed",
              kFailedTiesNames, &LearnerOptions::failed_ties),
+      choice("failed_retry",
+             "whether rule 3 may retry a failed action before the untried ones: never, or, once "
+             "a lapse was seen, where the alike categories make a lapse the likelier story",
+             kFailedRetryNames, &LearnerOptions::failed_retry),
       choice("untried_merge",
              "whether a category with no experience yet (one a new task took over from another) "
              "merges by similarity, or waits for its first reward",
@@ -466,8 +483,10 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
 }
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange) { return kIdenticalChangeNames; }
 const EnumNames<RepeatedSurprise, 2>& enumNames(RepeatedSurprise) { return kRepeatedSurpriseNames; }
+const EnumNames<DoubtedSurprise, 2>& enumNames(DoubtedSurprise) { return kDoubtedSurpriseNames; }
 const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge) { return kFeatureMergeNames; }
 const EnumNames<FailedTies, 2>& enumNames(FailedTies) { return kFailedTiesNames; }
+const EnumNames<FailedRetry, 2>& enumNames(FailedRetry) { return kFailedRetryNames; }
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge) { return kUntriedMergeNames; }
 const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy) { return kUntriedAnalogyNames; }
 const EnumNames<ImpliedPositive, 2>& enumNames(ImpliedPositive) { return kImpliedPositiveNames; }
@@ -508,8 +527,10 @@ std::string_view toString(WorldChangeCategories value) {
 std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value); }
 std::string_view toString(IdenticalChange value) { return kIdenticalChangeNames.name(value); }
 std::string_view toString(RepeatedSurprise value) { return kRepeatedSurpriseNames.name(value); }
+std::string_view toString(DoubtedSurprise value) { return kDoubtedSurpriseNames.name(value); }
 std::string_view toString(FeatureMerge value) { return kFeatureMergeNames.name(value); }
 std::string_view toString(FailedTies value) { return kFailedTiesNames.name(value); }
+std::string_view toString(FailedRetry value) { return kFailedRetryNames.name(value); }
 std::string_view toString(UntriedMerge value) { return kUntriedMergeNames.name(value); }
 std::string_view toString(UntriedAnalogy value) { return kUntriedAnalogyNames.name(value); }
 std::string_view toString(ImpliedPositive value) { return kImpliedPositiveNames.name(value); }
@@ -555,8 +576,10 @@ LearnerOptions LearnerOptions::reference() {
   options.merge_confirmations = 0.0;
   options.identical_change = IdenticalChange::World;
   options.repeated_surprise = RepeatedSurprise::Counts;
+  options.doubted_surprise = DoubtedSurprise::Counts;
   options.feature_merge = FeatureMerge::Alike;
   options.failed_ties = FailedTies::Uniform;
+  options.failed_retry = FailedRetry::Last;
   options.untried_merge = UntriedMerge::Similarity;
   options.untried_analogy = UntriedAnalogy::Category;
   options.implied_positive = ImpliedPositive::Off;
@@ -589,6 +612,7 @@ LearnerOptions LearnerOptions::relearning() {
   // completes fewer standard tests (docs/algorithm.md, D55).
   options.identical_change = IdenticalChange::World;
   options.repeated_surprise = RepeatedSurprise::Counts;
+  options.doubted_surprise = DoubtedSurprise::Counts;
   return options;
 }
 

@@ -25,8 +25,13 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, double value)
   if (scored) witnessHypotheses(slot, action, received == Experience::Positive ? 1 : -1);
   weighVolatility(false);  // the object; a change it shows weighs in forgetOtherExperiences()
   // A doubted reward still speaks to the change detector: at a change of the rules the
-  // doubts of several categories add up, where lapses stay isolated.
-  const bool world_changed = detectsChange(slot, action, received);
+  // doubts of several categories add up, where lapses stay isolated. From a supervisor seen to
+  // lapse, two lapses in a row would add up as well; with doubted_surprise = withheld such a
+  // reward says nothing until the next one of its category and action upholds it, and then
+  // that one speaks (D62).
+  const bool withheld =
+      doubted && lapses_seen > 0 && options.doubted_surprise == DoubtedSurprise::Withheld;
+  const bool world_changed = !withheld && detectsChange(slot, action, received);
   if (doubted && !world_changed) {
     slots[slot].doubted[action] = 1;
     summary.doubted = true;

@@ -50,7 +50,7 @@ void expectOneNameEach(std::size_t value_count) {
 
 TEST(EnumTables, CoreAndKnowledge) {
   expectOneNameEach<ErrorCode>(6);
-  expectOneNameEach<knowledge::SelectionRule>(5);
+  expectOneNameEach<knowledge::SelectionRule>(6);
   expectOneNameEach<knowledge::WeightCause>(4);
   expectOneNameEach<knowledge::Event::Kind>(10);
   expectOneNameEach<knowledge::Reward>(3);

@@ -9,9 +9,8 @@ namespace {
 
 using namespace knowledge;
 
-Learner freshLearner() {
-  return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
-                         LearnerOptions::defaults(), 21)
+Learner freshLearner(LearnerOptions options = LearnerOptions::defaults()) {
+  return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 21)
       .value();
 }
 
@@ -61,7 +60,10 @@ TEST(KnowledgeJson, ContradictionCountsAreWrittenOnlyWhenSet) {
 // learner's counts of rewards and lapses and the category last surprised (D61) go through a
 // file, and damaged ones are refused.
 TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
-  Learner learner = freshLearner();
+  // The doubt below is heard by the change detector at once (D62 would withhold it).
+  LearnerOptions options = LearnerOptions::defaults();
+  options.doubted_surprise = DoubtedSurprise::Counts;
+  Learner learner = freshLearner(options);
   const std::vector<double> red_apple{1, 0, 0, 0, 1, 0};
   for (const Reward reward : {Reward::Positive, Reward::Positive, Reward::Positive,
                               Reward::Negative, Reward::Positive, Reward::Negative}) {

@@ -63,9 +63,8 @@ double scalar(const std::string& path, const std::string& sql) {
   return value;
 }
 
-Learner freshLearner() {
-  return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(),
-                         LearnerOptions::defaults(), 5)
+Learner freshLearner(LearnerOptions options = LearnerOptions::defaults()) {
+  return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 5)
       .value();
 }
 
@@ -477,7 +476,11 @@ TEST(KnowledgeTables, AVersion8StoreBecomesItsOneTaskOnOpen) {
 TEST(KnowledgeTables, AVersion9StoreGetsTheLastSurprisedCategoryOnOpen) {
   const fs::path dir = scratch("migrate9");
   const std::string path = (dir / "kb.db").string();
-  Learner learner = freshLearner();
+  // Doubted rewards heard at once (not D62's reading), so that some category is the last
+  // surprised when the stream ends.
+  LearnerOptions options = LearnerOptions::defaults();
+  options.doubted_surprise = DoubtedSurprise::Counts;
+  Learner learner = freshLearner(options);
   {
     auto store = KnowledgeStore::create(path, learner.state()).value();
     learn(learner, 60, 47, &store, 0.2);

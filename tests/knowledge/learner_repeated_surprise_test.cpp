@@ -15,6 +15,8 @@ using namespace testing;
 Learner make(RepeatedSurprise repeated) {
   LearnerOptions options = LearnerOptions::defaults();
   options.repeated_surprise = repeated;
+  // The surprises below are doubted rewards; D62 would keep them from the detector.
+  options.doubted_surprise = DoubtedSurprise::Counts;
   return Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 3)
       .value();
 }

@@ -17,12 +17,14 @@ enum class SelectionRule : std::uint8_t {
                   ///< with the category or the most similar one.
   Untried,        ///< Rule 3: random among actions without a negative experience.
   AllNegative,    ///< Rule 3 with nothing left: every action failed, so random among all.
+  RetryFailed,    ///< Rule 3 from a supervisor seen to lapse: a failed action while others are
+                  ///< untried, its failures likelier lapses than they are right (D63).
   Exploration,    ///< With probability rho_ra the rules were skipped for a random action.
 };
 
 std::string_view toString(SelectionRule rule);
 /// The names of its values (core/enum_names.h): fromString<SelectionRule>("analogy").
-const EnumNames<SelectionRule, 5>& enumNames(SelectionRule);
+const EnumNames<SelectionRule, 6>& enumNames(SelectionRule);
 
 /// What the learner decided for a perceived object, and why.
 struct Decision {

@@ -75,6 +75,15 @@ enum class FailedTies {
                ///< the categories alike to the object in some set of features say is right
 };
 
+/// Whether rule 3 may try a failed action again while others are untried (docs/algorithm.md,
+/// D63).
+enum class FailedRetry {
+  Last,      ///< every action not failed first, as the paper's rule 3 says
+  Likelier,  ///< once the supervisor has been seen to lapse, a failed action is retried first
+             ///< where the categories alike to the object predict it so surely that a lapse
+             ///< (at the rate seen, once per failure) is likelier than the untried actions
+};
+
 /// What a positive reward against a kept negative (or the reverse) does.
 enum class Contradiction {
   Split,               ///< split the object off into a new category, as the paper says
@@ -190,6 +199,15 @@ enum class RepeatedSurprise {
            ///< surprise adds once until another category is surprised or the evidence falls
            ///< back to none: at a change of the rules several categories are surprised, where
            ///< one category's unlucky rewards stay in one place
+};
+
+/// What the change detector hears of a reward that lapses = doubt holds as a possible lapse
+/// (docs/algorithm.md, D62).
+enum class DoubtedSurprise {
+  Counts,    ///< its surprise adds to the evidence at once, as any reward's does (D51)
+  Withheld,  ///< once the supervisor has been seen to lapse, nothing until the next reward of
+             ///< the category and action upholds it: a lapse the next reward undoes never
+             ///< spoke of a change, where a change of the rules contradicts again
 };
 
 /// Which category a category may join by its features alone, without a positive action the
@@ -379,11 +397,13 @@ const EnumNames<WitnessPrior, 2>& enumNames(WitnessPrior);
 const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange);
 const EnumNames<RepeatedSurprise, 2>& enumNames(RepeatedSurprise);
+const EnumNames<DoubtedSurprise, 2>& enumNames(DoubtedSurprise);
 const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge);
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge);
 const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy);
 const EnumNames<ImpliedPositive, 2>& enumNames(ImpliedPositive);
 const EnumNames<FailedTies, 2>& enumNames(FailedTies);
+const EnumNames<FailedRetry, 2>& enumNames(FailedRetry);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
 const EnumNames<FitTest, 3>& enumNames(FitTest);
@@ -420,11 +440,13 @@ std::string_view toString(WitnessPrior value);
 std::string_view toString(WorldChangeCategories value);
 std::string_view toString(IdenticalChange value);
 std::string_view toString(RepeatedSurprise value);
+std::string_view toString(DoubtedSurprise value);
 std::string_view toString(FeatureMerge value);
 std::string_view toString(UntriedMerge value);
 std::string_view toString(UntriedAnalogy value);
 std::string_view toString(ImpliedPositive value);
 std::string_view toString(FailedTies value);
+std::string_view toString(FailedRetry value);
 std::string_view toString(MergeCheck value);
 std::string_view toString(MergeSpan value);
 std::string_view toString(FitTest value);
@@ -512,8 +534,10 @@ struct LearnerOptions {
   WorldChangeCategories world_change_categories = WorldChangeCategories::Restart;
   IdenticalChange identical_change = IdenticalChange::Category;
   RepeatedSurprise repeated_surprise = RepeatedSurprise::Once;
+  DoubtedSurprise doubted_surprise = DoubtedSurprise::Withheld;
   FeatureMerge feature_merge = FeatureMerge::Nearest;
   FailedTies failed_ties = FailedTies::Hypotheses;
+  FailedRetry failed_retry = FailedRetry::Likelier;
   UntriedMerge untried_merge = UntriedMerge::Wait;
   UntriedAnalogy untried_analogy = UntriedAnalogy::Object;
   ImpliedPositive implied_positive = ImpliedPositive::Conflicts;

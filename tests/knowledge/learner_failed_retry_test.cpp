@@ -1,0 +1,79 @@
+// failed_retry (docs/algorithm.md, D63): from a supervisor seen to lapse, rule 3 retries a
+// failed action before the untried ones where the categories alike to the object make a lapse
+// the likelier story; the paper's rule 3 (`last`) tries every untried action first.
+
+#include <gtest/gtest.h>
+
+#include "hybridcat/knowledge/learner.h"
+#include "sorting_objects.h"
+
+namespace hybridcat::knowledge {
+namespace {
+
+using namespace testing;
+
+// Of a color no category holds: only its shape likens it to what the learner knows.
+constexpr SortingObject kBrownBlock{0, 0, 0, 1, 0, 1};
+
+void act(Learner& learner, const SortingObject& object, ActionId action, Reward reward) {
+  Decision d = learner.perceive(object).value();
+  d.action = action;
+  ASSERT_TRUE(learner.reward(d, reward).ok());
+}
+
+// Green, yellow and red blocks to the toy box, red and green apples to the basket, each many times;
+// with `lapses`, that many rewards of the blocks given the wrong way round, each undone by the
+// next one. Then a brown block, new to the learner, fails in the toy box.
+Learner taught(FailedRetry retry, int lapses) {
+  LearnerOptions options = LearnerOptions::defaults();
+  options.failed_retry = retry;
+  Learner learner =
+      Learner::create(Schema::sortingScenario(), ActionSet::sortingScenario(), options, 5).value();
+  for (int i = 0; i < 6; ++i) {
+    act(learner, kGreenBlock, kToyBox, Reward::Positive);
+    act(learner, kYellowBlock, kToyBox, Reward::Positive);
+    act(learner, kRedBlock, kToyBox, Reward::Positive);
+    act(learner, kRedApple, kFruitBasket, Reward::Positive);
+    act(learner, kGreenApple, kFruitBasket, Reward::Positive);
+  }
+  for (int i = 0; i < lapses; ++i) {
+    act(learner, kGreenBlock, kToyBox, Reward::Negative);
+    act(learner, kGreenBlock, kToyBox, Reward::Positive);
+  }
+  act(learner, kBrownBlock, kToyBox, Reward::Negative);
+  // As a long run of objects new to the learner leaves the hypotheses: shape has predicted
+  // their rewards, color and both features together have not (the sets in the learner's
+  // order: color, shape, both).
+  LearnerState state = learner.state();
+  EXPECT_EQ(state.hypothesis_scores.size(), 3u);
+  state.hypothesis_scores = {-20.0, 0.0, -20.0};
+  return Learner::fromState(state).value();
+}
+
+TEST(FailedRetry, AFailureAgainstEveryAlikeCategoryIsRetriedFromASupervisorWhoLapses) {
+  Learner learner = taught(FailedRetry::Likelier, 4);
+  ASSERT_EQ(learner.state().lapses_seen, 4u);
+  ASSERT_EQ(learner.worldChanges(), 0u);
+  const Decision d = learner.perceive(kBrownBlock).value();
+  EXPECT_EQ(d.rule, SelectionRule::RetryFailed);
+  EXPECT_EQ(d.action, kToyBox);
+}
+
+TEST(FailedRetry, ThePapersRuleThreeTriesTheUntriedFirst) {
+  Learner learner = taught(FailedRetry::Last, 4);
+  ASSERT_EQ(learner.state().lapses_seen, 4u);
+  const Decision d = learner.perceive(kBrownBlock).value();
+  EXPECT_EQ(d.rule, SelectionRule::Untried);
+  EXPECT_NE(d.action, kToyBox);
+}
+
+TEST(FailedRetry, ASupervisorNeverSeenToLapseIsBelieved) {
+  Learner learner = taught(FailedRetry::Likelier, 0);
+  ASSERT_EQ(learner.state().lapses_seen, 0u);
+  const Decision d = learner.perceive(kBrownBlock).value();
+  EXPECT_EQ(d.rule, SelectionRule::Untried);
+  EXPECT_NE(d.action, kToyBox);
+}
+
+}  // namespace
+}  // namespace hybridcat::knowledge
