@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <utility>
+
 #include "hybridcat/knowledge/learner.h"
 #include "sorting_objects.h"
 
@@ -50,29 +53,28 @@ Learner taught(FailedRetry retry, int lapses) {
   return Learner::fromState(state).value();
 }
 
+// The brown block's next decision, with the lapses the learner has seen.
+Decision nextBrownBlock(FailedRetry retry, int lapses) {
+  Learner learner = taught(retry, lapses);
+  EXPECT_EQ(learner.state().lapses_seen, static_cast<std::uint64_t>(lapses));
+  EXPECT_EQ(learner.worldChanges(), 0u);
+  return learner.perceive(kBrownBlock).value();
+}
+
 TEST(FailedRetry, AFailureAgainstEveryAlikeCategoryIsRetriedFromASupervisorWhoLapses) {
-  Learner learner = taught(FailedRetry::Likelier, 4);
-  ASSERT_EQ(learner.state().lapses_seen, 4u);
-  ASSERT_EQ(learner.worldChanges(), 0u);
-  const Decision d = learner.perceive(kBrownBlock).value();
+  const Decision d = nextBrownBlock(FailedRetry::Likelier, 4);
   EXPECT_EQ(d.rule, SelectionRule::RetryFailed);
   EXPECT_EQ(d.action, kToyBox);
 }
 
 TEST(FailedRetry, ThePapersRuleThreeTriesTheUntriedFirst) {
-  Learner learner = taught(FailedRetry::Last, 4);
-  ASSERT_EQ(learner.state().lapses_seen, 4u);
-  const Decision d = learner.perceive(kBrownBlock).value();
-  EXPECT_EQ(d.rule, SelectionRule::Untried);
-  EXPECT_NE(d.action, kToyBox);
-}
-
-TEST(FailedRetry, ASupervisorNeverSeenToLapseIsBelieved) {
-  Learner learner = taught(FailedRetry::Likelier, 0);
-  ASSERT_EQ(learner.state().lapses_seen, 0u);
-  const Decision d = learner.perceive(kBrownBlock).value();
-  EXPECT_EQ(d.rule, SelectionRule::Untried);
-  EXPECT_NE(d.action, kToyBox);
+  // The same learner as above, with `last`; and with `likelier` before any lapse was seen.
+  for (const auto& [retry, lapses] :
+       {std::pair{FailedRetry::Last, 4}, {FailedRetry::Likelier, 0}}) {
+    const Decision d = nextBrownBlock(retry, lapses);
+    EXPECT_EQ(d.rule, SelectionRule::Untried) << lapses;
+    EXPECT_NE(d.action, kToyBox) << lapses;
+  }
 }
 
 }  // namespace
