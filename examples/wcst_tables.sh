@@ -61,6 +61,8 @@ rows=(
   "--config default --set doubted_surprise=counts --key-cards hidden"
   "--config default --set failed_retry=last"
   "--config default --set failed_retry=last --key-cards hidden"
+  "--config default --set doubt_settled_by=next-reward"
+  "--config default --set doubt_settled_by=next-reward --key-cards hidden"
   "--config relearning --set witness_prior=even"
   "--config reference"
   "--config reference --key-cards hidden"

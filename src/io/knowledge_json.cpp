@@ -1,5 +1,6 @@
 #include "hybridcat/io/knowledge_json.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -220,6 +221,10 @@ json jointsToJson(const std::vector<JointVector>& joints) {
     json entry = {{"count", joint.count}, {"vectors", joint.vectors}};
     // In the actions' order; written only once some reward agreed (lapses = doubt).
     if (!joint.agreed.empty()) entry["agreed"] = joint.agreed;
+    // Written only while a doubt of this kind waits (doubt_settled_by = same-kind).
+    if (std::find(joint.doubted.begin(), joint.doubted.end(), 1) != joint.doubted.end()) {
+      entry["doubted"] = joint.doubted;
+    }
     out.push_back(std::move(entry));
   }
   return out;
@@ -238,6 +243,11 @@ Result<std::vector<JointVector>> jointsFromJson(const json& j) {
       if (const auto agreed = entry.find("agreed"); agreed != entry.end()) {
         for (const json& count : *agreed) {
           joint.agreed.push_back(wholeNumber<std::uint32_t>(count, "joint agreement count"));
+        }
+      }
+      if (const auto doubted = entry.find("doubted"); doubted != entry.end()) {
+        for (const json& flag : *doubted) {
+          joint.doubted.push_back(wholeNumber<std::uint8_t>(flag, "joint doubt"));
         }
       }
       joints.push_back(std::move(joint));

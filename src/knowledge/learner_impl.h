@@ -84,6 +84,8 @@ struct Learner::Impl {
   bool has_pending = false;
   Decision pending;
   std::vector<std::size_t> pending_vectors;  // per feature: vector the object was counted in
+  // Set by doubtsReward() where the reward being applied took another kind's doubt over (D64).
+  bool doubt_taken_over = false;
   // Scratch for the fit test, so that a step allocates nothing.
   mutable std::vector<std::uint32_t> fit_vectors;
   // leadingExperiences() of a pair: for computePair(), and for mergeable(), which calls it.
@@ -231,8 +233,20 @@ struct Learner::Impl {
   /// The joint of `slot` that the pending object was counted in, or nullptr.
   JointVector* objectJoint(std::size_t slot);
   /// Settles a doubt the category holds about `action` (a lapse when `received` agrees with
-  /// the experience), then whether `received` is to be doubted itself.
+  /// the experience), then whether `received` is to be doubted itself; with doubt_settled_by
+  /// = same-kind a contradiction by another kind instead takes the doubt over (D64, and
+  /// doubt_taken_over is set).
   bool doubtsReward(std::size_t slot, ActionId action, Experience received);
+  /// D64: whether the pending object, of another kind than the doubted reward's and one that
+  /// confirmed the experience, takes over the doubt of `slot` about `action`.
+  bool takesDoubtOver(std::size_t slot, ActionId action);
+  /// Holds the pending object's reward for `action` as a possible lapse of its category and,
+  /// with doubt_settled_by = same-kind, of its kind.
+  void holdDoubt(std::size_t slot, ActionId action);
+  /// The doubt about `action` is settled: no kind holds it any more.
+  static void settleDoubt(Category& category, ActionId action);
+  /// `joint` no longer holds a doubt about `action`.
+  static void dropDoubt(JointVector& joint, ActionId action);
   /// Counts `received` as a confirmation of the category's experience when it is the kept one
   /// (a new experience starts the count at 1), for the category and the object's joint.
   void recordAgreement(std::size_t slot,

@@ -23,13 +23,64 @@ JointVector* Learner::Impl::objectJoint(std::size_t slot) {
   return nullptr;
 }
 
+bool Learner::Impl::takesDoubtOver(std::size_t slot, ActionId action) {
+  if (options.doubt_settled_by != DoubtSettledBy::SameKind || lapses_seen == 0) return false;
+  const Category& category = slots[slot];
+  const auto doubted_kind = std::find_if(
+      category.joints.begin(), category.joints.end(), [action](const JointVector& joint) {
+        return action < joint.doubted.size() && joint.doubted[action] != 0;
+      });
+  if (doubted_kind == category.joints.end()) return false;  // its kind is not known
+  const JointVector* joint = objectJoint(slot);
+  return joint != nullptr && joint != &*doubted_kind && action < joint->agreed.size() &&
+         joint->agreed[action] > 0;
+}
+
+void Learner::Impl::dropDoubt(JointVector& joint, ActionId action) {
+  // A kind that doubts nothing holds no list, as one read from a file that names none.
+  if (action >= joint.doubted.size()) return;
+  joint.doubted[action] = 0;
+  if (std::all_of(joint.doubted.begin(), joint.doubted.end(),
+                  [](std::uint8_t flag) { return flag == 0; })) {
+    joint.doubted.clear();
+  }
+}
+
+void Learner::Impl::holdDoubt(std::size_t slot, ActionId action) {
+  Category& category = slots[slot];
+  category.doubted[action] = 1;
+  if (options.doubt_settled_by != DoubtSettledBy::SameKind) return;
+  JointVector* kind = objectJoint(slot);
+  for (JointVector& joint : category.joints) {
+    if (&joint == kind) {
+      joint.doubted.resize(actions.size(), 0);
+      joint.doubted[action] = 1;
+    } else {
+      dropDoubt(joint, action);
+    }
+  }
+}
+
+void Learner::Impl::settleDoubt(Category& category, ActionId action) {
+  category.doubted[action] = 0;
+  for (JointVector& joint : category.joints) dropDoubt(joint, action);
+}
+
 bool Learner::Impl::doubtsReward(std::size_t slot, ActionId action, Experience received) {
   Category& category = slots[slot];
   const Experience stored = category.experiences[action];
+  doubt_taken_over = false;
   if (category.doubted[action] != 0) {
+    // Another kind's contradiction says nothing of the doubted kind's reward: two slips in a
+    // row on two kinds are as likely as their category's rule changing, and the next reward
+    // of each kind tells them apart (D64).
+    if (contradicts(stored, received) && takesDoubtOver(slot, action)) {
+      doubt_taken_over = true;
+      return true;
+    }
     // The reward after a doubted one decides: the same as the experience, the doubted one was a
     // lapse; against it as well, this one counts as any contradiction does.
-    category.doubted[action] = 0;
+    settleDoubt(category, action);
     if (received == stored) ++lapses_seen;
     return false;
   }
@@ -72,7 +123,10 @@ void Learner::Impl::recordAgreement(std::size_t slot,
 void Learner::Impl::forgetAgreement(Category& category) {
   std::fill(category.confirmations.begin(), category.confirmations.end(), 0u);
   std::fill(category.doubted.begin(), category.doubted.end(), std::uint8_t{0});
-  for (JointVector& joint : category.joints) joint.agreed.clear();
+  for (JointVector& joint : category.joints) {
+    joint.agreed.clear();
+    joint.doubted.clear();
+  }
 }
 
 ActionId Learner::Impl::leastFailedAction(std::size_t slot, bool& found) {

@@ -81,6 +81,9 @@ constexpr EnumNames<RepeatedSurprise, 2> kRepeatedSurpriseNames{
 constexpr EnumNames<DoubtedSurprise, 2> kDoubtedSurpriseNames{
     "doubted_surprise",
     {{{DoubtedSurprise::Counts, "counts"}, {DoubtedSurprise::Withheld, "withheld"}}}};
+constexpr EnumNames<DoubtSettledBy, 2> kDoubtSettledByNames{
+    "doubt_settled_by",
+    {{{DoubtSettledBy::NextReward, "next-reward"}, {DoubtSettledBy::SameKind, "same-kind"}}}};
 constexpr EnumNames<IdenticalChange, 2> kIdenticalChangeNames{
     "identical_change",
     {{{IdenticalChange::World, "world"}, {IdenticalChange::Category, "category"}}}};
@@ -200,6 +203,7 @@ std::string groupOf(std::string_view name) {
       {"feature_merge", "merging"},
       {"repeated_surprise", "world changes"},
       {"doubted_surprise", "world changes"},
+      {"doubt_settled_by", "world changes"},
       {"failed_ties", "action selection"},
       {"failed_retry", "action selection"},
       {"untried_merge", "merging"},
@@ -232,6 +236,7 @@ std::string actsOnlyWith(std::string_view name) {
       {"identical_change", "change_detection=surprise"},
       {"repeated_surprise", "change_detection=surprise"},
       {"doubted_surprise", "lapses=doubt"},
+      {"doubt_settled_by", "lapses=doubt"},
       {"feature_merge", "merge_evidence=shared-positive"},
       {"failed_ties", "lapses=doubt"},
       {"failed_retry", "lapses=doubt"},
@@ -410,6 +415,10 @@ const std::vector<Accessor>& accessors() {
              "what the change detector hears of a reward doubted as a lapse: its surprise at "
              "once, or, once a lapse was seen, nothing until the next reward upholds it",
              kDoubtedSurpriseNames, &LearnerOptions::doubted_surprise),
+      choice("doubt_settled_by",
+             "which reward settles one doubted as a lapse: the next of its category and action, "
+             "or, once a lapse was seen, the next of an object of the same kind",
+             kDoubtSettledByNames, &LearnerOptions::doubt_settled_by),
       choice("feature_merge",
              "which category a category may join by its features alone (no positive action "
              "shared): any alike by theta_mn, or only the one most alike to it of all",
@@ -484,6 +493,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories) {
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange) { return kIdenticalChangeNames; }
 const EnumNames<RepeatedSurprise, 2>& enumNames(RepeatedSurprise) { return kRepeatedSurpriseNames; }
 const EnumNames<DoubtedSurprise, 2>& enumNames(DoubtedSurprise) { return kDoubtedSurpriseNames; }
+const EnumNames<DoubtSettledBy, 2>& enumNames(DoubtSettledBy) { return kDoubtSettledByNames; }
 const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge) { return kFeatureMergeNames; }
 const EnumNames<FailedTies, 2>& enumNames(FailedTies) { return kFailedTiesNames; }
 const EnumNames<FailedRetry, 2>& enumNames(FailedRetry) { return kFailedRetryNames; }
@@ -528,6 +538,7 @@ std::string_view toString(MergeCheck value) { return kMergeCheckNames.name(value
 std::string_view toString(IdenticalChange value) { return kIdenticalChangeNames.name(value); }
 std::string_view toString(RepeatedSurprise value) { return kRepeatedSurpriseNames.name(value); }
 std::string_view toString(DoubtedSurprise value) { return kDoubtedSurpriseNames.name(value); }
+std::string_view toString(DoubtSettledBy value) { return kDoubtSettledByNames.name(value); }
 std::string_view toString(FeatureMerge value) { return kFeatureMergeNames.name(value); }
 std::string_view toString(FailedTies value) { return kFailedTiesNames.name(value); }
 std::string_view toString(FailedRetry value) { return kFailedRetryNames.name(value); }
@@ -577,6 +588,7 @@ LearnerOptions LearnerOptions::reference() {
   options.identical_change = IdenticalChange::World;
   options.repeated_surprise = RepeatedSurprise::Counts;
   options.doubted_surprise = DoubtedSurprise::Counts;
+  options.doubt_settled_by = DoubtSettledBy::NextReward;
   options.feature_merge = FeatureMerge::Alike;
   options.failed_ties = FailedTies::Uniform;
   options.failed_retry = FailedRetry::Last;
@@ -613,6 +625,7 @@ LearnerOptions LearnerOptions::relearning() {
   options.identical_change = IdenticalChange::World;
   options.repeated_surprise = RepeatedSurprise::Counts;
   options.doubted_surprise = DoubtedSurprise::Counts;
+  options.doubt_settled_by = DoubtSettledBy::NextReward;
   return options;
 }
 

@@ -28,12 +28,13 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, double value)
   // doubts of several categories add up, where lapses stay isolated. From a supervisor seen to
   // lapse, two lapses in a row would add up as well; with doubted_surprise = withheld such a
   // reward says nothing until the next one of its category and action upholds it, and then
-  // that one speaks (D62).
-  const bool withheld =
-      doubted && lapses_seen > 0 && options.doubted_surprise == DoubtedSurprise::Withheld;
+  // that one speaks (D62). One that took another kind's doubt over speaks: it is the second
+  // contradiction in a row, as at a change of the category's rule (D64).
+  const bool withheld = doubted && !doubt_taken_over && lapses_seen > 0 &&
+                        options.doubted_surprise == DoubtedSurprise::Withheld;
   const bool world_changed = !withheld && detectsChange(slot, action, received);
   if (doubted && !world_changed) {
-    slots[slot].doubted[action] = 1;
+    holdDoubt(slot, action);
     summary.doubted = true;
     summary.object_category = slots[slot].id;
     emit({Event::Kind::Doubted, step, slots[slot].id});
@@ -580,6 +581,7 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
       kept.doubted[a] = gone.doubted[a];
       for (JointVector& joint : kept.joints) {
         if (a < joint.agreed.size()) joint.agreed[a] = 0;
+        dropDoubt(joint, a);
       }
     } else if (mine == theirs) {
       poolEstimates(kept, gone, a);
@@ -597,6 +599,9 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
       }
       for (std::size_t a = 0; a < joint.agreed.size(); ++a) {
         if (kept.experiences[a] != gone.experiences[a]) joint.agreed[a] = 0;
+      }
+      for (std::size_t a = 0; a < joint.doubted.size(); ++a) {
+        if (kept.experiences[a] != gone.experiences[a]) dropDoubt(joint, a);
       }
       joints.push_back(std::move(joint));
     }
@@ -620,6 +625,12 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
         same->count += joint.count;
         if (same->agreed.size() < joint.agreed.size()) same->agreed.resize(joint.agreed.size(), 0);
         for (std::size_t a = 0; a < joint.agreed.size(); ++a) same->agreed[a] += joint.agreed[a];
+        if (same->doubted.size() < joint.doubted.size()) {
+          same->doubted.resize(joint.doubted.size(), 0);
+        }
+        for (std::size_t a = 0; a < joint.doubted.size(); ++a) {
+          same->doubted[a] = std::max(same->doubted[a], joint.doubted[a]);
+        }
       }
     }
   }

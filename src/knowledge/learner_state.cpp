@@ -79,6 +79,16 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
     if (!joint.agreed.empty() && joint.agreed.size() != actions) {
       return "has a joint with the wrong number of agreement counts";
     }
+    if (!joint.doubted.empty() && joint.doubted.size() != actions) {
+      return "has a joint with the wrong number of doubts";
+    }
+    for (std::size_t a = 0; a < joint.doubted.size(); ++a) {
+      if (joint.doubted[a] > 1) return "has a joint with a doubt other than 0 or 1";
+      // A kind holds a doubt only while its category does (D64).
+      if (joint.doubted[a] == 1 && (a >= c.doubted.size() || c.doubted[a] != 1)) {
+        return "has a joint that doubts a reward its category does not";
+      }
+    }
     for (std::size_t other = 0; other < k; ++other) {
       if (c.joints[other].vectors == joint.vectors) return "has a joint twice";
     }

@@ -56,9 +56,9 @@ TEST(KnowledgeJson, ContradictionCountsAreWrittenOnlyWhenSet) {
   EXPECT_NE(refused.error().message.find("oven"), std::string::npos);
 }
 
-// lapses = doubt (D51): the confirmations, a pending doubt, the joints' agreements, the
-// learner's counts of rewards and lapses and the category last surprised (D61) go through a
-// file, and damaged ones are refused.
+// lapses = doubt (D51): the confirmations, a pending doubt and the kind it waits on (D64), the
+// joints' agreements, the learner's counts of rewards and lapses and the category last
+// surprised (D61) go through a file, and damaged ones are refused.
 TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
   // The doubt below is heard by the change detector at once (D62 would withhold it).
   LearnerOptions options = LearnerOptions::defaults();
@@ -79,6 +79,8 @@ TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
   EXPECT_EQ(category.at("confirmations").at("fruit-basket"), 4);
   EXPECT_EQ(category.at("doubted").at("fruit-basket"), 1);
   EXPECT_EQ(category.at("joints").at(0).at("agreed"), (std::vector<int>{0, 3, 0}));
+  // The second doubt came after a lapse was seen: it is the red apples' own (D64).
+  EXPECT_EQ(category.at("joints").at(0).at("doubted"), (std::vector<int>{0, 1, 0}));
   EXPECT_EQ(j.at("rewards_heard"), 6);
   EXPECT_EQ(j.at("lapses_seen"), 1);
   // The doubt after the lapse surprised the detector (repeated_surprise = once).
@@ -108,6 +110,15 @@ TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
   const auto not_restored = Learner::fromState(*damaged);
   ASSERT_FALSE(not_restored.ok());
   EXPECT_NE(not_restored.error().message.find("doubt"), std::string::npos);
+  // A kind that waits on a doubt its category does not hold.
+  auto kind_only = j;
+  kind_only["categories"][0].erase("doubted");
+  auto orphan = knowledgeFromJson(kind_only);
+  ASSERT_TRUE(orphan.ok()) << orphan.error().message;
+  const auto orphan_restored = Learner::fromState(*orphan);
+  ASSERT_FALSE(orphan_restored.ok());
+  EXPECT_NE(orphan_restored.error().message.find("joint that doubts"), std::string::npos)
+      << orphan_restored.error().message;
 }
 
 // reward_values = estimate (D53): the mean rewards and their counts go through a file; the

@@ -80,7 +80,7 @@ TEST(Parameters, BadValuesLeaveOptionsUnchanged) {
 
 TEST(Parameters, RegistryListsEveryOption) {
   const auto& parameters = learnerParameters();
-  ASSERT_EQ(parameters.size(), 49u);
+  ASSERT_EQ(parameters.size(), 50u);
   EXPECT_EQ(parameters[0].name, "rho_ra");
   for (const auto& p : parameters) {
     EXPECT_TRUE(getParameter(LearnerOptions{}, p.name).ok()) << p.name;

@@ -67,6 +67,7 @@ LearnerOptions randomOptions(Rng& rng) {
   options.feature_merge = static_cast<FeatureMerge>(rng.uniformIndex(2));
   options.repeated_surprise = static_cast<RepeatedSurprise>(rng.uniformIndex(2));
   options.doubted_surprise = static_cast<DoubtedSurprise>(rng.uniformIndex(2));
+  options.doubt_settled_by = static_cast<DoubtSettledBy>(rng.uniformIndex(2));
   options.failed_retry = static_cast<FailedRetry>(rng.uniformIndex(2));
   options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
   options.feature_similarity = static_cast<FeatureSimilarity>(rng.uniformIndex(4));

@@ -27,6 +27,10 @@ struct JointVector {
   /// doubted only where the object's own combination confirmed it, so that an object unlike
   /// those that did is split off at once, as the paper does.
   std::vector<std::uint32_t> agreed;
+  /// With doubt_settled_by = same-kind (docs/algorithm.md, D64): per action, 1 where the
+  /// reward the category doubts (Category::doubted) was for an object of this combination
+  /// (empty until one was), so that only this kind's next reward settles it.
+  std::vector<std::uint8_t> doubted{};
 
   bool operator==(const JointVector&) const = default;
 };

@@ -210,6 +210,16 @@ enum class DoubtedSurprise {
              ///< spoke of a change, where a change of the rules contradicts again
 };
 
+/// Which reward settles a reward that lapses = doubt holds as a possible lapse
+/// (docs/algorithm.md, D64).
+enum class DoubtSettledBy {
+  NextReward,  ///< the next reward of the category and action, whatever object it was for (D51)
+  SameKind,    ///< once the supervisor has been seen to lapse, the next of an object of the
+               ///< doubted one's kind (its joint); a contradiction by another kind that
+               ///< confirmed the experience takes the doubt over and is heard by the change
+               ///< detector, so that the kinds' contradictions add up as at a change of the rule
+};
+
 /// Which category a category may join by its features alone, without a positive action the
 /// two share (merge_evidence = shared-positive; docs/algorithm.md, D60).
 enum class FeatureMerge {
@@ -398,6 +408,7 @@ const EnumNames<WorldChangeCategories, 2>& enumNames(WorldChangeCategories);
 const EnumNames<IdenticalChange, 2>& enumNames(IdenticalChange);
 const EnumNames<RepeatedSurprise, 2>& enumNames(RepeatedSurprise);
 const EnumNames<DoubtedSurprise, 2>& enumNames(DoubtedSurprise);
+const EnumNames<DoubtSettledBy, 2>& enumNames(DoubtSettledBy);
 const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge);
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge);
 const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy);
@@ -441,6 +452,7 @@ std::string_view toString(WorldChangeCategories value);
 std::string_view toString(IdenticalChange value);
 std::string_view toString(RepeatedSurprise value);
 std::string_view toString(DoubtedSurprise value);
+std::string_view toString(DoubtSettledBy value);
 std::string_view toString(FeatureMerge value);
 std::string_view toString(UntriedMerge value);
 std::string_view toString(UntriedAnalogy value);
@@ -535,6 +547,7 @@ struct LearnerOptions {
   IdenticalChange identical_change = IdenticalChange::Category;
   RepeatedSurprise repeated_surprise = RepeatedSurprise::Once;
   DoubtedSurprise doubted_surprise = DoubtedSurprise::Withheld;
+  DoubtSettledBy doubt_settled_by = DoubtSettledBy::SameKind;
   FeatureMerge feature_merge = FeatureMerge::Nearest;
   FailedTies failed_ties = FailedTies::Hypotheses;
   FailedRetry failed_retry = FailedRetry::Likelier;
