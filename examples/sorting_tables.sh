@@ -67,6 +67,7 @@ options=(
   "--set doubted_surprise=counts"
   "--set failed_retry=last"
   "--set doubt_settled_by=next-reward"
+  "--set failed_retry=likelier"
   ""
 )
 for variant in exact uncertain "continuous --redraw"; do
@@ -116,7 +117,7 @@ done
 header "An inconsistent supervisor: a share of rewards flipped at random (wrong actions against the true map):"
 for rate in 0.05 0.1 0.2; do
   for variant in exact uncertain "continuous --redraw"; do
-    for config in reference default "default --set lapses=believe" "default --set identical_change=world" "default --set failed_ties=uniform" "default --set repeated_surprise=counts" "default --set doubted_surprise=counts" "default --set failed_retry=last" "default --set doubt_settled_by=next-reward" relearning; do
+    for config in reference default "default --set lapses=believe" "default --set identical_change=world" "default --set failed_ties=uniform" "default --set repeated_surprise=counts" "default --set doubted_surprise=counts" "default --set failed_retry=last" "default --set doubt_settled_by=next-reward" "default --set failed_retry=likelier" relearning; do
       # shellcheck disable=SC2086
       row --flip-rewards "$rate" --variant $variant --config $config
     done
@@ -155,6 +156,7 @@ configs=("--config reference" "--config default" "--config default --set lapses=
   "--config default --set doubted_surprise=counts"
   "--config default --set failed_retry=last"
   "--config default --set doubt_settled_by=next-reward"
+  "--config default --set failed_retry=likelier"
   "--config relearning")
 for change in "${changes[@]}"; do
   for variant in exact uncertain "continuous --redraw"; do

@@ -63,6 +63,8 @@ rows=(
   "--config default --set failed_retry=last --key-cards hidden"
   "--config default --set doubt_settled_by=next-reward"
   "--config default --set doubt_settled_by=next-reward --key-cards hidden"
+  "--config default --set failed_retry=likelier"
+  "--config default --set failed_retry=likelier --key-cards hidden"
   "--config relearning --set witness_prior=even"
   "--config reference"
   "--config reference --key-cards hidden"

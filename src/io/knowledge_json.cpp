@@ -225,6 +225,10 @@ json jointsToJson(const std::vector<JointVector>& joints) {
     if (std::find(joint.doubted.begin(), joint.doubted.end(), 1) != joint.doubted.end()) {
       entry["doubted"] = joint.doubted;
     }
+    // Written only while one is marked (failed_retry = record).
+    if (std::find(joint.overturned.begin(), joint.overturned.end(), 1) != joint.overturned.end()) {
+      entry["overturned"] = joint.overturned;
+    }
     out.push_back(std::move(entry));
   }
   return out;
@@ -248,6 +252,11 @@ Result<std::vector<JointVector>> jointsFromJson(const json& j) {
       if (const auto doubted = entry.find("doubted"); doubted != entry.end()) {
         for (const json& flag : *doubted) {
           joint.doubted.push_back(wholeNumber<std::uint8_t>(flag, "joint doubt"));
+        }
+      }
+      if (const auto overturned = entry.find("overturned"); overturned != entry.end()) {
+        for (const json& mark : *overturned) {
+          joint.overturned.push_back(wholeNumber<std::uint8_t>(mark, "joint overturned mark"));
         }
       }
       joints.push_back(std::move(joint));

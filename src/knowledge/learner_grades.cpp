@@ -13,6 +13,8 @@ void Learner::Impl::clearExperiences(Category& category) {
   std::fill(category.experiences.begin(), category.experiences.end(), Experience::None);
   std::fill(category.estimates.begin(), category.estimates.end(), 0.0);
   std::fill(category.rewarded.begin(), category.rewarded.end(), 0u);
+  // What a kind had been rewarded for before its failures (D65) goes with the failures.
+  for (JointVector& joint : category.joints) joint.overturned.clear();
 }
 
 void Learner::Impl::countRewardValue(std::size_t slot,

@@ -247,6 +247,11 @@ struct Learner::Impl {
   static void settleDoubt(Category& category, ActionId action);
   /// `joint` no longer holds a doubt about `action`.
   static void dropDoubt(JointVector& joint, ActionId action);
+  /// failed_retry = record (D65): the reward just applied overturned a positive experience of
+  /// `slot` that the object's kind had been rewarded for, and the kind keeps that it had;
+  /// dropOverturned() forgets it.
+  void recordOverturn(std::size_t slot, ActionId action);
+  static void dropOverturned(JointVector& joint, ActionId action);
   /// Counts `received` as a confirmation of the category's experience when it is the kept one
   /// (a new experience starts the count at 1), for the category and the object's joint.
   void recordAgreement(std::size_t slot,

@@ -36,13 +36,33 @@ bool Learner::Impl::takesDoubtOver(std::size_t slot, ActionId action) {
          joint->agreed[action] > 0;
 }
 
+namespace {
+
+// Sets `list[action]` to 0; a list of nothing but zeros is held as none, as one read from a
+// file that names none.
+template <typename Count>
+void clearEntry(std::vector<Count>& list, ActionId action) {
+  if (action >= list.size()) return;
+  list[action] = 0;
+  if (std::all_of(list.begin(), list.end(), [](Count c) { return c == 0; })) list.clear();
+}
+
+}  // namespace
+
 void Learner::Impl::dropDoubt(JointVector& joint, ActionId action) {
-  // A kind that doubts nothing holds no list, as one read from a file that names none.
-  if (action >= joint.doubted.size()) return;
-  joint.doubted[action] = 0;
-  if (std::all_of(joint.doubted.begin(), joint.doubted.end(),
-                  [](std::uint8_t flag) { return flag == 0; })) {
-    joint.doubted.clear();
+  clearEntry(joint.doubted, action);
+}
+
+void Learner::Impl::dropOverturned(JointVector& joint, ActionId action) {
+  clearEntry(joint.overturned, action);
+}
+
+void Learner::Impl::recordOverturn(std::size_t slot, ActionId action) {
+  if (options.failed_retry != FailedRetry::Record) return;
+  if (slots[slot].experiences[action] != Experience::Negative) return;
+  if (JointVector* kind = objectJoint(slot)) {
+    kind->overturned.resize(actions.size(), 0);
+    kind->overturned[action] = 1;
   }
 }
 
@@ -104,6 +124,7 @@ void Learner::Impl::recordAgreement(std::size_t slot,
     category.confirmations[action] = 1;
     for (JointVector& joint : category.joints) {
       if (action < joint.agreed.size()) joint.agreed[action] = 0;
+      dropOverturned(joint, action);
     }
     return;
   }
@@ -126,6 +147,7 @@ void Learner::Impl::forgetAgreement(Category& category) {
   for (JointVector& joint : category.joints) {
     joint.agreed.clear();
     joint.doubted.clear();
+    joint.overturned.clear();
   }
 }
 
@@ -153,8 +175,7 @@ ActionId Learner::Impl::leastFailedAction(std::size_t slot, bool& found) {
 }
 
 bool Learner::Impl::retriesFailed(std::size_t slot, Decision& decision) {
-  if (options.failed_retry != FailedRetry::Likelier || lapses_seen == 0 ||
-      !scoresHypotheses(options)) {
+  if (options.failed_retry == FailedRetry::Last || lapses_seen == 0 || !scoresHypotheses(options)) {
     return false;
   }
   // One action is right. Its chance before this category's own rewards is what the categories
@@ -165,6 +186,10 @@ bool Learner::Impl::retriesFailed(std::size_t slot, Decision& decision) {
   const double lapse = lapseRate();
   const double per_failure = std::log(lapse / (1.0 - lapse));
   const Category& category = slots[slot];
+  // With record, a reward that had confirmed the action for this kind before it failed weighs
+  // a failure up: right, it was a reward given as meant, wrong, a lapse (D65).
+  const JointVector* kind =
+      options.failed_retry == FailedRetry::Record ? objectJoint(slot) : nullptr;
   double best_failed = -std::numeric_limits<double>::infinity();
   double best_untried = best_failed;
   ActionId retried = 0;
@@ -173,7 +198,10 @@ bool Learner::Impl::retriesFailed(std::size_t slot, Decision& decision) {
     if (experience == Experience::Positive) continue;
     double score = std::log(hypothesesPositive(slot, a));
     if (experience == Experience::Negative) {
-      const double failures = std::max(1.0, static_cast<double>(category.confirmations[a]));
+      double failures = std::max(1.0, static_cast<double>(category.confirmations[a]));
+      if (kind != nullptr && a < kind->overturned.size()) {
+        failures -= static_cast<double>(kind->overturned[a]);
+      }
       score += failures * per_failure;
       if (score > best_failed) {
         best_failed = score;

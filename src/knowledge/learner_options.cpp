@@ -73,8 +73,10 @@ constexpr EnumNames<ImpliedPositive, 2> kImpliedPositiveNames{
     {{{ImpliedPositive::Off, "off"}, {ImpliedPositive::Conflicts, "conflicts"}}}};
 constexpr EnumNames<FailedTies, 2> kFailedTiesNames{
     "failed_ties", {{{FailedTies::Uniform, "uniform"}, {FailedTies::Hypotheses, "hypotheses"}}}};
-constexpr EnumNames<FailedRetry, 2> kFailedRetryNames{
-    "failed_retry", {{{FailedRetry::Last, "last"}, {FailedRetry::Likelier, "likelier"}}}};
+constexpr EnumNames<FailedRetry, 3> kFailedRetryNames{"failed_retry",
+                                                      {{{FailedRetry::Last, "last"},
+                                                        {FailedRetry::Likelier, "likelier"},
+                                                        {FailedRetry::Record, "record"}}}};
 constexpr EnumNames<RepeatedSurprise, 2> kRepeatedSurpriseNames{
     "repeated_surprise",
     {{{RepeatedSurprise::Counts, "counts"}, {RepeatedSurprise::Once, "once"}}}};
@@ -428,7 +430,8 @@ const std::vector<Accessor>& accessors() {
              kFailedTiesNames, &LearnerOptions::failed_ties),
       choice("failed_retry",
              "whether rule 3 may retry a failed action before the untried ones: never, or, once "
-             "a lapse was seen, where the alike categories make a lapse the likelier story",
+             "a lapse was seen, where the alike categories make a lapse the likelier story "
+             "(record: its failures weighed against the rewards that confirmed it before)",
              kFailedRetryNames, &LearnerOptions::failed_retry),
       choice("untried_merge",
              "whether a category with no experience yet (one a new task took over from another) "
@@ -496,7 +499,7 @@ const EnumNames<DoubtedSurprise, 2>& enumNames(DoubtedSurprise) { return kDoubte
 const EnumNames<DoubtSettledBy, 2>& enumNames(DoubtSettledBy) { return kDoubtSettledByNames; }
 const EnumNames<FeatureMerge, 2>& enumNames(FeatureMerge) { return kFeatureMergeNames; }
 const EnumNames<FailedTies, 2>& enumNames(FailedTies) { return kFailedTiesNames; }
-const EnumNames<FailedRetry, 2>& enumNames(FailedRetry) { return kFailedRetryNames; }
+const EnumNames<FailedRetry, 3>& enumNames(FailedRetry) { return kFailedRetryNames; }
 const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge) { return kUntriedMergeNames; }
 const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy) { return kUntriedAnalogyNames; }
 const EnumNames<ImpliedPositive, 2>& enumNames(ImpliedPositive) { return kImpliedPositiveNames; }

@@ -16,6 +16,17 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, double value)
   const ActionId action = decision.action;
   const Experience stored = slots[slot].experiences[action];
   const Experience received = toExperience(reward);
+  // Whether the object's kind had been rewarded for a positive experience that this reward
+  // may overturn (D65): in a category of its own, by the reward that set it; split off from
+  // one of several kinds, by agreeing rewards of its own beyond the one that the doubted
+  // failure before this one outweighs (a kind that confirmed an experience is split off only
+  // once its doubt is upheld, and its new category counts only this failure).
+  const bool may_overturn = stored == Experience::Positive && received == Experience::Negative;
+  std::uint32_t agreed_by_kind = 0;
+  if (const JointVector* kind = may_overturn ? objectJoint(slot) : nullptr;
+      kind != nullptr && action < kind->agreed.size()) {
+    agreed_by_kind = kind->agreed[action];
+  }
   const bool signed_reward = received == Experience::Positive || received == Experience::Negative;
   const bool weighs_lapses = options.lapses == Lapses::Doubt && signed_reward;
   if (weighs_lapses) ++rewards_heard;
@@ -112,6 +123,10 @@ RewardSummary Learner::Impl::applyReward(const Decision& decision, double value)
   }
 
   if (weighs_lapses) recordAgreement(slot, action, received, summary);
+  // A world change left nothing that the old experience knew.
+  if (may_overturn && !world_changed && (slot == rewarded_slot || agreed_by_kind >= 2)) {
+    recordOverturn(slot, action);
+  }
   if (summary.experience_changed) {
     recomputeRow(slot);
     markDirty(slot);
@@ -582,6 +597,7 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
       for (JointVector& joint : kept.joints) {
         if (a < joint.agreed.size()) joint.agreed[a] = 0;
         dropDoubt(joint, a);
+        dropOverturned(joint, a);
       }
     } else if (mine == theirs) {
       poolEstimates(kept, gone, a);
@@ -602,6 +618,9 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
       }
       for (std::size_t a = 0; a < joint.doubted.size(); ++a) {
         if (kept.experiences[a] != gone.experiences[a]) dropDoubt(joint, a);
+      }
+      for (std::size_t a = 0; a < joint.overturned.size(); ++a) {
+        if (kept.experiences[a] != gone.experiences[a]) dropOverturned(joint, a);
       }
       joints.push_back(std::move(joint));
     }
@@ -630,6 +649,12 @@ void Learner::Impl::mergeInto(std::size_t keep, std::size_t absorb) {
         }
         for (std::size_t a = 0; a < joint.doubted.size(); ++a) {
           same->doubted[a] = std::max(same->doubted[a], joint.doubted[a]);
+        }
+        if (same->overturned.size() < joint.overturned.size()) {
+          same->overturned.resize(joint.overturned.size(), 0);
+        }
+        for (std::size_t a = 0; a < joint.overturned.size(); ++a) {
+          same->overturned[a] = std::max(same->overturned[a], joint.overturned[a]);
         }
       }
     }

@@ -82,6 +82,17 @@ std::string categoryProblem(const Category& c, const Schema& schema, std::size_t
     if (!joint.doubted.empty() && joint.doubted.size() != actions) {
       return "has a joint with the wrong number of doubts";
     }
+    if (!joint.overturned.empty() && joint.overturned.size() != actions) {
+      return "has a joint with the wrong number of overturned counts";
+    }
+    for (std::size_t a = 0; a < joint.overturned.size(); ++a) {
+      // What a negative experience overturned (D65); the experience must be that negative.
+      if (joint.overturned[a] > 1) return "has a joint with an overturned mark other than 0 or 1";
+      if (joint.overturned[a] == 1 &&
+          (a >= c.experiences.size() || c.experiences[a] != Experience::Negative)) {
+        return "has a joint that marks an overturned experience its category does not hold";
+      }
+    }
     for (std::size_t a = 0; a < joint.doubted.size(); ++a) {
       if (joint.doubted[a] > 1) return "has a joint with a doubt other than 0 or 1";
       // A kind holds a doubt only while its category does (D64).

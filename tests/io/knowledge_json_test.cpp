@@ -121,6 +121,34 @@ TEST(KnowledgeJson, LapseCountsAndDoubtsRoundTrip) {
       << orphan_restored.error().message;
 }
 
+// failed_retry = record (D65): that a kind had been rewarded for an experience a failure
+// overturned goes through a file, and a mark beside no failure is refused.
+TEST(KnowledgeJson, OverturnedCountsRoundTrip) {
+  Learner learner = freshLearner();
+  const std::vector<double> red_apple{1, 0, 0, 0, 1, 0};
+  for (const Reward reward : {Reward::Positive, Reward::Negative}) {
+    Decision d = learner.perceive(red_apple).value();
+    d.action = 1;
+    ASSERT_TRUE(learner.reward(d, reward).ok());
+  }
+  const LearnerState state = learner.state();
+  const nlohmann::json j = knowledgeToJson(state);
+  EXPECT_EQ(j.at("categories").at(0).at("joints").at(0).at("overturned"),
+            (std::vector<int>{0, 1, 0}));
+  auto back = knowledgeFromJson(j);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, state);
+  auto positive = j;
+  positive["categories"][0]["experiences"]["fruit-basket"] = "positive";
+  positive["categories"][0].erase("estimates");  // its mean is the failure's
+  auto read = knowledgeFromJson(positive);
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  const auto refused = Learner::fromState(*read);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("overturned"), std::string::npos)
+      << refused.error().message;
+}
+
 // reward_values = estimate (D53): the mean rewards and their counts go through a file; the
 // sign reading writes none, and a bad estimate is refused.
 TEST(KnowledgeJson, RewardEstimatesRoundTrip) {

@@ -113,7 +113,8 @@ TEST(DoubtSettledBy, AnotherKindsContradictionTakesTheDoubtOver) {
   // split off, their toy box failed.
   EXPECT_EQ(next_reward.categoryCount(), categories + 1);
   Learner probe_next = next_reward;
-  EXPECT_NE(probe_next.perceive(kGreenBlock).value().action, kToyBox);
+  const Decision green = probe_next.perceive(kGreenBlock).value();
+  EXPECT_EQ(probe_next.findCategory(green.category)->experiences[kToyBox], Experience::Negative);
   // Same-kind keeps one category that still sends both kinds to the toy box, and the second
   // contradiction in a row was heard by the change detector (D62 withheld the first).
   EXPECT_EQ(same_kind.categoryCount(), categories);

@@ -68,7 +68,7 @@ LearnerOptions randomOptions(Rng& rng) {
   options.repeated_surprise = static_cast<RepeatedSurprise>(rng.uniformIndex(2));
   options.doubted_surprise = static_cast<DoubtedSurprise>(rng.uniformIndex(2));
   options.doubt_settled_by = static_cast<DoubtSettledBy>(rng.uniformIndex(2));
-  options.failed_retry = static_cast<FailedRetry>(rng.uniformIndex(2));
+  options.failed_retry = static_cast<FailedRetry>(rng.uniformIndex(3));
   options.contradiction = static_cast<Contradiction>(rng.uniformIndex(3));
   options.feature_similarity = static_cast<FeatureSimilarity>(rng.uniformIndex(4));
   options.analogy_rule = static_cast<AnalogyRule>(rng.uniformIndex(2));
@@ -294,6 +294,11 @@ void runStream(const StreamSetup& setup, int steps, bool check, std::vector<Deci
       ASSERT_NE(home, nullptr);
       ASSERT_TRUE(fits(*home, learner.schema(), object));
       checkInvariants(learner, held);
+      // Whatever the learner holds, its own state restores: a store can always reopen it.
+      if (step % 10 == 9) {
+        const auto restored = Learner::fromState(learner.state());
+        ASSERT_TRUE(restored.ok()) << restored.error().message;
+      }
       const bool touched =
           decision.new_category || summary.experience_changed || summary.merges > 0;
       checkNoMergeLeft(learner, touched ? summary.object_category : kNoCategory);

@@ -31,6 +31,10 @@ struct JointVector {
   /// reward the category doubts (Category::doubted) was for an object of this combination
   /// (empty until one was), so that only this kind's next reward settles it.
   std::vector<std::uint8_t> doubted{};
+  /// With failed_retry = record (docs/algorithm.md, D65): per action, 1 where this
+  /// combination's objects had been rewarded for the positive experience that the category's
+  /// present negative one overturned (empty while there is none).
+  std::vector<std::uint8_t> overturned{};
 
   bool operator==(const JointVector&) const = default;
 };

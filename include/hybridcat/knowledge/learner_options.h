@@ -82,6 +82,9 @@ enum class FailedRetry {
   Likelier,  ///< once the supervisor has been seen to lapse, a failed action is retried first
              ///< where the categories alike to the object predict it so surely that a lapse
              ///< (at the rate seen, once per failure) is likelier than the untried actions
+  Record,    ///< as likelier, the failures weighed against the rewards that had confirmed the
+             ///< action for the object's kind before the first of them (D65): a kind rewarded
+             ///< once and then failed once is as likely right as untried
 };
 
 /// What a positive reward against a kept negative (or the reverse) does.
@@ -414,7 +417,7 @@ const EnumNames<UntriedMerge, 2>& enumNames(UntriedMerge);
 const EnumNames<UntriedAnalogy, 2>& enumNames(UntriedAnalogy);
 const EnumNames<ImpliedPositive, 2>& enumNames(ImpliedPositive);
 const EnumNames<FailedTies, 2>& enumNames(FailedTies);
-const EnumNames<FailedRetry, 2>& enumNames(FailedRetry);
+const EnumNames<FailedRetry, 3>& enumNames(FailedRetry);
 const EnumNames<MergeCheck, 3>& enumNames(MergeCheck);
 const EnumNames<MergeSpan, 2>& enumNames(MergeSpan);
 const EnumNames<FitTest, 3>& enumNames(FitTest);
@@ -550,7 +553,7 @@ struct LearnerOptions {
   DoubtSettledBy doubt_settled_by = DoubtSettledBy::SameKind;
   FeatureMerge feature_merge = FeatureMerge::Nearest;
   FailedTies failed_ties = FailedTies::Hypotheses;
-  FailedRetry failed_retry = FailedRetry::Likelier;
+  FailedRetry failed_retry = FailedRetry::Record;
   UntriedMerge untried_merge = UntriedMerge::Wait;
   UntriedAnalogy untried_analogy = UntriedAnalogy::Object;
   ImpliedPositive implied_positive = ImpliedPositive::Conflicts;
