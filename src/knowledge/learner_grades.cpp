@@ -13,8 +13,13 @@ void Learner::Impl::clearExperiences(Category& category) {
   std::fill(category.experiences.begin(), category.experiences.end(), Experience::None);
   std::fill(category.estimates.begin(), category.estimates.end(), 0.0);
   std::fill(category.rewarded.begin(), category.rewarded.end(), 0u);
-  // What a kind had been rewarded for before its failures (D65) goes with the failures.
-  for (JointVector& joint : category.joints) joint.overturned.clear();
+  // A doubt about an experience, or what a kind had been rewarded for before its failures
+  // (D51, D64, D65), goes with the experience.
+  std::fill(category.doubted.begin(), category.doubted.end(), std::uint8_t{0});
+  for (JointVector& joint : category.joints) {
+    joint.doubted.clear();
+    joint.overturned.clear();
+  }
 }
 
 void Learner::Impl::countRewardValue(std::size_t slot,
